@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(apfm_plotter VERSION 0.1.0 DESCRIPTION "Laplace APFM plotter and simulator" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(APFM_WERROR "Treat compiler warnings as errors" OFF)
+option(APFM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(APFM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(APFM_BUILD_PLOTTER "Build the Qt desktop program" ON)
+option(APFM_BUILD_TESTS "Build the tests" ON)
+option(APFM_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+include(cmake/ApfmWarnings.cmake)
+
+# Sanitizers apply to every target, third-party code compiled here included, so that
+# ASan sees every allocation of the process.
+if(APFM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(APFM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+# The paper's Gazebo world lives outside the project, beside it, in shared/.
+get_filename_component(APFM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
+
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(APFM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(APFM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apfm-plotter/samples)

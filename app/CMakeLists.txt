@@ -1,0 +1,4 @@
+add_subdirectory(apfm)
+if(APFM_BUILD_PLOTTER)
+  add_subdirectory(plotter)
+endif()

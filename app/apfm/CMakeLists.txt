@@ -1,0 +1,10 @@
+find_package(CLI11 REQUIRED)
+add_executable(apfm
+  main.cpp
+  fields_command.cpp
+  inspect_command.cpp
+)
+target_link_libraries(apfm PRIVATE apfm_sim apfm_core CLI11::CLI11)
+target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}")
+apfm_set_warnings(apfm)
+install(TARGETS apfm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace apfm::cli {
+
+// Each subcommand lives in its own file and adds itself to the parser. Its callback throws
+// apfm::Error on bad input; main() turns that into one line on stderr and exit code 2.
+void addFieldsCommand(CLI::App& app);
+void addInspectCommand(CLI::App& app);
+
+}  // namespace apfm::cli

@@ -1,0 +1,28 @@
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apfm/error.h"
+#include "command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"apfm: the Laplace artificial potential field method on LiDAR scans and rooms"};
+  app.set_version_flag("--version", std::string("apfm ") + APFM_VERSION);
+  app.require_subcommand(1);
+  apfm::cli::addFieldsCommand(app);
+  apfm::cli::addInspectCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const apfm::Error& e) {
+    std::cerr << "apfm: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "apfm: " << e.what() << '\n';
+    return 2;
+  }
+  return 0;
+}

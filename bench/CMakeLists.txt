@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark) come with the speed issue.

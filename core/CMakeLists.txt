@@ -1,0 +1,23 @@
+add_library(apfm_core STATIC
+  src/angles.cpp
+  src/scan.cpp
+  src/parameters.cpp
+  src/kernel_registry.cpp
+  src/laplace_kernel.cpp
+  src/gaussian_kernel.cpp
+  src/sech_kernel.cpp
+  src/logistic_kernel.cpp
+  src/obstacle_detector.cpp
+  src/apfm_planner.cpp
+  src/apf_planner.cpp
+  src/planner.cpp
+  src/json_file.cpp
+  src/json_path.cpp
+  src/scan_file.cpp
+  src/parameters_file.cpp
+  src/forces_file.cpp
+)
+add_library(apfm::core ALIAS apfm_core)
+target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
+apfm_set_warnings(apfm_core)

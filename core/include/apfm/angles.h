@@ -1,0 +1,18 @@
+#pragma once
+
+#include <numbers>
+
+namespace apfm {
+
+inline constexpr double kPi = std::numbers::pi;
+
+constexpr double degToRad(double deg) { return deg * kPi / 180.0; }
+constexpr double radToDeg(double rad) { return rad * 180.0 / kPi; }
+
+/// Maps an angle in radians into (-pi, pi]. Every angle difference of the method is wrapped.
+double wrapAngle(double angle_rad);
+
+/// Maps an angle in degrees into (-180, 180].
+double wrapAngleDeg(double angle_deg);
+
+}  // namespace apfm

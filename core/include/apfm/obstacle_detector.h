@@ -1,0 +1,22 @@
+#pragma once
+
+#include <vector>
+
+#include "apfm/obstacle.h"
+#include "apfm/parameters.h"
+#include "apfm/scan.h"
+
+namespace apfm {
+
+/// Spec sections 2 and 3 on cleaned ranges (see cleanRanges): the maximal runs of beams with
+/// r < threshold, joined across the end of a full-circle scan, with width, centre, mean distance
+/// and the enlarged half-angle sigma. Amplitudes are left 0: they depend on the kernel.
+std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
+                                      const Parameters& params);
+
+/// Spec section 5: the beam with the smallest total; totals within 1e-9 * max(1, |min|) tie, and
+/// among ties the beam closest to `goal_rad` (within 1e-9 rad counts equal), then the lowest index.
+std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
+                           double goal_rad);
+
+}  // namespace apfm

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace apfm {
+
+/// Every parameter of the method, the navigation loop and the simulated LiDAR.
+/// Defaults are the paper's Table 2 (see shared/spec/laplace-apfm.md and formats.md).
+/// Lengths in metres, times in seconds, angles in degrees (as in parameter files).
+struct Parameters {
+  // The method.
+  double threshold = 1.0;    ///< m; a beam strictly closer is an obstacle beam
+  double robot_width = 0.2;  ///< m; robot diameter, used to enlarge obstacles
+  double range_max = 6.0;    ///< m; d_max of eq. (5)
+  double gamma = 6.36;       ///< attractive gain, eq. (7)
+  double goal_deg = 0.0;     ///< goal direction, robot frame
+  std::string kernel = "laplace";
+  std::string method = "apfm";  ///< "apfm" (with kernel) or "apf" (classic, eq. 1-3)
+  double k_att = 1.0;           ///< apf attractive gain
+  double k_rep = 1.0;           ///< apf repulsive gain
+
+  // The loop.
+  double speed = 0.1;           ///< m/s
+  double step_time = 1.0;       ///< s
+  double goal_tolerance = 0.2;  ///< m
+  int max_steps = 500;          ///< frames at most
+
+  // The simulated LiDAR.
+  double lidar_angle_min_deg = -179.0;
+  double lidar_increment_deg = 1.0;
+  int lidar_beams = 360;
+  double lidar_height = 0.17;  ///< m above the floor, for Gazebo worlds
+  double lidar_noise_sigma = 0.0;  ///< m, Gaussian range noise
+  double lidar_dropout = 0.0;      ///< probability in [0, 1] that a beam returns nothing
+  std::uint64_t seed = 1;
+
+  bool operator==(const Parameters&) const = default;
+
+  /// Throws apfm::Error with a message naming the offending parameter when a value is out of
+  /// range (negative threshold, zero range, unknown kernel or method, ...).
+  void validate() const;
+};
+
+}  // namespace apfm

@@ -1,0 +1,32 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "apfm/frame.h"
+#include "apfm/parameters.h"
+#include "apfm/pose2d.h"
+
+namespace apfm {
+
+/// The `meta` block of a recording made by this project (formats.md, "Recording").
+struct RecordingMeta {
+  std::string format = "apfm-recording";
+  int version = 1;
+  std::optional<Parameters> parameters;
+  nlohmann::json room;  ///< the room as a room file holds it (null when unknown)
+  std::string status;   ///< "reached", "collision", "stuck", "max_steps" or "" (in progress)
+  std::optional<Pose2D> final_pose;
+};
+
+/// A whole forces file: the frames in order (frame 0 first), and the meta block of a recording.
+struct Run {
+  std::vector<Frame> frames;
+  std::optional<RecordingMeta> meta;
+  std::vector<std::string> warnings;  ///< things a reader accepted but wants the user to know
+};
+
+}  // namespace apfm

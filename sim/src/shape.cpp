@@ -1,0 +1,1 @@
+#include "apfm/sim/shape.h"
