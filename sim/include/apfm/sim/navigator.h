@@ -1,0 +1,72 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "apfm/frame.h"
+#include "apfm/parameters.h"
+#include "apfm/planner.h"
+#include "apfm/sim/lidar.h"
+#include "apfm/sim/navigation_status.h"
+#include "apfm/sim/robot.h"
+#include "apfm/sim/room.h"
+
+namespace apfm::sim {
+
+/// The paper's navigation loop (laplace-apfm.md, section 6), one iteration per step(): face the
+/// goal heading, scan, solve, record the frame; check the ends (reached, stuck from the 21st scan
+/// on, max_steps); turn by the safe angle, drive speed * step_time stopping on contact
+/// (collision); turn back. Deterministic: the same room and parameters give the same frames.
+class Navigator {
+ public:
+  /// Validates `params` (throws apfm::Error). The robot starts at the room's start pose.
+  Navigator(Room room, const Parameters& params);
+
+  /// One iteration. Returns true while the run goes on, false once it has ended (then a further
+  /// call does nothing). Each call that runs records exactly one frame.
+  bool step();
+  /// Steps until the run ends; returns how it ended.
+  NavigationStatus run();
+
+  NavigationStatus status() const { return status_; }
+  bool finished() const { return status_ != NavigationStatus::kRunning; }
+  /// The robot's pose now: after a collision where it touched, otherwise where it took the last
+  /// scan (facing the goal heading) or, between steps, where the next scan will be taken.
+  const Pose2D& pose() const { return robot_.pose(); }
+  /// Every frame so far, frame 0 first; each has time_s, pose_world, scan, fields and obstacles.
+  const std::vector<Frame>& frames() const { return frames_; }
+  /// The robot centre's positions: the start, then the end of each drive (world frame, m).
+  const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  /// Metres driven so far.
+  double pathLengthM() const { return path_length_m_; }
+  /// The smallest gap between the robot's disc and any shape along the path so far (m, >= 0;
+  /// infinity in a room with no shape).
+  double minClearanceM() const { return min_clearance_m_; }
+  /// The goal heading the next (or last) scan faces, world frame, radians.
+  double goalHeadingRad() const;
+
+  const Room& room() const { return room_; }
+  const Parameters& parameters() const { return params_; }
+
+ private:
+  bool goalReached(const Scan& scan) const;
+  /// The quantity whose growth is progress: minus the distance to the goal point, or the
+  /// distance covered along the start heading.
+  double progressCoordinate() const;
+
+  Room room_;
+  Parameters params_;
+  std::unique_ptr<Planner> planner_;
+  Lidar lidar_;
+  Robot robot_;
+  NavigationStatus status_ = NavigationStatus::kRunning;
+  std::vector<Frame> frames_;
+  std::vector<double> progress_;
+  std::vector<Eigen::Vector2d> path_;
+  double path_length_m_ = 0.0;
+  double min_clearance_m_;
+};
+
+}  // namespace apfm::sim

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "apfm/parameters.h"
+#include "apfm/sim/room.h"
+
+namespace apfm::sim {
+
+/// A Gazebo world read as a room, with what the reader skipped.
+struct ImportedWorld {
+  Room room;
+  /// One line each, naming the world file and the model (a mesh or plane that was skipped).
+  std::vector<std::string> warnings;
+};
+
+/// Reads a Gazebo SDF world with libsdformat as formats.md, "Gazebo worlds", says: every box,
+/// cylinder and sphere collision whose height range holds `params.lidar_height` becomes an
+/// obstacle (world pose projected on the floor; a sphere as its circle at that height); poses
+/// and scales of the world's `<state>` win; the robot model (`robot_name`, or the first
+/// `turtlebot3_burger` / `turtlebot3_waffle...`) gives the start pose and is no obstacle. The room
+/// has no outer walls: the world's walls are its boxes. Throws apfm::Error
+/// "<file>: [line L: ]<what>" on a file that cannot be read, a broken world or an unknown robot.
+ImportedWorld importWorld(const std::string& path, const Parameters& params,
+                          const std::string& robot_name = "");
+
+}  // namespace apfm::sim

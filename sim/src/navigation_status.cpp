@@ -1,0 +1,34 @@
+#include "apfm/sim/navigation_status.h"
+
+#include <array>
+#include <utility>
+
+namespace apfm::sim {
+
+namespace {
+
+constexpr std::array<std::pair<NavigationStatus, std::string_view>, 5> kNames{{
+    {NavigationStatus::kRunning, "running"},
+    {NavigationStatus::kReached, "reached"},
+    {NavigationStatus::kCollision, "collision"},
+    {NavigationStatus::kStuck, "stuck"},
+    {NavigationStatus::kMaxSteps, "max_steps"},
+}};
+
+}  // namespace
+
+std::string_view statusName(NavigationStatus status) {
+  for (const auto& [s, name] : kNames) {
+    if (s == status) return name;
+  }
+  return "running";
+}
+
+std::optional<NavigationStatus> statusFromName(std::string_view name) {
+  for (const auto& [s, n] : kNames) {
+    if (n == name) return s;
+  }
+  return std::nullopt;
+}
+
+}  // namespace apfm::sim

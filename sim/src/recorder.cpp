@@ -1,0 +1,67 @@
+#include "apfm/sim/recorder.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+
+#include "apfm/error.h"
+#include "apfm/forces_file.h"
+#include "apfm/parameters_file.h"
+
+namespace apfm::sim {
+
+Recorder::Recorder(const Parameters& params, nlohmann::json room) {
+  RecordingMeta meta;
+  meta.parameters = params;
+  meta.room = std::move(room);
+  run_.meta = std::move(meta);
+}
+
+Recorder::~Recorder() = default;
+
+std::string Recorder::journalPath(const std::string& output_path) {
+  return output_path + ".journal";
+}
+
+void Recorder::openJournal(const std::string& output_path) {
+  journal_path_ = journalPath(output_path);
+  journal_.open(journal_path_, std::ios::out | std::ios::trunc | std::ios::binary);
+  if (!journal_) {
+    throw Error(journal_path_ + ": cannot create the journal: " + std::strerror(errno));
+  }
+  const nlohmann::json header = {{"format", "apfm-journal"},
+                                 {"version", 1},
+                                 {"parameters", parametersToJson(*run_.meta->parameters)},
+                                 {"room", run_.meta->room}};
+  journal_ << header.dump() << '\n' << std::flush;
+  if (!journal_) throw Error(journal_path_ + ": cannot write the journal");
+}
+
+void Recorder::addFrame(const Frame& frame) {
+  run_.frames.push_back(frame);
+  if (!journal_.is_open()) return;
+  const double range_max = run_.meta->parameters->range_max;
+  const nlohmann::json line = {
+      {"frame", run_.frames.size() - 1},
+      {"forces", frameToJson(frame)},
+      {"lidar", frame.scan ? lidarToJson(*frame.scan, frame.scan->range_max_m.value_or(range_max))
+                           : nlohmann::json(nullptr)}};
+  journal_ << line.dump() << '\n' << std::flush;
+  if (!journal_) throw Error(journal_path_ + ": cannot write the journal");
+}
+
+void Recorder::finish(const std::string& status, const Pose2D& final_pose_world) {
+  run_.meta->status = status;
+  run_.meta->final_pose = final_pose_world;
+}
+
+void Recorder::write(const std::string& output_path) {
+  writeForcesFile(output_path, run_);
+  if (journal_.is_open()) {
+    journal_.close();
+    std::error_code ignored;
+    std::filesystem::remove(journal_path_, ignored);
+  }
+}
+
+}  // namespace apfm::sim

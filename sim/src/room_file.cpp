@@ -1,0 +1,122 @@
+#include "apfm/sim/room_file.h"
+
+#include <memory>
+
+#include "apfm/angles.h"
+#include "apfm/json_file.h"
+#include "apfm/sim/box.h"
+#include "apfm/sim/cylinder.h"
+#include "apfm/sim/segment.h"
+
+namespace apfm::sim {
+
+namespace {
+
+double numberAt(const nlohmann::json& obj, const JsonPath& where, const std::string& name) {
+  return where.key(name).number(where.required(obj, name));
+}
+
+double optionalNumberAt(const nlohmann::json& obj, const JsonPath& where, const std::string& name,
+                        double fallback) {
+  return obj.contains(name) ? where.key(name).number(obj.at(name)) : fallback;
+}
+
+double positiveAt(const nlohmann::json& obj, const JsonPath& where, const std::string& name) {
+  const double v = numberAt(obj, where, name);
+  if (!(v > 0.0)) where.key(name).fail("must be positive, is " + nlohmann::json(v).dump());
+  return v;
+}
+
+Room::ShapePtr obstacleFromJson(const nlohmann::json& value, const JsonPath& where) {
+  const auto& obj = where.object(value);
+  const std::string& type = where.key("type").string(where.required(obj, "type"));
+  if (type == "cylinder") {
+    where.rejectUnknownKeys(obj, {"type", "x", "y", "radius"});
+    const Eigen::Vector2d c(numberAt(obj, where, "x"), numberAt(obj, where, "y"));
+    return std::make_shared<Cylinder>(c, positiveAt(obj, where, "radius"));
+  }
+  if (type == "box") {
+    where.rejectUnknownKeys(obj, {"type", "x", "y", "width", "height", "yaw_deg"});
+    const Eigen::Vector2d c(numberAt(obj, where, "x"), numberAt(obj, where, "y"));
+    const double w = positiveAt(obj, where, "width");
+    const double h = positiveAt(obj, where, "height");
+    return std::make_shared<Box>(
+        Box::fromYawDeg(c, w, h, optionalNumberAt(obj, where, "yaw_deg", 0.0)));
+  }
+  if (type == "segment") {
+    where.rejectUnknownKeys(obj, {"type", "x1", "y1", "x2", "y2"});
+    const Eigen::Vector2d a(numberAt(obj, where, "x1"), numberAt(obj, where, "y1"));
+    const Eigen::Vector2d b(numberAt(obj, where, "x2"), numberAt(obj, where, "y2"));
+    if (a == b) where.fail("a segment needs two different ends");
+    return std::make_shared<Segment>(a, b);
+  }
+  where.key("type").fail("unknown obstacle type \"" + type + "\" (known: cylinder, box, segment)");
+}
+
+}  // namespace
+
+Room roomFromJson(const nlohmann::json& doc, const JsonPath& where) {
+  const auto& obj = where.object(doc);
+  where.rejectUnknownKeys(obj, {"room", "start", "goal", "obstacles"});
+  Room room;
+  if (obj.contains("room")) {
+    const JsonPath at = where.key("room");
+    const auto& r = at.object(obj.at("room"));
+    at.rejectUnknownKeys(r, {"width", "height"});
+    room.setWalls(RoomWalls{positiveAt(r, at, "width"), positiveAt(r, at, "height")});
+  }
+  if (obj.contains("start")) {
+    const JsonPath at = where.key("start");
+    const auto& s = at.object(obj.at("start"));
+    at.rejectUnknownKeys(s, {"x", "y", "yaw_deg"});
+    room.setStart(Pose2D{numberAt(s, at, "x"), numberAt(s, at, "y"),
+                         degToRad(optionalNumberAt(s, at, "yaw_deg", 0.0))});
+  }
+  if (obj.contains("goal")) {
+    const JsonPath at = where.key("goal");
+    const auto& g = at.object(obj.at("goal"));
+    at.rejectUnknownKeys(g, {"x", "y"});
+    room.setGoal(Eigen::Vector2d(numberAt(g, at, "x"), numberAt(g, at, "y")));
+  }
+  if (obj.contains("obstacles")) {
+    const JsonPath at = where.key("obstacles");
+    const auto& list = at.array(obj.at("obstacles"));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      room.addObstacle(obstacleFromJson(list[i], at.index(i)));
+    }
+  }
+  validateRoom(room, where);
+  return room;
+}
+
+Room readRoomFile(const std::string& path) {
+  return roomFromJson(readJsonFile(path), JsonPath(path));
+}
+
+void validateRoom(const Room& room, const JsonPath& where) {
+  const Eigen::Vector2d start(room.start().x_m, room.start().y_m);
+  if (!room.insideWalls(start)) where.key("start").fail("outside the room");
+  const auto& obstacles = room.obstacles();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (obstacles[i]->contains(start)) {
+      where.key("start").fail("inside obstacles[" + std::to_string(i) + "] (a " +
+                              std::string(shapeKindName(obstacles[i]->kind())) + ")");
+    }
+  }
+  if (room.goal() && !room.insideWalls(*room.goal())) where.key("goal").fail("outside the room");
+}
+
+nlohmann::json roomToJson(const Room& room) {
+  nlohmann::json doc = nlohmann::json::object();
+  if (room.walls()) doc["room"] = {{"width", room.walls()->width_m}, {"height", room.walls()->height_m}};
+  doc["start"] = {{"x", room.start().x_m},
+                  {"y", room.start().y_m},
+                  {"yaw_deg", radToDeg(room.start().yaw_rad)}};
+  if (room.goal()) doc["goal"] = {{"x", room.goal()->x()}, {"y", room.goal()->y()}};
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const auto& shape : room.obstacles()) obstacles.push_back(shape->toJson());
+  doc["obstacles"] = std::move(obstacles);
+  return doc;
+}
+
+}  // namespace apfm::sim
