@@ -13,11 +13,12 @@ add_library(apfm_core STATIC
   src/planner.cpp
   src/json_file.cpp
   src/json_path.cpp
+  src/text_position.cpp
   src/scan_file.cpp
   src/parameters_file.cpp
   src/forces_file.cpp
 )
 add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json PRIVATE Eigen3::Eigen)
+target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 apfm_set_warnings(apfm_core)

@@ -16,3 +16,11 @@ double wrapAngle(double angle_rad);
 double wrapAngleDeg(double angle_deg);
 
 }  // namespace apfm
+
+namespace apfm {
+
+/// An angle in degrees computed from radians carries float noise (-177.99999999999997);
+/// this returns the nearest millionth of a degree when that is within 1e-9 deg, else `deg`.
+double tidyDeg(double deg);
+
+}  // namespace apfm

@@ -2,9 +2,8 @@
 
 #include <atomic>
 #include <functional>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "apfm/run.h"
 #include "apfm/solution.h"

@@ -24,10 +24,10 @@ struct Frame {
   FieldSeries repulsive;
   FieldSeries attractive;
   FieldSeries total;
-  std::optional<Scan> scan;             ///< from the file's `lidar`, when it has one
-  std::optional<double> time_s;         ///< seconds since the first scan
-  std::optional<Pose2D> pose_world;     ///< where the scan was taken
-  std::optional<double> safe_angle_deg; ///< robot frame, (-180, 180]
+  std::optional<Scan> scan;              ///< from the file's `lidar`, when it has one
+  std::optional<double> time_s;          ///< seconds since the first scan
+  std::optional<Pose2D> pose_world;      ///< where the scan was taken
+  std::optional<double> safe_angle_deg;  ///< robot frame, (-180, 180]
   std::optional<std::vector<Obstacle>> obstacles;
 };
 

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace apfm {
 
@@ -11,6 +10,9 @@ namespace apfm {
 /// read (missing, a folder, unreadable). A UTF-8 byte-order mark is accepted.
 nlohmann::json readJsonFile(const std::string& path);
 
+/// The whole file as bytes; throws apfm::Error "<path>: no such file", "... is a folder", ...
+std::string readTextFile(const std::string& path);
+
 /// Parses JSON text; `source` names it in errors as readJsonFile does.
 nlohmann::json parseJsonText(const std::string& text, const std::string& source);
 
@@ -18,6 +20,5 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
 /// renamed over `path`. On failure nothing is left behind and an existing `path` is intact.
 /// Throws apfm::Error naming the path.
 void writeFileAtomic(const std::string& path, const std::string& content);
-
 
 }  // namespace apfm

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace apfm {
 
@@ -35,7 +34,8 @@ class JsonPath {
   /// The member `name` of an object `value` (this path is the object's); fails when missing.
   const nlohmann::json& required(const nlohmann::json& value, const std::string& name) const;
   /// Fails naming the first key of `value` not in `allowed`.
-  void rejectUnknownKeys(const nlohmann::json& value, const std::vector<std::string>& allowed) const;
+  void rejectUnknownKeys(const nlohmann::json& value,
+                         const std::vector<std::string>& allowed) const;
 
  private:
   std::string source_;

@@ -30,7 +30,7 @@ struct Parameters {
   double lidar_angle_min_deg = -179.0;
   double lidar_increment_deg = 1.0;
   int lidar_beams = 360;
-  double lidar_height = 0.17;  ///< m above the floor, for Gazebo worlds
+  double lidar_height = 0.17;      ///< m above the floor, for Gazebo worlds
   double lidar_noise_sigma = 0.0;  ///< m, Gaussian range noise
   double lidar_dropout = 0.0;      ///< probability in [0, 1] that a beam returns nothing
   std::uint64_t seed = 1;

@@ -1,0 +1,41 @@
+#include <iostream>
+#include <optional>
+
+#include "apfm/angles.h"
+#include "apfm/forces_file.h"
+#include "apfm/parameters_file.h"
+#include "apfm/planner.h"
+#include "apfm/scan_file.h"
+#include "command.h"
+#include "method_options.h"
+
+namespace apfm::cli {
+
+void addFieldsCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("fields",
+                                 "Compute the obstacles, the three fields and the safe "
+                                 "direction of one scan file; prints one JSON object");
+  struct Options {
+    std::string scan;
+    bool pretty = false;
+    MethodOptions method;
+  };
+  auto opt = std::make_shared<Options>();
+  cmd->add_option("--scan", opt->scan, "Scan file (JSON, formats.md)")->required();
+  addMethodOptions(*cmd, opt->method);
+  cmd->add_flag("--pretty", opt->pretty, "Indent the JSON output");
+  cmd->callback([opt] {
+    const Scan scan = readScanFile(opt->scan);
+    // The range a scan file gives is the sensor's: it beats a parameters file and the default,
+    // and an explicit --range-max beats it.
+    const Parameters params = resolveParameters(opt->method, scan.range_max_m);
+    const Solution solution = makePlanner(params)->solve(scan);
+    const Frame frame = frameFromSolution(scan, solution);
+    nlohmann::json out = frameToJson(frame);
+    out.erase("safe_angle_deg");
+    out["safe_angle_deg"] = *frame.safe_angle_deg;
+    std::cout << out.dump(opt->pretty ? 2 : -1) << '\n';
+  });
+}
+
+}  // namespace apfm::cli

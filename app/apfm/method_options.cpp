@@ -1,0 +1,35 @@
+#include "method_options.h"
+
+#include "apfm/kernel.h"
+#include "apfm/parameters_file.h"
+
+namespace apfm::cli {
+
+void addMethodOptions(CLI::App& cmd, MethodOptions& opt) {
+  cmd.add_option("--params", opt.params_file, "Parameters file (JSON)");
+  cmd.add_option("--threshold", opt.threshold, "Obstacle threshold distance (m)");
+  cmd.add_option("--gamma", opt.gamma, "Attractive gain");
+  cmd.add_option("--goal-deg", opt.goal_deg, "Goal direction in the robot frame (degrees)");
+  std::string kernels;
+  for (const auto& k : kernelNames()) kernels += (kernels.empty() ? "" : "|") + k;
+  cmd.add_option("--kernel", opt.kernel, "Potential function: " + kernels);
+  cmd.add_option("--method", opt.method, "apfm (with --kernel) or apf (classic field)");
+  cmd.add_option("--robot-width", opt.robot_width, "Robot diameter (m)");
+  cmd.add_option("--range-max", opt.range_max, "LiDAR range (m)");
+}
+
+Parameters resolveParameters(const MethodOptions& opt, std::optional<double> sensor_range_max_m) {
+  Parameters p = opt.params_file.empty() ? Parameters{} : readParametersFile(opt.params_file);
+  if (sensor_range_max_m) p.range_max = *sensor_range_max_m;
+  if (opt.threshold) p.threshold = *opt.threshold;
+  if (opt.gamma) p.gamma = *opt.gamma;
+  if (opt.goal_deg) p.goal_deg = *opt.goal_deg;
+  if (opt.robot_width) p.robot_width = *opt.robot_width;
+  if (opt.range_max) p.range_max = *opt.range_max;
+  if (opt.kernel) p.kernel = *opt.kernel;
+  if (opt.method) p.method = *opt.method;
+  p.validate();
+  return p;
+}
+
+}  // namespace apfm::cli

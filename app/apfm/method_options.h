@@ -1,0 +1,26 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "apfm/parameters.h"
+
+namespace apfm::cli {
+
+/// The method's command-line options shared by the subcommands that solve scans. Each flag,
+/// when given, wins over the parameters file, which wins over the defaults.
+struct MethodOptions {
+  std::string params_file;
+  std::optional<double> threshold, gamma, goal_deg, robot_width, range_max;
+  std::optional<std::string> kernel, method;
+};
+
+void addMethodOptions(CLI::App& cmd, MethodOptions& opt);
+
+/// Defaults, then the parameters file, then `sensor_range_max_m` (a scan file's own range),
+/// then the flags; validated. Throws apfm::Error.
+Parameters resolveParameters(const MethodOptions& opt,
+                             std::optional<double> sensor_range_max_m = std::nullopt);
+
+}  // namespace apfm::cli

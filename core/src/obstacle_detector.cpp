@@ -1,0 +1,90 @@
+#include "apfm/obstacle_detector.h"
+
+#include <cmath>
+
+#include "apfm/angles.h"
+
+namespace apfm {
+namespace {
+
+Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, std::size_t first,
+                      std::size_t count, double robot_width_m) {
+  const std::size_t n = cleaned_m.size();
+  Obstacle o;
+  o.first_beam = first;
+  o.count = count;
+  o.width_rad = static_cast<double>(count) * std::abs(scan.increment_rad);
+  o.center_rad = wrapAngle(scan.angle_min_rad +
+                           (static_cast<double>(first) + (static_cast<double>(count) - 1.0) / 2.0) *
+                               scan.increment_rad);
+  double sum = 0.0;
+  for (std::size_t j = 0; j < count; ++j) sum += cleaned_m[(first + j) % n];
+  o.distance_m = sum / static_cast<double>(count);
+  // Enlarging by the robot's radius: the obstacle's half-width seen from the robot grows by the
+  // angle under which the robot's radius appears at the obstacle's distance.
+  if (o.width_rad < kPi) {
+    o.sigma_rad =
+        std::atan2(o.distance_m * std::tan(o.width_rad / 2.0) + robot_width_m / 2.0, o.distance_m);
+  } else {
+    o.sigma_rad = o.width_rad / 2.0;
+  }
+  return o;
+}
+
+}  // namespace
+
+std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
+                                      const Parameters& params) {
+  std::vector<Obstacle> out;
+  const std::size_t n = cleaned_m.size();
+  if (n == 0) return out;
+  auto blocked = [&](std::size_t i) { return cleaned_m[i] < params.threshold; };
+
+  std::size_t all = 0;
+  while (all < n && blocked(all)) ++all;
+  if (all == n) {
+    out.push_back(makeObstacle(scan, cleaned_m, 0, n, params.robot_width));
+    return out;
+  }
+
+  // A run touching both ends of a full circle is one obstacle that starts in the tail.
+  const bool wraps = scan.coversFullCircle() && blocked(0) && blocked(n - 1);
+  std::size_t head = 0;  // beams of the run at index 0 that belong to the wrapped obstacle
+  if (wraps) head = all;
+
+  std::size_t i = head;
+  while (i < n) {
+    if (!blocked(i)) {
+      ++i;
+      continue;
+    }
+    std::size_t start = i;
+    while (i < n && blocked(i)) ++i;
+    std::size_t count = i - start;
+    if (wraps && i == n) count += head;
+    out.push_back(makeObstacle(scan, cleaned_m, start, count, params.robot_width));
+  }
+  return out;
+}
+
+std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
+                           double goal_rad) {
+  const std::size_t n = total.size();
+  if (n == 0) return 0;
+  double min_total = total[0];
+  for (std::size_t i = 1; i < n; ++i) min_total = std::min(min_total, total[i]);
+  const double tie = 1e-9 * std::max(1.0, std::abs(min_total));
+  std::size_t best = n;
+  double best_dist = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(total[i] <= min_total + tie)) continue;
+    const double dist = std::abs(wrapAngle(angles_rad[i] - goal_rad));
+    if (best == n || dist < best_dist - 1e-9) {
+      best = i;
+      best_dist = dist;
+    }
+  }
+  return best == n ? 0 : best;
+}
+
+}  // namespace apfm

@@ -1,0 +1,49 @@
+#include "apfm/parameters.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "apfm/error.h"
+#include "apfm/kernel.h"
+
+namespace apfm {
+namespace {
+
+void require(bool ok, const char* name, const std::string& must) {
+  if (!ok) throw Error(std::string("parameter '") + name + "' " + must);
+}
+
+bool finite(double v) { return std::isfinite(v); }
+
+}  // namespace
+
+void Parameters::validate() const {
+  require(finite(threshold) && threshold > 0.0, "threshold", "must be a positive length (m)");
+  require(finite(robot_width) && robot_width >= 0.0, "robot_width", "must be a length >= 0 (m)");
+  require(finite(range_max) && range_max > 0.0, "range_max", "must be a positive length (m)");
+  require(finite(gamma) && gamma >= 0.0, "gamma", "must be a number >= 0");
+  require(finite(goal_deg), "goal_deg", "must be a finite angle (degrees)");
+  if (method != "apfm" && method != "apf") {
+    throw Error("parameter 'method' is '" + method + "'; known methods: apfm, apf");
+  }
+  kernelByName(kernel);  // throws with the list of known kernels
+  require(finite(k_att) && k_att >= 0.0, "k_att", "must be a number >= 0");
+  require(finite(k_rep) && k_rep >= 0.0, "k_rep", "must be a number >= 0");
+  require(finite(speed) && speed >= 0.0, "speed", "must be a speed >= 0 (m/s)");
+  require(finite(step_time) && step_time > 0.0, "step_time", "must be a positive time (s)");
+  require(finite(goal_tolerance) && goal_tolerance > 0.0, "goal_tolerance",
+          "must be a positive length (m)");
+  require(max_steps >= 1, "max_steps", "must be at least 1");
+  require(finite(lidar_angle_min_deg), "lidar_angle_min_deg", "must be a finite angle (degrees)");
+  require(finite(lidar_increment_deg) && lidar_increment_deg != 0.0, "lidar_increment_deg",
+          "must be a non-zero finite angle (degrees)");
+  require(lidar_beams >= 1 && lidar_beams <= 1000000, "lidar_beams",
+          "must be a whole number from 1 to 1000000");
+  require(finite(lidar_height), "lidar_height", "must be a finite height (m)");
+  require(finite(lidar_noise_sigma) && lidar_noise_sigma >= 0.0, "lidar_noise_sigma",
+          "must be a length >= 0 (m)");
+  require(finite(lidar_dropout) && lidar_dropout >= 0.0 && lidar_dropout <= 1.0, "lidar_dropout",
+          "must be a probability from 0 to 1");
+}
+
+}  // namespace apfm
