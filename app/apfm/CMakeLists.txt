@@ -3,6 +3,9 @@ add_executable(apfm
   main.cpp
   fields_command.cpp
   inspect_command.cpp
+  scan_command.cpp
+  import_world_command.cpp
+  simulate_command.cpp
   method_options.cpp
 )
 target_link_libraries(apfm PRIVATE apfm_sim apfm_core CLI11::CLI11)

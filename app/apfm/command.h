@@ -8,5 +8,8 @@ namespace apfm::cli {
 // apfm::Error on bad input; main() turns that into one line on stderr and exit code 2.
 void addFieldsCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
+void addScanCommand(CLI::App& app);
+void addImportWorldCommand(CLI::App& app);
+void addSimulateCommand(CLI::App& app);
 
 }  // namespace apfm::cli

@@ -86,18 +86,17 @@ std::optional<double> Box::discContact(const Eigen::Vector2d& origin, const Eige
   const auto c = corners();
   std::optional<double> best;
   for (std::size_t i = 0; i < c.size(); ++i) {
-    const auto t = radius_m > 0.0
-                       ? geometry::rayCapsuleEntry(origin, dir, c[i], c[(i + 1) % c.size()],
-                                                   radius_m)
-                       : geometry::raySegment(origin, dir, c[i], c[(i + 1) % c.size()]);
+    const auto t = radius_m > 0.0 ? geometry::rayCapsuleEntry(origin, dir, c[i],
+                                                              c[(i + 1) % c.size()], radius_m)
+                                  : geometry::raySegment(origin, dir, c[i], c[(i + 1) % c.size()]);
     if (t && (!best || *t < *best)) best = t;
   }
   return best;
 }
 
 nlohmann::json Box::toJson() const {
-  return {{"type", "box"},          {"x", center_.x()},          {"y", center_.y()},
-          {"width", widthM()},      {"height", heightM()},       {"yaw_deg", yaw_deg_}};
+  return {{"type", "box"},     {"x", center_.x()},    {"y", center_.y()},
+          {"width", widthM()}, {"height", heightM()}, {"yaw_deg", yaw_deg_}};
 }
 
 std::vector<Eigen::Vector2d> Box::outline(int /*circle_points*/) const { return corners(); }

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 // Exact 2D primitives shared by the shapes. Rays are `origin + t * dir` with `dir` a unit vector;
 // every distance is in metres. Internal to the library.

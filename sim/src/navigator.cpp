@@ -10,8 +10,8 @@ namespace apfm::sim {
 
 namespace {
 
-constexpr std::size_t kStuckWindow = 20;     // iterations
-constexpr double kStuckProgressM = 0.05;     // less progress than this over the window is stuck
+constexpr std::size_t kStuckWindow = 20;  // iterations
+constexpr double kStuckProgressM = 0.05;  // less progress than this over the window is stuck
 
 }  // namespace
 

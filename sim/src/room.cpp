@@ -33,7 +33,8 @@ void Room::rebuild() {
 
 bool Room::insideWalls(const Eigen::Vector2d& point) const {
   if (!walls_) return true;
-  return std::abs(point.x()) < walls_->width_m / 2.0 && std::abs(point.y()) < walls_->height_m / 2.0;
+  return std::abs(point.x()) < walls_->width_m / 2.0 &&
+         std::abs(point.y()) < walls_->height_m / 2.0;
 }
 
 double Room::clearance(const Eigen::Vector2d& point) const {

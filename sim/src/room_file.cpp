@@ -108,7 +108,8 @@ void validateRoom(const Room& room, const JsonPath& where) {
 
 nlohmann::json roomToJson(const Room& room) {
   nlohmann::json doc = nlohmann::json::object();
-  if (room.walls()) doc["room"] = {{"width", room.walls()->width_m}, {"height", room.walls()->height_m}};
+  if (room.walls())
+    doc["room"] = {{"width", room.walls()->width_m}, {"height", room.walls()->height_m}};
   doc["start"] = {{"x", room.start().x_m},
                   {"y", room.start().y_m},
                   {"yaw_deg", radToDeg(room.start().yaw_rad)}};

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <ignition/math/Matrix3.hh>
+#include <ignition/math/Pose3.hh>
 #include <map>
 #include <memory>
 #include <optional>
-
-#include <ignition/math/Matrix3.hh>
-#include <ignition/math/Pose3.hh>
 #include <sdf/Box.hh>
 #include <sdf/Collision.hh>
 #include <sdf/Console.hh>
@@ -60,7 +59,8 @@ std::map<std::string, ModelState> readState(const sdf::World& world) {
     if (m->HasElement("scale")) ms.scale = m->Get<Vector3d>("scale");
     if (m->HasElement("link")) {
       for (sdf::ElementPtr l = m->GetElement("link"); l; l = l->GetNextElement("link")) {
-        if (l->HasElement("pose")) ms.link_poses[l->Get<std::string>("name")] = l->Get<Pose3d>("pose");
+        if (l->HasElement("pose"))
+          ms.link_poses[l->Get<std::string>("name")] = l->Get<Pose3d>("pose");
       }
     }
     states.emplace(m->Get<std::string>("name"), std::move(ms));
@@ -151,8 +151,9 @@ class Importer {
     switch (geom->Type()) {
       case sdf::GeometryType::BOX: {
         const Vector3d size = geom->BoxShape()->Size() * scale;
-        const double half_z = 0.5 * (std::abs(rot(2, 0)) * size.X() +
-                                     std::abs(rot(2, 1)) * size.Y() + std::abs(rot(2, 2)) * size.Z());
+        const double half_z =
+            0.5 * (std::abs(rot(2, 0)) * size.X() + std::abs(rot(2, 1)) * size.Y() +
+                   std::abs(rot(2, 2)) * size.Z());
         if (holdsPlane(z, half_z) && size.X() > 0.0 && size.Y() > 0.0) {
           result_.room.addObstacle(std::make_shared<Box>(center, size.X(), size.Y(), yaw));
         }
@@ -179,8 +180,8 @@ class Importer {
       case sdf::GeometryType::EMPTY:
         return;
       default:
-        result_.warnings.push_back(path_ + ": model '" + label + "': " +
-                                   geometryName(geom->Type()) + " collision '" +
+        result_.warnings.push_back(path_ + ": model '" + label +
+                                   "': " + geometryName(geom->Type()) + " collision '" +
                                    collision.Name() + "' skipped");
     }
   }
@@ -220,8 +221,8 @@ ImportedWorld importWorld(const std::string& path, const Parameters& params,
     const sdf::Model& model = *world.ModelByIndex(i);
     const auto it = states.find(model.Name());
     const ModelState* state = it != states.end() ? &it->second : nullptr;
-    const Pose3d model_world = state && state->pose ? *state->pose
-                                                    : resolved(model.SemanticPose(), path);
+    const Pose3d model_world =
+        state && state->pose ? *state->pose : resolved(model.SemanticPose(), path);
     if (&model == robot) {
       importer.result().room.setStart(
           Pose2D{model_world.Pos().X(), model_world.Pos().Y(), model_world.Rot().Yaw()});
@@ -231,7 +232,8 @@ ImportedWorld importWorld(const std::string& path, const Parameters& params,
   }
   ImportedWorld result = std::move(importer.result());
   if (!robot) {
-    result.warnings.push_back(path + ": no robot model (turtlebot3_burger, turtlebot3_waffle...): "
+    result.warnings.push_back(path +
+                              ": no robot model (turtlebot3_burger, turtlebot3_waffle...): "
                               "the start is the origin facing +x");
   }
   validateRoom(result.room, JsonPath(path));

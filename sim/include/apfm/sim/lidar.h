@@ -1,10 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <random>
-
-#include <Eigen/Core>
 
 #include "apfm/parameters.h"
 #include "apfm/pose2d.h"

@@ -1,9 +1,8 @@
 #pragma once
 
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "apfm/frame.h"
 #include "apfm/parameters.h"

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 namespace apfm::sim {
 
@@ -38,8 +37,7 @@ class Shape {
   /// `dir` before it touches the shape: the smallest t >= 0 with distanceTo(origin + t dir) <=
   /// radius_m; 0 when it already overlaps; nothing when it never touches.
   virtual std::optional<double> discContact(const Eigen::Vector2d& origin,
-                                            const Eigen::Vector2d& dir,
-                                            double radius_m) const = 0;
+                                            const Eigen::Vector2d& dir, double radius_m) const = 0;
   virtual BoundingCircle boundingCircle() const = 0;
   /// The shape as an element of a room file's `obstacles` (formats.md, "Room file").
   virtual nlohmann::json toJson() const = 0;
