@@ -95,6 +95,19 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     if (colon != std::string::npos) what = what.substr(colon + 2);
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
     throw Error(source + ": " + textPosition(text, at) + ": " + what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range ("1e999"): nlohmann gives no position, only the token,
+    // so the place is where that token first appears.
+    const std::string what = e.what();
+    const auto q1 = what.find('\'');
+    const auto q2 = q1 == std::string::npos ? q1 : what.find('\'', q1 + 1);
+    if (q2 != std::string::npos) {
+      const std::string token = what.substr(q1 + 1, q2 - q1 - 1);
+      const auto at = text.find(token);
+      throw Error(source + ": " + textPosition(text, at == std::string::npos ? 0 : at) +
+                  ": number out of range: " + token);
+    }
+    throw Error(source + ": number out of range");
   }
 }
 

@@ -1,7 +1,13 @@
 add_executable(core_tests
   angles_test.cpp
+  scan_test.cpp
+  obstacle_detector_test.cpp
+  planner_test.cpp
+  json_file_test.cpp
+  parameters_file_test.cpp
+  forces_file_test.cpp
 )
-target_link_libraries(core_tests PRIVATE apfm_core GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE apfm_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(core_tests PRIVATE ${APFM_TEST_DEFINES})
 apfm_set_warnings(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "apfm/error.h"
+#include "apfm/json_file.h"
+#include "temp_files.h"
+
+namespace apfm {
+namespace {
+
+using test::errorOf;
+using testing::HasSubstr;
+
+TEST(JsonFile, SyntaxErrorsNameFileLineAndColumn) {
+  test::TempDir dir;
+  const auto f = dir.write("bad.json", "{\n  \"a\": 1,\n  \"b\": ]\n}");
+  const std::string e = errorOf([&] { readJsonFile(f); });
+  EXPECT_THAT(e, HasSubstr(f + ": line 3, column 8:"));
+}
+
+TEST(JsonFile, EmptyTruncatedAndGarbage) {
+  test::TempDir dir;
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("e.json", "")); }), HasSubstr("empty"));
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("t.json", "{\"forces\": [1, 2")); }),
+              HasSubstr("line 1, column"));
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("g.json", std::string("\x7f\x00\xff\x12", 4))); }),
+              HasSubstr("line 1, column 1"));
+  // Invalid UTF-8 inside a string.
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("u.json", "{\"a\": \"\xc3\x28\"}")); }),
+              HasSubstr("line 1"));
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("n.json", "{\"a\": NaN}")); }),
+              HasSubstr("line 1, column 7"));
+}
+
+TEST(JsonFile, ByteOrderMarkIsAccepted) {
+  test::TempDir dir;
+  EXPECT_EQ(readJsonFile(dir.write("bom.json", "\xEF\xBB\xBF{\"a\": 2}"))["a"], 2);
+}
+
+TEST(JsonFile, DuplicateKeysAreRefused) {
+  test::TempDir dir;
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("d.json", "{\"a\": 1, \"b\": {\"a\": 2, \"a\": 3}}")); }),
+              HasSubstr("duplicate key 'a'"));
+  EXPECT_NO_THROW(readJsonFile(dir.write("ok.json", "[{\"a\": 1}, {\"a\": 2}]")));
+}
+
+TEST(JsonFile, DeepNestingIsRefusedNotACrash) {
+  test::TempDir dir;
+  const std::string deep = std::string(300000, '[') + std::string(300000, ']');
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("deep.json", deep)); }),
+              HasSubstr("nested deeper"));
+}
+
+TEST(JsonFile, MissingFilesAndFolders) {
+  test::TempDir dir;
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.file("nope.json")); }), HasSubstr("no such file"));
+  EXPECT_THAT(errorOf([&] { readJsonFile(dir.path().string()); }), HasSubstr("folder"));
+}
+
+TEST(WriteFileAtomic, ReplacesWholeAndLeavesNoTemporary) {
+  test::TempDir dir;
+  const auto f = dir.write("out.json", "old");
+  writeFileAtomic(f, "new content");
+  EXPECT_EQ(readTextFile(f), "new content");
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+}
+
+TEST(WriteFileAtomic, FailureKeepsThePreviousFile) {
+  test::TempDir dir;
+  EXPECT_THROW(writeFileAtomic(dir.file("no/such/folder/x.json"), "x"), Error);
+  const auto f = dir.write("keep.json", "previous");
+  // Writing over a folder fails at the rename and must not leave the temporary behind.
+  std::filesystem::create_directory(dir.file("sub"));
+  EXPECT_THROW(writeFileAtomic(dir.file("sub"), "x"), Error);
+  EXPECT_EQ(readTextFile(f), "previous");
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+}
+
+}  // namespace
+}  // namespace apfm
