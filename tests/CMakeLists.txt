@@ -7,6 +7,7 @@ set(APFM_TEST_DEFINES
   APFM_SHARED_DIR="${APFM_SHARED_DIR}")
 
 add_subdirectory(core)
+add_subdirectory(cli)
 add_subdirectory(sim)
 if(APFM_BUILD_PLOTTER)
   add_subdirectory(app)

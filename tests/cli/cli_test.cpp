@@ -1,0 +1,132 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+using testing::HasSubstr;
+
+struct Result {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs the real `apfm` binary, as a user or a script would.
+Result apfm(const std::string& args) {
+  const std::string err_file = testing::TempDir() + "/apfm_cli_stderr.txt";
+  const std::string cmd = std::string(APFM_CLI) + " " + args + " 2>" + err_file;
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 65536> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), {});
+  return r;
+}
+
+std::string sample(const std::string& rel) { return std::string(APFM_SAMPLES_DIR) + "/" + rel; }
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+TEST(ApfmCli, HelpAndVersion) {
+  EXPECT_EQ(apfm("--version").exit_code, 0);
+  const Result help = apfm("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.out, HasSubstr("fields"));
+  EXPECT_THAT(help.out, HasSubstr("inspect"));
+}
+
+TEST(ApfmCli, FieldsPrintsTheSpecsObject) {
+  const Result r = apfm("fields --scan " + sample("scans/two_obstacles.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["safe_angle_deg"].is_number());
+  ASSERT_EQ(j["obstacles"].size(), 2u);
+  for (const char* key : {"center_deg", "width_deg", "distance", "sigma_deg", "amplitude"}) {
+    EXPECT_TRUE(j["obstacles"][0][key].is_number()) << key;
+  }
+  for (const char* key : {"repulsive", "attractive", "total"}) {
+    ASSERT_EQ(j[key].size(), 360u);
+    EXPECT_EQ(j[key][0]["angle"], -179.0);
+    EXPECT_EQ(j[key][359]["angle"], 180.0);
+  }
+}
+
+TEST(ApfmCli, FlagsWinOverTheParametersFile) {
+  const std::string params = writeTemp("p.json", R"({"threshold": 0.5, "kernel": "gaussian"})");
+  const auto base = nlohmann::json::parse(
+      apfm("fields --scan " + sample("scans/two_obstacles.json") + " --params " + params).out);
+  // Only the 0.6 m obstacle... is not under 0.5 either: no obstacle at all.
+  EXPECT_EQ(base["obstacles"].size(), 0u);
+  const auto flag = nlohmann::json::parse(apfm("fields --scan " + sample("scans/two_obstacles.json") +
+                                               " --params " + params + " --threshold 1.0")
+                                              .out);
+  EXPECT_EQ(flag["obstacles"].size(), 2u);
+  // The scan file says 6 m; --range-max beats it: A = (5 - d) e^0.5 for the gaussian.
+  const auto range = nlohmann::json::parse(apfm("fields --scan " + sample("scans/two_obstacles.json") +
+                                                " --params " + params +
+                                                " --threshold 1 --range-max 5")
+                                               .out);
+  const double d = range["obstacles"][0]["distance"];
+  EXPECT_NEAR(range["obstacles"][0]["amplitude"].get<double>(), (5 - d) * std::exp(0.5), 1e-9);
+}
+
+TEST(ApfmCli, BadInputIsOneLineAndExitTwo) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"({"angle_min_deg": 0, "angle_increment_deg": 0, "ranges": [1]})", "angle_increment_deg"},
+      {"{\"angle_min_deg\": 0,\n \"ranges\": [1,]}", "line 2, column"},
+      {"", "empty"},
+      {R"({"angle_min_deg": 0, "angle_increment_deg": 1, "ranges": [true]})", "ranges[0]"},
+  };
+  for (const auto& [text, where] : cases) {
+    const std::string f = writeTemp("bad_scan.json", text);
+    const Result r = apfm("fields --scan " + f);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_THAT(r.err, HasSubstr(f));
+    EXPECT_THAT(r.err, HasSubstr(where));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  const std::string params = writeTemp("bad_params.json", R"({"radious": 1})");
+  const Result r = apfm("fields --scan " + sample("scans/two_obstacles.json") + " --params " + params);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("radious"));
+  EXPECT_EQ(apfm("fields --scan " + sample("scans/two_obstacles.json") + " --kernel nope").exit_code, 2);
+  EXPECT_EQ(apfm("fields --scan /nonexistent/scan.json").exit_code, 2);
+}
+
+TEST(ApfmCli, InspectSummarizesAPaperNodeFile) {
+  const Result r = apfm("inspect " + sample("paper_node/paper_node_small.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frames"], 4);
+  EXPECT_EQ(j["beams"]["repulsive"], 360);
+  EXPECT_EQ(j["beams"]["attractive"], 1);
+  EXPECT_EQ(j["has_lidar"], true);
+  EXPECT_EQ(j["angle_min_deg"], -179.0);
+  EXPECT_EQ(j["angle_max_deg"], 180.0);
+  EXPECT_TRUE(j["total_min"].is_number());
+  EXPECT_LE(j["total_min"].get<double>(), j["total_max"].get<double>());
+  const Result bad = apfm("inspect " + writeTemp("bad_forces.json", R"({"forces": [{"total": 1}]})"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("forces[0]"));
+}
+
+}  // namespace
