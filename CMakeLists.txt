@@ -26,6 +26,12 @@ if(APFM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Fuzzing instruments every target for coverage; the fuzzers themselves add libFuzzer's main.
+if(APFM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(APFM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # The paper's Gazebo world lives outside the project, beside it, in shared/.
 get_filename_component(APFM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)

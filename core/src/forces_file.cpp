@@ -184,7 +184,7 @@ Run readForcesFile(const std::string& path, const ProgressFn& progress,
                    const std::atomic<bool>* cancel) {
   auto cancelled = [&] { return cancel && cancel->load(); };
   if (progress) progress(0.0);
-  const std::string text = readTextFile(path);
+  const std::string text = readTextFile(path, std::size_t{1} << 30);
   if (cancelled()) throw Error(path + ": cancelled");
   if (progress) progress(0.2);
   const nlohmann::json doc = parseJsonText(text, path);

@@ -49,11 +49,16 @@ void checkDepth(const std::string& text, const std::string& source) {
 
 }  // namespace
 
-std::string readTextFile(const std::string& path) {
+std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw Error(path + ": no such file");
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw Error(path + ": the file is too large (" + std::to_string(size >> 20) +
+                " MiB; at most " + std::to_string(max_bytes >> 20) + " MiB)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot be read: " + std::strerror(errno));
   std::ostringstream buf;

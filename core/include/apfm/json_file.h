@@ -1,6 +1,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <cstddef>
 #include <string>
 
 namespace apfm {
@@ -10,8 +11,13 @@ namespace apfm {
 /// read (missing, a folder, unreadable). A UTF-8 byte-order mark is accepted.
 nlohmann::json readJsonFile(const std::string& path);
 
-/// The whole file as bytes; throws apfm::Error "<path>: no such file", "... is a folder", ...
-std::string readTextFile(const std::string& path);
+/// Small files (scans, rooms, parameters) are refused above this size rather than risking the
+/// machine's memory on a file that is not what it claims to be.
+inline constexpr std::size_t kMaxSmallFileBytes = 256u << 20;
+
+/// The whole file as bytes; throws apfm::Error "<path>: no such file", "... is a folder",
+/// "... is too large" (over `max_bytes`), ...
+std::string readTextFile(const std::string& path, std::size_t max_bytes = kMaxSmallFileBytes);
 
 /// Parses JSON text; `source` names it in errors as readJsonFile does.
 nlohmann::json parseJsonText(const std::string& text, const std::string& source);

@@ -1,0 +1,18 @@
+# libFuzzer targets, one per reader. Configure the whole tree with clang for these:
+#   CXX=clang++ cmake -S . -B build-fuzz -DAPFM_FUZZ=ON -DAPFM_BUILD_PLOTTER=OFF
+# then run e.g. build-fuzz/tests/fuzz/fuzz_scan_file -max_total_time=30 samples/scans
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "APFM_FUZZ=ON needs clang (CXX=clang++)")
+endif()
+
+function(apfm_add_fuzzer name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  apfm_set_warnings(${name})
+endfunction()
+
+apfm_add_fuzzer(fuzz_scan_file apfm_core)
+apfm_add_fuzzer(fuzz_parameters_file apfm_core)
+apfm_add_fuzzer(fuzz_forces_file apfm_core)
