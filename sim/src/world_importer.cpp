@@ -73,6 +73,8 @@ std::map<std::string, ModelState> readState(const sdf::World& world) {
   std::string where;
   if (e.LineNumber()) where = "line " + std::to_string(*e.LineNumber()) + ": ";
   std::string message = e.Message();
+  // The parser says this for any XML it cannot parse, and names the file again.
+  if (message.rfind("Unable to read file", 0) == 0) message = "not an SDF world (broken XML?)";
   std::replace(message.begin(), message.end(), '\n', ' ');
   throw Error(path + ": " + where + message);
 }
