@@ -1,0 +1,15 @@
+add_executable(sim_tests
+  shapes_test.cpp
+  room_file_test.cpp
+  world_importer_test.cpp
+  lidar_test.cpp
+  navigator_test.cpp
+  recorder_test.cpp
+  paper_figures_test.cpp
+)
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
+target_link_libraries(sim_tests PRIVATE apfm_sim apfm_core GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE ${APFM_TEST_DEFINES}
+  APFM_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+apfm_set_warnings(sim_tests)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
