@@ -17,6 +17,7 @@ add_library(apfm_core STATIC
   src/scan_file.cpp
   src/parameters_file.cpp
   src/forces_file.cpp
+  src/run_resolver.cpp
 )
 add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)

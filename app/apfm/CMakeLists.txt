@@ -3,6 +3,7 @@ add_executable(apfm
   main.cpp
   fields_command.cpp
   inspect_command.cpp
+  resolve_command.cpp
   method_options.cpp
 )
 target_link_libraries(apfm PRIVATE apfm_sim apfm_core CLI11::CLI11)

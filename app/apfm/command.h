@@ -8,5 +8,6 @@ namespace apfm::cli {
 // apfm::Error on bad input; main() turns that into one line on stderr and exit code 2.
 void addFieldsCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
+void addResolveCommand(CLI::App& app);
 
 }  // namespace apfm::cli

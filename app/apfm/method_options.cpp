@@ -18,8 +18,9 @@ void addMethodOptions(CLI::App& cmd, MethodOptions& opt) {
   cmd.add_option("--range-max", opt.range_max, "LiDAR range (m)");
 }
 
-Parameters resolveParameters(const MethodOptions& opt, std::optional<double> sensor_range_max_m) {
-  Parameters p = opt.params_file.empty() ? Parameters{} : readParametersFile(opt.params_file);
+Parameters resolveParameters(const MethodOptions& opt, std::optional<double> sensor_range_max_m,
+                             const Parameters& base) {
+  Parameters p = opt.params_file.empty() ? base : readParametersFile(opt.params_file, base);
   if (sensor_range_max_m) p.range_max = *sensor_range_max_m;
   if (opt.threshold) p.threshold = *opt.threshold;
   if (opt.gamma) p.gamma = *opt.gamma;

@@ -18,9 +18,11 @@ struct MethodOptions {
 
 void addMethodOptions(CLI::App& cmd, MethodOptions& opt);
 
-/// Defaults, then the parameters file, then `sensor_range_max_m` (a scan file's own range),
-/// then the flags; validated. Throws apfm::Error.
+/// Defaults (or `base`), then the parameters file, then `sensor_range_max_m` (a scan file's own
+/// range), then the flags; validated. Throws apfm::Error. `base` stands for the defaults where a
+/// run brings its own parameters.
 Parameters resolveParameters(const MethodOptions& opt,
-                             std::optional<double> sensor_range_max_m = std::nullopt);
+                             std::optional<double> sensor_range_max_m = std::nullopt,
+                             const Parameters& base = Parameters{});
 
 }  // namespace apfm::cli

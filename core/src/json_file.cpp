@@ -56,8 +56,8 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > max_bytes) {
-    throw Error(path + ": the file is too large (" + std::to_string(size >> 20) +
-                " MiB; at most " + std::to_string(max_bytes >> 20) + " MiB)");
+    throw Error(path + ": the file is too large (" + std::to_string(size >> 20) + " MiB; at most " +
+                std::to_string(max_bytes >> 20) + " MiB)");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot be read: " + std::strerror(errno));

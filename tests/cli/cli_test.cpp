@@ -6,9 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace {
 
@@ -75,15 +74,16 @@ TEST(ApfmCli, FlagsWinOverTheParametersFile) {
       apfm("fields --scan " + sample("scans/two_obstacles.json") + " --params " + params).out);
   // Only the 0.6 m obstacle... is not under 0.5 either: no obstacle at all.
   EXPECT_EQ(base["obstacles"].size(), 0u);
-  const auto flag = nlohmann::json::parse(apfm("fields --scan " + sample("scans/two_obstacles.json") +
-                                               " --params " + params + " --threshold 1.0")
-                                              .out);
+  const auto flag =
+      nlohmann::json::parse(apfm("fields --scan " + sample("scans/two_obstacles.json") +
+                                 " --params " + params + " --threshold 1.0")
+                                .out);
   EXPECT_EQ(flag["obstacles"].size(), 2u);
   // The scan file says 6 m; --range-max beats it: A = (5 - d) e^0.5 for the gaussian.
-  const auto range = nlohmann::json::parse(apfm("fields --scan " + sample("scans/two_obstacles.json") +
-                                                " --params " + params +
-                                                " --threshold 1 --range-max 5")
-                                               .out);
+  const auto range =
+      nlohmann::json::parse(apfm("fields --scan " + sample("scans/two_obstacles.json") +
+                                 " --params " + params + " --threshold 1 --range-max 5")
+                                .out);
   const double d = range["obstacles"][0]["distance"];
   EXPECT_NEAR(range["obstacles"][0]["amplitude"].get<double>(), (5 - d) * std::exp(0.5), 1e-9);
 }
@@ -105,10 +105,12 @@ TEST(ApfmCli, BadInputIsOneLineAndExitTwo) {
     EXPECT_TRUE(r.out.empty());
   }
   const std::string params = writeTemp("bad_params.json", R"({"radious": 1})");
-  const Result r = apfm("fields --scan " + sample("scans/two_obstacles.json") + " --params " + params);
+  const Result r =
+      apfm("fields --scan " + sample("scans/two_obstacles.json") + " --params " + params);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("radious"));
-  EXPECT_EQ(apfm("fields --scan " + sample("scans/two_obstacles.json") + " --kernel nope").exit_code, 2);
+  EXPECT_EQ(
+      apfm("fields --scan " + sample("scans/two_obstacles.json") + " --kernel nope").exit_code, 2);
   EXPECT_EQ(apfm("fields --scan /nonexistent/scan.json").exit_code, 2);
 }
 
@@ -124,9 +126,35 @@ TEST(ApfmCli, InspectSummarizesAPaperNodeFile) {
   EXPECT_EQ(j["angle_max_deg"], 180.0);
   EXPECT_TRUE(j["total_min"].is_number());
   EXPECT_LE(j["total_min"].get<double>(), j["total_max"].get<double>());
-  const Result bad = apfm("inspect " + writeTemp("bad_forces.json", R"({"forces": [{"total": 1}]})"));
+  const Result bad =
+      apfm("inspect " + writeTemp("bad_forces.json", R"({"forces": [{"total": 1}]})"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err, HasSubstr("forces[0]"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ApfmCli, ResolveWritesARecordingAndNamesChangedFrames) {
+  const std::string out = testing::TempDir() + "/resolved.json";
+  const Result same =
+      apfm("resolve " + sample("paper_node/paper_node_small.json") + " --out " + out);
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(nlohmann::json::parse(same.out)["changed_safe_direction"].size(), 0u);
+  const Result other =
+      apfm("resolve " + sample("paper_node/paper_node_small.json") + " --goal-deg 90 --out " + out);
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  EXPECT_EQ(nlohmann::json::parse(other.out)["changed_safe_direction"].size(), 4u);
+  const Result inspect = apfm("inspect " + out);
+  EXPECT_EQ(nlohmann::json::parse(inspect.out)["format"], "apfm-recording");
+  const Result none =
+      apfm("resolve " +
+           writeTemp("no_lidar.json",
+                     R"({"forces": [{"repulsive": [], "attractive": [], "total": []}]})") +
+           " --out " + out);
+  EXPECT_EQ(none.exit_code, 2);
+  EXPECT_THAT(none.err, HasSubstr("no scans"));
 }
 
 }  // namespace

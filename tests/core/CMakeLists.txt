@@ -6,6 +6,7 @@ add_executable(core_tests
   json_file_test.cpp
   parameters_file_test.cpp
   forces_file_test.cpp
+  run_resolver_test.cpp
 )
 target_link_libraries(core_tests PRIVATE apfm_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(core_tests PRIVATE ${APFM_TEST_DEFINES})

@@ -1,7 +1,8 @@
+#include "apfm/forces_file.h"
+
 #include <gtest/gtest.h>
 
 #include "apfm/error.h"
-#include "apfm/forces_file.h"
 #include "apfm/json_file.h"
 #include "apfm/planner.h"
 #include "temp_files.h"
@@ -125,9 +126,9 @@ TEST(ForcesFile, ErrorsGiveTheJsonPath) {
 
 TEST(ForcesFile, NewerVersionLoadsWithAWarning) {
   test::TempDir dir;
-  const apfm::Run run = readForcesFile(dir.write(
-      "v.json",
-      R"({"meta": {"format": "apfm-recording", "version": 7, "parameters": {"warp": 9}},
+  const apfm::Run run = readForcesFile(
+      dir.write("v.json",
+                R"({"meta": {"format": "apfm-recording", "version": 7, "parameters": {"warp": 9}},
           "forces": [{"repulsive": [], "attractive": [], "total": [], "new_key": 1}]})"));
   EXPECT_EQ(run.frames.size(), 1u);
   ASSERT_GE(run.warnings.size(), 1u);
@@ -137,8 +138,9 @@ TEST(ForcesFile, NewerVersionLoadsWithAWarning) {
 TEST(ForcesFile, CancelStopsTheRead) {
   test::TempDir dir;
   std::atomic<bool> cancel{true};
-  EXPECT_THAT(errorOf([&] { readForcesFile(dir.write("c.json", paperNodeText(false)), {}, &cancel); }),
-              HasSubstr("cancelled"));
+  EXPECT_THAT(
+      errorOf([&] { readForcesFile(dir.write("c.json", paperNodeText(false)), {}, &cancel); }),
+      HasSubstr("cancelled"));
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
+#include "apfm/json_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "apfm/error.h"
-#include "apfm/json_file.h"
 #include "temp_files.h"
 
 namespace apfm {
@@ -24,8 +25,9 @@ TEST(JsonFile, EmptyTruncatedAndGarbage) {
   EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("e.json", "")); }), HasSubstr("empty"));
   EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("t.json", "{\"forces\": [1, 2")); }),
               HasSubstr("line 1, column"));
-  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("g.json", std::string("\x7f\x00\xff\x12", 4))); }),
-              HasSubstr("line 1, column 1"));
+  EXPECT_THAT(
+      errorOf([&] { readJsonFile(dir.write("g.json", std::string("\x7f\x00\xff\x12", 4))); }),
+      HasSubstr("line 1, column 1"));
   // Invalid UTF-8 inside a string.
   EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("u.json", "{\"a\": \"\xc3\x28\"}")); }),
               HasSubstr("line 1"));
@@ -40,7 +42,9 @@ TEST(JsonFile, ByteOrderMarkIsAccepted) {
 
 TEST(JsonFile, DuplicateKeysAreRefused) {
   test::TempDir dir;
-  EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("d.json", "{\"a\": 1, \"b\": {\"a\": 2, \"a\": 3}}")); }),
+  EXPECT_THAT(errorOf([&] {
+                readJsonFile(dir.write("d.json", "{\"a\": 1, \"b\": {\"a\": 2, \"a\": 3}}"));
+              }),
               HasSubstr("duplicate key 'a'"));
   EXPECT_NO_THROW(readJsonFile(dir.write("ok.json", "[{\"a\": 1}, {\"a\": 2}]")));
 }
@@ -64,7 +68,8 @@ TEST(WriteFileAtomic, ReplacesWholeAndLeavesNoTemporary) {
   writeFileAtomic(f, "new content");
   EXPECT_EQ(readTextFile(f), "new content");
   std::size_t files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    files += e.is_regular_file();
   EXPECT_EQ(files, 1u);
 }
 
@@ -77,7 +82,8 @@ TEST(WriteFileAtomic, FailureKeepsThePreviousFile) {
   EXPECT_THROW(writeFileAtomic(dir.file("sub"), "x"), Error);
   EXPECT_EQ(readTextFile(f), "previous");
   std::size_t files = 0;
-  for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    files += e.is_regular_file();
   EXPECT_EQ(files, 1u);
 }
 

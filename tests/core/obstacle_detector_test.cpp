@@ -1,8 +1,9 @@
+#include "apfm/obstacle_detector.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "apfm/obstacle_detector.h"
 #include "test_scans.h"
 
 namespace apfm {

@@ -1,7 +1,8 @@
+#include "apfm/parameters_file.h"
+
 #include <gtest/gtest.h>
 
 #include "apfm/angles.h"
-#include "apfm/parameters_file.h"
 #include "apfm/scan_file.h"
 #include "temp_files.h"
 
@@ -46,7 +47,8 @@ TEST(ParametersFile, ErrorsNameTheFileAndTheKey) {
   EXPECT_THAT(err(R"({"kernel": "cauchy"})"), HasSubstr("unknown kernel 'cauchy'"));
   EXPECT_THAT(err(R"({"max_steps": 2.5})"), HasSubstr("max_steps: expected a whole number"));
   EXPECT_THAT(err(R"([1, 2])"), HasSubstr("expected an object"));
-  EXPECT_THAT(err(R"({"gamma": 1e999})"), HasSubstr("line 1, column 11: number out of range: 1e999"));
+  EXPECT_THAT(err(R"({"gamma": 1e999})"),
+              HasSubstr("line 1, column 11: number out of range: 1e999"));
 }
 
 TEST(ScanFile, ReadsNullsAndRange) {

@@ -1,3 +1,5 @@
+#include "apfm/planner.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 
 #include "apfm/error.h"
 #include "apfm/kernel.h"
-#include "apfm/planner.h"
 #include "test_scans.h"
 
 namespace apfm {
@@ -59,8 +60,8 @@ TEST(ApfmPlanner, LaplaceFieldsOfOneObstacleByHand) {
   // Dead ahead is blocked: the safe direction moves off 0 and, the scene being symmetric,
   // the tie between +x and -x goes to the lower index, the negative side.
   EXPECT_LT(radToDeg(sol.safe_angle_rad), 0.0);
-  EXPECT_NEAR(sol.total[sol.safe_index], sol.total[paperBeam(static_cast<int>(
-                                             -std::round(radToDeg(sol.safe_angle_rad))))],
+  EXPECT_NEAR(sol.total[sol.safe_index],
+              sol.total[paperBeam(static_cast<int>(-std::round(radToDeg(sol.safe_angle_rad))))],
               1e-9);
 }
 

@@ -1,9 +1,10 @@
+#include "apfm/scan.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "apfm/scan.h"
 #include "test_scans.h"
 
 namespace apfm {
