@@ -6,6 +6,7 @@ add_executable(apfm
   scan_command.cpp
   import_world_command.cpp
   simulate_command.cpp
+  resolve_command.cpp
   method_options.cpp
 )
 target_link_libraries(apfm PRIVATE apfm_sim apfm_core CLI11::CLI11)

@@ -11,5 +11,6 @@ void addInspectCommand(CLI::App& app);
 void addScanCommand(CLI::App& app);
 void addImportWorldCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
+void addResolveCommand(CLI::App& app);
 
 }  // namespace apfm::cli

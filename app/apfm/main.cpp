@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   apfm::cli::addScanCommand(app);
   apfm::cli::addImportWorldCommand(app);
   apfm::cli::addSimulateCommand(app);
+  apfm::cli::addResolveCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
