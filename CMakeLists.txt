@@ -41,6 +41,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(eval)
 add_subdirectory(app)
 
 if(APFM_BUILD_TESTS)

@@ -9,6 +9,7 @@ set(APFM_TEST_DEFINES
 add_subdirectory(core)
 add_subdirectory(cli)
 add_subdirectory(sim)
+add_subdirectory(eval)
 if(APFM_BUILD_PLOTTER)
   add_subdirectory(app)
 endif()

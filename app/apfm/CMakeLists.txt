@@ -7,9 +7,11 @@ add_executable(apfm
   import_world_command.cpp
   simulate_command.cpp
   resolve_command.cpp
+  generate_command.cpp
+  evaluate_command.cpp
   method_options.cpp
 )
-target_link_libraries(apfm PRIVATE apfm_sim apfm_core CLI11::CLI11)
+target_link_libraries(apfm PRIVATE apfm_eval apfm_sim apfm_core CLI11::CLI11)
 target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}")
 apfm_set_warnings(apfm)
 install(TARGETS apfm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -12,5 +12,7 @@ void addScanCommand(CLI::App& app);
 void addImportWorldCommand(CLI::App& app);
 void addSimulateCommand(CLI::App& app);
 void addResolveCommand(CLI::App& app);
+void addGenerateCommand(CLI::App& app);
+void addEvaluateCommand(CLI::App& app);
 
 }  // namespace apfm::cli

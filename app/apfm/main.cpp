@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   apfm::cli::addImportWorldCommand(app);
   apfm::cli::addSimulateCommand(app);
   apfm::cli::addResolveCommand(app);
+  apfm::cli::addGenerateCommand(app);
+  apfm::cli::addEvaluateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

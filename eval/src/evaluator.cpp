@@ -1,0 +1,181 @@
+#include "apfm/eval/evaluator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "apfm/angles.h"
+#include "apfm/error.h"
+#include "apfm/json_file.h"
+#include "apfm/kernel.h"
+#include "apfm/planner.h"
+#include "apfm/sim/navigator.h"
+#include "apfm/sim/recorder.h"
+#include "apfm/sim/room_file.h"
+#include "apfm/sim/room_loader.h"
+
+namespace apfm::eval {
+namespace {
+
+RunMetrics measure(const GeneratedRoom& room, const std::string& method, const Parameters& params,
+                   const sim::Navigator& nav) {
+  RunMetrics m;
+  m.room = room.name;
+  m.difficulty = room.difficulty;
+  m.method = method;
+  m.status = std::string(sim::statusName(nav.status()));
+  const auto& frames = nav.frames();
+  m.steps = static_cast<int>(frames.size());
+  m.path_length_m = nav.pathLengthM();
+  const Eigen::Vector2d start(room.room.start().x_m, room.room.start().y_m);
+  const Eigen::Vector2d end(nav.pose().x_m, nav.pose().y_m);
+  m.path_efficiency =
+      m.path_length_m > 0 ? std::min(1.0, (end - start).norm() / m.path_length_m) : 0.0;
+  m.min_clearance_m = nav.minClearanceM();
+  double clearance_sum = 0.0, turn_sum = 0.0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Pose2D& p = *frames[i].pose_world;
+    clearance_sum += room.room.clearance({p.x_m, p.y_m}) - params.robot_width / 2.0;
+    if (i > 0)
+      turn_sum += std::abs(wrapAngleDeg(*frames[i].safe_angle_deg - *frames[i - 1].safe_angle_deg));
+  }
+  m.mean_clearance_m = frames.empty() ? 0.0 : clearance_sum / static_cast<double>(frames.size());
+  m.heading_oscillation_deg =
+      frames.size() > 1 ? turn_sum / static_cast<double>(frames.size() - 1) : 0.0;
+  // The planner's own time per scan, measured apart from the LiDAR and the robot.
+  const auto planner = makePlanner(params);
+  double total_us = 0.0, max_us = 0.0;
+  for (const Frame& f : frames) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Solution s = planner->solve(*f.scan);
+    const auto t1 = std::chrono::steady_clock::now();
+    (void)s;
+    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    total_us += us;
+    max_us = std::max(max_us, us);
+  }
+  m.mean_compute_us = frames.empty() ? 0.0 : total_us / static_cast<double>(frames.size());
+  m.max_compute_us = max_us;
+  return m;
+}
+
+}  // namespace
+
+Evaluator::Evaluator(std::vector<std::string> methods, Parameters params, int jobs)
+    : methods_(std::move(methods)), params_(std::move(params)), jobs_(jobs) {
+  if (methods_.empty()) throw Error("no method to evaluate");
+  for (const auto& m : methods_) parametersFor(m).validate();
+  if (jobs_ <= 0) jobs_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+Parameters Evaluator::parametersFor(const std::string& method) const {
+  Parameters p = params_;
+  if (method == "apf") {
+    p.method = "apf";
+  } else {
+    kernelByName(method);  // a clear error for a typo
+    p.method = "apfm";
+    p.kernel = method;
+  }
+  return p;
+}
+
+RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& method) const {
+  const Parameters params = parametersFor(method);
+  sim::Navigator nav(room.room, params);
+  nav.run();
+  if (!record_dir_.empty()) {
+    sim::Recorder recorder(params, sim::roomToJson(room.room));
+    for (const Frame& f : nav.frames()) recorder.addFrame(f);
+    recorder.finish(std::string(sim::statusName(nav.status())), nav.pose());
+    recorder.write(
+        (std::filesystem::path(record_dir_) / (room.name + "_" + method + ".json")).string());
+  }
+  return measure(room, method, params, nav);
+}
+
+std::vector<RunMetrics> Evaluator::run(const std::vector<GeneratedRoom>& rooms) const {
+  if (!record_dir_.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(record_dir_, ec);
+    if (ec) throw Error(record_dir_ + ": cannot create the folder: " + ec.message());
+    for (const auto& r : rooms) {
+      writeFileAtomic((std::filesystem::path(record_dir_) / (r.name + ".room.json")).string(),
+                      sim::roomToJson(r.room).dump(2) + "\n");
+    }
+  }
+  const std::size_t total = rooms.size() * methods_.size();
+  std::vector<RunMetrics> results(total);
+  std::vector<std::string> errors(total);
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex mutex;
+  auto worker = [&] {
+    for (std::size_t job; (job = next.fetch_add(1)) < total;) {
+      const auto& room = rooms[job / methods_.size()];
+      const auto& method = methods_[job % methods_.size()];
+      try {
+        results[job] = runOne(room, method);
+      } catch (const std::exception& e) {
+        errors[job] = room.name + " with " + method + ": " + e.what();
+      }
+      std::lock_guard lock(mutex);
+      ++done;
+      if (progress_) progress_(done, total);
+    }
+  };
+  std::vector<std::thread> threads;
+  const int n = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(jobs_), std::max<std::size_t>(total, 1)));
+  for (int i = 0; i < n; ++i) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  for (const auto& e : errors) {
+    if (!e.empty()) throw Error(e);
+  }
+  return results;
+}
+
+std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw Error(dir + ": not a folder of rooms");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string ext = e.path().extension().string();
+    if (e.is_regular_file() && (ext == ".json" || sim::isWorldFile(e.path().string()))) {
+      files.push_back(e.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<GeneratedRoom> rooms;
+  for (const auto& f : files) {
+    std::string name = f.stem().string();
+    if (name.size() > 5 && name.ends_with(".room")) name.resize(name.size() - 5);
+    std::string difficulty;
+    for (const char* d : {"easy", "medium", "hard", "dynamic"}) {
+      if (name.ends_with(std::string("_") + d)) difficulty = d;
+    }
+    rooms.push_back({name, difficulty, sim::loadRoom(f.string(), params)});
+  }
+  if (rooms.empty()) throw Error(dir + ": no room files (.json, .sdf, .world) in the folder");
+  return rooms;
+}
+
+std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, int index, int count) {
+  if (count < 1 || index < 0 || index >= count) {
+    throw Error("--shard " + std::to_string(index) + "/" + std::to_string(count) +
+                ": want I/N with 0 <= I < N");
+  }
+  std::vector<GeneratedRoom> out;
+  for (std::size_t i = static_cast<std::size_t>(index); i < rooms.size();
+       i += static_cast<std::size_t>(count)) {
+    out.push_back(std::move(rooms[i]));
+  }
+  return out;
+}
+
+}  // namespace apfm::eval

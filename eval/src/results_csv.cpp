@@ -1,0 +1,148 @@
+#include "apfm/eval/results_csv.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "apfm/error.h"
+#include "apfm/json_file.h"
+
+namespace apfm::eval {
+namespace {
+
+const std::vector<std::string> kColumns = {"room",
+                                           "difficulty",
+                                           "method",
+                                           "status",
+                                           "steps",
+                                           "path_length_m",
+                                           "path_efficiency",
+                                           "min_clearance_m",
+                                           "mean_clearance_m",
+                                           "heading_oscillation_deg",
+                                           "mean_compute_us",
+                                           "max_compute_us"};
+
+std::string number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string quoted(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::vector<std::string> splitRow(const std::string& line, const std::string& where) {
+  std::vector<std::string> cells(1);
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        in_quotes = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      in_quotes = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else if (c != '\r') {
+      cells.back() += c;
+    }
+  }
+  if (in_quotes) throw Error(where + ": unterminated quote");
+  return cells;
+}
+
+double parseNumber(const std::string& cell, const std::string& where, const std::string& column) {
+  if (cell == "inf") return INFINITY;
+  if (cell == "-inf") return -INFINITY;
+  if (cell == "nan") return NAN;
+  char* end = nullptr;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || end != cell.c_str() + cell.size()) {
+    throw Error(where + ": column " + column + ": '" + cell + "' is not a number");
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string resultsToCsv(const std::vector<RunMetrics>& rows) {
+  std::string out;
+  for (std::size_t i = 0; i < kColumns.size(); ++i) out += (i ? "," : "") + kColumns[i];
+  out += '\n';
+  for (const RunMetrics& r : rows) {
+    out += quoted(r.room) + ',' + quoted(r.difficulty) + ',' + quoted(r.method) + ',' +
+           quoted(r.status) + ',' + std::to_string(r.steps) + ',' + number(r.path_length_m) + ',' +
+           number(r.path_efficiency) + ',' + number(r.min_clearance_m) + ',' +
+           number(r.mean_clearance_m) + ',' + number(r.heading_oscillation_deg) + ',' +
+           number(r.mean_compute_us) + ',' + number(r.max_compute_us) + '\n';
+  }
+  return out;
+}
+
+void writeResultsCsv(const std::string& path, const std::vector<RunMetrics>& rows) {
+  writeFileAtomic(path, resultsToCsv(rows));
+}
+
+std::vector<RunMetrics> parseResultsCsv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  std::size_t line_no = 0;
+  std::vector<RunMetrics> rows;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string where = source + ": line " + std::to_string(line_no);
+    const auto cells = splitRow(line, where);
+    if (!header) {
+      if (cells != kColumns) {
+        throw Error(where + ": not a results file of `apfm evaluate` (the header differs)");
+      }
+      header = true;
+      continue;
+    }
+    if (cells.size() != kColumns.size()) {
+      throw Error(where + ": " + std::to_string(cells.size()) + " cells, expected " +
+                  std::to_string(kColumns.size()));
+    }
+    RunMetrics r;
+    r.room = cells[0];
+    r.difficulty = cells[1];
+    r.method = cells[2];
+    r.status = cells[3];
+    const double steps = parseNumber(cells[4], where, kColumns[4]);
+    if (steps < 0 || steps != std::floor(steps) || steps > 1e9) {
+      throw Error(where + ": column steps: '" + cells[4] + "' is not a step count");
+    }
+    r.steps = static_cast<int>(steps);
+    double* fields[] = {&r.path_length_m,    &r.path_efficiency,         &r.min_clearance_m,
+                        &r.mean_clearance_m, &r.heading_oscillation_deg, &r.mean_compute_us,
+                        &r.max_compute_us};
+    for (std::size_t i = 0; i < 7; ++i)
+      *fields[i] = parseNumber(cells[5 + i], where, kColumns[5 + i]);
+    rows.push_back(std::move(r));
+  }
+  if (!header) throw Error(source + ": the file is empty");
+  return rows;
+}
+
+std::vector<RunMetrics> readResultsCsv(const std::string& path) {
+  return parseResultsCsv(readTextFile(path), path);
+}
+
+}  // namespace apfm::eval

@@ -1,0 +1,5 @@
+add_executable(eval_tests eval_test.cpp)
+target_link_libraries(eval_tests PRIVATE apfm_eval GTest::gtest_main GTest::gmock)
+target_compile_definitions(eval_tests PRIVATE ${APFM_TEST_DEFINES})
+apfm_set_warnings(eval_tests)
+gtest_discover_tests(eval_tests DISCOVERY_TIMEOUT 60)
