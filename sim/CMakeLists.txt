@@ -4,12 +4,14 @@ add_library(apfm_sim STATIC
   src/geometry.cpp
   src/shape.cpp
   src/cylinder.cpp
+  src/cylinder_motion.cpp
   src/box.cpp
   src/segment.cpp
   src/room.cpp
   src/room_file.cpp
   src/world_importer.cpp
   src/room_loader.cpp
+  src/beam_broad_phase.cpp
   src/lidar.cpp
   src/robot.cpp
   src/navigation_status.cpp

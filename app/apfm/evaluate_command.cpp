@@ -64,10 +64,12 @@ void addEvaluateCommand(CLI::App& app) {
     std::string merge_out;
   };
   auto opt = std::make_shared<Options>();
-  auto* rooms_opt = cmd->add_option("--rooms", opt->rooms, "Folder of room files (or Gazebo worlds)");
+  auto* rooms_opt =
+      cmd->add_option("--rooms", opt->rooms, "Folder of room files (or Gazebo worlds)");
   auto* gen = cmd->add_option("--generate", opt->generate, "Generate N rooms in memory instead");
   rooms_opt->excludes(gen);
-  cmd->add_option("--difficulty", opt->difficulty, "With --generate: easy|medium|hard|mixed");
+  cmd->add_option("--difficulty", opt->difficulty,
+                  "With --generate: easy|medium|hard|dynamic|mixed");
   cmd->add_option("--seed", opt->seed, "With --generate: the seed (default 1)");
   cmd->add_option("--kernels", opt->kernels,
                   "Comma-separated methods: laplace, gaussian, sech, logistic, apf");

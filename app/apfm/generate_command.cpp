@@ -21,7 +21,8 @@ void addGenerateCommand(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--count", opt->count, "How many rooms")->check(CLI::Range(1, 1000000));
-  cmd->add_option("--difficulty", opt->difficulty, "easy|medium|hard|mixed");
+  cmd->add_option("--difficulty", opt->difficulty,
+                  "easy|medium|hard|dynamic|mixed (mixed: easy, medium, hard in turn)");
   cmd->add_option("--seed", opt->seed, "Random seed: the same seed gives the same rooms");
   cmd->add_option("--robot-width", opt->robot_width, "The disc the solvability check moves (m)");
   cmd->add_option("--out", opt->out, "Folder to write the rooms into")->required();

@@ -39,7 +39,12 @@ RunMetrics measure(const GeneratedRoom& room, const std::string& method, const P
   double clearance_sum = 0.0, turn_sum = 0.0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Pose2D& p = *frames[i].pose_world;
-    clearance_sum += room.room.clearance({p.x_m, p.y_m}) - params.robot_width / 2.0;
+    // Moving obstacles count where they were when the frame was taken.
+    const Eigen::Vector2d at(p.x_m, p.y_m);
+    const double clearance = room.room.hasMovingObstacles()
+                                 ? room.room.at(*frames[i].time_s).clearance(at)
+                                 : room.room.clearance(at);
+    clearance_sum += clearance - params.robot_width / 2.0;
     if (i > 0)
       turn_sum += std::abs(wrapAngleDeg(*frames[i].safe_angle_deg - *frames[i - 1].safe_angle_deg));
   }

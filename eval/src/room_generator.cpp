@@ -18,14 +18,21 @@ struct Level {
   double width_m, height_m;
   int min_obstacles, max_obstacles;
   double min_gap_m;
-  double min_size_m, max_size_m;  // cylinder radius or half the box side
+  double min_size_m, max_size_m;       // cylinder radius or half the box side
+  int min_moving = 0, max_moving = 0;  // moving cylinders on top of the standing obstacles
 };
 
+// "mixed" takes the first three in turn; dynamic is medium with moving cylinders.
 const Level kLevels[] = {
     {"easy", 6.0, 4.0, 3, 6, 0.8, 0.15, 0.35},
     {"medium", 7.0, 5.0, 8, 12, 0.5, 0.15, 0.4},
     {"hard", 8.0, 5.0, 16, 22, 0.3, 0.15, 0.45},
+    {"dynamic", 7.0, 5.0, 8, 12, 0.5, 0.15, 0.4, 2, 4},
 };
+
+// The moving cylinders: radius, and speed about the robot's 0.1 m/s.
+constexpr double kMovingMinRadiusM = 0.15, kMovingMaxRadiusM = 0.3;
+constexpr double kMovingMinSpeedMps = 0.05, kMovingMaxSpeedMps = 0.2;
 
 // SplitMix64: a tiny generator whose output is the same everywhere, unlike std distributions.
 class Random {
@@ -53,7 +60,7 @@ const Level& levelFor(const std::string& difficulty, int index) {
   for (const Level& l : kLevels) {
     if (difficulty == l.name) return l;
   }
-  throw Error("unknown difficulty '" + difficulty + "'; known: easy, medium, hard, mixed");
+  throw Error("unknown difficulty '" + difficulty + "'; known: easy, medium, hard, dynamic, mixed");
 }
 
 }  // namespace
@@ -64,7 +71,7 @@ RoomGenerator::RoomGenerator(std::string difficulty, std::uint64_t seed, double 
 }
 
 const std::vector<std::string>& RoomGenerator::difficulties() {
-  static const std::vector<std::string> names = {"easy", "medium", "hard", "mixed"};
+  static const std::vector<std::string> names = {"easy", "medium", "hard", "dynamic", "mixed"};
   return names;
 }
 
@@ -114,7 +121,22 @@ GeneratedRoom RoomGenerator::generate(int index) const {
       }
     }
     for (const auto& shape : shapes) room.addObstacle(shape);
-    if (discPathExists(room, start, goal, radius)) return {name, level.name, std::move(room)};
+    if (!discPathExists(room, start, goal, radius)) continue;
+    // Moving cylinders come on top of a solvable room: anywhere inside the walls, clear of the
+    // start and the goal at time 0, any heading. They pass through the standing obstacles, so
+    // the room stays solvable for a robot quick enough to dodge them.
+    const int moving = level.max_moving > 0 ? rng.between(level.min_moving, level.max_moving) : 0;
+    for (int placed_moving = 0, tries = 0; placed_moving < moving && tries < 1000; ++tries) {
+      const double r = rng.uniform(kMovingMinRadiusM, kMovingMaxRadiusM);
+      const Eigen::Vector2d c(rng.uniform(-hw + r, hw - r), rng.uniform(-hh + r, hh - r));
+      const double speed = rng.uniform(kMovingMinSpeedMps, kMovingMaxSpeedMps);
+      const double heading = rng.uniform(-kPi, kPi);
+      if ((c - start).norm() < r + 1.0 || (c - goal).norm() < r + 0.6) continue;
+      room.addObstacle(std::make_shared<sim::Cylinder>(
+          c, r, speed * Eigen::Vector2d(std::cos(heading), std::sin(heading))));
+      ++placed_moving;
+    }
+    return {name, level.name, std::move(room)};
   }
   // Never reached in practice; still, a room must be solvable: drop obstacles from the last
   // draw until it is (with none left it is, the start and the goal being kept free).

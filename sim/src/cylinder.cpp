@@ -8,8 +8,9 @@
 
 namespace apfm::sim {
 
-Cylinder::Cylinder(const Eigen::Vector2d& center_m, double radius_m)
-    : center_(center_m), radius_(radius_m) {}
+Cylinder::Cylinder(const Eigen::Vector2d& center_m, double radius_m,
+                   const Eigen::Vector2d& velocity_mps)
+    : center_(center_m), radius_(radius_m), velocity_(velocity_mps) {}
 
 std::optional<double> Cylinder::rayDistance(const Eigen::Vector2d& origin,
                                             const Eigen::Vector2d& dir) const {
@@ -33,7 +34,12 @@ std::optional<double> Cylinder::discContact(const Eigen::Vector2d& origin,
 }
 
 nlohmann::json Cylinder::toJson() const {
-  return {{"type", "cylinder"}, {"x", center_.x()}, {"y", center_.y()}, {"radius", radius_}};
+  nlohmann::json doc = {
+      {"type", "cylinder"}, {"x", center_.x()}, {"y", center_.y()}, {"radius", radius_}};
+  // A standing cylinder writes no velocity, so static rooms read and write as they always did.
+  if (velocity_.x() != 0.0) doc["vx"] = velocity_.x();
+  if (velocity_.y() != 0.0) doc["vy"] = velocity_.y();
+  return doc;
 }
 
 std::vector<Eigen::Vector2d> Cylinder::outline(int circle_points) const {

@@ -54,7 +54,8 @@ double Lidar::standardNormal() {
   return radius * std::cos(2.0 * kPi * u2);
 }
 
-Scan Lidar::scan(const Room& room, const Pose2D& pose_world) {
+template <typename Nearest>
+Scan Lidar::sweep(const Pose2D& pose_world, Nearest nearest) {
   Scan scan;
   scan.angle_min_rad = angle_min_rad_;
   scan.increment_rad = increment_rad_;
@@ -64,7 +65,7 @@ Scan Lidar::scan(const Room& room, const Pose2D& pose_world) {
   const bool noisy = noise_sigma_m_ > 0.0 || dropout_ > 0.0;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double a = pose_world.yaw_rad + scan.angleRad(i);
-    const auto t = castRay(room, origin, Eigen::Vector2d(std::cos(a), std::sin(a)));
+    const auto t = nearest(i, origin, Eigen::Vector2d(std::cos(a), std::sin(a)));
     double r = t && *t <= range_max_m_ ? *t : std::numeric_limits<double>::quiet_NaN();
     if (noisy) {
       // Both draws happen for every beam so that one beam's outcome never shifts the others.
@@ -79,6 +80,33 @@ Scan Lidar::scan(const Room& room, const Pose2D& pose_world) {
     scan.ranges_m[i] = r;
   }
   return scan;
+}
+
+Scan Lidar::scan(const Room& room, const Pose2D& pose_world) {
+  const auto& shapes = room.shapes();
+  broad_phase_.build(shapes, Eigen::Vector2d(pose_world.x_m, pose_world.y_m),
+                     pose_world.yaw_rad + angle_min_rad_, increment_rad_, beams_, range_max_m_);
+  return sweep(pose_world,
+               [&](std::size_t i, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir) {
+                 std::optional<double> best;
+                 for (const std::uint32_t s : broad_phase_.candidates(i)) {
+                   const auto t = shapes[s]->rayDistance(origin, dir);
+                   if (t && (!best || *t < *best)) best = t;
+                 }
+                 return best;
+               });
+}
+
+Scan Lidar::scanEveryShape(const Room& room, const Pose2D& pose_world) {
+  return sweep(pose_world,
+               [&](std::size_t, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir) {
+                 std::optional<double> best;
+                 for (const auto& shape : room.shapes()) {
+                   const auto t = shape->rayDistance(origin, dir);
+                   if (t && (!best || *t < *best)) best = t;
+                 }
+                 return best;
+               });
 }
 
 }  // namespace apfm::sim

@@ -61,10 +61,13 @@ bool Navigator::step() {
   const double heading = goalHeadingRad();
   robot_.setYaw(heading);
 
-  const Scan scan = lidar_.scan(room_, robot_.pose());
+  const double time_s = static_cast<double>(k) * params_.step_time;
+  // The LiDAR sees the moving obstacles where they are at the scan's time.
+  const Scan scan = room_.hasMovingObstacles() ? lidar_.scan(room_.at(time_s), robot_.pose())
+                                               : lidar_.scan(room_, robot_.pose());
   const Solution solution = planner_->solve(scan);
   Frame frame = frameFromSolution(scan, solution);
-  frame.time_s = static_cast<double>(k) * params_.step_time;
+  frame.time_s = time_s;
   frame.pose_world = robot_.pose();
   frames_.push_back(std::move(frame));
   progress_.push_back(progressCoordinate());
@@ -80,11 +83,15 @@ bool Navigator::step() {
 
   const Eigen::Vector2d from = robot_.position();
   robot_.setYaw(wrapAngle(heading + solution.safe_angle_rad));
-  const Robot::Move move = robot_.drive(room_, params_.speed * params_.step_time);
+  const Robot::Move move =
+      robot_.drive(room_, params_.speed * params_.step_time, time_s, params_.step_time);
   path_.push_back(robot_.position());
   path_length_m_ += move.driven_m;
-  min_clearance_m_ =
-      std::min(min_clearance_m_, std::max(0.0, robot_.sweptClearanceM(room_, from, path_.back())));
+  const double swept =
+      room_.hasMovingObstacles()
+          ? robot_.sweptClearanceM(room_, from, path_.back(), time_s, move.elapsed_s)
+          : robot_.sweptClearanceM(room_, from, path_.back());
+  min_clearance_m_ = std::min(min_clearance_m_, std::max(0.0, swept));
   if (move.touched) {
     status_ = NavigationStatus::kCollision;
     return false;

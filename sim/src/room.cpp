@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "apfm/sim/segment.h"
+#include "cylinder_motion.h"
 
 namespace apfm::sim {
 
@@ -29,6 +30,33 @@ void Room::setWalls(std::optional<RoomWalls> walls) {
 void Room::rebuild() {
   all_ = wall_shapes_;
   all_.insert(all_.end(), obstacles_.begin(), obstacles_.end());
+  static_ = wall_shapes_;
+  moving_.clear();
+  moving_index_.clear();
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const ShapePtr& shape = obstacles_[i];
+    if (shape->kind() == ShapeKind::kCylinder) {
+      auto cylinder = std::static_pointer_cast<const Cylinder>(shape);
+      if (cylinder->moves()) {
+        moving_.push_back(std::move(cylinder));
+        moving_index_.push_back(i);
+        continue;
+      }
+    }
+    static_.push_back(shape);
+  }
+}
+
+Room Room::at(double time_s) const {
+  if (moving_.empty()) return *this;
+  Room later = *this;
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    const motion::CylinderState state = motion::stateAt(*moving_[k], walls_, time_s);
+    later.obstacles_[moving_index_[k]] =
+        std::make_shared<Cylinder>(state.center_m, moving_[k]->radiusM(), state.velocity_mps);
+  }
+  later.rebuild();
+  return later;
 }
 
 bool Room::insideWalls(const Eigen::Vector2d& point) const {

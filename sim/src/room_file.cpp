@@ -31,9 +31,12 @@ Room::ShapePtr obstacleFromJson(const nlohmann::json& value, const JsonPath& whe
   const auto& obj = where.object(value);
   const std::string& type = where.key("type").string(where.required(obj, "type"));
   if (type == "cylinder") {
-    where.rejectUnknownKeys(obj, {"type", "x", "y", "radius"});
+    where.rejectUnknownKeys(obj, {"type", "x", "y", "radius", "vx", "vy"});
     const Eigen::Vector2d c(numberAt(obj, where, "x"), numberAt(obj, where, "y"));
-    return std::make_shared<Cylinder>(c, positiveAt(obj, where, "radius"));
+    const double r = positiveAt(obj, where, "radius");
+    const Eigen::Vector2d v(optionalNumberAt(obj, where, "vx", 0.0),
+                            optionalNumberAt(obj, where, "vy", 0.0));
+    return std::make_shared<Cylinder>(c, r, v);
   }
   if (type == "box") {
     where.rejectUnknownKeys(obj, {"type", "x", "y", "width", "height", "yaw_deg"});
@@ -104,6 +107,19 @@ void validateRoom(const Room& room, const JsonPath& where) {
     }
   }
   if (room.goal() && !room.insideWalls(*room.goal())) where.key("goal").fail("outside the room");
+  // A moving cylinder bounces off the walls from the inside; one that starts across a wall would
+  // have no path to follow.
+  if (room.walls()) {
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (obstacles[i]->kind() != ShapeKind::kCylinder) continue;
+      const auto& c = static_cast<const Cylinder&>(*obstacles[i]);
+      if (!c.moves()) continue;
+      const Eigen::Vector2d reach = c.center().cwiseAbs() + Eigen::Vector2d::Constant(c.radiusM());
+      if (reach.x() > room.walls()->width_m / 2.0 || reach.y() > room.walls()->height_m / 2.0) {
+        where.key("obstacles").index(i).fail("a moving cylinder must be inside the room's walls");
+      }
+    }
+  }
 }
 
 nlohmann::json roomToJson(const Room& room) {

@@ -60,6 +60,26 @@ TEST(RoomGenerator, HarderRoomsAreDenser) {
   EXPECT_GT(n_hard, 2 * n_easy);
 }
 
+TEST(RoomGenerator, DynamicRoomsAreMediumWithMovingCylinders) {
+  const RoomGenerator dynamic("dynamic", 5), again("dynamic", 5);
+  for (int i = 0; i < 8; ++i) {
+    const auto room = dynamic.generate(i);
+    EXPECT_EQ(room.difficulty, "dynamic");
+    EXPECT_EQ(room.name.substr(room.name.size() - 8), "_dynamic");
+    const std::size_t moving = room.room.movingCylinders().size();
+    EXPECT_GE(moving, 2u) << room.name;
+    EXPECT_LE(moving, 4u) << room.name;
+    EXPECT_GE(room.room.obstacles().size() - moving, 1u) << room.name;
+    EXPECT_EQ(sim::roomToJson(room.room), sim::roomToJson(again.generate(i).room));
+    // What it writes reads back as a valid room (moving cylinders inside the walls).
+    EXPECT_NO_THROW(sim::roomFromJson(sim::roomToJson(room.room), JsonPath("r")));
+  }
+  // Mixed rooms never move: a seed's mixed rooms are what they were before dynamic existed.
+  for (const auto& room : RoomGenerator("mixed", 5).generate(0, 6)) {
+    EXPECT_FALSE(room.room.hasMovingObstacles()) << room.name;
+  }
+}
+
 TEST(DiscPath, BlockedCorridorIsUnsolvable) {
   sim::Room room;
   room.setWalls(sim::RoomWalls{4.0, 1.0});

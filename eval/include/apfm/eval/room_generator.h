@@ -20,9 +20,12 @@ struct GeneratedRoom {
 /// obstacles, medium 0.5 m, hard 0.3 m (the robot is 0.2 m wide). Every room is checked solvable
 /// by a grid search for the robot's disc from start to goal, so a failure is the planner's, never
 /// the room's. The same seed gives the same rooms, on any machine (no std distributions).
+/// Dynamic rooms are medium ones plus 2 to 4 moving cylinders (0.05 to 0.2 m/s, any heading,
+/// bouncing off the walls, see sim::Room); their solvability is checked without the moving ones.
 class RoomGenerator {
  public:
-  /// `difficulty`: easy, medium, hard or mixed (easy, medium, hard in turn). Throws apfm::Error
+  /// `difficulty`: easy, medium, hard, dynamic or mixed (easy, medium, hard in turn, so that a
+  /// seed's mixed rooms stay what they were before dynamic existed). Throws apfm::Error
   /// for another name. `robot_width_m` is the disc the solvability check moves.
   RoomGenerator(std::string difficulty, std::uint64_t seed, double robot_width_m = 0.2);
 

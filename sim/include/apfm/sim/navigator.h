@@ -18,6 +18,8 @@ namespace apfm::sim {
 /// goal heading, scan, solve, record the frame; check the ends (reached, stuck from the 21st scan
 /// on, max_steps); turn by the safe angle, drive speed * step_time stopping on contact
 /// (collision); turn back. Deterministic: the same room and parameters give the same frames.
+/// Frame k is taken at time k * step_time; moving obstacles are scanned where they are then and
+/// move during each drive (room().at(frame time) is the world a frame saw).
 class Navigator {
  public:
   /// Validates `params` (throws apfm::Error). The robot starts at the room's start pose.
@@ -46,6 +48,7 @@ class Navigator {
   /// The goal heading the next (or last) scan faces, world frame, radians.
   double goalHeadingRad() const;
 
+  /// The room at time 0 (the start), moving obstacles where they began.
   const Room& room() const { return room_; }
   const Parameters& parameters() const { return params_; }
 

@@ -23,10 +23,19 @@ class Robot {
   struct Move {
     double driven_m = 0.0;
     bool touched = false;
+    /// Seconds from the start of a timed drive until the robot stopped (0 for an untimed one).
+    double elapsed_s = 0.0;
   };
-  /// Drives `distance_m` along the current heading; on contact with any shape it stops where it
-  /// touched (the disc just touching, no overlap).
+  /// Drives `distance_m` along the current heading in `room` as it stands (its moving obstacles
+  /// frozen); on contact with any shape it stops where it touched (the disc just touching, no
+  /// overlap).
   Move drive(const Room& room, double distance_m);
+  /// Drives `distance_m` along the current heading at constant speed during the `duration_s`
+  /// seconds from `start_time_s`, while the moving obstacles of `room` (the world at time 0, see
+  /// Room::at) move too; on contact with any shape, standing or moving (also one that runs into
+  /// the robot), it stops where it touched. The contact with a moving cylinder is solved exactly.
+  /// In a room where nothing moves this is drive(room, distance_m).
+  Move drive(const Room& room, double distance_m, double start_time_s, double duration_s);
 
   /// The gap between the disc and the nearest shape at the current pose (may be negative when
   /// the disc overlaps a shape; infinity in an empty room).
@@ -34,6 +43,10 @@ class Robot {
   /// The smallest gap between the disc and any shape while its centre runs from `a` to `b`.
   double sweptClearanceM(const Room& room, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) const;
+  /// The same while the centre runs from `a` at `start_time_s` to `b` `duration_s` later at
+  /// constant speed, and the moving obstacles of `room` (the world at time 0) move.
+  double sweptClearanceM(const Room& room, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                         double start_time_s, double duration_s) const;
 
  private:
   double radius_;

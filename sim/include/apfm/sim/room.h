@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apfm/pose2d.h"
+#include "apfm/sim/cylinder.h"
 #include "apfm/sim/shape.h"
 
 namespace apfm::sim {
@@ -19,9 +20,18 @@ struct RoomWalls {
 
 /// A 2D world: obstacles, optional outer walls, the robot's start pose and an optional goal
 /// point (formats.md, "Room file"). Copies are cheap: shapes are shared and immutable.
+///
+/// A room is the world at one instant. Cylinders with a velocity move (dynamic obstacles): at()
+/// gives the world some seconds later, and every query of the room itself (shapes(),
+/// clearance()) sees the obstacles where they are at its instant. A moving cylinder goes
+/// straight at constant speed and bounces elastically off the outer walls (the component of its
+/// velocity normal to the wall flips); it passes through the other obstacles and through other
+/// moving cylinders, which keeps its motion a closed form of time (exact, with no accumulated
+/// error). Without walls it goes straight forever.
 class Room {
  public:
   using ShapePtr = std::shared_ptr<const Shape>;
+  using CylinderPtr = std::shared_ptr<const Cylinder>;
 
   void addObstacle(ShapePtr shape);
   const std::vector<ShapePtr>& obstacles() const { return obstacles_; }
@@ -35,6 +45,16 @@ class Room {
   /// Every shape the LiDAR and the robot meet, walls first, then obstacles in file order: also
   /// the list to draw.
   const std::vector<ShapePtr>& shapes() const { return all_; }
+  /// The obstacles that move (cylinders with a non-zero velocity), in file order.
+  const std::vector<CylinderPtr>& movingCylinders() const { return moving_; }
+  /// The walls and the obstacles that stand still: shapes() without movingCylinders().
+  const std::vector<ShapePtr>& staticShapes() const { return static_; }
+  bool hasMovingObstacles() const { return !moving_.empty(); }
+
+  /// The same world `time_s` seconds later (time_s >= 0): each moving cylinder where it is then,
+  /// with its velocity then; the rest as it is. A room without moving obstacles gives itself.
+  /// The plotter draws a recording's frame as roomFromJson(meta.room).at(frame time).
+  Room at(double time_s) const;
 
   void setStart(const Pose2D& start_world) { start_ = start_world; }
   const Pose2D& start() const { return start_; }
@@ -53,6 +73,9 @@ class Room {
   std::optional<RoomWalls> walls_;
   std::vector<ShapePtr> wall_shapes_;
   std::vector<ShapePtr> all_;
+  std::vector<CylinderPtr> moving_;
+  std::vector<std::size_t> moving_index_;  ///< where each of moving_ is in obstacles_
+  std::vector<ShapePtr> static_;
   Pose2D start_;
   std::optional<Eigen::Vector2d> goal_;
 };

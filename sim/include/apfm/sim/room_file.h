@@ -8,14 +8,17 @@
 
 namespace apfm::sim {
 
-/// Room files (formats.md, "Room file"), plus one extension: an obstacle of type "segment"
-/// (x1, y1, x2, y2), a wall of no thickness. An unknown key, a non-positive size, an unknown
-/// type, a start pose inside an obstacle or outside the walls (or a goal outside them) throw
-/// apfm::Error "<file>: <JSON path>: <what>".
+/// Room files (formats.md, "Room file"), plus two extensions: an obstacle of type "segment"
+/// (x1, y1, x2, y2), a wall of no thickness; and optional "vx", "vy" (m/s, world frame, 0 by
+/// default) on a cylinder, which makes it a moving obstacle (Room says how it moves; it must lie
+/// inside the walls). An unknown key, a non-positive size, an unknown type, a start pose inside
+/// an obstacle or outside the walls (or a goal outside them) throw apfm::Error
+/// "<file>: <JSON path>: <what>".
 Room readRoomFile(const std::string& path);
 Room roomFromJson(const nlohmann::json& doc, const JsonPath& where);
 
-/// The room as a room file holds it; roomFromJson(roomToJson(r)) gives r back.
+/// The room as a room file holds it; roomFromJson(roomToJson(r)) gives r back. A cylinder's
+/// "vx", "vy" are written only when non-zero, so static rooms write what they always did.
 nlohmann::json roomToJson(const Room& room);
 
 /// The checks on the start and goal that every room passes, whatever it was read from; `where`
