@@ -158,3 +158,41 @@ TEST(ApfmCli, ResolveWritesARecordingAndNamesChangedFrames) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ApfmCli, GenerateEvaluateAndMergeShards) {
+  const std::string dir = testing::TempDir() + "/apfm_cli_rooms";
+  std::filesystem::remove_all(dir);
+  const Result gen = apfm("generate --count 4 --difficulty mixed --seed 5 --out " + dir);
+  ASSERT_EQ(gen.exit_code, 0) << gen.err;
+  EXPECT_THAT(gen.out, HasSubstr("room_0001_medium.json"));
+  const std::string all = testing::TempDir() + "/all.csv";
+  const Result one = apfm("evaluate --rooms " + dir + " --kernels laplace,apf --jobs 2 --out " + all);
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_THAT(one.out, HasSubstr("laplace"));
+  EXPECT_THAT(one.out, HasSubstr("success"));
+  const std::string s0 = testing::TempDir() + "/s0.csv", s1 = testing::TempDir() + "/s1.csv";
+  ASSERT_EQ(apfm("evaluate --rooms " + dir + " --kernels laplace,apf --shard 0/2 --out " + s0).exit_code, 0);
+  ASSERT_EQ(apfm("evaluate --rooms " + dir + " --kernels laplace,apf --shard 1/2 --out " + s1).exit_code, 0);
+  const std::string sum_one = testing::TempDir() + "/sum_one.json";
+  const std::string sum_merged = testing::TempDir() + "/sum_merged.json";
+  ASSERT_EQ(apfm("evaluate merge " + all + " --summary " + sum_one).exit_code, 0);
+  const Result merged = apfm("evaluate merge " + s0 + " " + s1 + " --summary " + sum_merged);
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  auto load = [](const std::string& f) {
+    std::ifstream in(f);
+    auto j = nlohmann::json::parse(in);
+    for (auto* list : {&j["methods"], &j["by_difficulty"]}) {
+      for (auto& g : *list) g.erase("median_compute_us");
+    }
+    return j;
+  };
+  EXPECT_EQ(load(sum_one), load(sum_merged));
+  EXPECT_EQ(apfm("evaluate --rooms " + dir + " --kernels cauchy --out " + all).exit_code, 2);
+  EXPECT_EQ(apfm("evaluate --rooms " + dir + " --shard 3/2 --out " + all).exit_code, 2);
+  EXPECT_EQ(apfm("evaluate merge " + writeTemp("bad.csv", "x,y\n")).exit_code, 2);
+  EXPECT_EQ(apfm("generate --count 2 --difficulty brutal --out " + dir).exit_code, 2);
+}
+
+}  // namespace
