@@ -15,6 +15,7 @@ add_library(apfm_sim STATIC
   src/navigation_status.cpp
   src/navigator.cpp
   src/recorder.cpp
+  src/journal_reader.cpp
 )
 add_library(apfm::sim ALIAS apfm_sim)
 target_include_directories(apfm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)

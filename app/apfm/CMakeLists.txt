@@ -9,6 +9,7 @@ add_executable(apfm
   resolve_command.cpp
   generate_command.cpp
   evaluate_command.cpp
+  recover_command.cpp
   method_options.cpp
 )
 target_link_libraries(apfm PRIVATE apfm_eval apfm_sim apfm_core CLI11::CLI11)

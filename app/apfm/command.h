@@ -14,5 +14,6 @@ void addSimulateCommand(CLI::App& app);
 void addResolveCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
+void addRecoverCommand(CLI::App& app);
 
 }  // namespace apfm::cli

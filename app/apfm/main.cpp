@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   apfm::cli::addResolveCommand(app);
   apfm::cli::addGenerateCommand(app);
   apfm::cli::addEvaluateCommand(app);
+  apfm::cli::addRecoverCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -168,13 +168,18 @@ TEST(ApfmCli, GenerateEvaluateAndMergeShards) {
   ASSERT_EQ(gen.exit_code, 0) << gen.err;
   EXPECT_THAT(gen.out, HasSubstr("room_0001_medium.json"));
   const std::string all = testing::TempDir() + "/all.csv";
-  const Result one = apfm("evaluate --rooms " + dir + " --kernels laplace,apf --jobs 2 --out " + all);
+  const Result one =
+      apfm("evaluate --rooms " + dir + " --kernels laplace,apf --jobs 2 --out " + all);
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_THAT(one.out, HasSubstr("laplace"));
   EXPECT_THAT(one.out, HasSubstr("success"));
   const std::string s0 = testing::TempDir() + "/s0.csv", s1 = testing::TempDir() + "/s1.csv";
-  ASSERT_EQ(apfm("evaluate --rooms " + dir + " --kernels laplace,apf --shard 0/2 --out " + s0).exit_code, 0);
-  ASSERT_EQ(apfm("evaluate --rooms " + dir + " --kernels laplace,apf --shard 1/2 --out " + s1).exit_code, 0);
+  ASSERT_EQ(
+      apfm("evaluate --rooms " + dir + " --kernels laplace,apf --shard 0/2 --out " + s0).exit_code,
+      0);
+  ASSERT_EQ(
+      apfm("evaluate --rooms " + dir + " --kernels laplace,apf --shard 1/2 --out " + s1).exit_code,
+      0);
   const std::string sum_one = testing::TempDir() + "/sum_one.json";
   const std::string sum_merged = testing::TempDir() + "/sum_merged.json";
   ASSERT_EQ(apfm("evaluate merge " + all + " --summary " + sum_one).exit_code, 0);
