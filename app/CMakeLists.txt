@@ -1,4 +1,4 @@
 add_subdirectory(apfm)
-if(APFM_BUILD_PLOTTER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plotter/CMakeLists.txt)
+if(APFM_BUILD_PLOTTER)
   add_subdirectory(plotter)
 endif()

@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,7 +17,8 @@ struct Outcome {
 };
 
 Outcome run(const std::string& args) {
-  const std::string err_file = testing::TempDir() + "/apfm_bad_input_err.txt";
+  const std::string err_file =
+      testing::TempDir() + "/apfm_bad_input_err_" + std::to_string(getpid()) + ".txt";
   const int status =
       std::system((std::string(APFM_CLI) + " " + args + " > /dev/null 2> " + err_file).c_str());
   std::ifstream in(err_file);
@@ -25,7 +27,7 @@ Outcome run(const std::string& args) {
 }
 
 std::string write(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string path = testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

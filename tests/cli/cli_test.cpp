@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -21,7 +22,8 @@ struct Result {
 
 // Runs the real `apfm` binary, as a user or a script would.
 Result apfm(const std::string& args) {
-  const std::string err_file = testing::TempDir() + "/apfm_cli_stderr.txt";
+  const std::string err_file =
+      testing::TempDir() + "/apfm_cli_stderr_" + std::to_string(getpid()) + ".txt";
   const std::string cmd = std::string(APFM_CLI) + " " + args + " 2>" + err_file;
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -39,7 +41,7 @@ Result apfm(const std::string& args) {
 std::string sample(const std::string& rel) { return std::string(APFM_SAMPLES_DIR) + "/" + rel; }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = testing::TempDir() + "/" + name;
+  const std::string path = testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
