@@ -1,0 +1,19 @@
+find_package(Qt6 REQUIRED COMPONENTS Test)
+qt_standard_project_setup()
+
+# apfm_add_qt_test(<name> <source>): one QtTest program on the plotter library, run offscreen
+# with its own settings folder so that tests never read or write the user's configuration.
+function(apfm_add_qt_test name source)
+  add_executable(${name} ${source} test_support.cpp)
+  target_link_libraries(${name} PRIVATE apfm_plotter_lib Qt6::Test)
+  target_compile_definitions(${name} PRIVATE ${APFM_TEST_DEFINES})
+  apfm_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config_${name}"
+    TIMEOUT 120)
+endfunction()
+
+apfm_add_qt_test(plotter_series_test series_test.cpp)
+apfm_add_qt_test(plotter_window_test window_test.cpp)
+apfm_add_qt_test(plotter_render_test render_test.cpp)

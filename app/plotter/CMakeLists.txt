@@ -1,0 +1,42 @@
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Concurrent)
+qt_standard_project_setup()
+
+# Everything but main() lives in a library so that the QtTest programs link the very code the
+# program runs instead of compiling it a second time.
+add_library(apfm_plotter_lib STATIC
+  main_window.cpp
+  run_model.cpp
+  run_loader.cpp
+  frame_series.cpp
+  timeline_widget.cpp
+  theme.cpp
+  recent_files.cpp
+  scrub_bench.cpp
+  panels/panel.cpp
+  panels/chart_panel.cpp
+  panels/marker_images.cpp
+  panels/scan_panel.cpp
+  panels/forces_panel.cpp
+  panels/room_panel.cpp
+  panels/room_view.cpp
+  panels/room_drawing.cpp
+  panels/frame_details_panel.cpp
+  ${APFM_SOURCE_DIR}/resources/apfm_plotter.qrc
+)
+add_library(apfm::plotter_lib ALIAS apfm_plotter_lib)
+target_include_directories(apfm_plotter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apfm_plotter_lib
+  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_sim apfm_core)
+target_compile_definitions(apfm_plotter_lib PUBLIC APFM_VERSION="${PROJECT_VERSION}")
+set_target_properties(apfm_plotter_lib PROPERTIES AUTORCC ON)
+apfm_set_warnings(apfm_plotter_lib)
+
+qt_add_executable(apfm-plotter main.cpp)
+target_link_libraries(apfm-plotter PRIVATE apfm_plotter_lib)
+apfm_set_warnings(apfm-plotter)
+
+install(TARGETS apfm-plotter RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${APFM_SOURCE_DIR}/resources/apfm-plotter.desktop
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${APFM_SOURCE_DIR}/resources/icons/apfm-plotter.svg
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)

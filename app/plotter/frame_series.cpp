@@ -1,0 +1,130 @@
+#include "frame_series.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "apfm/angles.h"
+#include "apfm/kernel.h"
+#include "apfm/obstacle_detector.h"
+
+namespace {
+
+void sortByAngle(QList<QPointF>& points) {
+  const auto byX = [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); };
+  // The paper's node writes -179..180 (already sorted); only 0..359 files need the sort.
+  if (!std::is_sorted(points.begin(), points.end(), byX)) {
+    std::stable_sort(points.begin(), points.end(), byX);
+  }
+}
+
+double maxOf(const QList<QPointF>& points, double start) {
+  for (const QPointF& p : points) {
+    if (std::isfinite(p.y())) start = std::max(start, p.y());
+  }
+  return start;
+}
+
+void appendInterval(QList<QPointF>& out, double from_deg, double to_deg) {
+  out.append(QPointF(std::max(from_deg, -180.0), std::min(to_deg, 180.0)));
+}
+
+/// A run of beams is shaded over its whole width (each beam covers half a step either side).
+QList<QPointF> obstacleIntervals(const std::vector<apfm::Obstacle>& obstacles) {
+  QList<QPointF> out;
+  for (const apfm::Obstacle& obstacle : obstacles) {
+    const double centre_deg = apfm::radToDeg(obstacle.center_rad);
+    const double half_deg = 0.5 * apfm::radToDeg(obstacle.width_rad);
+    const double from = centre_deg - half_deg;
+    const double to = centre_deg + half_deg;
+    if (from < -180.0) {
+      appendInterval(out, from + 360.0, 180.0);
+      appendInterval(out, -180.0, to);
+    } else if (to > 180.0) {
+      appendInterval(out, from, 180.0);
+      appendInterval(out, -180.0, to - 360.0);
+    } else {
+      appendInterval(out, from, to);
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+  return out;
+}
+
+std::optional<double> safeAngleFromTotal(const apfm::FieldSeries& total, double goal_deg) {
+  if (total.empty()) return std::nullopt;
+  std::vector<double> values;
+  std::vector<double> angles_rad;
+  values.reserve(total.size());
+  angles_rad.reserve(total.size());
+  for (const apfm::FieldSample& sample : total) {
+    values.push_back(sample.magnitude);
+    angles_rad.push_back(apfm::degToRad(sample.angle_deg));
+  }
+  const std::size_t best = apfm::selectSafeBeam(values, angles_rad, apfm::degToRad(goal_deg));
+  return apfm::wrapAngleDeg(total[best].angle_deg);
+}
+
+}  // namespace
+
+QList<QPointF> fieldPoints(const apfm::FieldSeries& field) {
+  QList<QPointF> points;
+  points.reserve(static_cast<qsizetype>(field.size()));
+  for (const apfm::FieldSample& sample : field) {
+    points.append(QPointF(apfm::wrapAngleDeg(sample.angle_deg), sample.magnitude));
+  }
+  sortByAngle(points);
+  return points;
+}
+
+double effectiveRangeMax(const apfm::Frame& frame, const apfm::Parameters& params,
+                         bool params_from_run) {
+  if (!params_from_run && frame.scan && frame.scan->range_max_m) return *frame.scan->range_max_m;
+  return params.range_max;
+}
+
+FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& params) {
+  FrameSeries out;
+  out.repulsive = fieldPoints(frame.repulsive);
+  out.attractive = fieldPoints(frame.attractive);
+  out.total = fieldPoints(frame.total);
+  out.max_magnitude = maxOf(out.total, maxOf(out.attractive, maxOf(out.repulsive, 0.0)));
+
+  if (frame.scan) {
+    const apfm::Scan& scan = *frame.scan;
+    out.ranges_m.reserve(static_cast<qsizetype>(scan.size()));
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      out.ranges_m.append(
+          QPointF(apfm::radToDeg(apfm::wrapAngle(scan.angleRad(i))), scan.ranges_m[i]));
+    }
+    sortByAngle(out.ranges_m);
+  }
+
+  if (frame.obstacles) {
+    out.obstacles = *frame.obstacles;
+    out.obstacles_from_file = true;
+  } else if (frame.scan && frame.scan->size() > 0 && frame.scan->increment_rad != 0.0) {
+    const double range_max = effectiveRangeMax(frame, params, false);
+    apfm::Parameters used = params;
+    used.range_max = range_max;
+    out.obstacles = apfm::detectObstacles(*frame.scan,
+                                          apfm::cleanRanges(frame.scan->ranges_m, range_max), used);
+    try {
+      const double edge = apfm::kernelByName(params.kernel).edgeValue();
+      for (apfm::Obstacle& obstacle : out.obstacles) {
+        obstacle.amplitude = (range_max - obstacle.distance_m) / edge;
+      }
+    } catch (const std::exception&) {
+      // An unknown kernel leaves the amplitudes at 0: the rest of the frame is still worth showing.
+    }
+  }
+  out.obstacle_intervals_deg = obstacleIntervals(out.obstacles);
+
+  if (frame.safe_angle_deg) {
+    out.safe_angle_deg = apfm::wrapAngleDeg(*frame.safe_angle_deg);
+    out.safe_angle_from_file = true;
+  } else {
+    out.safe_angle_deg = safeAngleFromTotal(frame.total, params.goal_deg);
+  }
+  return out;
+}

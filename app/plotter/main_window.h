@@ -1,0 +1,73 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QString>
+
+#include "theme.h"
+
+class QDockWidget;
+class QLabel;
+class QMenu;
+class ForcesPanel;
+class FrameDetailsPanel;
+class Panel;
+class RecentFiles;
+class RoomPanel;
+class RunLoader;
+class RunModel;
+class ScanPanel;
+class TimelineWidget;
+
+/// The plotter's window. It only wires things together: the model, the loader, the panels in
+/// docks, the timeline, menus, settings and the status bar; each of those does its own work.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  /// Starts loading `path` off the GUI thread; errors show in a message box, the open run stays.
+  void openFile(const QString& path);
+  void setTheme(const Theme& theme);
+  const Theme& theme() const { return theme_; }
+
+  RunModel* model() const { return model_; }
+  RunLoader* loader() const { return loader_; }
+  TimelineWidget* timeline() const { return timeline_; }
+  ScanPanel* scanPanel() const { return scan_; }
+  ForcesPanel* forcesPanel() const { return forces_; }
+  RoomPanel* roomPanel() const { return room_; }
+  FrameDetailsPanel* detailsPanel() const { return details_; }
+  QList<Panel*> panels() const;
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  QDockWidget* addPanelDock(Panel* panel, const QString& object_name, Qt::DockWidgetArea area);
+  void buildMenus();
+  void arrangeDefaultLayout();
+  void chooseFile();
+  void showLoadError(const QString& path, const QString& message);
+  void updateStatus();
+  void updateTitle();
+  void restoreSettings();
+  void saveSettings() const;
+
+  Theme theme_ = Theme::light();
+  RunModel* model_;
+  RunLoader* loader_;
+  ScanPanel* scan_;
+  ForcesPanel* forces_;
+  RoomPanel* room_;
+  FrameDetailsPanel* details_;
+  TimelineWidget* timeline_;
+  QList<QDockWidget*> docks_;
+  QMenu* view_menu_ = nullptr;
+  RecentFiles* recent_ = nullptr;
+  QLabel* file_label_;
+  QLabel* frame_label_;
+  QLabel* safe_label_;
+};

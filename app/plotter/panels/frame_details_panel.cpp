@@ -1,0 +1,134 @@
+#include "panels/frame_details_panel.h"
+
+#include <QFormLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "apfm/angles.h"
+#include "apfm/parameters_file.h"
+#include "run_model.h"
+
+namespace {
+
+QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
+  auto* table = new QTableWidget(0, static_cast<int>(headers.size()), parent);
+  table->setHorizontalHeaderLabels(headers);
+  table->verticalHeader()->setVisible(false);
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table->setAlternatingRowColors(true);
+  table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table->verticalHeader()->setDefaultSectionSize(22);
+  return table;
+}
+
+QTableWidgetItem* numberItem(double value, int decimals) {
+  auto* item = new QTableWidgetItem(QString::number(value, 'f', decimals));
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+QString jsonText(const nlohmann::json& value) {
+  if (value.is_string()) return QString::fromStdString(value.get<std::string>());
+  return QString::fromStdString(value.dump());
+}
+
+}  // namespace
+
+FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
+    : Panel(model, tr("Frame details"), parent) {
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  auto* top = new QWidget(splitter);
+  auto* form = new QFormLayout(top);
+  form->setContentsMargins(8, 6, 8, 6);
+  form->setLabelAlignment(Qt::AlignRight);
+  frame_ = new QLabel(top);
+  time_ = new QLabel(top);
+  pose_ = new QLabel(top);
+  safe_ = new QLabel(top);
+  for (QLabel* label : {frame_, time_, pose_, safe_}) {
+    label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  }
+  safe_->setToolTip(tr("The safe direction in the robot frame (0° ahead, positive to the left)"));
+  form->addRow(tr("Frame:"), frame_);
+  form->addRow(tr("Time:"), time_);
+  form->addRow(tr("Pose (world):"), pose_);
+  form->addRow(tr("Safe direction:"), safe_);
+
+  auto* middle = new QWidget(splitter);
+  auto* middle_layout = new QVBoxLayout(middle);
+  middle_layout->setContentsMargins(4, 0, 4, 0);
+  obstacle_note_ = new QLabel(middle);
+  middle_layout->addWidget(obstacle_note_);
+  obstacles_ = makeTable(
+      {tr("centre (°)"), tr("width (°)"), tr("distance (m)"), tr("sigma (°)"), tr("amplitude")},
+      middle);
+  obstacles_->setToolTip(tr("Obstacles of this frame: runs of beams closer than the threshold"));
+  middle_layout->addWidget(obstacles_);
+
+  parameters_ = makeTable({tr("parameter"), tr("value")}, splitter);
+  parameters_->setToolTip(tr("Parameters of the run (defaults when the file has none)"));
+  splitter->setStretchFactor(1, 2);
+  splitter->setStretchFactor(2, 1);
+  contentLayout()->addWidget(splitter);
+  showRun();
+  showFrame();
+}
+
+void FrameDetailsPanel::showRun() {
+  const nlohmann::json params = apfm::parametersToJson(model()->parameters());
+  parameters_->setRowCount(0);
+  parameters_->setRowCount(static_cast<int>(params.size()));
+  int row = 0;
+  for (auto it = params.begin(); it != params.end(); ++it, ++row) {
+    parameters_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(it.key())));
+    parameters_->setItem(row, 1, new QTableWidgetItem(jsonText(it.value())));
+  }
+  parameters_->horizontalHeaderItem(1)->setText(
+      model()->hasRunParameters() ? tr("value") : tr("value (default)"));
+}
+
+void FrameDetailsPanel::showFrame() {
+  const apfm::Frame* frame = model()->currentFrame();
+  const FrameSeries& s = model()->currentSeries();
+  if (!frame) {
+    for (QLabel* label : {frame_, time_, pose_, safe_}) label->setText(QStringLiteral("–"));
+    obstacle_note_->setText(tr("Obstacles"));
+    obstacles_->setRowCount(0);
+    return;
+  }
+  frame_->setText(tr("%1 of %2").arg(model()->currentIndex()).arg(model()->frameCount()));
+  time_->setText(frame->time_s ? tr("%1 s").arg(*frame->time_s, 0, 'f', 2) : tr("not recorded"));
+  if (frame->pose_world) {
+    const apfm::Pose2D& p = *frame->pose_world;
+    pose_->setText(tr("x %1 m, y %2 m, heading %3°")
+                       .arg(p.x_m, 0, 'f', 3)
+                       .arg(p.y_m, 0, 'f', 3)
+                       .arg(apfm::radToDeg(p.yaw_rad), 0, 'f', 1));
+  } else {
+    pose_->setText(tr("not recorded"));
+  }
+  if (s.safe_angle_deg) {
+    safe_->setText(s.safe_angle_from_file
+                       ? tr("<b>%1°</b>").arg(*s.safe_angle_deg, 0, 'f', 1)
+                       : tr("<b>%1°</b> (smallest total)").arg(*s.safe_angle_deg, 0, 'f', 1));
+  } else {
+    safe_->setText(tr("–"));
+  }
+  obstacle_note_->setText(
+      s.obstacles_from_file ? tr("Obstacles (%1, from the file)").arg(s.obstacles.size())
+                            : tr("Obstacles (%1, detected from the scan)").arg(s.obstacles.size()));
+  obstacles_->setRowCount(static_cast<int>(s.obstacles.size()));
+  int row = 0;
+  for (const apfm::Obstacle& o : s.obstacles) {
+    obstacles_->setItem(row, 0, numberItem(apfm::radToDeg(o.center_rad), 1));
+    obstacles_->setItem(row, 1, numberItem(apfm::radToDeg(o.width_rad), 1));
+    obstacles_->setItem(row, 2, numberItem(o.distance_m, 3));
+    obstacles_->setItem(row, 3, numberItem(apfm::radToDeg(o.sigma_rad), 2));
+    obstacles_->setItem(row, 4, numberItem(o.amplitude, 3));
+    ++row;
+  }
+}

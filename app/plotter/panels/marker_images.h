@@ -1,0 +1,13 @@
+#pragma once
+
+#include <QColor>
+#include <QImage>
+
+/// Images for QXYSeries::setLightMarker. Qt Charts draws light markers straight from the image
+/// instead of one QGraphicsItem per point, which is what keeps a 360-point scatter cheap to
+/// replace on every frame.
+enum class MarkerShape { Circle, Triangle, Diamond };
+
+/// A marker of `size_px` logical pixels, drawn at twice that for sharp edges on high-DPI screens.
+QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline, int size_px,
+                   bool filled = true);

@@ -1,0 +1,40 @@
+#include "panels/panel.h"
+
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "run_model.h"
+
+Panel::Panel(RunModel* model, const QString& title, QWidget* parent)
+    : QWidget(parent), model_(model), title_(title), layout_(new QVBoxLayout(this)) {
+  layout_->setContentsMargins(0, 0, 0, 0);
+  layout_->setSpacing(0);
+  connect(model_, &RunModel::runChanged, this, [this] { showRun(); });
+  connect(model_, &RunModel::frameChanged, this, [this] { showFrame(); });
+}
+
+void Panel::setTheme(const Theme& theme) {
+  theme_ = theme;
+  restyle();
+  showFrame();
+}
+
+QToolBar* Panel::toolBar() {
+  if (!toolbar_) {
+    toolbar_ = new QToolBar(this);
+    toolbar_->setIconSize(QSize(16, 16));
+    toolbar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    layout_->insertWidget(0, toolbar_);
+  }
+  return toolbar_;
+}
+
+QImage Panel::renderImage(const QSize& size) {
+  if (!isVisible()) {
+    resize(size);
+    // A hidden widget gets its layout and resize events only when asked; grab() would otherwise
+    // draw the children at their old (often zero) sizes.
+    if (layout()) layout()->activate();
+  }
+  return grab().toImage();
+}

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <QImage>
+#include <QSize>
+#include <QWidget>
+
+#include "theme.h"
+
+class QToolBar;
+class QVBoxLayout;
+class RunModel;
+
+/// What every dock of the plotter shares: it observes one RunModel, follows its current frame,
+/// takes the program's theme, and can draw itself into an image when it is not on screen (the
+/// exporter renders the very widgets the window shows).
+class Panel : public QWidget {
+  Q_OBJECT
+
+ public:
+  Panel(RunModel* model, const QString& title, QWidget* parent = nullptr);
+
+  RunModel* model() const { return model_; }
+  QString title() const { return title_; }
+  const Theme& theme() const { return theme_; }
+  void setTheme(const Theme& theme);
+
+  /// The panel drawn at `size` (logical pixels) whether or not it is shown.
+  QImage renderImage(const QSize& size);
+  /// The small toolbar above the content (created on first use).
+  QToolBar* toolBar();
+
+ protected:
+  /// The content goes here, below the toolbar.
+  QVBoxLayout* contentLayout() const { return layout_; }
+  /// Redraws for the model's current frame.
+  virtual void showFrame() = 0;
+  /// A new run replaced the old one (before showFrame is called for it).
+  virtual void showRun() {}
+  /// Colours changed; showFrame is called afterwards.
+  virtual void restyle() = 0;
+
+ private:
+  RunModel* model_;
+  QString title_;
+  Theme theme_ = Theme::light();
+  QVBoxLayout* layout_;
+  QToolBar* toolbar_ = nullptr;
+};

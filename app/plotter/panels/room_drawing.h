@@ -1,0 +1,26 @@
+#pragma once
+
+#include <QList>
+#include <QPainterPath>
+#include <QPointF>
+#include <QRectF>
+#include <QString>
+#include <QStringList>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+/// A room (formats.md "Room file", as a recording's `meta.room` holds it) in drawable form:
+/// world metres, x right, y up.
+struct RoomDrawing {
+  std::optional<QRectF> walls;  ///< inner face of the four walls
+  QList<QPainterPath> shapes;   ///< each obstacle's footprint
+  std::optional<QPointF> start;
+  std::optional<QPointF> goal;
+  QStringList problems;  ///< parts that could not be drawn (the rest still is)
+
+  bool isEmpty() const { return !walls && shapes.isEmpty(); }
+  QRectF bounds() const;
+};
+
+/// Reads what it can of `room`; never throws (a recording with an odd room still replays).
+RoomDrawing roomDrawingFromJson(const nlohmann::json& room);

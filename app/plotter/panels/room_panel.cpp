@@ -1,0 +1,229 @@
+#include "panels/room_panel.h"
+
+#include <QGraphicsEllipseItem>
+#include <QGraphicsItemGroup>
+#include <QGraphicsLineItem>
+#include <QGraphicsPathItem>
+#include <QGraphicsRectItem>
+#include <QGraphicsScene>
+#include <QGraphicsSimpleTextItem>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "apfm/angles.h"
+#include "panels/room_view.h"
+#include "run_model.h"
+
+namespace {
+
+QPen cosmeticPen(const QColor& color, double width_px, Qt::PenStyle style = Qt::SolidLine) {
+  QPen pen(color, width_px, style);
+  pen.setCosmetic(true);
+  return pen;
+}
+
+/// Pose of frame `frame`, or the origin for files without poses.
+apfm::Pose2D poseOf(const apfm::Frame& frame) { return frame.pose_world.value_or(apfm::Pose2D{}); }
+
+void addArrow(QPainterPath& path, const QPointF& from, double angle_rad, double length_m) {
+  const QPointF tip = from + QPointF(std::cos(angle_rad), std::sin(angle_rad)) * length_m;
+  path.moveTo(from);
+  path.lineTo(tip);
+  const double head = 0.3 * length_m;
+  for (double side : {2.6, -2.6}) {
+    path.moveTo(tip);
+    path.lineTo(tip + QPointF(std::cos(angle_rad + side), std::sin(angle_rad + side)) * head);
+  }
+}
+
+}  // namespace
+
+RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
+    : Panel(model, tr("Room and trajectory"), parent),
+      scene_(new QGraphicsScene(this)),
+      view_(new RoomView(scene_, this)) {
+  contentLayout()->addWidget(view_);
+  // Items never move between frames except the robot, so the BSP index only costs time.
+  scene_->setItemIndexMethod(QGraphicsScene::NoIndex);
+
+  floor_ = scene_->addRect(QRectF());
+  markers_ = scene_->addPath(QPainterPath());
+  full_path_ = scene_->addPath(QPainterPath());
+  rays_ = scene_->addPath(QPainterPath());
+  path_ = scene_->addPath(QPainterPath());
+  headings_ = scene_->addPath(QPainterPath());
+  hits_ = scene_->addPath(QPainterPath());
+  robot_ = new QGraphicsItemGroup;
+  robot_body_ = new QGraphicsEllipseItem;
+  robot_nose_ = new QGraphicsLineItem;
+  robot_->addToGroup(robot_body_);
+  robot_->addToGroup(robot_nose_);
+  scene_->addItem(robot_);
+  hint_ = scene_->addSimpleText(QString());
+  hint_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+  floor_->setZValue(-10);
+  full_path_->setZValue(1);
+  rays_->setZValue(2);
+  path_->setZValue(3);
+  headings_->setZValue(4);
+  hits_->setZValue(5);
+  robot_->setZValue(6);
+  hint_->setZValue(7);
+
+  QAction* fit = toolBar()->addAction(tr("Fit"));
+  fit->setToolTip(tr("Show the whole room (or double click the view)"));
+  connect(fit, &QAction::triggered, view_, &RoomView::fitHome);
+  QAction* zoom_in = toolBar()->addAction(tr("Zoom in"));
+  connect(zoom_in, &QAction::triggered, view_, [this] { view_->zoomBy(1.25); });
+  QAction* zoom_out = toolBar()->addAction(tr("Zoom out"));
+  connect(zoom_out, &QAction::triggered, view_, [this] { view_->zoomBy(0.8); });
+  restyle();
+  showRun();
+}
+
+void RoomPanel::rebuildRoom() {
+  for (QGraphicsPathItem* item : shapes_) delete item;
+  shapes_.clear();
+  const auto& meta = model()->run().meta;
+  room_ = meta ? roomDrawingFromJson(meta->room) : RoomDrawing{};
+  for (const QPainterPath& shape : room_.shapes) {
+    QGraphicsPathItem* item = scene_->addPath(shape);
+    item->setZValue(0);
+    item->setBrush(theme().shape_fill);
+    item->setPen(cosmeticPen(theme().wall, 1.2));
+    shapes_.append(item);
+  }
+  floor_->setRect(room_.walls.value_or(QRectF()));
+  floor_->setVisible(room_.walls.has_value());
+
+  QPainterPath markers;
+  const double mark = 0.08;
+  if (room_.goal) {
+    const QPointF g = *room_.goal;
+    markers.moveTo(g + QPointF(-mark, -mark));
+    markers.lineTo(g + QPointF(mark, mark));
+    markers.moveTo(g + QPointF(-mark, mark));
+    markers.lineTo(g + QPointF(mark, -mark));
+    markers.addEllipse(g, 2 * mark, 2 * mark);
+  }
+  markers_->setPath(markers);
+}
+
+void RoomPanel::showRun() {
+  rebuildRoom();
+  QPainterPath whole;
+  QRectF bounds = room_.bounds();
+  const auto& frames = model()->run().frames;
+  bool first = true;
+  for (const apfm::Frame& frame : frames) {
+    if (!frame.pose_world) continue;
+    const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
+    if (first)
+      whole.moveTo(p);
+    else
+      whole.lineTo(p);
+    first = false;
+  }
+  full_path_->setPath(whole);
+  bounds = bounds.united(whole.boundingRect());
+  const double reach = model()->extents().has_poses ? 0.5 : model()->rangeMaxM();
+  if (bounds.width() < 1e-6 || bounds.height() < 1e-6) {
+    bounds = QRectF(-reach, -reach, 2 * reach, 2 * reach);
+  }
+  const double pad = 0.06 * std::max(bounds.width(), bounds.height());
+  view_->setHomeRect(bounds.adjusted(-pad, -pad, pad, pad));
+
+  const double radius = model()->parameters().robot_width / 2.0;
+  robot_body_->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
+  robot_nose_->setLine(0.0, 0.0, radius * 2.2, 0.0);
+  if (model()->isEmpty()) {
+    hint_->setText(tr("Open a recording (File → Open) to see the room and the path"));
+  } else if (!model()->extents().has_poses) {
+    hint_->setText(tr("No poses in this file: the scan is drawn around the robot"));
+  } else {
+    hint_->setText(room_.isEmpty() ? tr("No room in this recording") : QString());
+  }
+  hint_->setPos(bounds.left(), bounds.top());
+}
+
+void RoomPanel::showFrame() {
+  const apfm::Frame* frame = model()->currentFrame();
+  robot_->setVisible(frame != nullptr);
+  if (!frame) {
+    path_->setPath({});
+    headings_->setPath({});
+    rays_->setPath({});
+    hits_->setPath({});
+    path_points_ = 0;
+    return;
+  }
+  const int index = model()->currentIndex();
+  const auto& frames = model()->run().frames;
+  const double goal_deg = model()->parameters().goal_deg;
+  QPainterPath path;
+  QPainterPath headings;
+  path_points_ = 0;
+  for (int i = 0; i <= index; ++i) {
+    const apfm::Frame& f = frames[static_cast<std::size_t>(i)];
+    if (!f.pose_world) continue;
+    const QPointF p(f.pose_world->x_m, f.pose_world->y_m);
+    if (path_points_++ == 0)
+      path.moveTo(p);
+    else
+      path.lineTo(p);
+    if (f.safe_angle_deg && std::abs(apfm::wrapAngleDeg(*f.safe_angle_deg - goal_deg)) > 0.5) {
+      addArrow(headings, p, f.pose_world->yaw_rad + apfm::degToRad(*f.safe_angle_deg), 0.22);
+    }
+  }
+  path_->setPath(path);
+  headings_->setPath(headings);
+
+  const apfm::Pose2D pose = poseOf(*frame);
+  const QPointF origin(pose.x_m, pose.y_m);
+  robot_->setPos(origin);
+  robot_->setRotation(apfm::radToDeg(pose.yaw_rad));
+
+  QPainterPath rays;
+  QPainterPath hits;
+  if (frame->scan) {
+    const apfm::Scan& scan = *frame->scan;
+    const double range_max = model()->rangeMaxM();
+    const double threshold = model()->thresholdM();
+    const double dot = 0.025;
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      const double r = scan.ranges_m[i];
+      const bool hit = std::isfinite(r) && r > 0.0 && r <= range_max;
+      const double drawn = hit ? r : range_max;
+      const double a = pose.yaw_rad + scan.angleRad(i);
+      const QPointF end = origin + QPointF(std::cos(a), std::sin(a)) * drawn;
+      rays.moveTo(origin);
+      rays.lineTo(end);
+      if (hit && r < threshold) hits.addEllipse(end, dot, dot);
+    }
+  }
+  rays_->setPath(rays);
+  hits_->setPath(hits);
+}
+
+void RoomPanel::restyle() {
+  const Theme& t = theme();
+  view_->setBackgroundBrush(t.plot_background);
+  floor_->setBrush(t.room_floor);
+  floor_->setPen(cosmeticPen(t.wall, 3.0));
+  for (QGraphicsPathItem* item : shapes_) {
+    item->setBrush(t.shape_fill);
+    item->setPen(cosmeticPen(t.wall, 1.2));
+  }
+  markers_->setPen(cosmeticPen(t.attractive, 2.0));
+  full_path_->setPen(cosmeticPen(t.path.lighter(t.isDark() ? 60 : 160), 1.0, Qt::DashLine));
+  path_->setPen(cosmeticPen(t.path, 2.2));
+  headings_->setPen(cosmeticPen(t.heading, 1.6));
+  rays_->setPen(cosmeticPen(t.rays, 1.0));
+  hits_->setPen(Qt::NoPen);
+  hits_->setBrush(t.obstacle_points);
+  robot_body_->setBrush(t.plot_background);
+  robot_body_->setPen(cosmeticPen(t.robot, 2.0));
+  robot_nose_->setPen(cosmeticPen(t.robot, 2.0));
+  hint_->setBrush(t.text);
+}

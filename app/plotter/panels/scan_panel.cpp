@@ -1,0 +1,210 @@
+#include "panels/scan_panel.h"
+
+#include <QAction>
+#include <QAreaSeries>
+#include <QCategoryAxis>
+#include <QChart>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPolarChart>
+#include <QScatterSeries>
+#include <QToolBar>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "panels/marker_images.h"
+#include "run_model.h"
+
+namespace {
+
+/// Where an angle of the robot frame sits on a polar chart, whose angles run clockwise from the
+/// top: ahead stays up and positive (left) angles go to the left.
+double polarPosition(double angle_deg) {
+  const double p = std::fmod(360.0 - angle_deg, 360.0);
+  return p < 0.0 ? p + 360.0 : p;
+}
+
+/// Readings as drawn: "no return" (NaN, inf, <= 0) is drawn at the range, as the method counts it.
+double drawnRange(double range_m, double range_max_m) {
+  return (std::isfinite(range_m) && range_m > 0.0) ? range_m : range_max_m;
+}
+
+}  // namespace
+
+ScanPanel::ScanPanel(RunModel* model, QWidget* parent)
+    : ChartPanel(model, tr("LiDAR scan"), parent) {
+  buildCartesian();
+  buildPolar();
+  polar_action_ = toolBar()->addAction(tr("Polar view"));
+  polar_action_->setCheckable(true);
+  polar_action_->setToolTip(
+      tr("Show the scan around the robot (ahead is up) instead of range "
+         "against angle"));
+  connect(polar_action_, &QAction::toggled, this, &ScanPanel::setPolar);
+  restyle();
+}
+
+void ScanPanel::buildCartesian() {
+  auto* chart = new QChart;
+  chart->setTitle(tr("LiDAR scan"));
+  angle_axis_ = makeAngleAxis(tr("angle (deg)"));
+  range_axis_ = new QValueAxis;
+  range_axis_->setTitleText(tr("range (m)"));
+  range_axis_->setLabelFormat(QStringLiteral("%.1f"));
+  chart->addAxis(angle_axis_, Qt::AlignBottom);
+  chart->addAxis(range_axis_, Qt::AlignLeft);
+
+  shade_upper_ = new QLineSeries;
+  shade_lower_ = new QLineSeries;
+  shade_ = new QAreaSeries(shade_upper_, shade_lower_);
+  shade_->setName(tr("obstacles"));
+  range_ = new QLineSeries;
+  range_->setName(tr("scan"));
+  threshold_ = new QLineSeries;
+  obstacle_points_ = new QScatterSeries;
+  obstacle_points_->setName(tr("obstacle beams"));
+  obstacle_points_->setMarkerSize(6.0);
+  for (QAbstractSeries* series :
+       {static_cast<QAbstractSeries*>(shade_), static_cast<QAbstractSeries*>(range_),
+        static_cast<QAbstractSeries*>(threshold_),
+        static_cast<QAbstractSeries*>(obstacle_points_)}) {
+    chart->addSeries(series);
+    series->attachAxis(angle_axis_);
+    series->attachAxis(range_axis_);
+  }
+  cartesian_position_ = addChart(chart);
+}
+
+void ScanPanel::buildPolar() {
+  auto* chart = new QPolarChart;
+  chart->setTitle(tr("LiDAR scan (polar, ahead up)"));
+  polar_angle_axis_ = new QCategoryAxis;
+  polar_angle_axis_->setRange(0.0, 360.0);
+  polar_angle_axis_->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+  for (int p = 30; p <= 360; p += 30) {
+    const int robot_deg = p == 360 ? 0 : (p <= 180 ? -p : 360 - p);
+    polar_angle_axis_->append(QStringLiteral("%1°").arg(robot_deg), p);
+  }
+  polar_range_axis_ = new QValueAxis;
+  polar_range_axis_->setLabelFormat(QStringLiteral("%.1f m"));
+  chart->addAxis(polar_angle_axis_, QPolarChart::PolarOrientationAngular);
+  chart->addAxis(polar_range_axis_, QPolarChart::PolarOrientationRadial);
+
+  polar_range_ = new QLineSeries;
+  polar_range_->setName(tr("scan"));
+  polar_threshold_ = new QLineSeries;
+  polar_points_ = new QScatterSeries;
+  polar_points_->setName(tr("obstacle beams"));
+  polar_points_->setMarkerSize(6.0);
+  for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(polar_range_),
+                                  static_cast<QAbstractSeries*>(polar_threshold_),
+                                  static_cast<QAbstractSeries*>(polar_points_)}) {
+    chart->addSeries(series);
+    series->attachAxis(polar_angle_axis_);
+    series->attachAxis(polar_range_axis_);
+  }
+  polar_position_ = addChart(chart);
+}
+
+bool ScanPanel::isPolar() const { return currentChartPosition() == polar_position_; }
+
+void ScanPanel::setPolar(bool polar) {
+  if (polar_action_->isChecked() != polar) polar_action_->setChecked(polar);
+  setCurrentChart(polar ? polar_position_ : cartesian_position_);
+  showFrame();
+}
+
+double ScanPanel::rangeAxisMax() const {
+  const double threshold = model()->thresholdM();
+  const double seen = model()->extents().max_range_m;
+  return std::max({seen, threshold, 0.5}) * 1.05;
+}
+
+void ScanPanel::showRun() {
+  const double top = rangeAxisMax();
+  setNiceRange(range_axis_, top);
+  polar_range_axis_->setRange(0.0, range_axis_->max());
+  const QString label = tr("threshold %1 m").arg(model()->thresholdM(), 0, 'f', 2);
+  threshold_->setName(label);
+  polar_threshold_->setName(label);
+}
+
+void ScanPanel::showFrame() {
+  if (isPolar()) {
+    showPolar();
+  } else {
+    showCartesian();
+  }
+}
+
+void ScanPanel::showCartesian() {
+  const FrameSeries& s = model()->currentSeries();
+  const double threshold = model()->thresholdM();
+  const double range_max = model()->rangeMaxM();
+  QList<QPointF> ranges;
+  QList<QPointF> blocked;
+  ranges.reserve(s.ranges_m.size());
+  for (const QPointF& p : s.ranges_m) {
+    const double r = drawnRange(p.y(), range_max);
+    ranges.append(QPointF(p.x(), r));
+    if (r < threshold) blocked.append(QPointF(p.x(), r));
+  }
+  range_->replace(ranges);
+  obstacle_points_->replace(blocked);
+
+  const double top = range_axis_->max();
+  QList<QPointF> upper{QPointF(-180.0, 0.0)};
+  for (const QPointF& interval : s.obstacle_intervals_deg) {
+    upper.append({QPointF(interval.x(), 0.0), QPointF(interval.x(), top),
+                  QPointF(interval.y(), top), QPointF(interval.y(), 0.0)});
+  }
+  upper.append(QPointF(180.0, 0.0));
+  shade_upper_->replace(upper);
+  shade_lower_->replace({QPointF(-180.0, 0.0), QPointF(180.0, 0.0)});
+  threshold_->replace({QPointF(-180.0, threshold), QPointF(180.0, threshold)});
+  currentChart()->setTitle(s.ranges_m.isEmpty() ? tr("LiDAR scan — this file has no scans")
+                                                : tr("LiDAR scan"));
+}
+
+void ScanPanel::showPolar() {
+  const FrameSeries& s = model()->currentSeries();
+  const double threshold = model()->thresholdM();
+  const double range_max = model()->rangeMaxM();
+  QList<QPointF> ranges;
+  QList<QPointF> blocked;
+  ranges.reserve(s.ranges_m.size());
+  for (auto it = s.ranges_m.crbegin(); it != s.ranges_m.crend(); ++it) {
+    const double r = drawnRange(it->y(), range_max);
+    const QPointF p(polarPosition(it->x()), r);
+    ranges.append(p);
+    if (r < threshold) blocked.append(p);
+  }
+  std::sort(ranges.begin(), ranges.end(),
+            [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+  polar_range_->replace(ranges);
+  polar_points_->replace(blocked);
+  QList<QPointF> circle;
+  for (int p = 0; p <= 360; p += 5) circle.append(QPointF(p, threshold));
+  polar_threshold_->replace(circle);
+}
+
+void ScanPanel::restyle() {
+  styleCharts();
+  const Theme& t = theme();
+  QPen scan_pen(t.scan, 1.6);
+  range_->setPen(scan_pen);
+  polar_range_->setPen(scan_pen);
+  QPen dashed(t.threshold, 1.4, Qt::DashLine);
+  threshold_->setPen(dashed);
+  polar_threshold_->setPen(dashed);
+  shade_->setBrush(t.obstacle_fill);
+  shade_->setPen(Qt::NoPen);
+  const QImage dot = markerImage(MarkerShape::Circle, t.obstacle_points, t.obstacle_points, 6);
+  for (QScatterSeries* points : {obstacle_points_, polar_points_}) {
+    points->setColor(t.obstacle_points);
+    points->setBorderColor(t.obstacle_points);
+    points->setLightMarker(dot);
+  }
+}

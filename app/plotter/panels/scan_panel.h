@@ -1,0 +1,59 @@
+#pragma once
+
+#include "panels/chart_panel.h"
+
+class QAction;
+class QAreaSeries;
+class QCategoryAxis;
+class QLineSeries;
+class QScatterSeries;
+class QValueAxis;
+
+/// The LiDAR scan of the current frame (the paper's Fig. 6/8/10): range against angle, the
+/// obstacle threshold as a dashed line, the obstacles' beams shaded and their readings marked.
+/// A polar view shows the same scan around the robot (ahead up, left to the left).
+class ScanPanel : public ChartPanel {
+  Q_OBJECT
+
+ public:
+  explicit ScanPanel(RunModel* model, QWidget* parent = nullptr);
+
+  bool isPolar() const;
+  void setPolar(bool polar);
+
+  // For tests and the exporter: the series as drawn.
+  QLineSeries* rangeSeries() const { return range_; }
+  QLineSeries* thresholdSeries() const { return threshold_; }
+  QScatterSeries* obstaclePointSeries() const { return obstacle_points_; }
+
+ protected:
+  void showFrame() override;
+  void showRun() override;
+  void restyle() override;
+
+ private:
+  void buildCartesian();
+  void buildPolar();
+  void showCartesian();
+  void showPolar();
+  double rangeAxisMax() const;
+
+  QAction* polar_action_ = nullptr;
+  int cartesian_position_ = 0;
+  int polar_position_ = 0;
+
+  QValueAxis* angle_axis_ = nullptr;
+  QValueAxis* range_axis_ = nullptr;
+  QLineSeries* range_ = nullptr;
+  QLineSeries* threshold_ = nullptr;
+  QLineSeries* shade_upper_ = nullptr;
+  QLineSeries* shade_lower_ = nullptr;
+  QAreaSeries* shade_ = nullptr;
+  QScatterSeries* obstacle_points_ = nullptr;
+
+  QCategoryAxis* polar_angle_axis_ = nullptr;
+  QValueAxis* polar_range_axis_ = nullptr;
+  QLineSeries* polar_range_ = nullptr;
+  QLineSeries* polar_threshold_ = nullptr;
+  QScatterSeries* polar_points_ = nullptr;
+};

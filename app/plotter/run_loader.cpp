@@ -1,0 +1,91 @@
+#include "run_loader.h"
+
+#include <QFileInfo>
+#include <QProgressDialog>
+#include <QtConcurrent/QtConcurrentRun>
+#include <exception>
+#include <utility>
+
+#include "apfm/error.h"
+#include "apfm/forces_file.h"
+#include "run_model.h"
+
+RunLoader::RunLoader(RunModel* model, QWidget* dialog_parent, QObject* parent)
+    : QObject(parent), model_(model), dialog_parent_(dialog_parent) {
+  connect(&watcher_, &QFutureWatcher<Result>::finished, this, &RunLoader::finish);
+  progress_timer_.setInterval(50);
+  connect(&progress_timer_, &QTimer::timeout, this, &RunLoader::showProgress);
+}
+
+RunLoader::~RunLoader() {
+  if (busy_) {
+    cancel_->store(true);
+    watcher_.waitForFinished();
+  }
+}
+
+bool RunLoader::load(const QString& path) {
+  if (busy_) return false;
+  busy_ = true;
+  path_ = path;
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  permille_ = std::make_shared<std::atomic<int>>(0);
+  auto cancel = cancel_;
+  auto permille = permille_;
+  const std::string file = path.toStdString();
+  watcher_.setFuture(QtConcurrent::run([file, cancel, permille]() {
+    Result result;
+    try {
+      result.run = std::make_shared<apfm::Run>(apfm::readForcesFile(
+          file, [permille](double fraction) { permille->store(static_cast<int>(fraction * 1000)); },
+          cancel.get()));
+    } catch (const std::exception& error) {
+      // apfm::Error already names the file; anything else (bad_alloc...) gets it added.
+      result.error =
+          dynamic_cast<const apfm::Error*>(&error) ? error.what() : file + ": " + error.what();
+    }
+    return result;
+  }));
+
+  if (dialog_parent_) {
+    dialog_ = new QProgressDialog(tr("Loading %1…").arg(QFileInfo(path).fileName()), tr("Cancel"),
+                                  0, 1000, dialog_parent_);
+    dialog_->setWindowTitle(tr("Opening file"));
+    dialog_->setWindowModality(Qt::WindowModal);
+    dialog_->setMinimumDuration(400);
+    dialog_->setAutoClose(false);
+    dialog_->setAutoReset(false);
+    dialog_->setValue(0);
+    connect(dialog_, &QProgressDialog::canceled, this, &RunLoader::cancel);
+  }
+  progress_timer_.start();
+  return true;
+}
+
+void RunLoader::cancel() {
+  if (busy_) cancel_->store(true);
+}
+
+void RunLoader::showProgress() {
+  if (dialog_ && permille_) dialog_->setValue(permille_->load());
+}
+
+void RunLoader::finish() {
+  progress_timer_.stop();
+  if (dialog_) {
+    dialog_->hide();
+    dialog_->deleteLater();
+  }
+  Result result = watcher_.result();
+  const bool was_cancelled = cancel_->load();
+  busy_ = false;
+  const QString path = path_;
+  if (result.run && !was_cancelled) {
+    model_->setRun(std::move(*result.run), path);
+    emit loaded(path);
+  } else if (was_cancelled) {
+    emit cancelled(path);
+  } else {
+    emit failed(path, QString::fromStdString(result.error));
+  }
+}

@@ -1,0 +1,90 @@
+#include "run_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+RunModel::RunModel(QObject* parent) : QObject(parent) {}
+
+void RunModel::setRun(apfm::Run run, const QString& source) {
+  run_ = std::move(run);
+  source_ = source;
+  params_from_run_ = run_.meta && run_.meta->parameters;
+  params_ = params_from_run_ ? *run_.meta->parameters : apfm::Parameters{};
+  extents_ = RunExtents{};
+  for (const apfm::Frame& frame : run_.frames) includeInExtents(frame);
+  computeMedianStep();
+  index_ = run_.frames.empty() ? -1 : 0;
+  series_ = index_ < 0 ? FrameSeries{} : makeFrameSeries(run_.frames.front(), params_);
+  emit runChanged();
+  emit frameChanged(index_);
+}
+
+void RunModel::appendFrame(apfm::Frame frame) {
+  includeInExtents(frame);
+  run_.frames.push_back(std::move(frame));
+  if (run_.frames.size() <= 64) computeMedianStep();
+  emit framesAppended(frameCount());
+  if (index_ < 0) setCurrentIndex(0);
+}
+
+void RunModel::clear() { setRun(apfm::Run{}, QString()); }
+
+const apfm::Frame* RunModel::currentFrame() const {
+  return index_ < 0 ? nullptr : &run_.frames[static_cast<std::size_t>(index_)];
+}
+
+double RunModel::rangeMaxM() const {
+  const apfm::Frame* frame = currentFrame();
+  return frame ? effectiveRangeMax(*frame, params_, params_from_run_) : params_.range_max;
+}
+
+void RunModel::setCurrentIndex(int index) {
+  if (run_.frames.empty()) return;
+  const int clamped = std::clamp(index, 0, frameCount() - 1);
+  if (clamped == index_) return;
+  index_ = clamped;
+  series_ = makeFrameSeries(run_.frames[static_cast<std::size_t>(index_)], params_);
+  emit frameChanged(index_);
+}
+
+void RunModel::refreshCurrent() {
+  if (index_ < 0) return;
+  series_ = makeFrameSeries(run_.frames[static_cast<std::size_t>(index_)], params_);
+  emit frameChanged(index_);
+}
+
+void RunModel::includeInExtents(const apfm::Frame& frame) {
+  for (const apfm::FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
+    for (const apfm::FieldSample& sample : *field) {
+      if (std::isfinite(sample.magnitude)) {
+        extents_.max_magnitude = std::max(extents_.max_magnitude, sample.magnitude);
+      }
+    }
+  }
+  if (frame.scan) {
+    extents_.has_scans = true;
+    const double cap = effectiveRangeMax(frame, params_, params_from_run_);
+    for (double range : frame.scan->ranges_m) {
+      if (std::isfinite(range) && range > 0.0) {
+        extents_.max_range_m = std::max(extents_.max_range_m, std::min(range, cap));
+      }
+    }
+  }
+  if (frame.pose_world) extents_.has_poses = true;
+}
+
+void RunModel::computeMedianStep() {
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < run_.frames.size() && i <= 64; ++i) {
+    const auto& a = run_.frames[i - 1].time_s;
+    const auto& b = run_.frames[i].time_s;
+    if (a && b && *b > *a) steps.push_back(*b - *a);
+  }
+  if (steps.empty()) {
+    extents_.median_step_s = 0.0;
+    return;
+  }
+  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+  extents_.median_step_s = steps[steps.size() / 2];
+}

@@ -1,0 +1,114 @@
+#include "scrub_bench.h"
+
+#include <QAbstractItemView>
+#include <QApplication>
+#include <QChartView>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QSet>
+#include <QTableWidget>
+#include <QTimer>
+#include <algorithm>
+#include <vector>
+
+#include "main_window.h"
+#include "panels/chart_panel.h"
+#include "panels/forces_panel.h"
+#include "panels/frame_details_panel.h"
+#include "panels/room_panel.h"
+#include "panels/room_view.h"
+#include "panels/scan_panel.h"
+#include "run_loader.h"
+#include "run_model.h"
+
+namespace {
+
+/// Notes which of the watched widgets got a paint event since the last reset.
+class PaintWatcher : public QObject {
+ public:
+  void watch(QWidget* widget) {
+    watched_.insert(widget);
+    widget->installEventFilter(this);
+  }
+  void reset() { painted_.clear(); }
+  bool allPainted() const { return painted_.size() == watched_.size(); }
+
+ protected:
+  bool eventFilter(QObject* object, QEvent* event) override {
+    if (event->type() == QEvent::Paint) painted_.insert(object);
+    return false;
+  }
+
+ private:
+  QSet<QObject*> watched_;
+  QSet<QObject*> painted_;
+};
+
+double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto at = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
+  return values[std::min(at, values.size() - 1)];
+}
+
+}  // namespace
+
+int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
+  MainWindow window;
+  window.resize(1600, 900);
+  window.show();
+
+  QEventLoop wait;
+  bool ok = false;
+  QObject::connect(window.loader(), &RunLoader::loaded, &wait, [&] {
+    ok = true;
+    wait.quit();
+  });
+  QObject::connect(window.loader(), &RunLoader::failed, &wait,
+                   [&](const QString&, const QString& message) {
+                     err << message << Qt::endl;
+                     wait.quit();
+                   });
+  window.loader()->load(path);
+  wait.exec();
+  if (!ok) return 1;
+  RunModel* model = window.model();
+  if (model->frameCount() < 2) {
+    err << path << ": the bench needs at least two frames" << Qt::endl;
+    return 1;
+  }
+
+  PaintWatcher watcher;
+  watcher.watch(window.scanPanel()->currentView()->viewport());
+  watcher.watch(window.forcesPanel()->currentView()->viewport());
+  watcher.watch(window.roomPanel()->view()->viewport());
+  watcher.watch(window.detailsPanel()->obstaclesTable()->viewport());
+  QApplication::processEvents();
+
+  const auto switchTo = [&](int index) {
+    watcher.reset();
+    QElapsedTimer clock;
+    clock.start();
+    model->setCurrentIndex(index);
+    // Qt Charts and the graphics views repaint through posted events: run the loop until each
+    // watched view has painted this frame (a second's safety net for a view that never does).
+    while (!watcher.allPainted() && clock.elapsed() < 1000) {
+      QApplication::processEvents(QEventLoop::AllEvents);
+    }
+    return static_cast<double>(clock.nsecsElapsed()) / 1e6;
+  };
+
+  switchTo(model->frameCount() - 1);  // warm-up: caches, fonts, first layout
+  switchTo(0);
+  std::vector<double> times_ms;
+  for (int i = 1; i < model->frameCount(); ++i) times_ms.push_back(switchTo(i));
+  for (int i = model->frameCount() - 2; i >= 0; --i) times_ms.push_back(switchTo(i));
+
+  out << "file " << path << '\n';
+  out << "window " << window.width() << 'x' << window.height() << " panels 4\n";
+  out << "frames " << model->frameCount() << " switches " << times_ms.size() << '\n';
+  out << "median_ms " << QString::number(percentile(times_ms, 0.5), 'f', 2) << '\n';
+  out << "p95_ms " << QString::number(percentile(times_ms, 0.95), 'f', 2) << '\n';
+  out << "max_ms " << QString::number(percentile(times_ms, 1.0), 'f', 2) << Qt::endl;
+  return 0;
+}

@@ -1,0 +1,9 @@
+#pragma once
+
+#include <QString>
+#include <QTextStream>
+
+/// `apfm-plotter --bench-scrub FILE`: opens FILE in a 1600x900 window (offscreen), then moves
+/// through every frame and, for each, times the switch until every panel has repainted.
+/// Prints `frames`, `median_ms`, `p95_ms` and `max_ms` lines to `out`. Returns the exit code.
+int runScrubBench(const QString& path, QTextStream& out, QTextStream& err);

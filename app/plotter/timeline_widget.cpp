@@ -1,0 +1,192 @@
+#include "timeline_widget.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStyle>
+#include <QToolButton>
+#include <algorithm>
+#include <cmath>
+
+#include "run_model.h"
+
+namespace {
+
+constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
+constexpr double kStepWithoutTimes_s = 0.1;
+
+QToolButton* buttonFor(QAction* action, QWidget* parent) {
+  auto* button = new QToolButton(parent);
+  button->setDefaultAction(action);
+  button->setAutoRaise(true);
+  return button;
+}
+
+}  // namespace
+
+TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(parent), model_(model) {
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(8, 4, 8, 4);
+  QStyle* s = style();
+
+  const auto makeAction = [this](const QIcon& icon, const QString& text, const QKeySequence& key,
+                                 const QString& tip) {
+    auto* action = new QAction(icon, text, this);
+    action->setShortcut(key);
+    action->setShortcutContext(Qt::WindowShortcut);
+    action->setToolTip(QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+    addAction(action);
+    actions_.append(action);
+    return action;
+  };
+  play_action_ = makeAction(s->standardIcon(QStyle::SP_MediaPlay), tr("Play"),
+                            QKeySequence(Qt::Key_Space), tr("Play or pause"));
+  QAction* first = makeAction(s->standardIcon(QStyle::SP_MediaSkipBackward), tr("First frame"),
+                              QKeySequence(Qt::Key_Home), tr("First frame"));
+  QAction* back10 = makeAction(s->standardIcon(QStyle::SP_MediaSeekBackward), tr("Back 10"),
+                               QKeySequence(Qt::Key_PageUp), tr("10 frames back"));
+  QAction* back = makeAction(s->standardIcon(QStyle::SP_ArrowLeft), tr("Previous frame"),
+                             QKeySequence(Qt::Key_Left), tr("Previous frame"));
+  QAction* next = makeAction(s->standardIcon(QStyle::SP_ArrowRight), tr("Next frame"),
+                             QKeySequence(Qt::Key_Right), tr("Next frame"));
+  QAction* fwd10 = makeAction(s->standardIcon(QStyle::SP_MediaSeekForward), tr("Forward 10"),
+                              QKeySequence(Qt::Key_PageDown), tr("10 frames forward"));
+  QAction* last = makeAction(s->standardIcon(QStyle::SP_MediaSkipForward), tr("Last frame"),
+                             QKeySequence(Qt::Key_End), tr("Last frame"));
+  connect(play_action_, &QAction::triggered, this, &TimelineWidget::togglePlay);
+  connect(first, &QAction::triggered, this, &TimelineWidget::goFirst);
+  connect(last, &QAction::triggered, this, &TimelineWidget::goLast);
+  connect(back, &QAction::triggered, this, [this] { step(-1); });
+  connect(next, &QAction::triggered, this, [this] { step(1); });
+  connect(back10, &QAction::triggered, this, [this] { step(-10); });
+  connect(fwd10, &QAction::triggered, this, [this] { step(10); });
+
+  play_button_ = buttonFor(play_action_, this);
+  for (QAction* action : {first, back10, back}) layout->addWidget(buttonFor(action, this));
+  layout->addWidget(play_button_);
+  for (QAction* action : {next, fwd10, last}) layout->addWidget(buttonFor(action, this));
+
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setToolTip(tr("Drag to scrub through the scans"));
+  slider_->setFocusPolicy(Qt::ClickFocus);
+  layout->addWidget(slider_, 1);
+
+  frame_box_ = new QSpinBox(this);
+  frame_box_->setToolTip(tr("Frame number (frames count from 0)"));
+  frame_box_->setKeyboardTracking(false);
+  frame_box_->setMinimumWidth(70);
+  layout->addWidget(new QLabel(tr("Frame"), this));
+  layout->addWidget(frame_box_);
+  count_label_ = new QLabel(this);
+  layout->addWidget(count_label_);
+  time_label_ = new QLabel(this);
+  time_label_->setMinimumWidth(70);
+  layout->addWidget(time_label_);
+
+  speed_box_ = new QComboBox(this);
+  for (double speed : kSpeeds) speed_box_->addItem(QStringLiteral("%1×").arg(speed), speed);
+  speed_box_->setCurrentIndex(2);
+  speed_box_->setToolTip(tr("Playback speed (1× = the run's own time between scans)"));
+  layout->addWidget(speed_box_);
+  loop_box_ = new QCheckBox(tr("Loop"), this);
+  loop_box_->setToolTip(tr("Start again at the first frame after the last"));
+  layout->addWidget(loop_box_);
+
+  connect(slider_, &QSlider::valueChanged, model_, &RunModel::setCurrentIndex);
+  connect(frame_box_, &QSpinBox::valueChanged, model_, &RunModel::setCurrentIndex);
+  connect(model_, &RunModel::frameChanged, this, &TimelineWidget::showIndex);
+  connect(model_, &RunModel::runChanged, this, &TimelineWidget::updateRange);
+  connect(model_, &RunModel::framesAppended, this, &TimelineWidget::updateRange);
+  connect(speed_box_, &QComboBox::currentIndexChanged, this, [this] {
+    if (isPlaying()) timer_.start(intervalMs());
+  });
+  connect(&timer_, &QTimer::timeout, this, &TimelineWidget::advance);
+  updateRange();
+}
+
+double TimelineWidget::speed() const { return speed_box_->currentData().toDouble(); }
+
+void TimelineWidget::setSpeed(double factor) {
+  int best = 0;
+  for (int i = 0; i < speed_box_->count(); ++i) {
+    if (std::abs(speed_box_->itemData(i).toDouble() - factor) <
+        std::abs(speed_box_->itemData(best).toDouble() - factor)) {
+      best = i;
+    }
+  }
+  speed_box_->setCurrentIndex(best);
+}
+
+bool TimelineWidget::loops() const { return loop_box_->isChecked(); }
+void TimelineWidget::setLoops(bool loop) { loop_box_->setChecked(loop); }
+
+int TimelineWidget::intervalMs() const {
+  const double step_s =
+      model_->extents().median_step_s > 0.0 ? model_->extents().median_step_s : kStepWithoutTimes_s;
+  return std::max(1, static_cast<int>(std::lround(1000.0 * step_s / speed())));
+}
+
+void TimelineWidget::play() {
+  if (model_->frameCount() < 2) return;
+  if (model_->currentIndex() >= model_->frameCount() - 1) model_->setCurrentIndex(0);
+  timer_.start(intervalMs());
+  play_action_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+  play_action_->setText(tr("Pause"));
+}
+
+void TimelineWidget::pause() {
+  timer_.stop();
+  play_action_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  play_action_->setText(tr("Play"));
+}
+
+void TimelineWidget::togglePlay() {
+  if (isPlaying()) {
+    pause();
+  } else {
+    play();
+  }
+}
+
+void TimelineWidget::step(int frames) { model_->setCurrentIndex(model_->currentIndex() + frames); }
+void TimelineWidget::goFirst() { model_->setCurrentIndex(0); }
+void TimelineWidget::goLast() { model_->setCurrentIndex(model_->frameCount() - 1); }
+
+void TimelineWidget::advance() {
+  const int last = model_->frameCount() - 1;
+  if (model_->currentIndex() < last) {
+    model_->setCurrentIndex(model_->currentIndex() + 1);
+  } else if (loops()) {
+    model_->setCurrentIndex(0);
+  } else {
+    pause();
+  }
+}
+
+void TimelineWidget::updateRange() {
+  const int count = model_->frameCount();
+  const QSignalBlocker block_slider(slider_);
+  const QSignalBlocker block_box(frame_box_);
+  slider_->setRange(0, std::max(0, count - 1));
+  slider_->setPageStep(10);
+  frame_box_->setRange(0, std::max(0, count - 1));
+  count_label_->setText(tr("of %1").arg(count));
+  setEnabled(count > 0);
+  if (count == 0) pause();
+  showIndex(model_->currentIndex());
+}
+
+void TimelineWidget::showIndex(int index) {
+  const QSignalBlocker block_slider(slider_);
+  const QSignalBlocker block_box(frame_box_);
+  slider_->setValue(std::max(0, index));
+  frame_box_->setValue(std::max(0, index));
+  const apfm::Frame* frame = model_->currentFrame();
+  time_label_->setText(frame && frame->time_s ? tr("t = %1 s").arg(*frame->time_s, 0, 'f', 1)
+                                              : QString());
+}

@@ -1,0 +1,118 @@
+#include <QChart>
+#include <QImage>
+#include <QTest>
+
+#include "apfm/forces_file.h"
+#include "panels/forces_panel.h"
+#include "panels/room_panel.h"
+#include "panels/scan_panel.h"
+#include "run_model.h"
+
+namespace {
+
+/// Pixels of `image` inside `area` that differ clearly from `background`.
+int inkPixels(const QImage& image, const QRect& area, const QColor& background) {
+  int count = 0;
+  for (int y = area.top(); y <= area.bottom(); ++y) {
+    for (int x = area.left(); x <= area.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      const int diff = std::abs(c.red() - background.red()) +
+                       std::abs(c.green() - background.green()) +
+                       std::abs(c.blue() - background.blue());
+      if (diff > 120) ++count;
+    }
+  }
+  return count;
+}
+
+bool hasColour(const QImage& image, const QColor& colour) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+              std::abs(c.blue() - colour.blue()) <
+          30) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+/// The panels draw when they are not on screen (what the exporter relies on), and their text
+/// really renders: fonts are found and the title is not an empty band.
+class RenderTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void hiddenPanelsRenderWithText_data();
+  void hiddenPanelsRenderWithText();
+  void roomPanelDrawsTheScan();
+
+ private:
+  RunModel model_;
+};
+
+void RenderTest::initTestCase() {
+  model_.setRun(apfm::readForcesFile(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json"),
+                QStringLiteral("paper_node_small.json"));
+  QCOMPARE(model_.frameCount(), 4);
+}
+
+void RenderTest::hiddenPanelsRenderWithText_data() {
+  QTest::addColumn<QString>("panel");
+  QTest::addColumn<QString>("theme");
+  for (const char* theme : {"light", "dark"}) {
+    QTest::newRow(qPrintable(QStringLiteral("forces-%1").arg(theme))) << "forces" << theme;
+    QTest::newRow(qPrintable(QStringLiteral("scan-%1").arg(theme))) << "scan" << theme;
+    QTest::newRow(qPrintable(QStringLiteral("polar-%1").arg(theme))) << "polar" << theme;
+  }
+}
+
+void RenderTest::hiddenPanelsRenderWithText() {
+  QFETCH(QString, panel);
+  QFETCH(QString, theme);
+  std::unique_ptr<ChartPanel> widget;
+  QList<QColor> colours;
+  const Theme t = Theme::byName(theme);
+  if (panel == QLatin1String("forces")) {
+    widget = std::make_unique<ForcesPanel>(&model_);
+    colours = {t.repulsive, t.total};
+  } else {
+    auto scan = std::make_unique<ScanPanel>(&model_);
+    scan->setPolar(panel == QLatin1String("polar"));
+    colours = {t.scan};
+    widget = std::move(scan);
+  }
+  widget->setTheme(t);
+  model_.setCurrentIndex(1);
+  QVERIFY(!widget->isVisible());
+  const QImage image = widget->renderImage(QSize(800, 500));
+  QCOMPARE(image.size(), QSize(800, 500) * image.devicePixelRatio());
+  // The title sits centred at the top of the chart, below the panel's toolbar.
+  const int toolbar = widget->height() - widget->currentChart()->size().toSize().height();
+  const QRect title_area(250, toolbar + 4, 300, 30);
+  QVERIFY2(inkPixels(image, title_area, t.plot_background) > 40, "no title text rendered");
+  for (const QColor& colour : colours) {
+    QVERIFY2(hasColour(image, colour), qPrintable(colour.name()));
+  }
+  // The same area with the title drawn in the background colour is blank: what was counted
+  // above was the title's text, not a series or an axis.
+  widget->currentChart()->setTitleBrush(t.plot_background);
+  const QImage untitled = widget->renderImage(QSize(800, 500));
+  QVERIFY(inkPixels(untitled, title_area, t.plot_background) < 5);
+}
+
+void RenderTest::roomPanelDrawsTheScan() {
+  RoomPanel room(&model_);
+  room.setTheme(Theme::light());
+  model_.setCurrentIndex(0);
+  const QImage image = room.renderImage(QSize(600, 600));
+  QVERIFY(hasColour(image, Theme::light().obstacle_points));
+}
+
+QTEST_MAIN(RenderTest)
+#include "render_test.moc"

@@ -1,0 +1,58 @@
+#include "test_support.h"
+
+#include <QDir>
+#include <QSignalSpy>
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "main_window.h"
+#include "run_loader.h"
+
+QStringList sampleForcesFiles() {
+  QStringList files;
+  for (const QString& folder : {QStringLiteral("runs"), QStringLiteral("paper_node")}) {
+    const QDir dir(QStringLiteral(APFM_SAMPLES_DIR "/") + folder);
+    for (const QString& name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+      files.append(dir.absoluteFilePath(name));
+    }
+  }
+  return files;
+}
+
+bool loadAndWait(MainWindow& window, const QString& path) {
+  QSignalSpy loaded(window.loader(), &RunLoader::loaded);
+  QSignalSpy failed(window.loader(), &RunLoader::failed);
+  window.openFile(path);
+  if (!QTest::qWaitFor([&] { return !loaded.isEmpty() || !failed.isEmpty(); }, 60000)) {
+    qWarning("timed out loading %s", qPrintable(path));
+    return false;
+  }
+  if (!failed.isEmpty()) {
+    qWarning("failed: %s", qPrintable(failed.front().value(1).toString()));
+    return false;
+  }
+  return true;
+}
+
+nlohmann::json readJson(const QString& path) {
+  std::ifstream in(path.toStdString());
+  return nlohmann::json::parse(in);
+}
+
+QList<QPointF> filePoints(const nlohmann::json& doc, int frame, const QString& key) {
+  const bool lidar = key == QLatin1String("lidar");
+  const nlohmann::json& array = lidar ? doc.at("lidar").at(frame).at("samples")
+                                      : doc.at("forces").at(frame).at(key.toStdString());
+  QList<QPointF> points;
+  for (const nlohmann::json& sample : array) {
+    double angle = std::remainder(sample.at("angle").get<double>(), 360.0);
+    if (angle <= -180.0) angle += 360.0;
+    points.append(QPointF(angle, sample.at(lidar ? "distance" : "magnitude").get<double>()));
+  }
+  std::stable_sort(points.begin(), points.end(),
+                   [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
+  return points;
+}

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <QList>
+#include <QPointF>
+#include <QString>
+#include <QStringList>
+#include <nlohmann/json.hpp>
+
+class MainWindow;
+
+/// Every forces file among the samples: recordings in samples/runs and files of the paper's node
+/// in samples/paper_node.
+QStringList sampleForcesFiles();
+
+/// Loads `path` into the window's model through its loader; false (with a QtTest warning) when
+/// the read fails or takes longer than a minute.
+bool loadAndWait(MainWindow& window, const QString& path);
+
+/// The file parsed with nlohmann-json directly: the tests compare against the file itself, not
+/// against what the project's reader made of it.
+nlohmann::json readJson(const QString& path);
+
+/// The (angle wrapped into (-180, 180], value) pairs of `key` in frame `frame` of a forces file,
+/// sorted by angle. For `lidar` the value is the distance.
+QList<QPointF> filePoints(const nlohmann::json& doc, int frame, const QString& key);

@@ -1,0 +1,150 @@
+#include <QDockWidget>
+#include <QFile>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "main_window.h"
+#include "run_loader.h"
+#include "run_model.h"
+#include "test_support.h"
+#include "timeline_widget.h"
+
+namespace {
+
+const QString kSmall = QStringLiteral(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json");
+
+/// A forces file of `frames` identical frames of three beams each.
+QByteArray forcesFile(int frames) {
+  QByteArray frame =
+      R"({"repulsive":[{"angle":-1,"magnitude":1},{"angle":0,"magnitude":2},{"angle":1,"magnitude":3}],
+          "attractive":[{"angle":0,"magnitude":0}],
+          "total":[{"angle":-1,"magnitude":4},{"angle":0,"magnitude":2},{"angle":1,"magnitude":5}]})";
+  QByteArray out = "{\"forces\": [";
+  for (int i = 0; i < frames; ++i) out += (i ? "," : "") + frame;
+  return out + "]}";
+}
+
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& content) {
+  const QString path = dir.filePath(name);
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return {};
+  file.write(content);
+  return path;
+}
+
+}  // namespace
+
+/// The window as a user drives it: keys on the timeline, a bad file, the saved layout.
+class WindowTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName(QStringLiteral("APFM-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("apfm-plotter-tests"));
+  }
+  void timelineKeysMoveTheFrame();
+  void playbackStepsByScan();
+  void badFileKeepsThePreviousOne();
+  void docksCanBeClosedAndComeBack();
+};
+
+void WindowTest::timelineKeysMoveTheFrame() {
+  QTemporaryDir dir;
+  const QString path = writeFile(dir, QStringLiteral("thirty.json"), forcesFile(30));
+  MainWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowActive(&window));
+  QVERIFY(loadAndWait(window, path));
+  RunModel* model = window.model();
+  QCOMPARE(model->frameCount(), 30);
+  QCOMPARE(model->currentIndex(), 0);
+  QTest::keyClick(&window, Qt::Key_Right);
+  QCOMPARE(model->currentIndex(), 1);
+  QTest::keyClick(&window, Qt::Key_PageDown);
+  QCOMPARE(model->currentIndex(), 11);
+  QTest::keyClick(&window, Qt::Key_Left);
+  QCOMPARE(model->currentIndex(), 10);
+  QTest::keyClick(&window, Qt::Key_PageUp);
+  QCOMPARE(model->currentIndex(), 0);
+  QTest::keyClick(&window, Qt::Key_Left);  // stays at the first frame
+  QCOMPARE(model->currentIndex(), 0);
+  QTest::keyClick(&window, Qt::Key_End);
+  QCOMPARE(model->currentIndex(), 29);
+  QTest::keyClick(&window, Qt::Key_PageDown);  // stays at the last frame
+  QCOMPARE(model->currentIndex(), 29);
+  QTest::keyClick(&window, Qt::Key_Home);
+  QCOMPARE(model->currentIndex(), 0);
+  QTest::keyClick(&window, Qt::Key_Space);
+  QVERIFY(window.timeline()->isPlaying());
+  QTest::keyClick(&window, Qt::Key_Space);
+  QVERIFY(!window.timeline()->isPlaying());
+}
+
+void WindowTest::playbackStepsByScan() {
+  QTemporaryDir dir;
+  const QString path = writeFile(dir, QStringLiteral("five.json"), forcesFile(5));
+  MainWindow window;
+  QVERIFY(loadAndWait(window, path));
+  QList<int> seen;
+  connect(window.model(), &RunModel::frameChanged, this, [&seen](int i) { seen.append(i); });
+  window.timeline()->setSpeed(16.0);
+  window.timeline()->setLoops(false);
+  window.timeline()->play();
+  QVERIFY(QTest::qWaitFor([&] { return !window.timeline()->isPlaying(); }, 10000));
+  // Every scan is shown once, in order, and playback stops at the last one.
+  QCOMPARE(seen, (QList<int>{1, 2, 3, 4}));
+}
+
+void WindowTest::badFileKeepsThePreviousOne() {
+  QTemporaryDir dir;
+  const QString bad =
+      writeFile(dir, QStringLiteral("bad.json"),
+                "{\"forces\": [{\"repulsive\": [{\"angle\": 1, \"magnitude\": }]}]}");
+  MainWindow window;
+  window.show();
+  QVERIFY(loadAndWait(window, kSmall));
+  window.model()->setCurrentIndex(2);
+  QSignalSpy failed(window.loader(), &RunLoader::failed);
+  window.openFile(bad);
+  QVERIFY(failed.wait(30000));
+  const QString message = failed.front().value(1).toString();
+  QVERIFY2(message.startsWith(bad), qPrintable(message));
+  // The previous file stays open, at the same frame.
+  QCOMPARE(window.model()->source(), kSmall);
+  QCOMPARE(window.model()->frameCount(), 4);
+  QCOMPARE(window.model()->currentIndex(), 2);
+  // One message box, with the reader's message.
+  QList<QMessageBox*> boxes = window.findChildren<QMessageBox*>();
+  QCOMPARE(boxes.size(), 1);
+  QCOMPARE(boxes.front()->text(), message);
+  boxes.front()->accept();
+}
+
+void WindowTest::docksCanBeClosedAndComeBack() {
+  QByteArray state;
+  {
+    MainWindow window;
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto* dock = window.findChild<QDockWidget*>(QStringLiteral("roomDock"));
+    QVERIFY(dock);
+    QVERIFY(dock->isVisible());
+    dock->close();
+    window.close();  // saves the layout
+  }
+  MainWindow again;
+  again.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&again));
+  auto* dock = again.findChild<QDockWidget*>(QStringLiteral("roomDock"));
+  QVERIFY(!dock->isVisible());
+  dock->toggleViewAction()->trigger();
+  QVERIFY(dock->isVisible());
+  again.close();
+}
+
+QTEST_MAIN(WindowTest)
+#include "window_test.moc"
