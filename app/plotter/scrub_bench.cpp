@@ -5,6 +5,7 @@
 #include <QChartView>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QHash>
 #include <QSet>
 #include <QTableWidget>
 #include <QTimer>
@@ -23,25 +24,37 @@
 
 namespace {
 
-/// Notes which of the watched widgets got a paint event since the last reset.
+/// Notes which panels got a paint event since the last reset. A panel counts as repainted when
+/// any widget of its group painted (the details panel repaints only the labels that changed).
 class PaintWatcher : public QObject {
  public:
-  void watch(QWidget* widget) {
-    watched_.insert(widget);
-    widget->installEventFilter(this);
+  void watch(const QString& name, const QList<QWidget*>& group) {
+    for (QWidget* widget : group) {
+      group_of_.insert(widget, name);
+      widget->installEventFilter(this);
+    }
+    names_.insert(name);
   }
   void reset() { painted_.clear(); }
-  bool allPainted() const { return painted_.size() == watched_.size(); }
+  bool allPainted() const { return painted_.size() == names_.size(); }
+  QStringList missing() const {
+    QStringList out;
+    for (const QString& name : names_) {
+      if (!painted_.contains(name)) out << name;
+    }
+    return out;
+  }
 
  protected:
   bool eventFilter(QObject* object, QEvent* event) override {
-    if (event->type() == QEvent::Paint) painted_.insert(object);
+    if (event->type() == QEvent::Paint) painted_.insert(group_of_.value(object));
     return false;
   }
 
  private:
-  QSet<QObject*> watched_;
-  QSet<QObject*> painted_;
+  QHash<QObject*, QString> group_of_;
+  QSet<QString> names_;
+  QSet<QString> painted_;
 };
 
 double percentile(std::vector<double> values, double fraction) {
@@ -79,10 +92,10 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   }
 
   PaintWatcher watcher;
-  watcher.watch(window.scanPanel()->currentView()->viewport());
-  watcher.watch(window.forcesPanel()->currentView()->viewport());
-  watcher.watch(window.roomPanel()->view()->viewport());
-  watcher.watch(window.detailsPanel()->obstaclesTable()->viewport());
+  watcher.watch(QStringLiteral("scan"), {window.scanPanel()->currentView()->viewport()});
+  watcher.watch(QStringLiteral("forces"), {window.forcesPanel()->currentView()->viewport()});
+  watcher.watch(QStringLiteral("room"), {window.roomPanel()->view()->viewport()});
+  watcher.watch(QStringLiteral("details"), window.detailsPanel()->findChildren<QWidget*>());
   QApplication::processEvents();
 
   const auto switchTo = [&](int index) {
@@ -94,6 +107,9 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
     // watched view has painted this frame (a second's safety net for a view that never does).
     while (!watcher.allPainted() && clock.elapsed() < 1000) {
       QApplication::processEvents(QEventLoop::AllEvents);
+    }
+    if (!watcher.allPainted() && qEnvironmentVariableIsSet("APFM_BENCH_DEBUG")) {
+      qWarning("frame %d: not painted: %s", index, qPrintable(watcher.missing().join(", ")));
     }
     return static_cast<double>(clock.nsecsElapsed()) / 1e6;
   };

@@ -104,7 +104,8 @@ void ForcesPanel::showFrame() {
     }
     safe_line_->replace({QPointF(safe, 0.0), QPointF(safe, magnitude_axis_->max())});
     safe_point_->replace({QPointF(safe, at)});
-    safe_point_->setPointLabelsFormat(tr("safe %1°").arg(safe, 0, 'f', 1));
+    const QString label = tr("safe %1°").arg(safe, 0, 'f', 1);
+    if (safe_point_->pointLabelsFormat() != label) safe_point_->setPointLabelsFormat(label);
   } else {
     safe_line_->clear();
     safe_point_->clear();

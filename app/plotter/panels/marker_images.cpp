@@ -1,15 +1,23 @@
 #include "panels/marker_images.h"
 
+#include <QGuiApplication>
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
+#include <cmath>
 
 QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline, int size_px,
                    bool filled) {
-  constexpr int kScale = 2;
+  // Exactly the device pixels the marker covers: a light marker that needs scaling goes through
+  // Qt's smooth scaler (threaded, with locks) for each of the 360 points of a frame.
+  const qreal ratio = qGuiApp ? qGuiApp->devicePixelRatio() : 1.0;
+  const int kScale = std::max(1, static_cast<int>(std::lround(ratio)));
   const int side = size_px * kScale;
   QImage image(side, side, QImage::Format_ARGB32_Premultiplied);
+  image.setDevicePixelRatio(kScale);
   image.fill(Qt::transparent);
   QPainter painter(&image);
+  painter.scale(1.0 / kScale, 1.0 / kScale);
   painter.setRenderHint(QPainter::Antialiasing);
   const qreal pen_width = 1.2 * kScale;
   painter.setPen(QPen(outline, pen_width));

@@ -8,6 +8,6 @@
 /// replace on every frame.
 enum class MarkerShape { Circle, Triangle, Diamond };
 
-/// A marker of `size_px` logical pixels, drawn at twice that for sharp edges on high-DPI screens.
+/// A marker of `size_px` logical pixels at the screen's device pixel ratio.
 QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline, int size_px,
                    bool filled = true);

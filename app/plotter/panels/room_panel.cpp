@@ -191,16 +191,22 @@ void RoomPanel::showFrame() {
     const double range_max = model()->rangeMaxM();
     const double threshold = model()->thresholdM();
     const double dot = 0.025;
+    // The rays as one fan (the area the LiDAR sees) rather than 360 stroked lines: one fill
+    // instead of 360 antialiased strokes keeps the frame switch cheap and reads the same.
+    QPolygonF fan;
+    fan.reserve(static_cast<qsizetype>(scan.size()) + 1);
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const double r = scan.ranges_m[i];
       const bool hit = std::isfinite(r) && r > 0.0 && r <= range_max;
       const double drawn = hit ? r : range_max;
       const double a = pose.yaw_rad + scan.angleRad(i);
       const QPointF end = origin + QPointF(std::cos(a), std::sin(a)) * drawn;
-      rays.moveTo(origin);
-      rays.lineTo(end);
+      fan.append(end);
       if (hit && r < threshold) hits.addEllipse(end, dot, dot);
     }
+    if (!scan.coversFullCircle()) fan.append(origin);
+    rays.addPolygon(fan);
+    rays.closeSubpath();
   }
   rays_->setPath(rays);
   hits_->setPath(hits);
@@ -219,7 +225,8 @@ void RoomPanel::restyle() {
   full_path_->setPen(cosmeticPen(t.path.lighter(t.isDark() ? 60 : 160), 1.0, Qt::DashLine));
   path_->setPen(cosmeticPen(t.path, 2.2));
   headings_->setPen(cosmeticPen(t.heading, 1.6));
-  rays_->setPen(cosmeticPen(t.rays, 1.0));
+  rays_->setPen(cosmeticPen(t.rays.darker(t.isDark() ? 100 : 130), 1.0));
+  rays_->setBrush(t.rays);
   hits_->setPen(Qt::NoPen);
   hits_->setBrush(t.obstacle_points);
   robot_body_->setBrush(t.plot_background);

@@ -164,8 +164,10 @@ void ScanPanel::showCartesian() {
   shade_upper_->replace(upper);
   shade_lower_->replace({QPointF(-180.0, 0.0), QPointF(180.0, 0.0)});
   threshold_->replace({QPointF(-180.0, threshold), QPointF(180.0, threshold)});
-  currentChart()->setTitle(s.ranges_m.isEmpty() ? tr("LiDAR scan — this file has no scans")
-                                                : tr("LiDAR scan"));
+  const QString title =
+      s.ranges_m.isEmpty() ? tr("LiDAR scan — this file has no scans") : tr("LiDAR scan");
+  // Setting even the same title re-lays out the whole chart.
+  if (currentChart()->title() != title) currentChart()->setTitle(title);
 }
 
 void ScanPanel::showPolar() {
@@ -175,9 +177,9 @@ void ScanPanel::showPolar() {
   QList<QPointF> ranges;
   QList<QPointF> blocked;
   ranges.reserve(s.ranges_m.size());
-  for (auto it = s.ranges_m.crbegin(); it != s.ranges_m.crend(); ++it) {
-    const double r = drawnRange(it->y(), range_max);
-    const QPointF p(polarPosition(it->x()), r);
+  for (const QPointF& point : s.ranges_m) {
+    const double r = drawnRange(point.y(), range_max);
+    const QPointF p(polarPosition(point.x()), r);
     ranges.append(p);
     if (r < threshold) blocked.append(p);
   }
