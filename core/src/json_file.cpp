@@ -49,11 +49,16 @@ void checkDepth(const std::string& text, const std::string& source) {
 
 }  // namespace
 
-std::string readTextFile(const std::string& path) {
+std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw Error(path + ": no such file");
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw Error(path + ": the file is too large (" + std::to_string(size >> 20) + " MiB; at most " +
+                std::to_string(max_bytes >> 20) + " MiB)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot be read: " + std::strerror(errno));
   std::ostringstream buf;
@@ -95,6 +100,19 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     if (colon != std::string::npos) what = what.substr(colon + 2);
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
     throw Error(source + ": " + textPosition(text, at) + ": " + what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond double's range ("1e999"): nlohmann gives no position, only the token,
+    // so the place is where that token first appears.
+    const std::string what = e.what();
+    const auto q1 = what.find('\'');
+    const auto q2 = q1 == std::string::npos ? q1 : what.find('\'', q1 + 1);
+    if (q2 != std::string::npos) {
+      const std::string token = what.substr(q1 + 1, q2 - q1 - 1);
+      const auto at = text.find(token);
+      throw Error(source + ": " + textPosition(text, at == std::string::npos ? 0 : at) +
+                  ": number out of range: " + token);
+    }
+    throw Error(source + ": number out of range");
   }
 }
 

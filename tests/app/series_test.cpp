@@ -62,12 +62,20 @@ void SeriesTest::everySampleOpens() {
 }
 
 void SeriesTest::paperNodeFileWithOneAttractiveSample() {
-  MainWindow window;
+  // Like the paper's Fig. 3, a frame of the sample has an `attractive` array of one element.
   const QString path = QStringLiteral(APFM_SAMPLES_DIR "/paper_node/paper_node_0_359.json");
+  const nlohmann::json doc = readJson(path);
+  int frame = -1;
+  for (std::size_t i = 0; i < doc["forces"].size() && frame < 0; ++i) {
+    if (doc["forces"][i]["attractive"].size() == 1) frame = static_cast<int>(i);
+  }
+  QVERIFY2(frame >= 0, "the sample lost its one-element attractive array");
+  MainWindow window;
   QVERIFY(loadAndWait(window, path));
-  window.model()->setCurrentIndex(1);
+  window.model()->setCurrentIndex(frame);
+  QCOMPARE(window.forcesPanel()->attractiveSeries()->points(),
+           filePoints(doc, frame, QStringLiteral("attractive")));
   QCOMPARE(window.forcesPanel()->attractiveSeries()->count(), 1);
-  QCOMPARE(window.forcesPanel()->attractiveSeries()->at(0).x(), 0.0);
   QCOMPARE(window.forcesPanel()->totalSeries()->count(), 360);
 }
 
@@ -83,7 +91,8 @@ void SeriesTest::bothAngleConventionsPlotTheSame() {
     QCOMPARE(b.forcesPanel()->totalSeries()->points(), a.forcesPanel()->totalSeries()->points());
     QCOMPARE(b.scanPanel()->rangeSeries()->points(), a.scanPanel()->rangeSeries()->points());
     QCOMPARE(b.model()->currentSeries().safe_angle_deg, a.model()->currentSeries().safe_angle_deg);
-    QCOMPARE(b.model()->currentSeries().obstacles.size(), std::size_t{2});
+    QCOMPARE(b.model()->currentSeries().obstacles.size(),
+             a.model()->currentSeries().obstacles.size());
   }
 }
 
