@@ -80,6 +80,11 @@ Scan readLidar(const nlohmann::json& value, const JsonPath& where, std::optional
     scan.ranges_m.push_back(p.key("distance").numberOrNull(p.required(s, "distance")));
   }
   if (angles.empty()) return scan;
+  // A 0..359 file may start past 180 (181, ..., 359, 0, ..., 180): unwrap before taking the
+  // spacing, or first and last samples 1 degree apart would read as a sweep of -1 degree.
+  for (std::size_t i = 1; i < angles.size(); ++i) {
+    angles[i] = angles[i - 1] + wrapAngleDeg(angles[i] - angles[i - 1]);
+  }
   const double inc_deg =
       angles.size() > 1 ? (angles.back() - angles.front()) / static_cast<double>(angles.size() - 1)
                         : 1.0;
