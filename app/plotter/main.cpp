@@ -5,6 +5,8 @@
 #include <cstring>
 
 #include "main_window.h"
+#include "run_loader.h"
+#include "run_model.h"
 #include "scrub_bench.h"
 
 namespace {
@@ -44,6 +46,14 @@ int main(int argc, char** argv) {
                            QStringLiteral("FILE"));
   bench.setFlags(QCommandLineOption::HiddenFromHelp);
   parser.addOption(bench);
+  QCommandLineOption frame(QStringLiteral("frame"),
+                           QStringLiteral("Show frame N of FILE first (frames count from 0)."),
+                           QStringLiteral("N"), QStringLiteral("0"));
+  parser.addOption(frame);
+  QCommandLineOption theme(QStringLiteral("theme"),
+                           QStringLiteral("Colours: light or dark (kept for the next start)."),
+                           QStringLiteral("NAME"));
+  parser.addOption(theme);
   parser.process(app);
 
   QTextStream out(stdout);
@@ -55,8 +65,27 @@ int main(int argc, char** argv) {
     err << "apfm-plotter: give at most one FILE (see --help)" << Qt::endl;
     return 2;
   }
+  bool frame_ok = false;
+  const int first_frame = parser.value(frame).toInt(&frame_ok);
+  if (!frame_ok || first_frame < 0) {
+    err << "apfm-plotter: --frame: not a frame number: " << parser.value(frame) << Qt::endl;
+    return 2;
+  }
+  if (parser.isSet(theme) && parser.value(theme) != QLatin1String("light") &&
+      parser.value(theme) != QLatin1String("dark")) {
+    err << "apfm-plotter: --theme: light or dark, not " << parser.value(theme) << Qt::endl;
+    return 2;
+  }
+
   MainWindow window;
+  if (parser.isSet(theme)) window.setTheme(Theme::byName(parser.value(theme)));
   window.show();
-  if (!files.isEmpty()) window.openFile(QFileInfo(files.front()).absoluteFilePath());
+  if (!files.isEmpty()) {
+    QObject::connect(
+        window.loader(), &RunLoader::loaded, &window,
+        [&window, first_frame] { window.model()->setCurrentIndex(first_frame); },
+        Qt::SingleShotConnection);
+    window.openFile(QFileInfo(files.front()).absoluteFilePath());
+  }
   return QApplication::exec();
 }

@@ -143,6 +143,8 @@ void MainWindow::buildMenus() {
   polar->setCheckable(true);
   polar->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
   connect(polar, &QAction::toggled, scan_, &ScanPanel::setPolar);
+  connect(view_menu_, &QMenu::aboutToShow, polar,
+          [this, polar] { polar->setChecked(scan_->isPolar()); });
   QMenu* theme = view_menu_->addMenu(tr("&Theme"));
   auto* themes = new QActionGroup(this);
   for (const QString& name : {QStringLiteral("light"), QStringLiteral("dark")}) {
@@ -251,6 +253,7 @@ void MainWindow::restoreSettings() {
   restoreState(settings.value(QStringLiteral("windowState")).toByteArray(), kLayoutVersion);
   timeline_->setSpeed(settings.value(QStringLiteral("playbackSpeed"), 1.0).toDouble());
   timeline_->setLoops(settings.value(QStringLiteral("loop"), false).toBool());
+  scan_->setPolar(settings.value(QStringLiteral("polarScan"), false).toBool());
 }
 
 void MainWindow::saveSettings() const {
@@ -260,6 +263,7 @@ void MainWindow::saveSettings() const {
   settings.setValue(QStringLiteral("theme"), theme_.name());
   settings.setValue(QStringLiteral("playbackSpeed"), timeline_->speed());
   settings.setValue(QStringLiteral("loop"), timeline_->loops());
+  settings.setValue(QStringLiteral("polarScan"), scan_->isPolar());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

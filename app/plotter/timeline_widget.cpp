@@ -3,12 +3,14 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
+#include <QPixmap>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
-#include <QStyle>
 #include <QToolButton>
 #include <algorithm>
 #include <cmath>
@@ -19,6 +21,56 @@ namespace {
 
 constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
 constexpr double kStepWithoutTimes_s = 0.1;
+
+/// Transport icons drawn in the palette's text colour, so they read on light and dark themes
+/// alike (the style's media icons are dark grey on any background).
+enum class Glyph { First, Back10, Back, Play, Pause, Next, Forward10, Last };
+
+QIcon glyphIcon(Glyph glyph, const QColor& colour) {
+  QPixmap pixmap(32, 32);
+  pixmap.fill(Qt::transparent);
+  QPainter painter(&pixmap);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(colour);
+  const auto triangle = [&painter](double x, double width, bool right) {
+    const double tip = right ? x + width : x;
+    const double base = right ? x : x + width;
+    painter.drawPolygon(QPolygonF({QPointF(base, 7), QPointF(tip, 16), QPointF(base, 25)}));
+  };
+  switch (glyph) {
+    case Glyph::First:
+      painter.drawRect(QRectF(7, 7, 3, 18));
+      triangle(11, 14, false);
+      break;
+    case Glyph::Back10:
+      triangle(3, 13, false);
+      triangle(15, 13, false);
+      break;
+    case Glyph::Back:
+      triangle(9, 13, false);
+      break;
+    case Glyph::Play:
+      triangle(9, 16, true);
+      break;
+    case Glyph::Pause:
+      painter.drawRect(QRectF(9, 7, 5, 18));
+      painter.drawRect(QRectF(18, 7, 5, 18));
+      break;
+    case Glyph::Next:
+      triangle(10, 13, true);
+      break;
+    case Glyph::Forward10:
+      triangle(3, 13, true);
+      triangle(15, 13, true);
+      break;
+    case Glyph::Last:
+      triangle(7, 14, true);
+      painter.drawRect(QRectF(22, 7, 3, 18));
+      break;
+  }
+  return QIcon(pixmap);
+}
 
 QToolButton* buttonFor(QAction* action, QWidget* parent) {
   auto* button = new QToolButton(parent);
@@ -32,11 +84,10 @@ QToolButton* buttonFor(QAction* action, QWidget* parent) {
 TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(parent), model_(model) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(8, 4, 8, 4);
-  QStyle* s = style();
-
-  const auto makeAction = [this](const QIcon& icon, const QString& text, const QKeySequence& key,
+  const auto makeAction = [this](Glyph glyph, const QString& text, const QKeySequence& key,
                                  const QString& tip) {
-    auto* action = new QAction(icon, text, this);
+    auto* action = new QAction(text, this);
+    action->setData(static_cast<int>(glyph));
     action->setShortcut(key);
     action->setShortcutContext(Qt::WindowShortcut);
     action->setToolTip(QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
@@ -44,20 +95,20 @@ TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(paren
     actions_.append(action);
     return action;
   };
-  play_action_ = makeAction(s->standardIcon(QStyle::SP_MediaPlay), tr("Play"),
-                            QKeySequence(Qt::Key_Space), tr("Play or pause"));
-  QAction* first = makeAction(s->standardIcon(QStyle::SP_MediaSkipBackward), tr("First frame"),
-                              QKeySequence(Qt::Key_Home), tr("First frame"));
-  QAction* back10 = makeAction(s->standardIcon(QStyle::SP_MediaSeekBackward), tr("Back 10"),
-                               QKeySequence(Qt::Key_PageUp), tr("10 frames back"));
-  QAction* back = makeAction(s->standardIcon(QStyle::SP_ArrowLeft), tr("Previous frame"),
-                             QKeySequence(Qt::Key_Left), tr("Previous frame"));
-  QAction* next = makeAction(s->standardIcon(QStyle::SP_ArrowRight), tr("Next frame"),
-                             QKeySequence(Qt::Key_Right), tr("Next frame"));
-  QAction* fwd10 = makeAction(s->standardIcon(QStyle::SP_MediaSeekForward), tr("Forward 10"),
-                              QKeySequence(Qt::Key_PageDown), tr("10 frames forward"));
-  QAction* last = makeAction(s->standardIcon(QStyle::SP_MediaSkipForward), tr("Last frame"),
-                             QKeySequence(Qt::Key_End), tr("Last frame"));
+  play_action_ =
+      makeAction(Glyph::Play, tr("Play"), QKeySequence(Qt::Key_Space), tr("Play or pause"));
+  QAction* first =
+      makeAction(Glyph::First, tr("First frame"), QKeySequence(Qt::Key_Home), tr("First frame"));
+  QAction* back10 =
+      makeAction(Glyph::Back10, tr("Back 10"), QKeySequence(Qt::Key_PageUp), tr("10 frames back"));
+  QAction* back = makeAction(Glyph::Back, tr("Previous frame"), QKeySequence(Qt::Key_Left),
+                             tr("Previous frame"));
+  QAction* next =
+      makeAction(Glyph::Next, tr("Next frame"), QKeySequence(Qt::Key_Right), tr("Next frame"));
+  QAction* fwd10 = makeAction(Glyph::Forward10, tr("Forward 10"), QKeySequence(Qt::Key_PageDown),
+                              tr("10 frames forward"));
+  QAction* last =
+      makeAction(Glyph::Last, tr("Last frame"), QKeySequence(Qt::Key_End), tr("Last frame"));
   connect(play_action_, &QAction::triggered, this, &TimelineWidget::togglePlay);
   connect(first, &QAction::triggered, this, &TimelineWidget::goFirst);
   connect(last, &QAction::triggered, this, &TimelineWidget::goLast);
@@ -106,7 +157,20 @@ TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(paren
     if (isPlaying()) timer_.start(intervalMs());
   });
   connect(&timer_, &QTimer::timeout, this, &TimelineWidget::advance);
+  updateIcons();
   updateRange();
+}
+
+void TimelineWidget::updateIcons() {
+  const QColor colour = palette().color(QPalette::Active, QPalette::ButtonText);
+  for (QAction* action : actions_) {
+    action->setIcon(glyphIcon(static_cast<Glyph>(action->data().toInt()), colour));
+  }
+}
+
+void TimelineWidget::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::PaletteChange) updateIcons();
 }
 
 double TimelineWidget::speed() const { return speed_box_->currentData().toDouble(); }
@@ -135,14 +199,16 @@ void TimelineWidget::play() {
   if (model_->frameCount() < 2) return;
   if (model_->currentIndex() >= model_->frameCount() - 1) model_->setCurrentIndex(0);
   timer_.start(intervalMs());
-  play_action_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+  play_action_->setData(static_cast<int>(Glyph::Pause));
   play_action_->setText(tr("Pause"));
+  updateIcons();
 }
 
 void TimelineWidget::pause() {
   timer_.stop();
-  play_action_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  play_action_->setData(static_cast<int>(Glyph::Play));
   play_action_->setText(tr("Play"));
+  updateIcons();
 }
 
 void TimelineWidget::togglePlay() {

@@ -40,7 +40,11 @@ class TimelineWidget : public QWidget {
   void goFirst();
   void goLast();
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  void updateIcons();
   void updateRange();
   void showIndex(int index);
   void advance();

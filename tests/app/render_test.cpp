@@ -3,6 +3,7 @@
 #include <QTest>
 
 #include "apfm/forces_file.h"
+#include "apfm/run.h"
 #include "panels/forces_panel.h"
 #include "panels/room_panel.h"
 #include "panels/scan_panel.h"
@@ -51,6 +52,7 @@ class RenderTest : public QObject {
   void hiddenPanelsRenderWithText_data();
   void hiddenPanelsRenderWithText();
   void roomPanelDrawsTheScan();
+  void roomPanelDrawsARecording();
 
  private:
   RunModel model_;
@@ -112,6 +114,34 @@ void RenderTest::roomPanelDrawsTheScan() {
   model_.setCurrentIndex(0);
   const QImage image = room.renderImage(QSize(600, 600));
   QVERIFY(hasColour(image, Theme::light().obstacle_points));
+}
+
+void RenderTest::roomPanelDrawsARecording() {
+  // A recording of three frames in a 4 x 2 m room with one cylinder.
+  apfm::Run run;
+  run.meta = apfm::RecordingMeta{};
+  run.meta->room = nlohmann::json::parse(R"({"room": {"width": 4, "height": 2},
+      "obstacles": [{"type": "cylinder", "x": 1.0, "y": 0.0, "radius": 0.3}]})");
+  for (int i = 0; i < 3; ++i) {
+    apfm::Frame frame;
+    frame.pose_world = apfm::Pose2D{-1.0 + 0.1 * i, 0.0, 0.0};
+    frame.safe_angle_deg = i == 1 ? 20.0 : 0.0;
+    frame.total = {{0.0, 1.0}};
+    run.frames.push_back(frame);
+  }
+  RunModel model;
+  RoomPanel room(&model);
+  const Theme light = Theme::light();
+  room.setTheme(light);
+  model.setRun(run, QStringLiteral("recording"));
+  QCOMPARE(room.pathPointCount(), 1);
+  model.setCurrentIndex(2);
+  QCOMPARE(room.pathPointCount(), 3);
+  const QImage image = room.renderImage(QSize(600, 400));
+  QVERIFY2(hasColour(image, light.wall), "no walls");
+  QVERIFY2(hasColour(image, light.shape_fill), "no obstacle");
+  QVERIFY2(hasColour(image, light.path), "no path");
+  QVERIFY2(hasColour(image, light.heading), "no heading vector for the frame that turned");
 }
 
 QTEST_MAIN(RenderTest)

@@ -119,7 +119,7 @@ void ScanPanel::setPolar(bool polar) {
 double ScanPanel::rangeAxisMax() const {
   const double threshold = model()->thresholdM();
   const double seen = model()->extents().max_range_m;
-  return std::max({seen, threshold, 0.5}) * 1.05;
+  return std::max({std::min(seen, model()->rangeMaxM()), threshold * 1.2, 0.5});
 }
 
 void ScanPanel::showRun() {
