@@ -102,8 +102,11 @@ void ForcesPanel::showFrame() {
     for (const QPointF& p : s.total) {
       if (std::abs(p.x() - safe) < 1e-9) at = p.y();
     }
-    safe_line_->replace({QPointF(safe, 0.0), QPointF(safe, magnitude_axis_->max())});
-    safe_point_->replace({QPointF(safe, at)});
+    // The labelled marker rides at the top of the dotted line, clear of the data points, and the
+    // line runs down to the total's minimum.
+    const double top = magnitude_axis_->max() * 0.9;
+    safe_line_->replace({QPointF(safe, at), QPointF(safe, top)});
+    safe_point_->replace({QPointF(safe, top)});
     const QString label = tr("safe %1°").arg(safe, 0, 'f', 1);
     if (safe_point_->pointLabelsFormat() != label) safe_point_->setPointLabelsFormat(label);
   } else {

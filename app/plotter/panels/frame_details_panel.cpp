@@ -31,6 +31,14 @@ QTableWidgetItem* numberItem(double value, int decimals) {
   return item;
 }
 
+/// A fixed-point number without "-0.000" for values that round to zero.
+QString fixed(double value, int decimals) {
+  const QString text = QString::number(value, 'f', decimals);
+  return QString::number(0.0, 'f', decimals) == QString(text).remove('-')
+             ? text.mid(text.startsWith('-') ? 1 : 0)
+             : text;
+}
+
 QString jsonText(const nlohmann::json& value) {
   if (value.is_string()) return QString::fromStdString(value.get<std::string>());
   return QString::fromStdString(value.dump());
@@ -105,9 +113,7 @@ void FrameDetailsPanel::showFrame() {
   if (frame->pose_world) {
     const apfm::Pose2D& p = *frame->pose_world;
     pose_->setText(tr("x %1 m, y %2 m, heading %3°")
-                       .arg(p.x_m, 0, 'f', 3)
-                       .arg(p.y_m, 0, 'f', 3)
-                       .arg(apfm::radToDeg(p.yaw_rad), 0, 'f', 1));
+                       .arg(fixed(p.x_m, 3), fixed(p.y_m, 3), fixed(apfm::radToDeg(p.yaw_rad), 1)));
   } else {
     pose_->setText(tr("not recorded"));
   }
