@@ -1,10 +1,15 @@
+#include <QApplication>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
 
 #include "main_window.h"
 #include "run_loader.h"
@@ -50,6 +55,8 @@ class WindowTest : public QObject {
   void playbackStepsByScan();
   void badFileKeepsThePreviousOne();
   void docksCanBeClosedAndComeBack();
+  void cancelledLoadKeepsThePreviousOne();
+  void droppedFileOpensAndJoinsRecentFiles();
 };
 
 void WindowTest::timelineKeysMoveTheFrame() {
@@ -144,6 +151,38 @@ void WindowTest::docksCanBeClosedAndComeBack() {
   dock->toggleViewAction()->trigger();
   QVERIFY(dock->isVisible());
   again.close();
+}
+
+void WindowTest::cancelledLoadKeepsThePreviousOne() {
+  QTemporaryDir dir;
+  const QString other = writeFile(dir, QStringLiteral("other.json"), forcesFile(7));
+  MainWindow window;
+  QVERIFY(loadAndWait(window, kSmall));
+  QSignalSpy cancelled(window.loader(), &RunLoader::cancelled);
+  QSignalSpy loaded(window.loader(), &RunLoader::loaded);
+  QVERIFY(window.loader()->load(other));
+  QVERIFY(!window.loader()->load(other));  // one read at a time
+  window.loader()->cancel();
+  QVERIFY(cancelled.wait(30000));
+  QCOMPARE(loaded.size(), 0);
+  QCOMPARE(window.model()->source(), kSmall);
+  QCOMPARE(window.model()->frameCount(), 4);
+  QVERIFY(window.findChildren<QMessageBox*>().isEmpty());
+}
+
+void WindowTest::droppedFileOpensAndJoinsRecentFiles() {
+  MainWindow window;
+  QSignalSpy loaded(window.loader(), &RunLoader::loaded);
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(kSmall)});
+  QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &drop);
+  QVERIFY(loaded.wait(30000));
+  QCOMPARE(window.model()->source(), kSmall);
+  QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().value(0), kSmall);
 }
 
 QTEST_MAIN(WindowTest)

@@ -59,6 +59,9 @@ RoomDrawing roomDrawingFromJson(const nlohmann::json& room) {
       place.translate(centre.x(), centre.y());
       place.rotate(numberAt(obstacle, "yaw_deg", 0.0));
       path = place.map(box);
+    } else if (type == "segment") {
+      path.moveTo(numberAt(obstacle, "x1", 0.0), numberAt(obstacle, "y1", 0.0));
+      path.lineTo(numberAt(obstacle, "x2", 0.0), numberAt(obstacle, "y2", 0.0));
     } else {
       out.problems.append(QStringLiteral("obstacles[%1]: unknown type '%2'")
                               .arg(index)
