@@ -12,9 +12,12 @@
 namespace {
 
 /// The platform must be chosen before QApplication exists, so this looks at argv by hand.
+/// --help and --version print and exit, so they need no display either.
 bool wantsHeadless(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--bench-scrub") == 0) return true;
+    for (const char* flag : {"--bench-scrub", "--help", "-h", "--help-all", "--version", "-v"}) {
+      if (std::strcmp(argv[i], flag) == 0) return true;
+    }
   }
   return false;
 }

@@ -11,6 +11,7 @@ Panel::Panel(RunModel* model, const QString& title, QWidget* parent)
   layout_->setSpacing(0);
   connect(model_, &RunModel::runChanged, this, [this] { showRun(); });
   connect(model_, &RunModel::frameChanged, this, [this] { showFrame(); });
+  connect(model_, &RunModel::framesAppended, this, [this] { showAppended(); });
 }
 
 void Panel::setTheme(const Theme& theme) {

@@ -36,6 +36,8 @@ class Panel : public QWidget {
   virtual void showFrame() = 0;
   /// A new run replaced the old one (before showFrame is called for it).
   virtual void showRun() {}
+  /// Frames were added at the end (a live run); the current frame may be unchanged.
+  virtual void showAppended() {}
   /// Colours changed; showFrame is called afterwards.
   virtual void restyle() = 0;
 

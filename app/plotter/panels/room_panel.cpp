@@ -110,23 +110,28 @@ void RoomPanel::rebuildRoom() {
   markers_->setPath(markers);
 }
 
-void RoomPanel::showRun() {
-  rebuildRoom();
+QRectF RoomPanel::rebuildFullPath() {
   QPainterPath whole;
-  QRectF bounds = room_.bounds();
-  const auto& frames = model()->run().frames;
   bool first = true;
-  for (const apfm::Frame& frame : frames) {
+  for (const apfm::Frame& frame : model()->run().frames) {
     if (!frame.pose_world) continue;
     const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
-    if (first)
+    if (first) {
       whole.moveTo(p);
-    else
+    } else {
       whole.lineTo(p);
+    }
     first = false;
   }
   full_path_->setPath(whole);
-  bounds = bounds.united(whole.boundingRect());
+  return whole.boundingRect();
+}
+
+void RoomPanel::showAppended() { rebuildFullPath(); }
+
+void RoomPanel::showRun() {
+  rebuildRoom();
+  QRectF bounds = room_.bounds().united(rebuildFullPath());
   const double reach = model()->extents().has_poses ? 0.5 : model()->rangeMaxM();
   if (bounds.width() < 1e-6 || bounds.height() < 1e-6) {
     bounds = QRectF(-reach, -reach, 2 * reach, 2 * reach);
@@ -168,10 +173,11 @@ void RoomPanel::showFrame() {
     const apfm::Frame& f = frames[static_cast<std::size_t>(i)];
     if (!f.pose_world) continue;
     const QPointF p(f.pose_world->x_m, f.pose_world->y_m);
-    if (path_points_++ == 0)
+    if (path_points_++ == 0) {
       path.moveTo(p);
-    else
+    } else {
       path.lineTo(p);
+    }
     if (f.safe_angle_deg && std::abs(apfm::wrapAngleDeg(*f.safe_angle_deg - goal_deg)) > 0.5) {
       addArrow(headings, p, f.pose_world->yaw_rad + apfm::degToRad(*f.safe_angle_deg), 0.22);
     }

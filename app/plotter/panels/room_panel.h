@@ -29,10 +29,13 @@ class RoomPanel : public Panel {
  protected:
   void showFrame() override;
   void showRun() override;
+  void showAppended() override;
   void restyle() override;
 
  private:
   void rebuildRoom();
+  /// The whole run's path, faint; returns its bounds.
+  QRectF rebuildFullPath();
 
   QGraphicsScene* scene_;
   RoomView* view_;
