@@ -120,7 +120,8 @@ void RenderTest::roomPanelDrawsARecording() {
   // A recording of three frames in a 4 x 2 m room with one cylinder.
   apfm::Run run;
   run.meta = apfm::RecordingMeta{};
-  run.meta->room = nlohmann::json::parse(R"({"room": {"width": 4, "height": 2},
+  run.meta->room =
+      nlohmann::json::parse(R"({"room": {"width": 4, "height": 2}, "start": {"x": -1, "y": 0},
       "obstacles": [{"type": "cylinder", "x": 1.0, "y": 0.0, "radius": 0.3}]})");
   for (int i = 0; i < 3; ++i) {
     apfm::Frame frame;

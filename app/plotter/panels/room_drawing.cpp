@@ -1,20 +1,34 @@
 #include "panels/room_drawing.h"
 
-#include <QTransform>
-#include <cmath>
+#include <QPolygonF>
+#include <exception>
+
+#include "apfm/json_path.h"
+#include "apfm/sim/cylinder.h"
+#include "apfm/sim/room.h"
+#include "apfm/sim/room_file.h"
 
 namespace {
 
-double numberAt(const nlohmann::json& object, const char* key, double fallback) {
-  if (!object.is_object()) return fallback;
-  const auto it = object.find(key);
-  return (it != object.end() && it->is_number()) ? it->get<double>() : fallback;
-}
+QPointF toQt(const Eigen::Vector2d& point) { return QPointF(point.x(), point.y()); }
 
-std::optional<QPointF> pointAt(const nlohmann::json& room, const char* key) {
-  const auto it = room.find(key);
-  if (it == room.end() || !it->is_object()) return std::nullopt;
-  return QPointF(numberAt(*it, "x", 0.0), numberAt(*it, "y", 0.0));
+QPainterPath pathOf(const apfm::sim::Shape& shape) {
+  QPainterPath path;
+  if (shape.kind() == apfm::sim::ShapeKind::kCylinder) {
+    // An exact circle draws better at any zoom than the 64-gon of outline().
+    const auto& cylinder = static_cast<const apfm::sim::Cylinder&>(shape);
+    path.addEllipse(toQt(cylinder.center()), cylinder.radiusM(), cylinder.radiusM());
+    return path;
+  }
+  QPolygonF polygon;
+  for (const Eigen::Vector2d& point : shape.outline()) polygon.append(toQt(point));
+  if (shape.kind() == apfm::sim::ShapeKind::kSegment) {
+    path.addPolygon(polygon);  // open: a wall of no thickness
+  } else {
+    path.addPolygon(polygon);
+    path.closeSubpath();
+  }
+  return path;
 }
 
 }  // namespace
@@ -27,48 +41,21 @@ QRectF RoomDrawing::bounds() const {
   return box;
 }
 
-RoomDrawing roomDrawingFromJson(const nlohmann::json& room) {
+RoomDrawing roomDrawingFromJson(const nlohmann::json& room_json) {
   RoomDrawing out;
-  if (!room.is_object()) return out;
-  if (const auto it = room.find("room"); it != room.end() && it->is_object()) {
-    const double width = numberAt(*it, "width", 0.0);
-    const double height = numberAt(*it, "height", 0.0);
-    if (width > 0.0 && height > 0.0) out.walls = QRectF(-width / 2, -height / 2, width, height);
+  if (!room_json.is_object()) return out;
+  apfm::sim::Room room;
+  try {
+    room = apfm::sim::roomFromJson(room_json, apfm::JsonPath("recording", "meta.room"));
+  } catch (const std::exception& error) {
+    out.problems.append(QString::fromStdString(error.what()));
+    return out;
   }
-  out.start = pointAt(room, "start");
-  out.goal = pointAt(room, "goal");
-  const auto obstacles = room.find("obstacles");
-  if (obstacles == room.end() || !obstacles->is_array()) return out;
-  int index = 0;
-  for (const nlohmann::json& obstacle : *obstacles) {
-    const std::string type =
-        obstacle.is_object() && obstacle.contains("type") && obstacle["type"].is_string()
-            ? obstacle["type"].get<std::string>()
-            : std::string();
-    const QPointF centre(numberAt(obstacle, "x", 0.0), numberAt(obstacle, "y", 0.0));
-    QPainterPath path;
-    if (type == "cylinder" || type == "sphere" || type == "circle") {
-      const double radius = numberAt(obstacle, "radius", 0.0);
-      path.addEllipse(centre, radius, radius);
-    } else if (type == "box") {
-      const double width = numberAt(obstacle, "width", 0.0);
-      const double height = numberAt(obstacle, "height", 0.0);
-      QPainterPath box;
-      box.addRect(QRectF(-width / 2, -height / 2, width, height));
-      QTransform place;
-      place.translate(centre.x(), centre.y());
-      place.rotate(numberAt(obstacle, "yaw_deg", 0.0));
-      path = place.map(box);
-    } else if (type == "segment") {
-      path.moveTo(numberAt(obstacle, "x1", 0.0), numberAt(obstacle, "y1", 0.0));
-      path.lineTo(numberAt(obstacle, "x2", 0.0), numberAt(obstacle, "y2", 0.0));
-    } else {
-      out.problems.append(QStringLiteral("obstacles[%1]: unknown type '%2'")
-                              .arg(index)
-                              .arg(QString::fromStdString(type)));
-    }
-    if (!path.isEmpty()) out.shapes.append(path);
-    ++index;
+  if (const auto& walls = room.walls()) {
+    out.walls = QRectF(-walls->width_m / 2, -walls->height_m / 2, walls->width_m, walls->height_m);
   }
+  for (const auto& shape : room.obstacles()) out.shapes.append(pathOf(*shape));
+  out.start = QPointF(room.start().x_m, room.start().y_m);
+  if (room.goal()) out.goal = toQt(*room.goal());
   return out;
 }

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-/// A room (formats.md "Room file", as a recording's `meta.room` holds it) in drawable form:
-/// world metres, x right, y up.
+/// A room (formats.md "Room file", as a recording's `meta.room` holds it) in the shapes Qt
+/// draws: world metres, x right, y up.
 struct RoomDrawing {
   std::optional<QRectF> walls;  ///< inner face of the four walls
   QList<QPainterPath> shapes;   ///< each obstacle's footprint
@@ -22,5 +22,6 @@ struct RoomDrawing {
   QRectF bounds() const;
 };
 
-/// Reads what it can of `room`; never throws (a recording with an odd room still replays).
+/// The room read with the simulator's own reader (apfm::sim::roomFromJson), as paths. Never
+/// throws: a recording whose room does not read still replays, with the reason in `problems`.
 RoomDrawing roomDrawingFromJson(const nlohmann::json& room);

@@ -147,7 +147,9 @@ void RoomPanel::showRun() {
   } else if (!model()->extents().has_poses) {
     hint_->setText(tr("No poses in this file: the scan is drawn around the robot"));
   } else {
-    hint_->setText(room_.isEmpty() ? tr("No room in this recording") : QString());
+    hint_->setText(!room_.problems.isEmpty()
+                       ? tr("The room does not read: %1").arg(room_.problems.front())
+                       : (room_.isEmpty() ? tr("No room in this recording") : QString()));
   }
   hint_->setPos(bounds.left(), bounds.top());
 }
