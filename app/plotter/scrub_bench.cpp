@@ -10,6 +10,7 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <algorithm>
+#include <ctime>
 #include <vector>
 
 #include "main_window.h"
@@ -57,6 +58,12 @@ class PaintWatcher : public QObject {
   QSet<QString> painted_;
 };
 
+double processCpuMs() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) / 1e6;
+}
+
 double percentile(std::vector<double> values, double fraction) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
@@ -98,8 +105,10 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   watcher.watch(QStringLiteral("details"), window.detailsPanel()->findChildren<QWidget*>());
   QApplication::processEvents();
 
+  std::vector<double> cpu_ms;
   const auto switchTo = [&](int index) {
     watcher.reset();
+    const double cpu_start = processCpuMs();
     QElapsedTimer clock;
     clock.start();
     model->setCurrentIndex(index);
@@ -111,11 +120,14 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
     if (!watcher.allPainted() && qEnvironmentVariableIsSet("APFM_BENCH_DEBUG")) {
       qWarning("frame %d: not painted: %s", index, qPrintable(watcher.missing().join(", ")));
     }
-    return static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    const double wall_ms = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    cpu_ms.push_back(processCpuMs() - cpu_start);
+    return wall_ms;
   };
 
   switchTo(model->frameCount() - 1);  // warm-up: caches, fonts, first layout
   switchTo(0);
+  cpu_ms.clear();
   std::vector<double> times_ms;
   for (int i = 1; i < model->frameCount(); ++i) times_ms.push_back(switchTo(i));
   for (int i = model->frameCount() - 2; i >= 0; --i) times_ms.push_back(switchTo(i));
@@ -125,6 +137,10 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   out << "frames " << model->frameCount() << " switches " << times_ms.size() << '\n';
   out << "median_ms " << QString::number(percentile(times_ms, 0.5), 'f', 2) << '\n';
   out << "p95_ms " << QString::number(percentile(times_ms, 0.95), 'f', 2) << '\n';
-  out << "max_ms " << QString::number(percentile(times_ms, 1.0), 'f', 2) << Qt::endl;
+  out << "max_ms " << QString::number(percentile(times_ms, 1.0), 'f', 2) << '\n';
+  // CPU time of the whole process (the raster engine's helper threads too) per switch: the
+  // work done, which unlike wall time does not grow when other programs load the machine.
+  out << "median_cpu_ms " << QString::number(percentile(cpu_ms, 0.5), 'f', 2) << '\n';
+  out << "p95_cpu_ms " << QString::number(percentile(cpu_ms, 0.95), 'f', 2) << Qt::endl;
   return 0;
 }
