@@ -72,7 +72,9 @@ TEST(KillMidRun, JournalSurvivesAndIsRecovered) {
 }
 
 TEST(Recover, BadJournalsAreOneLineErrors) {
-  const std::string dir = testing::TempDir();
+  const std::string dir = testing::TempDir() + "/apfm_recover_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
   auto run = [&](const std::string& text) {
     const std::string j = dir + "/bad.journal";
     std::ofstream(j, std::ios::binary) << text;
@@ -86,6 +88,7 @@ TEST(Recover, BadJournalsAreOneLineErrors) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/never.json"));
   // A header alone (killed before the first scan) recovers an empty recording.
   EXPECT_EQ(run("{\"format\": \"apfm-journal\", \"version\": 1}\n{\"frame\": 0, \"forc"), 0);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
