@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "apfm/error.h"
+
 namespace apfm::fuzz {
 
 /// The readers take paths, as users give them: each input goes through a real file in memory
@@ -21,3 +23,14 @@ inline std::string writeInput(const std::uint8_t* data, std::size_t size) {
 }
 
 }  // namespace apfm::fuzz
+
+// One fuzz target per reader: any input must end in a result or an apfm::Error; anything else
+// (a crash, a sanitizer report, another exception escaping) is a finding.
+#define APFM_FUZZ_READER(reader)                                                   \
+  extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
+    try {                                                                          \
+      (void)reader(apfm::fuzz::writeInput(data, size));                            \
+    } catch (const apfm::Error&) {                                                 \
+    }                                                                              \
+    return 0;                                                                      \
+  }

@@ -1,16 +1,4 @@
-#include <cstddef>
-#include <cstdint>
-
-#include "apfm/error.h"
 #include "apfm/scan_file.h"
 #include "fuzz_input_file.h"
 
-// Any input must end in a result or an apfm::Error; anything else (a crash, a sanitizer report,
-// another exception escaping) is a finding.
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  try {
-    (void)apfm::readScanFile(apfm::fuzz::writeInput(data, size));
-  } catch (const apfm::Error&) {
-  }
-  return 0;
-}
+APFM_FUZZ_READER(apfm::readScanFile)
