@@ -21,12 +21,14 @@ add_library(apfm_plotter_lib STATIC
   panels/room_view.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp
+  results/results_window.cpp
+  results/results_charts.cpp
   ${APFM_SOURCE_DIR}/resources/apfm_plotter.qrc
 )
 add_library(apfm::plotter_lib ALIAS apfm_plotter_lib)
 target_include_directories(apfm_plotter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apfm_plotter_lib
-  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_sim apfm_core)
+  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_eval apfm_sim apfm_core)
 target_compile_definitions(apfm_plotter_lib PUBLIC APFM_VERSION="${PROJECT_VERSION}")
 set_target_properties(apfm_plotter_lib PROPERTIES AUTORCC ON)
 apfm_set_warnings(apfm_plotter_lib)

@@ -21,6 +21,7 @@
 #include "panels/room_panel.h"
 #include "panels/scan_panel.h"
 #include "recent_files.h"
+#include "results/results_window.h"
 #include "run_loader.h"
 #include "run_model.h"
 #include "timeline_widget.h"
@@ -186,18 +187,35 @@ void MainWindow::chooseFile() {
   const QString folder = settings.value(QStringLiteral("lastFolder"), QDir::homePath()).toString();
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Open forces file or recording"), folder,
-                                   tr("Forces files and recordings (*.json);;All files (*)"));
+                                   tr("Forces files and recordings (*.json);;Evaluation results (*.csv);;All files (*)"));
   if (path.isEmpty()) return;
   settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());
   openFile(path);
 }
 
 void MainWindow::openFile(const QString& path) {
+  if (path.endsWith(QStringLiteral(".csv"), Qt::CaseInsensitive)) {
+    openResults(path);
+    return;
+  }
   if (!loader_->load(path)) {
     statusBar()->showMessage(tr("Still opening the previous file"), 4000);
     return;
   }
   statusBar()->showMessage(tr("Opening %1…").arg(QFileInfo(path).fileName()));
+}
+
+void MainWindow::openResults(const QString& path) {
+  try {
+    auto* window = new apfm::plotter::ResultsWindow(path, this);
+    window->setWindowFlag(Qt::Window);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    connect(window, &apfm::plotter::ResultsWindow::openRequested, this, &MainWindow::openFile);
+    window->show();
+    recent_->add(path);
+  } catch (const std::exception& e) {
+    showLoadError(path, QString::fromStdString(e.what()));
+  }
 }
 
 void MainWindow::showLoadError(const QString& path, const QString& message) {

@@ -51,6 +51,8 @@ class MainWindow : public QMainWindow {
   void arrangeDefaultLayout();
   void chooseFile();
   void showLoadError(const QString& path, const QString& message);
+  /// A results.csv of `apfm evaluate` opens in its own window.
+  void openResults(const QString& path);
   void updateStatus();
   void updateTitle();
   void restoreSettings();
