@@ -2,12 +2,15 @@ add_library(apfm_core STATIC
   src/angles.cpp
   src/scan.cpp
   src/parameters.cpp
+  src/kernel.cpp
   src/kernel_registry.cpp
   src/laplace_kernel.cpp
   src/gaussian_kernel.cpp
   src/sech_kernel.cpp
   src/logistic_kernel.cpp
   src/obstacle_detector.cpp
+  src/obstacle_field.cpp
+  src/reference_apfm_planner.cpp
   src/apfm_planner.cpp
   src/apf_planner.cpp
   src/planner.cpp

@@ -1,47 +1,146 @@
 #include "apfm_planner.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "apfm/angles.h"
 #include "apfm/obstacle_detector.h"
+#include "obstacle_field.h"
 
 namespace apfm {
+namespace {
+
+constexpr double kTwoPi = 2.0 * kPi;
+
+// Where g falls below 1e-40 (g decreases, spec invariant): found once per planner from shape()
+// alone, so a new kernel gets the cut for free. Dropping terms below 1e-40 A changes no field
+// by more than 1e-30 of its amplitude, far inside the spec's 1e-9.
+double negligibleX(const Kernel& kernel) {
+  constexpr double kNegligible = 1e-40;
+  double hi = 1.0;
+  while (kernel.shape(hi) >= kNegligible) {
+    hi *= 2.0;
+    if (hi > 1e12) return INFINITY;  // a heavy tail: never negligible within any scan
+  }
+  double lo = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (kernel.shape(mid) >= kNegligible ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+}  // namespace
 
 ApfmPlanner::ApfmPlanner(const Parameters& params, const Kernel& kernel)
-    : params_(params), kernel_(kernel) {}
+    : params_(params),
+      kernel_(kernel),
+      goal_rad_(degToRad(params.goal_deg)),
+      negligible_x_(negligibleX(kernel)) {}
 
 Solution ApfmPlanner::solve(const Scan& scan) const {
   Solution s;
-  const std::size_t n = scan.size();
-  const double range_max = params_.range_max;
-  const std::vector<double> cleaned = cleanRanges(scan.ranges_m, range_max);
-  s.obstacles = detectObstacles(scan, cleaned, params_);
-  const double edge = kernel_.edgeValue();
-  for (Obstacle& o : s.obstacles) o.amplitude = (range_max - o.distance_m) / edge;
-
-  const double goal_rad = degToRad(params_.goal_deg);
-  s.angles_rad.resize(n);
-  s.repulsive.assign(n, 0.0);
-  s.attractive.resize(n);
-  s.total.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double theta = scan.angleRad(i);
-    s.angles_rad[i] = theta;
-    double rep = 0.0;
-    for (const Obstacle& o : s.obstacles) {
-      const double diff = std::abs(wrapAngle(o.center_rad - theta));
-      // sigma only reaches 0 when the increment underflows; the beam at the centre then keeps
-      // g(0) = 1 and every other beam gets g(inf) = 0.
-      const double x = o.sigma_rad > 0.0 ? diff / o.sigma_rad : (diff > 0.0 ? INFINITY : 0.0);
-      rep += o.amplitude * kernel_.shape(x);
-    }
-    s.repulsive[i] = rep;
-    s.attractive[i] = params_.gamma * std::abs(wrapAngle(goal_rad - theta));
-    s.total[i] = s.attractive[i] + s.repulsive[i];
-  }
-  s.safe_index = selectSafeBeam(s.total, s.angles_rad, goal_rad);
-  s.safe_angle_rad = n ? wrapAngle(s.angles_rad[s.safe_index]) : goal_rad;
+  solveInto(scan, s);
   return s;
+}
+
+void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
+  const std::size_t n = scan.size();
+  copyGeometry(scan, out);
+  // `total` holds the cleaned ranges until the fields overwrite it: one buffer fewer.
+  std::vector<double>& cleaned = out.total;
+  cleanRanges(scan.ranges_m, params_.range_max, cleaned);
+  detectObstacles(scan, cleaned, params_, out.obstacles);
+  setAmplitudes(out.obstacles, kernel_, params_.range_max);
+
+  out.repulsive.assign(n, 0.0);
+  for (const Obstacle& o : out.obstacles) addObstacleField(scan, o, out.repulsive);
+
+  if (n == 0) {
+    out.safe_index = 0;
+    out.safe_angle_rad = goal_rad_;
+    return;
+  }
+  double* total = out.total.data();
+  const double* att = out.attractive.data();
+  const double* rep = out.repulsive.data();
+  double min_total = total[0] = att[0] + rep[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    total[i] = att[i] + rep[i];
+    min_total = std::min(min_total, total[i]);
+  }
+  out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total);
+  out.safe_angle_rad = wrapAngle(out.angles_rad[out.safe_index]);
+}
+
+void ApfmPlanner::copyGeometry(const Scan& scan, Solution& out) const {
+  const std::size_t n = scan.size();
+  std::lock_guard lock(geometry_mutex_);
+  Geometry& g = geometry_;
+  if (g.beams != n || g.angle_min_rad != scan.angle_min_rad ||
+      g.increment_rad != scan.increment_rad) {
+    g.angle_min_rad = scan.angle_min_rad;
+    g.increment_rad = scan.increment_rad;
+    g.beams = n;
+    g.angles_rad.resize(n);
+    g.attractive.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double theta = scan.angleRad(i);
+      g.angles_rad[i] = theta;
+      g.attractive[i] = params_.gamma * std::abs(wrapAngle(goal_rad_ - theta));
+    }
+  }
+  out.angles_rad.assign(g.angles_rad.begin(), g.angles_rad.end());
+  out.attractive.assign(g.attractive.begin(), g.attractive.end());
+}
+
+void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
+                                   std::vector<double>& repulsive) const {
+  if (o.amplitude == 0.0) return;
+  const std::size_t n = repulsive.size();
+  const double step = std::abs(scan.increment_rad);
+  const double dx = step / o.sigma_rad;
+  if (!(o.sigma_rad > 0.0) || !(step <= kPi / 8.0) || !std::isfinite(dx)) {
+    // Too few beams per turn for runs to pay off, or a degenerate sigma: the literal formula.
+    for (std::size_t i = 0; i < n; ++i) {
+      repulsive[i] += obstacleFieldAt(o, kernel_, scan.angleRad(i));
+    }
+    return;
+  }
+  // Measured along the sweep, beam i lies b + i * step past the obstacle's centre. Its wrapped
+  // distance |wrap(theta_k - theta_i)| is the distance from b + i * step to the nearest multiple
+  // of 2 pi: lobe m owns (2 pi m - pi, 2 pi m + pi], and inside it the distance is
+  // |i - q| * step, q the lobe centre's fractional beam index. So each lobe is two evenly spaced
+  // runs, one approaching the centre and one leaving it.
+  const double b = scan.increment_rad > 0.0 ? scan.angle_min_rad - o.center_rad
+                                            : o.center_rad - scan.angle_min_rad;
+  const double reach = negligible_x_ * o.sigma_rad;
+  const bool whole_lobes = !(reach < kPi);
+  auto boundary = [](double m) { return kTwoPi * m + kPi; };  // one expression: lobes tile exactly
+  auto firstBeamAbove = [&](double t) {  // the smallest i with b + i * step > t, within [0, n]
+    const double i = std::floor((t - b) / step) + 1.0;
+    return static_cast<std::size_t>(std::clamp(i, 0.0, static_cast<double>(n)));
+  };
+  const double m_first = std::floor((b - kPi) / kTwoPi);
+  const double m_last = std::ceil((b + static_cast<double>(n) * step + kPi) / kTwoPi);
+  double* rep = repulsive.data();
+  for (double m = m_first; m <= m_last; m += 1.0) {
+    const double centre = kTwoPi * m;
+    const std::size_t lo = firstBeamAbove(whole_lobes ? boundary(m - 1.0) : centre - reach);
+    const std::size_t end = firstBeamAbove(whole_lobes ? boundary(m) : centre + reach);
+    if (lo >= end) continue;
+    const double q = (centre - b) / step;
+    const std::size_t split = static_cast<std::size_t>(
+        std::clamp(std::ceil(q), static_cast<double>(lo), static_cast<double>(end)));
+    if (split > lo) {
+      kernel_.addShapeRun(o.amplitude, (q - static_cast<double>(lo)) * dx, -dx,
+                          std::span<double>(rep + lo, split - lo));
+    }
+    if (end > split) {
+      kernel_.addShapeRun(o.amplitude, (static_cast<double>(split) - q) * dx, dx,
+                          std::span<double>(rep + split, end - split));
+    }
+  }
 }
 
 }  // namespace apfm

@@ -1,19 +1,47 @@
 #pragma once
 
+#include <cmath>
+#include <mutex>
+#include <vector>
+
 #include "apfm/kernel.h"
 #include "apfm/planner.h"
 
 namespace apfm {
 
-/// The artificial potential field method of the spec, sections 1-5, with any kernel.
+/// The artificial potential field method of the spec, sections 1-5, with any kernel; the same
+/// answers as ReferenceApfmPlanner within the spec's tolerance, about 20-50 times faster:
+/// - each obstacle's field is laid down along runs of evenly spaced beams through the kernel's
+///   addShapeRun (a recurrence instead of one transcendental a beam and obstacle) and cut where
+///   the kernel is negligible;
+/// - beam angles and the attractive field are kept per scan geometry;
+/// - solveInto reuses the caller's buffers.
 class ApfmPlanner final : public Planner {
  public:
   ApfmPlanner(const Parameters& params, const Kernel& kernel);
   Solution solve(const Scan& scan) const override;
+  void solveInto(const Scan& scan, Solution& out) const override;
 
  private:
+  /// What depends on the scan's geometry alone (goal and gamma are the planner's): consecutive
+  /// scans of one LiDAR share it.
+  struct Geometry {
+    double angle_min_rad = NAN;
+    double increment_rad = NAN;
+    std::size_t beams = 0;
+    std::vector<double> angles_rad;
+    std::vector<double> attractive;
+  };
+
+  void copyGeometry(const Scan& scan, Solution& out) const;
+  void addObstacleField(const Scan& scan, const Obstacle& o, std::vector<double>& repulsive) const;
+
   Parameters params_;
   const Kernel& kernel_;
+  double goal_rad_;
+  double negligible_x_;  ///< g(x) < 1e-40 beyond it: farther beams get nothing from an obstacle
+  mutable std::mutex geometry_mutex_;  ///< solve() is const and may run on many threads at once
+  mutable Geometry geometry_;
 };
 
 }  // namespace apfm

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "exp_run.h"
 #include "kernels.h"
 
 namespace apfm {
@@ -11,6 +12,9 @@ class LaplaceKernel final : public Kernel {
  public:
   std::string_view name() const override { return "laplace"; }
   double shape(double x) const override { return std::exp(-std::numbers::sqrt2 * x); }
+  void addShapeRun(double amplitude, double x0, double dx, std::span<double> out) const override {
+    addExpRun(amplitude, std::numbers::sqrt2, x0, dx, out, [](double p) { return p; });
+  }
 };
 
 }  // namespace

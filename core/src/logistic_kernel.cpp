@@ -1,6 +1,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "exp_run.h"
 #include "kernels.h"
 
 namespace apfm {
@@ -13,6 +14,13 @@ class LogisticKernel final : public Kernel {
   double shape(double x) const override {
     const double s = 1.0 / std::cosh(std::numbers::pi * x / (2.0 * std::numbers::sqrt3));
     return s * s;
+  }
+  // sech^2(y) = (2p / (1 + p^2))^2 with p = exp(-y).
+  void addShapeRun(double amplitude, double x0, double dx, std::span<double> out) const override {
+    addExpRun(amplitude, std::numbers::pi / (2.0 * std::numbers::sqrt3), x0, dx, out, [](double p) {
+      const double s = 2.0 * p / (1.0 + p * p);
+      return s * s;
+    });
   }
 };
 

@@ -36,15 +36,22 @@ Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, st
 std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
                                       const Parameters& params) {
   std::vector<Obstacle> out;
+  detectObstacles(scan, cleaned_m, params, out);
+  return out;
+}
+
+void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
+                     const Parameters& params, std::vector<Obstacle>& out) {
+  out.clear();
   const std::size_t n = cleaned_m.size();
-  if (n == 0) return out;
+  if (n == 0) return;
   auto blocked = [&](std::size_t i) { return cleaned_m[i] < params.threshold; };
 
   std::size_t all = 0;
   while (all < n && blocked(all)) ++all;
   if (all == n) {
     out.push_back(makeObstacle(scan, cleaned_m, 0, n, params.robot_width));
-    return out;
+    return;
   }
 
   // A run touching both ends of a full circle is one obstacle that starts in the tail.
@@ -64,7 +71,6 @@ std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double
     if (wraps && i == n) count += head;
     out.push_back(makeObstacle(scan, cleaned_m, start, count, params.robot_width));
   }
-  return out;
 }
 
 std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
@@ -73,6 +79,13 @@ std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<d
   if (n == 0) return 0;
   double min_total = total[0];
   for (std::size_t i = 1; i < n; ++i) min_total = std::min(min_total, total[i]);
+  return selectSafeBeam(total, angles_rad, goal_rad, min_total);
+}
+
+std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
+                           double goal_rad, double min_total) {
+  const std::size_t n = total.size();
+  if (n == 0) return 0;
   const double tie = 1e-9 * std::max(1.0, std::abs(min_total));
   std::size_t best = n;
   double best_dist = 0.0;

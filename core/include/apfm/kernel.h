@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,15 @@ class Kernel {
   virtual double shape(double x) const = 0;
   /// g(1): the value at the enlarged obstacle's edge.
   double edgeValue() const { return shape(1.0); }
+
+  /// Adds `amplitude * g(x0 + j * dx)` to `out[j]` for every j: one obstacle's field along a run
+  /// of evenly spaced beams, the planner's inner loop. `dx` may be negative (the run approaches
+  /// the obstacle's centre); every x0 + j * dx is >= 0 up to rounding, and x stays within the
+  /// range where g is not negligible (the planner cuts runs there). The default calls shape()
+  /// for each beam, so a new kernel needs nothing more; a kernel whose g has a recurrence over
+  /// evenly spaced x overrides it to skip the per-beam transcendental, staying within 1e-12
+  /// relative of shape().
+  virtual void addShapeRun(double amplitude, double x0, double dx, std::span<double> out) const;
 };
 
 /// The kernel of that name; throws apfm::Error naming the known kernels when there is none.

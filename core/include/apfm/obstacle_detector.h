@@ -13,10 +13,16 @@ namespace apfm {
 /// and the enlarged half-angle sigma. Amplitudes are left 0: they depend on the kernel.
 std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
                                       const Parameters& params);
+/// The same, into `out` (cleared first; its capacity is kept).
+void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
+                     const Parameters& params, std::vector<Obstacle>& out);
 
 /// Spec section 5: the beam with the smallest total; totals within 1e-9 * max(1, |min|) tie, and
 /// among ties the beam closest to `goal_rad` (within 1e-9 rad counts equal), then the lowest index.
 std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
                            double goal_rad);
+/// The same, for a caller that already knows `min_total`, the smallest element of `total`.
+std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
+                           double goal_rad, double min_total);
 
 }  // namespace apfm

@@ -29,5 +29,7 @@ struct Scan {
 
 /// The spec's step 1: each reading that is NaN, +-inf, <= 0 or > range_max becomes range_max.
 std::vector<double> cleanRanges(const std::vector<double>& ranges_m, double range_max_m);
+/// The same, into `out` (resized; its capacity is kept).
+void cleanRanges(const std::vector<double>& ranges_m, double range_max_m, std::vector<double>& out);
 
 }  // namespace apfm
