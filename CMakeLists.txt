@@ -35,14 +35,14 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 add_subdirectory(sim)
+# bench/ always: its kit is linked by `apfm bench`; the Google Benchmark suite only with
+# APFM_BUILD_BENCH.
+add_subdirectory(bench)
 add_subdirectory(app)
 
 if(APFM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(APFM_BUILD_BENCH)
-  add_subdirectory(bench)
 endif()
 
 install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apfm-plotter/samples)

@@ -25,3 +25,6 @@ add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
 apfm_set_warnings(apfm_core)
+# `#pragma omp simd` marks the hot loops the vectorizer's cheap -O2 model would leave scalar
+# (no OpenMP runtime is involved).
+target_compile_options(apfm_core PRIVATE -fopenmp-simd)

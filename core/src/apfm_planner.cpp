@@ -5,6 +5,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/obstacle_detector.h"
+#include "hot_loop.h"
 #include "obstacle_field.h"
 
 namespace apfm {
@@ -28,6 +29,30 @@ double negligibleX(const Kernel& kernel) {
     (kernel.shape(mid) >= kNegligible ? lo : hi) = mid;
   }
   return hi;
+}
+
+// total = attractive + repulsive; returns the smallest total, the value selectSafeBeam's own
+// scan would find. The vector minimum is order-free for finite totals; a NaN or infinite total
+// (only from odd hand-made scans) poisons the check sum and the order-sensitive scan decides.
+APFM_HOT_LOOP double sumFields(const std::vector<double>& attractive,
+                               const std::vector<double>& repulsive, std::vector<double>& total) {
+  const std::size_t n = attractive.size();
+  const double* att = attractive.data();
+  const double* rep = repulsive.data();
+  double* tot = total.data();
+  double min_total = att[0] + rep[0];
+  double poison = 0.0;
+#pragma omp simd reduction(min : min_total) reduction(+ : poison)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = att[i] + rep[i];
+    tot[i] = v;
+    min_total = std::min(min_total, v);
+    poison += v * 0.0;
+  }
+  if (poison == poison) return min_total;
+  min_total = tot[0];
+  for (std::size_t i = 1; i < n; ++i) min_total = std::min(min_total, tot[i]);
+  return min_total;
 }
 
 }  // namespace
@@ -55,20 +80,12 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
 
   out.repulsive.assign(n, 0.0);
   for (const Obstacle& o : out.obstacles) addObstacleField(scan, o, out.repulsive);
-
   if (n == 0) {
     out.safe_index = 0;
     out.safe_angle_rad = goal_rad_;
     return;
   }
-  double* total = out.total.data();
-  const double* att = out.attractive.data();
-  const double* rep = out.repulsive.data();
-  double min_total = total[0] = att[0] + rep[0];
-  for (std::size_t i = 1; i < n; ++i) {
-    total[i] = att[i] + rep[i];
-    min_total = std::min(min_total, total[i]);
-  }
+  const double min_total = sumFields(out.attractive, out.repulsive, out.total);
   out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total);
   out.safe_angle_rad = wrapAngle(out.angles_rad[out.safe_index]);
 }
@@ -117,19 +134,20 @@ void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
   const double reach = negligible_x_ * o.sigma_rad;
   const bool whole_lobes = !(reach < kPi);
   auto boundary = [](double m) { return kTwoPi * m + kPi; };  // one expression: lobes tile exactly
+  const double inv_step = 1.0 / step;
   auto firstBeamAbove = [&](double t) {  // the smallest i with b + i * step > t, within [0, n]
-    const double i = std::floor((t - b) / step) + 1.0;
+    const double i = std::floor((t - b) * inv_step) + 1.0;
     return static_cast<std::size_t>(std::clamp(i, 0.0, static_cast<double>(n)));
   };
-  const double m_first = std::floor((b - kPi) / kTwoPi);
-  const double m_last = std::ceil((b + static_cast<double>(n) * step + kPi) / kTwoPi);
+  const double m_first = std::floor((b - kPi) * (1.0 / kTwoPi));
+  const double m_last = std::ceil((b + static_cast<double>(n) * step + kPi) * (1.0 / kTwoPi));
   double* rep = repulsive.data();
   for (double m = m_first; m <= m_last; m += 1.0) {
     const double centre = kTwoPi * m;
     const std::size_t lo = firstBeamAbove(whole_lobes ? boundary(m - 1.0) : centre - reach);
     const std::size_t end = firstBeamAbove(whole_lobes ? boundary(m) : centre + reach);
     if (lo >= end) continue;
-    const double q = (centre - b) / step;
+    const double q = (centre - b) * inv_step;
     const std::size_t split = static_cast<std::size_t>(
         std::clamp(std::ceil(q), static_cast<double>(lo), static_cast<double>(end)));
     if (split > lo) {

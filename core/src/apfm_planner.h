@@ -6,6 +6,7 @@
 
 #include "apfm/kernel.h"
 #include "apfm/planner.h"
+#include "hot_loop.h"
 
 namespace apfm {
 
@@ -34,7 +35,7 @@ class ApfmPlanner final : public Planner {
   };
 
   void copyGeometry(const Scan& scan, Solution& out) const;
-  void addObstacleField(const Scan& scan, const Obstacle& o, std::vector<double>& repulsive) const;
+  APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o, std::vector<double>& repulsive) const;
 
   Parameters params_;
   const Kernel& kernel_;

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <span>
 
+#include "hot_loop.h"
+
 namespace apfm {
 
 /// p[j] = ratio^j for j < len, by doubling: each entry is at most log2(len) products of powers
@@ -23,35 +25,42 @@ inline void fillPowers(double ratio, double* p, std::size_t len) {
 }
 
 /// The fast path of kernels whose g is a function f of p = exp(-rate * x) (laplace: f(p) = p;
-/// sech and logistic: rational in p). Over evenly spaced x, p is a geometric sequence: each block
-/// of beams takes one exact exp for its first beam and a shared table of ratio powers for the
-/// rest, so rounding never accumulates past one block. Adds amplitude * f(p_j) to out[j] with
-/// p_j = exp(-rate * (x0 + j * dx)).
+/// sech and logistic: rational in p). Over evenly spaced x, p is a geometric sequence. Eight
+/// interleaved lanes each step by ratio^8, so the CPU overlaps (and vectorizes) eight
+/// multiplications instead of waiting on one chain, and every kBlock beams the lanes re-anchor
+/// on an exact exp, so rounding never builds up past 32 steps (about 1e-14 relative). Adds
+/// amplitude * f(p_j) to out[j] with p_j = exp(-rate * (x0 + j * dx)).
 template <typename ShapeOfP>
-void addExpRun(double amplitude, double rate, double x0, double dx, std::span<double> out,
+APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx, std::span<double> out,
                ShapeOfP shapeOfP) {
-  constexpr std::size_t kBlock = 64;
+  constexpr std::size_t kLanes = 8;
+  constexpr std::size_t kBlock = 256;
   const std::size_t n = out.size();
-  if (n == 0) return;
-  const std::size_t len = std::min(n, kBlock);
-  if (rate * std::abs(dx) * static_cast<double>(len - 1) > 600.0) {
-    // Beams so far apart in x that the ratio table would over- or underflow.
+  const double x_last = x0 + static_cast<double>(n) * dx;
+  if (n < 4 || rate * std::abs(dx) * kLanes > 600.0 || rate * std::max(x0, x_last) > 700.0) {
+    // Short runs, or exps that would over- or underflow inside a block: one exp a beam.
     for (std::size_t j = 0; j < n; ++j) {
       out[j] += amplitude * shapeOfP(std::exp(-rate * (x0 + static_cast<double>(j) * dx)));
     }
     return;
   }
-  double powers[kBlock];
-  fillPowers(std::exp(-rate * dx), powers, len);
+  double lane_power[kLanes];  // ratio^l
+  fillPowers(std::exp(-rate * dx), lane_power, kLanes);
+  const double step = lane_power[kLanes / 2] * lane_power[kLanes / 2];  // ratio^8
+  double* o = out.data();
   for (std::size_t start = 0; start < n; start += kBlock) {
     const double base = std::exp(-rate * (x0 + static_cast<double>(start) * dx));
-    double* o = out.data() + start;
-    // A fixed trip count for whole blocks lets the compiler vectorize the loop.
-    if (n - start >= kBlock) {
-      for (std::size_t j = 0; j < kBlock; ++j) o[j] += amplitude * shapeOfP(base * powers[j]);
-    } else {
-      for (std::size_t j = 0; j < n - start; ++j) o[j] += amplitude * shapeOfP(base * powers[j]);
+    double p[kLanes];
+    for (std::size_t l = 0; l < kLanes; ++l) p[l] = base * lane_power[l];
+    const std::size_t stop = std::min(n, start + kBlock);
+    std::size_t j = start;
+    for (; j + kLanes <= stop; j += kLanes) {
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        o[j + l] += amplitude * shapeOfP(p[l]);
+        p[l] *= step;
+      }
     }
+    for (std::size_t l = 0; j < stop; ++j, ++l) o[j] += amplitude * shapeOfP(p[l]);
   }
 }
 

@@ -1,8 +1,10 @@
 #include "apfm/obstacle_detector.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "hot_loop.h"
 
 namespace apfm {
 namespace {
@@ -17,8 +19,12 @@ Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, st
   o.center_rad = wrapAngle(scan.angle_min_rad +
                            (static_cast<double>(first) + (static_cast<double>(count) - 1.0) / 2.0) *
                                scan.increment_rad);
+  // A wrapped run continues at beam 0; two plain loops sum in the same order as one modular one
+  // without a division a beam.
   double sum = 0.0;
-  for (std::size_t j = 0; j < count; ++j) sum += cleaned_m[(first + j) % n];
+  const std::size_t tail = std::min(count, n - first);
+  for (std::size_t j = first; j < first + tail; ++j) sum += cleaned_m[j];
+  for (std::size_t j = 0; j < count - tail; ++j) sum += cleaned_m[j];
   o.distance_m = sum / static_cast<double>(count);
   // Enlarging by the robot's radius: the obstacle's half-width seen from the robot grows by the
   // angle under which the robot's radius appears at the obstacle's distance.
@@ -29,6 +35,23 @@ Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, st
     o.sigma_rad = o.width_rad / 2.0;
   }
   return o;
+}
+
+// The first beam from `i` on that is blocked (r < threshold) when `blocked`, free otherwise; n
+// when there is none. Runs are long: four beams a test, with no branch between them.
+std::size_t findBeam(const std::vector<double>& cleaned_m, std::size_t i, double threshold,
+                     bool blocked) {
+  const std::size_t n = cleaned_m.size();
+  const double* r = cleaned_m.data();
+  while (i + 4 <= n && (((r[i] < threshold) == blocked) | ((r[i + 1] < threshold) == blocked) |
+                        ((r[i + 2] < threshold) == blocked) |
+                        ((r[i + 3] < threshold) == blocked)) == 0) {
+    i += 4;
+  }
+  for (; i < n; ++i) {
+    if ((r[i] < threshold) == blocked) return i;
+  }
+  return n;
 }
 
 }  // namespace
@@ -47,8 +70,7 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
   if (n == 0) return;
   auto blocked = [&](std::size_t i) { return cleaned_m[i] < params.threshold; };
 
-  std::size_t all = 0;
-  while (all < n && blocked(all)) ++all;
+  const std::size_t all = findBeam(cleaned_m, 0, params.threshold, false);
   if (all == n) {
     out.push_back(makeObstacle(scan, cleaned_m, 0, n, params.robot_width));
     return;
@@ -61,12 +83,9 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
 
   std::size_t i = head;
   while (i < n) {
-    if (!blocked(i)) {
-      ++i;
-      continue;
-    }
-    std::size_t start = i;
-    while (i < n && blocked(i)) ++i;
+    const std::size_t start = findBeam(cleaned_m, i, params.threshold, true);
+    if (start == n) break;
+    i = findBeam(cleaned_m, start, params.threshold, false);
     std::size_t count = i - start;
     if (wraps && i == n) count += head;
     out.push_back(makeObstacle(scan, cleaned_m, start, count, params.robot_width));
@@ -82,21 +101,34 @@ std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<d
   return selectSafeBeam(total, angles_rad, goal_rad, min_total);
 }
 
-std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
-                           double goal_rad, double min_total) {
+APFM_HOT_LOOP std::size_t selectSafeBeam(const std::vector<double>& total,
+                                         const std::vector<double>& angles_rad, double goal_rad,
+                                         double min_total) {
   const std::size_t n = total.size();
   if (n == 0) return 0;
-  const double tie = 1e-9 * std::max(1.0, std::abs(min_total));
+  const double limit = min_total + 1e-9 * std::max(1.0, std::abs(min_total));
+  const double* t = total.data();
   std::size_t best = n;
   double best_dist = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(total[i] <= min_total + tie)) continue;
+  auto consider = [&](std::size_t i) {
+    if (!(t[i] <= limit)) return;
     const double dist = std::abs(wrapAngle(angles_rad[i] - goal_rad));
     if (best == n || dist < best_dist - 1e-9) {
       best = i;
       best_dist = dist;
     }
+  };
+  // Ties are few: a vector test per chunk of beams finds the chunks that hold any.
+  constexpr std::size_t kChunk = 16;
+  std::size_t i = 0;
+  for (; i + kChunk <= n; i += kChunk) {
+    int hits = 0;
+#pragma omp simd reduction(+ : hits)
+    for (std::size_t l = 0; l < kChunk; ++l) hits += t[i + l] <= limit;
+    if (hits == 0) continue;
+    for (std::size_t l = 0; l < kChunk; ++l) consider(i + l);
   }
+  for (; i < n; ++i) consider(i);
   return best == n ? 0 : best;
 }
 

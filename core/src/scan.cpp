@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "hot_loop.h"
 
 namespace apfm {
 
@@ -18,12 +19,17 @@ std::vector<double> cleanRanges(const std::vector<double>& ranges_m, double rang
   return out;
 }
 
-void cleanRanges(const std::vector<double>& ranges_m, double range_max_m, std::vector<double>& out) {
-  out.resize(ranges_m.size());
-  for (std::size_t i = 0; i < ranges_m.size(); ++i) {
-    const double r = ranges_m[i];
+APFM_HOT_LOOP void cleanRanges(const std::vector<double>& ranges_m, double range_max_m,
+                               std::vector<double>& out) {
+  const std::size_t n = ranges_m.size();
+  out.resize(n);
+  const double* in = ranges_m.data();
+  double* o = out.data();
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = in[i];
     // NaN fails every comparison, so it lands on range_max here too.
-    out[i] = (r > 0.0 && r <= range_max_m) ? r : range_max_m;
+    o[i] = (r > 0.0) & (r <= range_max_m) ? r : range_max_m;
   }
 }
 
