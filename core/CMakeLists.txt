@@ -20,10 +20,16 @@ add_library(apfm_core STATIC
   src/scan_file.cpp
   src/parameters_file.cpp
   src/forces_file.cpp
+  src/fast_forces_reader.cpp
+  src/mapped_json_file.cpp
+  src/json_depth.cpp
 )
 add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+# simdjson reads bulk forces files (On-Demand); nlohmann-json does everything else.
+find_package(simdjson REQUIRED)
+target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
+                      PRIVATE simdjson::simdjson)
 apfm_set_warnings(apfm_core)
 # `#pragma omp simd` marks the hot loops the vectorizer's cheap -O2 model would leave scalar
 # (no OpenMP runtime is involved).

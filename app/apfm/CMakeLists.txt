@@ -4,8 +4,12 @@ add_executable(apfm
   fields_command.cpp
   inspect_command.cpp
   method_options.cpp
+  bench_command.cpp
+  bench_fields_command.cpp
+  bench_load_command.cpp
+  bench_make_file_command.cpp
 )
-target_link_libraries(apfm PRIVATE apfm_sim apfm_core CLI11::CLI11)
+target_link_libraries(apfm PRIVATE apfm_sim apfm_core apfm_benchkit CLI11::CLI11)
 target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}")
 apfm_set_warnings(apfm)
 install(TARGETS apfm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

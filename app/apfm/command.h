@@ -8,5 +8,10 @@ namespace apfm::cli {
 // apfm::Error on bad input; main() turns that into one line on stderr and exit code 2.
 void addFieldsCommand(CLI::App& app);
 void addInspectCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
+// The `apfm bench` subcommands, each in its own file, added by addBenchCommand.
+void addBenchFieldsCommand(CLI::App& bench);
+void addBenchLoadCommand(CLI::App& bench);
+void addBenchMakeFileCommand(CLI::App& bench);
 
 }  // namespace apfm::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   apfm::cli::addFieldsCommand(app);
   apfm::cli::addInspectCommand(app);
+  apfm::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

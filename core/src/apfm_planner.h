@@ -35,7 +35,8 @@ class ApfmPlanner final : public Planner {
   };
 
   void copyGeometry(const Scan& scan, Solution& out) const;
-  APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o, std::vector<double>& repulsive) const;
+  APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o,
+                                      std::vector<double>& repulsive) const;
 
   Parameters params_;
   const Kernel& kernel_;

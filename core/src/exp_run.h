@@ -31,8 +31,8 @@ inline void fillPowers(double ratio, double* p, std::size_t len) {
 /// on an exact exp, so rounding never builds up past 32 steps (about 1e-14 relative). Adds
 /// amplitude * f(p_j) to out[j] with p_j = exp(-rate * (x0 + j * dx)).
 template <typename ShapeOfP>
-APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx, std::span<double> out,
-               ShapeOfP shapeOfP) {
+APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx,
+                             std::span<double> out, ShapeOfP shapeOfP) {
   constexpr std::size_t kLanes = 8;
   constexpr std::size_t kBlock = 256;
   const std::size_t n = out.size();

@@ -4,8 +4,10 @@
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
+#include "apfm/fast_forces_reader.h"
 #include "apfm/json_file.h"
 #include "apfm/parameters_file.h"
+#include "forces_parts.h"
 
 namespace apfm {
 namespace {
@@ -25,6 +27,8 @@ FieldSeries readSeries(const nlohmann::json& value, const JsonPath& where) {
   return out;
 }
 
+}  // namespace
+
 Pose2D readPose(const nlohmann::json& value, const JsonPath& where) {
   Pose2D pose;
   pose.x_m = where.key("x").number(where.required(value, "x"));
@@ -35,9 +39,13 @@ Pose2D readPose(const nlohmann::json& value, const JsonPath& where) {
   return pose;
 }
 
+namespace {
+
 nlohmann::json poseToJson(const Pose2D& pose) {
   return {{"x", pose.x_m}, {"y", pose.y_m}, {"yaw_deg", tidyDeg(radToDeg(pose.yaw_rad))}};
 }
+
+}  // namespace
 
 std::vector<Obstacle> readObstacles(const nlohmann::json& value, const JsonPath& where) {
   const nlohmann::json& arr = where.array(value);
@@ -64,21 +72,12 @@ std::vector<Obstacle> readObstacles(const nlohmann::json& value, const JsonPath&
 
 // The paper's node writes one `lidar` element per scan as angle/distance pairs; a Scan wants an
 // evenly spaced sweep, so the spacing comes from the first and last samples.
-Scan readLidar(const nlohmann::json& value, const JsonPath& where, std::optional<double> range_max,
-               std::vector<std::string>& warnings) {
-  const JsonPath sp = where.key("samples");
-  const nlohmann::json& samples = sp.array(where.required(value, "samples"));
+Scan scanFromSamples(const std::vector<double>& angles, std::vector<double> ranges_m,
+                     std::optional<double> range_max, const JsonPath& sp,
+                     std::vector<std::string>& warnings) {
   Scan scan;
   scan.range_max_m = range_max;
-  std::vector<double> angles;
-  angles.reserve(samples.size());
-  scan.ranges_m.reserve(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const JsonPath p = sp.index(i);
-    const nlohmann::json& s = samples[i];
-    angles.push_back(p.key("angle").number(p.required(s, "angle")));
-    scan.ranges_m.push_back(p.key("distance").numberOrNull(p.required(s, "distance")));
-  }
+  scan.ranges_m = std::move(ranges_m);
   if (angles.empty()) return scan;
   const double inc_deg =
       angles.size() > 1 ? (angles.back() - angles.front()) / static_cast<double>(angles.size() - 1)
@@ -96,6 +95,26 @@ Scan readLidar(const nlohmann::json& value, const JsonPath& where, std::optional
   }
   return scan;
 }
+
+namespace {
+
+Scan readLidar(const nlohmann::json& value, const JsonPath& where, std::optional<double> range_max,
+               std::vector<std::string>& warnings) {
+  const JsonPath sp = where.key("samples");
+  const nlohmann::json& samples = sp.array(where.required(value, "samples"));
+  std::vector<double> angles, ranges;
+  angles.reserve(samples.size());
+  ranges.reserve(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const JsonPath p = sp.index(i);
+    const nlohmann::json& s = samples[i];
+    angles.push_back(p.key("angle").number(p.required(s, "angle")));
+    ranges.push_back(p.key("distance").numberOrNull(p.required(s, "distance")));
+  }
+  return scanFromSamples(angles, std::move(ranges), range_max, sp, warnings);
+}
+
+}  // namespace
 
 RecordingMeta readMeta(const nlohmann::json& value, const JsonPath& where,
                        std::vector<std::string>& warnings) {
@@ -129,6 +148,8 @@ RecordingMeta readMeta(const nlohmann::json& value, const JsonPath& where,
   return meta;
 }
 
+namespace {
+
 Frame readFrame(const nlohmann::json& value, const JsonPath& where) {
   where.object(value);
   Frame f;
@@ -149,6 +170,11 @@ Frame readFrame(const nlohmann::json& value, const JsonPath& where) {
 
 }  // namespace
 
+std::string lidarCountWarning(const std::string& source, std::size_t scans, std::size_t frames) {
+  return source + ": lidar has " + std::to_string(scans) + " scans for " + std::to_string(frames) +
+         " force frames; frames without a scan show none";
+}
+
 Run runFromJson(const nlohmann::json& doc, const std::string& source) {
   const JsonPath root(source);
   root.object(doc);
@@ -168,9 +194,7 @@ Run runFromJson(const nlohmann::json& doc, const std::string& source) {
     std::optional<double> range_max;
     if (run.meta && run.meta->parameters) range_max = run.meta->parameters->range_max;
     if (lidar.size() != forces.size()) {
-      run.warnings.push_back(source + ": lidar has " + std::to_string(lidar.size()) +
-                             " scans for " + std::to_string(forces.size()) +
-                             " force frames; frames without a scan show none");
+      run.warnings.push_back(lidarCountWarning(source, lidar.size(), forces.size()));
     }
     for (std::size_t i = 0; i < lidar.size(); ++i) {
       Scan scan = readLidar(lidar[i], lp.index(i), range_max, run.warnings);
@@ -182,6 +206,10 @@ Run runFromJson(const nlohmann::json& doc, const std::string& source) {
 
 Run readForcesFile(const std::string& path, const ProgressFn& progress,
                    const std::atomic<bool>* cancel) {
+  // The fast reader takes every file it can vouch for; anything else (bad syntax, a wrong type,
+  // an unknown key, ...) goes to the DOM reader below, which gives the same Run or the precise
+  // message with line and column or JSON path.
+  if (std::optional<Run> run = readForcesFileFast(path, progress, cancel)) return std::move(*run);
   auto cancelled = [&] { return cancel && cancel->load(); };
   if (progress) progress(0.0);
   const std::string text = readTextFile(path);

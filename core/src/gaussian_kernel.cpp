@@ -23,8 +23,7 @@ class GaussianKernel final : public Kernel {
     if (n == 0) return;
     const std::size_t len = std::min(n, kBlock);
     const double y_span = std::abs(dx) * static_cast<double>(len - 1);
-    const double x_far =
-        std::max(std::abs(x0), std::abs(x0 + static_cast<double>(n - 1) * dx));
+    const double x_far = std::max(std::abs(x0), std::abs(x0 + static_cast<double>(n - 1) * dx));
     if (x_far * y_span > 600.0 || y_span * y_span > 1200.0) {
       Kernel::addShapeRun(amplitude, x0, dx, out);  // the factors would over- or underflow
       return;

@@ -13,37 +13,19 @@
 #include <vector>
 
 #include "apfm/error.h"
+#include "json_depth.h"
 #include "text_position.h"
 
 namespace apfm {
 namespace {
 
-// Deeper documents are refused before parsing: nothing we read nests more than a few levels,
-// and a recursive walk of a document nested 100,000 deep would overflow the stack.
-constexpr int kMaxDepth = 256;
+constexpr int kMaxDepth = kMaxJsonDepth;
 
 void checkDepth(const std::string& text, const std::string& source) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxDepth) {
-        throw Error(source + ": " + textPosition(text, i) + ": nested deeper than " +
-                    std::to_string(kMaxDepth) + " levels");
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
+  const std::size_t at = firstTooDeep(text, kMaxDepth);
+  if (at != std::string::npos) {
+    throw Error(source + ": " + textPosition(text, at) + ": nested deeper than " +
+                std::to_string(kMaxDepth) + " levels");
   }
 }
 
@@ -95,6 +77,20 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     if (colon != std::string::npos) what = what.substr(colon + 2);
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
     throw Error(source + ": " + textPosition(text, at) + ": " + what);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number too large for a double ("number overflow parsing '1e400'") comes without a
+    // position: the first occurrence of the quoted token is where it is.
+    std::string what = e.what();
+    const auto close = what.find("] ");
+    if (close != std::string::npos) what = what.substr(close + 2);
+    const auto open = what.find('\'');
+    const auto end = what.rfind('\'');
+    std::string place;
+    if (open != std::string::npos && end > open) {
+      const std::size_t at = text.find(what.substr(open + 1, end - open - 1));
+      if (at != std::string::npos) place = textPosition(text, at) + ": ";
+    }
+    throw Error(source + ": " + place + what);
   }
 }
 

@@ -43,9 +43,9 @@ std::size_t findBeam(const std::vector<double>& cleaned_m, std::size_t i, double
                      bool blocked) {
   const std::size_t n = cleaned_m.size();
   const double* r = cleaned_m.data();
-  while (i + 4 <= n && (((r[i] < threshold) == blocked) | ((r[i + 1] < threshold) == blocked) |
-                        ((r[i + 2] < threshold) == blocked) |
-                        ((r[i + 3] < threshold) == blocked)) == 0) {
+  while (i + 4 <= n &&
+         (((r[i] < threshold) == blocked) | ((r[i + 1] < threshold) == blocked) |
+          ((r[i + 2] < threshold) == blocked) | ((r[i + 3] < threshold) == blocked)) == 0) {
     i += 4;
   }
   for (; i < n; ++i) {
