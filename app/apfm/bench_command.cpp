@@ -9,6 +9,7 @@ void addBenchCommand(CLI::App& app) {
   addBenchFieldsCommand(*bench);
   addBenchLoadCommand(*bench);
   addBenchMakeFileCommand(*bench);
+  addBenchMakeScansCommand(*bench);
 }
 
 }  // namespace apfm::cli

@@ -13,5 +13,6 @@ void addBenchCommand(CLI::App& app);
 void addBenchFieldsCommand(CLI::App& bench);
 void addBenchLoadCommand(CLI::App& bench);
 void addBenchMakeFileCommand(CLI::App& bench);
+void addBenchMakeScansCommand(CLI::App& bench);
 
 }  // namespace apfm::cli

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <span>
+#include <type_traits>
 
 #include "hot_loop.h"
 
@@ -22,6 +23,22 @@ inline void fillPowers(double ratio, double* p, std::size_t len) {
     for (std::size_t j = have; j < end; ++j) p[j] = p[j - have] * step;
     step *= step;
   }
+}
+
+/// f(p) = p, the Laplace kernel's: addExpRun then folds the amplitude into p, one product less.
+struct LinearInP {
+  double operator()(double p) const { return p; }
+};
+
+/// exp(-a) for a >= 0, remembered per thread: the runs of one obstacle share their ratio, and
+/// the planner lays down an obstacle's runs one after another.
+inline double ratioExp(double a) {
+  thread_local double last_a = -1.0, last_value = 0.0;
+  if (a != last_a) {
+    last_a = a;
+    last_value = std::exp(-a);
+  }
+  return last_value;
 }
 
 /// The fast path of kernels whose g is a function f of p = exp(-rate * x) (laplace: f(p) = p;
@@ -44,23 +61,36 @@ APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx
     }
     return;
   }
+  // An approaching run grows by the inverse of the leaving run's ratio.
+  const double leaving = ratioExp(rate * std::abs(dx));
   double lane_power[kLanes];  // ratio^l
-  fillPowers(std::exp(-rate * dx), lane_power, kLanes);
+  fillPowers(dx >= 0.0 ? leaving : 1.0 / leaving, lane_power, kLanes);
   const double step = lane_power[kLanes / 2] * lane_power[kLanes / 2];  // ratio^8
   double* o = out.data();
   for (std::size_t start = 0; start < n; start += kBlock) {
     const double base = std::exp(-rate * (x0 + static_cast<double>(start) * dx));
-    double p[kLanes];
-    for (std::size_t l = 0; l < kLanes; ++l) p[l] = base * lane_power[l];
     const std::size_t stop = std::min(n, start + kBlock);
     std::size_t j = start;
-    for (; j + kLanes <= stop; j += kLanes) {
-      for (std::size_t l = 0; l < kLanes; ++l) {
-        o[j + l] += amplitude * shapeOfP(p[l]);
-        p[l] *= step;
+    double p[kLanes];
+    if constexpr (std::is_same_v<ShapeOfP, LinearInP>) {
+      for (std::size_t l = 0; l < kLanes; ++l) p[l] = amplitude * base * lane_power[l];
+      for (; j + kLanes <= stop; j += kLanes) {
+        for (std::size_t l = 0; l < kLanes; ++l) {
+          o[j + l] += p[l];
+          p[l] *= step;
+        }
       }
+      for (std::size_t l = 0; j < stop; ++j, ++l) o[j] += p[l];
+    } else {
+      for (std::size_t l = 0; l < kLanes; ++l) p[l] = base * lane_power[l];
+      for (; j + kLanes <= stop; j += kLanes) {
+        for (std::size_t l = 0; l < kLanes; ++l) {
+          o[j + l] += amplitude * shapeOfP(p[l]);
+          p[l] *= step;
+        }
+      }
+      for (std::size_t l = 0; j < stop; ++j, ++l) o[j] += amplitude * shapeOfP(p[l]);
     }
-    for (std::size_t l = 0; j < stop; ++j, ++l) o[j] += amplitude * shapeOfP(p[l]);
   }
 }
 

@@ -13,7 +13,7 @@ class LaplaceKernel final : public Kernel {
   std::string_view name() const override { return "laplace"; }
   double shape(double x) const override { return std::exp(-std::numbers::sqrt2 * x); }
   void addShapeRun(double amplitude, double x0, double dx, std::span<double> out) const override {
-    addExpRun(amplitude, std::numbers::sqrt2, x0, dx, out, [](double p) { return p; });
+    addExpRun(amplitude, std::numbers::sqrt2, x0, dx, out, LinearInP{});
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "apfm/angles.h"
 #include "hot_loop.h"
@@ -37,21 +38,13 @@ Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, st
   return o;
 }
 
-// The first beam from `i` on that is blocked (r < threshold) when `blocked`, free otherwise; n
-// when there is none. Runs are long: four beams a test, with no branch between them.
-std::size_t findBeam(const std::vector<double>& cleaned_m, std::size_t i, double threshold,
-                     bool blocked) {
+// mask[i] = 1 where beam i is blocked (r < threshold), else 0.
+APFM_HOT_LOOP void markBlocked(const std::vector<double>& cleaned_m, double threshold,
+                               unsigned char* mask) {
   const std::size_t n = cleaned_m.size();
   const double* r = cleaned_m.data();
-  while (i + 4 <= n &&
-         (((r[i] < threshold) == blocked) | ((r[i + 1] < threshold) == blocked) |
-          ((r[i + 2] < threshold) == blocked) | ((r[i + 3] < threshold) == blocked)) == 0) {
-    i += 4;
-  }
-  for (; i < n; ++i) {
-    if ((r[i] < threshold) == blocked) return i;
-  }
-  return n;
+#pragma omp simd
+  for (std::size_t i = 0; i < n; ++i) mask[i] = r[i] < threshold ? 1 : 0;
 }
 
 }  // namespace
@@ -68,9 +61,18 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
   out.clear();
   const std::size_t n = cleaned_m.size();
   if (n == 0) return;
-  auto blocked = [&](std::size_t i) { return cleaned_m[i] < params.threshold; };
+  // One byte a beam, 1 where blocked: the runs' ends are then found by memchr, which the C
+  // library vectorizes.
+  thread_local std::vector<unsigned char> mask;
+  mask.resize(n);
+  markBlocked(cleaned_m, params.threshold, mask.data());
+  auto blocked = [&](std::size_t i) { return mask[i] != 0; };
+  auto find = [&](std::size_t from, unsigned char value) -> std::size_t {
+    const void* at = from < n ? std::memchr(mask.data() + from, value, n - from) : nullptr;
+    return at ? static_cast<std::size_t>(static_cast<const unsigned char*>(at) - mask.data()) : n;
+  };
 
-  const std::size_t all = findBeam(cleaned_m, 0, params.threshold, false);
+  const std::size_t all = find(0, 0);
   if (all == n) {
     out.push_back(makeObstacle(scan, cleaned_m, 0, n, params.robot_width));
     return;
@@ -83,9 +85,9 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
 
   std::size_t i = head;
   while (i < n) {
-    const std::size_t start = findBeam(cleaned_m, i, params.threshold, true);
+    const std::size_t start = find(i, 1);
     if (start == n) break;
-    i = findBeam(cleaned_m, start, params.threshold, false);
+    i = find(start, 0);
     std::size_t count = i - start;
     if (wraps && i == n) count += head;
     out.push_back(makeObstacle(scan, cleaned_m, start, count, params.robot_width));
