@@ -31,28 +31,34 @@ double negligibleX(const Kernel& kernel) {
   return hi;
 }
 
-// total = attractive + repulsive; returns the smallest total, the value selectSafeBeam's own
-// scan would find. The vector minimum is order-free for finite totals; a NaN or infinite total
-// (only from odd hand-made scans) poisons the check sum and the order-sensitive scan decides.
-APFM_HOT_LOOP double sumFields(const std::vector<double>& attractive,
-                               const std::vector<double>& repulsive, std::vector<double>& total) {
+constexpr std::size_t kTotalChunk = 16;
+
+// total = attractive + repulsive, and the smallest total of each chunk of kTotalChunk beams
+// (independent reductions the CPU overlaps, where one running minimum would be a chain). Returns
+// false when a total is NaN or infinite (only from odd hand-made scans): the minimum then
+// depends on the order of comparison, and the caller takes selectSafeBeam's own scan.
+APFM_HOT_LOOP bool sumFields(const std::vector<double>& attractive,
+                             const std::vector<double>& repulsive, std::vector<double>& total,
+                             std::vector<double>& chunk_min) {
   const std::size_t n = attractive.size();
   const double* att = attractive.data();
   const double* rep = repulsive.data();
   double* tot = total.data();
-  double min_total = att[0] + rep[0];
-  double poison = 0.0;
-#pragma omp simd reduction(min : min_total) reduction(+ : poison)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = att[i] + rep[i];
-    tot[i] = v;
-    min_total = std::min(min_total, v);
-    poison += v * 0.0;
+  chunk_min.resize((n + kTotalChunk - 1) / kTotalChunk);
+  double poison = 0.0;  // becomes NaN with any NaN or infinite total
+  for (std::size_t k = 0; k < chunk_min.size(); ++k) {
+    const std::size_t begin = k * kTotalChunk, end = std::min(n, begin + kTotalChunk);
+    double m = INFINITY;
+#pragma omp simd reduction(min : m) reduction(+ : poison)
+    for (std::size_t i = begin; i < end; ++i) {
+      const double v = att[i] + rep[i];
+      tot[i] = v;
+      m = std::min(m, v);
+      poison += v * 0.0;
+    }
+    chunk_min[k] = m;
   }
-  if (poison == poison) return min_total;
-  min_total = tot[0];
-  for (std::size_t i = 1; i < n; ++i) min_total = std::min(min_total, tot[i]);
-  return min_total;
+  return poison == poison;
 }
 
 }  // namespace
@@ -85,8 +91,14 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
     out.safe_angle_rad = goal_rad_;
     return;
   }
-  const double min_total = sumFields(out.attractive, out.repulsive, out.total);
-  out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total);
+  thread_local std::vector<double> chunk_min;
+  if (sumFields(out.attractive, out.repulsive, out.total, chunk_min)) {
+    const double min_total = *std::min_element(chunk_min.begin(), chunk_min.end());
+    out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total, chunk_min,
+                                    kTotalChunk);
+  } else {
+    out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_);
+  }
   out.safe_angle_rad = wrapAngle(out.angles_rad[out.safe_index]);
 }
 

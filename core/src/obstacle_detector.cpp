@@ -105,7 +105,8 @@ std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<d
 
 APFM_HOT_LOOP std::size_t selectSafeBeam(const std::vector<double>& total,
                                          const std::vector<double>& angles_rad, double goal_rad,
-                                         double min_total) {
+                                         double min_total, std::span<const double> chunk_min,
+                                         std::size_t chunk) {
   const std::size_t n = total.size();
   if (n == 0) return 0;
   const double limit = min_total + 1e-9 * std::max(1.0, std::abs(min_total));
@@ -120,6 +121,13 @@ APFM_HOT_LOOP std::size_t selectSafeBeam(const std::vector<double>& total,
       best_dist = dist;
     }
   };
+  if (!chunk_min.empty() && chunk > 0) {
+    for (std::size_t k = 0; k < chunk_min.size(); ++k) {
+      if (!(chunk_min[k] <= limit)) continue;
+      for (std::size_t i = k * chunk; i < std::min(n, (k + 1) * chunk); ++i) consider(i);
+    }
+    return best == n ? 0 : best;
+  }
   // Ties are few: a vector test per chunk of beams finds the chunks that hold any.
   constexpr std::size_t kChunk = 16;
   std::size_t i = 0;

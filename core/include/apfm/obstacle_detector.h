@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "apfm/obstacle.h"
@@ -21,8 +22,11 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
 /// among ties the beam closest to `goal_rad` (within 1e-9 rad counts equal), then the lowest index.
 std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
                            double goal_rad);
-/// The same, for a caller that already knows `min_total`, the smallest element of `total`.
+/// The same, for a caller that already knows `min_total`, the smallest element of `total`, and
+/// optionally the smallest of each chunk of `chunk` consecutive totals (`chunk_min[k]` for
+/// total[k * chunk, (k + 1) * chunk)): chunks above the tie limit are then skipped unread.
 std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
-                           double goal_rad, double min_total);
+                           double goal_rad, double min_total,
+                           std::span<const double> chunk_min = {}, std::size_t chunk = 0);
 
 }  // namespace apfm
