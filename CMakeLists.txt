@@ -26,6 +26,12 @@ if(APFM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Fuzzing instruments every target for coverage; the fuzzers themselves add libFuzzer's main.
+if(APFM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(APFM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 # The paper's Gazebo world lives outside the project, beside it, in shared/.
 get_filename_component(APFM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
@@ -35,6 +41,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(eval)
 # bench/ always: its kit is linked by `apfm bench`; the Google Benchmark suite only with
 # APFM_BUILD_BENCH.
 add_subdirectory(bench)

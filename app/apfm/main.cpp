@@ -12,6 +12,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   apfm::cli::addFieldsCommand(app);
   apfm::cli::addInspectCommand(app);
+  apfm::cli::addScanCommand(app);
+  apfm::cli::addImportWorldCommand(app);
+  apfm::cli::addSimulateCommand(app);
+  apfm::cli::addResolveCommand(app);
+  apfm::cli::addGenerateCommand(app);
+  apfm::cli::addEvaluateCommand(app);
   apfm::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);

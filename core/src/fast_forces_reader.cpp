@@ -305,7 +305,7 @@ std::optional<Run> readForcesFileFast(const std::string& path, const ProgressFn&
                                       const std::atomic<bool>* cancel) {
   if (progress) progress(0.0);
   MappedJsonFile file;
-  if (!file.open(path)) return std::nullopt;
+  if (!file.open(path) || file.size() > kMaxForcesFileBytes) return std::nullopt;
   if (cancel && cancel->load()) throw Error(path + ": cancelled");
   const simdjson::padded_string_view json = file.json();
   try {

@@ -212,7 +212,7 @@ Run readForcesFile(const std::string& path, const ProgressFn& progress,
   if (std::optional<Run> run = readForcesFileFast(path, progress, cancel)) return std::move(*run);
   auto cancelled = [&] { return cancel && cancel->load(); };
   if (progress) progress(0.0);
-  const std::string text = readTextFile(path);
+  const std::string text = readTextFile(path, kMaxForcesFileBytes);
   if (cancelled()) throw Error(path + ": cancelled");
   if (progress) progress(0.2);
   const nlohmann::json doc = parseJsonText(text, path);

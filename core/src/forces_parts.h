@@ -13,6 +13,9 @@
 
 namespace apfm {
 
+/// Forces files are refused above this size (both readers), as readTextFile refuses larger ones.
+inline constexpr std::size_t kMaxForcesFileBytes = std::size_t{1} << 30;
+
 // The pieces of the forces file reader that both readers share (forces_file.cpp holds them): the
 // DOM reader uses them on the whole document, the fast reader on the small parts it hands to
 // nlohmann (meta, poses, obstacles), so every rule lives in one place.

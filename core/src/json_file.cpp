@@ -31,11 +31,16 @@ void checkDepth(const std::string& text, const std::string& source) {
 
 }  // namespace
 
-std::string readTextFile(const std::string& path) {
+std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw Error(path + ": no such file");
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    throw Error(path + ": the file is too large (" + std::to_string(size >> 20) + " MiB; at most " +
+                std::to_string(max_bytes >> 20) + " MiB)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot be read: " + std::strerror(errno));
   std::ostringstream buf;
@@ -78,19 +83,18 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
     throw Error(source + ": " + textPosition(text, at) + ": " + what);
   } catch (const nlohmann::json::out_of_range& e) {
-    // A number too large for a double ("number overflow parsing '1e400'") comes without a
-    // position: the first occurrence of the quoted token is where it is.
-    std::string what = e.what();
-    const auto close = what.find("] ");
-    if (close != std::string::npos) what = what.substr(close + 2);
-    const auto open = what.find('\'');
-    const auto end = what.rfind('\'');
-    std::string place;
-    if (open != std::string::npos && end > open) {
-      const std::size_t at = text.find(what.substr(open + 1, end - open - 1));
-      if (at != std::string::npos) place = textPosition(text, at) + ": ";
+    // A number beyond double's range ("1e999"): nlohmann gives no position, only the token,
+    // so the place is where that token first appears.
+    const std::string what = e.what();
+    const auto q1 = what.find('\'');
+    const auto q2 = q1 == std::string::npos ? q1 : what.find('\'', q1 + 1);
+    if (q2 != std::string::npos) {
+      const std::string token = what.substr(q1 + 1, q2 - q1 - 1);
+      const auto at = text.find(token);
+      throw Error(source + ": " + textPosition(text, at == std::string::npos ? 0 : at) +
+                  ": number out of range: " + token);
     }
-    throw Error(source + ": " + place + what);
+    throw Error(source + ": number out of range");
   }
 }
 

@@ -35,6 +35,7 @@ bool MappedJsonFile::open(const std::string& path) {
     data_ = copy_.data();
     size_ = copy_.size();
   }
+  file_size_ = size_;
   if (size_ >= 3 && std::string_view(data_, 3) == "\xEF\xBB\xBF") {
     data_ += 3;
     size_ -= 3;

@@ -16,12 +16,15 @@ class MappedJsonFile {
   bool open(const std::string& path);
   ~MappedJsonFile();
 
+  /// The file's size in bytes.
+  std::size_t size() const { return file_size_; }
   /// The bytes, a UTF-8 byte-order mark skipped.
   simdjson::padded_string_view json() const;
 
  private:
   const char* data_ = nullptr;
   std::size_t size_ = 0;
+  std::size_t file_size_ = 0;
   void* map_ = nullptr;
   std::size_t map_size_ = 0;
   simdjson::padded_string copy_;
