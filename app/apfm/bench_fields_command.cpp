@@ -33,11 +33,15 @@ double worstDifference(const Solution& ours, const Solution& ref) {
 template <typename SolveOne>
 void runSlice(const std::vector<Scan>& scans, SolveOne solveOne, double& elapsed,
               std::size_t& count) {
+  // The thread's CPU clock is a system call on some machines: read it once per 512 scans or
+  // more, so that it costs nothing next to the work it times.
   bench::CpuStopwatch watch;
   std::size_t done = 0;
   do {
-    for (const Scan& s : scans) solveOne(s);
-    done += scans.size();
+    for (std::size_t batch = 0; batch < 512; batch += scans.size()) {
+      for (const Scan& s : scans) solveOne(s);
+      done += scans.size();
+    }
   } while (watch.seconds() < 0.1);
   elapsed += watch.seconds();
   count += done;

@@ -31,13 +31,12 @@ double negligibleX(const Kernel& kernel) {
   return hi;
 }
 
-constexpr std::size_t kTotalChunk = 16;
+constexpr std::size_t kTotalChunk = 32;
 
 // total = attractive + repulsive, and the smallest total of each chunk of kTotalChunk beams
-// (independent reductions the CPU overlaps, where one running minimum would be a chain). Returns
-// false when a total is NaN or infinite (only from odd hand-made scans): the minimum then
-// depends on the order of comparison, and the caller takes selectSafeBeam's own scan.
-APFM_HOT_LOOP bool sumFields(const std::vector<double>& attractive,
+// (independent reductions the CPU overlaps, where one running minimum would be a chain). Only
+// for totals without NaN: with one the minimum would depend on the order of comparison.
+APFM_HOT_LOOP void sumFields(const std::vector<double>& attractive,
                              const std::vector<double>& repulsive, std::vector<double>& total,
                              std::vector<double>& chunk_min) {
   const std::size_t n = attractive.size();
@@ -45,20 +44,16 @@ APFM_HOT_LOOP bool sumFields(const std::vector<double>& attractive,
   const double* rep = repulsive.data();
   double* tot = total.data();
   chunk_min.resize((n + kTotalChunk - 1) / kTotalChunk);
-  double poison = 0.0;  // becomes NaN with any NaN or infinite total
   for (std::size_t k = 0; k < chunk_min.size(); ++k) {
     const std::size_t begin = k * kTotalChunk, end = std::min(n, begin + kTotalChunk);
     double m = INFINITY;
-#pragma omp simd reduction(min : m) reduction(+ : poison)
+#pragma omp simd reduction(min : m)
     for (std::size_t i = begin; i < end; ++i) {
-      const double v = att[i] + rep[i];
-      tot[i] = v;
-      m = std::min(m, v);
-      poison += v * 0.0;
+      tot[i] = att[i] + rep[i];
+      m = std::min(m, tot[i]);
     }
     chunk_min[k] = m;
   }
-  return poison == poison;
 }
 
 }  // namespace
@@ -77,7 +72,7 @@ Solution ApfmPlanner::solve(const Scan& scan) const {
 
 void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
   const std::size_t n = scan.size();
-  copyGeometry(scan, out);
+  const bool attractive_finite = copyGeometry(scan, out);
   // `total` holds the cleaned ranges until the fields overwrite it: one buffer fewer.
   std::vector<double>& cleaned = out.total;
   cleanRanges(scan.ranges_m, params_.range_max, cleaned);
@@ -91,18 +86,25 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
     out.safe_angle_rad = goal_rad_;
     return;
   }
-  thread_local std::vector<double> chunk_min;
-  if (sumFields(out.attractive, out.repulsive, out.total, chunk_min)) {
+  // No total is NaN when the attractive field and the amplitudes are finite (the kernel is in
+  // [0, 1]), and then the order of comparison does not matter; otherwise selectSafeBeam's own
+  // ordered scan decides, as in the reference.
+  bool finite = attractive_finite;
+  for (const Obstacle& o : out.obstacles) finite = finite && std::isfinite(o.amplitude);
+  if (finite) {
+    thread_local std::vector<double> chunk_min;
+    sumFields(out.attractive, out.repulsive, out.total, chunk_min);
     const double min_total = *std::min_element(chunk_min.begin(), chunk_min.end());
     out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total, chunk_min,
                                     kTotalChunk);
   } else {
+    for (std::size_t i = 0; i < n; ++i) out.total[i] = out.attractive[i] + out.repulsive[i];
     out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_);
   }
   out.safe_angle_rad = wrapAngle(out.angles_rad[out.safe_index]);
 }
 
-void ApfmPlanner::copyGeometry(const Scan& scan, Solution& out) const {
+bool ApfmPlanner::copyGeometry(const Scan& scan, Solution& out) const {
   const std::size_t n = scan.size();
   std::lock_guard lock(geometry_mutex_);
   Geometry& g = geometry_;
@@ -118,9 +120,12 @@ void ApfmPlanner::copyGeometry(const Scan& scan, Solution& out) const {
       g.angles_rad[i] = theta;
       g.attractive[i] = params_.gamma * std::abs(wrapAngle(goal_rad_ - theta));
     }
+    g.attractive_finite = std::all_of(g.attractive.begin(), g.attractive.end(),
+                                      [](double a) { return std::isfinite(a); });
   }
   out.angles_rad.assign(g.angles_rad.begin(), g.angles_rad.end());
   out.attractive.assign(g.attractive.begin(), g.attractive.end());
+  return g.attractive_finite;
 }
 
 void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,

@@ -32,9 +32,12 @@ class ApfmPlanner final : public Planner {
     std::size_t beams = 0;
     std::vector<double> angles_rad;
     std::vector<double> attractive;
+    bool attractive_finite = true;
   };
 
-  void copyGeometry(const Scan& scan, Solution& out) const;
+  /// Copies the scan geometry's angles and attractive field into `out`; true when that field is
+  /// finite everywhere.
+  bool copyGeometry(const Scan& scan, Solution& out) const;
   APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o,
                                       std::vector<double>& repulsive) const;
 
