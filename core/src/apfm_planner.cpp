@@ -95,8 +95,8 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
     thread_local std::vector<double> chunk_min;
     sumFields(out.attractive, out.repulsive, out.total, chunk_min);
     const double min_total = *std::min_element(chunk_min.begin(), chunk_min.end());
-    out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total, chunk_min,
-                                    kTotalChunk);
+    out.safe_index =
+        selectSafeBeam(out.total, out.angles_rad, goal_rad_, min_total, chunk_min, kTotalChunk);
   } else {
     for (std::size_t i = 0; i < n; ++i) out.total[i] = out.attractive[i] + out.repulsive[i];
     out.safe_index = selectSafeBeam(out.total, out.angles_rad, goal_rad_);
