@@ -76,7 +76,14 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
   // `total` holds the cleaned ranges until the fields overwrite it: one buffer fewer.
   std::vector<double>& cleaned = out.total;
   cleanRanges(scan.ranges_m, params_.range_max, cleaned);
-  detectObstacles(scan, cleaned, params_, out.obstacles);
+  // tan(width / 2) depends on the run's length alone for one increment: remembered per thread.
+  thread_local double memo_increment = NAN;
+  thread_local std::vector<double> tan_half_width;
+  if (!(memo_increment == scan.increment_rad)) {
+    memo_increment = scan.increment_rad;
+    tan_half_width.assign(n + 1, NAN);
+  }
+  detectObstacles(scan, cleaned, params_, out.obstacles, &tan_half_width);
   setAmplitudes(out.obstacles, kernel_, params_.range_max);
 
   out.repulsive.assign(n, 0.0);

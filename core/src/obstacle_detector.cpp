@@ -10,8 +10,17 @@
 namespace apfm {
 namespace {
 
+// tan(width / 2), from the memo when it has it (the width depends on the count alone).
+double tanHalf(double width_rad, std::size_t count, std::vector<double>* memo) {
+  if (!memo) return std::tan(width_rad / 2.0);
+  if (memo->size() <= count) memo->resize(count + 1, NAN);
+  double& t = (*memo)[count];
+  if (std::isnan(t)) t = std::tan(width_rad / 2.0);
+  return t;
+}
+
 Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, std::size_t first,
-                      std::size_t count, double robot_width_m) {
+                      std::size_t count, double robot_width_m, std::vector<double>* tan_memo) {
   const std::size_t n = cleaned_m.size();
   Obstacle o;
   o.first_beam = first;
@@ -30,8 +39,8 @@ Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, st
   // Enlarging by the robot's radius: the obstacle's half-width seen from the robot grows by the
   // angle under which the robot's radius appears at the obstacle's distance.
   if (o.width_rad < kPi) {
-    o.sigma_rad =
-        std::atan2(o.distance_m * std::tan(o.width_rad / 2.0) + robot_width_m / 2.0, o.distance_m);
+    o.sigma_rad = std::atan2(
+        o.distance_m * tanHalf(o.width_rad, count, tan_memo) + robot_width_m / 2.0, o.distance_m);
   } else {
     o.sigma_rad = o.width_rad / 2.0;
   }
@@ -57,7 +66,8 @@ std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double
 }
 
 void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
-                     const Parameters& params, std::vector<Obstacle>& out) {
+                     const Parameters& params, std::vector<Obstacle>& out,
+                     std::vector<double>* tan_half_width) {
   out.clear();
   const std::size_t n = cleaned_m.size();
   if (n == 0) return;
@@ -74,7 +84,7 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
 
   const std::size_t all = find(0, 0);
   if (all == n) {
-    out.push_back(makeObstacle(scan, cleaned_m, 0, n, params.robot_width));
+    out.push_back(makeObstacle(scan, cleaned_m, 0, n, params.robot_width, tan_half_width));
     return;
   }
 
@@ -90,7 +100,7 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
     i = find(start, 0);
     std::size_t count = i - start;
     if (wraps && i == n) count += head;
-    out.push_back(makeObstacle(scan, cleaned_m, start, count, params.robot_width));
+    out.push_back(makeObstacle(scan, cleaned_m, start, count, params.robot_width, tan_half_width));
   }
 }
 

@@ -14,9 +14,12 @@ namespace apfm {
 /// and the enlarged half-angle sigma. Amplitudes are left 0: they depend on the kernel.
 std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
                                       const Parameters& params);
-/// The same, into `out` (cleared first; its capacity is kept).
+/// The same, into `out` (cleared first; its capacity is kept). `tan_half_width`, when given, is
+/// a memo of tan(count * |increment| / 2) by count for this scan's increment (NaN where not yet
+/// known), kept by a caller that detects scan after scan of one LiDAR; results are the same.
 void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
-                     const Parameters& params, std::vector<Obstacle>& out);
+                     const Parameters& params, std::vector<Obstacle>& out,
+                     std::vector<double>* tan_half_width = nullptr);
 
 /// Spec section 5: the beam with the smallest total; totals within 1e-9 * max(1, |min|) tie, and
 /// among ties the beam closest to `goal_rad` (within 1e-9 rad counts equal), then the lowest index.
