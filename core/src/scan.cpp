@@ -29,7 +29,7 @@ APFM_HOT_LOOP void cleanRanges(const std::vector<double>& ranges_m, double range
   for (std::size_t i = 0; i < n; ++i) {
     const double r = in[i];
     // NaN fails every comparison, so it lands on range_max here too.
-    o[i] = (r > 0.0) & (r <= range_max_m) ? r : range_max_m;
+    o[i] = ((r > 0.0) & (r <= range_max_m)) ? r : range_max_m;
   }
 }
 
