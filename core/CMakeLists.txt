@@ -2,12 +2,15 @@ add_library(apfm_core STATIC
   src/angles.cpp
   src/scan.cpp
   src/parameters.cpp
+  src/kernel.cpp
   src/kernel_registry.cpp
   src/laplace_kernel.cpp
   src/gaussian_kernel.cpp
   src/sech_kernel.cpp
   src/logistic_kernel.cpp
   src/obstacle_detector.cpp
+  src/obstacle_field.cpp
+  src/reference_apfm_planner.cpp
   src/apfm_planner.cpp
   src/apf_planner.cpp
   src/planner.cpp
@@ -18,8 +21,17 @@ add_library(apfm_core STATIC
   src/parameters_file.cpp
   src/forces_file.cpp
   src/run_resolver.cpp
+  src/fast_forces_reader.cpp
+  src/mapped_json_file.cpp
+  src/json_depth.cpp
 )
 add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen)
+# simdjson reads bulk forces files (On-Demand); nlohmann-json does everything else.
+find_package(simdjson REQUIRED)
+target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
+                      PRIVATE simdjson::simdjson)
 apfm_set_warnings(apfm_core)
+# `#pragma omp simd` marks the hot loops the vectorizer's cheap -O2 model would leave scalar
+# (no OpenMP runtime is involved).
+target_compile_options(apfm_core PRIVATE -fopenmp-simd)

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   apfm::cli::addGenerateCommand(app);
   apfm::cli::addEvaluateCommand(app);
   apfm::cli::addRecoverCommand(app);
+  apfm::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,8 @@ add_executable(core_tests
   parameters_file_test.cpp
   forces_file_test.cpp
   run_resolver_test.cpp
+  fast_planner_test.cpp
+  fast_forces_reader_test.cpp
 )
 target_link_libraries(core_tests PRIVATE apfm_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(core_tests PRIVATE ${APFM_TEST_DEFINES})
