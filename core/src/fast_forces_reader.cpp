@@ -283,7 +283,7 @@ class FastReader {
     }
     const JsonPath lp = JsonPath(source_).key("lidar");
     for (std::size_t i = 0; i < lidar.size(); ++i) {
-      Scan scan = scanFromSamples(lidar[i].angles_deg, std::move(lidar[i].ranges_m), range_max,
+      Scan scan = scanFromSamples(std::move(lidar[i].angles_deg), std::move(lidar[i].ranges_m), range_max,
                                   lp.index(i).key("samples"), run.warnings);
       if (i < run.frames.size() && !scan.ranges_m.empty()) run.frames[i].scan = std::move(scan);
     }

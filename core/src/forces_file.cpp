@@ -72,7 +72,7 @@ std::vector<Obstacle> readObstacles(const nlohmann::json& value, const JsonPath&
 
 // The paper's node writes one `lidar` element per scan as angle/distance pairs; a Scan wants an
 // evenly spaced sweep, so the spacing comes from the first and last samples.
-Scan scanFromSamples(const std::vector<double>& angles, std::vector<double> ranges_m,
+Scan scanFromSamples(std::vector<double> angles, std::vector<double> ranges_m,
                      std::optional<double> range_max, const JsonPath& sp,
                      std::vector<std::string>& warnings) {
   Scan scan;
@@ -116,7 +116,7 @@ Scan readLidar(const nlohmann::json& value, const JsonPath& where, std::optional
     angles.push_back(p.key("angle").number(p.required(s, "angle")));
     ranges.push_back(p.key("distance").numberOrNull(p.required(s, "distance")));
   }
-  return scanFromSamples(angles, std::move(ranges), range_max, sp, warnings);
+  return scanFromSamples(std::move(angles), std::move(ranges), range_max, sp, warnings);
 }
 
 }  // namespace

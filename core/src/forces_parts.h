@@ -28,7 +28,7 @@ RecordingMeta readMeta(const nlohmann::json& value, const JsonPath& where,
 /// A `lidar` element's samples as a Scan: the spacing from the first and last angles (degrees),
 /// a warning when the angles are not evenly spaced; fails at `samples_path` when all angles are
 /// the same. No samples give a Scan without ranges.
-Scan scanFromSamples(const std::vector<double>& angles_deg, std::vector<double> ranges_m,
+Scan scanFromSamples(std::vector<double> angles_deg, std::vector<double> ranges_m,
                      std::optional<double> range_max, const JsonPath& samples_path,
                      std::vector<std::string>& warnings);
 
