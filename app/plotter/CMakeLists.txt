@@ -21,6 +21,13 @@ add_library(apfm_plotter_lib STATIC
   panels/room_view.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp
+  export/frame_list.cpp
+  export/csv_tables.cpp
+  export/export_options.cpp
+  export/plot_renderer.cpp
+  export/report_text.cpp
+  export/report_writer.cpp
+  export/export_command.cpp
   ${APFM_SOURCE_DIR}/resources/apfm_plotter.qrc
 )
 add_library(apfm::plotter_lib ALIAS apfm_plotter_lib)

@@ -4,6 +4,7 @@
 #include <QTextStream>
 #include <cstring>
 
+#include "export/export_command.h"
 #include "main_window.h"
 #include "run_loader.h"
 #include "run_model.h"
@@ -26,6 +27,11 @@ bool wantsHeadless(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (wantsHeadless(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
+  // An export needs no window: without a display it draws on the offscreen platform.
+  if (wantsExport(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
+      qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   }
   QApplication app(argc, argv);
@@ -57,11 +63,13 @@ int main(int argc, char** argv) {
                            QStringLiteral("Colours: light or dark (kept for the next start)."),
                            QStringLiteral("NAME"));
   parser.addOption(theme);
+  addExportOptions(parser);
   parser.process(app);
 
   QTextStream out(stdout);
   QTextStream err(stderr);
   if (parser.isSet(bench)) return runScrubBench(parser.value(bench), out, err);
+  if (exportRequested(parser)) return runExportCommand(parser, out, err);
 
   const QStringList files = parser.positionalArguments();
   if (files.size() > 1) {

@@ -17,3 +17,9 @@ endfunction()
 apfm_add_qt_test(plotter_series_test series_test.cpp)
 apfm_add_qt_test(plotter_window_test window_test.cpp)
 apfm_add_qt_test(plotter_render_test render_test.cpp)
+apfm_add_qt_test(plotter_export_test export_test.cpp)
+# The export test runs the programs themselves: the plotter without a display, and the CLI for
+# the paper's simulate-then-report pipeline.
+target_compile_definitions(plotter_export_test PRIVATE
+  APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>" APFM_CLI_EXE="$<TARGET_FILE:apfm>")
+add_dependencies(plotter_export_test apfm-plotter apfm)

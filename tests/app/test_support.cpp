@@ -56,3 +56,31 @@ QList<QPointF> filePoints(const nlohmann::json& doc, int frame, const QString& k
                    [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
   return points;
 }
+
+int inkPixels(const QImage& image, const QRect& area, const QColor& background) {
+  int count = 0;
+  for (int y = area.top(); y <= area.bottom(); ++y) {
+    for (int x = area.left(); x <= area.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      const int diff = std::abs(c.red() - background.red()) +
+                       std::abs(c.green() - background.green()) +
+                       std::abs(c.blue() - background.blue());
+      if (diff > 120) ++count;
+    }
+  }
+  return count;
+}
+
+bool hasColour(const QImage& image, const QColor& colour) {
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+              std::abs(c.blue() - colour.blue()) <
+          30) {
+        return true;
+      }
+    }
+  }
+  return false;
+}

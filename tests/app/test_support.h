@@ -1,7 +1,10 @@
 #pragma once
 
+#include <QColor>
+#include <QImage>
 #include <QList>
 #include <QPointF>
+#include <QRect>
 #include <QString>
 #include <QStringList>
 #include <nlohmann/json.hpp>
@@ -23,3 +26,9 @@ nlohmann::json readJson(const QString& path);
 /// The (angle wrapped into (-180, 180], value) pairs of `key` in frame `frame` of a forces file,
 /// sorted by angle. For `lidar` the value is the distance.
 QList<QPointF> filePoints(const nlohmann::json& doc, int frame, const QString& key);
+
+/// Pixels of `image` inside `area` that differ clearly from `background`.
+int inkPixels(const QImage& image, const QRect& area, const QColor& background);
+
+/// True when some pixel of `image` is close to `colour` (anti-aliasing blends the edges).
+bool hasColour(const QImage& image, const QColor& colour);

@@ -1,0 +1,180 @@
+#include "export/export_command.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <cstring>
+#include <exception>
+
+#include "apfm/error.h"
+#include "apfm/forces_file.h"
+#include "apfm/json_file.h"
+#include "export/csv_tables.h"
+#include "export/frame_list.h"
+#include "export/plot_renderer.h"
+#include "export/report_writer.h"
+#include "run_model.h"
+
+namespace {
+
+const QString kExport = QStringLiteral("export");
+const QString kReport = QStringLiteral("report");
+const QString kFrames = QStringLiteral("frames");
+const QString kFormat = QStringLiteral("format");
+const QString kSize = QStringLiteral("size");
+const QString kPanels = QStringLiteral("panels");
+
+QString fileName(int frame, const QString& panel, const QString& format) {
+  return QStringLiteral("frame_%1_%2.%3").arg(frame, 4, 10, QLatin1Char('0')).arg(panel, format);
+}
+
+/// One plot file; false when that panel has nothing of this kind (the room as CSV, a frame
+/// without a scan as scan CSV).
+bool writeOne(PlotRenderer& renderer, const apfm::Frame& frame, const QString& panel,
+              const QString& format, const QSize& size, const QString& path) {
+  if (format == QLatin1String("png")) {
+    renderer.writePng(panel, size, path);
+  } else if (format == QLatin1String("svg")) {
+    renderer.writeSvg(panel, size, path);
+  } else if (format == QLatin1String("pdf")) {
+    renderer.writePdf(panel, size, path);
+  } else if (panel == QLatin1String("forces")) {
+    apfm::writeFileAtomic(path.toStdString(), forcesCsv(frame));
+  } else if (panel == QLatin1String("scan") && frame.scan) {
+    apfm::writeFileAtomic(path.toStdString(), scanCsv(*frame.scan));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& options,
+                 const std::vector<int>& frames, QTextStream& out, QTextStream& err) {
+  const QDir dir(options.export_dir);
+  const qsizetype total =
+      static_cast<qsizetype>(frames.size()) * options.panels.size() * options.formats.size();
+  qsizetype done = 0;
+  int reported_tenth = 0;
+  for (const int index : frames) {
+    model.setCurrentIndex(index);
+    const apfm::Frame& frame = model.run().frames[static_cast<std::size_t>(index)];
+    for (const QString& panel : options.panels) {
+      for (const QString& format : options.formats) {
+        const QString path = dir.filePath(fileName(index, panel, format));
+        if (writeOne(renderer, frame, panel, format, options.size, path)) out << path << Qt::endl;
+        ++done;
+        // Long exports (dozens of files and more) say how far they are, every tenth.
+        const int tenth = static_cast<int>(done * 10 / total);
+        if (total >= 30 && tenth > reported_tenth) {
+          reported_tenth = tenth;
+          err << "apfm-plotter: export " << tenth * 10 << "% (" << done << "/" << total << " plots)"
+              << Qt::endl;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+bool wantsExport(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    for (const char* flag : {"--export", "--report"}) {
+      const std::size_t length = std::strlen(flag);
+      if (std::strncmp(argv[i], flag, length) == 0 &&
+          (argv[i][length] == '\0' || argv[i][length] == '=')) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+void addExportOptions(QCommandLineParser& parser) {
+  parser.addOption({kExport, QStringLiteral("Write the plots of FILE to DIR without a window."),
+                    QStringLiteral("DIR")});
+  parser.addOption({kReport,
+                    QStringLiteral("Write the paper-figure report of FILE (PDF; a name ending "
+                                   "in .html gives HTML with PNGs beside it)."),
+                    QStringLiteral("REPORT")});
+  parser.addOption({kFrames,
+                    QStringLiteral("Frames to export: all, N, A-B, comma separated (export "
+                                   "default all; report default first, middle, last)."),
+                    QStringLiteral("LIST")});
+  parser.addOption({kFormat, QStringLiteral("Export formats: png,svg,pdf,csv (default png)."),
+                    QStringLiteral("LIST"), QStringLiteral("png")});
+  parser.addOption({kSize, QStringLiteral("Plot size in pixels (default 900x560)."),
+                    QStringLiteral("WxH"), QStringLiteral("900x560")});
+  parser.addOption({kPanels, QStringLiteral("Panels to export: scan,forces,room (default all)."),
+                    QStringLiteral("LIST"), QStringLiteral("scan,forces,room")});
+}
+
+bool exportRequested(const QCommandLineParser& parser) {
+  return parser.isSet(kExport) || parser.isSet(kReport);
+}
+
+int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextStream& err) {
+  ExportOptions options;
+  try {
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 1) throw apfm::Error("--export/--report: give exactly one FILE");
+    options.input = files.front();
+    options.export_dir = parser.value(kExport);
+    options.report_path = parser.value(kReport);
+    options.frames = parser.value(kFrames);
+    options.formats = parseNameList(QStringLiteral("--format"), parser.value(kFormat),
+                                    {"png", "svg", "pdf", "csv"});
+    options.panels = parseNameList(QStringLiteral("--panels"), parser.value(kPanels),
+                                   PlotRenderer::panelNames());
+    options.size = parseSize(parser.value(kSize));
+  } catch (const apfm::Error& error) {
+    err << "apfm-plotter: " << error.what() << Qt::endl;
+    return 2;
+  }
+  return runExport(options, out, err);
+}
+
+int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) {
+  RunModel model;
+  std::vector<int> export_frames;
+  std::vector<int> report_frames;
+  try {
+    model.setRun(apfm::readForcesFile(options.input.toStdString()), options.input);
+    if (model.isEmpty())
+      throw apfm::Error(options.input.toStdString() + ": the file has no frames");
+    if (!options.export_dir.isEmpty()) {
+      export_frames = parseFrameList(
+          options.frames.isEmpty() ? QStringLiteral("all") : options.frames, model.frameCount());
+    }
+    report_frames = options.frames.isEmpty() ? paperFrames(model.frameCount())
+                                             : parseFrameList(options.frames, model.frameCount());
+  } catch (const std::exception& error) {
+    err << "apfm-plotter: " << error.what() << Qt::endl;
+    return 2;
+  }
+
+  try {
+    PlotRenderer renderer(&model);
+    if (!options.export_dir.isEmpty()) {
+      if (!QDir().mkpath(options.export_dir)) {
+        throw apfm::Error(options.export_dir.toStdString() + ": cannot create the folder");
+      }
+      exportPlots(model, renderer, options, export_frames, out, err);
+    }
+    if (!options.report_path.isEmpty()) {
+      ReportWriter report(&model, &renderer);
+      if (options.report_path.endsWith(QLatin1String(".html"), Qt::CaseInsensitive)) {
+        for (const QString& path : report.writeHtml(options.report_path, report_frames)) {
+          out << path << Qt::endl;
+        }
+      } else {
+        report.writePdf(options.report_path, report_frames);
+        out << options.report_path << Qt::endl;
+      }
+    }
+  } catch (const std::exception& error) {
+    err << "apfm-plotter: " << error.what() << Qt::endl;
+    return 1;
+  }
+  return 0;
+}

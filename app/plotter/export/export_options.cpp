@@ -1,0 +1,31 @@
+#include "export/export_options.h"
+
+#include "apfm/error.h"
+
+QStringList parseNameList(const QString& option, const QString& text, const QStringList& known) {
+  QStringList names;
+  for (const QString& item : text.split(QLatin1Char(','))) {
+    const QString name = item.trimmed().toLower();
+    if (!known.contains(name)) {
+      throw apfm::Error(option.toStdString() + ": unknown " + option.mid(2).toStdString() + " '" +
+                        item.toStdString() + "' (" +
+                        known.join(QStringLiteral(", ")).toStdString() + ")");
+    }
+    if (!names.contains(name)) names << name;
+  }
+  return names;
+}
+
+QSize parseSize(const QString& text) {
+  const QStringList parts = text.toLower().split(QLatin1Char('x'));
+  bool width_ok = false;
+  bool height_ok = false;
+  const int width = parts.size() == 2 ? parts[0].toInt(&width_ok) : 0;
+  const int height = parts.size() == 2 ? parts[1].toInt(&height_ok) : 0;
+  // Above 10000 pixels a side an image is most likely a typo and would take gigabytes.
+  if (!width_ok || !height_ok || width < 50 || height < 50 || width > 10000 || height > 10000) {
+    throw apfm::Error("--size: not WIDTHxHEIGHT with sides from 50 to 10000: '" +
+                      text.toStdString() + "'");
+  }
+  return {width, height};
+}

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+/// What `--export` / `--report` were asked for, as given on the command line (checked by
+/// checkExportOptions before anything is read or written).
+struct ExportOptions {
+  QString input;        ///< the forces file or recording
+  QString export_dir;   ///< --export DIR (empty: no plot export)
+  QString report_path;  ///< --report FILE.pdf|FILE.html (empty: no report)
+  QString frames;       ///< --frames LIST; empty means all (export) or the paper's (report)
+  QStringList formats{QStringLiteral("png")};  ///< png, svg, pdf, csv
+  QStringList panels{QStringLiteral("scan"), QStringLiteral("forces"), QStringLiteral("room")};
+  QSize size{900, 560};  ///< logical pixels (also PDF and SVG points)
+};
+
+/// Splits "a,b" lists and "WxH" sizes and checks names; throws apfm::Error naming the option
+/// ("--format: unknown format 'gif' (png, svg, pdf, csv)").
+QStringList parseNameList(const QString& option, const QString& text, const QStringList& known);
+QSize parseSize(const QString& text);

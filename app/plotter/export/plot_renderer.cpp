@@ -1,0 +1,123 @@
+#include "export/plot_renderer.h"
+
+#include <QLayout>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSvgGenerator>
+#include <QToolBar>
+#include <algorithm>
+
+#include "apfm/error.h"
+#include "panels/forces_panel.h"
+#include "panels/room_panel.h"
+#include "panels/scan_panel.h"
+
+namespace {
+
+/// The toolbar holds the panel's interactive switches; a figure shows the plot alone.
+void hideToolBars(Panel& panel) {
+  for (QToolBar* bar : panel.findChildren<QToolBar*>()) bar->hide();
+}
+
+void layOut(Panel& panel, const QSize& size) {
+  panel.resize(size);
+  if (panel.layout()) panel.layout()->activate();
+}
+
+[[noreturn]] void fail(const QString& path, const QString& why) {
+  throw apfm::Error(path.toStdString() + ": " + why.toStdString());
+}
+
+void commit(QSaveFile& file, const QString& path) {
+  if (!file.commit()) fail(path, QStringLiteral("cannot write: ") + file.errorString());
+}
+
+void openSave(QSaveFile& file, const QString& path) {
+  if (!file.open(QIODevice::WriteOnly)) {
+    fail(path, QStringLiteral("cannot write: ") + file.errorString());
+  }
+}
+
+}  // namespace
+
+PlotRenderer::PlotRenderer(RunModel* model)
+    : scan_(std::make_unique<ScanPanel>(model)),
+      forces_(std::make_unique<ForcesPanel>(model)),
+      room_(std::make_unique<RoomPanel>(model)) {
+  for (Panel* p : {scan_.get(), forces_.get(), room_.get()}) {
+    p->setAttribute(Qt::WA_DontShowOnScreen);
+    p->setTheme(Theme::light());
+    hideToolBars(*p);
+  }
+}
+
+PlotRenderer::~PlotRenderer() = default;
+
+QStringList PlotRenderer::panelNames() {
+  return {QStringLiteral("scan"), QStringLiteral("forces"), QStringLiteral("room")};
+}
+
+Panel* PlotRenderer::panel(const QString& name) const {
+  if (name == QLatin1String("scan")) return scan_.get();
+  if (name == QLatin1String("forces")) return forces_.get();
+  if (name == QLatin1String("room")) return room_.get();
+  throw apfm::Error("unknown panel: " + name.toStdString());
+}
+
+QImage PlotRenderer::image(const QString& name, const QSize& size) {
+  return panel(name)->renderImage(size);
+}
+
+void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& painter,
+                         const QRectF& target) {
+  Panel* p = panel(name);
+  layOut(*p, size);
+  painter.save();
+  const double scale = std::min(target.width() / size.width(), target.height() / size.height());
+  painter.translate(target.topLeft());
+  painter.scale(scale, scale);
+  // QWidget::render sends the pending resize events and paints through the painter's device,
+  // so the charts and the room stay vector graphics on SVG and PDF.
+  p->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren | QWidget::DrawWindowBackground);
+  painter.restore();
+}
+
+void PlotRenderer::writePng(const QString& name, const QSize& size, const QString& path) {
+  const QImage picture = image(name, size);
+  QSaveFile file(path);
+  openSave(file, path);
+  if (!picture.save(&file, "PNG")) fail(path, QStringLiteral("cannot encode the PNG"));
+  commit(file, path);
+}
+
+void PlotRenderer::writeSvg(const QString& name, const QSize& size, const QString& path) {
+  QSaveFile file(path);
+  openSave(file, path);
+  QSvgGenerator svg;
+  svg.setOutputDevice(&file);
+  svg.setSize(size);
+  svg.setViewBox(QRect(QPoint(0, 0), size));
+  svg.setTitle(name);
+  {
+    QPainter painter(&svg);
+    paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
+  }
+  commit(file, path);
+}
+
+void PlotRenderer::writePdf(const QString& name, const QSize& size, const QString& path) {
+  QSaveFile file(path);
+  openSave(file, path);
+  {
+    QPdfWriter pdf(&file);
+    pdf.setResolution(72);  // one PDF point per logical pixel: the page is the plot's size
+    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+    pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point, QString(), QPageSize::ExactMatch));
+    pdf.setTitle(name);
+    QPainter painter(&pdf);
+    paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
+  }
+  commit(file, path);
+}

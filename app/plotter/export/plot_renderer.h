@@ -1,0 +1,44 @@
+#pragma once
+
+#include <QImage>
+#include <QRectF>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+#include <memory>
+
+class Panel;
+class QPainter;
+class RunModel;
+
+/// Draws the plotter's own panels (scan, forces, room) off screen for the exporter and the
+/// report, so that an exported plot is the panel the window shows, without its toolbar. Raster
+/// output grabs the widget; SVG and PDF paint it on a vector device.
+class PlotRenderer {
+ public:
+  /// The panels follow `model` (its current frame is what they draw).
+  explicit PlotRenderer(RunModel* model);
+  ~PlotRenderer();
+  PlotRenderer(const PlotRenderer&) = delete;
+  PlotRenderer& operator=(const PlotRenderer&) = delete;
+
+  /// The panel names the exporter accepts, in the order files are written.
+  static QStringList panelNames();
+
+  /// `name` drawn at `size` (logical pixels).
+  QImage image(const QString& name, const QSize& size);
+  /// `name` laid out at `size` and painted into `target` of `painter` (scaled to fit).
+  void paint(const QString& name, const QSize& size, QPainter& painter, const QRectF& target);
+
+  /// Atomic writers (QSaveFile); throw apfm::Error "<path>: <why>" when the file cannot be made.
+  void writePng(const QString& name, const QSize& size, const QString& path);
+  void writeSvg(const QString& name, const QSize& size, const QString& path);
+  void writePdf(const QString& name, const QSize& size, const QString& path);
+
+ private:
+  Panel* panel(const QString& name) const;
+
+  std::unique_ptr<Panel> scan_;
+  std::unique_ptr<Panel> forces_;
+  std::unique_ptr<Panel> room_;
+};
