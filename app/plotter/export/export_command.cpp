@@ -136,6 +136,8 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
 
 int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) {
   RunModel model;
+  // The panels come first so that they see the run arrive (showRun) as in the window.
+  PlotRenderer renderer(&model);
   std::vector<int> export_frames;
   std::vector<int> report_frames;
   try {
@@ -154,7 +156,6 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
   }
 
   try {
-    PlotRenderer renderer(&model);
     if (!options.export_dir.isEmpty()) {
       if (!QDir().mkpath(options.export_dir)) {
         throw apfm::Error(options.export_dir.toStdString() + ": cannot create the folder");

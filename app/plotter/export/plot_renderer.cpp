@@ -66,6 +66,8 @@ Panel* PlotRenderer::panel(const QString& name) const {
   throw apfm::Error("unknown panel: " + name.toStdString());
 }
 
+int PlotRenderer::resolution() const { return scan_->logicalDpiX(); }
+
 QImage PlotRenderer::image(const QString& name, const QSize& size) {
   return panel(name)->renderImage(size);
 }
@@ -100,6 +102,7 @@ void PlotRenderer::writeSvg(const QString& name, const QSize& size, const QStrin
   svg.setSize(size);
   svg.setViewBox(QRect(QPoint(0, 0), size));
   svg.setTitle(name);
+  svg.setResolution(resolution());
   {
     QPainter painter(&svg);
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
@@ -112,9 +115,11 @@ void PlotRenderer::writePdf(const QString& name, const QSize& size, const QStrin
   openSave(file, path);
   {
     QPdfWriter pdf(&file);
-    pdf.setResolution(72);  // one PDF point per logical pixel: the page is the plot's size
+    // One device pixel per logical pixel: the page is the plot's size, at the screen's dpi.
+    pdf.setResolution(resolution());
     pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point, QString(), QPageSize::ExactMatch));
+    const QSizeF points = QSizeF(size) * 72.0 / resolution();
+    pdf.setPageSize(QPageSize(points, QPageSize::Point, QString(), QPageSize::ExactMatch));
     pdf.setTitle(name);
     QPainter painter(&pdf);
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));

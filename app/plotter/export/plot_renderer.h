@@ -25,6 +25,10 @@ class PlotRenderer {
   /// The panel names the exporter accepts, in the order files are written.
   static QStringList panelNames();
 
+  /// Dots per inch of the widgets' logical pixels. Vector devices use it so that text measures
+  /// as on screen (at 72 dpi the legends' texts are laid out too wide and dropped).
+  int resolution() const;
+
   /// `name` drawn at `size` (logical pixels).
   QImage image(const QString& name, const QSize& size);
   /// `name` laid out at `size` and painted into `target` of `painter` (scaled to fit).

@@ -70,9 +70,8 @@ QStringList parameterLines(const RunModel& model) {
                .arg(p.max_steps)
         << QStringLiteral("LiDAR: %1 beams from %2%3 every %4%3, noise %5 m, dropout %6, seed %7")
                .arg(p.lidar_beams)
-               .arg(number(p.lidar_angle_min_deg, 1), kDegree,
-                    number(p.lidar_increment_deg, 2), number(p.lidar_noise_sigma, 3),
-                    number(p.lidar_dropout, 3))
+               .arg(number(p.lidar_angle_min_deg, 1), kDegree, number(p.lidar_increment_deg, 2),
+                    number(p.lidar_noise_sigma, 3), number(p.lidar_dropout, 3))
                .arg(p.seed);
   return lines;
 }

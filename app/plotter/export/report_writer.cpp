@@ -44,24 +44,24 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
   }
   {
     QPdfWriter pdf(&file);
-    pdf.setResolution(72);
+    pdf.setResolution(renderer_->resolution());
     pdf.setTitle(reportTitle(*model_));
     pdf.setCreator(QStringLiteral("apfm-plotter"));
     pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
                                   QMarginsF(40, 40, 40, 40), QPageLayout::Point));
     QPainter painter(&pdf);
     QFont body(QStringLiteral("DejaVu Sans"));
-    body.setPixelSize(10);
+    body.setPointSize(9);
     QFont heading = body;
-    heading.setPixelSize(16);
+    heading.setPointSize(14);
     heading.setBold(true);
     QFont caption = body;
-    caption.setPixelSize(9);
+    caption.setPointSize(8);
 
     // Page 1: the run and its trajectory.
     QRectF page = QRectF(QPointF(0, 0), QSizeF(pdf.width(), pdf.height()));
     double y = page.top();
-    y += drawParagraph(painter, page, y, reportTitle(*model_), heading) + 10;
+    y += drawParagraph(painter, page, y, reportTitle(*model_), heading) + 12;
     for (const QString& line : parameterLines(*model_)) {
       y += drawParagraph(painter, page, y, line, body) + 2;
     }
