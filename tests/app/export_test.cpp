@@ -2,6 +2,7 @@
 #include <QFile>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -39,7 +40,9 @@ Outcome exportWith(const ExportOptions& options) {
 
 /// Plots of `file` into `dir`, every panel, the defaults otherwise.
 ExportOptions exportOf(const QString& file, const QTemporaryDir& dir) {
-  ExportOptions options = exportOf(file, dir);
+  ExportOptions options;
+  options.input = file;
+  options.export_dir = dir.path();
   return options;
 }
 
@@ -154,7 +157,7 @@ void ExportTest::exportsVectorFiles() {
   const Outcome outcome = exportWith(options);
   QVERIFY2(outcome.code == 0, qPrintable(outcome.err));
   QCOMPARE(filesIn(dir.path()).size(), 6);
-  for (const QString& panel : {"scan", "forces", "room"}) {
+  for (const QString panel : {"scan", "forces", "room"}) {
     const QString stem = QDir(dir.path()).filePath(QStringLiteral("frame_0001_") + panel);
     const QByteArray svg = readAll(stem + QStringLiteral(".svg"));
     QXmlStreamReader xml(svg);
@@ -257,9 +260,12 @@ void ExportTest::badInputWritesNothing() {
   QVERIFY(plotter.waitForFinished(60000));
   QCOMPARE(plotter.exitStatus(), QProcess::NormalExit);
   QCOMPARE(plotter.exitCode(), 2);
-  const QString err = QString::fromUtf8(plotter.readAllStandardError()).trimmed();
-  QVERIFY2(!err.contains(QLatin1Char('\n')), qPrintable(err));
-  QVERIFY2(err.contains(message), qPrintable(err));
+  // Qt itself may warn (no XDG_RUNTIME_DIR...): the program's own words are one line.
+  const QStringList own = QString::fromUtf8(plotter.readAllStandardError())
+                              .split(QLatin1Char('\n'))
+                              .filter(QRegularExpression(QStringLiteral("^apfm-plotter: ")));
+  QCOMPARE(own.size(), 1);
+  QVERIFY2(own.front().contains(message), qPrintable(own.front()));
   QVERIFY(plotter.readAllStandardOutput().isEmpty());
   QVERIFY(filesIn(dir.path()).isEmpty());
   QVERIFY(!QDir(out).exists());

@@ -3,13 +3,15 @@
 #include "apfm/error.h"
 
 QStringList parseNameList(const QString& option, const QString& text, const QStringList& known) {
+  // "--panels" -> "panel", "--format" -> "format"
+  const std::string noun =
+      option.mid(2).chopped(option.endsWith(QLatin1Char('s')) ? 1 : 0).toStdString();
   QStringList names;
   for (const QString& item : text.split(QLatin1Char(','))) {
     const QString name = item.trimmed().toLower();
     if (!known.contains(name)) {
-      throw apfm::Error(option.toStdString() + ": unknown " + option.mid(2).toStdString() + " '" +
-                        item.toStdString() + "' (" +
-                        known.join(QStringLiteral(", ")).toStdString() + ")");
+      throw apfm::Error(option.toStdString() + ": unknown " + noun + " '" + item.toStdString() +
+                        "' (" + known.join(QStringLiteral(", ")).toStdString() + ")");
     }
     if (!names.contains(name)) names << name;
   }

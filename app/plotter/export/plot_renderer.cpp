@@ -1,5 +1,6 @@
 #include "export/plot_renderer.h"
 
+#include <QCoreApplication>
 #include <QLayout>
 #include <QPageSize>
 #include <QPainter>
@@ -75,6 +76,10 @@ QImage PlotRenderer::image(const QString& name, const QSize& size) {
 void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& painter,
                          const QRectF& target) {
   Panel* p = panel(name);
+  // Charts lay out their legends through posted events after a resize: a raster pass at the
+  // size, then the posted events, leave the panel exactly as on screen before the vector pass.
+  p->renderImage(size);
+  QCoreApplication::sendPostedEvents();
   layOut(*p, size);
   painter.save();
   const double scale = std::min(target.width() / size.width(), target.height() / size.height());

@@ -17,7 +17,7 @@
 namespace {
 
 constexpr int kFirstFigure = 6;   // the paper's Fig. 6 is the first scan
-const QSize kPlotSize(560, 430);  // logical pixels each panel is laid out at
+const QSize kPlotSize(720, 540);  // logical pixels each panel is laid out at
 const QSize kRoomSize(720, 560);
 
 /// Draws `text` wrapped into the page width from `top`; returns the height used.
