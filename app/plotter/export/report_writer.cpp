@@ -69,8 +69,9 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
     const int room_figure = kFirstFigure + 2 * static_cast<int>(frames.size());
     model_->setCurrentIndex(model_->frameCount() - 1);
     const double room_height = page.width() * kRoomSize.height() / kRoomSize.width();
-    renderer_->paint(QStringLiteral("room"), kRoomSize, painter,
-                     QRectF(page.left(), y, page.width(), room_height));
+    // Panels are laid out at their size on the page: a scaled vector pass drops legend entries.
+    const QRectF room_area(page.left(), y, page.width(), room_height);
+    renderer_->paint(QStringLiteral("room"), room_area.size().toSize(), painter, room_area);
     y += room_height + 6;
     drawParagraph(painter, page, y, trajectoryCaption(*model_, room_figure), caption);
 
@@ -89,8 +90,8 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       const double height = width * kPlotSize.height() / kPlotSize.width();
       const QRectF left(page.left(), y, width, height);
       const QRectF right(page.left() + width + gap, y, width, height);
-      renderer_->paint(QStringLiteral("scan"), kPlotSize, painter, left);
-      renderer_->paint(QStringLiteral("forces"), kPlotSize, painter, right);
+      renderer_->paint(QStringLiteral("scan"), left.size().toSize(), painter, left);
+      renderer_->paint(QStringLiteral("forces"), right.size().toSize(), painter, right);
       const double below = y + height + 8;
       drawParagraph(painter, QRectF(left.left(), 0, width, page.bottom()), below,
                     scanCaption(*model_, figure), caption);
