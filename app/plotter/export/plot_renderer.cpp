@@ -5,6 +5,7 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
+#include <QPicture>
 #include <QSaveFile>
 #include <QSvgGenerator>
 #include <QToolBar>
@@ -87,7 +88,15 @@ void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& paint
   painter.scale(scale, scale);
   // QWidget::render sends the pending resize events and paints through the painter's device,
   // so the charts and the room stay vector graphics on SVG and PDF.
-  p->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren | QWidget::DrawWindowBackground);
+  // Recorded at the origin first: legends clip in untranslated coordinates and lose entries
+  // when drawn straight at an offset.
+  QPicture picture;
+  {
+    QPainter recorder(&picture);
+    p->render(&recorder, QPoint(), QRegion(),
+              QWidget::DrawChildren | QWidget::DrawWindowBackground);
+  }
+  painter.drawPicture(0, 0, picture);
   painter.restore();
 }
 
