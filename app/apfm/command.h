@@ -14,5 +14,12 @@ void addSimulateCommand(CLI::App& app);
 void addResolveCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
+void addRecoverCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
+// The `apfm bench` subcommands, each in its own file, added by addBenchCommand.
+void addBenchFieldsCommand(CLI::App& bench);
+void addBenchLoadCommand(CLI::App& bench);
+void addBenchMakeFileCommand(CLI::App& bench);
+void addBenchMakeScansCommand(CLI::App& bench);
 
 }  // namespace apfm::cli

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   apfm::cli::addResolveCommand(app);
   apfm::cli::addGenerateCommand(app);
   apfm::cli::addEvaluateCommand(app);
+  apfm::cli::addRecoverCommand(app);
+  apfm::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

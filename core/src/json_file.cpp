@@ -13,37 +13,19 @@
 #include <vector>
 
 #include "apfm/error.h"
+#include "json_depth.h"
 #include "text_position.h"
 
 namespace apfm {
 namespace {
 
-// Deeper documents are refused before parsing: nothing we read nests more than a few levels,
-// and a recursive walk of a document nested 100,000 deep would overflow the stack.
-constexpr int kMaxDepth = 256;
+constexpr int kMaxDepth = kMaxJsonDepth;
 
 void checkDepth(const std::string& text, const std::string& source) {
-  int depth = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-      continue;
-    }
-    if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxDepth) {
-        throw Error(source + ": " + textPosition(text, i) + ": nested deeper than " +
-                    std::to_string(kMaxDepth) + " levels");
-      }
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
+  const std::size_t at = firstTooDeep(text, kMaxDepth);
+  if (at != std::string::npos) {
+    throw Error(source + ": " + textPosition(text, at) + ": nested deeper than " +
+                std::to_string(kMaxDepth) + " levels");
   }
 }
 
