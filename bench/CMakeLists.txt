@@ -5,9 +5,10 @@ add_library(apfm_benchkit STATIC
   kit/src/room_scans.cpp
   kit/src/paper_file.cpp
   kit/src/dom_loader.cpp
+  kit/src/raycast_rooms.cpp
 )
 target_include_directories(apfm_benchkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kit/include)
-target_link_libraries(apfm_benchkit PUBLIC apfm_core)
+target_link_libraries(apfm_benchkit PUBLIC apfm_core apfm_sim)
 apfm_set_warnings(apfm_benchkit)
 
 # The suite: one file per subject; every benchmark is a pair "<case>/baseline" and
@@ -19,7 +20,8 @@ if(APFM_BUILD_BENCH)
     ratio_reporter.cpp
     fields_bench.cpp
     load_bench.cpp
+    raycast_bench.cpp
   )
-  target_link_libraries(apfm_bench PRIVATE apfm_benchkit benchmark::benchmark)
+  target_link_libraries(apfm_bench PRIVATE apfm_benchkit apfm_sim benchmark::benchmark)
   apfm_set_warnings(apfm_bench)
 endif()

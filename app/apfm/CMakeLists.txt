@@ -16,6 +16,7 @@ add_executable(apfm
   bench_load_command.cpp
   bench_make_file_command.cpp
   bench_make_scans_command.cpp
+  bench_raycast_command.cpp
 )
 target_link_libraries(apfm PRIVATE apfm_eval apfm_sim apfm_core apfm_benchkit CLI11::CLI11)
 target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}")

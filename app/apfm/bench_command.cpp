@@ -10,6 +10,7 @@ void addBenchCommand(CLI::App& app) {
   addBenchLoadCommand(*bench);
   addBenchMakeFileCommand(*bench);
   addBenchMakeScansCommand(*bench);
+  addBenchRaycastCommand(*bench);
 }
 
 }  // namespace apfm::cli

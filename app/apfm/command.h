@@ -21,5 +21,6 @@ void addBenchFieldsCommand(CLI::App& bench);
 void addBenchLoadCommand(CLI::App& bench);
 void addBenchMakeFileCommand(CLI::App& bench);
 void addBenchMakeScansCommand(CLI::App& bench);
+void addBenchRaycastCommand(CLI::App& bench);
 
 }  // namespace apfm::cli

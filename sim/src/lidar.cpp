@@ -88,9 +88,12 @@ Scan Lidar::scan(const Room& room, const Pose2D& pose_world) {
                      pose_world.yaw_rad + angle_min_rad_, increment_rad_, beams_, range_max_m_);
   return sweep(pose_world,
                [&](std::size_t i, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir) {
+                 const auto candidates = broad_phase_.candidates(i);
+                 const auto cutoffs = broad_phase_.cutoffsM(i);
                  std::optional<double> best;
-                 for (const std::uint32_t s : broad_phase_.candidates(i)) {
-                   const auto t = shapes[s]->rayDistance(origin, dir);
+                 for (std::size_t k = 0; k < candidates.size(); ++k) {
+                   if (best && cutoffs[k] > *best) break;  // every later candidate is farther still
+                   const auto t = shapes[candidates[k]]->rayDistance(origin, dir);
                    if (t && (!best || *t < *best)) best = t;
                  }
                  return best;

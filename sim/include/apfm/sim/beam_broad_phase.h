@@ -24,18 +24,25 @@ class BeamBroadPhase {
              const Eigen::Vector2d& origin_m, double first_angle_rad, double increment_rad,
              int beams, double range_max_m);
 
-  /// Indices into the shapes given to build(), in increasing order, for beam `i`.
+  /// Beam `i`'s candidates, nearest first: indices into the shapes given to build().
   std::span<const std::uint32_t> candidates(std::size_t i) const {
     return {shapes_.data() + offsets_[i], shapes_.data() + offsets_[i + 1]};
+  }
+  /// For a candidate list's entry k (the same index into candidates(i) for every beam): no hit
+  /// on that shape, nor on any after it in the list, can be nearer than this (m). Once a beam
+  /// has a hit nearer than this, the rest of its list can be skipped.
+  std::span<const double> cutoffsM(std::size_t i) const {
+    return {cutoffs_m_.data() + offsets_[i], cutoffs_m_.data() + offsets_[i + 1]};
   }
 
  private:
   struct Interval {
     std::uint32_t shape;
+    double cutoff_m;
     int first_beam;
     int last_beam;
   };
-  void addBeams(std::uint32_t shape, double center_rad, double half_width_rad);
+  void addBeams(std::uint32_t shape, double cutoff_m, double center_rad, double half_width_rad);
 
   double first_angle_rad_ = 0.0;
   double increment_rad_ = 1.0;
@@ -43,6 +50,7 @@ class BeamBroadPhase {
   std::vector<Interval> intervals_;
   std::vector<std::uint32_t> offsets_;
   std::vector<std::uint32_t> shapes_;
+  std::vector<double> cutoffs_m_;
   std::vector<std::uint32_t> cursor_;
 };
 
