@@ -21,13 +21,20 @@ add_library(apfm_plotter_lib STATIC
   panels/room_view.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp
+  live/live_session.cpp
+  live/live_controls.cpp
+  live/live_controller.cpp
+  live/what_if.cpp
+  live/changed_frames_strip.cpp
+  panels/parameters_panel.cpp
   ${APFM_SOURCE_DIR}/resources/apfm_plotter.qrc
 )
 add_library(apfm::plotter_lib ALIAS apfm_plotter_lib)
 target_include_directories(apfm_plotter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apfm_plotter_lib
   PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_sim apfm_core)
-target_compile_definitions(apfm_plotter_lib PUBLIC APFM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(apfm_plotter_lib PUBLIC APFM_VERSION="${PROJECT_VERSION}"
+  PRIVATE APFM_SOURCE_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples")
 set_target_properties(apfm_plotter_lib PROPERTIES AUTORCC ON)
 apfm_set_warnings(apfm_plotter_lib)
 

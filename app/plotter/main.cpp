@@ -2,8 +2,10 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QTextStream>
+#include <QTimer>
 #include <cstring>
 
+#include "live/live_controller.h"
 #include "main_window.h"
 #include "run_loader.h"
 #include "run_model.h"
@@ -39,7 +41,8 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
       "Replays runs of the Laplace APFM: LiDAR scans, forces and the robot's path.\n"
-      "FILE is a forces file (the paper's ROS 2 node format) or a recording of `apfm simulate`."));
+      "FILE is a forces file (the paper's ROS 2 node format) or a recording of `apfm simulate`;\n"
+      "a room file or a Gazebo world (.sdf, .world) opens a live simulation of it."));
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The file to open."),
@@ -83,6 +86,8 @@ int main(int argc, char** argv) {
   MainWindow window;
   if (parser.isSet(theme)) window.setTheme(Theme::byName(parser.value(theme)));
   window.show();
+  // After the window is up, so that the question has a parent to sit on.
+  QTimer::singleShot(0, window.live(), &LiveController::offerRecovery);
   if (!files.isEmpty()) {
     QObject::connect(
         window.loader(), &RunLoader::loaded, &window,

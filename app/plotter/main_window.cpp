@@ -16,6 +16,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "live/live_controller.h"
+#include "live/live_session.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
 #include "panels/room_panel.h"
@@ -39,6 +41,7 @@ MainWindow::MainWindow(QWidget* parent)
       room_(new RoomPanel(model_, this)),
       details_(new FrameDetailsPanel(model_, this)),
       timeline_(new TimelineWidget(model_, this)),
+      live_(new LiveController(this, model_, loader_, forces_)),
       file_label_(new QLabel(this)),
       frame_label_(new QLabel(this)),
       safe_label_(new QLabel(this)) {
@@ -65,6 +68,8 @@ MainWindow::MainWindow(QWidget* parent)
   timeline_bar->setMovable(false);
   timeline_bar->addWidget(timeline_);
   addToolBar(Qt::BottomToolBarArea, timeline_bar);
+  addToolBarBreak(Qt::BottomToolBarArea);
+  addToolBar(Qt::BottomToolBarArea, live_->whatIfBar());
 
   file_label_->setToolTip(tr("The open file"));
   frame_label_->setToolTip(tr("Current frame (frames count from 0)"));
@@ -128,8 +133,9 @@ void MainWindow::buildMenus() {
   QAction* open = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open…"),
                                   this, &MainWindow::chooseFile);
   open->setShortcut(QKeySequence::Open);
-  open->setToolTip(tr("Open a forces file or a recording"));
+  open->setToolTip(tr("Open a forces file, a recording, or a room or world to simulate"));
   recent_ = new RecentFiles(file->addMenu(tr("Open &Recent")), this);
+  live_->addFileActions(file);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -184,15 +190,20 @@ void MainWindow::setTheme(const Theme& theme) {
 void MainWindow::chooseFile() {
   QSettings settings;
   const QString folder = settings.value(QStringLiteral("lastFolder"), QDir::homePath()).toString();
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open forces file or recording"), folder,
-                                   tr("Forces files and recordings (*.json);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open forces file, recording, room or world"), folder,
+      tr("Runs, rooms and worlds (*.json *.sdf *.world);;All files (*)"));
   if (path.isEmpty()) return;
   settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());
   openFile(path);
 }
 
 void MainWindow::openFile(const QString& path) {
+  if (LiveSession::isRoomFile(path)) {
+    recent_->add(path);
+    live_->openRoom(path);
+    return;
+  }
   if (!loader_->load(path)) {
     statusBar()->showMessage(tr("Still opening the previous file"), 4000);
     return;
@@ -269,5 +280,6 @@ void MainWindow::saveSettings() const {
 void MainWindow::closeEvent(QCloseEvent* event) {
   saveSettings();
   loader_->cancel();
+  live_->shutdown();
   event->accept();
 }

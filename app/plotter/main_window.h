@@ -9,6 +9,7 @@ class QDockWidget;
 class QLabel;
 class QMenu;
 class ForcesPanel;
+class LiveController;
 class FrameDetailsPanel;
 class Panel;
 class RecentFiles;
@@ -38,6 +39,7 @@ class MainWindow : public QMainWindow {
   ForcesPanel* forcesPanel() const { return forces_; }
   RoomPanel* roomPanel() const { return room_; }
   FrameDetailsPanel* detailsPanel() const { return details_; }
+  LiveController* live() const { return live_; }
   QList<Panel*> panels() const;
 
  protected:
@@ -64,6 +66,7 @@ class MainWindow : public QMainWindow {
   RoomPanel* room_;
   FrameDetailsPanel* details_;
   TimelineWidget* timeline_;
+  LiveController* live_;
   QList<QDockWidget*> docks_;
   QMenu* view_menu_ = nullptr;
   RecentFiles* recent_ = nullptr;

@@ -28,6 +28,19 @@ void RunModel::appendFrame(apfm::Frame frame) {
   if (index_ < 0) setCurrentIndex(0);
 }
 
+void RunModel::replaceFrame(int index, apfm::Frame frame) {
+  if (index < 0 || index >= frameCount()) return;
+  includeInExtents(frame);
+  run_.frames[static_cast<std::size_t>(index)] = std::move(frame);
+  if (index == index_) refreshCurrent();
+}
+
+void RunModel::setParameters(const apfm::Parameters& params) {
+  params_ = params;
+  params_from_run_ = true;
+  refreshCurrent();
+}
+
 void RunModel::clear() { setRun(apfm::Run{}, QString()); }
 
 const apfm::Frame* RunModel::currentFrame() const {

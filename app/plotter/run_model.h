@@ -31,6 +31,11 @@ class RunModel : public QObject {
   /// Adds one frame at the end (a live session's newest step) without moving the current frame.
   void appendFrame(apfm::Frame frame);
   void clear();
+  /// Replaces frame `index` (e.g. re-solved with other parameters); shown again when current.
+  void replaceFrame(int index, apfm::Frame frame);
+  /// The parameters the panels draw with (threshold, range), e.g. while the user edits them;
+  /// the frames stay as they are.
+  void setParameters(const apfm::Parameters& params);
 
   const apfm::Run& run() const { return run_; }
   const QString& source() const { return source_; }

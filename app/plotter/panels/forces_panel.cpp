@@ -39,15 +39,18 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   safe_point_->setMarkerSize(12.0);
   safe_point_->setPointLabelsVisible(true);
   safe_point_->setPointLabelsClipping(false);
+  comparison_ = new QLineSeries;
+  comparison_->setName(tr("total, re-solved"));
   for (QAbstractSeries* series :
        {static_cast<QAbstractSeries*>(attractive_), static_cast<QAbstractSeries*>(repulsive_),
         static_cast<QAbstractSeries*>(total_), static_cast<QAbstractSeries*>(safe_line_),
-        static_cast<QAbstractSeries*>(safe_point_)}) {
+        static_cast<QAbstractSeries*>(safe_point_), static_cast<QAbstractSeries*>(comparison_)}) {
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(magnitude_axis_);
   }
   chart->legend()->markers(safe_line_).value(0)->setVisible(false);
+  comparison_->setVisible(false);
   addChart(chart);
 
   const QStringList names{tr("Repulsive"), tr("Attractive"), tr("Total")};
@@ -80,6 +83,11 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   if (which < 0 || which > 2) return;
   series[which]->setVisible(visible);
   if (series_actions_[which]->isChecked() != visible) series_actions_[which]->setChecked(visible);
+}
+
+void ForcesPanel::setComparisonTotal(const QList<QPointF>& points) {
+  comparison_->replace(points);
+  comparison_->setVisible(!points.isEmpty());
 }
 
 void ForcesPanel::showRun() { updateAxis(); }
@@ -126,6 +134,7 @@ void ForcesPanel::restyle() {
   total_->setLightMarker(markerImage(MarkerShape::Triangle, t.total, t.total, 7, false));
   attractive_->setPen(QPen(t.attractive, 1.8, Qt::DashLine));
   safe_line_->setPen(QPen(t.safe, 1.2, Qt::DotLine));
+  comparison_->setPen(QPen(t.safe, 1.6));
   safe_point_->setColor(t.safe);
   safe_point_->setBorderColor(t.safe);
   safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, t.safe, t.safe, 12));

@@ -25,6 +25,10 @@ class ForcesPanel : public ChartPanel {
   QLineSeries* attractiveSeries() const { return attractive_; }
   QScatterSeries* totalSeries() const { return total_; }
   QScatterSeries* safeMarkerSeries() const { return safe_point_; }
+  /// A second total drawn over the recorded one (what-if: the frame re-solved with other
+  /// parameters), as (angle_deg, magnitude); an empty list hides it.
+  void setComparisonTotal(const QList<QPointF>& points);
+  QLineSeries* comparisonSeries() const { return comparison_; }
 
  protected:
   void showFrame() override;
@@ -41,6 +45,7 @@ class ForcesPanel : public ChartPanel {
   QScatterSeries* total_ = nullptr;
   QLineSeries* safe_line_ = nullptr;
   QScatterSeries* safe_point_ = nullptr;
+  QLineSeries* comparison_ = nullptr;
   QAction* fixed_action_ = nullptr;
   QList<QAction*> series_actions_;
   bool fixed_axis_ = true;

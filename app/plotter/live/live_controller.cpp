@@ -1,0 +1,221 @@
+#include "live_controller.h"
+
+#include <QAction>
+#include <QCoreApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "apfm/error.h"
+#include "apfm/json_file.h"
+#include "apfm/sim/journal_reader.h"
+#include "apfm/sim/room_file.h"
+#include "changed_frames_strip.h"
+#include "live_controls.h"
+#include "live_session.h"
+#include "panels/parameters_panel.h"
+#include "run_loader.h"
+#include "run_model.h"
+#include "what_if.h"
+
+LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* loader,
+                               ForcesPanel* forces)
+    : QObject(window),
+      window_(window),
+      model_(model),
+      session_(new LiveSession(model, this)),
+      controls_(new LiveControls(session_, window)),
+      bar_(new QToolBar(tr("Live simulation"), window)),
+      params_panel_(new ParametersPanel(window)),
+      params_dock_(new QDockWidget(tr("Parameters"), window)),
+      strip_(new ChangedFramesStrip(model, window)),
+      what_if_bar_(new QToolBar(tr("What-if changes"), window)),
+      what_if_(new WhatIf(model, forces, strip_, this)) {
+  what_if_bar_->setObjectName(QStringLiteral("whatIfBar"));
+  what_if_bar_->setMovable(false);
+  what_if_bar_->addWidget(new QLabel(tr("Safe direction changes:"), what_if_bar_));
+  what_if_bar_->addWidget(strip_);
+  connect(loader, &RunLoader::loaded, what_if_, &WhatIf::takeRecorded);
+  connect(session_, &LiveSession::started, what_if_, &WhatIf::clear);
+  connect(what_if_, &WhatIf::resolvedRun, this, [this](const QString& error) {
+    showMessage(error.isEmpty() ? tr("Re-solved: the safe direction changes in %n frame(s)",
+                                     nullptr, static_cast<int>(strip_->changedFrames().size()))
+                                : tr("Re-solve failed: %1").arg(error));
+  });
+  bar_->setObjectName(QStringLiteral("liveBar"));
+  bar_->addWidget(controls_);
+  window_->addToolBar(Qt::TopToolBarArea, bar_);
+  params_dock_->setObjectName(QStringLiteral("parametersDock"));
+  params_dock_->setWidget(params_panel_);
+  window_->addDockWidget(Qt::RightDockWidgetArea, params_dock_);
+  connect(params_panel_, &ParametersPanel::parametersChanged, this,
+          &LiveController::applyParameters);
+  connect(session_, &LiveSession::started, this,
+          [this] { params_panel_->setParameters(session_->parameters()); });
+  connect(loader, &RunLoader::loaded, this,
+          [this] { params_panel_->setParameters(model_->parameters()); });
+  // A replayed file replaces the live run in the model, so the session has nothing to drive.
+  connect(loader, &RunLoader::loaded, session_, &LiveSession::stop);
+  connect(session_, &LiveSession::ended, this,
+          [this](const QString& status) { showMessage(tr("Live run ended: %1").arg(status), 0); });
+  connect(session_, &LiveSession::warning, this,
+          [this](const QString& text) { showMessage(text); });
+}
+
+void LiveController::addFileActions(QMenu* file) {
+  QMenu* samples = file->addMenu(tr("&New from Sample"));
+  samples->setToolTip(tr("Start a live simulation on one of the sample rooms"));
+  connect(samples, &QMenu::aboutToShow, this, [this, samples] {
+    samples->clear();
+    const QStringList rooms = sampleRooms();
+    if (rooms.isEmpty()) samples->addAction(tr("(no sample rooms found)"))->setEnabled(false);
+    for (const QString& path : rooms) {
+      samples->addAction(QFileInfo(path).completeBaseName(), this,
+                         [this, path] { openRoom(path); });
+    }
+  });
+  QAction* save_recording = file->addAction(tr("Save &Recording…"), this, [this] {
+    const QString path = askSavePath(tr("Save live run as recording"), QStringLiteral(".json"));
+    if (!path.isEmpty()) saveRecording(path);
+  });
+  save_recording->setToolTip(tr("Write the live run so far as a recording"));
+  QAction* save_room = file->addAction(tr("&Save Room…"), this, [this] {
+    const QString path = askSavePath(tr("Save room"), QStringLiteral(".json"));
+    if (!path.isEmpty()) saveRoom(path);
+  });
+  save_room->setShortcut(QKeySequence::Save);
+  auto enable = [this, save_recording, save_room] {
+    save_recording->setEnabled(session_->isActive());
+    save_room->setEnabled(session_->isActive());
+  };
+  connect(session_, &LiveSession::started, this, enable);
+  connect(session_, &LiveSession::stopped, this, enable);
+  enable();
+}
+
+void LiveController::applyParameters() {
+  const apfm::Parameters& params = params_panel_->parameters();
+  try {
+    params.validate();
+    if (!session_->isActive()) {
+      what_if_->apply(params);
+      return;
+    }
+    session_->setParameters(params);
+    model_->setParameters(params);
+    if (const apfm::Frame* frame = model_->currentFrame(); frame && frame->scan) {
+      model_->replaceFrame(model_->currentIndex(), LiveSession::resolveFrame(*frame, params));
+    }
+  } catch (const apfm::Error& error) {
+    showMessage(tr("Parameters not applied: %1").arg(QString::fromUtf8(error.what())));
+  }
+}
+
+bool LiveController::saveRecording(const QString& path) {
+  try {
+    session_->saveRecording(path);
+    showMessage(tr("Saved the live run to %1").arg(QFileInfo(path).fileName()));
+    return true;
+  } catch (const apfm::Error& error) {
+    showError(tr("Cannot save recording"), QString::fromUtf8(error.what()));
+    return false;
+  }
+}
+
+bool LiveController::saveRoom(const QString& path) {
+  try {
+    if (!session_->isActive()) throw apfm::Error(path.toStdString() + ": no room open");
+    apfm::writeFileAtomic(path.toStdString(),
+                          apfm::sim::roomToJson(session_->room()).dump(2) + "\n");
+    showMessage(tr("Saved the room to %1").arg(QFileInfo(path).fileName()));
+    return true;
+  } catch (const apfm::Error& error) {
+    showError(tr("Cannot save room"), QString::fromUtf8(error.what()));
+    return false;
+  }
+}
+
+QString LiveController::askSavePath(const QString& title, const QString& suffix) {
+  QString path =
+      QFileDialog::getSaveFileName(window_, title, QDir::homePath(), tr("JSON files (*.json)"));
+  if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += suffix;
+  return path;
+}
+
+void LiveController::showError(const QString& title, const QString& text) {
+  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, window_);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
+void LiveController::openRoom(const QString& path) {
+  try {
+    session_->open(path, session_->parameters());
+    showMessage(tr("Live simulation of %1: press Step or Run").arg(QFileInfo(path).fileName()));
+  } catch (const apfm::Error& error) {
+    showError(tr("Cannot open room"), QString::fromUtf8(error.what()));
+  }
+}
+
+void LiveController::offerRecovery() {
+  const QDir dir(LiveSession::journalDir());
+  const QStringList journals =
+      dir.entryList({QStringLiteral("*.journal")}, QDir::Files, QDir::Time);
+  if (journals.isEmpty()) return;
+  const QString path = dir.filePath(journals.front());
+  const auto answer = QMessageBox::question(
+      window_, tr("Recover live run"),
+      tr("A live run was interrupted (%1). Open what was journalled?").arg(journals.front()),
+      QMessageBox::Open | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Open);
+  if (answer == QMessageBox::Ignore) return;
+  if (answer == QMessageBox::Open) {
+    try {
+      model_->setRun(apfm::sim::readJournal(path.toStdString()), tr("%1 (recovered)").arg(path));
+      showMessage(tr("Recovered %1 frames").arg(model_->frameCount()));
+    } catch (const apfm::Error& error) {
+      QMessageBox::warning(window_, tr("Cannot recover"), QString::fromUtf8(error.what()));
+      return;  // keep the journal: a later version may read it
+    }
+  }
+  QFile::remove(path);
+}
+
+void LiveController::shutdown() { session_->stop(); }
+
+QStringList LiveController::sampleRoomDirs() {
+  const QString app_dir = QCoreApplication::applicationDirPath();
+  QStringList dirs = {
+      app_dir + QStringLiteral("/../share/apfm-plotter/samples/rooms"),
+  };
+  for (const QString& share :
+       QStandardPaths::standardLocations(QStandardPaths::GenericDataLocation)) {
+    dirs << share + QStringLiteral("/apfm-plotter/samples/rooms");
+  }
+  dirs << QStringLiteral(APFM_SOURCE_SAMPLES_DIR "/rooms");
+  return dirs;
+}
+
+QStringList LiveController::sampleRooms() {
+  for (const QString& folder : sampleRoomDirs()) {
+    const QDir dir(folder);
+    const QStringList names = dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name);
+    if (names.isEmpty()) continue;
+    QStringList paths;
+    for (const QString& name : names) paths << QDir::cleanPath(dir.filePath(name));
+    return paths;
+  }
+  return {};
+}
+
+void LiveController::showMessage(const QString& text, int timeout_ms) {
+  window_->statusBar()->showMessage(text, timeout_ms);
+}

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+class QMainWindow;
+class QMenu;
+class QToolBar;
+class ChangedFramesStrip;
+class ForcesPanel;
+class LiveControls;
+class WhatIf;
+class ParametersPanel;
+class QDockWidget;
+class LiveSession;
+class RunLoader;
+class RunModel;
+
+/// Puts live simulation into the window: the session, its controls toolbar, the File menu
+/// entries (New from sample, Recover live run) and the status bar messages, so that MainWindow
+/// only forwards room files here.
+class LiveController : public QObject {
+  Q_OBJECT
+
+ public:
+  /// `forces` shows the what-if comparison of a recorded run.
+  LiveController(QMainWindow* window, RunModel* model, RunLoader* loader, ForcesPanel* forces);
+
+  LiveSession* session() const { return session_; }
+  LiveControls* controls() const { return controls_; }
+  QToolBar* toolBar() const { return bar_; }
+  ParametersPanel* parametersPanel() const { return params_panel_; }
+  QDockWidget* parametersDock() const { return params_dock_; }
+  /// The strip marking what-if changes, in a toolbar the window puts under the timeline.
+  QToolBar* whatIfBar() const { return what_if_bar_; }
+  ChangedFramesStrip* changedFramesStrip() const { return strip_; }
+  WhatIf* whatIf() const { return what_if_; }
+
+  /// Adds "New from sample", "Save recording" and "Save room" to `file`.
+  void addFileActions(QMenu* file);
+  /// Starts a live session on a room file or world; errors show in a message box.
+  void openRoom(const QString& path);
+  /// Offers to recover journals of live runs that a killed plotter left behind.
+  void offerRecovery();
+  /// The edited parameters. In a live session the current frame is re-solved from its scan at
+  /// once and shown in place, and the run goes on with them; on a recorded run with scans the
+  /// run is re-solved beside the recording (WhatIf). Bad values show in the status bar.
+  void applyParameters();
+  /// Writes the live run as a recording / the room as a room file (atomically); errors show in
+  /// a message box. Return whether the file was written.
+  bool saveRecording(const QString& path);
+  bool saveRoom(const QString& path);
+  /// Stops the session before the window closes (its journal goes: the user closed it).
+  void shutdown();
+
+  /// The folders looked in for sample rooms: beside the program (build tree and install), the
+  /// install share folder, then the source tree the program was built from.
+  static QStringList sampleRoomDirs();
+  /// The room files of the first sample folder that has any.
+  static QStringList sampleRooms();
+
+ private:
+  void showMessage(const QString& text, int timeout_ms = 8000);
+  void showError(const QString& title, const QString& text);
+  QString askSavePath(const QString& title, const QString& suffix);
+
+  QMainWindow* window_;
+  RunModel* model_;
+  LiveSession* session_;
+  LiveControls* controls_;
+  QToolBar* bar_;
+  ParametersPanel* params_panel_;
+  QDockWidget* params_dock_;
+  ChangedFramesStrip* strip_;
+  QToolBar* what_if_bar_;
+  WhatIf* what_if_;
+};

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QTimer>
+#include <memory>
+#include <optional>
+
+#include "apfm/parameters.h"
+#include "apfm/run.h"
+
+class ChangedFramesStrip;
+class ForcesPanel;
+class RunModel;
+
+/// What-if on a recorded run with scans: re-solves it with other parameters (apfm::resolveRun,
+/// off the GUI thread) and shows the recomputed total beside the recorded fields in the forces
+/// panel, with the frames whose safe direction changes marked on a strip under the timeline.
+/// The recorded frames in the model stay as recorded.
+class WhatIf : public QObject {
+  Q_OBJECT
+
+ public:
+  WhatIf(RunModel* model, ForcesPanel* forces, ChangedFramesStrip* strip,
+         QObject* parent = nullptr);
+  ~WhatIf() override;
+
+  /// Takes the model's run as the recorded one (nothing to compare when it has no scan).
+  void takeRecorded();
+  /// Drops the comparison (e.g. a live session took the model).
+  void clear();
+  bool hasRecorded() const { return recorded_ != nullptr; }
+  /// Re-solves with `params`: the current frame at once, the whole run shortly after (a burst of
+  /// edits while dragging a slider starts one re-solve). Throws apfm::Error on bad parameters.
+  void apply(const apfm::Parameters& params);
+  /// The last whole-run re-solve, if one finished for the current parameters.
+  const std::optional<apfm::Run>& resolved() const { return resolved_; }
+
+ signals:
+  /// A whole-run re-solve finished (or failed: `error` is its one line).
+  void resolvedRun(const QString& error);
+
+ private:
+  struct Result {
+    std::optional<apfm::Run> run;
+    std::string error;
+  };
+
+  void showCurrent();
+  void startResolve();
+  void finishResolve();
+
+  RunModel* model_;
+  ForcesPanel* forces_;
+  ChangedFramesStrip* strip_;
+  std::shared_ptr<const apfm::Run> recorded_;
+  std::optional<apfm::Parameters> params_;
+  std::optional<apfm::Run> resolved_;
+  QTimer debounce_;
+  QFutureWatcher<Result> watcher_;
+  bool again_ = false;
+};

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <QList>
+#include <QWidget>
+
+#include "apfm/parameters.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QSlider;
+
+/// Edits the parameters of the method, the loop and the simulated LiDAR: threshold, robot width,
+/// range, gamma, goal direction, method and kernel, speed, step time and LiDAR noise. Every edit
+/// (each slider position while dragging) emits parametersChanged at once, so the plots can follow.
+class ParametersPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ParametersPanel(QWidget* parent = nullptr);
+
+  const apfm::Parameters& parameters() const { return params_; }
+  /// Shows `params` without emitting parametersChanged.
+  void setParameters(const apfm::Parameters& params);
+  /// The spin box of a double parameter, by its name in parameter files (tests, shortcuts).
+  QDoubleSpinBox* spinBox(const QString& name) const;
+  QComboBox* methodBox() const { return method_; }
+
+ signals:
+  void parametersChanged(const apfm::Parameters& params);
+
+ private:
+  struct Row {
+    QString name;
+    double apfm::Parameters::*member;
+    QDoubleSpinBox* spin;
+    QSlider* slider;
+    double min;
+    double max;
+  };
+
+  void addRow(const QString& name, const QString& label, double apfm::Parameters::*member,
+              double min, double max, double step, const QString& unit);
+  void showValues();
+  void setValue(Row& row, double value);
+  void applyMethod();
+
+  apfm::Parameters params_;
+  QList<Row> rows_;
+  QComboBox* method_;
+  bool updating_ = false;
+};
