@@ -143,6 +143,7 @@ void MainWindow::buildMenus() {
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : docks_) view_menu_->addAction(dock->toggleViewAction());
+  view_menu_->addAction(live_->parametersDock()->toggleViewAction());
   view_menu_->addAction(tr("Reset &layout"), this, &MainWindow::arrangeDefaultLayout);
   view_menu_->addSeparator();
   QAction* polar = view_menu_->addAction(tr("&Polar scan"));

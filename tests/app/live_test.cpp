@@ -1,13 +1,16 @@
+#include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QLineSeries>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
+#include <QTimer>
 #include <cmath>
 
 #include "apfm/error.h"
@@ -16,6 +19,7 @@
 #include "apfm/run_resolver.h"
 #include "apfm/sim/journal_reader.h"
 #include "apfm/sim/navigator.h"
+#include "apfm/sim/recorder.h"
 #include "apfm/sim/room_file.h"
 #include "apfm/sim/room_loader.h"
 #include "frame_series.h"
@@ -56,6 +60,7 @@ class LiveTest : public QObject {
   void parameterChangeAppliesToTheNextSteps();
   void savedRoomAndRecordingReadBack();
   void whatIfOnARecording();
+  void journalOfAKilledRunIsRecovered();
 };
 
 void LiveTest::tellsRoomsFromForcesFiles() {
@@ -259,6 +264,39 @@ void LiveTest::whatIfOnARecording() {
   QCOMPARE(
       window.forcesPanel()->comparisonSeries()->points(),
       fieldPoints(expected.frames[static_cast<std::size_t>(window.model()->currentIndex())].total));
+}
+
+void LiveTest::journalOfAKilledRunIsRecovered() {
+  QVERIFY(QDir().mkpath(LiveSession::journalDir()));
+  const std::string output =
+      (LiveSession::journalDir() + QStringLiteral("/killed.json")).toStdString();
+  apfm::sim::Navigator navigator(apfm::sim::loadRoom(kPaperRoom.toStdString()), apfm::Parameters{});
+  for (int i = 0; i < 4; ++i) navigator.step();
+  {
+    // A Recorder that never writes: what a killed plotter leaves behind.
+    apfm::sim::Recorder recorder(navigator.parameters(), apfm::sim::roomToJson(navigator.room()));
+    recorder.openJournal(output);
+    for (const apfm::Frame& frame : navigator.frames()) recorder.addFrame(frame);
+  }
+  const QString journal = QString::fromStdString(apfm::sim::Recorder::journalPath(output));
+  QVERIFY(QFile::exists(journal));
+
+  MainWindow window;
+  QTimer answer;
+  connect(&answer, &QTimer::timeout, &answer, [&answer] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      answer.stop();
+      box->button(QMessageBox::Open)->click();
+    }
+  });
+  answer.start(20);
+  window.live()->offerRecovery();
+  QCOMPARE(window.model()->frameCount(), 4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    QVERIFY(sameFrame(window.model()->run().frames[i], navigator.frames()[i]));
+  }
+  QVERIFY(!QFile::exists(journal));
+  QVERIFY(window.live()->whatIf()->hasRecorded());
 }
 
 QTEST_MAIN(LiveTest)

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
+#include <utility>
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
@@ -179,7 +180,11 @@ void LiveController::offerRecovery() {
   if (answer == QMessageBox::Ignore) return;
   if (answer == QMessageBox::Open) {
     try {
-      model_->setRun(apfm::sim::readJournal(path.toStdString()), tr("%1 (recovered)").arg(path));
+      apfm::Run run = apfm::sim::readJournal(path.toStdString());
+      session_->stop();
+      model_->setRun(std::move(run), tr("%1 (recovered)").arg(path));
+      what_if_->takeRecorded();
+      params_panel_->setParameters(model_->parameters());
       showMessage(tr("Recovered %1 frames").arg(model_->frameCount()));
     } catch (const apfm::Error& error) {
       QMessageBox::warning(window_, tr("Cannot recover"), QString::fromUtf8(error.what()));
