@@ -124,6 +124,8 @@ void MainWindow::arrangeDefaultLayout() {
   splitDockWidget(docks_[0], docks_[1], Qt::Vertical);
   addDockWidget(Qt::RightDockWidgetArea, docks_[2]);
   splitDockWidget(docks_[2], docks_[3], Qt::Vertical);
+  tabifyDockWidget(docks_[3], live_->parametersDock());
+  docks_[3]->raise();
   resizeDocks({docks_[0], docks_[2]}, {60, 40}, Qt::Horizontal);
   resizeDocks({docks_[2], docks_[3]}, {58, 42}, Qt::Vertical);
 }

@@ -115,6 +115,9 @@ void LiveTest::windowOpensARoomAndRunsToTheEnd() {
   window.openFile(kPaperRoom);
   LiveSession* session = window.live()->session();
   QVERIFY(session->isActive());
+  QVERIFY(QFile::exists(session->journalPath()));
+  window.live()->offerRecovery();  // returns at once: the session's own journal is no lost run
+  QCOMPARE(window.model()->frameCount(), 0);
   LiveControls* controls = window.live()->controls();
   QVERIFY(controls->stepButton()->isEnabled());
   controls->stepButton()->click();

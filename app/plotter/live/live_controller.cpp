@@ -169,8 +169,9 @@ void LiveController::openRoom(const QString& path) {
 
 void LiveController::offerRecovery() {
   const QDir dir(LiveSession::journalDir());
-  const QStringList journals =
-      dir.entryList({QStringLiteral("*.journal")}, QDir::Files, QDir::Time);
+  QStringList journals = dir.entryList({QStringLiteral("*.journal")}, QDir::Files, QDir::Time);
+  // The running session's own journal is not a run to recover.
+  journals.removeAll(QFileInfo(session_->journalPath()).fileName());
   if (journals.isEmpty()) return;
   const QString path = dir.filePath(journals.front());
   const auto answer = QMessageBox::question(
