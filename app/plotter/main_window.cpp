@@ -16,6 +16,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "live/live_controller.h"
+#include "live/live_session.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
 #include "panels/room_panel.h"
@@ -40,6 +42,7 @@ MainWindow::MainWindow(QWidget* parent)
       room_(new RoomPanel(model_, this)),
       details_(new FrameDetailsPanel(model_, this)),
       timeline_(new TimelineWidget(model_, this)),
+      live_(new LiveController(this, model_, loader_, forces_)),
       file_label_(new QLabel(this)),
       frame_label_(new QLabel(this)),
       safe_label_(new QLabel(this)) {
@@ -66,6 +69,8 @@ MainWindow::MainWindow(QWidget* parent)
   timeline_bar->setMovable(false);
   timeline_bar->addWidget(timeline_);
   addToolBar(Qt::BottomToolBarArea, timeline_bar);
+  addToolBarBreak(Qt::BottomToolBarArea);
+  addToolBar(Qt::BottomToolBarArea, live_->whatIfBar());
 
   file_label_->setToolTip(tr("The open file"));
   frame_label_->setToolTip(tr("Current frame (frames count from 0)"));
@@ -120,6 +125,8 @@ void MainWindow::arrangeDefaultLayout() {
   splitDockWidget(docks_[0], docks_[1], Qt::Vertical);
   addDockWidget(Qt::RightDockWidgetArea, docks_[2]);
   splitDockWidget(docks_[2], docks_[3], Qt::Vertical);
+  tabifyDockWidget(docks_[3], live_->parametersDock());
+  docks_[3]->raise();
   resizeDocks({docks_[0], docks_[2]}, {60, 40}, Qt::Horizontal);
   resizeDocks({docks_[2], docks_[3]}, {58, 42}, Qt::Vertical);
 }
@@ -129,8 +136,9 @@ void MainWindow::buildMenus() {
   QAction* open = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open…"),
                                   this, &MainWindow::chooseFile);
   open->setShortcut(QKeySequence::Open);
-  open->setToolTip(tr("Open a forces file or a recording"));
+  open->setToolTip(tr("Open a forces file, a recording, or a room or world to simulate"));
   recent_ = new RecentFiles(file->addMenu(tr("Open &Recent")), this);
+  live_->addFileActions(file);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -138,6 +146,7 @@ void MainWindow::buildMenus() {
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : docks_) view_menu_->addAction(dock->toggleViewAction());
+  view_menu_->addAction(live_->parametersDock()->toggleViewAction());
   view_menu_->addAction(tr("Reset &layout"), this, &MainWindow::arrangeDefaultLayout);
   view_menu_->addSeparator();
   QAction* polar = view_menu_->addAction(tr("&Polar scan"));
@@ -185,9 +194,9 @@ void MainWindow::setTheme(const Theme& theme) {
 void MainWindow::chooseFile() {
   QSettings settings;
   const QString folder = settings.value(QStringLiteral("lastFolder"), QDir::homePath()).toString();
-  const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open forces file or recording"), folder,
-                                   tr("Forces files and recordings (*.json);;Evaluation results (*.csv);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open forces file, recording, room, world or evaluation results"), folder,
+      tr("Runs, rooms and worlds (*.json *.sdf *.world);;Evaluation results (*.csv);;All files (*)"));
   if (path.isEmpty()) return;
   settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());
   openFile(path);
@@ -196,6 +205,11 @@ void MainWindow::chooseFile() {
 void MainWindow::openFile(const QString& path) {
   if (path.endsWith(QStringLiteral(".csv"), Qt::CaseInsensitive)) {
     openResults(path);
+    return;
+  }
+  if (LiveSession::isRoomFile(path)) {
+    recent_->add(path);
+    live_->openRoom(path);
     return;
   }
   if (!loader_->load(path)) {
@@ -287,5 +301,6 @@ void MainWindow::saveSettings() const {
 void MainWindow::closeEvent(QCloseEvent* event) {
   saveSettings();
   loader_->cancel();
+  live_->shutdown();
   event->accept();
 }
