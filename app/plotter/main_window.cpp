@@ -196,7 +196,8 @@ void MainWindow::chooseFile() {
   const QString folder = settings.value(QStringLiteral("lastFolder"), QDir::homePath()).toString();
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open forces file, recording, room, world or evaluation results"), folder,
-      tr("Runs, rooms and worlds (*.json *.sdf *.world);;Evaluation results (*.csv);;All files (*)"));
+      tr("Runs, rooms and worlds (*.json *.sdf *.world);;Evaluation results (*.csv);;All files "
+         "(*)"));
   if (path.isEmpty()) return;
   settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());
   openFile(path);
