@@ -24,3 +24,4 @@ apfm_add_qt_test(plotter_export_test export_test.cpp)
 target_compile_definitions(plotter_export_test PRIVATE
   APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>" APFM_CLI_EXE="$<TARGET_FILE:apfm>")
 add_dependencies(plotter_export_test apfm-plotter apfm)
+apfm_add_qt_test(plotter_live_test live_test.cpp)
