@@ -20,6 +20,8 @@ add_library(apfm_core STATIC
   src/scan_file.cpp
   src/parameters_file.cpp
   src/forces_file.cpp
+  src/forces_text.cpp
+  src/json_text_writer.cpp
   src/run_resolver.cpp
   src/fast_forces_reader.cpp
   src/mapped_json_file.cpp

@@ -307,7 +307,7 @@ nlohmann::json runToJson(const Run& run) {
 }
 
 void writeForcesFile(const std::string& path, const Run& run) {
-  writeFileAtomic(path, runToJson(run).dump(1) + "\n");
+  writeFileAtomic(path, forcesFileText(run));
 }
 
 Frame frameFromSolution(const Scan& scan, const Solution& solution) {

@@ -41,12 +41,17 @@ void Recorder::addFrame(const Frame& frame) {
   run_.frames.push_back(frame);
   if (!journal_.is_open()) return;
   const double range_max = run_.meta->parameters->range_max;
-  const nlohmann::json line = {
-      {"frame", run_.frames.size() - 1},
-      {"forces", frameToJson(frame)},
-      {"lidar", frame.scan ? lidarToJson(*frame.scan, frame.scan->range_max_m.value_or(range_max))
-                           : nlohmann::json(nullptr)}};
-  journal_ << line.dump() << '\n' << std::flush;
+  // {"forces": ..., "frame": i, "lidar": ...} as dump() writes it, keys sorted, written straight.
+  std::string line = "{\"forces\":";
+  appendFrameJson(line, frame);
+  line += ",\"frame\":" + std::to_string(run_.frames.size() - 1) + ",\"lidar\":";
+  if (frame.scan) {
+    appendLidarJson(line, *frame.scan, frame.scan->range_max_m.value_or(range_max));
+  } else {
+    line += "null";
+  }
+  line += "}\n";
+  journal_ << line << std::flush;
   if (!journal_) throw Error(journal_path_ + ": cannot write the journal");
 }
 

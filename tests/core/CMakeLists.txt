@@ -6,6 +6,7 @@ add_executable(core_tests
   json_file_test.cpp
   parameters_file_test.cpp
   forces_file_test.cpp
+  forces_text_test.cpp
   run_resolver_test.cpp
   fast_planner_test.cpp
   fast_forces_reader_test.cpp

@@ -30,6 +30,12 @@ nlohmann::json frameToJson(const Frame& frame);
 nlohmann::json lidarToJson(const Scan& scan, double range_max_m);
 /// Writes runToJson atomically (temporary file, then rename).
 void writeForcesFile(const std::string& path, const Run& run);
+/// The text writeForcesFile writes: runToJson(run).dump(1) and a newline, byte for byte, written
+/// straight from the run (no document in between, about ten times faster).
+std::string forcesFileText(const Run& run);
+/// Appends frameToJson(frame).dump() / lidarToJson(scan, range_max_m).dump(), byte for byte.
+void appendFrameJson(std::string& out, const Frame& frame);
+void appendLidarJson(std::string& out, const Scan& scan, double range_max_m);
 
 /// The obstacles as `apfm fields` prints them (center_deg, width_deg, distance, sigma_deg,
 /// amplitude, and first_beam, count).
