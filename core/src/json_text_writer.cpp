@@ -1,5 +1,6 @@
 #include "json_text_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 
@@ -24,7 +25,17 @@ void JsonTextWriter::beforeValue() {
 
 void JsonTextWriter::key(std::string_view name) {
   beforeValue();
-  out_ += nlohmann::json(name).dump();
+  // Plain ASCII needs no escaping (all of our own keys); anything else is escaped as dump() does.
+  const bool plain = std::all_of(name.begin(), name.end(), [](char c) {
+    return c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
+  });
+  if (plain) {
+    out_ += '"';
+    out_ += name;
+    out_ += '"';
+  } else {
+    out_ += nlohmann::json(name).dump();
+  }
   out_ += indent_ < 0 ? ":" : ": ";
   after_key_ = true;
 }
