@@ -19,6 +19,7 @@ add_library(apfm_plotter_lib STATIC
   panels/forces_panel.cpp
   panels/room_panel.cpp
   panels/room_view.cpp
+  panels/room_edit_tool.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp
   results/results_window.cpp
@@ -35,6 +36,8 @@ add_library(apfm_plotter_lib STATIC
   live/live_controller.cpp
   live/what_if.cpp
   live/changed_frames_strip.cpp
+  live/room_editor.cpp
+  live/room_edit_command.cpp
   panels/parameters_panel.cpp
   ${APFM_SOURCE_DIR}/resources/apfm_plotter.qrc
 )

@@ -58,6 +58,7 @@ MainWindow::MainWindow(QWidget* parent)
   setCentralWidget(central);
   central->hide();
 
+  room_->setEditor(live_->roomEditor());
   addPanelDock(scan_, QStringLiteral("scanDock"), Qt::LeftDockWidgetArea);
   addPanelDock(forces_, QStringLiteral("forcesDock"), Qt::LeftDockWidgetArea);
   addPanelDock(room_, QStringLiteral("roomDock"), Qt::RightDockWidgetArea);
@@ -143,6 +144,8 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+
+  live_->addEditActions(menuBar()->addMenu(tr("&Edit")));
 
   view_menu_ = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* dock : docks_) view_menu_->addAction(dock->toggleViewAction());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "apfm/sim/segment.h"
 #include "cylinder_motion.h"
@@ -11,6 +12,17 @@ namespace apfm::sim {
 
 void Room::addObstacle(ShapePtr shape) {
   obstacles_.push_back(std::move(shape));
+  rebuild();
+}
+
+void Room::replaceObstacle(std::size_t index, ShapePtr shape) {
+  obstacles_.at(index) = std::move(shape);
+  rebuild();
+}
+
+void Room::removeObstacle(std::size_t index) {
+  if (index >= obstacles_.size()) throw std::out_of_range("Room::removeObstacle: no such obstacle");
+  obstacles_.erase(obstacles_.begin() + static_cast<std::ptrdiff_t>(index));
   rebuild();
 }
 

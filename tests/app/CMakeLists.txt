@@ -25,3 +25,4 @@ target_compile_definitions(plotter_export_test PRIVATE
   APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>" APFM_CLI_EXE="$<TARGET_FILE:apfm>")
 add_dependencies(plotter_export_test apfm-plotter apfm)
 apfm_add_qt_test(plotter_live_test live_test.cpp)
+apfm_add_qt_test(plotter_room_edit_test room_edit_test.cpp)

@@ -39,19 +39,23 @@ TEST(DynamicObstacles, BounceOffTheWallsAtExactPositions) {
        {Expected{0.0, 0.0, 0.0, 1.0, 0.5}, Expected{1.0, 1.0, 0.5, 1.0, 0.5},
         Expected{1.5, 1.5, 0.75, -1.0, 0.5}, Expected{2.0, 1.0, 1.0, -1.0, 0.5},
         Expected{5.0, -1.0, 0.5, 1.0, -0.5}, Expected{9.0, 0.0, -1.5, -1.0, 0.5}}) {
-    const Cylinder& c = cylinderAt(room.at(e.t), 0);
+    const Room then = room.at(e.t);
+    const Cylinder& c = cylinderAt(then, 0);
     EXPECT_EQ(c.center(), Eigen::Vector2d(e.x, e.y)) << "t = " << e.t;
     EXPECT_EQ(c.velocityMps(), Eigen::Vector2d(e.vx, e.vy)) << "t = " << e.t;
     EXPECT_EQ(c.radiusM(), 0.5);
   }
   // A later room is the world then: going on from it is going on from the start.
-  EXPECT_EQ(cylinderAt(room.at(2.0).at(3.0), 0).center(), cylinderAt(room.at(5.0), 0).center());
+  const Room viaTwo = room.at(2.0).at(3.0);
+  const Room direct = room.at(5.0);
+  EXPECT_EQ(cylinderAt(viaTwo, 0).center(), cylinderAt(direct, 0).center());
 }
 
 TEST(DynamicObstacles, NoWallsGoStraightAndStaticRoomsStayTheSame) {
   Room open;
   open.addObstacle(std::make_shared<Cylinder>(Eigen::Vector2d(1, 2), 0.3, Eigen::Vector2d(-2, 1)));
-  EXPECT_EQ(cylinderAt(open.at(10.0), 0).center(), Eigen::Vector2d(-19, 12));
+  const Room openLater = open.at(10.0);
+  EXPECT_EQ(cylinderAt(openLater, 0).center(), Eigen::Vector2d(-19, 12));
 
   Room still = walledRoom(4.0);
   still.addObstacle(std::make_shared<Cylinder>(Eigen::Vector2d(1, 0), 0.3));

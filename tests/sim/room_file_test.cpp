@@ -54,6 +54,31 @@ TEST(RoomFile, WritesBackWhatItRead) {
   EXPECT_EQ(roomToJson(roomFromJson(once, JsonPath("again"))), once);
 }
 
+TEST(Room, ReplaceAndRemoveKeepTheOrderAndTheDerivedLists) {
+  Room room = parse(R"({"room": {"width": 6, "height": 6}, "start": {"x": 0, "y": 0},
+    "obstacles": [{"type": "cylinder", "x": 1, "y": 1, "radius": 0.2},
+                  {"type": "box", "x": -1, "y": 1, "width": 0.4, "height": 0.4},
+                  {"type": "cylinder", "x": 2, "y": -2, "radius": 0.3}]})");
+  room.replaceObstacle(
+      1, std::make_shared<Cylinder>(Eigen::Vector2d(-1, 1), 0.25, Eigen::Vector2d(0.5, 0)));
+  ASSERT_EQ(room.obstacles().size(), 3u);
+  EXPECT_EQ(room.obstacles()[1]->kind(), ShapeKind::kCylinder);
+  EXPECT_TRUE(room.hasMovingObstacles());
+  EXPECT_EQ(room.shapes().size(), 4u + 3u);  // the four walls first
+  EXPECT_EQ(room.shapes()[5], room.obstacles()[1]);
+
+  room.removeObstacle(0);
+  ASSERT_EQ(room.obstacles().size(), 2u);
+  EXPECT_EQ(static_cast<const Cylinder&>(*room.obstacles()[0]).radiusM(), 0.25);
+  EXPECT_EQ(room.movingCylinders().size(), 1u);
+  EXPECT_EQ(room.staticShapes().size(), 4u + 1u);
+  room.removeObstacle(0);
+  EXPECT_FALSE(room.hasMovingObstacles());
+  EXPECT_THROW(room.removeObstacle(1), std::out_of_range);
+  EXPECT_THROW(room.replaceObstacle(5, room.obstacles()[0]), std::out_of_range);
+  EXPECT_DOUBLE_EQ(room.clearance(Eigen::Vector2d(2, -1)), 0.7);
+}
+
 TEST(RoomFile, OptionalPartsDefault) {
   const Room room = parse(R"({"obstacles": []})");
   EXPECT_FALSE(room.walls().has_value());

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <utility>
 
 #include "apfm/error.h"
@@ -24,6 +25,7 @@
 #include "live_controls.h"
 #include "live_session.h"
 #include "panels/parameters_panel.h"
+#include "room_editor.h"
 #include "run_loader.h"
 #include "run_model.h"
 #include "what_if.h"
@@ -40,7 +42,8 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
       params_dock_(new QDockWidget(tr("Parameters"), window)),
       strip_(new ChangedFramesStrip(model, window)),
       what_if_bar_(new QToolBar(tr("What-if changes"), window)),
-      what_if_(new WhatIf(model, forces, strip_, this)) {
+      what_if_(new WhatIf(model, forces, strip_, this)),
+      editor_(new RoomEditor(this)) {
   what_if_bar_->setObjectName(QStringLiteral("whatIfBar"));
   what_if_bar_->setMovable(false);
   what_if_bar_->addWidget(new QLabel(tr("Safe direction changes:"), what_if_bar_));
@@ -70,6 +73,26 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
           [this](const QString& status) { showMessage(tr("Live run ended: %1").arg(status), 0); });
   connect(session_, &LiveSession::warning, this,
           [this](const QString& text) { showMessage(text); });
+  connect(session_, &LiveSession::stopped, editor_, &RoomEditor::clear);
+  connect(editor_, &RoomEditor::rejected, this, [this](const QString& text) { showMessage(text); });
+  connect(editor_, &RoomEditor::roomEdited, this, [this] {
+    if (!session_->isActive()) return;
+    try {
+      session_->setRoom(editor_->room());
+      if (session_->hasPendingRoom()) showMessage(tr("Room edited: press Reset to run in it"));
+    } catch (const apfm::Error& error) {
+      showMessage(tr("Room not applied: %1").arg(QString::fromUtf8(error.what())));
+    }
+  });
+}
+
+void LiveController::addEditActions(QMenu* edit) {
+  QAction* undo = editor_->undoStack()->createUndoAction(edit, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = editor_->undoStack()->createRedoAction(edit, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
 }
 
 void LiveController::addFileActions(QMenu* file) {
@@ -135,8 +158,8 @@ bool LiveController::saveRecording(const QString& path) {
 bool LiveController::saveRoom(const QString& path) {
   try {
     if (!session_->isActive()) throw apfm::Error(path.toStdString() + ": no room open");
-    apfm::writeFileAtomic(path.toStdString(),
-                          apfm::sim::roomToJson(session_->room()).dump(2) + "\n");
+    const apfm::sim::Room& room = editor_->hasRoom() ? editor_->room() : session_->room();
+    apfm::writeFileAtomic(path.toStdString(), apfm::sim::roomToJson(room).dump(2) + "\n");
     showMessage(tr("Saved the room to %1").arg(QFileInfo(path).fileName()));
     return true;
   } catch (const apfm::Error& error) {
@@ -161,6 +184,7 @@ void LiveController::showError(const QString& title, const QString& text) {
 void LiveController::openRoom(const QString& path) {
   try {
     session_->open(path, session_->parameters());
+    editor_->setRoom(session_->room());
     showMessage(tr("Live simulation of %1: press Step or Run").arg(QFileInfo(path).fileName()));
   } catch (const apfm::Error& error) {
     showError(tr("Cannot open room"), QString::fromUtf8(error.what()));

@@ -15,6 +15,7 @@ class ParametersPanel;
 class QDockWidget;
 class LiveSession;
 class RunLoader;
+class RoomEditor;
 class RunModel;
 
 /// Puts live simulation into the window: the session, its controls toolbar, the File menu
@@ -36,9 +37,13 @@ class LiveController : public QObject {
   QToolBar* whatIfBar() const { return what_if_bar_; }
   ChangedFramesStrip* changedFramesStrip() const { return strip_; }
   WhatIf* whatIf() const { return what_if_; }
+  /// The live room as the user edits it (the room panel's edit tool works on it).
+  RoomEditor* roomEditor() const { return editor_; }
 
   /// Adds "New from sample", "Save recording" and "Save room" to `file`.
   void addFileActions(QMenu* file);
+  /// Adds Undo and Redo of room edits to `edit`.
+  void addEditActions(QMenu* edit);
   /// Starts a live session on a room file or world; errors show in a message box.
   void openRoom(const QString& path);
   /// Offers to recover journals of live runs that a killed plotter left behind.
@@ -47,8 +52,8 @@ class LiveController : public QObject {
   /// once and shown in place, and the run goes on with them; on a recorded run with scans the
   /// run is re-solved beside the recording (WhatIf). Bad values show in the status bar.
   void applyParameters();
-  /// Writes the live run as a recording / the room as a room file (atomically); errors show in
-  /// a message box. Return whether the file was written.
+  /// Writes the live run as a recording / the room as edited as a room file (atomically);
+  /// errors show in a message box. Return whether the file was written.
   bool saveRecording(const QString& path);
   bool saveRoom(const QString& path);
   /// Stops the session before the window closes (its journal goes: the user closed it).
@@ -75,4 +80,5 @@ class LiveController : public QObject {
   ChangedFramesStrip* strip_;
   QToolBar* what_if_bar_;
   WhatIf* what_if_;
+  RoomEditor* editor_;
 };

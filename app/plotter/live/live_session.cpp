@@ -12,6 +12,7 @@
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/json_path.h"
 #include "apfm/planner.h"
 #include "apfm/run.h"
 #include "apfm/sim/navigator.h"
@@ -56,6 +57,7 @@ void LiveSession::start(apfm::sim::Room room, const apfm::Parameters& params, co
   params_ = params;
   name_ = name;
   navigator_ = std::move(navigator);
+  next_room_.reset();
   frames_.clear();
   time_offset_s_ = 0.0;
   apfm::Run run;
@@ -143,7 +145,14 @@ void LiveSession::pause() {
 
 void LiveSession::reset() {
   if (!navigator_) return;
-  start(room_, params_, name_);
+  start(next_room_.value_or(room_), params_, name_);
+}
+
+void LiveSession::setRoom(apfm::sim::Room room) {
+  if (!navigator_) throw apfm::Error("room: no live session");
+  apfm::sim::validateRoom(room, apfm::JsonPath("room"));
+  next_room_ = std::move(room);
+  if (frames_.empty()) reset();
 }
 
 void LiveSession::runSlice() {

@@ -5,6 +5,7 @@
 #include <QString>
 #include <QTimer>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "apfm/frame.h"
@@ -48,7 +49,14 @@ class LiveSession : public QObject {
   bool isActive() const { return navigator_ != nullptr; }
   bool isRunning() const { return timer_.isActive(); }
   apfm::sim::NavigationStatus status() const;
+  /// The room of the current run.
   const apfm::sim::Room& room() const { return room_; }
+  /// The room the next Reset starts in (an edited room); before the first step it applies at
+  /// once. Throws apfm::Error "room: <place>: <what>" for a room the simulator refuses (nothing
+  /// changes then).
+  void setRoom(apfm::sim::Room room);
+  /// True when setRoom() gave a room that waits for Reset.
+  bool hasPendingRoom() const { return next_room_.has_value(); }
   const apfm::Parameters& parameters() const { return params_; }
   /// Applies `params` to the next steps: a run in progress goes on from where the robot stands
   /// with them (the stuck check starts counting again there), and Reset uses them. Throws
@@ -71,7 +79,8 @@ class LiveSession : public QObject {
   bool step();
   void run();
   void pause();
-  /// Starts the run again from the room's start with the current parameters.
+  /// Starts the run again from the room's start (the room setRoom() gave, if any) with the
+  /// current parameters.
   void reset();
 
  signals:
@@ -94,6 +103,7 @@ class LiveSession : public QObject {
 
   RunModel* model_;
   apfm::sim::Room room_;
+  std::optional<apfm::sim::Room> next_room_;
   apfm::Parameters params_;
   QString name_;
   std::unique_ptr<apfm::sim::Navigator> navigator_;

@@ -12,7 +12,9 @@ namespace {
 
 QPointF toQt(const Eigen::Vector2d& point) { return QPointF(point.x(), point.y()); }
 
-QPainterPath pathOf(const apfm::sim::Shape& shape) {
+}  // namespace
+
+QPainterPath shapePath(const apfm::sim::Shape& shape) {
   QPainterPath path;
   if (shape.kind() == apfm::sim::ShapeKind::kCylinder) {
     // An exact circle draws better at any zoom than the 64-gon of outline().
@@ -31,8 +33,6 @@ QPainterPath pathOf(const apfm::sim::Shape& shape) {
   return path;
 }
 
-}  // namespace
-
 QRectF RoomDrawing::bounds() const {
   QRectF box = walls.value_or(QRectF());
   for (const QPainterPath& shape : shapes) box = box.united(shape.boundingRect());
@@ -41,20 +41,22 @@ QRectF RoomDrawing::bounds() const {
   return box;
 }
 
-RoomDrawing roomDrawingFromJson(const nlohmann::json& room_json) {
-  RoomDrawing out;
-  if (!room_json.is_object()) return out;
-  apfm::sim::Room room;
+std::optional<apfm::sim::Room> recordedRoom(const nlohmann::json& room_json, QString* problem) {
+  if (!room_json.is_object()) return std::nullopt;
   try {
-    room = apfm::sim::roomFromJson(room_json, apfm::JsonPath("recording", "meta.room"));
+    return apfm::sim::roomFromJson(room_json, apfm::JsonPath("recording", "meta.room"));
   } catch (const std::exception& error) {
-    out.problems.append(QString::fromStdString(error.what()));
-    return out;
+    if (problem) *problem = QString::fromStdString(error.what());
+    return std::nullopt;
   }
+}
+
+RoomDrawing roomDrawingOf(const apfm::sim::Room& room) {
+  RoomDrawing out;
   if (const auto& walls = room.walls()) {
     out.walls = QRectF(-walls->width_m / 2, -walls->height_m / 2, walls->width_m, walls->height_m);
   }
-  for (const auto& shape : room.obstacles()) out.shapes.append(pathOf(*shape));
+  for (const auto& shape : room.obstacles()) out.shapes.append(shapePath(*shape));
   out.start = QPointF(room.start().x_m, room.start().y_m);
   if (room.goal()) out.goal = toQt(*room.goal());
   return out;

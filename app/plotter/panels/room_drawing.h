@@ -5,9 +5,10 @@
 #include <QPointF>
 #include <QRectF>
 #include <QString>
-#include <QStringList>
 #include <nlohmann/json.hpp>
 #include <optional>
+
+#include "apfm/sim/room.h"
 
 /// A room (formats.md "Room file", as a recording's `meta.room` holds it) in the shapes Qt
 /// draws: world metres, x right, y up.
@@ -16,12 +17,18 @@ struct RoomDrawing {
   QList<QPainterPath> shapes;   ///< each obstacle's footprint
   std::optional<QPointF> start;
   std::optional<QPointF> goal;
-  QStringList problems;  ///< parts that could not be drawn (the rest still is)
 
   bool isEmpty() const { return !walls && shapes.isEmpty(); }
   QRectF bounds() const;
 };
 
-/// The room read with the simulator's own reader (apfm::sim::roomFromJson), as paths. Never
-/// throws: a recording whose room does not read still replays, with the reason in `problems`.
-RoomDrawing roomDrawingFromJson(const nlohmann::json& room);
+/// One shape's footprint: an exact circle for a cylinder, the polygon of the others (a segment
+/// open).
+QPainterPath shapePath(const apfm::sim::Shape& shape);
+/// The room as it is at its instant (call it on room.at(t) for a later one).
+RoomDrawing roomDrawingOf(const apfm::sim::Room& room);
+
+/// A recording's `meta.room` read with the simulator's own reader (apfm::sim::roomFromJson).
+/// Never throws: a recording whose room does not read still replays; nothing is returned then
+/// and the reason goes to `problem` (left alone for a missing room).
+std::optional<apfm::sim::Room> recordedRoom(const nlohmann::json& room, QString* problem);

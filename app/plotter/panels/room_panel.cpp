@@ -12,6 +12,8 @@
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "live/room_editor.h"
+#include "panels/room_edit_tool.h"
 #include "panels/room_view.h"
 #include "run_model.h"
 
@@ -82,18 +84,53 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   showRun();
 }
 
-void RoomPanel::rebuildRoom() {
-  for (QGraphicsPathItem* item : shapes_) delete item;
-  shapes_.clear();
+void RoomPanel::setEditor(RoomEditor* editor) {
+  editor_ = editor;
+  edit_tool_ = new RoomEditTool(view_, toolBar(), editor);
+  const auto redraw = [this] {
+    drawRoom();
+    edit_tool_->refresh(theme());
+  };
+  connect(editor_, &RoomEditor::roomChanged, this, redraw);
+  connect(edit_tool_, &RoomEditTool::editingChanged, this, redraw);
+}
+
+QList<QPainterPath> RoomPanel::drawnShapes() const {
+  QList<QPainterPath> paths;
+  for (const QGraphicsPathItem* item : shapes_) paths.append(item->path());
+  return paths;
+}
+
+void RoomPanel::readRecordedRoom() {
+  room_problem_.clear();
   const auto& meta = model()->run().meta;
-  room_ = meta ? roomDrawingFromJson(meta->room) : RoomDrawing{};
-  for (const QPainterPath& shape : room_.shapes) {
-    QGraphicsPathItem* item = scene_->addPath(shape);
+  recorded_room_ = meta ? recordedRoom(meta->room, &room_problem_) : std::nullopt;
+}
+
+const apfm::sim::Room* RoomPanel::shownRoom() const {
+  if (editor_ && editor_->hasRoom()) return &editor_->room();
+  return recorded_room_ ? &*recorded_room_ : nullptr;
+}
+
+void RoomPanel::drawRoom() {
+  const apfm::sim::Room* shown = shownRoom();
+  const bool editing = edit_tool_ && edit_tool_->editing();
+  const apfm::Frame* frame = model()->currentFrame();
+  const double time_s = frame && !editing ? frame->time_s.value_or(0.0) : 0.0;
+  if (!shown) {
+    room_ = RoomDrawing{};
+  } else {
+    room_ = roomDrawingOf(shown->hasMovingObstacles() && time_s > 0.0 ? shown->at(time_s) : *shown);
+  }
+  while (shapes_.size() > room_.shapes.size()) delete shapes_.takeLast();
+  while (shapes_.size() < room_.shapes.size()) {
+    QGraphicsPathItem* item = scene_->addPath(QPainterPath());
     item->setZValue(0);
     item->setBrush(theme().shape_fill);
     item->setPen(cosmeticPen(theme().wall, 1.2));
     shapes_.append(item);
   }
+  for (qsizetype i = 0; i < room_.shapes.size(); ++i) shapes_[i]->setPath(room_.shapes[i]);
   floor_->setRect(room_.walls.value_or(QRectF()));
   floor_->setVisible(room_.walls.has_value());
 
@@ -106,6 +143,15 @@ void RoomPanel::rebuildRoom() {
     markers.moveTo(g + QPointF(-mark, mark));
     markers.lineTo(g + QPointF(mark, -mark));
     markers.addEllipse(g, 2 * mark, 2 * mark);
+  }
+  if (editing && shown) {
+    // Where a run starts, which the user may drag: the robot's outline and heading there.
+    const apfm::Pose2D& start = shown->start();
+    const QPointF s(start.x_m, start.y_m);
+    const double radius = model()->parameters().robot_width / 2.0;
+    markers.addEllipse(s, radius, radius);
+    markers.moveTo(s);
+    markers.lineTo(s + QPointF(std::cos(start.yaw_rad), std::sin(start.yaw_rad)) * 2.0 * radius);
   }
   markers_->setPath(markers);
 }
@@ -130,7 +176,8 @@ QRectF RoomPanel::rebuildFullPath() {
 void RoomPanel::showAppended() { rebuildFullPath(); }
 
 void RoomPanel::showRun() {
-  rebuildRoom();
+  readRecordedRoom();
+  drawRoom();
   QRectF bounds = room_.bounds().united(rebuildFullPath());
   const double reach = model()->extents().has_poses ? 0.5 : model()->rangeMaxM();
   if (bounds.width() < 1e-6 || bounds.height() < 1e-6) {
@@ -147,14 +194,15 @@ void RoomPanel::showRun() {
   } else if (!model()->extents().has_poses) {
     hint_->setText(tr("No poses in this file: the scan is drawn around the robot"));
   } else {
-    hint_->setText(!room_.problems.isEmpty()
-                       ? tr("The room does not read: %1").arg(room_.problems.front())
+    hint_->setText(!room_problem_.isEmpty()
+                       ? tr("The room does not read: %1").arg(room_problem_)
                        : (room_.isEmpty() ? tr("No room in this recording") : QString()));
   }
   hint_->setPos(bounds.left(), bounds.top());
 }
 
 void RoomPanel::showFrame() {
+  if (const apfm::sim::Room* shown = shownRoom(); shown && shown->hasMovingObstacles()) drawRoom();
   const apfm::Frame* frame = model()->currentFrame();
   robot_->setVisible(frame != nullptr);
   if (!frame) {
@@ -241,4 +289,5 @@ void RoomPanel::restyle() {
   robot_body_->setPen(cosmeticPen(t.robot, 2.0));
   robot_nose_->setPen(cosmeticPen(t.robot, 2.0));
   hint_->setBrush(t.text);
+  if (edit_tool_) edit_tool_->refresh(t);
 }

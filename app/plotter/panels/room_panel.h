@@ -10,6 +10,8 @@ class QGraphicsPathItem;
 class QGraphicsRectItem;
 class QGraphicsScene;
 class QGraphicsSimpleTextItem;
+class RoomEditTool;
+class RoomEditor;
 class RoomView;
 
 /// The room and the trajectory (the paper's Fig. 12): walls and obstacles of the recording's
@@ -23,6 +25,12 @@ class RoomPanel : public Panel {
   explicit RoomPanel(RunModel* model, QWidget* parent = nullptr);
 
   RoomView* view() const { return view_; }
+  /// Lets the user edit a live session's room here (RoomEditTool); while `editor` has a room the
+  /// panel draws it instead of the recording's.
+  void setEditor(RoomEditor* editor);
+  RoomEditTool* editTool() const { return edit_tool_; }
+  /// The footprints drawn now, in obstacle order (for tests).
+  QList<QPainterPath> drawnShapes() const;
   /// Number of points of the path drawn so far (for tests).
   int pathPointCount() const { return path_points_; }
 
@@ -33,7 +41,13 @@ class RoomPanel : public Panel {
   void restyle() override;
 
  private:
-  void rebuildRoom();
+  /// The recording's room, read again (a new run).
+  void readRecordedRoom();
+  /// The room to draw: the editor's in a live session, else the recording's (or none).
+  const apfm::sim::Room* shownRoom() const;
+  /// Draws the shown room with its moving obstacles where they are at the current frame's time
+  /// (at its start while editing, where the edits apply).
+  void drawRoom();
   /// The whole run's path, faint; returns its bounds.
   QRectF rebuildFullPath();
 
@@ -53,4 +67,8 @@ class RoomPanel : public Panel {
   QGraphicsLineItem* robot_nose_ = nullptr;
   QGraphicsSimpleTextItem* hint_ = nullptr;
   int path_points_ = 0;
+  std::optional<apfm::sim::Room> recorded_room_;
+  QString room_problem_;
+  RoomEditor* editor_ = nullptr;
+  RoomEditTool* edit_tool_ = nullptr;
 };

@@ -56,8 +56,9 @@ void ScanPanel::buildCartesian() {
   chart->addAxis(angle_axis_, Qt::AlignBottom);
   chart->addAxis(range_axis_, Qt::AlignLeft);
 
-  shade_upper_ = new QLineSeries;
-  shade_lower_ = new QLineSeries;
+  // An area series does not own its bounding lines: the panel does.
+  shade_upper_ = new QLineSeries(this);
+  shade_lower_ = new QLineSeries(this);
   shade_ = new QAreaSeries(shade_upper_, shade_lower_);
   shade_->setName(tr("obstacles"));
   range_ = new QLineSeries;

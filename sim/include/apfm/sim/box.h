@@ -18,6 +18,8 @@ class Box final : public Shape {
   double widthM() const { return half_.x() * 2.0; }
   double heightM() const { return half_.y() * 2.0; }
   double yawRad() const { return yaw_; }
+  /// The yaw as given (degrees), so that an edited box writes back the number it was built with.
+  double yawDeg() const { return yaw_deg_; }
   /// The four corners, counter-clockwise, world frame.
   std::vector<Eigen::Vector2d> corners() const;
 

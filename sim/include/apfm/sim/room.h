@@ -34,6 +34,11 @@ class Room {
   using CylinderPtr = std::shared_ptr<const Cylinder>;
 
   void addObstacle(ShapePtr shape);
+  /// Puts `shape` in place of obstacles()[index] (the order is kept); throws std::out_of_range
+  /// for an index past the end.
+  void replaceObstacle(std::size_t index, ShapePtr shape);
+  /// Removes obstacles()[index]; the later ones move down by one. Throws std::out_of_range.
+  void removeObstacle(std::size_t index);
   const std::vector<ShapePtr>& obstacles() const { return obstacles_; }
 
   /// Sets or removes the outer walls (four zero-thickness segments).
