@@ -188,6 +188,11 @@ void RoomEditTest::mouseDragsAndResizesInTheWindow() {
   QTest::mouseMove(viewport, at(wider));
   QTest::mouseRelease(viewport, Qt::LeftButton, {}, at(wider));
   QVERIFY(std::abs(cylinderOf(editor->room(), kNearCylinder).radiusM() - 0.5) < 3 * metres_per_px);
+  // APFM_SCREENSHOT_DIR=dir keeps a picture of the window while editing (for the README).
+  if (const QString dir = qEnvironmentVariable("APFM_SCREENSHOT_DIR"); !dir.isEmpty()) {
+    QCoreApplication::processEvents();  // lays out the toolbar's new actions
+    QVERIFY(window.grab().save(QDir(dir).filePath(QStringLiteral("plotter_room_editing.png"))));
+  }
 
   // The toolbar adds and deletes; Undo in the Edit menu takes every step back.
   view->centerOn(2.0, -2.5);  // new obstacles go in the middle of the view: not on the start

@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <cstring>
 #include <exception>
+#include <memory>
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
@@ -13,6 +14,7 @@
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
 #include "export/report_writer.h"
+#include "results/results_window.h"
 #include "run_model.h"
 
 namespace {
@@ -75,7 +77,46 @@ void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& o
   }
 }
 
+/// `--export DIR` of a results table (apfm evaluate's results.csv): its three charts.
+int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream& err) {
+  std::unique_ptr<apfm::plotter::ResultsWindow> results;
+  try {
+    const std::string input = options.input.toStdString();
+    if (!options.report_path.isEmpty()) {
+      throw apfm::Error("--report: " + input +
+                        " is a results table, which has no report: use --export DIR");
+    }
+    if (!options.frames.isEmpty()) throw apfm::Error("--frames: " + input + " has no frames");
+    for (const QString& format : options.formats) {
+      if (format == QLatin1String("csv")) {
+        throw apfm::Error("--format csv: " + input + " is already the table of the runs");
+      }
+    }
+    results = std::make_unique<apfm::plotter::ResultsWindow>(options.input);
+  } catch (const std::exception& error) {
+    err << "apfm-plotter: " << error.what() << Qt::endl;
+    return 2;
+  }
+  try {
+    if (!QDir().mkpath(options.export_dir)) {
+      throw apfm::Error(options.export_dir.toStdString() + ": cannot create the folder");
+    }
+    for (const QString& path :
+         results->exportCharts(options.export_dir, options.size, options.formats)) {
+      out << path << Qt::endl;
+    }
+  } catch (const std::exception& error) {
+    err << "apfm-plotter: " << error.what() << Qt::endl;
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
+
+bool isResultsTable(const QString& path) {
+  return path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive);
+}
 
 bool wantsExport(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
@@ -135,6 +176,7 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
 }
 
 int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) {
+  if (isResultsTable(options.input)) return runResultsExport(options, out, err);
   RunModel model;
   // The panels come first so that they see the run arrive (showRun) as in the window.
   PlotRenderer renderer(&model);

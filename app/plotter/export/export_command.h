@@ -15,9 +15,13 @@ bool wantsExport(int argc, char** argv);
 void addExportOptions(QCommandLineParser& parser);
 /// True when the parsed command line asked for an export or a report.
 bool exportRequested(const QCommandLineParser& parser);
-/// Runs the export and the report the parsed command line asks for. Lists each file written on
+/// Runs the export and the report the parsed command line asks for (for a results table, the
+/// export of its charts). Lists each file written on
 /// `out`, progress and errors on `err`; returns 0, 2 for bad input (options, file), 1 when
 /// writing fails.
 int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextStream& err);
+/// True for a results table of `apfm evaluate` (a .csv): --export writes its charts instead of
+/// frame plots.
+bool isResultsTable(const QString& path);
 /// The same from options already gathered.
 int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err);

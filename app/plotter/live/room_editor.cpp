@@ -102,7 +102,8 @@ RoomEditor::Hit RoomEditor::hitTest(const Eigen::Vector2d& point_m, double toler
   for (int i = static_cast<int>(obstacles.size()) - 1; i >= 0; --i) {
     const apfm::sim::Shape& shape = *obstacles[static_cast<std::size_t>(i)];
     if (shape.kind() == apfm::sim::ShapeKind::kSegment) continue;
-    if (shape.distanceTo(point_m) <= 0.0) return {Part::kObstacle, i};
+    // Half the tolerance around the outline, so that thin boxes can be picked too.
+    if (shape.distanceTo(point_m) <= 0.5 * tolerance_m) return {Part::kObstacle, i};
   }
   return {};
 }

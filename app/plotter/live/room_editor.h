@@ -42,8 +42,8 @@ class RoomEditor : public QObject {
   void select(int obstacle);
 
   /// What lies at `point_m`: the start or goal marker within `tolerance_m`, the resize handle of
-  /// the selected obstacle within `tolerance_m`, or an obstacle containing the point (the last
-  /// drawn, i.e. topmost, first).
+  /// the selected obstacle within `tolerance_m`, or an obstacle within half of it (the last
+  /// drawn, i.e. topmost, first). Segments (walls of no thickness) are not picked.
   Hit hitTest(const Eigen::Vector2d& point_m, double tolerance_m) const;
   /// Where the selected obstacle's resize handle is (the cylinder's rightmost point, the box's
   /// corner on its own +x +y side); nothing without a selection.

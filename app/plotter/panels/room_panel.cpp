@@ -189,7 +189,10 @@ void RoomPanel::showRun() {
   const double radius = model()->parameters().robot_width / 2.0;
   robot_body_->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
   robot_nose_->setLine(0.0, 0.0, radius * 2.2, 0.0);
-  if (model()->isEmpty()) {
+  if (model()->isEmpty() && !room_.isEmpty()) {
+    // A room without frames: a live session that has not stepped yet.
+    hint_->setText(tr("Live room: press Step or Run; Edit room changes it"));
+  } else if (model()->isEmpty()) {
     hint_->setText(tr("Open a recording (File → Open) to see the room and the path"));
   } else if (!model()->extents().has_poses) {
     hint_->setText(tr("No poses in this file: the scan is drawn around the robot"));

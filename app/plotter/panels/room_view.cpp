@@ -17,6 +17,8 @@ RoomView::RoomView(QGraphicsScene* scene, QWidget* parent) : QGraphicsView(scene
 }
 
 void RoomView::setHomeRect(const QRectF& world) {
+  // The same room again (a live run reset, an edit inside the room) keeps the user's zoom.
+  if (world == home_) return;
   home_ = world;
   user_zoomed_ = false;
   fitHome();

@@ -11,7 +11,8 @@ class RoomView : public QGraphicsView {
  public:
   explicit RoomView(QGraphicsScene* scene, QWidget* parent = nullptr);
 
-  /// The part of the world that "fit" shows (metres).
+  /// The part of the world that "fit" shows (metres), fitted at once; the same rect again keeps
+  /// the user's zoom and pan.
   void setHomeRect(const QRectF& world);
   void fitHome();
   void zoomBy(double factor);

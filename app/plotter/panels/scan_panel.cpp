@@ -31,6 +31,26 @@ double drawnRange(double range_m, double range_max_m) {
   return (std::isfinite(range_m) && range_m > 0.0) ? range_m : range_max_m;
 }
 
+/// A scan as a chart draws it: every beam at `position(angle_deg)`, and the beams closer than
+/// the threshold, which the obstacle points mark.
+struct DrawnScan {
+  QList<QPointF> ranges;
+  QList<QPointF> blocked;
+};
+
+template <typename Position>
+DrawnScan drawnScan(const QList<QPointF>& ranges_m, double range_max_m, double threshold_m,
+                    Position position) {
+  DrawnScan out;
+  out.ranges.reserve(ranges_m.size());
+  for (const QPointF& beam : ranges_m) {
+    const QPointF p(position(beam.x()), drawnRange(beam.y(), range_max_m));
+    out.ranges.append(p);
+    if (p.y() < threshold_m) out.blocked.append(p);
+  }
+  return out;
+}
+
 }  // namespace
 
 ScanPanel::ScanPanel(RunModel* model, QWidget* parent)
@@ -143,17 +163,10 @@ void ScanPanel::showFrame() {
 void ScanPanel::showCartesian() {
   const FrameSeries& s = model()->currentSeries();
   const double threshold = model()->thresholdM();
-  const double range_max = model()->rangeMaxM();
-  QList<QPointF> ranges;
-  QList<QPointF> blocked;
-  ranges.reserve(s.ranges_m.size());
-  for (const QPointF& p : s.ranges_m) {
-    const double r = drawnRange(p.y(), range_max);
-    ranges.append(QPointF(p.x(), r));
-    if (r < threshold) blocked.append(QPointF(p.x(), r));
-  }
-  range_->replace(ranges);
-  obstacle_points_->replace(blocked);
+  const DrawnScan scan = drawnScan(s.ranges_m, model()->rangeMaxM(), threshold,
+                                   [](double angle_deg) { return angle_deg; });
+  range_->replace(scan.ranges);
+  obstacle_points_->replace(scan.blocked);
 
   const double top = range_axis_->max();
   QList<QPointF> upper{QPointF(-180.0, 0.0)};
@@ -165,8 +178,10 @@ void ScanPanel::showCartesian() {
   shade_upper_->replace(upper);
   shade_lower_->replace({QPointF(-180.0, 0.0), QPointF(180.0, 0.0)});
   threshold_->replace({QPointF(-180.0, threshold), QPointF(180.0, threshold)});
-  const QString title =
-      s.ranges_m.isEmpty() ? tr("LiDAR scan — this file has no scans") : tr("LiDAR scan");
+  // An empty run (nothing open, a live run not yet stepped) is no file without scans.
+  const QString title = s.ranges_m.isEmpty() && !model()->isEmpty()
+                            ? tr("LiDAR scan — this file has no scans")
+                            : tr("LiDAR scan");
   // Setting even the same title re-lays out the whole chart.
   if (currentChart()->title() != title) currentChart()->setTitle(title);
 }
@@ -174,20 +189,11 @@ void ScanPanel::showCartesian() {
 void ScanPanel::showPolar() {
   const FrameSeries& s = model()->currentSeries();
   const double threshold = model()->thresholdM();
-  const double range_max = model()->rangeMaxM();
-  QList<QPointF> ranges;
-  QList<QPointF> blocked;
-  ranges.reserve(s.ranges_m.size());
-  for (const QPointF& point : s.ranges_m) {
-    const double r = drawnRange(point.y(), range_max);
-    const QPointF p(polarPosition(point.x()), r);
-    ranges.append(p);
-    if (r < threshold) blocked.append(p);
-  }
-  std::sort(ranges.begin(), ranges.end(),
+  DrawnScan scan = drawnScan(s.ranges_m, model()->rangeMaxM(), threshold, polarPosition);
+  std::sort(scan.ranges.begin(), scan.ranges.end(),
             [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
-  polar_range_->replace(ranges);
-  polar_points_->replace(blocked);
+  polar_range_->replace(scan.ranges);
+  polar_points_->replace(scan.blocked);
   QList<QPointF> circle;
   for (int p = 0; p <= 360; p += 5) circle.append(QPointF(p, threshold));
   polar_threshold_->replace(circle);

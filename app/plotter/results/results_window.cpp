@@ -6,7 +6,9 @@
 #include <QGraphicsScene>
 #include <QHeaderView>
 #include <QMessageBox>
+#include <QPageSize>
 #include <QPainter>
+#include <QPdfWriter>
 #include <QSaveFile>
 #include <QSplitter>
 #include <QSvgGenerator>
@@ -160,7 +162,15 @@ void ResultsWindow::openRow(int row) {
   emit openRequested(path);
 }
 
-QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size, bool svg) const {
+QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size,
+                                        const QStringList& formats) const {
+  for (const QString& format : formats) {
+    if (format != QLatin1String("png") && format != QLatin1String("svg") &&
+        format != QLatin1String("pdf")) {
+      throw Error("--format: results charts are png, svg or pdf, not '" + format.toStdString() +
+                  "'");
+    }
+  }
   // Fresh charts in a scene of their own: a chart of the window would have to be shown (and
   // resized) before it lays itself out, and export must work with no window at all.
   const eval::Summary summary(rows_);
@@ -175,39 +185,51 @@ QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size, b
                                  &eval::RunMetrics::min_clearance_m, false);
   };
   const char* names[] = {"results_success", "results_path_efficiency", "results_min_clearance"};
+  const QRectF area(QPointF(0, 0), QSizeF(size));
   QStringList written;
   for (int which = 0; which < 3; ++which) {
     QGraphicsScene scene;
     QChart* chart = makeChart(which);
     scene.addItem(chart);  // the scene owns it now
-    chart->setGeometry(QRectF(QPointF(0, 0), QSizeF(size)));
-    const QRectF area(QPointF(0, 0), QSizeF(size));
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
-    {
-      QPainter p(&image);
-      p.setRenderHint(QPainter::Antialiasing);
-      scene.render(&p, area, area);
-    }
-    const QString png = QDir(dir).filePath(QString(names[which]) + ".png");
-    QSaveFile file(png);
-    if (!file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") || !file.commit()) {
-      throw Error(png.toStdString() + ": cannot write the image");
-    }
-    written << png;
-    if (svg) {
-      const QString path = QDir(dir).filePath(QString(names[which]) + ".svg");
-      QSaveFile out(path);
-      if (!out.open(QIODevice::WriteOnly)) throw Error(path.toStdString() + ": cannot write");
-      QSvgGenerator gen;
-      gen.setOutputDevice(&out);
-      gen.setSize(size);
-      gen.setViewBox(QRect(QPoint(0, 0), size));
-      {
+    chart->setGeometry(area);
+    for (const QString& format : formats) {
+      const QString path = QDir(dir).filePath(QString(names[which]) + "." + format);
+      QSaveFile file(path);
+      if (!file.open(QIODevice::WriteOnly)) {
+        throw Error(path.toStdString() + ": cannot write: " + file.errorString().toStdString());
+      }
+      bool drawn = true;
+      if (format == QLatin1String("png")) {
+        QImage image(size, QImage::Format_ARGB32_Premultiplied);
+        image.fill(Qt::white);
+        {
+          QPainter p(&image);
+          p.setRenderHint(QPainter::Antialiasing);
+          scene.render(&p, area, area);
+        }
+        drawn = image.save(&file, "PNG");
+      } else if (format == QLatin1String("svg")) {
+        QSvgGenerator gen;
+        gen.setOutputDevice(&file);
+        gen.setSize(size);
+        gen.setViewBox(QRect(QPoint(0, 0), size));
+        gen.setTitle(QString::fromLatin1(names[which]));
         QPainter p(&gen);
         scene.render(&p, area, area);
+      } else {
+        QPdfWriter pdf(&file);
+        // One device pixel per logical pixel, so the page is the chart's size.
+        constexpr int kDpi = 96;
+        pdf.setResolution(kDpi);
+        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
+        pdf.setPageSize(QPageSize(QSizeF(size) * 72.0 / kDpi, QPageSize::Point, QString(),
+                                  QPageSize::ExactMatch));
+        pdf.setTitle(QString::fromLatin1(names[which]));
+        QPainter p(&pdf);
+        p.setRenderHint(QPainter::Antialiasing);
+        scene.render(&p, area, area);
       }
-      if (!out.commit()) throw Error(path.toStdString() + ": cannot write");
+      if (!drawn || !file.commit()) throw Error(path.toStdString() + ": cannot write");
       written << path;
     }
   }

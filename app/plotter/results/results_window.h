@@ -30,9 +30,11 @@ class ResultsWindow : public QMainWindow {
   /// The room file of row `i`, or "".
   QString roomFor(int row) const;
 
-  /// Writes the three charts as PNG (and SVG) files into `dir`; returns their paths.
-  /// Throws apfm::Error when a file cannot be written.
-  QStringList exportCharts(const QString& dir, const QSize& size, bool svg) const;
+  /// Writes the three charts (success rates, path efficiency, minimum clearance) into `dir` as
+  /// `results_<chart>.<format>` for each of `formats` (png, svg, pdf), `size` logical pixels
+  /// (points for SVG and PDF); returns their paths. Each file is written whole or not at all;
+  /// throws apfm::Error naming the file when one cannot be written or a format is unknown.
+  QStringList exportCharts(const QString& dir, const QSize& size, const QStringList& formats) const;
 
  signals:
   /// A recording or a room file to open in the main window.
