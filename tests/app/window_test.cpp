@@ -1,4 +1,5 @@
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -10,7 +11,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
+#include <exception>
+#include <string>
 
+#include "apfm/forces_file.h"
+#include "apfm/sim/room_loader.h"
 #include "main_window.h"
 #include "run_loader.h"
 #include "run_model.h"
@@ -54,6 +59,8 @@ class WindowTest : public QObject {
   void timelineKeysMoveTheFrame();
   void playbackStepsByScan();
   void badFileKeepsThePreviousOne();
+  void everyClassOfBadInputGivesTheReadersMessage_data();
+  void everyClassOfBadInputGivesTheReadersMessage();
   void docksCanBeClosedAndComeBack();
   void cancelledLoadKeepsThePreviousOne();
   void droppedFileOpensAndJoinsRecentFiles();
@@ -129,6 +136,74 @@ void WindowTest::badFileKeepsThePreviousOne() {
   QCOMPARE(boxes.size(), 1);
   QCOMPARE(boxes.front()->text(), message);
   boxes.front()->accept();
+}
+
+void WindowTest::everyClassOfBadInputGivesTheReadersMessage_data() {
+  QTest::addColumn<QByteArray>("content");  // empty with `path` set: open that path as it is
+  QTest::addColumn<QString>("path");
+  const QByteArray deep = QByteArray(200000, '[') + QByteArray(200000, ']');
+  QTest::newRow("empty") << QByteArray() << QString();
+  QTest::newRow("truncated") << QByteArray("{\"forces\": [{\"repulsive\": [") << QString();
+  QTest::newRow("binary garbage") << QByteArray("\x00\x01\xfe\xff\x80garbage", 12) << QString();
+  QTest::newRow("non-UTF-8") << QByteArray("{\"forces\": \"caf\xe9\"}") << QString();
+  QTest::newRow("wrong top-level type") << QByteArray("[1, 2, 3]") << QString();
+  QTest::newRow("NaN token") << QByteArray("{\"forces\": NaN}") << QString();
+  QTest::newRow("Infinity token") << QByteArray("{\"forces\": [Infinity]}") << QString();
+  QTest::newRow("out of double range") << QByteArray("{\"forces\": [1e400]}") << QString();
+  QTest::newRow("nested 200000 deep") << deep << QString();
+  QTest::newRow("duplicate keys") << QByteArray("{\"forces\": [], \"forces\": []}") << QString();
+  QTest::newRow("missing key") << QByteArray("{\"lidar\": []}") << QString();
+  QTest::newRow("string for a number")
+      << QByteArray("{\"forces\": [{\"repulsive\": [{\"angle\": \"ten\", \"magnitude\": 1}]}]}")
+      << QString();
+  QTest::newRow("a folder") << QByteArray() << QDir::tempPath();
+  QTest::newRow("missing file") << QByteArray() << QStringLiteral("/no/such/file.json");
+  QTest::newRow("start inside an obstacle (room)")
+      << QByteArray(
+             "{\"start\": {\"x\": 0, \"y\": 0}, \"obstacles\": "
+             "[{\"type\": \"cylinder\", \"x\": 0.1, \"y\": 0, \"radius\": 0.3}]}")
+      << QString();
+  QTest::newRow("zero size (room)")
+      << QByteArray(
+             "{\"obstacles\": [{\"type\": \"box\", \"x\": 1, \"y\": 1, \"width\": 0, "
+             "\"height\": 1}]}")
+      << QString();
+}
+
+void WindowTest::everyClassOfBadInputGivesTheReadersMessage() {
+  QFETCH(QByteArray, content);
+  QFETCH(QString, path);
+  QTemporaryDir dir;
+  if (path.isEmpty()) path = writeFile(dir, QStringLiteral("bad.json"), content);
+  const bool room = content.contains("obstacles");
+  // The message the command line prints for the same file (after "apfm: ").
+  std::string expected;
+  try {
+    if (room) {
+      apfm::sim::loadRoom(path.toStdString());
+    } else {
+      apfm::readForcesFile(path.toStdString());
+    }
+  } catch (const std::exception& error) {
+    expected = error.what();
+  }
+  QVERIFY2(!expected.empty(), "the reader accepted the file");
+  QVERIFY2(QString::fromStdString(expected).startsWith(path), expected.c_str());
+
+  MainWindow window;
+  window.show();
+  QVERIFY(loadAndWait(window, kSmall));
+  window.model()->setCurrentIndex(2);
+  QSignalSpy failed(window.loader(), &RunLoader::failed);
+  window.openFile(path);
+  if (!room) QVERIFY(failed.wait(30000));
+  QTRY_COMPARE(window.findChildren<QMessageBox*>().size(), 1);
+  QMessageBox* box = window.findChildren<QMessageBox*>().front();
+  QCOMPARE(box->text(), QString::fromStdString(expected));
+  box->accept();
+  QCOMPARE(window.model()->source(), kSmall);
+  QCOMPARE(window.model()->frameCount(), 4);
+  QCOMPARE(window.model()->currentIndex(), 2);
 }
 
 void WindowTest::docksCanBeClosedAndComeBack() {
