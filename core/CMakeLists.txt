@@ -15,6 +15,7 @@ add_library(apfm_core STATIC
   src/apf_planner.cpp
   src/planner.cpp
   src/json_file.cpp
+  src/atomic_file_writer.cpp
   src/json_path.cpp
   src/text_position.cpp
   src/scan_file.cpp
@@ -34,6 +35,9 @@ find_package(simdjson REQUIRED)
 target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
                       PRIVATE simdjson::simdjson)
 apfm_set_warnings(apfm_core)
+# The AVX2 builds of the hot loops (src/hot_loop.h) must round as the portable build does: GCC
+# fuses a * b + c into one FMA instruction wherever the target has it, unless told not to.
+target_compile_options(apfm_core PRIVATE -ffp-contract=off)
 # `#pragma omp simd` marks the hot loops the vectorizer's cheap -O2 model would leave scalar
 # (no OpenMP runtime is involved).
 target_compile_options(apfm_core PRIVATE -fopenmp-simd)

@@ -18,9 +18,26 @@ add_library(apfm_sim STATIC
   src/navigator.cpp
   src/recorder.cpp
   src/journal_reader.cpp
+  src/sdf_module.cpp
 )
 add_library(apfm::sim ALIAS apfm_sim)
 target_include_directories(apfm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
-# Eigen is in the public headers (shapes speak Eigen::Vector2d); SDFormat stays inside.
-target_link_libraries(apfm_sim PUBLIC apfm_core Eigen3::Eigen PRIVATE sdformat12::sdformat12)
+# Eigen is in the public headers (shapes speak Eigen::Vector2d).
+target_link_libraries(apfm_sim PUBLIC apfm_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
 apfm_set_warnings(apfm_sim)
+
+# SDFormat lives in a module of its own that apfm_sim loads on the first Gazebo world: linked
+# into the programs, libsdformat's static initialisers would cost every start about 35 ms.
+add_library(apfm_sdf_world MODULE src/sdf_world_reader.cpp)
+target_include_directories(apfm_sdf_world PRIVATE src)
+target_link_libraries(apfm_sdf_world PRIVATE sdformat12::sdformat12)
+set_target_properties(apfm_sdf_world PROPERTIES CXX_VISIBILITY_PRESET hidden
+                                                VISIBILITY_INLINES_HIDDEN ON)
+apfm_set_warnings(apfm_sdf_world)
+add_dependencies(apfm_sim apfm_sdf_world)
+file(RELATIVE_PATH APFM_SDF_MODULE_INSTALL_RELATIVE ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/apfm)
+target_compile_definitions(apfm_sim PRIVATE
+  APFM_SDF_MODULE_BUILD_PATH="$<TARGET_FILE:apfm_sdf_world>"
+  APFM_SDF_MODULE_INSTALL_RELATIVE="${APFM_SDF_MODULE_INSTALL_RELATIVE}")
+install(TARGETS apfm_sdf_world LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/apfm)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "apfm/angles.h"
 #include "apfm/obstacle_detector.h"
@@ -33,26 +34,55 @@ double negligibleX(const Kernel& kernel) {
 
 constexpr std::size_t kTotalChunk = 32;
 
-// total = attractive + repulsive, and the smallest total of each chunk of kTotalChunk beams
-// (independent reductions the CPU overlaps, where one running minimum would be a chain). Only
-// for totals without NaN: with one the minimum would depend on the order of comparison.
+// Four doubles that the compiler keeps in one AVX register (two SSE registers in the portable
+// build). Written out because GCC does not vectorize a floating-point minimum by itself: it
+// may not reorder one reduction, and does not see lanes of minima as one either.
+using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
+using Mask4 = long long __attribute__((vector_size(4 * sizeof(double))));
+
+// total = attractive + repulsive, and the smallest total of each chunk of kTotalChunk beams,
+// from eight running minima side by side (one minimum would be a serial chain of comparisons).
+// Only for totals without NaN: with one, the minimum would depend on the order of comparison.
 APFM_HOT_LOOP void sumFields(const std::vector<double>& attractive,
                              const std::vector<double>& repulsive, std::vector<double>& total,
                              std::vector<double>& chunk_min) {
+  static_assert(kTotalChunk % 8 == 0);
   const std::size_t n = attractive.size();
   const double* att = attractive.data();
   const double* rep = repulsive.data();
   double* tot = total.data();
   chunk_min.resize((n + kTotalChunk - 1) / kTotalChunk);
-  for (std::size_t k = 0; k < chunk_min.size(); ++k) {
-    const std::size_t begin = k * kTotalChunk, end = std::min(n, begin + kTotalChunk);
+  const std::size_t whole = n / kTotalChunk;
+  for (std::size_t k = 0; k < whole; ++k) {
+    const std::size_t begin = k * kTotalChunk;
+    const Double4 none = {INFINITY, INFINITY, INFINITY, INFINITY};
+    Double4 m[2] = {none, none};
+    for (std::size_t i = begin; i < begin + kTotalChunk; i += 8) {
+      for (std::size_t h = 0; h < 2; ++h) {
+        Double4 a, r;
+        std::memcpy(&a, att + i + 4 * h, sizeof a);
+        std::memcpy(&r, rep + i + 4 * h, sizeof r);
+        const Double4 t = a + r;
+        std::memcpy(tot + i + 4 * h, &t, sizeof t);
+        // Lane by lane std::min(m, t): t where t < m, else m.
+        const Mask4 take_t = t < m[h];
+        m[h] = reinterpret_cast<Double4>((reinterpret_cast<Mask4>(t) & take_t) |
+                                         (reinterpret_cast<Mask4>(m[h]) & ~take_t));
+      }
+    }
+    double lowest = INFINITY;
+    for (const Double4& v : m) {
+      for (int l = 0; l < 4; ++l) lowest = std::min(lowest, v[l]);
+    }
+    chunk_min[k] = lowest;
+  }
+  if (whole < chunk_min.size()) {
     double m = INFINITY;
-#pragma omp simd reduction(min : m)
-    for (std::size_t i = begin; i < end; ++i) {
+    for (std::size_t i = whole * kTotalChunk; i < n; ++i) {
       tot[i] = att[i] + rep[i];
       m = std::min(m, tot[i]);
     }
-    chunk_min[k] = m;
+    chunk_min[whole] = m;
   }
 }
 

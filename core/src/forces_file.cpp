@@ -306,10 +306,6 @@ nlohmann::json runToJson(const Run& run) {
   return doc;
 }
 
-void writeForcesFile(const std::string& path, const Run& run) {
-  writeFileAtomic(path, forcesFileText(run));
-}
-
 Frame frameFromSolution(const Scan& scan, const Solution& solution) {
   Frame f;
   const std::size_t n = solution.angles_rad.size();

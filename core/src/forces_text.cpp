@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "apfm/atomic_file_writer.h"
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
 #include "apfm/parameters_file.h"
@@ -82,22 +83,18 @@ void writeLidar(JsonTextWriter& w, const Scan& scan, double range_max_m) {
   w.endObject();
 }
 
-}  // namespace
-
-std::string forcesFileText(const Run& run) {
-  std::string out;
-  // About 95 bytes per sample, four series of samples per frame: one allocation.
-  std::size_t samples = 0;
-  for (const Frame& f : run.frames) {
-    samples += f.repulsive.size() + f.attractive.size() + f.total.size();
-    if (f.scan) samples += f.scan->size();
-  }
-  out.reserve(samples * 96 + 4096);
+// The whole file through `out`; after each frame and scan, spill(out) may take what is there
+// and clear it, so that a file of any length streams through a small buffer.
+template <typename Spill>
+void writeRunText(const Run& run, std::string& out, Spill spill) {
   JsonTextWriter w(out, 1);
   w.beginObject();
   w.key("forces");
   w.beginArray();
-  for (const Frame& f : run.frames) writeFrame(w, f);
+  for (const Frame& f : run.frames) {
+    writeFrame(w, f);
+    spill(out);
+  }
   w.endArray();
   bool any_scan = false;
   for (const Frame& f : run.frames) any_scan = any_scan || f.scan.has_value();
@@ -112,6 +109,7 @@ std::string forcesFileText(const Run& run) {
       } else {
         w.value({{"samples", nlohmann::json::array()}});
       }
+      spill(out);
     }
     w.endArray();
   }
@@ -124,7 +122,37 @@ std::string forcesFileText(const Run& run) {
   }
   w.endObject();
   out += '\n';
+}
+
+}  // namespace
+
+std::string forcesFileText(const Run& run) {
+  std::string out;
+  // About 95 bytes per sample, four series of samples per frame: one allocation.
+  std::size_t samples = 0;
+  for (const Frame& f : run.frames) {
+    samples += f.repulsive.size() + f.attractive.size() + f.total.size();
+    if (f.scan) samples += f.scan->size();
+  }
+  out.reserve(samples * 96 + 4096);
+  writeRunText(run, out, [](std::string&) {});
   return out;
+}
+
+void writeForcesFile(const std::string& path, const Run& run) {
+  // A buffer that stays in the cache and is touched once, where the whole text in one string
+  // would cost a page fault every 4 KiB and was most of the writing time.
+  constexpr std::size_t kChunkBytes = 256 * 1024;
+  AtomicFileWriter file(path);
+  std::string out;
+  out.reserve(2 * kChunkBytes);
+  writeRunText(run, out, [&](std::string& text) {
+    if (text.size() < kChunkBytes) return;
+    file.append(text);
+    text.clear();
+  });
+  file.append(out);
+  file.commit();
 }
 
 void appendFrameJson(std::string& out, const Frame& frame) {

@@ -42,7 +42,9 @@ void Recorder::addFrame(const Frame& frame) {
   if (!journal_.is_open()) return;
   const double range_max = run_.meta->parameters->range_max;
   // {"forces": ..., "frame": i, "lidar": ...} as dump() writes it, keys sorted, written straight.
-  std::string line = "{\"forces\":";
+  // One buffer for every line: a new string per frame would fault in fresh pages each time.
+  std::string& line = line_;
+  line.assign("{\"forces\":");
   appendFrameJson(line, frame);
   line += ",\"frame\":" + std::to_string(run_.frames.size() - 1) + ",\"lidar\":";
   if (frame.scan) {

@@ -20,11 +20,12 @@ struct Result {
   std::string err;  // stderr
 };
 
-// Runs the real `apfm` binary, as a user or a script would.
-Result apfm(const std::string& args) {
+// Runs the real `apfm` binary, as a user or a script would; `env` is put before the command
+// ("NAME=value ").
+Result apfmWithEnv(const std::string& env, const std::string& args) {
   const std::string err_file =
       testing::TempDir() + "/apfm_cli_stderr_" + std::to_string(getpid()) + ".txt";
-  const std::string cmd = std::string(APFM_CLI) + " " + args + " 2>" + err_file;
+  const std::string cmd = env + std::string(APFM_CLI) + " " + args + " 2>" + err_file;
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -37,6 +38,8 @@ Result apfm(const std::string& args) {
   r.err.assign(std::istreambuf_iterator<char>(in), {});
   return r;
 }
+
+Result apfm(const std::string& args) { return apfmWithEnv("", args); }
 
 std::string sample(const std::string& rel) { return std::string(APFM_SAMPLES_DIR) + "/" + rel; }
 
@@ -114,6 +117,33 @@ TEST(ApfmCli, BadInputIsOneLineAndExitTwo) {
   EXPECT_EQ(
       apfm("fields --scan " + sample("scans/two_obstacles.json") + " --kernel nope").exit_code, 2);
   EXPECT_EQ(apfm("fields --scan /nonexistent/scan.json").exit_code, 2);
+}
+
+// Gazebo worlds are read by a module loaded on demand, so that room files never pay for
+// libsdformat: without the module a room still runs, and a world says what is missing.
+TEST(ApfmCli, WorldsNeedTheSdfModuleAndRoomsDoNot) {
+  const std::string world = std::string(APFM_SAMPLES_DIR) + "/../tests/sim/data/corners_world.sdf";
+  const std::string room = testing::TempDir() + "/" + std::to_string(getpid()) + "_world_room.json";
+  std::filesystem::remove(room);
+  const Result imported = apfm("import-world " + world + " --out " + room);
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  std::ifstream in(room);
+  EXPECT_FALSE(nlohmann::json::parse(in).at("obstacles").empty());
+
+  const std::string no_module = "APFM_SDF_MODULE=/nonexistent/libapfm_sdf_world.so ";
+  const std::string missing = room + ".missing.json";
+  const Result r = apfmWithEnv(no_module, "import-world " + world + " --out " + missing);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr(world + ": reading Gazebo worlds needs libapfm_sdf_world.so"));
+  EXPECT_THAT(r.err, HasSubstr("APFM_SDF_MODULE"));
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(missing));
+
+  const std::string run = room + ".run.json";
+  const Result sim = apfmWithEnv(
+      no_module, "simulate --room " + sample("rooms/paper_room.json") + " --out " + run);
+  EXPECT_EQ(sim.exit_code, 0) << sim.err;
+  EXPECT_TRUE(std::filesystem::exists(run));
 }
 
 TEST(ApfmCli, InspectSummarizesAPaperNodeFile) {

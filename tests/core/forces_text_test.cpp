@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 #include "apfm/angles.h"
 #include "apfm/forces_file.h"
+#include "apfm/json_file.h"
 #include "apfm/planner.h"
 
 namespace apfm {
@@ -29,6 +31,22 @@ TEST(ForcesText, RecordingsReadBackWriteTheSameBytes) {
   expectSameText(readForcesFile(APFM_SAMPLES_DIR "/runs/paper_room.json"));
   expectSameText(readForcesFile(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json"));
   expectSameText(readForcesFile(APFM_SAMPLES_DIR "/paper_node/paper_node_0_359.json"));
+}
+
+// writeForcesFile streams through a buffer of its own: a run many times that buffer's size comes
+// out byte for byte as the text in one piece.
+TEST(ForcesText, StreamedFileIsTheWholeText) {
+  const apfm::Run one = readForcesFile(APFM_SAMPLES_DIR "/runs/paper_room.json");
+  apfm::Run run = one;
+  while (run.frames.size() < 200) {
+    run.frames.insert(run.frames.end(), one.frames.begin(), one.frames.end());
+  }
+  const std::string path = testing::TempDir() + "/streamed_forces.json";
+  writeForcesFile(path, run);
+  const std::string text = forcesFileText(run);
+  ASSERT_GT(text.size(), 4u * 1024 * 1024);
+  EXPECT_EQ(readTextFile(path, text.size() + 1), text);
+  std::filesystem::remove(path);
 }
 
 TEST(ForcesText, AwkwardNumbersAndEmptyParts) {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "apfm/atomic_file_writer.h"
 #include "apfm/error.h"
 #include "temp_files.h"
 
@@ -85,6 +86,32 @@ TEST(WriteFileAtomic, FailureKeepsThePreviousFile) {
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     files += e.is_regular_file();
   EXPECT_EQ(files, 1u);
+}
+
+// A writer given up half-way (an exception while the text was being made) leaves the old file
+// and no temporary.
+TEST(AtomicFileWriter, AbandonedWriteLeavesTheOldFile) {
+  test::TempDir dir;
+  const auto f = dir.write("run.json", "previous");
+  try {
+    AtomicFileWriter file(f);
+    file.append("half of a ");
+    throw Error("the run failed");
+  } catch (const Error&) {
+  }
+  EXPECT_EQ(readTextFile(f), "previous");
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+
+  AtomicFileWriter file(f);
+  file.append("new ");
+  file.append("content");
+  EXPECT_EQ(readTextFile(f), "previous");  // nothing shows before commit
+  file.commit();
+  EXPECT_EQ(readTextFile(f), "new content");
+  EXPECT_THROW(file.append("more"), Error);
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ class Recorder {
   Run run_;
   std::string journal_path_;
   std::ofstream journal_;
+  std::string line_;  ///< the journal line being written
 };
 
 }  // namespace apfm::sim

@@ -1,0 +1,260 @@
+// The SDFormat world reader, built as a module of its own (libapfm_sdf_world.so) that
+// world_importer.cpp loads on the first Gazebo world. libsdformat's and ignition's static
+// initialisers cost about 35 ms at every process start; kept out of the programs, they run only
+// for the runs that read a world.
+
+#include <algorithm>
+#include <cmath>
+#include <ignition/math/Matrix3.hh>
+#include <ignition/math/Pose3.hh>
+#include <map>
+#include <optional>
+#include <sdf/Box.hh>
+#include <sdf/Collision.hh>
+#include <sdf/Console.hh>
+#include <sdf/Cylinder.hh>
+#include <sdf/Element.hh>
+#include <sdf/Geometry.hh>
+#include <sdf/Link.hh>
+#include <sdf/Model.hh>
+#include <sdf/Root.hh>
+#include <sdf/Sphere.hh>
+#include <sdf/World.hh>
+#include <stdexcept>
+#include <type_traits>
+
+#include "sdf_world.h"
+
+namespace apfm::sim {
+namespace {
+
+using ignition::math::Matrix3d;
+using ignition::math::Pose3d;
+using ignition::math::Vector3d;
+
+/// X_OQ from X_OP and X_PQ, written out so that no operator convention of the math library
+/// (which changed between versions) is relied on.
+Pose3d compose(const Pose3d& parent, const Pose3d& child) {
+  return Pose3d(parent.Pos() + parent.Rot().RotateVector(child.Pos()), parent.Rot() * child.Rot());
+}
+
+/// What the world's `<state>` says about one model: world poses of the model and its links.
+struct ModelState {
+  std::optional<Pose3d> pose;
+  Vector3d scale{1.0, 1.0, 1.0};
+  std::map<std::string, Pose3d> link_poses;
+};
+
+std::map<std::string, ModelState> readState(const sdf::World& world) {
+  std::map<std::string, ModelState> states;
+  const sdf::ElementPtr elem = world.Element();
+  if (!elem || !elem->HasElement("state")) return states;
+  const sdf::ElementPtr state = elem->GetElement("state");
+  if (!state->HasElement("model")) return states;
+  for (sdf::ElementPtr m = state->GetElement("model"); m; m = m->GetNextElement("model")) {
+    ModelState ms;
+    if (m->HasElement("pose")) ms.pose = m->Get<Pose3d>("pose");
+    if (m->HasElement("scale")) ms.scale = m->Get<Vector3d>("scale");
+    if (m->HasElement("link")) {
+      for (sdf::ElementPtr l = m->GetElement("link"); l; l = l->GetNextElement("link")) {
+        if (l->HasElement("pose"))
+          ms.link_poses[l->Get<std::string>("name")] = l->Get<Pose3d>("pose");
+      }
+    }
+    states.emplace(m->Get<std::string>("name"), std::move(ms));
+  }
+  return states;
+}
+
+/// The message of the first error, as "<file>: [line L: ]<what>".
+[[noreturn]] void failWith(const std::string& path, const sdf::Errors& errors) {
+  const sdf::Error& e = errors.front();
+  std::string where;
+  if (e.LineNumber()) where = "line " + std::to_string(*e.LineNumber()) + ": ";
+  std::string message = e.Message();
+  // The parser says this for any XML it cannot parse, and names the file again.
+  if (message.rfind("Unable to read file", 0) == 0) message = "not an SDF world (broken XML?)";
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  throw std::runtime_error(path + ": " + where + message);
+}
+
+Pose3d resolved(const sdf::SemanticPose& semantic, const std::string& path) {
+  Pose3d pose;
+  const sdf::Errors errors = semantic.Resolve(pose);
+  if (!errors.empty()) failWith(path, errors);
+  return pose;
+}
+
+bool isDefaultRobot(const std::string& name) {
+  return name == "turtlebot3_burger" || name.rfind("turtlebot3_waffle", 0) == 0;
+}
+
+std::string geometryName(sdf::GeometryType type) {
+  switch (type) {
+    case sdf::GeometryType::PLANE:
+      return "plane";
+    case sdf::GeometryType::MESH:
+      return "mesh";
+    case sdf::GeometryType::HEIGHTMAP:
+      return "heightmap";
+    case sdf::GeometryType::CAPSULE:
+      return "capsule";
+    case sdf::GeometryType::ELLIPSOID:
+      return "ellipsoid";
+    default:
+      return "unsupported";
+  }
+}
+
+/// Walks the world's models and collects the collisions that cut the LiDAR's plane.
+class SdfWorldReader {
+ public:
+  SdfWorldReader(std::string path, double lidar_height_m, SdfWorld& out)
+      : path_(std::move(path)), lidar_height_m_(lidar_height_m), out_(out) {}
+
+  void read(const std::string& robot_name) {
+    // The parser reports through its returned errors; its console would add lines of its own.
+    sdf::Console::Instance()->SetQuiet(true);
+    sdf::Root root;
+    const sdf::Errors errors = root.Load(path_);
+    if (!errors.empty()) failWith(path_, errors);
+    if (root.WorldCount() == 0) throw std::runtime_error(path_ + ": no <world> in the file");
+    const sdf::World& world = *root.WorldByIndex(0);
+    const auto states = readState(world);
+
+    const sdf::Model* robot = nullptr;
+    for (uint64_t i = 0; i < world.ModelCount() && !robot; ++i) {
+      const sdf::Model* model = world.ModelByIndex(i);
+      if (robot_name.empty() ? isDefaultRobot(model->Name()) : model->Name() == robot_name) {
+        robot = model;
+      }
+    }
+    if (!robot_name.empty() && !robot) {
+      throw std::runtime_error(path_ + ": no model named '" + robot_name + "' to use as the robot");
+    }
+    for (uint64_t i = 0; i < world.ModelCount(); ++i) {
+      const sdf::Model& model = *world.ModelByIndex(i);
+      const auto it = states.find(model.Name());
+      const ModelState* state = it != states.end() ? &it->second : nullptr;
+      const Pose3d model_world =
+          state && state->pose ? *state->pose : resolved(model.SemanticPose(), path_);
+      if (&model == robot) {
+        out_.has_robot = true;
+        out_.start_x_m = model_world.Pos().X();
+        out_.start_y_m = model_world.Pos().Y();
+        out_.start_yaw_rad = model_world.Rot().Yaw();
+        continue;
+      }
+      addModel(model, model_world, state, model.Name());
+    }
+  }
+
+ private:
+  void addModel(const sdf::Model& model, const Pose3d& model_world, const ModelState* state,
+                const std::string& label) {
+    for (uint64_t i = 0; i < model.LinkCount(); ++i) {
+      const sdf::Link& link = *model.LinkByIndex(i);
+      Pose3d link_world = compose(model_world, resolved(link.SemanticPose(), path_));
+      if (state) {
+        const auto it = state->link_poses.find(link.Name());
+        if (it != state->link_poses.end()) link_world = it->second;
+      }
+      const Vector3d scale = state ? state->scale : Vector3d(1.0, 1.0, 1.0);
+      for (uint64_t c = 0; c < link.CollisionCount(); ++c) {
+        const sdf::Collision& collision = *link.CollisionByIndex(c);
+        addCollision(collision, compose(link_world, resolved(collision.SemanticPose(), path_)),
+                     scale, label);
+      }
+    }
+    for (uint64_t i = 0; i < model.ModelCount(); ++i) {
+      const sdf::Model& nested = *model.ModelByIndex(i);
+      addModel(nested, compose(model_world, resolved(nested.SemanticPose(), path_)), nullptr,
+               label + "::" + nested.Name());
+    }
+  }
+
+  /// True when the vertical extent [z - half, z + half] holds the LiDAR's plane.
+  bool holdsPlane(double z_m, double half_m) const {
+    return z_m - half_m <= lidar_height_m_ && lidar_height_m_ <= z_m + half_m;
+  }
+
+  void addCircle(const Pose3d& world, double radius_m) {
+    SdfObstacle o;
+    o.x_m = world.Pos().X();
+    o.y_m = world.Pos().Y();
+    o.radius_m = radius_m;
+    out_.obstacles.push_back(o);
+  }
+
+  void addCollision(const sdf::Collision& collision, const Pose3d& world, const Vector3d& scale,
+                    const std::string& label) {
+    const sdf::Geometry* geom = collision.Geom();
+    if (!geom) return;
+    const Matrix3d rot(world.Rot());
+    const double z = world.Pos().Z();
+    switch (geom->Type()) {
+      case sdf::GeometryType::BOX: {
+        const Vector3d size = geom->BoxShape()->Size() * scale;
+        const double half_z =
+            0.5 * (std::abs(rot(2, 0)) * size.X() + std::abs(rot(2, 1)) * size.Y() +
+                   std::abs(rot(2, 2)) * size.Z());
+        if (holdsPlane(z, half_z) && size.X() > 0.0 && size.Y() > 0.0) {
+          SdfObstacle o;
+          o.is_box = true;
+          o.x_m = world.Pos().X();
+          o.y_m = world.Pos().Y();
+          o.yaw_rad = world.Rot().Yaw();
+          o.size_x_m = size.X();
+          o.size_y_m = size.Y();
+          out_.obstacles.push_back(o);
+        }
+        return;
+      }
+      case sdf::GeometryType::CYLINDER: {
+        const double radius = geom->CylinderShape()->Radius() * scale.X();
+        const double length = geom->CylinderShape()->Length() * scale.Z();
+        const double axis_z = std::abs(rot(2, 2));
+        const double half_z =
+            0.5 * axis_z * length + std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z)) * radius;
+        if (holdsPlane(z, half_z) && radius > 0.0) addCircle(world, radius);
+        return;
+      }
+      case sdf::GeometryType::SPHERE: {
+        const double radius = geom->SphereShape()->Radius() * scale.X();
+        const double dz = lidar_height_m_ - z;
+        const double at_plane = std::sqrt(std::max(0.0, radius * radius - dz * dz));
+        if (at_plane > 0.0) addCircle(world, at_plane);
+        return;
+      }
+      case sdf::GeometryType::EMPTY:
+        return;
+      default:
+        out_.warnings.push_back(path_ + ": model '" + label + "': " + geometryName(geom->Type()) +
+                                " collision '" + collision.Name() + "' skipped");
+    }
+  }
+
+  std::string path_;
+  double lidar_height_m_;
+  SdfWorld& out_;
+};
+
+}  // namespace
+}  // namespace apfm::sim
+
+extern "C" __attribute__((visibility("default"))) void apfmReadSdfWorld(const char* path,
+                                                                        double lidar_height_m,
+                                                                        const char* robot_name,
+                                                                        apfm::sim::SdfWorld* out) {
+  static_assert(std::is_same_v<decltype(&apfmReadSdfWorld), apfm::sim::ReadSdfWorldFn>);
+  *out = apfm::sim::SdfWorld{};
+  try {
+    apfm::sim::SdfWorldReader(path, lidar_height_m, *out).read(robot_name);
+  } catch (const std::exception& e) {
+    *out = apfm::sim::SdfWorld{};
+    out->error = e.what();
+  } catch (...) {
+    *out = apfm::sim::SdfWorld{};
+    out->error = std::string(path) + ": the SDFormat reader failed";
+  }
+}
