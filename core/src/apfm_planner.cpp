@@ -34,12 +34,6 @@ double negligibleX(const Kernel& kernel) {
 
 constexpr std::size_t kTotalChunk = 32;
 
-// Four doubles that the compiler keeps in one AVX register (two SSE registers in the portable
-// build). Written out because GCC does not vectorize a floating-point minimum by itself: it
-// may not reorder one reduction, and does not see lanes of minima as one either.
-using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
-using Mask4 = long long __attribute__((vector_size(4 * sizeof(double))));
-
 // total = attractive + repulsive, and the smallest total of each chunk of kTotalChunk beams,
 // from eight running minima side by side (one minimum would be a serial chain of comparisons).
 // Only for totals without NaN: with one, the minimum would depend on the order of comparison.
@@ -196,6 +190,18 @@ void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
   const double m_first = std::floor((b - kPi) * (1.0 / kTwoPi));
   const double m_last = std::ceil((b + static_cast<double>(n) * step + kPi) * (1.0 / kTwoPi));
   double* rep = repulsive.data();
+  // The runs go to the kernel in batches, so that it finds its powers of the step once per
+  // obstacle instead of once per run; a scan of one turn has three or four.
+  constexpr std::size_t kBatch = 8;
+  ShapeRun runs[kBatch];
+  std::size_t count = 0;
+  auto add = [&](const ShapeRun& run) {
+    runs[count++] = run;
+    if (count == kBatch) {
+      kernel_.addShapeRuns(o.amplitude, dx, std::span<const ShapeRun>(runs, count));
+      count = 0;
+    }
+  };
   for (double m = m_first; m <= m_last; m += 1.0) {
     const double centre = kTwoPi * m;
     const std::size_t lo = firstBeamAbove(whole_lobes ? boundary(m - 1.0) : centre - reach);
@@ -205,14 +211,14 @@ void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
     const std::size_t split = static_cast<std::size_t>(
         std::clamp(std::ceil(q), static_cast<double>(lo), static_cast<double>(end)));
     if (split > lo) {
-      kernel_.addShapeRun(o.amplitude, (q - static_cast<double>(lo)) * dx, -dx,
-                          std::span<double>(rep + lo, split - lo));
+      add({(q - static_cast<double>(lo)) * dx, true, std::span<double>(rep + lo, split - lo)});
     }
     if (end > split) {
-      kernel_.addShapeRun(o.amplitude, (static_cast<double>(split) - q) * dx, dx,
-                          std::span<double>(rep + split, end - split));
+      add({(static_cast<double>(split) - q) * dx, false,
+           std::span<double>(rep + split, end - split)});
     }
   }
+  if (count > 0) kernel_.addShapeRuns(o.amplitude, dx, std::span<const ShapeRun>(runs, count));
 }
 
 }  // namespace apfm

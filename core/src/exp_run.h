@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <span>
 #include <type_traits>
 
+#include "apfm/kernel.h"
 #include "hot_loop.h"
 
 namespace apfm {
@@ -41,31 +43,44 @@ inline double ratioExp(double a) {
   return last_value;
 }
 
-/// The fast path of kernels whose g is a function f of p = exp(-rate * x) (laplace: f(p) = p;
-/// sech and logistic: rational in p). Over evenly spaced x, p is a geometric sequence. Eight
-/// interleaved lanes each step by ratio^8, so the CPU overlaps (and vectorizes) eight
-/// multiplications instead of waiting on one chain, and every kBlock beams the lanes re-anchor
-/// on an exact exp, so rounding never builds up past 32 steps (about 1e-14 relative). Adds
-/// amplitude * f(p_j) to out[j] with p_j = exp(-rate * (x0 + j * dx)).
+/// What every run of one step in x shares: the ratio's powers in both directions.
+struct ExpRunSteps {
+  static constexpr std::size_t kLanes = 8;
+  double leaving_power[kLanes];      ///< exp(-rate * step_x)^l, x growing along the run
+  double approaching_power[kLanes];  ///< its inverse's powers, x shrinking along the run
+  double leaving_step = 0.0, approaching_step = 0.0;  ///< the eighth powers
+};
+
+inline void fillSteps(double rate, double step_x, ExpRunSteps& steps) {
+  constexpr std::size_t kHalf = ExpRunSteps::kLanes / 2;
+  const double leaving = ratioExp(rate * step_x);
+  fillPowers(leaving, steps.leaving_power, ExpRunSteps::kLanes);
+  fillPowers(1.0 / leaving, steps.approaching_power, ExpRunSteps::kLanes);
+  steps.leaving_step = steps.leaving_power[kHalf] * steps.leaving_power[kHalf];
+  steps.approaching_step = steps.approaching_power[kHalf] * steps.approaching_power[kHalf];
+}
+
+/// True when the lanes of a run can step by ratio^8 without the exps of a block over- or
+/// underflowing.
+inline bool lanesFit(double rate, double x0, double dx, std::size_t n) {
+  const double x_last = x0 + static_cast<double>(n) * dx;
+  return n >= 4 && rate * std::abs(dx) * ExpRunSteps::kLanes <= 600.0 &&
+         rate * std::max(x0, x_last) <= 700.0;
+}
+
+/// One run by lanes (lanesFit holds). Eight interleaved lanes each step by ratio^8, so the CPU
+/// overlaps (and vectorizes) eight multiplications instead of waiting on one chain, and every
+/// kBlock beams the lanes re-anchor on an exact exp, so rounding never builds up past 32 steps
+/// (about 1e-14 relative).
 template <typename ShapeOfP>
-APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx,
-                             std::span<double> out, ShapeOfP shapeOfP) {
-  constexpr std::size_t kLanes = 8;
+[[gnu::always_inline]] inline void addLanes(double amplitude, double rate, double x0, double dx,
+                                            std::span<double> out, const ExpRunSteps& steps,
+                                            ShapeOfP shapeOfP) {
+  constexpr std::size_t kLanes = ExpRunSteps::kLanes;
   constexpr std::size_t kBlock = 256;
   const std::size_t n = out.size();
-  const double x_last = x0 + static_cast<double>(n) * dx;
-  if (n < 4 || rate * std::abs(dx) * kLanes > 600.0 || rate * std::max(x0, x_last) > 700.0) {
-    // Short runs, or exps that would over- or underflow inside a block: one exp a beam.
-    for (std::size_t j = 0; j < n; ++j) {
-      out[j] += amplitude * shapeOfP(std::exp(-rate * (x0 + static_cast<double>(j) * dx)));
-    }
-    return;
-  }
-  // An approaching run grows by the inverse of the leaving run's ratio.
-  const double leaving = ratioExp(rate * std::abs(dx));
-  double lane_power[kLanes];  // ratio^l
-  fillPowers(dx >= 0.0 ? leaving : 1.0 / leaving, lane_power, kLanes);
-  const double step = lane_power[kLanes / 2] * lane_power[kLanes / 2];  // ratio^8
+  const double* lane_power = dx >= 0.0 ? steps.leaving_power : steps.approaching_power;
+  const double step = dx >= 0.0 ? steps.leaving_step : steps.approaching_step;
   double* o = out.data();
   for (std::size_t start = 0; start < n; start += kBlock) {
     const double base = std::exp(-rate * (x0 + static_cast<double>(start) * dx));
@@ -73,13 +88,50 @@ APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx
     std::size_t j = start;
     double p[kLanes];
     if constexpr (std::is_same_v<ShapeOfP, LinearInP>) {
-      for (std::size_t l = 0; l < kLanes; ++l) p[l] = amplitude * base * lane_power[l];
-      for (; j + kLanes <= stop; j += kLanes) {
-        for (std::size_t l = 0; l < kLanes; ++l) {
-          o[j + l] += p[l];
-          p[l] *= step;
-        }
+      // Two sets of eight lanes, each a step of ratio^16 ahead: twice the chains in flight.
+      const double scaled = amplitude * base;
+      Double4 a0, a1, b0, b1;
+      for (std::size_t l = 0; l < 4; ++l) {
+        a0[l] = scaled * lane_power[l];
+        a1[l] = scaled * lane_power[4 + l];
       }
+      const Double4 s8 = {step, step, step, step};
+      b0 = a0 * s8;
+      b1 = a1 * s8;
+      const Double4 s16 = s8 * s8;
+      for (; j + 2 * kLanes <= stop; j += 2 * kLanes) {
+        Double4 v0, v1, v2, v3;
+        std::memcpy(&v0, o + j, sizeof v0);
+        std::memcpy(&v1, o + j + 4, sizeof v1);
+        std::memcpy(&v2, o + j + 8, sizeof v2);
+        std::memcpy(&v3, o + j + 12, sizeof v3);
+        v0 += a0;
+        v1 += a1;
+        v2 += b0;
+        v3 += b1;
+        std::memcpy(o + j, &v0, sizeof v0);
+        std::memcpy(o + j + 4, &v1, sizeof v1);
+        std::memcpy(o + j + 8, &v2, sizeof v2);
+        std::memcpy(o + j + 12, &v3, sizeof v3);
+        a0 *= s16;
+        a1 *= s16;
+        b0 *= s16;
+        b1 *= s16;
+      }
+      if (j + kLanes <= stop) {
+        Double4 v0, v1;
+        std::memcpy(&v0, o + j, sizeof v0);
+        std::memcpy(&v1, o + j + 4, sizeof v1);
+        v0 += a0;
+        v1 += a1;
+        std::memcpy(o + j, &v0, sizeof v0);
+        std::memcpy(o + j + 4, &v1, sizeof v1);
+        a0 = b0;
+        a1 = b1;
+        j += kLanes;
+      }
+      std::memcpy(p, &a0, sizeof a0);
+      std::memcpy(p + 4, &a1, sizeof a1);
       for (std::size_t l = 0; j < stop; ++j, ++l) o[j] += p[l];
     } else {
       for (std::size_t l = 0; l < kLanes; ++l) p[l] = base * lane_power[l];
@@ -91,6 +143,51 @@ APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx
       }
       for (std::size_t l = 0; j < stop; ++j, ++l) o[j] += amplitude * shapeOfP(p[l]);
     }
+  }
+}
+
+/// One exp a beam: short runs, and exps that would over- or underflow inside a block.
+template <typename ShapeOfP>
+[[gnu::always_inline]] inline void addExact(double amplitude, double rate, double x0, double dx,
+                                            std::span<double> out, ShapeOfP shapeOfP) {
+  for (std::size_t j = 0; j < out.size(); ++j) {
+    out[j] += amplitude * shapeOfP(std::exp(-rate * (x0 + static_cast<double>(j) * dx)));
+  }
+}
+
+/// The fast path of kernels whose g is a function f of p = exp(-rate * x) (laplace: f(p) = p;
+/// sech and logistic: rational in p). Over evenly spaced x, p is a geometric sequence. Adds
+/// amplitude * f(p_j) to out[j] with p_j = exp(-rate * (x0 + j * dx)).
+template <typename ShapeOfP>
+APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx,
+                             std::span<double> out, ShapeOfP shapeOfP) {
+  if (!lanesFit(rate, x0, dx, out.size())) {
+    addExact(amplitude, rate, x0, dx, out, shapeOfP);
+    return;
+  }
+  ExpRunSteps steps;
+  fillSteps(rate, std::abs(dx), steps);
+  addLanes(amplitude, rate, x0, dx, out, steps, shapeOfP);
+}
+
+/// addExpRun over every run of one obstacle (Kernel::addShapeRuns), the powers of the step
+/// found once for all of them.
+template <typename ShapeOfP>
+APFM_HOT_LOOP void addExpRuns(double amplitude, double rate, double step_x,
+                              std::span<const ShapeRun> runs, ShapeOfP shapeOfP) {
+  ExpRunSteps steps;
+  bool have_steps = false;
+  for (const ShapeRun& run : runs) {
+    const double dx = run.approaching ? -step_x : step_x;
+    if (!lanesFit(rate, run.x0, dx, run.out.size())) {
+      addExact(amplitude, rate, run.x0, dx, run.out, shapeOfP);
+      continue;
+    }
+    if (!have_steps) {
+      fillSteps(rate, step_x, steps);
+      have_steps = true;
+    }
+    addLanes(amplitude, rate, run.x0, dx, run.out, steps, shapeOfP);
   }
 }
 

@@ -10,3 +10,14 @@
 #else
 #define APFM_HOT_LOOP
 #endif
+
+namespace apfm {
+
+/// Four doubles the compiler keeps in one AVX register (two SSE registers in the portable build),
+/// for the loops GCC does not vectorize by itself. Locals only: passed by value between
+/// functions their ABI differs between the builds.
+using Double4 = double __attribute__((vector_size(4 * sizeof(double))));
+/// The lanes of a comparison of two Double4: all ones where true.
+using Mask4 = long long __attribute__((vector_size(4 * sizeof(double))));
+
+}  // namespace apfm

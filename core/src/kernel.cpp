@@ -8,4 +8,10 @@ void Kernel::addShapeRun(double amplitude, double x0, double dx, std::span<doubl
   }
 }
 
+void Kernel::addShapeRuns(double amplitude, double step_x, std::span<const ShapeRun> runs) const {
+  for (const ShapeRun& run : runs) {
+    addShapeRun(amplitude, run.x0, run.approaching ? -step_x : step_x, run.out);
+  }
+}
+
 }  // namespace apfm

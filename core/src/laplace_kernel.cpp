@@ -15,6 +15,10 @@ class LaplaceKernel final : public Kernel {
   void addShapeRun(double amplitude, double x0, double dx, std::span<double> out) const override {
     addExpRun(amplitude, std::numbers::sqrt2, x0, dx, out, LinearInP{});
   }
+  void addShapeRuns(double amplitude, double step_x,
+                    std::span<const ShapeRun> runs) const override {
+    addExpRuns(amplitude, std::numbers::sqrt2, step_x, runs, LinearInP{});
+  }
 };
 
 }  // namespace

@@ -15,13 +15,23 @@ class LogisticKernel final : public Kernel {
     const double s = 1.0 / std::cosh(std::numbers::pi * x / (2.0 * std::numbers::sqrt3));
     return s * s;
   }
-  // sech^2(y) = (2p / (1 + p^2))^2 with p = exp(-y).
   void addShapeRun(double amplitude, double x0, double dx, std::span<double> out) const override {
-    addExpRun(amplitude, std::numbers::pi / (2.0 * std::numbers::sqrt3), x0, dx, out, [](double p) {
+    addExpRun(amplitude, kRate, x0, dx, out, SechSquaredOfP{});
+  }
+  void addShapeRuns(double amplitude, double step_x,
+                    std::span<const ShapeRun> runs) const override {
+    addExpRuns(amplitude, kRate, step_x, runs, SechSquaredOfP{});
+  }
+
+ private:
+  static constexpr double kRate = std::numbers::pi / (2.0 * std::numbers::sqrt3);
+  // sech^2(y) = (2p / (1 + p^2))^2 with p = exp(-y).
+  struct SechSquaredOfP {
+    double operator()(double p) const {
       const double s = 2.0 * p / (1.0 + p * p);
       return s * s;
-    });
-  }
+    }
+  };
 };
 
 }  // namespace

@@ -39,8 +39,11 @@ Obstacle makeObstacle(const Scan& scan, const std::vector<double>& cleaned_m, st
   // Enlarging by the robot's radius: the obstacle's half-width seen from the robot grows by the
   // angle under which the robot's radius appears at the obstacle's distance.
   if (o.width_rad < kPi) {
-    o.sigma_rad = std::atan2(
-        o.distance_m * tanHalf(o.width_rad, count, tan_memo) + robot_width_m / 2.0, o.distance_m);
+    // The spec's atan2(y, d) with d > 0 (cleaned readings are positive) is atan(y / d), which
+    // glibc computes in about two thirds of the time; the two differ by an ulp at most.
+    o.sigma_rad =
+        std::atan((o.distance_m * tanHalf(o.width_rad, count, tan_memo) + robot_width_m / 2.0) /
+                  o.distance_m);
   } else {
     o.sigma_rad = o.width_rad / 2.0;
   }

@@ -16,6 +16,9 @@ ChartPanel::ChartPanel(RunModel* model, const QString& title, QWidget* parent)
 int ChartPanel::addChart(QChart* chart) {
   chart->setAnimationOptions(QChart::NoAnimation);
   chart->setBackgroundRoundness(0);
+  // The view paints the same colour behind the chart (styleCharts), so the chart's own
+  // background item would fill every pixel a second time, antialiased, at every frame.
+  chart->setBackgroundVisible(false);
   chart->setMargins(QMargins(6, 6, 6, 6));
   chart->legend()->setAlignment(Qt::AlignBottom);
   auto* view = new QChartView(chart, stack_);
