@@ -27,6 +27,7 @@ add_library(apfm_plotter_lib STATIC
   export/frame_list.cpp
   export/csv_tables.cpp
   export/export_options.cpp
+  export/figure_writer.cpp
   export/plot_renderer.cpp
   export/report_text.cpp
   export/report_writer.cpp

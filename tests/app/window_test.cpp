@@ -58,7 +58,6 @@ class WindowTest : public QObject {
   }
   void timelineKeysMoveTheFrame();
   void playbackStepsByScan();
-  void badFileKeepsThePreviousOne();
   void everyClassOfBadInputGivesTheReadersMessage_data();
   void everyClassOfBadInputGivesTheReadersMessage();
   void docksCanBeClosedAndComeBack();
@@ -113,36 +112,14 @@ void WindowTest::playbackStepsByScan() {
   QCOMPARE(seen, (QList<int>{1, 2, 3, 4}));
 }
 
-void WindowTest::badFileKeepsThePreviousOne() {
-  QTemporaryDir dir;
-  const QString bad =
-      writeFile(dir, QStringLiteral("bad.json"),
-                "{\"forces\": [{\"repulsive\": [{\"angle\": 1, \"magnitude\": }]}]}");
-  MainWindow window;
-  window.show();
-  QVERIFY(loadAndWait(window, kSmall));
-  window.model()->setCurrentIndex(2);
-  QSignalSpy failed(window.loader(), &RunLoader::failed);
-  window.openFile(bad);
-  QVERIFY(failed.wait(30000));
-  const QString message = failed.front().value(1).toString();
-  QVERIFY2(message.startsWith(bad), qPrintable(message));
-  // The previous file stays open, at the same frame.
-  QCOMPARE(window.model()->source(), kSmall);
-  QCOMPARE(window.model()->frameCount(), 4);
-  QCOMPARE(window.model()->currentIndex(), 2);
-  // One message box, with the reader's message.
-  QList<QMessageBox*> boxes = window.findChildren<QMessageBox*>();
-  QCOMPARE(boxes.size(), 1);
-  QCOMPARE(boxes.front()->text(), message);
-  boxes.front()->accept();
-}
-
 void WindowTest::everyClassOfBadInputGivesTheReadersMessage_data() {
   QTest::addColumn<QByteArray>("content");  // empty with `path` set: open that path as it is
   QTest::addColumn<QString>("path");
   const QByteArray deep = QByteArray(200000, '[') + QByteArray(200000, ']');
   QTest::newRow("empty") << QByteArray() << QString();
+  QTest::newRow("missing value")
+      << QByteArray("{\"forces\": [{\"repulsive\": [{\"angle\": 1, \"magnitude\": }]}]}")
+      << QString();
   QTest::newRow("truncated") << QByteArray("{\"forces\": [{\"repulsive\": [") << QString();
   QTest::newRow("binary garbage") << QByteArray("\x00\x01\xfe\xff\x80garbage", 12) << QString();
   QTest::newRow("non-UTF-8") << QByteArray("{\"forces\": \"caf\xe9\"}") << QString();
@@ -196,7 +173,11 @@ void WindowTest::everyClassOfBadInputGivesTheReadersMessage() {
   window.model()->setCurrentIndex(2);
   QSignalSpy failed(window.loader(), &RunLoader::failed);
   window.openFile(path);
-  if (!room) QVERIFY(failed.wait(30000));
+  if (!room) {
+    // Forces files load off the GUI thread: the loader's signal carries the same message.
+    QVERIFY(failed.wait(30000));
+    QCOMPARE(failed.front().value(1).toString(), QString::fromStdString(expected));
+  }
   QTRY_COMPARE(window.findChildren<QMessageBox*>().size(), 1);
   QMessageBox* box = window.findChildren<QMessageBox*>().front();
   QCOMPARE(box->text(), QString::fromStdString(expected));

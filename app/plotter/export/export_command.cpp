@@ -11,6 +11,7 @@
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
 #include "export/csv_tables.h"
+#include "export/figure_writer.h"
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
 #include "export/report_writer.h"
@@ -87,11 +88,10 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
                         " is a results table, which has no report: use --export DIR");
     }
     if (!options.frames.isEmpty()) throw apfm::Error("--frames: " + input + " has no frames");
-    for (const QString& format : options.formats) {
-      if (format == QLatin1String("csv")) {
-        throw apfm::Error("--format csv: " + input + " is already the table of the runs");
-      }
+    if (options.formats.contains(QLatin1String("csv"))) {
+      throw apfm::Error("--format csv: " + input + " is already the table of the runs");
     }
+    FigureWriter::checkFormats(options.formats, QStringLiteral("results charts"));
     results = std::make_unique<apfm::plotter::ResultsWindow>(options.input);
   } catch (const std::exception& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;

@@ -2,16 +2,13 @@
 
 #include <QCoreApplication>
 #include <QLayout>
-#include <QPageSize>
 #include <QPainter>
-#include <QPdfWriter>
 #include <QPicture>
-#include <QSaveFile>
-#include <QSvgGenerator>
 #include <QToolBar>
 #include <algorithm>
 
 #include "apfm/error.h"
+#include "export/figure_writer.h"
 #include "panels/forces_panel.h"
 #include "panels/room_panel.h"
 #include "panels/scan_panel.h"
@@ -26,20 +23,6 @@ void hideToolBars(Panel& panel) {
 void layOut(Panel& panel, const QSize& size) {
   panel.resize(size);
   if (panel.layout()) panel.layout()->activate();
-}
-
-[[noreturn]] void fail(const QString& path, const QString& why) {
-  throw apfm::Error(path.toStdString() + ": " + why.toStdString());
-}
-
-void commit(QSaveFile& file, const QString& path) {
-  if (!file.commit()) fail(path, QStringLiteral("cannot write: ") + file.errorString());
-}
-
-void openSave(QSaveFile& file, const QString& path) {
-  if (!file.open(QIODevice::WriteOnly)) {
-    fail(path, QStringLiteral("cannot write: ") + file.errorString());
-  }
 }
 
 }  // namespace
@@ -101,42 +84,17 @@ void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& paint
 }
 
 void PlotRenderer::writePng(const QString& name, const QSize& size, const QString& path) {
-  const QImage picture = image(name, size);
-  QSaveFile file(path);
-  openSave(file, path);
-  if (!picture.save(&file, "PNG")) fail(path, QStringLiteral("cannot encode the PNG"));
-  commit(file, path);
+  FigureWriter::writePng(path, image(name, size));
 }
 
 void PlotRenderer::writeSvg(const QString& name, const QSize& size, const QString& path) {
-  QSaveFile file(path);
-  openSave(file, path);
-  QSvgGenerator svg;
-  svg.setOutputDevice(&file);
-  svg.setSize(size);
-  svg.setViewBox(QRect(QPoint(0, 0), size));
-  svg.setTitle(name);
-  svg.setResolution(resolution());
-  {
-    QPainter painter(&svg);
+  FigureWriter::writeSvg(path, size, resolution(), name, [&](QPainter& painter) {
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
-  }
-  commit(file, path);
+  });
 }
 
 void PlotRenderer::writePdf(const QString& name, const QSize& size, const QString& path) {
-  QSaveFile file(path);
-  openSave(file, path);
-  {
-    QPdfWriter pdf(&file);
-    // One device pixel per logical pixel: the page is the plot's size, at the screen's dpi.
-    pdf.setResolution(resolution());
-    pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    const QSizeF points = QSizeF(size) * 72.0 / resolution();
-    pdf.setPageSize(QPageSize(points, QPageSize::Point, QString(), QPageSize::ExactMatch));
-    pdf.setTitle(name);
-    QPainter painter(&pdf);
+  FigureWriter::writePdf(path, size, resolution(), name, [&](QPainter& painter) {
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
-  }
-  commit(file, path);
+  });
 }

@@ -6,18 +6,15 @@
 #include <QGraphicsScene>
 #include <QHeaderView>
 #include <QMessageBox>
-#include <QPageSize>
 #include <QPainter>
-#include <QPdfWriter>
-#include <QSaveFile>
 #include <QSplitter>
-#include <QSvgGenerator>
 #include <QTabWidget>
 #include <QTableWidget>
 
 #include "apfm/error.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
+#include "export/figure_writer.h"
 #include "results/results_charts.h"
 
 namespace apfm::plotter {
@@ -164,13 +161,7 @@ void ResultsWindow::openRow(int row) {
 
 QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size,
                                         const QStringList& formats) const {
-  for (const QString& format : formats) {
-    if (format != QLatin1String("png") && format != QLatin1String("svg") &&
-        format != QLatin1String("pdf")) {
-      throw Error("--format: results charts are png, svg or pdf, not '" + format.toStdString() +
-                  "'");
-    }
-  }
+  FigureWriter::checkFormats(formats, QStringLiteral("results charts"));
   // Fresh charts in a scene of their own: a chart of the window would have to be shown (and
   // resized) before it lays itself out, and export must work with no window at all.
   const eval::Summary summary(rows_);
@@ -186,6 +177,8 @@ QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size,
   };
   const char* names[] = {"results_success", "results_path_efficiency", "results_min_clearance"};
   const QRectF area(QPointF(0, 0), QSizeF(size));
+  // One figure pixel per device pixel on the page: the charts have no screen to take it from.
+  constexpr int kDpi = 96;
   QStringList written;
   for (int which = 0; which < 3; ++which) {
     QGraphicsScene scene;
@@ -194,42 +187,24 @@ QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size,
     chart->setGeometry(area);
     for (const QString& format : formats) {
       const QString path = QDir(dir).filePath(QString(names[which]) + "." + format);
-      QSaveFile file(path);
-      if (!file.open(QIODevice::WriteOnly)) {
-        throw Error(path.toStdString() + ": cannot write: " + file.errorString().toStdString());
-      }
-      bool drawn = true;
+      const QString title = QString::fromLatin1(names[which]);
+      auto draw = [&](QPainter& p) {
+        p.setRenderHint(QPainter::Antialiasing);
+        scene.render(&p, area, area);
+      };
       if (format == QLatin1String("png")) {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
         image.fill(Qt::white);
         {
           QPainter p(&image);
-          p.setRenderHint(QPainter::Antialiasing);
-          scene.render(&p, area, area);
+          draw(p);
         }
-        drawn = image.save(&file, "PNG");
+        FigureWriter::writePng(path, image);
       } else if (format == QLatin1String("svg")) {
-        QSvgGenerator gen;
-        gen.setOutputDevice(&file);
-        gen.setSize(size);
-        gen.setViewBox(QRect(QPoint(0, 0), size));
-        gen.setTitle(QString::fromLatin1(names[which]));
-        QPainter p(&gen);
-        scene.render(&p, area, area);
+        FigureWriter::writeSvg(path, size, kDpi, title, draw);
       } else {
-        QPdfWriter pdf(&file);
-        // One device pixel per logical pixel, so the page is the chart's size.
-        constexpr int kDpi = 96;
-        pdf.setResolution(kDpi);
-        pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-        pdf.setPageSize(QPageSize(QSizeF(size) * 72.0 / kDpi, QPageSize::Point, QString(),
-                                  QPageSize::ExactMatch));
-        pdf.setTitle(QString::fromLatin1(names[which]));
-        QPainter p(&pdf);
-        p.setRenderHint(QPainter::Antialiasing);
-        scene.render(&p, area, area);
+        FigureWriter::writePdf(path, size, kDpi, title, draw);
       }
-      if (!drawn || !file.commit()) throw Error(path.toStdString() + ": cannot write");
       written << path;
     }
   }

@@ -33,7 +33,8 @@ class ResultsWindow : public QMainWindow {
   /// Writes the three charts (success rates, path efficiency, minimum clearance) into `dir` as
   /// `results_<chart>.<format>` for each of `formats` (png, svg, pdf), `size` logical pixels
   /// (points for SVG and PDF); returns their paths. Each file is written whole or not at all;
-  /// throws apfm::Error naming the file when one cannot be written or a format is unknown.
+  /// throws apfm::Error naming the file when one cannot be written, or before writing anything
+  /// when a format is none of FigureWriter::formats().
   QStringList exportCharts(const QString& dir, const QSize& size, const QStringList& formats) const;
 
  signals:
