@@ -32,17 +32,6 @@ struct LinearInP {
   double operator()(double p) const { return p; }
 };
 
-/// exp(-a) for a >= 0, remembered per thread: the runs of one obstacle share their ratio, and
-/// the planner lays down an obstacle's runs one after another.
-inline double ratioExp(double a) {
-  thread_local double last_a = -1.0, last_value = 0.0;
-  if (a != last_a) {
-    last_a = a;
-    last_value = std::exp(-a);
-  }
-  return last_value;
-}
-
 /// What every run of one step in x shares: the ratio's powers in both directions.
 struct ExpRunSteps {
   static constexpr std::size_t kLanes = 8;
@@ -53,7 +42,7 @@ struct ExpRunSteps {
 
 inline void fillSteps(double rate, double step_x, ExpRunSteps& steps) {
   constexpr std::size_t kHalf = ExpRunSteps::kLanes / 2;
-  const double leaving = ratioExp(rate * step_x);
+  const double leaving = std::exp(-rate * step_x);
   fillPowers(leaving, steps.leaving_power, ExpRunSteps::kLanes);
   fillPowers(1.0 / leaving, steps.approaching_power, ExpRunSteps::kLanes);
   steps.leaving_step = steps.leaving_power[kHalf] * steps.leaving_power[kHalf];
@@ -61,7 +50,9 @@ inline void fillSteps(double rate, double step_x, ExpRunSteps& steps) {
 }
 
 /// True when the lanes of a run can step by ratio^8 without the exps of a block over- or
-/// underflowing.
+/// underflowing. The Laplace lanes step by ratio^16, which may over- or underflow where ratio^8
+/// does not; but then a run within the 700 bound is shorter than 17 beams, so the value that
+/// stepped is never used.
 inline bool lanesFit(double rate, double x0, double dx, std::size_t n) {
   const double x_last = x0 + static_cast<double>(n) * dx;
   return n >= 4 && rate * std::abs(dx) * ExpRunSteps::kLanes <= 600.0 &&
@@ -156,22 +147,10 @@ template <typename ShapeOfP>
 }
 
 /// The fast path of kernels whose g is a function f of p = exp(-rate * x) (laplace: f(p) = p;
-/// sech and logistic: rational in p). Over evenly spaced x, p is a geometric sequence. Adds
-/// amplitude * f(p_j) to out[j] with p_j = exp(-rate * (x0 + j * dx)).
-template <typename ShapeOfP>
-APFM_HOT_LOOP void addExpRun(double amplitude, double rate, double x0, double dx,
-                             std::span<double> out, ShapeOfP shapeOfP) {
-  if (!lanesFit(rate, x0, dx, out.size())) {
-    addExact(amplitude, rate, x0, dx, out, shapeOfP);
-    return;
-  }
-  ExpRunSteps steps;
-  fillSteps(rate, std::abs(dx), steps);
-  addLanes(amplitude, rate, x0, dx, out, steps, shapeOfP);
-}
-
-/// addExpRun over every run of one obstacle (Kernel::addShapeRuns), the powers of the step
-/// found once for all of them.
+/// sech and logistic: rational in p), over every run of one obstacle (Kernel::addShapeRuns):
+/// over evenly spaced x, p is a geometric sequence. Adds amplitude * f(p_j) to each run's
+/// out[j], p_j = exp(-rate * (x0 + j * dx)), dx = -step_x on approaching runs, else step_x. The
+/// powers of the step are found once for all the runs.
 template <typename ShapeOfP>
 APFM_HOT_LOOP void addExpRuns(double amplitude, double rate, double step_x,
                               std::span<const ShapeRun> runs, ShapeOfP shapeOfP) {
@@ -189,6 +168,14 @@ APFM_HOT_LOOP void addExpRuns(double amplitude, double rate, double step_x,
     }
     addLanes(amplitude, rate, run.x0, dx, run.out, steps, shapeOfP);
   }
+}
+
+/// One run of addExpRuns (Kernel::addShapeRun): x_j = x0 + j * dx, dx of either sign.
+template <typename ShapeOfP>
+inline void addExpRun(double amplitude, double rate, double x0, double dx, std::span<double> out,
+                      ShapeOfP shapeOfP) {
+  const ShapeRun run{x0, dx < 0.0, out};
+  addExpRuns(amplitude, rate, std::abs(dx), std::span<const ShapeRun>(&run, 1), shapeOfP);
 }
 
 }  // namespace apfm

@@ -37,18 +37,19 @@ struct Loaded {
 Loaded load() {
   Loaded loaded;
   std::string tried;
+  auto note = [&](const std::string& what) { tried += (tried.empty() ? "" : "; ") + what; };
   for (const std::string& path : candidates()) {
     // A bare file name goes to the loader's search; a path is tried only if it is there.
     const bool bare = path.find('/') == std::string::npos;
     std::error_code ec;
     if (!bare && !std::filesystem::is_regular_file(path, ec)) {
-      tried += std::string(tried.empty() ? "" : "; ") + "no " + path;
+      note("no " + path);
       continue;
     }
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* error = dlerror();
-      tried += std::string(tried.empty() ? "" : "; ") + (error ? error : path);
+      note(error ? error : path);
       continue;
     }
     // Never closed: SDFormat keeps static state that must outlive every call.
@@ -56,7 +57,7 @@ Loaded load() {
       loaded.reader = reinterpret_cast<ReadSdfWorldFn>(entry);
       return loaded;
     }
-    tried += std::string(tried.empty() ? "" : "; ") + path + " has no " + kSdfWorldEntry;
+    note(path + " has no " + kSdfWorldEntry);
   }
   loaded.why = std::string("reading Gazebo worlds needs ") + kModuleFile + ", not found (" +
                (tried.empty() ? "no candidate" : tried) + "); set APFM_SDF_MODULE to its path";
