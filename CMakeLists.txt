@@ -33,8 +33,6 @@ if(APFM_FUZZ)
 endif()
 
 set(APFM_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-# The paper's Gazebo world lives outside the project, beside it, in shared/.
-get_filename_component(APFM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
 
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -1,10 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Fixtures are read in place: tests get the samples and the shared worlds by absolute path.
+# Fixtures are read in place from the repository's samples/, by absolute path.
 set(APFM_TEST_DEFINES
-  APFM_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples"
-  APFM_SHARED_DIR="${APFM_SHARED_DIR}")
+  APFM_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples")
 
 add_subdirectory(core)
 add_subdirectory(cli)

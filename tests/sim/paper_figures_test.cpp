@@ -11,7 +11,7 @@
 namespace apfm::sim {
 namespace {
 
-const std::string kWorld = APFM_SHARED_DIR "/worlds/obstacle_avoidance.sdf";
+const std::string kWorld = APFM_SAMPLES_DIR "/worlds/obstacle_avoidance.sdf";
 
 struct Interval {
   double from_deg, to_deg;

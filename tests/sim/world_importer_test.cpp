@@ -91,7 +91,7 @@ TEST(WorldImporter, ClearErrors) {
 
 TEST(WorldImporter, PaperWorldIsTheSampleRoom) {
   const ImportedWorld w =
-      importWorld(APFM_SHARED_DIR "/worlds/obstacle_avoidance.sdf", Parameters{});
+      importWorld(APFM_SAMPLES_DIR "/worlds/obstacle_avoidance.sdf", Parameters{});
   // 4 walls, 7 boxes, 8 cylinders; the robot at the origin (state pose) facing +x.
   EXPECT_EQ(w.room.obstacles().size(), 19u);
   EXPECT_NEAR(w.room.start().x_m, 6.7e-05, 1e-12);
