@@ -38,6 +38,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
+add_subdirectory(bag)
 add_subdirectory(sim)
 add_subdirectory(eval)
 # bench/ always: its kit is linked by `apfm bench`; the Google Benchmark suite only with

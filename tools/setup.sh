@@ -23,3 +23,9 @@ build_dir="${1:-build}"
 shift || true
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAPFM_WERROR=ON "$@" >/dev/null
 cmake --build "$build_dir" -j "$(nproc)"
+
+# The tests' reference implementations (MCAP, ROS 2 CDR), pinned by tests/npm/package-lock.json;
+# the programs never use them.
+if [ ! -d tests/npm/node_modules ] || [ tests/npm/package-lock.json -nt tests/npm/node_modules ]; then
+  (cd tests/npm && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+fi

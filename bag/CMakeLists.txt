@@ -1,0 +1,23 @@
+# apfm::bag — ROS 2 bags (rosbag2 sqlite3 and MCAP) and our MCAP recordings, on core alone.
+# Its heavy dependencies (sqlite3, zstd, lz4, zlib, yaml-cpp) stay private to it.
+find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+
+# Reading: storage detection, rosbag2 sqlite3 and metadata.yaml, MCAP, CDR decoding.
+set(APFM_BAG_READ_SOURCES
+  src/mcap_format.cpp
+)
+# Writing: the MCAP writer, CDR encoding, our schemas.
+set(APFM_BAG_WRITE_SOURCES
+)
+
+add_library(apfm_bag STATIC ${APFM_BAG_READ_SOURCES} ${APFM_BAG_WRITE_SOURCES})
+add_library(apfm::bag ALIAS apfm_bag)
+target_include_directories(apfm_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
+target_link_libraries(apfm_bag PUBLIC apfm_core
+                      PRIVATE SQLite::SQLite3 ZLIB::ZLIB yaml-cpp PkgConfig::ZSTD PkgConfig::LZ4)
+apfm_set_warnings(apfm_bag)

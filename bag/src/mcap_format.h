@@ -1,0 +1,36 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+/// The MCAP container's fixed parts, shared by the reader and the writer
+/// (https://mcap.dev/spec: magic, record opcodes, CRC-32).
+namespace apfm::bag::mcap {
+
+/// The 8 bytes that open and close every MCAP file: 0x89 "MCAP0" "\r\n".
+inline constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
+
+/// Record opcodes of MCAP version 0. Opcodes 0x80-0xFF are private; others unknown are skipped.
+enum class Opcode : std::uint8_t {
+  kHeader = 0x01,
+  kFooter = 0x02,
+  kSchema = 0x03,
+  kChannel = 0x04,
+  kMessage = 0x05,
+  kChunk = 0x06,
+  kMessageIndex = 0x07,
+  kChunkIndex = 0x08,
+  kAttachment = 0x09,
+  kAttachmentIndex = 0x0A,
+  kStatistics = 0x0B,
+  kMetadata = 0x0C,
+  kMetadataIndex = 0x0D,
+  kSummaryOffset = 0x0E,
+  kDataEnd = 0x0F,
+};
+
+/// CRC-32 (the zlib / ISO-HDLC polynomial MCAP uses), continued from `crc` (0 to start).
+std::uint32_t crc32(std::span<const std::byte> bytes, std::uint32_t crc = 0);
+
+}  // namespace apfm::bag::mcap
