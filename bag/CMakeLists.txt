@@ -10,6 +10,18 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 # Reading: storage detection, rosbag2 sqlite3 and metadata.yaml, MCAP, CDR decoding.
 set(APFM_BAG_READ_SOURCES
   src/mcap_format.cpp
+  src/file_bytes.cpp
+  src/cdr_reader.cpp
+  src/ros_messages.cpp
+  src/message_source.cpp
+  src/mcap_reader.cpp
+  src/sqlite_bag_reader.cpp
+  src/bag_folder.cpp
+  src/storage.cpp
+  src/topic_choice.cpp
+  src/bag_run.cpp
+  src/mcap_recording.cpp
+  src/run_reader.cpp
 )
 # Writing: the MCAP writer, CDR encoding, our schemas.
 set(APFM_BAG_WRITE_SOURCES

@@ -2,11 +2,21 @@
 #include <iostream>
 #include <limits>
 
-#include "apfm/forces_file.h"
+#include "apfm/bag/run_reader.h"
 #include "command.h"
 
 namespace apfm::cli {
 namespace {
+
+nlohmann::json bagToJson(const bag::BagInfo& info) {
+  nlohmann::json topics = nlohmann::json::array();
+  for (const bag::TopicInfo& t : info.topics) {
+    topics.push_back({{"name", t.name}, {"type", t.type}, {"count", t.count}});
+  }
+  return {{"storage", info.storage},        {"files", info.files},
+          {"duration_s", info.durationS()}, {"start_time_ns", info.start_time_ns},
+          {"messages", info.messages},      {"topics", topics}};
+}
 
 nlohmann::json summarize(const Run& run) {
   double angle_min = std::numeric_limits<double>::infinity();
@@ -52,11 +62,20 @@ nlohmann::json summarize(const Run& run) {
 
 void addInspectCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "inspect", "Load a forces file or a recording with the plotter's loader and print a summary");
+      "inspect",
+      "Print one JSON line about a file: for a ROS 2 bag its storage, files, duration and topics "
+      "(from its index or summary, without reading the messages); for a forces file or a "
+      "recording (JSON or MCAP) a summary of what the plotter's loader reads");
   auto file = std::make_shared<std::string>();
-  cmd->add_option("file", *file, "Forces file or recording (JSON)")->required();
+  cmd->add_option("file", *file, "Bag (folder, .db3, .mcap), forces file or recording")->required();
   cmd->callback([file] {
-    const Run run = readForcesFile(*file);
+    std::string warning;
+    if (const auto info = bag::inspectBag(*file, &warning)) {
+      if (!warning.empty()) std::cerr << "apfm: warning: " << warning << '\n';
+      std::cout << bagToJson(*info).dump() << '\n';
+      return;
+    }
+    const Run run = bag::loadRun(*file);
     for (const auto& w : run.warnings) std::cerr << "apfm: warning: " << w << '\n';
     std::cout << summarize(run).dump() << '\n';
   });

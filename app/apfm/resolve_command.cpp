@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "apfm/bag/run_reader.h"
 #include "apfm/forces_file.h"
 #include "apfm/run_resolver.h"
 #include "command.h"
@@ -10,23 +11,33 @@ namespace apfm::cli {
 void addResolveCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "resolve",
-      "Re-solve every scan of a recording or of a paper-node file (with `lidar`) with other "
-      "parameters; writes a recording and prints a summary with the frames whose safe direction "
-      "changed");
+      "Solve every scan of a ROS 2 bag, or re-solve those of a recording or of a paper-node file "
+      "(with `lidar`), with the given parameters; writes a recording and prints a summary with "
+      "the frames whose safe direction changed");
   struct Options {
     std::string in, out;
+    bag::LoadOptions load;
     MethodOptions method;
   };
   auto opt = std::make_shared<Options>();
-  cmd->add_option("file", opt->in, "Forces file or recording with scans")->required();
-  cmd->add_option("--out", opt->out, "Recording to write")->required();
+  cmd->add_option("file", opt->in, "Bag (folder, .db3, .mcap), forces file or recording with scans")
+      ->required();
+  cmd->add_option("--out", opt->out, "Recording to write (JSON)")->required();
+  cmd->add_option("--scan-topic", opt->load.topics.scan_topic,
+                  "A bag's LaserScan topic (default: the only one, or /scan)");
+  cmd->add_option("--odom-topic", opt->load.topics.odom_topic,
+                  "A bag's Odometry topic (default: the only one, or /odom; none: no poses)");
   addMethodOptions(*cmd, opt->method);
   cmd->callback([opt] {
-    const Run in = readForcesFile(opt->in);
-    // A recording's own parameters are the base the what-if changes; a paper-node file has
-    // none, so the defaults (the paper's Table 2) are.
+    const Run in = bag::loadRun(opt->in, opt->load);
+    // A recording's own parameters are the base the what-if changes; a paper-node file or a bag
+    // has none, so the defaults (the paper's Table 2) are, with a bag's sensor range.
     const Parameters base = in.meta && in.meta->parameters ? *in.meta->parameters : Parameters{};
-    const Parameters params = resolveParameters(opt->method, std::nullopt, base);
+    std::optional<double> sensor_range;
+    if (!in.meta && !in.frames.empty() && in.frames.front().scan) {
+      sensor_range = in.frames.front().scan->range_max_m;
+    }
+    const Parameters params = resolveParameters(opt->method, sensor_range, base);
     const Run out = resolveRun(in, params, opt->in);
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
     for (const auto& w : out.warnings) std::cerr << "apfm: warning: " << w << '\n';

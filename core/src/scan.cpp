@@ -10,7 +10,8 @@ namespace apfm {
 bool Scan::coversFullCircle() const {
   const double covered_deg =
       static_cast<double>(ranges_m.size()) * radToDeg(std::abs(increment_rad));
-  return covered_deg >= 360.0 - 1e-9;
+  // 0.001 deg admits a ROS LaserScan's float32 increment (2*pi/N rounded to float).
+  return covered_deg >= 360.0 - 1e-3;
 }
 
 std::vector<double> cleanRanges(const std::vector<double>& ranges_m, double range_max_m) {

@@ -23,7 +23,7 @@ struct Scan {
   double angleRad(std::size_t i) const {
     return angle_min_rad + static_cast<double>(i) * increment_rad;
   }
-  /// True when the beams cover the whole circle: N * |increment| >= 360 deg - 1e-9 deg.
+  /// True when the beams cover the whole circle: N * |increment| >= 360 deg - 0.001 deg.
   bool coversFullCircle() const;
 };
 

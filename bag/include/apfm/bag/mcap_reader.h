@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "apfm/bag/message_source.h"
+
+namespace apfm::bag {
+
+class FileBytes;
+
+/// Reads an MCAP file (https://mcap.dev/spec) written by hand on the spec: header, footer,
+/// schemas, channels, messages, chunks (uncompressed, zstd, lz4 frames), message and chunk
+/// indexes, statistics, summary offsets, metadata; attachments and unknown opcodes are skipped,
+/// and records longer than the fields it knows are read for those fields. CRCs are checked
+/// wherever they are not 0.
+///
+/// A file with a valid summary is read through it: info() from its statistics and channels
+/// (no message is touched), messages chunk by chunk through the chunk indexes, skipping chunks
+/// that hold none of the wanted channels. A file without a summary, or whose summary is damaged,
+/// is read by a linear scan of its data section. Damage (a chunk whose CRC fails or that does
+/// not decompress, a record that runs past the end) is skipped and listed in damage() with its
+/// byte offset.
+class McapReader : public MessageSource {
+ public:
+  /// Maps and opens `path`. Throws apfm::Error "<path>: not an MCAP file" and the like.
+  explicit McapReader(const std::string& path);
+  /// Opens bytes already in memory (a decompressed `.mcap.zstd`); `name` names them in messages.
+  McapReader(const std::string& name, FileBytes bytes);
+  ~McapReader() override;
+
+  const BagInfo& info() const override;
+  void readMessages(const std::vector<bool>& wanted, const MessageFn& fn,
+                    const ProgressFn& progress, const std::atomic<bool>* cancel) override;
+
+  /// The metadata records: name -> key -> value.
+  const std::map<std::string, std::map<std::string, std::string>>& metadata() const;
+  /// The header's profile ("ros2" for rosbag2) and library.
+  const std::string& profile() const { return profile_; }
+  const std::string& library() const { return library_; }
+  /// True when the file was read through its summary.
+  bool indexed() const { return indexed_; }
+
+ private:
+  struct ChunkIndex {
+    std::uint64_t start_time = 0;
+    std::uint64_t offset = 0;
+    std::uint64_t length = 0;
+    std::vector<std::uint16_t> channels;
+  };
+  struct Walk;
+
+  void open();
+  bool readSummary(std::uint64_t summary_start, std::uint64_t footer_pos);
+  void linearScan(Walk& walk);
+  void walkRecords(std::span<const std::byte> bytes, std::uint64_t base, bool in_chunk, Walk& walk);
+  void readChunk(std::span<const std::byte> content, std::uint64_t offset, Walk& walk);
+  void addChannel(std::uint16_t id, std::uint16_t schema_id, const std::string& topic);
+  void addDamage(std::uint64_t offset, const std::string& what);
+
+  std::string name_;
+  std::unique_ptr<FileBytes> file_;
+  std::string profile_, library_;
+  bool indexed_ = false;
+  BagInfo info_;
+  std::unordered_map<std::uint16_t, std::string> schemas_;
+  std::unordered_map<std::uint16_t, std::size_t> channel_topic_;
+  std::map<std::string, std::map<std::string, std::string>> metadata_;
+  std::vector<std::byte> chunk_buffer_;
+  bool scanned_ = false;  // a linear scan has filled info_ and metadata_
+  std::vector<ChunkIndex> chunks_;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> metadata_records_;  // offset, length
+};
+
+}  // namespace apfm::bag

@@ -1,0 +1,75 @@
+#include "file_bytes.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <utility>
+
+#include "apfm/error.h"
+
+namespace apfm::bag {
+
+FileBytes FileBytes::map(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw Error(path + ": cannot open: not a regular file");
+  }
+  FileBytes f;
+  f.size_ = static_cast<std::size_t>(st.st_size);
+  if (f.size_ > 0) {
+    void* p = ::mmap(nullptr, f.size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      const int err = errno;
+      ::close(fd);
+      throw Error(path + ": cannot map: " + std::strerror(err));
+    }
+    f.data_ = static_cast<const std::byte*>(p);
+    f.mapped_ = true;
+  }
+  ::close(fd);
+  return f;
+}
+
+FileBytes FileBytes::own(std::vector<std::byte> bytes) {
+  FileBytes f;
+  f.owned_ = std::move(bytes);
+  f.data_ = f.owned_.data();
+  f.size_ = f.owned_.size();
+  return f;
+}
+
+FileBytes::FileBytes(FileBytes&& other) noexcept { *this = std::move(other); }
+
+FileBytes& FileBytes::operator=(FileBytes&& other) noexcept {
+  if (this == &other) return *this;
+  if (mapped_) ::munmap(const_cast<std::byte*>(data_), size_);
+  mapped_ = std::exchange(other.mapped_, false);
+  owned_ = std::move(other.owned_);
+  size_ = std::exchange(other.size_, 0);
+  data_ = std::exchange(other.data_, nullptr);
+  if (!mapped_) data_ = owned_.empty() ? nullptr : owned_.data();
+  return *this;
+}
+
+FileBytes::~FileBytes() {
+  if (mapped_) ::munmap(const_cast<std::byte*>(data_), size_);
+}
+
+std::vector<std::byte> readFileHead(const std::string& path, std::size_t n) {
+  std::vector<std::byte> head(n);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(n));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
+
+}  // namespace apfm::bag

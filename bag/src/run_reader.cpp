@@ -1,0 +1,91 @@
+#include "apfm/bag/run_reader.h"
+
+#include <filesystem>
+
+#include "apfm/bag/bag_run.h"
+#include "apfm/bag/mcap_reader.h"
+#include "apfm/bag/mcap_recording.h"
+#include "apfm/bag/storage.h"
+#include "apfm/error.h"
+
+namespace apfm::bag {
+namespace {
+
+bool isFolderBag(const std::string& path) {
+  return detectStorage(path) == Storage::kFolder ||
+         (std::filesystem::path(path).filename() == "metadata.yaml" &&
+          std::filesystem::is_regular_file(path));
+}
+
+bool isSqliteBag(const std::string& path) {
+  const Storage s = detectStorage(path);
+  return s == Storage::kSqlite || s == Storage::kZstd;
+}
+
+bool isMcap(const std::string& path) { return detectStorage(path) == Storage::kMcap; }
+
+bool isOurRecording(const std::string& path) {
+  if (!isMcap(path)) return false;
+  try {
+    const McapReader mcap(path);
+    return isMcapRecording(mcap);
+  } catch (const Error&) {
+    return false;  // the foreign-bag reader gives the message
+  }
+}
+
+bool isForeignMcap(const std::string& path) { return isMcap(path) && !isOurRecording(path); }
+
+bool anyFile(const std::string&) { return true; }
+
+Run readBag(const std::string& path, const LoadOptions& options, const ProgressFn& progress,
+            const std::atomic<bool>* cancel) {
+  const auto bag = openBag(path);
+  return readBagRun(*bag, options.topics, path, progress, cancel);
+}
+
+Run readRecording(const std::string& path, const LoadOptions&, const ProgressFn& progress,
+                  const std::atomic<bool>* cancel) {
+  McapReader mcap(path);
+  return readMcapRecording(mcap, path, progress, cancel);
+}
+
+Run readJson(const std::string& path, const LoadOptions&, const ProgressFn& progress,
+             const std::atomic<bool>* cancel) {
+  return readForcesFile(path, progress, cancel);
+}
+
+}  // namespace
+
+const std::vector<RunReader>& runReaders() {
+  static const std::vector<RunReader> table = {
+      {"MCAP recording of ours", isOurRecording, readRecording, false},
+      {"rosbag2 bag folder", isFolderBag, readBag, true},
+      {"rosbag2 sqlite3 bag", isSqliteBag, readBag, true},
+      {"MCAP bag", isForeignMcap, readBag, true},
+      {"forces file or recording (JSON)", anyFile, readJson, false},
+  };
+  return table;
+}
+
+const RunReader& readerFor(const std::string& path) {
+  for (const RunReader& r : runReaders()) {
+    if (r.accepts(path)) return r;
+  }
+  return runReaders().back();
+}
+
+Run loadRun(const std::string& path, const LoadOptions& options, const ProgressFn& progress,
+            const std::atomic<bool>* cancel) {
+  return readerFor(path).read(path, options, progress, cancel);
+}
+
+std::optional<BagInfo> inspectBag(const std::string& path, std::string* warning) {
+  if (!readerFor(path).is_bag) return std::nullopt;
+  const auto bag = openBag(path);
+  BagInfo info = bag->info();
+  if (warning) *warning = damageWarning(bag->damage());
+  return info;
+}
+
+}  // namespace apfm::bag

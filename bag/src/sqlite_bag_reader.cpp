@@ -1,0 +1,185 @@
+#include "apfm/bag/sqlite_bag_reader.h"
+
+#include <sqlite3.h>
+#include <zstd.h>
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "apfm/error.h"
+
+namespace apfm::bag {
+namespace {
+
+// Decompressed messages are believed up to this size (a LaserScan is a few kB, an image MBs).
+constexpr unsigned long long kMaxMessageBytes = 1ull << 30;
+
+// A prepared statement that finalizes itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) {
+    ok_ = sqlite3_prepare_v2(db, sql, -1, &s_, nullptr) == SQLITE_OK;
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  bool ok() const { return ok_; }
+  sqlite3_stmt* get() const { return s_; }
+
+ private:
+  sqlite3_stmt* s_ = nullptr;
+  bool ok_ = false;
+};
+
+std::string text(sqlite3_stmt* s, int col) {
+  const unsigned char* t = sqlite3_column_text(s, col);
+  return t ? reinterpret_cast<const char*>(t) : "";
+}
+
+}  // namespace
+
+SqliteBagReader::SqliteBagReader(const std::string& path, const std::string& name,
+                                 bool zstd_messages)
+    : name_(name), zstd_messages_(zstd_messages) {
+  info_.storage = "sqlite3";
+  info_.files = {name};
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw Error(name_ + ": cannot open the sqlite3 database: " + why);
+  }
+  try {
+    readInfo();
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+SqliteBagReader::~SqliteBagReader() { sqlite3_close(db_); }
+
+void SqliteBagReader::readInfo() {
+  {
+    Statement tables(db_, "SELECT name FROM sqlite_master WHERE type='table'");
+    if (!tables.ok()) {
+      throw Error(name_ + ": not a rosbag2 database (" + sqlite3_errmsg(db_) + ")");
+    }
+    bool has_topics = false, has_messages = false, has_schema = false, has_definitions = false;
+    int rc;
+    while ((rc = sqlite3_step(tables.get())) == SQLITE_ROW) {
+      const std::string t = text(tables.get(), 0);
+      has_topics |= t == "topics";
+      has_messages |= t == "messages";
+      has_schema |= t == "schema";
+      has_definitions |= t == "message_definitions";
+    }
+    if (rc != SQLITE_DONE) {
+      throw Error(name_ + ": the database is damaged (" + sqlite3_errmsg(db_) + ")");
+    }
+    if (!has_topics || !has_messages) {
+      throw Error(name_ + ": not a rosbag2 database (no `topics` and `messages` tables)");
+    }
+    if (has_schema) {
+      Statement v(db_, "SELECT schema_version FROM schema");
+      schema_version_ = v.ok() && sqlite3_step(v.get()) == SQLITE_ROW
+                            ? sqlite3_column_int(v.get(), 0)
+                            : (has_definitions ? 4 : 3);
+    } else {
+      // rosbag2's own inference: version 2 added offered_qos_profiles to topics.
+      Statement q(db_, "SELECT offered_qos_profiles FROM topics LIMIT 0");
+      schema_version_ = q.ok() ? 2 : 1;
+    }
+  }
+  std::unordered_map<long long, std::size_t> index;
+  {
+    Statement topics(db_, "SELECT id, name, type FROM topics ORDER BY id");
+    if (!topics.ok()) throw Error(name_ + ": topics table: " + sqlite3_errmsg(db_));
+    int rc;
+    while ((rc = sqlite3_step(topics.get())) == SQLITE_ROW) {
+      const long long id = sqlite3_column_int64(topics.get(), 0);
+      index[id] = info_.topics.size();
+      topic_ids_.push_back(id);
+      info_.topics.push_back(TopicInfo{text(topics.get(), 1), text(topics.get(), 2), 0});
+    }
+    if (rc != SQLITE_DONE) {
+      throw Error(name_ + ": the topics table is damaged (" + sqlite3_errmsg(db_) + ")");
+    }
+  }
+  // Counted row by row (not GROUP BY) so that a damaged file is counted up to the damage.
+  Statement rows(db_, "SELECT id, topic_id, timestamp FROM messages");
+  if (!rows.ok()) throw Error(name_ + ": messages table: " + sqlite3_errmsg(db_));
+  int rc;
+  long long last_id = 0;
+  while ((rc = sqlite3_step(rows.get())) == SQLITE_ROW) {
+    last_id = sqlite3_column_int64(rows.get(), 0);
+    const auto it = index.find(sqlite3_column_int64(rows.get(), 1));
+    if (it == index.end()) continue;
+    const std::int64_t t = sqlite3_column_int64(rows.get(), 2);
+    if (info_.messages == 0 || t < info_.start_time_ns) info_.start_time_ns = t;
+    if (info_.messages == 0 || t > info_.end_time_ns) info_.end_time_ns = t;
+    ++info_.messages;
+    ++info_.topics[it->second].count;
+  }
+  if (rc != SQLITE_DONE) {
+    damage_.push_back(name_ + ": message " + std::to_string(last_id + 1) + ": unreadable (" +
+                      sqlite3_errmsg(db_) + "); the messages after it skipped");
+  }
+}
+
+void SqliteBagReader::readMessages(const std::vector<bool>& wanted, const MessageFn& fn,
+                                   const ProgressFn& progress, const std::atomic<bool>* cancel) {
+  std::unordered_map<long long, std::size_t> index;
+  for (std::size_t i = 0; i < topic_ids_.size(); ++i) {
+    if (i < wanted.size() && wanted[i]) index[topic_ids_[i]] = i;
+  }
+  if (index.empty()) return;
+  // Row order is the order rosbag2 wrote (arrival order); no ORDER BY, so that a damaged index
+  // cannot hide the rows before the damage.
+  Statement rows(db_, "SELECT id, topic_id, timestamp, data FROM messages");
+  if (!rows.ok()) throw Error(name_ + ": messages table: " + sqlite3_errmsg(db_));
+  std::uint64_t done = 0;
+  const std::uint64_t total = std::max<std::uint64_t>(info_.messages, 1);
+  long long last_id = 0;
+  int rc;
+  while ((rc = sqlite3_step(rows.get())) == SQLITE_ROW) {
+    sqlite3_stmt* s = rows.get();
+    last_id = sqlite3_column_int64(s, 0);
+    ++done;
+    if ((done & 1023) == 0) {
+      if (cancel && cancel->load()) throw Error(name_ + ": cancelled");
+      if (progress) progress(static_cast<double>(done) / static_cast<double>(total));
+    }
+    const auto it = index.find(sqlite3_column_int64(s, 1));
+    if (it == index.end()) continue;
+    const auto* blob = static_cast<const std::byte*>(sqlite3_column_blob(s, 3));
+    const auto size = static_cast<std::size_t>(sqlite3_column_bytes(s, 3));
+    std::span<const std::byte> data(blob, blob ? size : 0);
+    if (zstd_messages_) {
+      const unsigned long long n = ZSTD_getFrameContentSize(data.data(), data.size());
+      if (n == ZSTD_CONTENTSIZE_ERROR || n == ZSTD_CONTENTSIZE_UNKNOWN || n > kMaxMessageBytes) {
+        damage_.push_back(name_ + ": message " + std::to_string(last_id) +
+                          ": not a zstd frame of known size; skipped");
+        continue;
+      }
+      buffer_.resize(static_cast<std::size_t>(n));
+      const std::size_t got =
+          ZSTD_decompress(buffer_.data(), buffer_.size(), data.data(), data.size());
+      if (ZSTD_isError(got) || got != n) {
+        damage_.push_back(name_ + ": message " + std::to_string(last_id) +
+                          ": does not decompress; skipped");
+        continue;
+      }
+      data = std::span<const std::byte>(buffer_.data(), buffer_.size());
+    }
+    fn(BagMessage{it->second, sqlite3_column_int64(s, 2), static_cast<std::uint64_t>(last_id),
+                  data});
+  }
+  if (rc != SQLITE_DONE) {
+    damage_.push_back(name_ + ": message " + std::to_string(last_id + 1) + ": unreadable (" +
+                      sqlite3_errmsg(db_) + "); the messages after it skipped");
+  }
+}
+
+}  // namespace apfm::bag

@@ -1,0 +1,76 @@
+#include "apfm/bag/topic_choice.h"
+
+#include <vector>
+
+#include "apfm/error.h"
+
+namespace apfm::bag {
+namespace {
+
+std::string listTopics(const BagInfo& info, const std::vector<std::size_t>& which) {
+  std::string out;
+  for (std::size_t i : which) out += (out.empty() ? "" : ", ") + info.topics[i].name;
+  return out;
+}
+
+std::string allTopics(const BagInfo& info) {
+  std::string out;
+  for (const TopicInfo& t : info.topics) {
+    out += (out.empty() ? "" : ", ") + t.name + " (" + t.type + ")";
+  }
+  return out.empty() ? "none" : out;
+}
+
+// The chosen topic (checked), the only one of its type, or `fallback` among several.
+std::optional<std::size_t> choose(const BagInfo& info, const std::string& wanted, const char* type,
+                                  const char* fallback, const char* option,
+                                  const std::string& source, bool required) {
+  if (!wanted.empty()) {
+    for (std::size_t i = 0; i < info.topics.size(); ++i) {
+      if (info.topics[i].name != wanted) continue;
+      if (!isType(info.topics[i].type, type)) {
+        throw Error(source + ": topic " + wanted + " is a " + info.topics[i].type + ", not a " +
+                    type);
+      }
+      return i;
+    }
+    throw Error(source + ": no topic " + wanted + " in the bag (its topics: " + allTopics(info) +
+                ")");
+  }
+  std::vector<std::size_t> candidates;
+  for (std::size_t i = 0; i < info.topics.size(); ++i) {
+    if (isType(info.topics[i].type, type)) candidates.push_back(i);
+  }
+  if (candidates.size() == 1) return candidates.front();
+  for (std::size_t i : candidates) {
+    if (info.topics[i].name == fallback) return i;
+  }
+  if (candidates.empty()) {
+    if (!required) return std::nullopt;
+    throw Error(source + ": no " + type + " topic in the bag (its topics: " + allTopics(info) +
+                ")");
+  }
+  throw Error(source + ": several " + type + " topics (" + listTopics(info, candidates) +
+              "); choose one with " + option);
+}
+
+}  // namespace
+
+bool isType(const std::string& type, const std::string& ros2_type) {
+  if (type == ros2_type) return true;
+  // ROS 1 style names leave out the "msg/" part.
+  const auto slash = ros2_type.find("/msg/");
+  return slash != std::string::npos &&
+         type == ros2_type.substr(0, slash) + "/" + ros2_type.substr(slash + 5);
+}
+
+ChosenTopics chooseTopics(const BagInfo& info, const TopicChoice& choice,
+                          const std::string& source) {
+  ChosenTopics out;
+  out.scan =
+      *choose(info, choice.scan_topic, kLaserScanType, "/scan", "--scan-topic", source, true);
+  out.odom = choose(info, choice.odom_topic, kOdometryType, "/odom", "--odom-topic", source, false);
+  return out;
+}
+
+}  // namespace apfm::bag
