@@ -13,6 +13,12 @@ set(APFM_BAG_READ_SOURCES
 )
 # Writing: the MCAP writer, CDR encoding, our schemas.
 set(APFM_BAG_WRITE_SOURCES
+  src/cdr_writer.cpp
+  src/mcap_writer.cpp
+  src/recording_schemas.cpp
+  src/recording_messages.cpp
+  src/mcap_recording_writer.cpp
+  src/recording_file.cpp
 )
 
 add_library(apfm_bag STATIC ${APFM_BAG_READ_SOURCES} ${APFM_BAG_WRITE_SOURCES})
@@ -20,4 +26,6 @@ add_library(apfm::bag ALIAS apfm_bag)
 target_include_directories(apfm_bag PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 target_link_libraries(apfm_bag PUBLIC apfm_core
                       PRIVATE SQLite::SQLite3 ZLIB::ZLIB yaml-cpp PkgConfig::ZSTD PkgConfig::LZ4)
+# The header record names the library that wrote the file.
+target_compile_definitions(apfm_bag PRIVATE APFM_VERSION="${PROJECT_VERSION}")
 apfm_set_warnings(apfm_bag)

@@ -23,7 +23,7 @@ add_library(apfm_sim STATIC
 add_library(apfm::sim ALIAS apfm_sim)
 target_include_directories(apfm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 # Eigen is in the public headers (shapes speak Eigen::Vector2d).
-target_link_libraries(apfm_sim PUBLIC apfm_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(apfm_sim PUBLIC apfm_core Eigen3::Eigen PRIVATE apfm_bag ${CMAKE_DL_LIBS})
 apfm_set_warnings(apfm_sim)
 
 # SDFormat lives in a module of its own that apfm_sim loads on the first Gazebo world: linked

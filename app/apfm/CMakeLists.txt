@@ -18,7 +18,7 @@ add_executable(apfm
   bench_make_scans_command.cpp
   bench_raycast_command.cpp
 )
-target_link_libraries(apfm PRIVATE apfm_eval apfm_sim apfm_core apfm_benchkit CLI11::CLI11)
+target_link_libraries(apfm PRIVATE apfm_eval apfm_sim apfm_bag apfm_core apfm_benchkit CLI11::CLI11)
 target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}")
 apfm_set_warnings(apfm)
 install(TARGETS apfm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

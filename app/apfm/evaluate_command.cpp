@@ -62,6 +62,7 @@ void addEvaluateCommand(CLI::App& app) {
     std::uint64_t seed = 1;
     std::vector<std::string> merge_inputs;
     std::string merge_out;
+    std::string record_format = "mcap", record_only = "all";
   };
   auto opt = std::make_shared<Options>();
   auto* rooms_opt =
@@ -78,6 +79,10 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "results.csv to write");
   cmd->add_option("--summary", opt->summary, "summary.json to write");
   cmd->add_option("--record", opt->record, "Folder for every run's recording and room");
+  cmd->add_option("--record-format", opt->record_format,
+                  "With --record: mcap (zstd, the default) or json (the paper's schema)");
+  cmd->add_option("--record-only", opt->record_only,
+                  "With --record: all runs (the default) or only the failures (not reached)");
   cmd->add_option("--shard", opt->shard, "I/N: run every N-th room from the I-th (0 <= I < N)");
 
   auto* merge = cmd->add_subcommand("merge", "Combine the results.csv of shards into one summary");
@@ -116,7 +121,14 @@ void addEvaluateCommand(CLI::App& app) {
       rooms = eval::shard(std::move(rooms), index, count);
     }
     eval::Evaluator evaluator(splitList(opt->kernels), params, opt->jobs);
-    if (!opt->record.empty()) evaluator.setRecordDir(opt->record);
+    if (opt->record_only != "all" && opt->record_only != "failures") {
+      throw Error("--record-only '" + opt->record_only + "': want all or failures");
+    }
+    if (!opt->record.empty()) {
+      evaluator.setRecordDir(opt->record);
+      evaluator.setRecordFormat(opt->record_format);
+      evaluator.setRecordOnlyFailures(opt->record_only == "failures");
+    }
     evaluator.setProgress(printProgress);
     const auto rows = evaluator.run(rooms);
     eval::writeResultsCsv(opt->out, rows);

@@ -1,6 +1,6 @@
 #include <iostream>
 
-#include "apfm/forces_file.h"
+#include "apfm/bag/recording_file.h"
 #include "apfm/sim/journal_reader.h"
 #include "command.h"
 
@@ -14,11 +14,12 @@ void addRecoverCommand(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("journal", opt->journal, "The journal, RUN.json.journal")->required();
-  cmd->add_option("--out", opt->out, "The recording to write")->required();
+  cmd->add_option("--out", opt->out, "The recording to write (.json or .mcap)")->required();
   cmd->callback([opt] {
+    bag::recordingFormatFor(opt->out);
     const Run run = sim::readJournal(opt->journal);
     for (const auto& w : run.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    writeForcesFile(opt->out, run);
+    bag::writeRecording(opt->out, run);
     std::cout << nlohmann::json{{"frames", run.frames.size()},
                                 {"status", run.meta->status},
                                 {"out", opt->out}}

@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "apfm/bag/recording_file.h"
 #include "apfm/forces_file.h"
 #include "apfm/run_resolver.h"
 #include "command.h"
@@ -19,9 +20,10 @@ void addResolveCommand(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("file", opt->in, "Forces file or recording with scans")->required();
-  cmd->add_option("--out", opt->out, "Recording to write")->required();
+  cmd->add_option("--out", opt->out, "Recording to write: OUT.json or OUT.mcap")->required();
   addMethodOptions(*cmd, opt->method);
   cmd->callback([opt] {
+    bag::recordingFormatFor(opt->out);
     const Run in = readForcesFile(opt->in);
     // A recording's own parameters are the base the what-if changes; a paper-node file has
     // none, so the defaults (the paper's Table 2) are.
@@ -30,7 +32,7 @@ void addResolveCommand(CLI::App& app) {
     const Run out = resolveRun(in, params, opt->in);
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
     for (const auto& w : out.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    writeForcesFile(opt->out, out);
+    bag::writeRecording(opt->out, out);
     std::cout << nlohmann::json{{"frames", out.frames.size()},
                                 {"changed_safe_direction", changedSafeDirections(in, out)},
                                 {"out", opt->out}}

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "apfm/bag/recording_file.h"
 #include "apfm/sim/navigator.h"
 #include "apfm/sim/recorder.h"
 #include "apfm/sim/room_file.h"
@@ -23,10 +24,13 @@ void addSimulateCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   cmd->add_option("--room", opt->room, "Room file (JSON) or Gazebo world (.sdf, .world)")
       ->required();
-  cmd->add_option("--out", opt->out, "Recording to write (JSON forces file)")->required();
+  cmd->add_option("--out", opt->out,
+                  "Recording to write: RUN.json (forces file) or RUN.mcap (MCAP for Foxglove)")
+      ->required();
   cmd->add_option("--robot", opt->robot, "The world's robot model (Gazebo worlds)");
   addMethodOptions(*cmd, opt->method);
   cmd->callback([opt] {
+    bag::recordingFormatFor(opt->out);  // a wrong extension fails before the run, not after it
     const Parameters params = resolveParameters(opt->method);
     std::vector<std::string> warnings;
     const sim::Room room = sim::loadRoom(opt->room, params, opt->robot, &warnings);
@@ -35,6 +39,7 @@ void addSimulateCommand(CLI::App& app) {
     sim::Navigator navigator(room, params);
     sim::Recorder recorder(params, sim::roomToJson(room));
     recorder.openJournal(opt->out);
+    recorder.stream(opt->out);
     while (true) {
       const bool more = navigator.step();
       recorder.addFrame(navigator.frames().back());

@@ -1,5 +1,5 @@
 // Forces files and journal lines as text written straight from the run: the same bytes as
-// runToJson(run).dump(1) (and frameToJson / lidarToJson compact), without the document, whose
+// runToJson(run).dump() (and frameToJson / lidarToJson), without the document, whose
 // two maps and strings per sample made writing a recording most of `apfm simulate`'s time.
 #include <cmath>
 
@@ -87,7 +87,9 @@ void writeLidar(JsonTextWriter& w, const Scan& scan, double range_max_m) {
 // and clear it, so that a file of any length streams through a small buffer.
 template <typename Spill>
 void writeRunText(const Run& run, std::string& out, Spill spill) {
-  JsonTextWriter w(out, 1);
+  // Compact: recordings are kept by the hundred, and indentation was most of their bytes (any
+  // layout loads, formats.md).
+  JsonTextWriter w(out, -1);
   w.beginObject();
   w.key("forces");
   w.beginArray();
@@ -128,13 +130,13 @@ void writeRunText(const Run& run, std::string& out, Spill spill) {
 
 std::string forcesFileText(const Run& run) {
   std::string out;
-  // About 95 bytes per sample, four series of samples per frame: one allocation.
+  // About 40 bytes per sample, four series of samples per frame: one allocation.
   std::size_t samples = 0;
   for (const Frame& f : run.frames) {
     samples += f.repulsive.size() + f.attractive.size() + f.total.size();
     if (f.scan) samples += f.scan->size();
   }
-  out.reserve(samples * 96 + 4096);
+  out.reserve(samples * 44 + 4096);
   writeRunText(run, out, [](std::string&) {});
   return out;
 }

@@ -89,16 +89,25 @@ Parameters Evaluator::parametersFor(const std::string& method) const {
   return p;
 }
 
+void Evaluator::setRecordFormat(const std::string& format) {
+  if (format != "mcap" && format != "json") {
+    throw Error("--record-format '" + format + "': want mcap or json");
+  }
+  record_extension_ = "." + format;
+}
+
 RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& method) const {
   const Parameters params = parametersFor(method);
   sim::Navigator nav(room.room, params);
   nav.run();
-  if (!record_dir_.empty()) {
+  const bool failed = nav.status() != sim::NavigationStatus::kReached;
+  if (!record_dir_.empty() && (failed || !record_only_failures_)) {
     sim::Recorder recorder(params, sim::roomToJson(room.room));
     for (const Frame& f : nav.frames()) recorder.addFrame(f);
     recorder.finish(std::string(sim::statusName(nav.status())), nav.pose());
     recorder.write(
-        (std::filesystem::path(record_dir_) / (room.name + "_" + method + ".json")).string());
+        (std::filesystem::path(record_dir_) / (room.name + "_" + method + record_extension_))
+            .string());
   }
   return measure(room, method, params, nav);
 }

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "apfm/bag/mcap_recording_writer.h"
+#include "apfm/bag/recording_file.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/parameters_file.h"
@@ -37,8 +39,19 @@ void Recorder::openJournal(const std::string& output_path) {
   if (!journal_) throw Error(journal_path_ + ": cannot write the journal");
 }
 
+void Recorder::stream(const std::string& output_path) {
+  if (bag::recordingFormatFor(output_path) != bag::RecordingFormat::kMcap) return;
+  stream_ = std::make_unique<bag::McapRecordingWriter>(output_path, run_.meta);
+  stream_path_ = output_path;
+}
+
 void Recorder::addFrame(const Frame& frame) {
-  run_.frames.push_back(frame);
+  if (stream_) {
+    stream_->addFrame(frame);
+  } else {
+    run_.frames.push_back(frame);
+  }
+  ++frames_;
   if (!journal_.is_open()) return;
   const double range_max = run_.meta->parameters->range_max;
   // {"forces": ..., "frame": i, "lidar": ...} as dump() writes it, keys sorted, written straight.
@@ -46,7 +59,7 @@ void Recorder::addFrame(const Frame& frame) {
   std::string& line = line_;
   line.assign("{\"forces\":");
   appendFrameJson(line, frame);
-  line += ",\"frame\":" + std::to_string(run_.frames.size() - 1) + ",\"lidar\":";
+  line += ",\"frame\":" + std::to_string(frames_ - 1) + ",\"lidar\":";
   if (frame.scan) {
     appendLidarJson(line, *frame.scan, frame.scan->range_max_m.value_or(range_max));
   } else {
@@ -63,7 +76,16 @@ void Recorder::finish(const std::string& status, const Pose2D& final_pose_world)
 }
 
 void Recorder::write(const std::string& output_path) {
-  writeForcesFile(output_path, run_);
+  if (stream_ && output_path != stream_path_) {
+    throw Error(output_path + ": this recording streams to " + stream_path_);
+  }
+  if (stream_) {
+    // The writer is spent whatever happens: a failed close leaves no file to finish.
+    const std::unique_ptr<bag::McapRecordingWriter> stream = std::move(stream_);
+    stream->finish(run_.meta);
+  } else {
+    bag::writeRecording(output_path, run_);
+  }
   if (journal_.is_open()) {
     journal_.close();
     std::error_code ignored;

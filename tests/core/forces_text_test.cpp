@@ -14,7 +14,7 @@ namespace {
 
 // The streamed text is what the document would dump: every layout rule, every number.
 void expectSameText(const Run& run) {
-  EXPECT_EQ(forcesFileText(run), runToJson(run).dump(1) + "\n");
+  EXPECT_EQ(forcesFileText(run), runToJson(run).dump() + "\n");
   for (const Frame& f : run.frames) {
     std::string frame_text;
     appendFrameJson(frame_text, f);

@@ -108,12 +108,15 @@ void LiveController::addFileActions(QMenu* file) {
     }
   });
   QAction* save_recording = file->addAction(tr("Save &Recording…"), this, [this] {
-    const QString path = askSavePath(tr("Save live run as recording"), QStringLiteral(".json"));
+    // The extension chooses the format (bag::recordingFormatFor): MCAP opens in Foxglove.
+    const QString path =
+        askSavePath(tr("Save live run as recording"),
+                    {tr("MCAP recordings (*.mcap)"), tr("JSON recordings (*.json)")});
     if (!path.isEmpty()) saveRecording(path);
   });
   save_recording->setToolTip(tr("Write the live run so far as a recording"));
   QAction* save_room = file->addAction(tr("&Save Room…"), this, [this] {
-    const QString path = askSavePath(tr("Save room"), QStringLiteral(".json"));
+    const QString path = askSavePath(tr("Save room"), {tr("JSON files (*.json)")});
     if (!path.isEmpty()) saveRoom(path);
   });
   save_room->setShortcut(QKeySequence::Save);
@@ -168,10 +171,16 @@ bool LiveController::saveRoom(const QString& path) {
   }
 }
 
-QString LiveController::askSavePath(const QString& title, const QString& suffix) {
-  QString path =
-      QFileDialog::getSaveFileName(window_, title, QDir::homePath(), tr("JSON files (*.json)"));
-  if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) path += suffix;
+QString LiveController::askSavePath(const QString& title, const QStringList& filters) {
+  QString chosen = filters.value(0);
+  QString path = QFileDialog::getSaveFileName(window_, title, QDir::homePath(),
+                                              filters.join(QStringLiteral(";;")), &chosen);
+  if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) {
+    // "Name (*.ext)" gives ".ext".
+    const qsizetype star = chosen.lastIndexOf(QStringLiteral("*."));
+    const qsizetype close = chosen.indexOf(QLatin1Char(')'), star);
+    if (star >= 0 && close > star) path += chosen.mid(star + 1, close - star - 1);
+  }
   return path;
 }
 

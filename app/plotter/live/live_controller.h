@@ -68,7 +68,9 @@ class LiveController : public QObject {
  private:
   void showMessage(const QString& text, int timeout_ms = 8000);
   void showError(const QString& title, const QString& text);
-  QString askSavePath(const QString& title, const QString& suffix);
+  /// A path from the save dialog, "" when cancelled. `filters` are the dialog's "Name (*.ext)"
+  /// entries; a name typed without an extension gets the chosen filter's.
+  QString askSavePath(const QString& title, const QStringList& filters);
 
   QMainWindow* window_;
   RunModel* model_;

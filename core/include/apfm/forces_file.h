@@ -28,9 +28,9 @@ nlohmann::json runToJson(const Run& run);
 /// frame has no scan); `range_max_m` is what a missing return is written as.
 nlohmann::json frameToJson(const Frame& frame);
 nlohmann::json lidarToJson(const Scan& scan, double range_max_m);
-/// Writes runToJson atomically (temporary file, then rename).
+/// Writes runToJson atomically (temporary file, then rename), compact (no indentation).
 void writeForcesFile(const std::string& path, const Run& run);
-/// The text writeForcesFile writes: runToJson(run).dump(1) and a newline, byte for byte, written
+/// The text writeForcesFile writes: runToJson(run).dump() and a newline, byte for byte, written
 /// straight from the run (no document in between, about ten times faster).
 std::string forcesFileText(const Run& run);
 /// Appends frameToJson(frame).dump() / lidarToJson(scan, range_max_m).dump(), byte for byte.

@@ -19,8 +19,15 @@ class Evaluator {
   /// the base every run starts from; `jobs` <= 0 uses every core.
   Evaluator(std::vector<std::string> methods, Parameters params, int jobs = 0);
 
-  /// Writes each run's recording and its room file into `dir` (created if needed).
+  /// Writes each run's recording (`<room>_<method>.mcap` or `.json`, see setRecordFormat) and
+  /// each room file into `dir` (created if needed).
   void setRecordDir(std::string dir) { record_dir_ = std::move(dir); }
+  /// "mcap" (the default: zstd chunks, a tenth of the JSON's size) or "json" (the paper's
+  /// schema, compact). Throws apfm::Error for another name.
+  void setRecordFormat(const std::string& format);
+  /// With true, only the runs that did not reach their goal are recorded (the ones a researcher
+  /// opens); their rooms are written all the same.
+  void setRecordOnlyFailures(bool only_failures) { record_only_failures_ = only_failures; }
   /// Called from worker threads (serialized) after each run with (done, total).
   void setProgress(std::function<void(std::size_t, std::size_t)> progress) {
     progress_ = std::move(progress);
@@ -36,6 +43,8 @@ class Evaluator {
   Parameters params_;
   int jobs_;
   std::string record_dir_;
+  std::string record_extension_ = ".mcap";
+  bool record_only_failures_ = false;
   std::function<void(std::size_t, std::size_t)> progress_;
 };
 

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "apfm/bag/mcap_writer.h"
+#include "apfm/run.h"
+
+namespace apfm::bag {
+
+/// Writes a recording as MCAP, frame by frame (README, "Recordings as MCAP"): `/scan`
+/// (sensor_msgs/msg/LaserScan), `/apfm/fields` (apfm_msgs/msg/Fields), `/apfm/pose`
+/// (geometry_msgs/msg/PoseStamped) as CDR, the room on `/apfm/room` as a JSON
+/// foxglove.SceneUpdate, and at the end the metadata record `apfm` whose `meta` is the JSON text
+/// of the recording's meta. Frame time t (seconds) is stamped `start_ns + t * 1e9`; a frame
+/// without a time is stamped at its index times the run's step time. Nothing is kept per frame:
+/// a run of any length streams through one chunk.
+class McapRecordingWriter {
+ public:
+  /// Opens `path` (atomically: nothing is there until finish()) for a run whose meta is known
+  /// so far as `meta` (its room is drawn; its parameters give the default range_max and step
+  /// time). Throws apfm::Error.
+  McapRecordingWriter(const std::string& path, const std::optional<RecordingMeta>& meta,
+                      std::uint64_t start_ns = 0, McapWriter::Options options = {});
+
+  /// Writes the frame's scan, fields and pose (those it has).
+  void addFrame(const Frame& frame);
+  /// Writes the metadata record of `meta` (none when it has no value), closes the file and gives
+  /// it its path.
+  void finish(const std::optional<RecordingMeta>& meta);
+
+  std::size_t frameCount() const { return frames_; }
+
+ private:
+  std::uint64_t stampNs(const Frame& frame) const;
+
+  McapWriter mcap_;
+  std::uint64_t start_ns_;
+  double range_max_m_;
+  double step_time_s_;
+  std::uint16_t fields_channel_ = 0;
+  // The scan and pose channels appear with their first message: a run without poses has none.
+  std::optional<std::uint16_t> scan_channel_, pose_channel_;
+  std::size_t frames_ = 0;
+  std::string message_;  ///< the message being encoded (one buffer for all)
+};
+
+/// The JSON text of a recording's meta object, as the JSON recording holds it under `meta`.
+std::string recordingMetaJson(const RecordingMeta& meta);
+
+/// The whole run as an MCAP recording at `path` (atomically). Throws apfm::Error.
+void writeMcapRecording(const std::string& path, const Run& run, std::uint64_t start_ns = 0);
+
+}  // namespace apfm::bag

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "apfm/atomic_file_writer.h"
+
+namespace apfm::bag {
+
+/// Writes an MCAP file (https://mcap.dev/spec) as it goes, through an AtomicFileWriter: the
+/// header, then schemas and channels as they are added, messages gathered into zstd chunks of
+/// about `chunk_bytes` each (every chunk followed by its message indexes), metadata records; and
+/// at close() the data end record with the data section's CRC, the summary (schemas, channels,
+/// statistics, metadata index, chunk indexes), the summary offsets, the footer with the summary's
+/// CRC and the closing magic. Memory holds one chunk and the summary, never the whole file. A
+/// writer destroyed before close() leaves no file (and an existing one as it was).
+class McapWriter {
+ public:
+  struct Options {
+    std::string profile = "ros2";
+    std::string library = "apfm-plotter";
+    std::size_t chunk_bytes = 1 << 20;  ///< uncompressed size at which a chunk is written
+    int zstd_level = 9;
+  };
+
+  /// Opens the temporary file beside `path` and writes the magic and the header. Throws
+  /// apfm::Error "<path>: ...".
+  McapWriter(std::string path, Options options);
+  ~McapWriter();
+  McapWriter(const McapWriter&) = delete;
+  McapWriter& operator=(const McapWriter&) = delete;
+
+  /// A schema record (returns its id, from 1). `data` is the definition text.
+  std::uint16_t addSchema(std::string_view name, std::string_view encoding, std::string_view data);
+  /// A channel record (returns its id, from 0) on `schema_id` (0: no schema).
+  std::uint16_t addChannel(std::string_view topic, std::string_view message_encoding,
+                           std::uint16_t schema_id,
+                           const std::map<std::string, std::string>& metadata = {});
+  /// One message (into the current chunk). Times are nanoseconds.
+  void addMessage(std::uint16_t channel_id, std::uint64_t log_time_ns,
+                  std::uint64_t publish_time_ns, std::string_view data);
+  /// A metadata record, indexed in the summary.
+  void addMetadata(std::string_view name, const std::map<std::string, std::string>& entries);
+  /// Writes the open chunk, the summary and the footer, and gives the file its path.
+  void close();
+
+ private:
+  struct ChunkIndex {
+    std::uint64_t start_time = 0, end_time = 0, offset = 0, length = 0;
+    std::map<std::uint16_t, std::uint64_t> index_offsets;
+    std::uint64_t index_length = 0, compressed_size = 0, uncompressed_size = 0;
+  };
+
+  void write(std::string_view bytes);
+  void writeRecord(std::uint8_t opcode, std::string_view content);
+  void flushChunk();
+  std::string summary(std::vector<std::pair<std::uint8_t, std::string>>& groups) const;
+
+  std::string path_;
+  Options options_;
+  AtomicFileWriter file_;
+  std::uint64_t offset_ = 0;    ///< bytes written so far
+  std::uint32_t data_crc_ = 0;  ///< CRC-32 of those bytes
+  std::string schemas_;         ///< the schema records, again for the summary
+  std::string channels_;        ///< the channel records, likewise
+  std::uint16_t schema_count_ = 0;
+  std::uint16_t channel_count_ = 0;
+  std::string record_;  ///< the record being built (one buffer for all)
+
+  // The open chunk: its records, and per channel the (log time, offset in the chunk) pairs.
+  std::string chunk_;
+  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
+  std::uint64_t chunk_start_time_ = 0, chunk_end_time_ = 0;
+  std::string compressed_;
+
+  std::vector<ChunkIndex> chunks_;
+  std::string metadata_index_;  ///< the metadata index records
+  std::uint32_t metadata_count_ = 0;
+  std::uint64_t message_count_ = 0;
+  std::uint64_t start_time_ = 0, end_time_ = 0;
+  std::map<std::uint16_t, std::uint64_t> channel_counts_;
+  std::map<std::uint16_t, std::uint32_t> sequences_;
+  bool closed_ = false;
+};
+
+}  // namespace apfm::bag

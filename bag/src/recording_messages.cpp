@@ -1,0 +1,221 @@
+#include "apfm/bag/recording_messages.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "apfm/angles.h"
+#include "apfm/bag/cdr_writer.h"
+
+namespace apfm::bag {
+namespace {
+
+constexpr std::uint64_t kNsPerS = 1000000000ULL;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void header(CdrWriter& w, std::uint64_t stamp_ns, std::string_view frame_id) {
+  // builtin_interfaces/Time holds an int32 of seconds: 68 years of run, far beyond any stamp.
+  w.int32(static_cast<std::int32_t>(stamp_ns / kNsPerS));
+  w.uint32(static_cast<std::uint32_t>(stamp_ns % kNsPerS));
+  w.string(frame_id);
+}
+
+}  // namespace
+
+FieldGrid fieldGrid(const Frame& frame) {
+  if (frame.scan && frame.scan->size() > 0) {
+    return {frame.scan->angle_min_rad, frame.scan->increment_rad, frame.scan->size()};
+  }
+  const FieldSeries* longest = &frame.total;
+  for (const FieldSeries* s : {&frame.repulsive, &frame.attractive}) {
+    if (s->size() > longest->size()) longest = s;
+  }
+  if (longest->empty()) return {};
+  const double first = longest->front().angle_deg;
+  double span = longest->back().angle_deg - first;
+  // 0..359 and -179..180 files alike run counter-clockwise; a span that went the short way round
+  // (181 ... 180) is a whole turn less one step.
+  if (longest->size() > 1 && span <= 0.0) span += 360.0;
+  const double step = longest->size() > 1 ? span / static_cast<double>(longest->size() - 1) : 1.0;
+  return {degToRad(first), degToRad(step), longest->size()};
+}
+
+std::vector<double> resampleField(const FieldSeries& series, const FieldGrid& grid) {
+  std::vector<double> out(grid.count, kNaN);
+  if (grid.count == 0 || grid.increment_rad == 0.0) return out;
+  const double min_deg = radToDeg(grid.angle_min_rad);
+  const double step_deg = radToDeg(grid.increment_rad);
+  for (const FieldSample& s : series) {
+    const double d = s.angle_deg - min_deg;
+    for (const double turn : {0.0, 360.0, -360.0}) {
+      const double k = std::round((d + turn) / step_deg);
+      if (k < 0.0 || k >= static_cast<double>(grid.count)) continue;
+      if (std::abs(k * step_deg - (d + turn)) > 1e-6) continue;
+      out[static_cast<std::size_t>(k)] = s.magnitude;
+      break;
+    }
+  }
+  return out;
+}
+
+void encodeLaserScan(std::string& out, const Scan& scan, std::uint64_t stamp_ns,
+                     double range_max_m) {
+  CdrWriter w(out);
+  header(w, stamp_ns, "base_scan");
+  const std::size_t n = scan.size();
+  w.float32(static_cast<float>(scan.angle_min_rad));
+  w.float32(static_cast<float>(n > 0 ? scan.angleRad(n - 1) : scan.angle_min_rad));
+  w.float32(static_cast<float>(scan.increment_rad));
+  w.float32(0.0f);  // time_increment: the simulated LiDAR takes all beams at once
+  w.float32(0.0f);  // scan_time
+  w.float32(0.0f);  // range_min
+  w.float32(static_cast<float>(range_max_m));
+  std::vector<float> ranges(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = scan.ranges_m[i];
+    const bool ret = std::isfinite(r) && r > 0.0 && r <= range_max_m;
+    ranges[i] = ret ? static_cast<float>(r) : std::numeric_limits<float>::infinity();
+  }
+  w.float32Sequence(ranges);
+  w.float32Sequence({});
+}
+
+void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns) {
+  const FieldGrid grid = fieldGrid(frame);
+  CdrWriter w(out);
+  header(w, stamp_ns, "base_scan");
+  w.float64(grid.angle_min_rad);
+  w.float64(grid.increment_rad);
+  w.float64Sequence(resampleField(frame.repulsive, grid));
+  w.float64Sequence(resampleField(frame.attractive, grid));
+  w.float64Sequence(resampleField(frame.total, grid));
+  w.float64(frame.safe_angle_deg ? degToRad(*frame.safe_angle_deg) : kNaN);
+  const std::size_t count = frame.obstacles ? frame.obstacles->size() : 0;
+  w.sequenceLength(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Obstacle& o = (*frame.obstacles)[i];
+    w.float64(o.center_rad);
+    w.float64(o.width_rad);
+    w.float64(o.distance_m);
+    w.float64(o.sigma_rad);
+    w.float64(o.amplitude);
+    w.uint32(static_cast<std::uint32_t>(std::min<std::size_t>(o.first_beam, UINT32_MAX)));
+    w.uint32(static_cast<std::uint32_t>(std::min<std::size_t>(o.count, UINT32_MAX)));
+  }
+}
+
+void encodePoseStamped(std::string& out, const Pose2D& pose_world, std::uint64_t stamp_ns) {
+  CdrWriter w(out);
+  header(w, stamp_ns, "world");
+  w.float64(pose_world.x_m);
+  w.float64(pose_world.y_m);
+  w.float64(0.0);
+  w.float64(0.0);
+  w.float64(0.0);
+  w.float64(std::sin(pose_world.yaw_rad / 2.0));
+  w.float64(std::cos(pose_world.yaw_rad / 2.0));
+}
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double kWallHeightM = 0.5;
+constexpr double kWallThicknessM = 0.05;
+constexpr double kObstacleHeightM = 0.4;
+
+json vec3(double x, double y, double z) { return {{"x", x}, {"y", y}, {"z", z}}; }
+
+json pose(double x, double y, double z, double yaw_rad) {
+  return {
+      {"position", vec3(x, y, z)},
+      {"orientation",
+       {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(yaw_rad / 2.0)}, {"w", std::cos(yaw_rad / 2.0)}}}};
+}
+
+json color(double r, double g, double b, double a) {
+  return {{"r", r}, {"g", g}, {"b", b}, {"a", a}};
+}
+
+json cube(double x, double y, double yaw_rad, double sx, double sy, double height, const json& c) {
+  return {
+      {"pose", pose(x, y, height / 2.0, yaw_rad)}, {"size", vec3(sx, sy, height)}, {"color", c}};
+}
+
+double number(const json& obj, const char* key, double fallback = 0.0) {
+  const auto it = obj.find(key);
+  return it != obj.end() && it->is_number() ? it->get<double>() : fallback;
+}
+
+json entity(const std::string& id, std::uint64_t stamp_ns) {
+  const json time = {{"sec", stamp_ns / kNsPerS}, {"nsec", stamp_ns % kNsPerS}};
+  json e = {{"timestamp", time},
+            {"frame_id", "world"},
+            {"id", id},
+            {"lifetime", {{"sec", 0}, {"nsec", 0}}},  // 0: until replaced
+            {"frame_locked", false},
+            {"metadata", json::array()}};
+  for (const char* kind :
+       {"arrows", "cubes", "spheres", "cylinders", "lines", "triangles", "texts", "models"}) {
+    e[kind] = json::array();
+  }
+  return e;
+}
+
+}  // namespace
+
+std::string sceneUpdateJson(const nlohmann::json& room, std::uint64_t stamp_ns) {
+  json walls = entity("room", stamp_ns);
+  const json wall_color = color(0.55, 0.55, 0.6, 1.0);
+  const json obstacle_color = color(0.85, 0.45, 0.2, 1.0);
+  if (room.is_object()) {
+    if (const auto r = room.find("room"); r != room.end() && r->is_object()) {
+      const double w = number(*r, "width");
+      const double h = number(*r, "height");
+      const double t = kWallThicknessM;
+      // The room's size is the walls' inner face: each wall lies just outside it.
+      walls["cubes"].push_back(cube(0, h / 2 + t / 2, 0, w + 2 * t, t, kWallHeightM, wall_color));
+      walls["cubes"].push_back(cube(0, -h / 2 - t / 2, 0, w + 2 * t, t, kWallHeightM, wall_color));
+      walls["cubes"].push_back(cube(w / 2 + t / 2, 0, 0, t, h, kWallHeightM, wall_color));
+      walls["cubes"].push_back(cube(-w / 2 - t / 2, 0, 0, t, h, kWallHeightM, wall_color));
+    }
+    if (const auto obs = room.find("obstacles"); obs != room.end() && obs->is_array()) {
+      for (const json& o : *obs) {
+        if (!o.is_object()) continue;
+        const std::string type = o.value("type", "");
+        if (type == "cylinder") {
+          const double d = 2.0 * number(o, "radius");
+          walls["cylinders"].push_back(
+              {{"pose", pose(number(o, "x"), number(o, "y"), kObstacleHeightM / 2.0, 0.0)},
+               {"size", vec3(d, d, kObstacleHeightM)},
+               {"bottom_scale", 1.0},
+               {"top_scale", 1.0},
+               {"color", obstacle_color}});
+        } else if (type == "box") {
+          walls["cubes"].push_back(cube(number(o, "x"), number(o, "y"),
+                                        degToRad(number(o, "yaw_deg")), number(o, "width"),
+                                        number(o, "height"), kObstacleHeightM, obstacle_color));
+        } else if (type == "segment") {
+          const double x1 = number(o, "x1"), y1 = number(o, "y1");
+          const double x2 = number(o, "x2"), y2 = number(o, "y2");
+          walls["cubes"].push_back(cube((x1 + x2) / 2, (y1 + y2) / 2, std::atan2(y2 - y1, x2 - x1),
+                                        std::hypot(x2 - x1, y2 - y1), kWallThicknessM, kWallHeightM,
+                                        wall_color));
+        }
+      }
+    }
+  }
+  json update = {{"deletions", json::array()}, {"entities", json::array({walls})}};
+  if (room.is_object()) {
+    if (const auto g = room.find("goal"); g != room.end() && g->is_object()) {
+      json goal = entity("goal", stamp_ns);
+      goal["spheres"].push_back({{"pose", pose(number(*g, "x"), number(*g, "y"), 0.1, 0.0)},
+                                 {"size", vec3(0.2, 0.2, 0.2)},
+                                 {"color", color(0.2, 0.75, 0.3, 0.9)}});
+      update["entities"].push_back(std::move(goal));
+    }
+  }
+  return update.dump();
+}
+
+}  // namespace apfm::bag
