@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "apfm/bag/recording_file.h"
 #include "apfm/bag/run_reader.h"
 #include "apfm/forces_file.h"
 #include "apfm/run_resolver.h"
@@ -22,13 +23,14 @@ void addResolveCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   cmd->add_option("file", opt->in, "Bag (folder, .db3, .mcap), forces file or recording with scans")
       ->required();
-  cmd->add_option("--out", opt->out, "Recording to write (JSON)")->required();
+  cmd->add_option("--out", opt->out, "Recording to write: OUT.json or OUT.mcap")->required();
   cmd->add_option("--scan-topic", opt->load.topics.scan_topic,
                   "A bag's LaserScan topic (default: the only one, or /scan)");
   cmd->add_option("--odom-topic", opt->load.topics.odom_topic,
                   "A bag's Odometry topic (default: the only one, or /odom; none: no poses)");
   addMethodOptions(*cmd, opt->method);
   cmd->callback([opt] {
+    bag::recordingFormatFor(opt->out);
     const Run in = bag::loadRun(opt->in, opt->load);
     // A recording's own parameters are the base the what-if changes; a paper-node file or a bag
     // has none, so the defaults (the paper's Table 2) are, with a bag's sensor range.
@@ -41,7 +43,7 @@ void addResolveCommand(CLI::App& app) {
     const Run out = resolveRun(in, params, opt->in);
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
     for (const auto& w : out.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    writeForcesFile(opt->out, out);
+    bag::writeRecording(opt->out, out);
     std::cout << nlohmann::json{{"frames", out.frames.size()},
                                 {"changed_safe_direction", changedSafeDirections(in, out)},
                                 {"out", opt->out}}
