@@ -2,6 +2,7 @@ add_library(apfm_core STATIC
   src/angles.cpp
   src/scan.cpp
   src/parameters.cpp
+  src/robot_model.cpp
   src/kernel.cpp
   src/kernel_registry.cpp
   src/laplace_kernel.cpp

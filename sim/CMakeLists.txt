@@ -13,6 +13,7 @@ add_library(apfm_sim STATIC
   src/room_loader.cpp
   src/beam_broad_phase.cpp
   src/lidar.cpp
+  src/footprint.cpp
   src/robot.cpp
   src/navigation_status.cpp
   src/navigator.cpp

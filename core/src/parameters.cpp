@@ -34,6 +34,12 @@ void Parameters::validate() const {
   require(finite(goal_tolerance) && goal_tolerance > 0.0, "goal_tolerance",
           "must be a positive length (m)");
   require(max_steps >= 1, "max_steps", "must be at least 1");
+  if (turn_time != "instant" && turn_time != "max_rate") {
+    throw Error("parameter 'turn_time' is '" + turn_time + "'; known: instant, max_rate");
+  }
+  require(finite(time_limit) && time_limit >= 0.0, "time_limit",
+          "must be a time >= 0 (s; 0: no limit)");
+  robot.validate();
   require(finite(lidar_angle_min_deg), "lidar_angle_min_deg", "must be a finite angle (degrees)");
   require(finite(lidar_increment_deg) && lidar_increment_deg != 0.0, "lidar_increment_deg",
           "must be a non-zero finite angle (degrees)");

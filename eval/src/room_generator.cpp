@@ -9,6 +9,7 @@
 #include "apfm/error.h"
 #include "apfm/sim/box.h"
 #include "apfm/sim/cylinder.h"
+#include "apfm/sim/footprint.h"
 
 namespace apfm::eval {
 namespace {
@@ -69,6 +70,10 @@ RoomGenerator::RoomGenerator(std::string difficulty, std::uint64_t seed, double 
     : difficulty_(std::move(difficulty)), seed_(seed), robot_width_m_(robot_width_m) {
   levelFor(difficulty_, 0);
 }
+
+RoomGenerator::RoomGenerator(std::string difficulty, std::uint64_t seed, const Parameters& params)
+    : RoomGenerator(std::move(difficulty), seed,
+                    2.0 * sim::Footprint(params.robot, params.robot_width).boundingRadiusM()) {}
 
 const std::vector<std::string>& RoomGenerator::difficulties() {
   static const std::vector<std::string> names = {"easy", "medium", "hard", "dynamic", "mixed"};

@@ -120,3 +120,78 @@ double segmentSegmentDistance(const Eigen::Vector2d& a1, const Eigen::Vector2d& 
 }
 
 }  // namespace apfm::sim::geometry
+
+namespace apfm::sim::geometry {
+namespace {
+
+/// The angle from `from` to `to` (both about the origin) turning in the direction `sign`, in
+/// [0, 2 pi).
+double sweepAngle(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double sign) {
+  double a = std::atan2(cross(from, to), from.dot(to)) * sign;
+  if (a < 0.0) a += 2.0 * 3.14159265358979323846;
+  return a;
+}
+
+void keepSmallest(std::optional<double>& best, double phi, double max_rad) {
+  if (phi <= max_rad && (!best || phi < *best)) best = phi;
+}
+
+}  // namespace
+
+std::optional<double> arcSegmentAngle(const Eigen::Vector2d& p, const Eigen::Vector2d& pivot,
+                                      double sign, double max_rad, const Eigen::Vector2d& a,
+                                      const Eigen::Vector2d& b) {
+  // Points a + u (b - a), u in [0, 1], at the arc's radius from the pivot: a quadratic in u.
+  const Eigen::Vector2d from = p - pivot;
+  const double rho2 = from.squaredNorm();
+  const Eigen::Vector2d e = b - a;
+  const Eigen::Vector2d f = a - pivot;
+  const double qa = e.squaredNorm();
+  std::optional<double> best;
+  if (qa == 0.0) {
+    if (std::abs(f.squaredNorm() - rho2) <= 1e-18)
+      keepSmallest(best, sweepAngle(from, f, sign), max_rad);
+    return best;
+  }
+  const double qb = f.dot(e);
+  const double qc = f.squaredNorm() - rho2;
+  const double disc = qb * qb - qa * qc;
+  if (disc < 0.0) return best;
+  const double sq = std::sqrt(disc);
+  for (const double u : {(-qb - sq) / qa, (-qb + sq) / qa}) {
+    if (u < 0.0 || u > 1.0) continue;
+    keepSmallest(best, sweepAngle(from, f + u * e, sign), max_rad);
+  }
+  return best;
+}
+
+std::optional<double> arcCircleAngle(const Eigen::Vector2d& p, const Eigen::Vector2d& pivot,
+                                     double sign, double max_rad, const Eigen::Vector2d& center,
+                                     double r) {
+  const Eigen::Vector2d from = p - pivot;
+  const double rho = from.norm();
+  const Eigen::Vector2d k = center - pivot;
+  const double d = k.norm();
+  if (d == 0.0 || d > rho + r || d < std::abs(rho - r)) return std::nullopt;
+  // The two intersection points of the circles |x| = rho and |x - k| = r.
+  const double along = (rho * rho - r * r + d * d) / (2.0 * d);
+  const double h = std::sqrt(std::max(0.0, rho * rho - along * along));
+  const Eigen::Vector2d u = k / d;
+  const Eigen::Vector2d n(-u.y(), u.x());
+  std::optional<double> best;
+  for (const double s : {-1.0, 1.0}) {
+    keepSmallest(best, sweepAngle(from, along * u + s * h * n, sign), max_rad);
+  }
+  return best;
+}
+
+bool insideConvex(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+  const std::size_t n = polygon.size();
+  if (n < 3) return false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (cross(polygon[(i + 1) % n] - polygon[i], p - polygon[i]) < 0.0) return false;
+  }
+  return true;
+}
+
+}  // namespace apfm::sim::geometry

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 // Exact 2D primitives shared by the shapes. Rays are `origin + t * dir` with `dir` a unit vector;
 // every distance is in metres. Internal to the library.
@@ -40,5 +41,23 @@ bool segmentsIntersect(const Eigen::Vector2d& a1, const Eigen::Vector2d& b1,
 
 double segmentSegmentDistance(const Eigen::Vector2d& a1, const Eigen::Vector2d& b1,
                               const Eigen::Vector2d& a2, const Eigen::Vector2d& b2);
+
+}  // namespace apfm::sim::geometry
+
+namespace apfm::sim::geometry {
+
+/// The smallest phi in [0, max_rad] such that `p` turned by `sign * phi` (sign +1: counter-
+/// clockwise) about `pivot` lies on the closed segment [a, b]; nothing when the arc misses it.
+std::optional<double> arcSegmentAngle(const Eigen::Vector2d& p, const Eigen::Vector2d& pivot,
+                                      double sign, double max_rad, const Eigen::Vector2d& a,
+                                      const Eigen::Vector2d& b);
+
+/// The same for the circle of radius `r` about `center` (the arc meets its boundary).
+std::optional<double> arcCircleAngle(const Eigen::Vector2d& p, const Eigen::Vector2d& pivot,
+                                     double sign, double max_rad, const Eigen::Vector2d& center,
+                                     double r);
+
+/// True when `p` is inside or on the convex counter-clockwise polygon.
+bool insideConvex(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 
 }  // namespace apfm::sim::geometry

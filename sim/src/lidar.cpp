@@ -12,6 +12,7 @@ Lidar::Lidar(const Parameters& params)
       increment_rad_(degToRad(params.lidar_increment_deg)),
       beams_(params.lidar_beams),
       range_max_m_(params.range_max),
+      range_min_m_(params.robot.lidar_range_min_m),
       noise_sigma_m_(params.lidar_noise_sigma),
       dropout_(params.lidar_dropout),
       rng_(params.seed) {}
@@ -66,7 +67,9 @@ Scan Lidar::sweep(const Pose2D& pose_world, Nearest nearest) {
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     const double a = pose_world.yaw_rad + scan.angleRad(i);
     const auto t = nearest(i, origin, Eigen::Vector2d(std::cos(a), std::sin(a)));
-    double r = t && *t <= range_max_m_ ? *t : std::numeric_limits<double>::quiet_NaN();
+    double r = t && *t <= range_max_m_ && *t >= range_min_m_
+                   ? *t
+                   : std::numeric_limits<double>::quiet_NaN();
     if (noisy) {
       // Both draws happen for every beam so that one beam's outcome never shifts the others.
       const bool dropped = uniform() < dropout_;

@@ -7,12 +7,13 @@ namespace apfm::sim {
 
 namespace {
 
-constexpr std::array<std::pair<NavigationStatus, std::string_view>, 5> kNames{{
+constexpr std::array<std::pair<NavigationStatus, std::string_view>, 6> kNames{{
     {NavigationStatus::kRunning, "running"},
     {NavigationStatus::kReached, "reached"},
     {NavigationStatus::kCollision, "collision"},
     {NavigationStatus::kStuck, "stuck"},
     {NavigationStatus::kMaxSteps, "max_steps"},
+    {NavigationStatus::kTimeout, "timeout"},
 }};
 
 }  // namespace

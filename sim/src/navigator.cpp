@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "apfm/error.h"
 #include "apfm/forces_file.h"
 
 namespace apfm::sim {
@@ -20,7 +21,12 @@ Navigator::Navigator(Room room, const Parameters& params)
       params_(params),
       planner_(makePlanner(params)),
       lidar_(params),
-      robot_(params.robot_width, room_.start()) {
+      robot_(Footprint(params.robot, params.robot_width), room_.start()) {
+  if (!robot_.footprint().isDisc() && room_.hasMovingObstacles()) {
+    throw Error("robot '" + params_.robot.name +
+                "': a polygon footprint among moving obstacles is not supported (only a disc "
+                "meets moving cylinders); use a disc robot such as turtlebot3_burger");
+  }
   path_.push_back(robot_.position());
   min_clearance_m_ = std::max(0.0, robot_.clearanceM(room_));
 }
@@ -29,6 +35,40 @@ double Navigator::goalHeadingRad() const {
   if (!room_.goal()) return room_.start().yaw_rad;
   const Eigen::Vector2d to_goal = *room_.goal() - robot_.position();
   return std::atan2(to_goal.y(), to_goal.x());
+}
+
+Pose2D Navigator::lidarPose() const {
+  Pose2D p = robot_.pose();
+  const double mx = params_.robot.lidar_x_m, my = params_.robot.lidar_y_m;
+  if (mx == 0.0 && my == 0.0) return p;
+  const double c = std::cos(p.yaw_rad), s = std::sin(p.yaw_rad);
+  p.x_m += c * mx - s * my;
+  p.y_m += s * mx + c * my;
+  return p;
+}
+
+double Navigator::turnTo(double yaw_rad, double start_s) {
+  const double angle = wrapAngle(yaw_rad - robot_.pose().yaw_rad);
+  const bool timed = params_.turn_time == "max_rate";
+  const double rate = params_.robot.max_turn_rate_rad_s;
+  const Robot::Turn turn = robot_.turn(room_, angle);
+  double took = timed ? std::abs(turn.turned_rad) / rate : 0.0;
+  if (turn.touched) {
+    status_ = NavigationStatus::kCollision;
+    time_s_ = start_s + took;
+    return took;
+  }
+  robot_.setYaw(yaw_rad);  // exactly the heading asked for, as before turns were simulated
+  if (timed && room_.hasMovingObstacles() && took > 0.0) {
+    // A disc turning in place stands still for the moving cylinders.
+    const Robot::Move stand = robot_.drive(room_, 0.0, start_s, took);
+    if (stand.touched) {
+      status_ = NavigationStatus::kCollision;
+      time_s_ = start_s + stand.elapsed_s;
+      return stand.elapsed_s;
+    }
+  }
+  return took;
 }
 
 bool Navigator::goalReached(const Scan& scan) const {
@@ -61,10 +101,13 @@ bool Navigator::step() {
   const double heading = goalHeadingRad();
   robot_.setYaw(heading);
 
-  const double time_s = static_cast<double>(k) * params_.step_time;
+  const bool timed = params_.turn_time == "max_rate";
+  // Instant turns keep the paper's times exactly: k steps, not a sum of k step times.
+  const double time_s = timed ? next_scan_s_ : static_cast<double>(k) * params_.step_time;
+  time_s_ = time_s;
   // The LiDAR sees the moving obstacles where they are at the scan's time.
-  const Scan scan = room_.hasMovingObstacles() ? lidar_.scan(room_.at(time_s), robot_.pose())
-                                               : lidar_.scan(room_, robot_.pose());
+  const Scan scan = room_.hasMovingObstacles() ? lidar_.scan(room_.at(time_s), lidarPose())
+                                               : lidar_.scan(room_, lidarPose());
   const Solution solution = planner_->solve(scan);
   Frame frame = frameFromSolution(scan, solution);
   frame.time_s = time_s;
@@ -74,7 +117,10 @@ bool Navigator::step() {
 
   if (goalReached(scan)) {
     status_ = NavigationStatus::kReached;
-  } else if (k >= kStuckWindow && progress_[k] - progress_[k - kStuckWindow] < kStuckProgressM) {
+  } else if (params_.time_limit > 0.0 && time_s >= params_.time_limit) {
+    status_ = NavigationStatus::kTimeout;
+  } else if (params_.end_when_stuck && k >= kStuckWindow &&
+             progress_[k] - progress_[k - kStuckWindow] < kStuckProgressM) {
     status_ = NavigationStatus::kStuck;
   } else if (frames_.size() >= static_cast<std::size_t>(params_.max_steps)) {
     status_ = NavigationStatus::kMaxSteps;
@@ -82,21 +128,35 @@ bool Navigator::step() {
   if (finished()) return false;
 
   const Eigen::Vector2d from = robot_.position();
-  robot_.setYaw(wrapAngle(heading + solution.safe_angle_rad));
+  const double turn_s = turnTo(wrapAngle(heading + solution.safe_angle_rad), time_s);
+  if (finished()) {
+    path_.push_back(robot_.position());
+    return false;
+  }
+  const double drive_start_s = time_s + turn_s;
   const Robot::Move move =
-      robot_.drive(room_, params_.speed * params_.step_time, time_s, params_.step_time);
+      robot_.drive(room_, params_.speed * params_.step_time, drive_start_s, params_.step_time);
   path_.push_back(robot_.position());
   path_length_m_ += move.driven_m;
   const double swept =
       room_.hasMovingObstacles()
-          ? robot_.sweptClearanceM(room_, from, path_.back(), time_s, move.elapsed_s)
+          ? robot_.sweptClearanceM(room_, from, path_.back(), drive_start_s, move.elapsed_s)
           : robot_.sweptClearanceM(room_, from, path_.back());
   min_clearance_m_ = std::min(min_clearance_m_, std::max(0.0, swept));
   if (move.touched) {
     status_ = NavigationStatus::kCollision;
+    // A drive among standing shapes only says how far it went: at constant speed, that is when.
+    const double elapsed = room_.hasMovingObstacles() || params_.speed <= 0.0
+                               ? move.elapsed_s
+                               : move.driven_m / params_.speed;
+    time_s_ = drive_start_s + elapsed;
     return false;
   }
-  robot_.setYaw(heading);
+  const double back_start_s = drive_start_s + params_.step_time;
+  // Back to the goal heading as the next scan will face it (for the paper's run, the start's).
+  const double back_s = turnTo(goalHeadingRad(), back_start_s);
+  if (finished()) return false;
+  next_scan_s_ = back_start_s + back_s;
   return true;
 }
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 
+#include "apfm/angles.h"
 #include "cylinder_motion.h"
+#include "geometry.h"
 
 namespace apfm::sim {
 
@@ -23,14 +25,25 @@ motion::DiscDrive discDrive(const Eigen::Vector2d& from, const Eigen::Vector2d& 
 }  // namespace
 
 Robot::Robot(double diameter_m, const Pose2D& pose_world)
-    : radius_(diameter_m / 2.0), pose_(pose_world) {}
+    : Robot(Footprint(RobotModel{}, diameter_m), pose_world) {}
+
+Robot::Robot(Footprint footprint, const Pose2D& pose_world)
+    : footprint_(std::move(footprint)), pose_(pose_world) {}
 
 Robot::Move Robot::drive(const Room& room, double distance_m) {
   const Eigen::Vector2d from = position();
   const Eigen::Vector2d dir(std::cos(pose_.yaw_rad), std::sin(pose_.yaw_rad));
   Move move{distance_m, false};
   for (const auto& shape : room.shapes()) {
-    const auto t = shape->discContact(from, dir, radius_);
+    if (!footprint_.isDisc()) {
+      // Broad phase: a shape beyond the circle that holds the whole drive cannot be touched.
+      const BoundingCircle bc = shape->boundingCircle();
+      if (geometry::pointSegmentDistance(bc.center_m, from, from + distance_m * dir) >
+          bc.radius_m + footprint_.boundingRadiusM()) {
+        continue;
+      }
+    }
+    const auto t = footprint_.driveContact(*shape, pose_, dir);
     if (t && *t <= move.driven_m) move = Move{*t, true};
   }
   const Eigen::Vector2d to = from + move.driven_m * dir;
@@ -46,7 +59,7 @@ Robot::Move Robot::drive(const Room& room, double distance_m, double start_time_
   const Eigen::Vector2d dir(std::cos(pose_.yaw_rad), std::sin(pose_.yaw_rad));
   Move move{distance_m, false, duration_s};
   for (const auto& shape : room.staticShapes()) {
-    const auto t = shape->discContact(from, dir, radius_);
+    const auto t = footprint_.driveContact(*shape, pose_, dir);
     if (t && *t <= move.driven_m) move = Move{*t, true, 0.0};
   }
   // The standing shapes stop the robot at a distance, hence at a time; a moving one may come
@@ -55,7 +68,7 @@ Robot::Move Robot::drive(const Room& room, double distance_m, double start_time_
     move.elapsed_s = distance_m > 0.0 ? duration_s * (move.driven_m / distance_m) : 0.0;
   }
   const motion::DiscDrive disc =
-      discDrive(from, from + distance_m * dir, radius_, start_time_s, duration_s);
+      discDrive(from, from + distance_m * dir, radiusM(), start_time_s, duration_s);
   for (const auto& cylinder : room.movingCylinders()) {
     const auto t = motion::firstContactS(*cylinder, room.walls(), disc);
     if (!t) continue;
@@ -71,13 +84,51 @@ Robot::Move Robot::drive(const Room& room, double distance_m, double start_time_
   return move;
 }
 
-double Robot::clearanceM(const Room& room) const { return room.clearance(position()) - radius_; }
+Robot::Turn Robot::turn(const Room& room, double angle_rad) {
+  Turn turn{angle_rad, false};
+  if (!footprint_.isDisc()) {
+    for (const auto& shape : room.staticShapes()) {
+      const auto phi = footprint_.turnContact(*shape, pose_, angle_rad);
+      if (phi && *phi <= std::abs(turn.turned_rad))
+        turn = Turn{std::copysign(*phi, angle_rad), true};
+    }
+  }
+  pose_.yaw_rad = wrapAngle(pose_.yaw_rad + turn.turned_rad);
+  return turn;
+}
+
+double Robot::clearanceM(const Room& room) const {
+  if (footprint_.isDisc()) return room.clearance(position()) - footprint_.discRadiusM();
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& shape : room.shapes()) {
+    // A lower bound from the bounding circles skips the shapes that cannot be the nearest.
+    const BoundingCircle bc = shape->boundingCircle();
+    if ((bc.center_m - position()).norm() - bc.radius_m - footprint_.boundingRadiusM() >= best) {
+      continue;
+    }
+    best = std::min(best, footprint_.gapM(*shape, pose_));
+  }
+  return best;
+}
 
 double Robot::sweptClearanceM(const Room& room, const Eigen::Vector2d& a,
                               const Eigen::Vector2d& b) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& shape : room.shapes()) best = std::min(best, shape->distanceToSegment(a, b));
-  return best - radius_;
+  if (footprint_.isDisc()) {
+    for (const auto& shape : room.shapes()) best = std::min(best, shape->distanceToSegment(a, b));
+    return best - footprint_.discRadiusM();
+  }
+  const Pose2D from{a.x(), a.y(), pose_.yaw_rad};
+  for (const auto& shape : room.shapes()) {
+    const BoundingCircle bc = shape->boundingCircle();
+    if (geometry::pointSegmentDistance(bc.center_m, a, b) - bc.radius_m -
+            footprint_.boundingRadiusM() >=
+        best) {
+      continue;
+    }
+    best = std::min(best, footprint_.sweptGapM(*shape, from, b));
+  }
+  return best;
 }
 
 double Robot::sweptClearanceM(const Room& room, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -85,10 +136,11 @@ double Robot::sweptClearanceM(const Room& room, const Eigen::Vector2d& a, const 
   double best = std::numeric_limits<double>::infinity();
   for (const auto& shape : room.staticShapes())
     best = std::min(best, shape->distanceToSegment(a, b));
-  const motion::DiscDrive disc = discDrive(a, b, radius_, start_time_s, duration_s);
+  const double radius = footprint_.discRadiusM();
+  const motion::DiscDrive disc = discDrive(a, b, radius, start_time_s, duration_s);
   for (const auto& cylinder : room.movingCylinders())
     best = std::min(best, motion::minCenterGapM(*cylinder, room.walls(), disc));
-  return best - radius_;
+  return best - radius;
 }
 
 }  // namespace apfm::sim

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include "apfm/robot_model.h"
+
 namespace apfm {
 
 /// Every parameter of the method, the navigation loop and the simulated LiDAR.
@@ -10,11 +12,13 @@ namespace apfm {
 /// Lengths in metres, times in seconds, angles in degrees (as in parameter files).
 struct Parameters {
   // The method.
-  double threshold = 1.0;    ///< m; a beam strictly closer is an obstacle beam
-  double robot_width = 0.2;  ///< m; robot diameter, used to enlarge obstacles
-  double range_max = 6.0;    ///< m; d_max of eq. (5)
-  double gamma = 6.36;       ///< attractive gain, eq. (7)
-  double goal_deg = 0.0;     ///< goal direction, robot frame
+  double threshold = 1.0;  ///< m; a beam strictly closer is an obstacle beam
+  /// m; the width the APFM enlarges obstacles by; for a disc robot (RobotModel::isDisc) also
+  /// the disc's diameter. Naming a robot sets it to the model's width.
+  double robot_width = 0.2;
+  double range_max = 6.0;  ///< m; d_max of eq. (5)
+  double gamma = 6.36;     ///< attractive gain, eq. (7)
+  double goal_deg = 0.0;   ///< goal direction, robot frame
   std::string kernel = "laplace";
   std::string method = "apfm";  ///< "apfm" (with kernel) or "apf" (classic, eq. 1-3)
   double k_att = 1.0;           ///< apf attractive gain
@@ -25,6 +29,14 @@ struct Parameters {
   double step_time = 1.0;       ///< s
   double goal_tolerance = 0.2;  ///< m
   int max_steps = 500;          ///< frames at most
+  /// "instant" (the paper's loop: turns take no time) or "max_rate" (a turn takes its angle over
+  /// robot.max_turn_rate_rad_s, and frame times and the run's time include it).
+  std::string turn_time = "instant";
+  double time_limit = 0.0;     ///< s of simulated time, then the run ends as `timeout`; 0: none
+  bool end_when_stuck = true;  ///< false: a local minimum runs on until another end
+
+  /// The robot: footprint, LiDAR mount, limits (the paper's TurtleBot3 Burger by default).
+  RobotModel robot;
 
   // The simulated LiDAR.
   double lidar_angle_min_deg = -179.0;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "apfm/parameters.h"
 #include "apfm/sim/room.h"
 
 namespace apfm::eval {
@@ -28,6 +29,9 @@ class RoomGenerator {
   /// seed's mixed rooms stay what they were before dynamic existed). Throws apfm::Error
   /// for another name. `robot_width_m` is the disc the solvability check moves.
   RoomGenerator(std::string difficulty, std::uint64_t seed, double robot_width_m = 0.2);
+  /// The same for the robot of `params`: the check moves the circle that holds its footprint
+  /// (a robot that turns in place can follow any path that circle can).
+  RoomGenerator(std::string difficulty, std::uint64_t seed, const Parameters& params);
 
   /// Room `index` (from 0); independent of the rooms before it.
   GeneratedRoom generate(int index) const;

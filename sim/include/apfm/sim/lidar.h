@@ -14,7 +14,8 @@
 namespace apfm::sim {
 
 /// A simulated 2D LiDAR: `lidar_beams` beams from `lidar_angle_min_deg` in steps of
-/// `lidar_increment_deg` (robot frame), range `range_max`, exact ray casting against the shapes
+/// `lidar_increment_deg` (robot frame), range `range_max` (returns closer than the robot
+/// model's `lidar_range_min_m` are no returns), exact ray casting against the shapes
 /// of a room; a broad phase (BeamBroadPhase) picks for each beam the shapes it may hit, with the
 /// very same ranges as testing every shape. Optional noise: Gaussian range noise of
 /// `lidar_noise_sigma` m and a chance `lidar_dropout` that a beam returns nothing, drawn from a
@@ -46,6 +47,7 @@ class Lidar {
   double increment_rad_;
   int beams_;
   double range_max_m_;
+  double range_min_m_;  ///< the robot model's sensor: a closer return is no return
   double noise_sigma_m_;
   double dropout_;
   std::mt19937_64 rng_;

@@ -6,9 +6,9 @@
 namespace apfm::sim {
 
 /// How a navigation run stands: still running, or how it ended (laplace-apfm.md, section 6).
-enum class NavigationStatus { kRunning, kReached, kCollision, kStuck, kMaxSteps };
+enum class NavigationStatus { kRunning, kReached, kCollision, kStuck, kMaxSteps, kTimeout };
 
-/// "running", "reached", "collision", "stuck", "max_steps": the recording's `meta.status`
+/// "running", "reached", "collision", "stuck", "max_steps", "timeout" (the time_limit): the recording's `meta.status`
 /// (where a run in progress is "").
 std::string_view statusName(NavigationStatus status);
 /// The status of that name, or nothing.

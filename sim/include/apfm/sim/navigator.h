@@ -18,11 +18,16 @@ namespace apfm::sim {
 /// goal heading, scan, solve, record the frame; check the ends (reached, stuck from the 21st scan
 /// on, max_steps); turn by the safe angle, drive speed * step_time stopping on contact
 /// (collision); turn back. Deterministic: the same room and parameters give the same frames.
-/// Frame k is taken at time k * step_time; moving obstacles are scanned where they are then and
-/// move during each drive (room().at(frame time) is the world a frame saw).
+/// With turn_time "instant" frame k is taken at time k * step_time; with "max_rate" each turn
+/// takes its angle over the robot's top turn rate, and the time includes the turns. Moving
+/// obstacles are scanned where they are then and move during each drive and turn
+/// (room().at(frame time) is the world a frame saw). The robot is params.robot's footprint (a
+/// polygon footprint turns with collision checks too); the LiDAR sits at its mount. A run ends
+/// as `timeout` at the first scan at or after `time_limit` (when it is not 0).
 class Navigator {
  public:
-  /// Validates `params` (throws apfm::Error). The robot starts at the room's start pose.
+  /// Validates `params` (throws apfm::Error, also for a polygon footprint in a room with moving
+  /// obstacles, which only a disc meets). The robot starts at the room's start pose.
   Navigator(Room room, const Parameters& params);
 
   /// One iteration. Returns true while the run goes on, false once it has ended (then a further
@@ -40,6 +45,9 @@ class Navigator {
   const std::vector<Frame>& frames() const { return frames_; }
   /// The robot centre's positions: the start, then the end of each drive (world frame, m).
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
+  /// Seconds of simulated time so far: the time of the last scan, or after a collision the
+  /// time of the contact.
+  double timeS() const { return time_s_; }
   /// Metres driven so far.
   double pathLengthM() const { return path_length_m_; }
   /// The smallest gap between the robot's disc and any shape along the path so far (m, >= 0;
@@ -54,6 +62,11 @@ class Navigator {
 
  private:
   bool goalReached(const Scan& scan) const;
+  /// Where the LiDAR is when the robot is at its pose now.
+  Pose2D lidarPose() const;
+  /// Turns to `yaw_rad` (world) from `start_s`, taking time with turn_time max_rate; returns the
+  /// seconds it took and sets status_ to collision on contact (time_s_ then the contact's).
+  double turnTo(double yaw_rad, double start_s);
   /// The quantity whose growth is progress: minus the distance to the goal point, or the
   /// distance covered along the start heading.
   double progressCoordinate() const;
@@ -68,6 +81,8 @@ class Navigator {
   std::vector<double> progress_;
   std::vector<Eigen::Vector2d> path_;
   double path_length_m_ = 0.0;
+  double time_s_ = 0.0;       ///< of the last scan, or of the contact
+  double next_scan_s_ = 0.0;  ///< when the next scan is taken
   double min_clearance_m_;
 };
 

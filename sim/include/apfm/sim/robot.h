@@ -3,17 +3,23 @@
 #include <Eigen/Core>
 
 #include "apfm/pose2d.h"
+#include "apfm/sim/footprint.h"
 #include "apfm/sim/room.h"
 
 namespace apfm::sim {
 
-/// The robot as the loop sees it: a disc of diameter `robot_width` (metres) at a pose in the
-/// world frame. It touches a shape when a shape is closer to its centre than its radius.
+/// The robot as the loop sees it: its Footprint at a pose in the world frame (a disc of diameter
+/// `robot_width` for the paper's robot, a polygon such as the Jackal's rectangle). Moving
+/// obstacles are met by a disc footprint only (the Navigator refuses a polygon among them).
 class Robot {
  public:
+  /// A disc of diameter `diameter_m`.
   explicit Robot(double diameter_m, const Pose2D& pose_world = Pose2D{});
+  explicit Robot(Footprint footprint, const Pose2D& pose_world = Pose2D{});
 
-  double radiusM() const { return radius_; }
+  const Footprint& footprint() const { return footprint_; }
+  /// The disc's radius; for a polygon, the radius of the circle about the origin that holds it.
+  double radiusM() const { return footprint_.boundingRadiusM(); }
   const Pose2D& pose() const { return pose_; }
   Eigen::Vector2d position() const { return {pose_.x_m, pose_.y_m}; }
   void setPose(const Pose2D& pose_world) { pose_ = pose_world; }
@@ -37,10 +43,21 @@ class Robot {
   /// In a room where nothing moves this is drive(room, distance_m).
   Move drive(const Room& room, double distance_m, double start_time_s, double duration_s);
 
-  /// The gap between the disc and the nearest shape at the current pose (may be negative when
+  /// The outcome of a turn in place: the angle turned (rad, signed as asked) and whether the
+  /// footprint stopped on contact.
+  struct Turn {
+    double turned_rad = 0.0;
+    bool touched = false;
+  };
+  /// Turns by `angle_rad` (counter-clockwise positive) about the robot's origin among the
+  /// standing shapes of `room`; on contact it stops at the angle where it touched.
+  Turn turn(const Room& room, double angle_rad);
+
+  /// The gap between the footprint and the nearest shape at the current pose (may be negative when
   /// the disc overlaps a shape; infinity in an empty room).
   double clearanceM(const Room& room) const;
-  /// The smallest gap between the disc and any shape while its centre runs from `a` to `b`.
+  /// The smallest gap between the footprint (at the current heading) and any shape while its
+  /// centre runs from `a` to `b`.
   double sweptClearanceM(const Room& room, const Eigen::Vector2d& a,
                          const Eigen::Vector2d& b) const;
   /// The same while the centre runs from `a` at `start_time_s` to `b` `duration_s` later at
@@ -49,7 +66,7 @@ class Robot {
                          double start_time_s, double duration_s) const;
 
  private:
-  double radius_;
+  Footprint footprint_;
   Pose2D pose_;
 };
 
