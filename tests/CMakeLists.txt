@@ -6,6 +6,7 @@ set(APFM_TEST_DEFINES
   APFM_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples")
 
 add_subdirectory(core)
+add_subdirectory(bag)
 add_subdirectory(cli)
 add_subdirectory(sim)
 add_subdirectory(eval)

@@ -17,8 +17,10 @@ add_executable(apfm
   bench_make_file_command.cpp
   bench_make_scans_command.cpp
   bench_raycast_command.cpp
+  bench_bag_command.cpp
 )
 target_link_libraries(apfm PRIVATE apfm_eval apfm_sim apfm_bag apfm_core apfm_benchkit CLI11::CLI11)
-target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(apfm PRIVATE APFM_VERSION="${PROJECT_VERSION}"
+  APFM_NPM_DIR="${APFM_SOURCE_DIR}/tests/npm")
 apfm_set_warnings(apfm)
 install(TARGETS apfm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,6 +11,7 @@ void addBenchCommand(CLI::App& app) {
   addBenchMakeFileCommand(*bench);
   addBenchMakeScansCommand(*bench);
   addBenchRaycastCommand(*bench);
+  addBenchBagCommands(*bench);
 }
 
 }  // namespace apfm::cli

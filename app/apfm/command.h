@@ -22,5 +22,7 @@ void addBenchLoadCommand(CLI::App& bench);
 void addBenchMakeFileCommand(CLI::App& bench);
 void addBenchMakeScansCommand(CLI::App& bench);
 void addBenchRaycastCommand(CLI::App& bench);
+/// `apfm bench make-bag` and `apfm bench bag` (bench_bag_command.cpp).
+void addBenchBagCommands(CLI::App& bench);
 
 }  // namespace apfm::cli

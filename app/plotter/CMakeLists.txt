@@ -45,7 +45,7 @@ add_library(apfm_plotter_lib STATIC
 add_library(apfm::plotter_lib ALIAS apfm_plotter_lib)
 target_include_directories(apfm_plotter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apfm_plotter_lib
-  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_eval apfm_sim apfm_core)
+  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_eval apfm_sim apfm_bag apfm_core)
 target_compile_definitions(apfm_plotter_lib PUBLIC APFM_VERSION="${PROJECT_VERSION}"
   PRIVATE APFM_SOURCE_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples")
 set_target_properties(apfm_plotter_lib PROPERTIES AUTORCC ON)

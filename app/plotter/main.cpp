@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
       "Replays runs of the Laplace APFM: LiDAR scans, forces and the robot's path.\n"
-      "FILE is a forces file (the paper's ROS 2 node format) or a recording of `apfm simulate`;\n"
+      "FILE is a forces file (the paper's ROS 2 node format), a recording of `apfm simulate`\n"
+      "(JSON or MCAP) or a ROS 2 bag (a bag folder, .db3 or .mcap: its LaserScans are solved);\n"
       "a room file or a Gazebo world (.sdf, .world) opens a live simulation of it."));
   parser.addHelpOption();
   parser.addVersionOption();

@@ -137,7 +137,8 @@ void MainWindow::buildMenus() {
   QAction* open = file->addAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open…"),
                                   this, &MainWindow::chooseFile);
   open->setShortcut(QKeySequence::Open);
-  open->setToolTip(tr("Open a forces file, a recording, or a room or world to simulate"));
+  open->setToolTip(
+      tr("Open a forces file, a recording, a ROS 2 bag, or a room or world to simulate"));
   recent_ = new RecentFiles(file->addMenu(tr("Open &Recent")), this);
   live_->addFileActions(file);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
@@ -198,8 +199,9 @@ void MainWindow::chooseFile() {
   QSettings settings;
   const QString folder = settings.value(QStringLiteral("lastFolder"), QDir::homePath()).toString();
   const QString path = QFileDialog::getOpenFileName(
-      this, tr("Open forces file, recording, room, world or evaluation results"), folder,
-      tr("Runs, rooms and worlds (*.json *.sdf *.world);;Evaluation results (*.csv);;All files "
+      this, tr("Open forces file, recording, ROS 2 bag, room, world or evaluation results"), folder,
+      tr("Runs, bags, rooms and worlds (*.json *.mcap *.db3 *.zstd metadata.yaml *.sdf *.world);;"
+         "ROS 2 bags (*.mcap *.db3 *.zstd metadata.yaml);;Evaluation results (*.csv);;All files "
          "(*)"));
   if (path.isEmpty()) return;
   settings.setValue(QStringLiteral("lastFolder"), QFileInfo(path).absolutePath());

@@ -6,8 +6,8 @@
 #include <exception>
 #include <utility>
 
+#include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
-#include "apfm/forces_file.h"
 #include "run_model.h"
 
 RunLoader::RunLoader(RunModel* model, QWidget* dialog_parent, QObject* parent)
@@ -36,8 +36,9 @@ bool RunLoader::load(const QString& path) {
   watcher_.setFuture(QtConcurrent::run([file, cancel, permille]() {
     Result result;
     try {
-      result.run = std::make_shared<apfm::Run>(apfm::readForcesFile(
-          file, [permille](double fraction) { permille->store(static_cast<int>(fraction * 1000)); },
+      result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(
+          file, {},
+          [permille](double fraction) { permille->store(static_cast<int>(fraction * 1000)); },
           cancel.get()));
     } catch (const std::exception& error) {
       // apfm::Error already names the file; anything else (bad_alloc...) gets it added.

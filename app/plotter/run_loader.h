@@ -15,9 +15,9 @@ class QProgressDialog;
 class QWidget;
 class RunModel;
 
-/// Reads forces files off the GUI thread (QtConcurrent) into a RunModel, with a progress dialog
-/// and Cancel. The model only changes when a read succeeds, so a bad or cancelled file leaves
-/// what was open before.
+/// Reads runs (forces files, recordings, ROS 2 bags: whatever apfm::bag::loadRun reads) off the GUI
+/// thread (QtConcurrent) into a RunModel, with a progress dialog and Cancel. The model only changes
+/// when a read succeeds, so a bad or cancelled file leaves what was open before.
 class RunLoader : public QObject {
   Q_OBJECT
 

@@ -4,6 +4,13 @@
 #include <cmath>
 #include <utility>
 
+#include "apfm/error.h"
+#include "apfm/forces_file.h"
+
+namespace {
+bool needsSolving(const apfm::Frame& frame) { return frame.scan && frame.total.empty(); }
+}  // namespace
+
 RunModel::RunModel(QObject* parent) : QObject(parent) {}
 
 void RunModel::setRun(apfm::Run run, const QString& source) {
@@ -11,11 +18,17 @@ void RunModel::setRun(apfm::Run run, const QString& source) {
   source_ = source;
   params_from_run_ = run_.meta && run_.meta->parameters;
   params_ = params_from_run_ ? *run_.meta->parameters : apfm::Parameters{};
+  // A bag brings no parameters: its frames are solved with the defaults at the sensor's range.
+  if (!params_from_run_ && !run_.frames.empty() && needsSolving(run_.frames.front()) &&
+      run_.frames.front().scan->range_max_m) {
+    params_.range_max = *run_.frames.front().scan->range_max_m;
+  }
+  makePlanner();
   extents_ = RunExtents{};
   for (const apfm::Frame& frame : run_.frames) includeInExtents(frame);
   computeMedianStep();
   index_ = run_.frames.empty() ? -1 : 0;
-  series_ = index_ < 0 ? FrameSeries{} : makeFrameSeries(run_.frames.front(), params_);
+  series_ = index_ < 0 ? FrameSeries{} : seriesOf(run_.frames.front());
   emit runChanged();
   emit frameChanged(index_);
 }
@@ -38,6 +51,7 @@ void RunModel::replaceFrame(int index, apfm::Frame frame) {
 void RunModel::setParameters(const apfm::Parameters& params) {
   params_ = params;
   params_from_run_ = true;
+  makePlanner();
   refreshCurrent();
 }
 
@@ -57,17 +71,41 @@ void RunModel::setCurrentIndex(int index) {
   const int clamped = std::clamp(index, 0, frameCount() - 1);
   if (clamped == index_) return;
   index_ = clamped;
-  series_ = makeFrameSeries(run_.frames[static_cast<std::size_t>(index_)], params_);
+  series_ = seriesOf(run_.frames[static_cast<std::size_t>(index_)]);
   emit frameChanged(index_);
 }
 
 void RunModel::refreshCurrent() {
   if (index_ < 0) return;
-  series_ = makeFrameSeries(run_.frames[static_cast<std::size_t>(index_)], params_);
+  series_ = seriesOf(run_.frames[static_cast<std::size_t>(index_)]);
   emit frameChanged(index_);
 }
 
+void RunModel::makePlanner() {
+  try {
+    planner_ = apfm::makePlanner(params_);
+  } catch (const apfm::Error&) {
+    planner_.reset();
+  }
+}
+
+FrameSeries RunModel::seriesOf(const apfm::Frame& frame) const {
+  if (!needsSolving(frame) || !planner_) return makeFrameSeries(frame, params_);
+  apfm::Frame solved = apfm::frameFromSolution(*frame.scan, planner_->solve(*frame.scan));
+  solved.time_s = frame.time_s;
+  solved.pose_world = frame.pose_world;
+  return makeFrameSeries(solved, params_);
+}
+
 void RunModel::includeInExtents(const apfm::Frame& frame) {
+  if (needsSolving(frame) && planner_) {
+    planner_->solveInto(*frame.scan, scratch_);
+    for (const auto* field : {&scratch_.repulsive, &scratch_.attractive, &scratch_.total}) {
+      for (double v : *field) {
+        if (std::isfinite(v)) extents_.max_magnitude = std::max(extents_.max_magnitude, v);
+      }
+    }
+  }
   for (const apfm::FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
     for (const apfm::FieldSample& sample : *field) {
       if (std::isfinite(sample.magnitude)) {

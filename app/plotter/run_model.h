@@ -2,9 +2,12 @@
 
 #include <QObject>
 #include <QString>
+#include <memory>
 
 #include "apfm/parameters.h"
+#include "apfm/planner.h"
 #include "apfm/run.h"
+#include "apfm/solution.h"
 #include "frame_series.h"
 
 /// Figures over the whole run, for axes that stay still while the user scrubs.
@@ -17,8 +20,11 @@ struct RunExtents {
 };
 
 /// The one place the plotter keeps a run: the frames, the current frame, and that frame converted
-/// to Qt types. Panels observe it and never hold frames of their own. Replay (setRun) and a live
-/// simulation (appendFrame) fill the same model, so both show on the same screen.
+/// to Qt types. Frames that have a scan but no fields (a ROS 2 bag's) are solved with the
+/// parameters when shown: a scan solves in microseconds, while keeping the fields of a long bag
+/// would take ten times its scans' memory. Panels observe it and never hold frames of their own.
+/// Replay (setRun) and a live simulation (appendFrame) fill the same model, so both show on the
+/// same screen.
 class RunModel : public QObject {
   Q_OBJECT
 
@@ -73,6 +79,9 @@ class RunModel : public QObject {
  private:
   void includeInExtents(const apfm::Frame& frame);
   void computeMedianStep();
+  /// The planner of params_ for frames without fields (null when the parameters are invalid).
+  void makePlanner();
+  FrameSeries seriesOf(const apfm::Frame& frame) const;
 
   apfm::Run run_;
   QString source_;
@@ -81,4 +90,6 @@ class RunModel : public QObject {
   int index_ = -1;
   FrameSeries series_;
   RunExtents extents_;
+  std::unique_ptr<apfm::Planner> planner_;
+  apfm::Solution scratch_;  // reused while the extents of unsolved frames are measured
 };

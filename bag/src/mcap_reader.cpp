@@ -104,7 +104,7 @@ void McapReader::open() {
         indexed_ = readSummary(summary_start, footer_pos);
         if (!indexed_) {
           // What readSummary filled may be partial: start again from the data section.
-          info_.topics.clear();
+          info_ = BagInfo{"mcap", {name_}, 0, 0, 0, {}};
           schemas_.clear();
           channel_topic_.clear();
           chunks_.clear();

@@ -7,8 +7,8 @@
 #include <exception>
 #include <memory>
 
+#include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
-#include "apfm/forces_file.h"
 #include "apfm/json_file.h"
 #include "export/csv_tables.h"
 #include "export/figure_writer.h"
@@ -183,7 +183,7 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
   std::vector<int> export_frames;
   std::vector<int> report_frames;
   try {
-    model.setRun(apfm::readForcesFile(options.input.toStdString()), options.input);
+    model.setRun(apfm::bag::loadRun(options.input.toStdString()), options.input);
     if (model.isEmpty())
       throw apfm::Error(options.input.toStdString() + ": the file has no frames");
     if (!options.export_dir.isEmpty()) {

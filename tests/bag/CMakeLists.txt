@@ -1,0 +1,31 @@
+# The fixture writers use sqlite3, zstd and yaml-cpp themselves (imported targets are per folder).
+find_package(SQLite3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+
+add_executable(bag_tests
+  cdr_builder.cpp
+  sqlite_bag_fixture.cpp
+  cdr_test.cpp
+  sqlite_bags_test.cpp
+  rosbag2_samples_test.cpp
+)
+target_link_libraries(bag_tests PRIVATE apfm_bag GTest::gtest_main SQLite::SQLite3
+                      PkgConfig::ZSTD yaml-cpp)
+target_compile_definitions(bag_tests PRIVATE ${APFM_TEST_DEFINES})
+apfm_set_warnings(bag_tests)
+gtest_discover_tests(bag_tests DISCOVERY_TIMEOUT 60)
+
+# Bags written by the reference MCAP and CDR packages (tests/npm). The fixture fails, and with
+# it these tests, when node or tests/npm/node_modules is missing: they never skip.
+set(APFM_NPM_BAGS_DIR ${CMAKE_CURRENT_BINARY_DIR}/npm_bags)
+add_test(NAME bag_npm_bags
+         COMMAND node ${APFM_SOURCE_DIR}/tests/npm/write_test_bags.js ${APFM_NPM_BAGS_DIR})
+set_tests_properties(bag_npm_bags PROPERTIES FIXTURES_SETUP bag_npm_bags)
+add_executable(bag_npm_tests npm_bags_test.cpp)
+target_link_libraries(bag_npm_tests PRIVATE apfm_bag GTest::gtest_main)
+target_compile_definitions(bag_npm_tests PRIVATE APFM_NPM_BAGS_DIR="${APFM_NPM_BAGS_DIR}")
+apfm_set_warnings(bag_npm_tests)
+gtest_discover_tests(bag_npm_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES FIXTURES_REQUIRED bag_npm_bags)

@@ -1,0 +1,197 @@
+// Reads the bags tests/npm/write_test_bags.js writes with the reference MCAP and CDR packages
+// (the ctest fixture bag_npm_bags runs it into APFM_NPM_BAGS_DIR before these tests).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "apfm/bag/mcap_reader.h"
+#include "apfm/bag/mcap_recording.h"
+#include "apfm/bag/run_reader.h"
+#include "apfm/error.h"
+
+namespace apfm::bag {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string bagPath(const std::string& name) {
+  const std::string p = std::string(APFM_NPM_BAGS_DIR) + "/" + name;
+  // Missing means the node fixture did not run or failed: that is a failure, never a skip.
+  if (!fs::exists(p)) ADD_FAILURE() << p << " missing: run `npm ci` in tests/npm";
+  return p;
+}
+
+constexpr double kInc270 = 270.0 * std::numbers::pi / 180.0 / 1080.0;
+
+void expectLidar270Run(const Run& run) {
+  ASSERT_EQ(run.frames.size(), 20u);
+  EXPECT_TRUE(run.warnings.empty()) << run.warnings.front();
+  for (std::size_t k = 0; k < run.frames.size(); ++k) {
+    const Frame& f = run.frames[k];
+    ASSERT_TRUE(f.scan);
+    EXPECT_NEAR(*f.time_s, 0.1 * static_cast<double>(k), 1e-9);
+    ASSERT_EQ(f.scan->size(), 1081u);
+    EXPECT_NEAR(f.scan->angle_min_rad, -0.75 * std::numbers::pi, 1e-6);
+    EXPECT_NEAR(f.scan->increment_rad, kInc270, 1e-7);
+    EXPECT_EQ(f.scan->range_max_m, 10.0);
+    EXPECT_DOUBLE_EQ(f.scan->ranges_m[0], 4.0);
+    for (std::size_t i : {3, 4, 5, 6}) EXPECT_TRUE(std::isnan(f.scan->ranges_m[i])) << i;
+    EXPECT_NEAR(f.scan->ranges_m[540], 2.0 + 0.01 * static_cast<double>(k), 1e-6);
+    // Odometry moves x = 0.1 t, y = -0.05 t, yaw = 0.2 t from 5 ms on: interpolated exactly.
+    const double t = 0.1 * static_cast<double>(k);
+    if (k == 0) {
+      EXPECT_FALSE(f.pose_world);  // the first scan is before the first odometry
+      continue;
+    }
+    ASSERT_TRUE(f.pose_world) << k;
+    EXPECT_NEAR(f.pose_world->x_m, 0.1 * t, 1e-9);
+    EXPECT_NEAR(f.pose_world->y_m, -0.05 * t, 1e-9);
+    EXPECT_NEAR(f.pose_world->yaw_rad, 0.2 * t, 1e-9);
+  }
+}
+
+TEST(NpmBags, ZstdChunks) { expectLidar270Run(loadRun(bagPath("scans_zstd.mcap"))); }
+TEST(NpmBags, Lz4Chunks) { expectLidar270Run(loadRun(bagPath("scans_lz4.mcap"))); }
+TEST(NpmBags, SmallChunks) { expectLidar270Run(loadRun(bagPath("scans_small_chunks.mcap"))); }
+
+TEST(NpmBags, IndexedFileIsReadThroughItsSummary) {
+  McapReader mcap(bagPath("scans_zstd.mcap"));
+  EXPECT_TRUE(mcap.indexed());
+  EXPECT_EQ(mcap.profile(), "ros2");
+  EXPECT_EQ(mcap.info().messages, 80u);
+  EXPECT_EQ(mcap.info().topics.at(0).count, 20u);
+  EXPECT_EQ(mcap.info().topics.at(1).count, 60u);
+}
+
+TEST(NpmBags, UnindexedFileIsReadByALinearScan) {
+  McapReader mcap(bagPath("scans_unindexed.mcap"));
+  EXPECT_FALSE(mcap.indexed());
+  EXPECT_EQ(mcap.info().messages, 80u);
+  EXPECT_TRUE(mcap.damage().empty());
+  expectLidar270Run(loadRun(bagPath("scans_unindexed.mcap")));
+}
+
+TEST(NpmBags, FullCircleFloat32ScansWithoutChunks) {
+  const apfm::Run run = loadRun(bagPath("scans_360_unchunked.mcap"));
+  ASSERT_EQ(run.frames.size(), 30u);
+  const Frame& f = *std::find_if(run.frames.begin(), run.frames.end(),
+                                 [](const Frame& x) { return x.scan && x.time_s > 0.95; });
+  EXPECT_EQ(f.scan->size(), 360u);
+  // 360 float32 increments of 2 pi / 360 fall short of the circle by ~1e-5 deg: still full.
+  EXPECT_TRUE(f.scan->coversFullCircle());
+  // Scan 0 has a zero stamp: its log time (2 ms after its nominal time) stands in, and times
+  // count from it.
+  EXPECT_NEAR(*run.frames.back().time_s, 2.898, 1e-9);
+}
+
+TEST(NpmBags, NoOdometryMeansNoPoses) {
+  const apfm::Run run = loadRun(bagPath("scans_no_odometry.mcap"));
+  ASSERT_EQ(run.frames.size(), 10u);
+  for (const Frame& f : run.frames) EXPECT_FALSE(f.pose_world);
+}
+
+TEST(NpmBags, SeveralScanTopicsNeedAChoice) {
+  const std::string path = bagPath("two_scan_topics.mcap");
+  try {
+    loadRun(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ": several sensor_msgs/msg/LaserScan topics (/scan_front, /scan_rear); "
+                  "choose one with --scan-topic");
+  }
+  LoadOptions choose;
+  choose.topics.scan_topic = "/scan_rear";
+  EXPECT_EQ(loadRun(path, choose).frames.size(), 5u);
+  choose.topics.scan_topic = "/nope";
+  EXPECT_THROW(loadRun(path, choose), Error);
+  choose.topics = {"/scan_front", "/scan_rear"};  // an odometry topic that is a LaserScan
+  EXPECT_THROW(loadRun(path, choose), Error);
+  // /scan among several is the default.
+  EXPECT_EQ(loadRun(bagPath("scan_and_scan2.mcap")).frames.size(), 5u);
+}
+
+TEST(NpmBags, OurRecordingLoadsAsTheRecordingItIs) {
+  const std::string path = bagPath("recording.mcap");
+  EXPECT_FALSE(inspectBag(path));  // not a foreign bag
+  const apfm::Run run = loadRun(path);
+  ASSERT_TRUE(run.meta);
+  EXPECT_EQ(run.meta->status, "reached");
+  ASSERT_EQ(run.frames.size(), 5u);
+  const Frame& f = run.frames[2];
+  EXPECT_NEAR(*f.time_s, 1.0, 1e-9);
+  ASSERT_EQ(f.total.size(), 8u);
+  EXPECT_DOUBLE_EQ(f.total[0].magnitude, 3.0);
+  EXPECT_NEAR(f.total[0].angle_deg, -135.0, 1e-9);
+  EXPECT_NEAR(*f.safe_angle_deg, -45.0, 1e-9);
+  ASSERT_TRUE(f.obstacles);
+  EXPECT_EQ(f.obstacles->at(0).first_beam, 4u);
+  ASSERT_TRUE(f.scan);
+  EXPECT_TRUE(std::isnan(f.scan->ranges_m[1]));  // +inf: no return
+  ASSERT_TRUE(f.pose_world);
+  EXPECT_DOUBLE_EQ(f.pose_world->y_m, 4.0);
+  EXPECT_NEAR(f.pose_world->yaw_rad, 0.5, 1e-12);
+}
+
+// Damage: the zstd bag's bytes with one thing broken at a time.
+std::vector<char> bytesOf(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+std::string writeBytes(const std::string& name, const std::vector<char>& bytes) {
+  const std::string p = ::testing::TempDir() + "/apfm_npm_" + name;
+  std::ofstream(p, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return p;
+}
+
+TEST(NpmBagsDamage, TruncatedFileLoadsItsIntactChunksWithOneWarning) {
+  auto bytes = bytesOf(bagPath("scans_small_chunks.mcap"));
+  bytes.resize(bytes.size() / 2);
+  const apfm::Run run = loadRun(writeBytes("truncated.mcap", bytes));
+  EXPECT_GT(run.frames.size(), 3u);
+  EXPECT_LT(run.frames.size(), 20u);
+  ASSERT_EQ(run.warnings.size(), 1u);
+  EXPECT_NE(run.warnings[0].find("byte "), std::string::npos) << run.warnings[0];
+}
+
+TEST(NpmBagsDamage, ChunkWithABadCrcIsSkipped) {
+  auto bytes = bytesOf(bagPath("scans_small_chunks.mcap"));
+  // Walk the records from the magic to the fifth chunk and flip a byte of its compressed data.
+  std::size_t pos = 8, chunks = 0;
+  while (pos + 9 <= bytes.size()) {
+    std::uint64_t len = 0;
+    for (int i = 7; i >= 0; --i) len = (len << 8) | static_cast<unsigned char>(bytes[pos + 1 + i]);
+    if (bytes[pos] == 0x06 && ++chunks == 5) {
+      bytes[pos + 9 + len - 4] = static_cast<char>(bytes[pos + 9 + len - 4] ^ 0x5A);
+      break;
+    }
+    pos += 9 + len;
+  }
+  ASSERT_EQ(chunks, 5u);
+  const apfm::Run run = loadRun(writeBytes("bad_chunk.mcap", bytes));
+  EXPECT_GT(run.frames.size(), 10u);
+  ASSERT_EQ(run.warnings.size(), 1u);
+  EXPECT_NE(run.warnings[0].find("byte "), std::string::npos) << run.warnings[0];
+}
+
+TEST(NpmBagsDamage, EmptyAndForeignFilesAreOneLine) {
+  const std::string empty = writeBytes("empty.mcap", {});
+  try {
+    loadRun(empty);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find(empty), std::string::npos);
+  }
+  auto bytes = bytesOf(bagPath("scans_zstd.mcap"));
+  bytes.resize(12);  // the magic and a scrap of the header
+  EXPECT_THROW(loadRun(writeBytes("stub.mcap", bytes)), Error);
+}
+
+}  // namespace
+}  // namespace apfm::bag

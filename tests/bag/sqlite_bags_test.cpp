@@ -1,0 +1,216 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "apfm/bag/bag_folder.h"
+#include "apfm/bag/run_reader.h"
+#include "apfm/bag/sqlite_bag_reader.h"
+#include "apfm/error.h"
+#include "cdr_builder.h"
+#include "sqlite_bag_fixture.h"
+
+namespace apfm::bag {
+namespace {
+
+namespace fs = std::filesystem;
+using test::FixtureMessage;
+using test::FixtureTopic;
+
+constexpr std::int64_t kT0 = 1'700'000'000'000'000'000;
+
+std::string tempDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("apfm_bag_sqlite_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+// Ten scans of four beams at 10 Hz, odometry at 20 Hz moving x = t.
+std::vector<FixtureMessage> turtleMessages() {
+  std::vector<FixtureMessage> m;
+  for (int k = 0; k < 10; ++k) {
+    const std::int64_t t = kT0 + k * 100'000'000;
+    m.push_back({1, t + 1000,
+                 test::laserScanCdr(false, false, 1'700'000'000,
+                                    static_cast<std::uint32_t>(k * 100'000'000), -1.0f, 0.5f,
+                                    {1.0f, 2.0f, 20.0f, 0.01f})});
+  }
+  for (int j = 0; j < 20; ++j) {
+    const double t = 0.05 * j;
+    m.push_back({2, kT0 + j * 50'000'000,
+                 test::odometryCdr(false, false, 1'700'000'000,
+                                   static_cast<std::uint32_t>(j * 50'000'000), t, 0, 0)});
+  }
+  m.push_back(
+      {3, kT0, test::CdrBuilder(false, false).f64(1).f64(0).f64(0).f64(0).f64(0).f64(0).bytes()});
+  return m;
+}
+
+const std::vector<FixtureTopic> kTopics = {{1, "/scan", "sensor_msgs/msg/LaserScan"},
+                                           {2, "/odom", "nav_msgs/msg/Odometry"},
+                                           {3, "/cmd_vel", "geometry_msgs/msg/Twist"}};
+
+void expectTurtleRun(const Run& run) {
+  ASSERT_EQ(run.frames.size(), 10u);
+  const Frame& f = run.frames[3];
+  ASSERT_TRUE(f.scan);
+  EXPECT_NEAR(*f.time_s, 0.3, 1e-9);
+  EXPECT_DOUBLE_EQ(f.scan->angle_min_rad, -1.0);
+  EXPECT_DOUBLE_EQ(f.scan->increment_rad, 0.5);
+  EXPECT_EQ(f.scan->range_max_m, 10.0);
+  EXPECT_DOUBLE_EQ(f.scan->ranges_m[1], 2.0);
+  EXPECT_TRUE(std::isnan(f.scan->ranges_m[2]));  // above range_max
+  EXPECT_TRUE(std::isnan(f.scan->ranges_m[3]));  // below range_min
+  ASSERT_TRUE(f.pose_world);
+  EXPECT_NEAR(f.pose_world->x_m, 0.3, 1e-9);
+  EXPECT_TRUE(f.repulsive.empty());  // solved by the caller
+}
+
+class SchemaVersions : public ::testing::TestWithParam<int> {};
+
+TEST_P(SchemaVersions, EveryDbSchemaReads) {
+  const std::string dir = tempDir("v" + std::to_string(GetParam()));
+  const std::string db = dir + "/bag_0.db3";
+  test::writeSqliteBag(db, GetParam(), kTopics, turtleMessages());
+  SqliteBagReader reader(db, db, false);
+  EXPECT_EQ(reader.schemaVersion(), GetParam());
+  const BagInfo& info = reader.info();
+  EXPECT_EQ(info.storage, "sqlite3");
+  EXPECT_EQ(info.messages, 31u);
+  ASSERT_EQ(info.topics.size(), 3u);
+  EXPECT_EQ(info.topics[0].count, 10u);
+  EXPECT_EQ(info.topics[1].count, 20u);
+  EXPECT_EQ(info.start_time_ns, kT0);
+  expectTurtleRun(loadRun(db));
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions1To4, SchemaVersions, ::testing::Values(1, 2, 3, 4));
+
+void writeMetadata(const std::string& dir, int version, const std::vector<std::string>& files,
+                   const std::string& compression, const std::string& mode, bool qos_list) {
+  std::ofstream y(dir + "/metadata.yaml");
+  y << "rosbag2_bagfile_information:\n  version: " << version
+    << "\n  storage_identifier: sqlite3\n  relative_file_paths:\n";
+  for (const auto& f : files) y << "    - " << f << "\n";
+  y << "  duration:\n    nanoseconds: 900000000\n  starting_time:\n"
+       "    nanoseconds_since_epoch: "
+    << kT0 << "\n  message_count: 31\n  topics_with_message_count:\n"
+    << "    - topic_metadata:\n        name: /scan\n        type: sensor_msgs/msg/LaserScan\n"
+       "        serialization_format: cdr\n";
+  // Version 9 writes the QoS profiles as a YAML list; older versions as one string.
+  if (qos_list) {
+    y << "        offered_qos_profiles:\n          - history: keep_last\n            depth: 10\n";
+  } else {
+    y << "        offered_qos_profiles: \"- history: 3\\n  depth: 10\"\n";
+  }
+  y << "      message_count: 10\n  compression_format: \"" << compression
+    << "\"\n  compression_mode: \"" << mode << "\"\n";
+  if (version >= 6) y << "  custom_data: ~\n";
+  if (version >= 8) y << "  ros_distro: jazzy\n";
+}
+
+class MetadataVersions : public ::testing::TestWithParam<int> {};
+
+TEST_P(MetadataVersions, FolderWithTwoFilesPlaysAsOneTimeline) {
+  const int v = GetParam();
+  const std::string dir = tempDir("meta" + std::to_string(v));
+  auto all = turtleMessages();
+  std::vector<FixtureMessage> first, second;
+  for (auto& m : all) (m.timestamp_ns < kT0 + 500'000'000 ? first : second).push_back(m);
+  test::writeSqliteBag(dir + "/bag_0.db3", 3, kTopics, first);
+  test::writeSqliteBag(dir + "/bag_1.db3", 3, kTopics, second);
+  writeMetadata(dir, v, {"bag_0.db3", "bag_1.db3"}, "", "", v >= 9);
+  BagFolder folder(dir);
+  EXPECT_EQ(folder.metadataVersion(), v);
+  EXPECT_EQ(folder.info().files.size(), 2u);
+  EXPECT_EQ(folder.info().messages, 31u);
+  EXPECT_EQ(folder.info().topics[0].count, 10u);
+  expectTurtleRun(loadRun(dir));
+  expectTurtleRun(loadRun(dir + "/metadata.yaml"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions4To9, MetadataVersions, ::testing::Range(4, 10));
+
+TEST(SqliteBags, ZstdMessageMode) {
+  const std::string dir = tempDir("zstd_message");
+  test::writeSqliteBag(dir + "/bag_0.db3", 4, kTopics, turtleMessages(), true);
+  writeMetadata(dir, 5, {"bag_0.db3"}, "zstd", "MESSAGE", false);
+  expectTurtleRun(loadRun(dir));
+}
+
+TEST(SqliteBags, ZstdFileMode) {
+  const std::string dir = tempDir("zstd_file");
+  test::writeSqliteBag(dir + "/plain.db3", 4, kTopics, turtleMessages());
+  test::zstdFile(dir + "/plain.db3", dir + "/bag_0.db3.zstd");
+  fs::remove(dir + "/plain.db3");
+  writeMetadata(dir, 8, {"bag_0.db3.zstd"}, "zstd", "FILE", false);
+  expectTurtleRun(loadRun(dir));
+  // The compressed file alone is a bag too (told by its first bytes).
+  expectTurtleRun(loadRun(dir + "/bag_0.db3.zstd"));
+}
+
+TEST(SqliteBags, MissingFileOfAFolderNamesIt) {
+  const std::string dir = tempDir("missing");
+  test::writeSqliteBag(dir + "/bag_0.db3", 3, kTopics, turtleMessages());
+  writeMetadata(dir, 5, {"bag_0.db3", "bag_1.db3"}, "", "", false);
+  try {
+    loadRun(dir);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bag_1.db3, which is missing"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SqliteBags, DamagedMessageIsSkippedWithOneWarning) {
+  const std::string dir = tempDir("short_cdr");
+  auto messages = turtleMessages();
+  messages[4].data.resize(30);  // scan 4 cut inside its ranges
+  test::writeSqliteBag(dir + "/bag_0.db3", 4, kTopics, messages);
+  const apfm::Run run = loadRun(dir + "/bag_0.db3");
+  EXPECT_EQ(run.frames.size(), 9u);
+  ASSERT_EQ(run.warnings.size(), 1u);
+  EXPECT_NE(run.warnings[0].find("/scan message 5"), std::string::npos) << run.warnings[0];
+}
+
+TEST(SqliteBags, TruncatedDatabaseLoadsWhatIsIntactOrSaysWhy) {
+  const std::string dir = tempDir("truncated");
+  std::vector<FixtureMessage> many;
+  for (int k = 0; k < 400; ++k) {
+    many.push_back(
+        {1, kT0 + std::int64_t{k} * 100'000'000,
+         test::laserScanCdr(false, false, 0, 0, -1.0f, 0.01f, std::vector<float>(200, 1.5f))});
+  }
+  test::writeSqliteBag(dir + "/bag_0.db3", 4, kTopics, many);
+  const auto size = fs::file_size(dir + "/bag_0.db3");
+  fs::resize_file(dir + "/bag_0.db3", size / 2);
+  try {
+    const apfm::Run run = loadRun(dir + "/bag_0.db3");
+    EXPECT_GT(run.frames.size(), 0u);
+    EXPECT_LT(run.frames.size(), 400u);
+    ASSERT_EQ(run.warnings.size(), 1u);
+    EXPECT_NE(run.warnings[0].find("message "), std::string::npos) << run.warnings[0];
+  } catch (const Error& e) {
+    // sqlite may refuse the cut file at once; the message then names it.
+    EXPECT_NE(std::string(e.what()).find("bag_0.db3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SqliteBags, NoLaserScanTopicIsOneLine) {
+  const std::string dir = tempDir("no_scan");
+  test::writeSqliteBag(dir + "/bag_0.db3", 2, {{2, "/odom", "nav_msgs/msg/Odometry"}}, {});
+  try {
+    loadRun(dir + "/bag_0.db3");
+    FAIL();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("bag_0.db3: no sensor_msgs/msg/LaserScan topic"), std::string::npos)
+        << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace apfm::bag
