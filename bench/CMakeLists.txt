@@ -6,6 +6,7 @@ add_library(apfm_benchkit STATIC
   kit/src/paper_file.cpp
   kit/src/dom_loader.cpp
   kit/src/raycast_rooms.cpp
+  kit/src/barn_worlds.cpp
 )
 target_include_directories(apfm_benchkit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/kit/include)
 target_link_libraries(apfm_benchkit PUBLIC apfm_core apfm_sim)

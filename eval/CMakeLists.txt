@@ -1,4 +1,19 @@
+# The protocol files are compiled in, so that `--benchmark barn` needs no data folder.
+file(GLOB APFM_BENCHMARK_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/samples/benchmarks/*.json)
+list(SORT APFM_BENCHMARK_FILES)
+set(APFM_BENCHMARK_ENTRIES "")
+foreach(file ${APFM_BENCHMARK_FILES})
+  get_filename_component(name ${file} NAME_WE)
+  file(READ ${file} text)
+  string(APPEND APFM_BENCHMARK_ENTRIES "      {\"${name}\", R\"apfm_json(${text})apfm_json\"},\n")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${APFM_BENCHMARK_FILES})
+configure_file(src/builtin_benchmarks.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_benchmarks.cpp
+               @ONLY)
+
 add_library(apfm_eval STATIC
+  src/benchmark.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_benchmarks.cpp
   src/evaluator.cpp
   src/results_csv.cpp
   src/room_generator.cpp

@@ -36,15 +36,16 @@ RunMetrics measure(const GeneratedRoom& room, const std::string& method, const P
   m.path_efficiency =
       m.path_length_m > 0 ? std::min(1.0, (end - start).norm() / m.path_length_m) : 0.0;
   m.min_clearance_m = nav.minClearanceM();
+  m.time_s = nav.timeS();
   double clearance_sum = 0.0, turn_sum = 0.0;
+  sim::Robot robot(sim::Footprint(params.robot, params.robot_width));
   for (std::size_t i = 0; i < frames.size(); ++i) {
-    const Pose2D& p = *frames[i].pose_world;
     // Moving obstacles count where they were when the frame was taken.
-    const Eigen::Vector2d at(p.x_m, p.y_m);
+    robot.setPose(*frames[i].pose_world);
     const double clearance = room.room.hasMovingObstacles()
-                                 ? room.room.at(*frames[i].time_s).clearance(at)
-                                 : room.room.clearance(at);
-    clearance_sum += clearance - params.robot_width / 2.0;
+                                 ? robot.clearanceM(room.room.at(*frames[i].time_s))
+                                 : robot.clearanceM(room.room);
+    clearance_sum += clearance;
     if (i > 0)
       turn_sum += std::abs(wrapAngleDeg(*frames[i].safe_angle_deg - *frames[i - 1].safe_angle_deg));
   }
@@ -78,7 +79,8 @@ Evaluator::Evaluator(std::vector<std::string> methods, Parameters params, int jo
 }
 
 Parameters Evaluator::parametersFor(const std::string& method) const {
-  Parameters p = params_;
+  const auto it = per_method_.find(method);
+  Parameters p = it != per_method_.end() ? it->second : params_;
   if (method == "apf") {
     p.method = "apf";
   } else {

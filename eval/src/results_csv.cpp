@@ -22,7 +22,11 @@ const std::vector<std::string> kColumns = {"room",
                                            "mean_clearance_m",
                                            "heading_oscillation_deg",
                                            "mean_compute_us",
-                                           "max_compute_us"};
+                                           "max_compute_us",
+                                           "time_s",
+                                           "score"};
+// Files written before time_s and score existed still read (their runs have no score).
+const std::size_t kOldColumns = 12;
 
 std::string number(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -88,7 +92,8 @@ std::string resultsToCsv(const std::vector<RunMetrics>& rows) {
            quoted(r.status) + ',' + std::to_string(r.steps) + ',' + number(r.path_length_m) + ',' +
            number(r.path_efficiency) + ',' + number(r.min_clearance_m) + ',' +
            number(r.mean_clearance_m) + ',' + number(r.heading_oscillation_deg) + ',' +
-           number(r.mean_compute_us) + ',' + number(r.max_compute_us) + '\n';
+           number(r.mean_compute_us) + ',' + number(r.max_compute_us) + ',' + number(r.time_s) +
+           ',' + (r.score ? number(*r.score) : std::string()) + '\n';
   }
   return out;
 }
@@ -103,6 +108,7 @@ std::vector<RunMetrics> parseResultsCsv(const std::string& text, const std::stri
   std::size_t line_no = 0;
   std::vector<RunMetrics> rows;
   bool header = false;
+  std::size_t columns = kColumns.size();
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -110,15 +116,17 @@ std::vector<RunMetrics> parseResultsCsv(const std::string& text, const std::stri
     const std::string where = source + ": line " + std::to_string(line_no);
     const auto cells = splitRow(line, where);
     if (!header) {
-      if (cells != kColumns) {
+      const std::vector<std::string> old(kColumns.begin(), kColumns.begin() + kOldColumns);
+      if (cells == old) columns = kOldColumns;
+      if (cells != kColumns && cells != old) {
         throw Error(where + ": not a results file of `apfm evaluate` (the header differs)");
       }
       header = true;
       continue;
     }
-    if (cells.size() != kColumns.size()) {
+    if (cells.size() != columns) {
       throw Error(where + ": " + std::to_string(cells.size()) + " cells, expected " +
-                  std::to_string(kColumns.size()));
+                  std::to_string(columns));
     }
     RunMetrics r;
     r.room = cells[0];
@@ -135,6 +143,10 @@ std::vector<RunMetrics> parseResultsCsv(const std::string& text, const std::stri
                         &r.max_compute_us};
     for (std::size_t i = 0; i < 7; ++i)
       *fields[i] = parseNumber(cells[5 + i], where, kColumns[5 + i]);
+    if (columns == kColumns.size()) {
+      r.time_s = parseNumber(cells[12], where, kColumns[12]);
+      if (!cells[13].empty()) r.score = parseNumber(cells[13], where, kColumns[13]);
+    }
     rows.push_back(std::move(r));
   }
   if (!header) throw Error(source + ": the file is empty");

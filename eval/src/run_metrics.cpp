@@ -7,7 +7,8 @@ bool RunMetrics::sameOutcome(const RunMetrics& o) const {
          steps == o.steps && path_length_m == o.path_length_m &&
          path_efficiency == o.path_efficiency && min_clearance_m == o.min_clearance_m &&
          mean_clearance_m == o.mean_clearance_m &&
-         heading_oscillation_deg == o.heading_oscillation_deg;
+         heading_oscillation_deg == o.heading_oscillation_deg && time_s == o.time_s &&
+         score == o.score;
 }
 
 }  // namespace apfm::eval

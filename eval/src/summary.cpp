@@ -29,13 +29,16 @@ GroupSummary summarize(const std::string& method, const std::string& difficulty,
   g.method = method;
   g.difficulty = difficulty;
   g.runs = static_cast<int>(runs.size());
-  int reached = 0, collision = 0, stuck = 0, max_steps = 0;
+  int reached = 0, collision = 0, stuck = 0, max_steps = 0, timeout = 0;
+  std::vector<double> scores;
   std::vector<double> steps, length, efficiency, min_clear, mean_clear, oscillation, compute;
   for (const RunMetrics* r : runs) {
     reached += r->status == "reached";
     collision += r->status == "collision";
     stuck += r->status == "stuck";
     max_steps += r->status == "max_steps";
+    timeout += r->status == "timeout";
+    if (r->score) scores.push_back(*r->score);
     steps.push_back(r->steps);
     length.push_back(r->path_length_m);
     if (r->status == "reached") efficiency.push_back(r->path_efficiency);
@@ -48,6 +51,13 @@ GroupSummary summarize(const std::string& method, const std::string& difficulty,
   g.collision = wilson(collision, g.runs);
   g.stuck = wilson(stuck, g.runs);
   g.max_steps = wilson(max_steps, g.runs);
+  g.timeout = wilson(timeout, g.runs);
+  // Summed in sorted order: shards merged in any order give the very same mean.
+  std::sort(scores.begin(), scores.end());
+  double score_sum = 0.0;
+  for (double v : scores) score_sum += v;
+  g.scored_runs = static_cast<int>(scores.size());
+  g.mean_score = g.scored_runs > 0 ? score_sum / g.scored_runs : NAN;
   g.median_steps = median(steps);
   g.median_path_length_m = median(length);
   g.median_path_efficiency = median(efficiency);
@@ -71,6 +81,9 @@ nlohmann::json groupJson(const GroupSummary& g) {
                       {"collision", proportion(g.collision)},
                       {"stuck", proportion(g.stuck)},
                       {"max_steps", proportion(g.max_steps)},
+                      {"timeout", proportion(g.timeout)},
+                      {"scored_runs", g.scored_runs},
+                      {"mean_score", number(g.mean_score)},
                       {"median_steps", number(g.median_steps)},
                       {"median_path_length_m", number(g.median_path_length_m)},
                       {"median_path_efficiency", number(g.median_path_efficiency)},
@@ -134,6 +147,28 @@ std::string Summary::table() const {
     for (const auto& d : by_difficulty_) {
       if (d.method == m.method) row(d);
     }
+  }
+  return out;
+}
+
+std::string Summary::benchmarkTable() const {
+  std::string out;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-10s %5s  %-21s %-21s %-21s %10s\n", "method", "runs",
+                "success [95% CI]", "collision [95% CI]", "timeout [95% CI]", "mean score");
+  out += line;
+  auto pct = [](const Proportion& p) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%5.1f%% [%4.1f, %5.1f]", 100 * p.rate, 100 * p.low, 100 * p.high);
+    return std::string(b);
+  };
+  for (const auto& g : methods_) {
+    char score[32] = "-";
+    if (g.scored_runs > 0) std::snprintf(score, sizeof score, "%.4f", g.mean_score);
+    std::snprintf(line, sizeof line, "%-10s %5d  %-21s %-21s %-21s %10s\n", g.method.c_str(),
+                  g.runs, pct(g.success).c_str(), pct(g.collision).c_str(), pct(g.timeout).c_str(),
+                  score);
+    out += line;
   }
   return out;
 }

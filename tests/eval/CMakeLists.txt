@@ -1,4 +1,4 @@
-add_executable(eval_tests eval_test.cpp)
+add_executable(eval_tests eval_test.cpp benchmark_test.cpp)
 target_link_libraries(eval_tests PRIVATE apfm_eval GTest::gtest_main GTest::gmock)
 target_compile_definitions(eval_tests PRIVATE ${APFM_TEST_DEFINES})
 apfm_set_warnings(eval_tests)

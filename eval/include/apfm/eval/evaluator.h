@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ class Evaluator {
   /// the base every run starts from; `jobs` <= 0 uses every core.
   Evaluator(std::vector<std::string> methods, Parameters params, int jobs = 0);
 
+  /// The parameters of each named method (a benchmark's), instead of `params`; parametersFor
+  /// still sets the method and kernel. A method not in the map starts from `params`.
+  void setMethodParameters(std::map<std::string, Parameters> per_method) {
+    per_method_ = std::move(per_method);
+  }
   /// Writes each run's recording and its room file into `dir` (created if needed).
   void setRecordDir(std::string dir) { record_dir_ = std::move(dir); }
   /// Called from worker threads (serialized) after each run with (done, total).
@@ -35,6 +41,7 @@ class Evaluator {
   std::vector<std::string> methods_;
   Parameters params_;
   int jobs_;
+  std::map<std::string, Parameters> per_method_;
   std::string record_dir_;
   std::function<void(std::size_t, std::size_t)> progress_;
 };

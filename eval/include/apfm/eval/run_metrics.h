@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace apfm::eval {
@@ -9,7 +10,7 @@ struct RunMetrics {
   std::string room;        ///< the room's name (file stem or generated name)
   std::string difficulty;  ///< easy, medium, hard, dynamic, or "" for rooms read from files
   std::string method;      ///< a kernel name (laplace, gaussian, ...) or apf
-  std::string status;      ///< reached, collision, stuck, max_steps
+  std::string status;      ///< reached, collision, stuck, max_steps, timeout
   int steps = 0;           ///< frames recorded
   double path_length_m = 0.0;
   double path_efficiency = 0.0;          ///< straight start-goal distance / path length, in [0, 1]
@@ -18,6 +19,8 @@ struct RunMetrics {
   double heading_oscillation_deg = 0.0;  ///< mean |change of safe angle| between steps
   double mean_compute_us = 0.0;          ///< planner time per scan, mean (timing: not reproducible)
   double max_compute_us = 0.0;           ///< and the largest
+  double time_s = 0.0;                   ///< simulated seconds the run took (Navigator::timeS)
+  std::optional<double> score;           ///< a scored benchmark's score of the run (BARN's)
 
   /// Everything but the timings, which vary between runs and machines.
   bool sameOutcome(const RunMetrics& o) const;

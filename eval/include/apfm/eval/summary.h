@@ -18,6 +18,9 @@ struct GroupSummary {
   Proportion collision;
   Proportion stuck;
   Proportion max_steps;
+  Proportion timeout;       ///< status timeout (a benchmark's time limit)
+  int scored_runs = 0;      ///< runs with a score
+  double mean_score = 0.0;  ///< mean of their scores (NaN with none): a benchmark's figure
   double median_steps = 0.0;
   double median_path_length_m = 0.0;
   double median_path_efficiency = 0.0;  ///< over the runs that reached the goal
@@ -41,6 +44,9 @@ class Summary {
   nlohmann::json toJson() const;
   /// A plain-text table for a terminal.
   std::string table() const;
+  /// A benchmark's table: per method, runs, success, collision and timeout rates with their 95%
+  /// intervals, and the mean score.
+  std::string benchmarkTable() const;
 
  private:
   std::vector<GroupSummary> methods_;

@@ -1,0 +1,145 @@
+#include "apfm/eval/benchmark.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "apfm/error.h"
+#include "apfm/eval/evaluator.h"
+#include "apfm/eval/results_csv.h"
+#include "apfm/eval/summary.h"
+#include "apfm/sim/world_importer.h"
+
+namespace apfm::eval {
+namespace {
+
+const std::string kBarn = std::string(APFM_SAMPLES_DIR) + "/benchmarks/barn";
+
+TEST(BarnScore, HandWorkedRuns) {
+  // Reference 10 m at 2 m/s: t_opt = 5 s; the time is clipped to [10 s, 40 s].
+  const Benchmark barn = Benchmark::load("barn");
+  const double t_opt = barn.optimalTimeS(10.0);
+  EXPECT_DOUBLE_EQ(t_opt, 5.0);
+  EXPECT_DOUBLE_EQ(Benchmark::barnScore(true, 8.0, t_opt), 0.5);     // inside 2x: 5 / 10
+  EXPECT_DOUBLE_EQ(Benchmark::barnScore(true, 20.0, t_opt), 0.25);   // between: 5 / 20
+  EXPECT_DOUBLE_EQ(Benchmark::barnScore(true, 50.0, t_opt), 0.125);  // beyond 8x: 5 / 40
+  EXPECT_DOUBLE_EQ(Benchmark::barnScore(false, 8.0, t_opt), 0.0);    // a failure scores 0
+}
+
+TEST(BarnScore, RowsAreScoredFromTheReferenceAndWarnWithout) {
+  const Benchmark barn = Benchmark::load("barn");
+  std::vector<RunMetrics> rows(3);
+  rows[0].room = "world_0";
+  rows[0].status = "reached";
+  rows[0].time_s = 20.0;
+  rows[1].room = "world_0";
+  rows[1].status = "timeout";
+  rows[1].time_s = 100.0;
+  rows[2].room = "world_999";
+  rows[2].status = "reached";
+  std::vector<std::string> warnings;
+  barn.score(rows, {{"world_0", 10.0}}, &warnings);
+  ASSERT_TRUE(rows[0].score && rows[1].score);
+  EXPECT_DOUBLE_EQ(*rows[0].score, 0.25);
+  EXPECT_DOUBLE_EQ(*rows[1].score, 0.0);
+  EXPECT_FALSE(rows[2].score);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("world_999"), std::string::npos);
+}
+
+TEST(BarnWorld, CylindersImportedExactly) {
+  // Every unit_cylinder's pose in the world's <state>, read from the text, against the room.
+  const std::string path = kBarn + "/world_0.world";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string all = text.str();
+  const std::string state = all.substr(all.find("<state"));
+  const std::regex model(
+      "<model name='unit_cylinder_[0-9]+'>\\s*<pose frame=''>([-0-9.e]+) ([-0-9.e]+) ");
+  std::vector<std::pair<double, double>> expected;
+  for (auto it = std::sregex_iterator(state.begin(), state.end(), model);
+       it != std::sregex_iterator(); ++it) {
+    expected.emplace_back(std::stod((*it)[1]), std::stod((*it)[2]));
+  }
+  ASSERT_GE(expected.size(), 200u);
+  ASSERT_LE(expected.size(), 300u);
+  const sim::ImportedWorld world = sim::importWorld(path, Parameters{});
+  std::vector<std::pair<double, double>> got;
+  for (const auto& shape : world.room.obstacles()) {
+    ASSERT_EQ(shape->kind(), sim::ShapeKind::kCylinder);
+    EXPECT_DOUBLE_EQ(shape->boundingCircle().radius_m, 0.075);
+    got.emplace_back(shape->boundingCircle().center_m.x(), shape->boundingCircle().center_m.y());
+  }
+  std::sort(expected.begin(), expected.end());
+  std::sort(got.begin(), got.end());
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_DOUBLE_EQ(got[i].first, expected[i].first) << i;
+    EXPECT_DOUBLE_EQ(got[i].second, expected[i].second) << i;
+  }
+}
+
+TEST(BarnProtocol, RulesHoldAndAUserFileCannotBendThem) {
+  const Benchmark barn = Benchmark::load("barn");
+  const Parameters p = barn.parametersFor("laplace", nlohmann::json(), "");
+  EXPECT_EQ(p.robot.name, "jackal");
+  EXPECT_EQ(p.turn_time, "max_rate");
+  EXPECT_DOUBLE_EQ(p.time_limit, 100.0);
+  EXPECT_DOUBLE_EQ(p.goal_tolerance, 1.0);
+  EXPECT_EQ(p.lidar_beams, 720);
+  EXPECT_THROW(barn.parametersFor("laplace", {{"time_limit", 500.0}}, "user.json"), Error);
+  EXPECT_DOUBLE_EQ(barn.parametersFor("laplace", {{"gamma", 3.0}}, "user.json").gamma, 3.0);
+  GeneratedRoom room;
+  barn.prepare(room);
+  EXPECT_DOUBLE_EQ(room.room.start().x_m, -2.25);
+  EXPECT_DOUBLE_EQ(room.room.start().y_m, 3.0);
+  EXPECT_DOUBLE_EQ(room.room.goal()->y(), 13.0);
+}
+
+TEST(BarnProtocol, ShardsMergedEqualOneRun) {
+  const Benchmark barn = Benchmark::load("barn");
+  const std::vector<std::string> methods = {"laplace", "apf"};
+  std::map<std::string, Parameters> per_method;
+  for (const auto& m : methods) per_method[m] = barn.parametersFor(m, nlohmann::json(), "");
+  auto rooms = loadRoomDir(kBarn, per_method["laplace"]);
+  rooms.resize(4);
+  for (auto& r : rooms) barn.prepare(r);
+  const auto reference = barn.readReference(kBarn, nullptr);
+  auto runRooms = [&](const std::vector<GeneratedRoom>& some) {
+    Evaluator evaluator(methods, per_method["laplace"], 2);
+    evaluator.setMethodParameters(per_method);
+    auto rows = evaluator.run(some);
+    barn.score(rows, reference, nullptr);
+    return rows;
+  };
+  const auto whole = runRooms(rooms);
+  std::vector<RunMetrics> merged;
+  for (int i = 0; i < 2; ++i) {
+    // Through results.csv, as `evaluate merge` reads the shards.
+    const auto part = parseResultsCsv(resultsToCsv(runRooms(shard(rooms, i, 2))), "shard");
+    merged.insert(merged.end(), part.begin(), part.end());
+  }
+  ASSERT_EQ(merged.size(), whole.size());
+  for (const auto& w : whole) {
+    EXPECT_EQ(std::count_if(merged.begin(), merged.end(),
+                            [&](const RunMetrics& m) { return m.sameOutcome(w); }),
+              1)
+        << w.room << " " << w.method;
+    EXPECT_TRUE(w.score.has_value());
+  }
+  const Summary a(whole), b(merged);
+  ASSERT_EQ(a.methods().size(), b.methods().size());
+  for (std::size_t i = 0; i < a.methods().size(); ++i) {
+    EXPECT_EQ(a.methods()[i].success.rate, b.methods()[i].success.rate);
+    EXPECT_EQ(a.methods()[i].timeout.rate, b.methods()[i].timeout.rate);
+    EXPECT_EQ(a.methods()[i].mean_score, b.methods()[i].mean_score);
+  }
+  EXPECT_EQ(a.benchmarkTable(), b.benchmarkTable());
+}
+
+}  // namespace
+}  // namespace apfm::eval
