@@ -15,6 +15,7 @@ add_executable(apfm
   bench_fields_command.cpp
   bench_load_command.cpp
   bench_make_file_command.cpp
+  bench_make_barn_command.cpp
   bench_make_scans_command.cpp
   bench_raycast_command.cpp
 )

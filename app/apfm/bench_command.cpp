@@ -8,6 +8,7 @@ void addBenchCommand(CLI::App& app) {
   bench->require_subcommand(1);
   addBenchFieldsCommand(*bench);
   addBenchLoadCommand(*bench);
+  addBenchMakeBarnCommand(*bench);
   addBenchMakeFileCommand(*bench);
   addBenchMakeScansCommand(*bench);
   addBenchRaycastCommand(*bench);

@@ -19,6 +19,7 @@ void addBenchCommand(CLI::App& app);
 // The `apfm bench` subcommands, each in its own file, added by addBenchCommand.
 void addBenchFieldsCommand(CLI::App& bench);
 void addBenchLoadCommand(CLI::App& bench);
+void addBenchMakeBarnCommand(CLI::App& bench);
 void addBenchMakeFileCommand(CLI::App& bench);
 void addBenchMakeScansCommand(CLI::App& bench);
 void addBenchRaycastCommand(CLI::App& bench);

@@ -1,9 +1,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "apfm/error.h"
+#include "apfm/eval/benchmark.h"
 #include "apfm/eval/evaluator.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
@@ -42,10 +45,22 @@ void printProgress(std::size_t done, std::size_t total) {
   }
 }
 
-void writeSummary(const std::vector<eval::RunMetrics>& rows, const std::string& summary_path) {
+// A benchmark's summary ends with its table and its context line; our own evaluations print the
+// table per difficulty.
+void writeSummary(const std::vector<eval::RunMetrics>& rows, const std::string& summary_path,
+                  const eval::Benchmark* benchmark = nullptr) {
   const eval::Summary summary(rows);
   if (!summary_path.empty()) writeFileAtomic(summary_path, summary.toJson().dump(2) + "\n");
-  std::cout << summary.table();
+  if (!benchmark) {
+    std::cout << summary.table();
+    return;
+  }
+  std::cout << summary.benchmarkTable();
+  if (!benchmark->context().empty()) std::cout << benchmark->context() << "\n";
+}
+
+void printWarnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "evaluate: warning: " << w << "\n";
 }
 
 }  // namespace
@@ -62,6 +77,7 @@ void addEvaluateCommand(CLI::App& app) {
     std::uint64_t seed = 1;
     std::vector<std::string> merge_inputs;
     std::string merge_out;
+    std::string benchmark;
   };
   auto opt = std::make_shared<Options>();
   auto* rooms_opt =
@@ -79,11 +95,16 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--summary", opt->summary, "summary.json to write");
   cmd->add_option("--record", opt->record, "Folder for every run's recording and room");
   cmd->add_option("--shard", opt->shard, "I/N: run every N-th room from the I-th (0 <= I < N)");
+  cmd->add_option("--benchmark", opt->benchmark,
+                  "A protocol: a built-in name (barn) or a protocol file; with --rooms DIR, its "
+                  "start, goal, rules, robot, per-method parameters and score");
 
   auto* merge = cmd->add_subcommand("merge", "Combine the results.csv of shards into one summary");
   merge->add_option("results", opt->merge_inputs, "results.csv files of the shards")->required();
   merge->add_option("--summary", opt->summary, "summary.json to write");
   merge->add_option("--out", opt->merge_out, "merged results.csv to write");
+  merge->add_option("--benchmark", opt->benchmark,
+                    "The shards' benchmark: print its table and context line");
   merge->callback([opt] {
     std::vector<eval::RunMetrics> rows;
     for (const auto& f : opt->merge_inputs) {
@@ -91,17 +112,34 @@ void addEvaluateCommand(CLI::App& app) {
       rows.insert(rows.end(), part.begin(), part.end());
     }
     if (!opt->merge_out.empty()) eval::writeResultsCsv(opt->merge_out, rows);
-    writeSummary(rows, opt->summary);
+    if (opt->benchmark.empty()) {
+      writeSummary(rows, opt->summary);
+    } else {
+      const eval::Benchmark benchmark = eval::Benchmark::load(opt->benchmark);
+      writeSummary(rows, opt->summary, &benchmark);
+    }
   });
 
   cmd->callback([cmd, merge, opt] {
     if (merge->parsed()) return;
     if (opt->out.empty()) throw Error("evaluate: --out results.csv is required");
-    const Parameters params = opt->params.empty() ? Parameters{} : readParametersFile(opt->params);
+    const bool is_benchmark = !opt->benchmark.empty();
+    if (is_benchmark && opt->rooms.empty()) {
+      throw Error("evaluate: --benchmark needs --rooms DIR (the benchmark's worlds)");
+    }
+    // Our own evaluations follow the built-in `rooms` protocol: the defaults, but fair gains
+    // for apf (the parameters file's own defaults stay those of formats.md).
+    const eval::Benchmark protocol =
+        eval::Benchmark::load(is_benchmark ? opt->benchmark : std::string("rooms"));
+    const nlohmann::json user = opt->params.empty() ? nlohmann::json() : readJsonFile(opt->params);
+    const std::vector<std::string> methods = splitList(opt->kernels);
+    if (methods.empty()) throw Error("evaluate: --kernels names no method");
+    std::map<std::string, Parameters> per_method;
+    for (const auto& m : methods) per_method[m] = protocol.parametersFor(m, user, opt->params);
+    const Parameters params = per_method.begin()->second;
     std::vector<eval::GeneratedRoom> rooms;
     if (opt->generate > 0) {
-      rooms = eval::RoomGenerator(opt->difficulty, opt->seed, params.robot_width)
-                  .generate(0, opt->generate);
+      rooms = eval::RoomGenerator(opt->difficulty, opt->seed, params).generate(0, opt->generate);
     } else if (!opt->rooms.empty()) {
       rooms = eval::loadRoomDir(opt->rooms, params);
     } else {
@@ -115,12 +153,28 @@ void addEvaluateCommand(CLI::App& app) {
       }
       rooms = eval::shard(std::move(rooms), index, count);
     }
-    eval::Evaluator evaluator(splitList(opt->kernels), params, opt->jobs);
+    for (auto& room : rooms) protocol.prepare(room);
+    std::vector<std::string> warnings;
+    const auto reference = protocol.readReference(opt->rooms, &warnings);
+    eval::Evaluator evaluator(methods, params, opt->jobs);
+    evaluator.setMethodParameters(per_method);
     if (!opt->record.empty()) evaluator.setRecordDir(opt->record);
     evaluator.setProgress(printProgress);
-    const auto rows = evaluator.run(rooms);
+    auto rows = evaluator.run(rooms);
+    protocol.score(rows, reference, &warnings);
+    printWarnings(warnings);
     eval::writeResultsCsv(opt->out, rows);
-    writeSummary(rows, opt->summary);
+    if (is_benchmark) {
+      // What the plotter needs to rebuild a run that was not recorded.
+      namespace fs = std::filesystem;
+      const nlohmann::json sidecar = {
+          {"benchmark",
+           fs::exists(opt->benchmark) ? fs::absolute(opt->benchmark).string() : opt->benchmark},
+          {"rooms", fs::absolute(opt->rooms).string()},
+          {"params", opt->params.empty() ? std::string() : fs::absolute(opt->params).string()}};
+      writeFileAtomic(opt->out + ".benchmark.json", sidecar.dump(2) + "\n");
+    }
+    writeSummary(rows, opt->summary, is_benchmark ? &protocol : nullptr);
     (void)cmd;
   });
 }
