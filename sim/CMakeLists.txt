@@ -1,4 +1,6 @@
 find_package(sdformat12 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(EXPAT REQUIRED)
 
 add_library(apfm_sim STATIC
   src/geometry.cpp
@@ -7,10 +9,12 @@ add_library(apfm_sim STATIC
   src/cylinder_motion.cpp
   src/box.cpp
   src/segment.cpp
+  src/polyline.cpp
   src/room.cpp
   src/room_file.cpp
   src/world_importer.cpp
   src/room_loader.cpp
+  src/world_sample.cpp
   src/beam_broad_phase.cpp
   src/lidar.cpp
   src/robot.cpp
@@ -26,11 +30,12 @@ target_include_directories(apfm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include P
 target_link_libraries(apfm_sim PUBLIC apfm_core Eigen3::Eigen PRIVATE ${CMAKE_DL_LIBS})
 apfm_set_warnings(apfm_sim)
 
-# SDFormat lives in a module of its own that apfm_sim loads on the first Gazebo world: linked
-# into the programs, libsdformat's static initialisers would cost every start about 35 ms.
-add_library(apfm_sdf_world MODULE src/sdf_world_reader.cpp)
+# SDFormat and Assimp live in a module of their own that apfm_sim loads on the first Gazebo world:
+# linked into the programs, libsdformat's static initialisers would cost every start about 35 ms.
+add_library(apfm_sdf_world MODULE src/sdf_world_reader.cpp src/model_uri_resolver.cpp
+            src/include_scanner.cpp src/mesh_slicer.cpp)
 target_include_directories(apfm_sdf_world PRIVATE src)
-target_link_libraries(apfm_sdf_world PRIVATE sdformat12::sdformat12)
+target_link_libraries(apfm_sdf_world PRIVATE sdformat12::sdformat12 assimp::assimp EXPAT::EXPAT)
 set_target_properties(apfm_sdf_world PROPERTIES CXX_VISIBILITY_PRESET hidden
                                                 VISIBILITY_INLINES_HIDDEN ON)
 apfm_set_warnings(apfm_sdf_world)

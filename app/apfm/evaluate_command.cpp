@@ -10,6 +10,7 @@
 #include "apfm/json_file.h"
 #include "apfm/parameters_file.h"
 #include "command.h"
+#include "world_options.h"
 
 namespace apfm::cli {
 namespace {
@@ -61,6 +62,7 @@ void addEvaluateCommand(CLI::App& app) {
     int generate = 0, jobs = 0;
     std::uint64_t seed = 1;
     std::vector<std::string> merge_inputs;
+    WorldOptions world;
     std::string merge_out;
   };
   auto opt = std::make_shared<Options>();
@@ -78,6 +80,13 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "results.csv to write");
   cmd->add_option("--summary", opt->summary, "summary.json to write");
   cmd->add_option("--record", opt->record, "Folder for every run's recording and room");
+  cmd->add_option("--model-path", opt->world.model_paths,
+                  "With --rooms: folder searched first for a Gazebo world's model:// URIs "
+                  "(repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  cmd->add_option("--goal", opt->world.goal,
+                  "With --rooms: X,Y, the goal point of every room (world frame, m)");
   cmd->add_option("--shard", opt->shard, "I/N: run every N-th room from the I-th (0 <= I < N)");
 
   auto* merge = cmd->add_subcommand("merge", "Combine the results.csv of shards into one summary");
@@ -103,7 +112,8 @@ void addEvaluateCommand(CLI::App& app) {
       rooms = eval::RoomGenerator(opt->difficulty, opt->seed, params.robot_width)
                   .generate(0, opt->generate);
     } else if (!opt->rooms.empty()) {
-      rooms = eval::loadRoomDir(opt->rooms, params);
+      rooms = eval::loadRoomDir(opt->rooms, params, opt->world.model_paths);
+      for (auto& room : rooms) room.room = placed(std::move(room.room), opt->world);
     } else {
       throw Error("evaluate: give --rooms DIR or --generate N");
     }

@@ -1,6 +1,5 @@
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
@@ -9,30 +8,17 @@
 #include "apfm/sim/lidar.h"
 #include "apfm/sim/room_loader.h"
 #include "command.h"
+#include "world_options.h"
 
 namespace apfm::cli {
 
-namespace {
-
-/// "X,Y,YAW_DEG" (metres, metres, degrees) as a world pose.
-Pose2D parsePose(const std::string& text) {
-  std::istringstream in(text);
-  double v[3];
-  char comma1 = 0, comma2 = 0;
-  in >> v[0] >> comma1 >> v[1] >> comma2 >> v[2];
-  if (!in || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof()) {
-    throw Error("--pose: \"" + text + "\" is not X,Y,YAW_DEG");
-  }
-  return Pose2D{v[0], v[1], degToRad(v[2])};
-}
-
-}  // namespace
 
 void addScanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "scan", "Print the simulated LiDAR's scan file at a pose in a room file or Gazebo world");
   struct Options {
     std::string room, pose, params, robot;
+    WorldOptions world;
     bool pretty = false;
   };
   auto opt = std::make_shared<Options>();
@@ -43,12 +29,14 @@ void addScanCommand(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--params", opt->params, "Parameters file (JSON): lidar_* keys, range_max");
   cmd->add_option("--robot", opt->robot, "The world's robot model (Gazebo worlds)");
+  addWorldOptions(*cmd, opt->world, false);
   cmd->add_flag("--pretty", opt->pretty, "Indent the JSON output");
   cmd->callback([opt] {
     const Parameters params = opt->params.empty() ? Parameters{} : readParametersFile(opt->params);
-    const Pose2D pose = parsePose(opt->pose);
+    const Pose2D pose = parsePose(opt->pose, "--pose");
     std::vector<std::string> warnings;
-    const sim::Room room = sim::loadRoom(opt->room, params, opt->robot, &warnings);
+    const sim::Room room =
+        sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths);
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     sim::Lidar lidar(params);
     std::cout << scanToJson(lidar.scan(room, pose)).dump(opt->pretty ? 2 : -1) << '\n';

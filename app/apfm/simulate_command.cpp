@@ -8,6 +8,7 @@
 #include "apfm/sim/room_loader.h"
 #include "command.h"
 #include "method_options.h"
+#include "world_options.h"
 
 namespace apfm::cli {
 
@@ -19,6 +20,7 @@ void addSimulateCommand(CLI::App& app) {
   struct Options {
     std::string room, out, robot;
     MethodOptions method;
+    WorldOptions world;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--room", opt->room, "Room file (JSON) or Gazebo world (.sdf, .world)")
@@ -26,10 +28,13 @@ void addSimulateCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "Recording to write (JSON forces file)")->required();
   cmd->add_option("--robot", opt->robot, "The world's robot model (Gazebo worlds)");
   addMethodOptions(*cmd, opt->method);
+  addWorldOptions(*cmd, opt->world, true);
   cmd->callback([opt] {
     const Parameters params = resolveParameters(opt->method);
     std::vector<std::string> warnings;
-    const sim::Room room = sim::loadRoom(opt->room, params, opt->robot, &warnings);
+    const sim::Room room = placed(
+        sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths),
+        opt->world);
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
 
     sim::Navigator navigator(room, params);

@@ -144,7 +144,8 @@ std::vector<RunMetrics> Evaluator::run(const std::vector<GeneratedRoom>& rooms) 
   return results;
 }
 
-std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params) {
+std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params,
+                                       const std::vector<std::string>& model_paths) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw Error(dir + ": not a folder of rooms");
@@ -164,7 +165,8 @@ std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters&
     for (const char* d : {"easy", "medium", "hard", "dynamic"}) {
       if (name.ends_with(std::string("_") + d)) difficulty = d;
     }
-    rooms.push_back({name, difficulty, sim::loadRoom(f.string(), params)});
+    rooms.push_back(
+        {name, difficulty, sim::loadRoom(f.string(), params, "", nullptr, model_paths)});
   }
   if (rooms.empty()) throw Error(dir + ": no room files (.json, .sdf, .world) in the folder");
   return rooms;

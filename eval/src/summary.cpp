@@ -6,6 +6,7 @@
 #include <map>
 
 #include "apfm/kernel.h"
+#include "apfm/sim/navigation_status.h"
 
 namespace apfm::eval {
 namespace {
@@ -32,7 +33,7 @@ GroupSummary summarize(const std::string& method, const std::string& difficulty,
   int reached = 0, collision = 0, stuck = 0, max_steps = 0;
   std::vector<double> steps, length, efficiency, min_clear, mean_clear, oscillation, compute;
   for (const RunMetrics* r : runs) {
-    reached += r->status == "reached";
+    reached += sim::isReachedStatus(r->status);
     collision += r->status == "collision";
     stuck += r->status == "stuck";
     max_steps += r->status == "max_steps";

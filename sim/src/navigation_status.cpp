@@ -7,9 +7,10 @@ namespace apfm::sim {
 
 namespace {
 
-constexpr std::array<std::pair<NavigationStatus, std::string_view>, 5> kNames{{
+constexpr std::array<std::pair<NavigationStatus, std::string_view>, 6> kNames{{
     {NavigationStatus::kRunning, "running"},
     {NavigationStatus::kReached, "reached"},
+    {NavigationStatus::kReachedWallAhead, "reached_wall_ahead"},
     {NavigationStatus::kCollision, "collision"},
     {NavigationStatus::kStuck, "stuck"},
     {NavigationStatus::kMaxSteps, "max_steps"},
@@ -29,6 +30,16 @@ std::optional<NavigationStatus> statusFromName(std::string_view name) {
     if (n == name) return s;
   }
   return std::nullopt;
+}
+
+std::string statusLabel(std::string_view name) {
+  if (name == "reached_wall_ahead") return "reached (wall ahead)";
+  if (name == "max_steps") return "max steps";
+  return std::string(name);
+}
+
+bool isReachedStatus(std::string_view name) {
+  return name == "reached" || name == "reached_wall_ahead";
 }
 
 }  // namespace apfm::sim

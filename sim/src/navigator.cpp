@@ -73,7 +73,7 @@ bool Navigator::step() {
   progress_.push_back(progressCoordinate());
 
   if (goalReached(scan)) {
-    status_ = NavigationStatus::kReached;
+    status_ = room_.goal() ? NavigationStatus::kReached : NavigationStatus::kReachedWallAhead;
   } else if (k >= kStuckWindow && progress_[k] - progress_[k - kStuckWindow] < kStuckProgressM) {
     status_ = NavigationStatus::kStuck;
   } else if (frames_.size() >= static_cast<std::size_t>(params_.max_steps)) {

@@ -6,6 +6,7 @@
 #include "apfm/json_file.h"
 #include "apfm/sim/box.h"
 #include "apfm/sim/cylinder.h"
+#include "apfm/sim/polyline.h"
 #include "apfm/sim/segment.h"
 
 namespace apfm::sim {
@@ -53,7 +54,40 @@ Room::ShapePtr obstacleFromJson(const nlohmann::json& value, const JsonPath& whe
     if (a == b) where.fail("a segment needs two different ends");
     return std::make_shared<Segment>(a, b);
   }
-  where.key("type").fail("unknown obstacle type \"" + type + "\" (known: cylinder, box, segment)");
+  if (type == "polyline") {
+    where.rejectUnknownKeys(obj, {"type", "paths"});
+    const JsonPath at = where.key("paths");
+    const auto& list = at.array(where.required(obj, "paths"));
+    if (list.empty()) at.fail("a polyline needs at least one path");
+    std::vector<Polyline::Path> paths;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const JsonPath pa = at.index(i);
+      const auto& p = pa.object(list[i]);
+      pa.rejectUnknownKeys(p, {"points", "closed"});
+      Polyline::Path path;
+      if (p.contains("closed")) {
+        if (!p.at("closed").is_boolean()) pa.key("closed").fail("must be true or false");
+        path.closed = p.at("closed").get<bool>();
+      }
+      const JsonPath pts = pa.key("points");
+      const auto& points = pts.array(pa.required(p, "points"));
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        const JsonPath pk = pts.index(k);
+        const auto& xy = pk.array(points[k]);
+        if (xy.size() != 2) pk.fail("a point is [x, y]");
+        path.points_m.emplace_back(pk.index(0).number(xy[0]), pk.index(1).number(xy[1]));
+      }
+      const std::size_t least = path.closed ? 3 : 2;
+      if (path.points_m.size() < least) {
+        pts.fail(std::string("a ") + (path.closed ? "closed" : "open") + " path needs at least " +
+                 std::to_string(least) + " points");
+      }
+      paths.push_back(std::move(path));
+    }
+    return std::make_shared<Polyline>(std::move(paths));
+  }
+  where.key("type").fail("unknown obstacle type \"" + type +
+                         "\" (known: cylinder, box, segment, polyline)");
 }
 
 }  // namespace

@@ -17,9 +17,9 @@ bool isWorldFile(const std::string& path) {
 }
 
 Room loadRoom(const std::string& path, const Parameters& params, const std::string& robot_name,
-              std::vector<std::string>* warnings) {
+              std::vector<std::string>* warnings, const std::vector<std::string>& model_paths) {
   if (!isWorldFile(path)) return readRoomFile(path);
-  ImportedWorld world = importWorld(path, params, robot_name);
+  ImportedWorld world = importWorld(path, params, robot_name, model_paths);
   if (warnings) warnings->insert(warnings->end(), world.warnings.begin(), world.warnings.end());
   return std::move(world.room);
 }

@@ -3,19 +3,37 @@
 #include <string>
 #include <vector>
 
-// What the SDFormat module hands back: plain values only, so that no object of the module's
+// What the world module hands back: plain values only, so that no object of the module's
 // (a vtable, an allocator's block) outlives a call into it, and the module needs nothing of
 // the project's libraries.
 
 namespace apfm::sim {
 
+/// One chain of a mesh's cut by the LiDAR's plane: x0, y0, x1, y1, ... (world frame, metres).
+/// A closed chain's last point joins its first (which is not repeated).
+struct SdfPath {
+  std::vector<double> xy_m;
+  bool closed = false;
+};
+
 /// One obstacle of the world, projected on the LiDAR's plane; world frame, metres and radians.
 struct SdfObstacle {
-  bool is_box = false;  ///< a box of size_x_m by size_y_m turned by yaw_rad, else a cylinder
+  enum class Kind { kCylinder, kBox, kPolyline };
+  Kind kind = Kind::kCylinder;
   double x_m = 0.0, y_m = 0.0;
   double yaw_rad = 0.0;
-  double size_x_m = 0.0, size_y_m = 0.0;
-  double radius_m = 0.0;
+  double size_x_m = 0.0, size_y_m = 0.0;  ///< a box: along its own x and y axes
+  double radius_m = 0.0;                  ///< a cylinder
+  std::vector<SdfPath> paths;             ///< a polyline: a mesh's cut, one path per chain
+};
+
+/// What to read and where to look for the models it includes.
+struct SdfWorldRequest {
+  std::string path;
+  double lidar_height_m = 0.17;
+  std::string robot_name;  ///< empty: the first turtlebot3_burger / turtlebot3_waffle...
+  /// `--model-path` folders, searched first for `model://` URIs (before the environment's).
+  std::vector<std::string> model_paths;
 };
 
 /// A world file read by the module, or why it could not be read (error non-empty: the whole
@@ -30,8 +48,7 @@ struct SdfWorld {
 };
 
 /// The module's one entry point, exported unmangled as kSdfWorldEntry. Never throws.
-using ReadSdfWorldFn = void (*)(const char* path, double lidar_height_m, const char* robot_name,
-                                SdfWorld* out);
-inline constexpr const char* kSdfWorldEntry = "apfmReadSdfWorld";
+using ReadSdfWorldFn = void (*)(const SdfWorldRequest* request, SdfWorld* out);
+inline constexpr const char* kSdfWorldEntry = "apfmReadSdfWorld2";
 
 }  // namespace apfm::sim

@@ -1,10 +1,12 @@
 // The SDFormat world reader, built as a module of its own (libapfm_sdf_world.so) that
-// world_importer.cpp loads on the first Gazebo world. libsdformat's and ignition's static
-// initialisers cost about 35 ms at every process start; kept out of the programs, they run only
-// for the runs that read a world.
+// world_importer.cpp loads on the first Gazebo world. libsdformat's, ignition's and Assimp's
+// static initialisers cost about 35 ms at every process start; kept out of the programs, they
+// run only for the runs that read a world.
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <ignition/math/Matrix3.hh>
 #include <ignition/math/Pose3.hh>
 #include <map>
@@ -16,13 +18,18 @@
 #include <sdf/Element.hh>
 #include <sdf/Geometry.hh>
 #include <sdf/Link.hh>
+#include <sdf/Mesh.hh>
 #include <sdf/Model.hh>
+#include <sdf/ParserConfig.hh>
 #include <sdf/Root.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/World.hh>
 #include <stdexcept>
 #include <type_traits>
 
+#include "include_scanner.h"
+#include "mesh_slicer.h"
+#include "model_uri_resolver.h"
 #include "sdf_world.h"
 
 namespace apfm::sim {
@@ -109,14 +116,59 @@ std::string geometryName(sdf::GeometryType type) {
 /// Walks the world's models and collects the collisions that cut the LiDAR's plane.
 class SdfWorldReader {
  public:
-  SdfWorldReader(std::string path, double lidar_height_m, SdfWorld& out)
-      : path_(std::move(path)), lidar_height_m_(lidar_height_m), out_(out) {}
+  SdfWorldReader(const SdfWorldRequest& request, SdfWorld& out)
+      : path_(request.path),
+        lidar_height_m_(request.lidar_height_m),
+        resolver_(request.path, request.model_paths),
+        out_(out) {}
 
   void read(const std::string& robot_name) {
     // The parser reports through its returned errors; its console would add lines of its own.
     sdf::Console::Instance()->SetQuiet(true);
+    IncludeScanner scanner(resolver_);
+    if (std::string error = scanner.scan(path_); !error.empty()) throw std::runtime_error(error);
+    std::vector<std::string> skipped;
+    for (const IncludeScanner::Missing& m : scanner.missing()) {
+      std::string searched;
+      for (const std::string& place : m.searched) searched += (searched.empty() ? "" : ", ") + place;
+      if (!harmless(ModelUriResolver::modelName(m.uri))) {
+        throw std::runtime_error(path_ + ": model '" + m.uri + "' (included in " + m.file +
+                                 ") not found; searched: " + searched);
+      }
+      out_.warnings.push_back(path_ + ": model '" + m.uri +
+                              "' not found, skipped (it has nothing at the LiDAR's plane)");
+      skipped.push_back(m.uri);
+    }
+
+    sdf::ParserConfig config;
+    const std::string world_dir = std::filesystem::path(path_).parent_path().string();
+    config.SetFindCallback([&scanner, this, world_dir](const std::string& uri) {
+      const auto it = scanner.resolved().find(uri);
+      return it != scanner.resolved().end() ? it->second : resolver_.resolve(uri, world_dir).path;
+    });
+    // Includes inside included model files are looked up through the global configuration:
+    // it gets the same callback for this read, and loses it again when the read ends.
+    struct GlobalCallback {
+      explicit GlobalCallback(const sdf::ParserConfig& c) {
+        sdf::ParserConfig::GlobalConfig().SetFindCallback(c.FindFileCallback());
+      }
+      ~GlobalCallback() {
+        sdf::ParserConfig::GlobalConfig().SetFindCallback([](const std::string&) { return ""; });
+      }
+    } global(config);
     sdf::Root root;
-    const sdf::Errors errors = root.Load(path_);
+    sdf::Errors errors = root.Load(path_, config);
+    // A harmless model that is not there was warned about above; SDFormat skips its include.
+    errors.erase(std::remove_if(errors.begin(), errors.end(),
+                                [&skipped](const sdf::Error& e) {
+                                  return e.Code() == sdf::ErrorCode::URI_LOOKUP &&
+                                         std::any_of(skipped.begin(), skipped.end(),
+                                                     [&e](const std::string& uri) {
+                                                       return e.Message().find(uri) !=
+                                                              std::string::npos;
+                                                     });
+                                }),
+                 errors.end());
     if (!errors.empty()) failWith(path_, errors);
     if (root.WorldCount() == 0) throw std::runtime_error(path_ + ": no <world> in the file");
     const sdf::World& world = *root.WorldByIndex(0);
@@ -173,6 +225,49 @@ class SdfWorldReader {
     }
   }
 
+  /// Ground planes and suns: models that are not there are skipped, as nothing of them is at
+  /// the LiDAR's plane (a plane at z = 0 is below it, a light has no collision).
+  static bool harmless(std::string name) {
+    std::string key;
+    for (const unsigned char c : name) {
+      if (std::isalnum(c)) key += static_cast<char>(std::tolower(c));
+    }
+    return key == "groundplane" || key == "sun";
+  }
+
+  void addMesh(const sdf::Collision& collision, const sdf::Mesh& mesh, const Pose3d& world,
+               const Vector3d& scale, const std::string& label) {
+    const std::string where = path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
+    const std::string base = std::filesystem::path(mesh.FilePath()).parent_path().string();
+    const ModelUriResolver::Result file = resolver_.resolve(mesh.Uri(), base.empty() ? "." : base);
+    if (file.path.empty()) {
+      std::string searched;
+      for (const std::string& place : file.searched) searched += (searched.empty() ? "" : ", ") + place;
+      throw std::runtime_error(where + ": mesh '" + mesh.Uri() + "' not found; searched: " +
+                               searched);
+    }
+    const Matrix3d rot(world.Rot());
+    const Vector3d s = mesh.Scale() * scale;
+    MeshSlicer::Affine m{};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[static_cast<std::size_t>(4 * r + c)] = rot(r, c) * s[c];
+      m[static_cast<std::size_t>(4 * r + 3)] = world.Pos()[r];
+    }
+    MeshSlicer::Cut cut = slicer_.cut(file.path, m, lidar_height_m_);
+    if (!cut.error.empty()) throw std::runtime_error(where + ": " + cut.error);
+    if (cut.paths.empty()) {
+      if (cut.spans_plane) {
+        out_.warnings.push_back(where + ": mesh " + file.path +
+                                " reaches the LiDAR's plane but its cut is empty; skipped");
+      }
+      return;
+    }
+    SdfObstacle o;
+    o.kind = SdfObstacle::Kind::kPolyline;
+    o.paths = std::move(cut.paths);
+    out_.obstacles.push_back(std::move(o));
+  }
+
   /// True when the vertical extent [z - half, z + half] holds the LiDAR's plane.
   bool holdsPlane(double z_m, double half_m) const {
     return z_m - half_m <= lidar_height_m_ && lidar_height_m_ <= z_m + half_m;
@@ -200,7 +295,7 @@ class SdfWorldReader {
                    std::abs(rot(2, 2)) * size.Z());
         if (holdsPlane(z, half_z) && size.X() > 0.0 && size.Y() > 0.0) {
           SdfObstacle o;
-          o.is_box = true;
+          o.kind = SdfObstacle::Kind::kBox;
           o.x_m = world.Pos().X();
           o.y_m = world.Pos().Y();
           o.yaw_rad = world.Rot().Yaw();
@@ -226,6 +321,9 @@ class SdfWorldReader {
         if (at_plane > 0.0) addCircle(world, at_plane);
         return;
       }
+      case sdf::GeometryType::MESH:
+        addMesh(collision, *geom->MeshShape(), world, scale, label);
+        return;
       case sdf::GeometryType::EMPTY:
         return;
       default:
@@ -236,25 +334,25 @@ class SdfWorldReader {
 
   std::string path_;
   double lidar_height_m_;
+  ModelUriResolver resolver_;
+  MeshSlicer slicer_;
   SdfWorld& out_;
 };
 
 }  // namespace
 }  // namespace apfm::sim
 
-extern "C" __attribute__((visibility("default"))) void apfmReadSdfWorld(const char* path,
-                                                                        double lidar_height_m,
-                                                                        const char* robot_name,
-                                                                        apfm::sim::SdfWorld* out) {
-  static_assert(std::is_same_v<decltype(&apfmReadSdfWorld), apfm::sim::ReadSdfWorldFn>);
+extern "C" __attribute__((visibility("default"))) void apfmReadSdfWorld2(
+    const apfm::sim::SdfWorldRequest* request, apfm::sim::SdfWorld* out) {
+  static_assert(std::is_same_v<decltype(&apfmReadSdfWorld2), apfm::sim::ReadSdfWorldFn>);
   *out = apfm::sim::SdfWorld{};
   try {
-    apfm::sim::SdfWorldReader(path, lidar_height_m, *out).read(robot_name);
+    apfm::sim::SdfWorldReader(*request, *out).read(request->robot_name);
   } catch (const std::exception& e) {
     *out = apfm::sim::SdfWorld{};
     out->error = e.what();
   } catch (...) {
     *out = apfm::sim::SdfWorld{};
-    out->error = std::string(path) + ": the SDFormat reader failed";
+    out->error = request->path + ": the SDFormat reader failed";
   }
 }

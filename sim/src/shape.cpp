@@ -10,6 +10,8 @@ std::string_view shapeKindName(ShapeKind kind) {
       return "box";
     case ShapeKind::kSegment:
       return "segment";
+    case ShapeKind::kPolyline:
+      return "polyline";
   }
   return "unknown";
 }

@@ -7,28 +7,51 @@
 #include "apfm/json_path.h"
 #include "apfm/sim/box.h"
 #include "apfm/sim/cylinder.h"
+#include "apfm/sim/polyline.h"
 #include "apfm/sim/room_file.h"
 #include "sdf_module.h"
 
 namespace apfm::sim {
 
 ImportedWorld importWorld(const std::string& path, const Parameters& params,
-                          const std::string& robot_name) {
+                          const std::string& robot_name,
+                          const std::vector<std::string>& model_paths) {
   if (!std::ifstream(path).good()) throw Error(path + ": cannot open the file");
   std::string why;
   const ReadSdfWorldFn read = SdfModule::reader(why);
   if (!read) throw Error(path + ": " + why);
+  SdfWorldRequest request;
+  request.path = path;
+  request.lidar_height_m = params.lidar_height;
+  request.robot_name = robot_name;
+  request.model_paths = model_paths;
   SdfWorld world;
-  read(path.c_str(), params.lidar_height, robot_name.c_str(), &world);
+  read(&request, &world);
   if (!world.error.empty()) throw Error(world.error);
 
   ImportedWorld result;
   for (const SdfObstacle& o : world.obstacles) {
     const Eigen::Vector2d center(o.x_m, o.y_m);
-    if (o.is_box) {
-      result.room.addObstacle(std::make_shared<Box>(center, o.size_x_m, o.size_y_m, o.yaw_rad));
-    } else {
-      result.room.addObstacle(std::make_shared<Cylinder>(center, o.radius_m));
+    switch (o.kind) {
+      case SdfObstacle::Kind::kBox:
+        result.room.addObstacle(std::make_shared<Box>(center, o.size_x_m, o.size_y_m, o.yaw_rad));
+        break;
+      case SdfObstacle::Kind::kCylinder:
+        result.room.addObstacle(std::make_shared<Cylinder>(center, o.radius_m));
+        break;
+      case SdfObstacle::Kind::kPolyline: {
+        std::vector<Polyline::Path> paths;
+        for (const SdfPath& chain : o.paths) {
+          Polyline::Path points;
+          points.closed = chain.closed;
+          for (std::size_t i = 0; i + 1 < chain.xy_m.size(); i += 2) {
+            points.points_m.emplace_back(chain.xy_m[i], chain.xy_m[i + 1]);
+          }
+          paths.push_back(std::move(points));
+        }
+        result.room.addObstacle(std::make_shared<Polyline>(std::move(paths)));
+        break;
+      }
     }
   }
   if (world.has_robot) {
@@ -38,9 +61,12 @@ ImportedWorld importWorld(const std::string& path, const Parameters& params,
   if (!world.has_robot) {
     result.warnings.push_back(path +
                               ": no robot model (turtlebot3_burger, turtlebot3_waffle...): "
-                              "the start is the origin facing +x");
+                              "the start is the origin facing +x unless given (--start)");
   }
-  validateRoom(result.room, JsonPath(path));
+  // Without a robot model the start is a stand-in that may well lie inside an obstacle (the
+  // TurtleBot3 world has a pillar at the origin): the caller puts the real one in (--start, a
+  // sample's spawn pose) and checks the room then.
+  if (world.has_robot) validateRoom(result.room, JsonPath(path));
   return result;
 }
 

@@ -113,7 +113,8 @@ TEST(Evaluator, DeterministicWhateverTheThreadsAndShards) {
   };
   EXPECT_EQ(strip(Summary(a).toJson()), strip(Summary(s0).toJson()));
   for (const auto& r : a) {
-    EXPECT_THAT(r.status, testing::AnyOf("reached", "collision", "stuck", "max_steps"));
+    EXPECT_THAT(r.status,
+                testing::AnyOf("reached", "reached_wall_ahead", "collision", "stuck", "max_steps"));
     EXPECT_GE(r.path_efficiency, 0.0);
     EXPECT_LE(r.path_efficiency, 1.0);
     EXPECT_GT(r.steps, 0);

@@ -8,6 +8,8 @@ add_executable(sim_tests
   paper_figures_test.cpp
   dynamic_obstacles_test.cpp
   beam_broad_phase_test.cpp
+  gazebo_world_test.cpp
+  polyline_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_link_libraries(sim_tests PRIVATE apfm_sim apfm_core GTest::gtest_main)

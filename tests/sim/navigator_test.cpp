@@ -54,7 +54,9 @@ TEST(Navigator, ReachesTheWallAlongTheHeading) {
   Room room = openRoom(std::nullopt);
   room.setStart(Pose2D{0.0, 0.0, kPi / 2});
   Navigator nav(room, Parameters{});
-  EXPECT_EQ(nav.run(), NavigationStatus::kReached);
+  // No goal point: the paper's rule ended it, and the status says so.
+  EXPECT_EQ(nav.run(), NavigationStatus::kReachedWallAhead);
+  EXPECT_EQ(statusName(nav.status()), "reached_wall_ahead");
   // The wall is at y = 5; the beam ahead reads below 1 m from y > 4.
   EXPECT_GT(nav.pose().y_m, 4.0);
   EXPECT_LT(nav.pose().y_m, 4.1 + 1e-9);
@@ -125,11 +127,16 @@ TEST(Navigator, StepByStepIsTheSameRunAndDeterministic) {
 
 TEST(NavigationStatus, NamesRoundTrip) {
   for (auto s :
-       {NavigationStatus::kRunning, NavigationStatus::kReached, NavigationStatus::kCollision,
-        NavigationStatus::kStuck, NavigationStatus::kMaxSteps}) {
+       {NavigationStatus::kRunning, NavigationStatus::kReached, NavigationStatus::kReachedWallAhead,
+        NavigationStatus::kCollision, NavigationStatus::kStuck, NavigationStatus::kMaxSteps}) {
     EXPECT_EQ(statusFromName(statusName(s)), s);
   }
   EXPECT_FALSE(statusFromName("lost").has_value());
+  EXPECT_EQ(statusLabel("reached_wall_ahead"), "reached (wall ahead)");
+  EXPECT_EQ(statusLabel("reached"), "reached");
+  EXPECT_EQ(statusLabel("newer_word"), "newer_word");
+  EXPECT_TRUE(isReachedStatus("reached_wall_ahead"));
+  EXPECT_FALSE(isReachedStatus("stuck"));
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST(PaperFigures, FirstScanWithTheDefaults) {
 
 TEST(PaperFigures, DefaultsReachTheWallNearMinus39) {
   Navigator nav(loadRoom(kWorld), Parameters{});
-  EXPECT_EQ(nav.run(), NavigationStatus::kReached);
+  EXPECT_EQ(nav.run(), NavigationStatus::kReachedWallAhead);
   EXPECT_EQ(nav.frames().size(), 38u);  // more than the paper's 28 at 1 s a step
   EXPECT_EQ(*nav.frames().back().safe_angle_deg, -40.0);
   EXPECT_GT(nav.minClearanceM(), 0.05);
@@ -51,7 +51,7 @@ TEST(PaperFigures, StepTime14GivesTheirTwentyEightSteps) {
   const Parameters p = readParametersFile(APFM_SAMPLES_DIR "/params/paper.json");
   EXPECT_EQ(p.step_time, 1.4);
   Navigator nav(loadRoom(APFM_SAMPLES_DIR "/rooms/paper_room.json"), p);
-  EXPECT_EQ(nav.run(), NavigationStatus::kReached);
+  EXPECT_EQ(nav.run(), NavigationStatus::kReachedWallAhead);
   EXPECT_EQ(nav.frames().size(), 28u);
   // t16 (frame 15): one obstacle about 0.3 m off the robot's side near [-110, -45]; the safe
   // direction is the goal direction.

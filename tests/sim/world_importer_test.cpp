@@ -47,9 +47,9 @@ TEST(WorldImporter, StatePosesAndScalesWin) {
 
 TEST(WorldImporter, SpheresHeightsMeshesAndRobots) {
   const ImportedWorld w = importWorld(kData + "/corners_world.sdf", Parameters{});
-  ASSERT_EQ(w.warnings.size(), 2u);
+  // The statue's mesh is read now; it stands wholly above the LiDAR's plane, so adds nothing.
+  ASSERT_EQ(w.warnings.size(), 1u);
   EXPECT_NE(w.warnings[0].find("model 'ground_plane': plane"), std::string::npos);
-  EXPECT_NE(w.warnings[1].find("model 'statue': mesh"), std::string::npos);
   // The default robot is the waffle; my_robot is then an obstacle. The shelf above the plane and
   // the curb below it are not.
   EXPECT_EQ(w.room.start(), (Pose2D{-3.0, -3.0, 0.0}));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "apfm/sim/navigation_status.h"
 #include "run_model.h"
 
 namespace {
@@ -80,9 +81,10 @@ QString endStatusLine(const RunModel& model) {
   QString text = QStringLiteral("%1 frames.").arg(model.frameCount());
   const auto& meta = model.run().meta;
   if (!meta) return text + QStringLiteral(" A file of the paper's ROS 2 node: no end status.");
-  text += QStringLiteral(" End status: %1.")
-              .arg(meta->status.empty() ? QStringLiteral("in progress")
-                                        : QString::fromStdString(meta->status));
+  text +=
+      QStringLiteral(" End status: %1.")
+          .arg(meta->status.empty() ? QStringLiteral("in progress")
+                                    : QString::fromStdString(apfm::sim::statusLabel(meta->status)));
   if (meta->final_pose) {
     text += QStringLiteral(" Final pose x %1 m, y %2 m, heading %3.")
                 .arg(number(meta->final_pose->x_m), number(meta->final_pose->y_m),

@@ -7,10 +7,12 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
@@ -20,6 +22,7 @@
 #include "apfm/error.h"
 #include "apfm/json_file.h"
 #include "apfm/sim/journal_reader.h"
+#include "apfm/sim/navigation_status.h"
 #include "apfm/sim/room_file.h"
 #include "changed_frames_strip.h"
 #include "live_controls.h"
@@ -69,8 +72,11 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
           [this] { params_panel_->setParameters(model_->parameters()); });
   // A replayed file replaces the live run in the model, so the session has nothing to drive.
   connect(loader, &RunLoader::loaded, session_, &LiveSession::stop);
-  connect(session_, &LiveSession::ended, this,
-          [this](const QString& status) { showMessage(tr("Live run ended: %1").arg(status), 0); });
+  connect(session_, &LiveSession::ended, this, [this](const QString& status) {
+    showMessage(tr("Live run ended: %1")
+                    .arg(QString::fromStdString(apfm::sim::statusLabel(status.toStdString()))),
+                0);
+  });
   connect(session_, &LiveSession::warning, this,
           [this](const QString& text) { showMessage(text); });
   connect(session_, &LiveSession::stopped, editor_, &RoomEditor::clear);
@@ -106,7 +112,31 @@ void LiveController::addFileActions(QMenu* file) {
       samples->addAction(QFileInfo(path).completeBaseName(), this,
                          [this, path] { openRoom(path); });
     }
+    const auto worlds = sampleWorlds();
+    if (!worlds.empty()) samples->addSection(tr("Gazebo worlds"));
+    for (const apfm::sim::WorldSample& world : worlds) {
+      const QString path = QString::fromStdString(world.world_path);
+      const apfm::Pose2D start = world.start_world;
+      samples->addAction(QString::fromStdString(world.name), this,
+                         [this, path, start] { openRoom(path, start); });
+    }
   });
+  QAction* model_paths = file->addAction(tr("Gazebo &Model Folders…"), this, [this] {
+    bool ok = false;
+    const QString text = QInputDialog::getMultiLineText(
+        window_, tr("Gazebo model folders"),
+        tr("Folders searched first for a world's model:// URIs, one a line (then "
+           "GAZEBO_MODEL_PATH, GZ_SIM_RESOURCE_PATH, IGN_GAZEBO_RESOURCE_PATH, SDF_PATH, the "
+           "world's folder and its models/ neighbour):"),
+        modelPaths().join(QLatin1Char('\n')), &ok);
+    if (!ok) return;
+    QStringList folders;
+    for (const QString& line : text.split(QLatin1Char('\n'))) {
+      if (!line.trimmed().isEmpty()) folders << line.trimmed();
+    }
+    setModelPaths(folders);
+  });
+  model_paths->setToolTip(tr("Where Gazebo worlds' models are looked for first"));
   QAction* save_recording = file->addAction(tr("Save &Recording…"), this, [this] {
     const QString path = askSavePath(tr("Save live run as recording"), QStringLiteral(".json"));
     if (!path.isEmpty()) saveRecording(path);
@@ -181,9 +211,9 @@ void LiveController::showError(const QString& title, const QString& text) {
   box->open();
 }
 
-void LiveController::openRoom(const QString& path) {
+void LiveController::openRoom(const QString& path, std::optional<apfm::Pose2D> start_world) {
   try {
-    session_->open(path, session_->parameters());
+    session_->open(path, session_->parameters(), modelPaths(), start_world);
     editor_->setRoom(session_->room());
     showMessage(tr("Live simulation of %1: press Step or Run").arg(QFileInfo(path).fileName()));
   } catch (const apfm::Error& error) {
@@ -244,6 +274,31 @@ QStringList LiveController::sampleRooms() {
     return paths;
   }
   return {};
+}
+
+std::vector<apfm::sim::WorldSample> LiveController::sampleWorlds() {
+  for (const QString& folder : sampleRoomDirs()) {
+    const QString list = QDir::cleanPath(folder + QStringLiteral("/../worlds/samples.json"));
+    if (!QFileInfo::exists(list)) continue;
+    try {
+      return apfm::sim::readWorldSamples(list.toStdString());
+    } catch (const apfm::Error&) {
+      continue;  // a broken list in one place: the next place may have a good one
+    }
+  }
+  return {};
+}
+
+namespace {
+const QString kModelPathsKey = QStringLiteral("gazebo/model_paths");
+}  // namespace
+
+QStringList LiveController::modelPaths() {
+  return QSettings().value(kModelPathsKey).toStringList();
+}
+
+void LiveController::setModelPaths(const QStringList& folders) {
+  QSettings().setValue(kModelPathsKey, folders);
 }
 
 void LiveController::showMessage(const QString& text, int timeout_ms) {

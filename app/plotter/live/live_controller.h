@@ -3,6 +3,11 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <optional>
+#include <vector>
+
+#include "apfm/pose2d.h"
+#include "apfm/sim/world_sample.h"
 
 class QMainWindow;
 class QMenu;
@@ -44,8 +49,9 @@ class LiveController : public QObject {
   void addFileActions(QMenu* file);
   /// Adds Undo and Redo of room edits to `edit`.
   void addEditActions(QMenu* edit);
-  /// Starts a live session on a room file or world; errors show in a message box.
-  void openRoom(const QString& path);
+  /// Starts a live session on a room file or world (its models looked for in modelPaths()
+  /// first; `start_world` replacing its start when given); errors show in a message box.
+  void openRoom(const QString& path, std::optional<apfm::Pose2D> start_world = std::nullopt);
   /// Offers to recover journals of live runs that a killed plotter left behind.
   void offerRecovery();
   /// The edited parameters. In a live session the current frame is re-solved from its scan at
@@ -64,6 +70,13 @@ class LiveController : public QObject {
   static QStringList sampleRoomDirs();
   /// The room files of the first sample folder that has any.
   static QStringList sampleRooms();
+  /// The Gazebo worlds of the first sample list found (`samples/worlds/samples.json` beside a
+  /// sample room folder), with their launch files' spawn poses; empty when there is none.
+  static std::vector<apfm::sim::WorldSample> sampleWorlds();
+  /// The plotter's setting "Gazebo model folders" (searched first for `model://` URIs, as
+  /// `--model-path` on the command line), kept in QSettings.
+  static QStringList modelPaths();
+  static void setModelPaths(const QStringList& folders);
 
  private:
   void showMessage(const QString& text, int timeout_ms = 8000);

@@ -69,8 +69,13 @@ void LiveSession::start(apfm::sim::Room room, const apfm::Parameters& params, co
   emit started();
 }
 
-void LiveSession::open(const QString& path, const apfm::Parameters& params) {
-  apfm::sim::Room room = apfm::sim::loadRoom(path.toStdString(), params);
+void LiveSession::open(const QString& path, const apfm::Parameters& params,
+                       const QStringList& model_paths, std::optional<apfm::Pose2D> start_world) {
+  std::vector<std::string> folders;
+  for (const QString& folder : model_paths) folders.push_back(folder.toStdString());
+  apfm::sim::Room room = apfm::sim::loadRoom(path.toStdString(), params, "", nullptr, folders);
+  if (start_world) room.setStart(*start_world);
+  apfm::sim::validateRoom(room, apfm::JsonPath(path.toStdString()));
   start(std::move(room), params, path);
 }
 

@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QTimer>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "apfm/frame.h"
 #include "apfm/parameters.h"
+#include "apfm/pose2d.h"
 #include "apfm/sim/navigation_status.h"
 #include "apfm/sim/room.h"
 
@@ -41,7 +43,11 @@ class LiveSession : public QObject {
   /// session stays then). `name` is what the window shows as the source.
   void start(apfm::sim::Room room, const apfm::Parameters& params, const QString& name);
   /// Reads a room file or world (throws apfm::Error "<file>: <place>: <what>") and starts on it.
-  void open(const QString& path, const apfm::Parameters& params);
+  /// A world's models are looked for in `model_paths` first (README, "Your own Gazebo world");
+  /// `start_world`, when given, replaces the room's start (a sample world's spawn pose).
+  void open(const QString& path, const apfm::Parameters& params,
+            const QStringList& model_paths = {},
+            std::optional<apfm::Pose2D> start_world = std::nullopt);
   /// Stops and forgets the session (the journal of an unfinished run is removed: the user chose
   /// to leave it).
   void stop();
@@ -86,7 +92,8 @@ class LiveSession : public QObject {
  signals:
   /// Running started or stopped.
   void runningChanged(bool running);
-  /// The run ended; `status` is "reached", "collision", "stuck" or "max_steps".
+  /// The run ended; `status` is the file word ("reached", "reached_wall_ahead", "collision",
+  /// "stuck", "max_steps"; apfm::sim::statusLabel gives the words to show).
   void ended(const QString& status);
   /// A session started or was reset (a new, empty run is in the model).
   void started();

@@ -24,6 +24,12 @@ using ShapePtr = apfm::sim::Room::ShapePtr;
 
 Eigen::Vector2d centerOf(const apfm::sim::Shape& shape) { return shape.boundingCircle().center_m; }
 
+/// Walls and mesh cuts stay where the file put them: they have no centre or size to drag.
+bool isFixed(const apfm::sim::Shape& shape) {
+  return shape.kind() == apfm::sim::ShapeKind::kSegment ||
+         shape.kind() == apfm::sim::ShapeKind::kPolyline;
+}
+
 ShapePtr movedTo(const apfm::sim::Shape& shape, const Eigen::Vector2d& center_m) {
   if (shape.kind() == apfm::sim::ShapeKind::kCylinder) {
     const auto& c = static_cast<const apfm::sim::Cylinder&>(shape);
@@ -34,7 +40,7 @@ ShapePtr movedTo(const apfm::sim::Shape& shape, const Eigen::Vector2d& center_m)
     return std::make_shared<apfm::sim::Box>(
         apfm::sim::Box::fromYawDeg(center_m, b.widthM(), b.heightM(), b.yawDeg()));
   }
-  return nullptr;  // segments are walls: they stay where the file put them
+  return nullptr;  // walls and mesh cuts stay where the file put them (isFixed)
 }
 
 /// The shape with its resize handle brought to `handle_m`: a cylinder's radius becomes the
@@ -101,7 +107,7 @@ RoomEditor::Hit RoomEditor::hitTest(const Eigen::Vector2d& point_m, double toler
   const auto& obstacles = room_->obstacles();
   for (int i = static_cast<int>(obstacles.size()) - 1; i >= 0; --i) {
     const apfm::sim::Shape& shape = *obstacles[static_cast<std::size_t>(i)];
-    if (shape.kind() == apfm::sim::ShapeKind::kSegment) continue;
+    if (isFixed(shape)) continue;
     // Half the tolerance around the outline, so that thin boxes can be picked too.
     if (shape.distanceTo(point_m) <= 0.5 * tolerance_m) return {Part::kObstacle, i};
   }
@@ -126,7 +132,7 @@ bool RoomEditor::beginDrag(const Hit& hit, const Eigen::Vector2d& point_m) {
   if (!room_ || hit.part == Part::kNone) return false;
   if (hit.part == Part::kObstacle || hit.part == Part::kResizeHandle) {
     const apfm::sim::Shape& shape = *room_->obstacles().at(static_cast<std::size_t>(hit.obstacle));
-    if (shape.kind() == apfm::sim::ShapeKind::kSegment) return false;
+    if (isFixed(shape)) return false;
     select(hit.obstacle);
   }
   drag_ = Drag{hit, point_m, *room_};

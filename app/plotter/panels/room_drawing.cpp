@@ -5,6 +5,7 @@
 
 #include "apfm/json_path.h"
 #include "apfm/sim/cylinder.h"
+#include "apfm/sim/polyline.h"
 #include "apfm/sim/room.h"
 #include "apfm/sim/room_file.h"
 
@@ -20,6 +21,17 @@ QPainterPath shapePath(const apfm::sim::Shape& shape) {
     // An exact circle draws better at any zoom than the 64-gon of outline().
     const auto& cylinder = static_cast<const apfm::sim::Cylinder&>(shape);
     path.addEllipse(toQt(cylinder.center()), cylinder.radiusM(), cylinder.radiusM());
+    return path;
+  }
+  if (shape.kind() == apfm::sim::ShapeKind::kPolyline) {
+    // One subpath per chain; the path's odd-even fill shows a wall's ring between its outer and
+    // inner loop, as the shape's even-odd rule has it.
+    for (const auto& chain : static_cast<const apfm::sim::Polyline&>(shape).paths()) {
+      QPolygonF polygon;
+      for (const Eigen::Vector2d& point : chain.points_m) polygon.append(toQt(point));
+      path.addPolygon(polygon);
+      if (chain.closed) path.closeSubpath();
+    }
     return path;
   }
   QPolygonF polygon;

@@ -41,7 +41,8 @@ class Evaluator {
 
 /// The rooms of a folder: every `.json` room file and Gazebo world in it, by file name; a name
 /// ending `_easy`, `_medium`, `_hard` or `_dynamic` gives the difficulty. Throws apfm::Error.
-std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params);
+std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params,
+                                       const std::vector<std::string>& model_paths = {});
 
 /// Every `count`-th room from `index` (the shard index/count of a sweep).
 std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, int index, int count);

@@ -35,7 +35,8 @@ class Recorder {
 
   /// Appends a frame (and journals it). Throws apfm::Error when the journal cannot be written.
   void addFrame(const Frame& frame);
-  /// Sets how the run ended ("reached", "collision", "stuck", "max_steps") and its final pose.
+  /// Sets how the run ended ("reached", "reached_wall_ahead", "collision", "stuck",
+  /// "max_steps") and its final pose.
   void finish(const std::string& status, const Pose2D& final_pose_world);
 
   const Run& run() const { return run_; }

@@ -15,7 +15,7 @@ struct BoundingCircle {
 };
 
 /// The kinds of shape a room holds; the plotter draws each kind its own way.
-enum class ShapeKind { kCylinder, kBox, kSegment };
+enum class ShapeKind { kCylinder, kBox, kSegment, kPolyline };
 
 /// An obstacle's footprint in the world frame (metres). The LiDAR, the robot's collision check
 /// and the drawing see shapes only through this interface, so new kinds (polygons, moving
@@ -48,7 +48,7 @@ class Shape {
   bool contains(const Eigen::Vector2d& point) const { return distanceTo(point) == 0.0; }
 };
 
-/// "cylinder", "box" or "segment", as room files name them.
+/// "cylinder", "box", "segment" or "polyline", as room files name them.
 std::string_view shapeKindName(ShapeKind kind);
 
 }  // namespace apfm::sim

@@ -17,12 +17,18 @@ struct ImportedWorld {
 
 /// Reads a Gazebo SDF world with libsdformat as formats.md, "Gazebo worlds", says: every box,
 /// cylinder and sphere collision whose height range holds `params.lidar_height` becomes an
-/// obstacle (world pose projected on the floor; a sphere as its circle at that height); poses
-/// and scales of the world's `<state>` win; the robot model (`robot_name`, or the first
-/// `turtlebot3_burger` / `turtlebot3_waffle...`) gives the start pose and is no obstacle. The room
-/// has no outer walls: the world's walls are its boxes. Throws apfm::Error
-/// "<file>: [line L: ]<what>" on a file that cannot be read, a broken world or an unknown robot.
+/// obstacle (world pose projected on the floor; a sphere as its circle at that height), every
+/// mesh collision (.dae, .stl, .obj) its cut by that plane (a Polyline); poses and scales of the
+/// world's `<state>` win; the robot model (`robot_name`, or the first `turtlebot3_burger` /
+/// `turtlebot3_waffle...`) gives the start pose and is no obstacle. Included models are found
+/// as Gazebo finds them: `model_paths` first, then the environment's paths, the world's folder
+/// and its `models/` neighbour, Fuel URIs in the local Fuel cache (README, "Your own Gazebo
+/// world"). The room has no outer walls: the world's walls are its boxes and meshes. Throws
+/// apfm::Error "<file>: [line L: ]<what>" on a file that cannot be read, a broken world, a
+/// model or mesh that is not found or cannot be read, or an unknown robot; a ground plane or
+/// sun that is not found is a warning.
 ImportedWorld importWorld(const std::string& path, const Parameters& params,
-                          const std::string& robot_name = "");
+                          const std::string& robot_name = "",
+                          const std::vector<std::string>& model_paths = {});
 
 }  // namespace apfm::sim
