@@ -53,9 +53,9 @@ std::string temp(const std::string& name) {
 // way a run without a goal point ends by the paper's rule, or another honest way.
 TEST(WorldsCli, SimulateRunsInEveryTurtleBot3World) {
   const std::pair<const char*, const char*> worlds[] = {
-      {"turtlebot3_world", "-2.0,-0.5,0"},     {"turtlebot3_house", "-2.0,-0.5,0"},
-      {"turtlebot3_dqn_stage1", "0,0,0"},      {"turtlebot3_dqn_stage2", "0,0,0"},
-      {"turtlebot3_dqn_stage3", "0,0,0"},      {"turtlebot3_dqn_stage4", "0,0,0"}};
+      {"turtlebot3_world", "-2.0,-0.5,0"}, {"turtlebot3_house", "-2.0,-0.5,0"},
+      {"turtlebot3_dqn_stage1", "0,0,0"},  {"turtlebot3_dqn_stage2", "0,0,0"},
+      {"turtlebot3_dqn_stage3", "0,0,0"},  {"turtlebot3_dqn_stage4", "0,0,0"}};
   for (const auto& [name, start] : worlds) {
     const std::string out = temp(std::string(name) + ".run.json");
     const Result r = apfm("simulate --room " + world(name) + " --start " + start + " --out " + out);
@@ -93,13 +93,14 @@ TEST(WorldsCli, GoalAndStartReplaceTheRooms) {
   EXPECT_NE(nlohmann::json::parse(run.out)["status"], "reached_wall_ahead");
 
   // Without --start the TurtleBot3 world's origin is a pillar: one line, exit 2.
-  const Result inside = apfm("import-world " + world("turtlebot3_world") + " --out " + temp("x.json"));
+  const Result inside =
+      apfm("import-world " + world("turtlebot3_world") + " --out " + temp("x.json"));
   EXPECT_EQ(inside.exit_code, 2);
   EXPECT_THAT(inside.err, HasSubstr("start: inside obstacles["));
-  EXPECT_EQ(apfm("simulate --room " + world("turtlebot3_world") + " --start 1,2 --out " +
-                 temp("y.json"))
-                .exit_code,
-            2);
+  EXPECT_EQ(
+      apfm("simulate --room " + world("turtlebot3_world") + " --start 1,2 --out " + temp("y.json"))
+          .exit_code,
+      2);
   EXPECT_FALSE(std::filesystem::exists(temp("x.json")));
 }
 
@@ -122,9 +123,8 @@ TEST(WorldsCli, AMissingModelIsExitTwoNamingItAndModelPathFindsIt) {
   EXPECT_THAT(missing.err, HasSubstr("model 'model://crate'"));
   EXPECT_THAT(missing.err, HasSubstr("searched: "));
   EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1);
-  const Result found =
-      apfm("scan --room " + w + " --pose 0,0,0 --model-path " + (dir / "none").string() +
-           " --model-path " + (dir / "lib").string());
+  const Result found = apfm("scan --room " + w + " --pose 0,0,0 --model-path " +
+                            (dir / "none").string() + " --model-path " + (dir / "lib").string());
   ASSERT_EQ(found.exit_code, 0) << found.err;
   const auto scan = nlohmann::json::parse(found.out);
   // Beam 179 points along +x (-179 + 179 = 0): the crate's face at 2 - 0.25.

@@ -82,9 +82,8 @@ TEST(Polyline, RoomFilesWriteItAsPointsAndCheckThem) {
   ASSERT_EQ(room.obstacles().size(), 1u);
   EXPECT_EQ(room.obstacles()[0]->kind(), ShapeKind::kPolyline);
   const nlohmann::json back = room.obstacles()[0]->toJson();
-  EXPECT_EQ(back.dump(),
-            R"({"paths":[{"closed":true,"points":[[0.0,0.0],[1.0,0.0],[1.0,1.0]]},)"
-            R"({"closed":false,"points":[[3.0,0.0],[4.0,0.0]]}],"type":"polyline"})");
+  EXPECT_EQ(back.dump(), R"({"paths":[{"closed":true,"points":[[0.0,0.0],[1.0,0.0],[1.0,1.0]]},)"
+                         R"({"closed":false,"points":[[3.0,0.0],[4.0,0.0]]}],"type":"polyline"})");
   auto err = [](const std::string& obstacle) {
     return errorOf([&] {
       roomFromJson(nlohmann::json::parse(R"({"start": {"x": -9, "y": -9}, "obstacles": [)" +
