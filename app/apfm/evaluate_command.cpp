@@ -13,6 +13,7 @@
 #include "apfm/json_file.h"
 #include "apfm/parameters_file.h"
 #include "command.h"
+#include "world_options.h"
 
 namespace apfm::cli {
 namespace {
@@ -76,6 +77,7 @@ void addEvaluateCommand(CLI::App& app) {
     int generate = 0, jobs = 0;
     std::uint64_t seed = 1;
     std::vector<std::string> merge_inputs;
+    WorldOptions world;
     std::string merge_out;
     std::string record_format = "mcap", record_only = "all";
     std::string benchmark;
@@ -99,6 +101,13 @@ void addEvaluateCommand(CLI::App& app) {
                   "With --record: mcap (zstd, the default) or json (the paper's schema)");
   cmd->add_option("--record-only", opt->record_only,
                   "With --record: all runs (the default) or only the failures (not reached)");
+  cmd->add_option("--model-path", opt->world.model_paths,
+                  "With --rooms: folder searched first for a Gazebo world's model:// URIs "
+                  "(repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+  cmd->add_option("--goal", opt->world.goal,
+                  "With --rooms: X,Y, the goal point of every room (world frame, m)");
   cmd->add_option("--shard", opt->shard, "I/N: run every N-th room from the I-th (0 <= I < N)");
   cmd->add_option("--benchmark", opt->benchmark,
                   "A protocol: a built-in name (barn) or a protocol file; with --rooms DIR, its "
@@ -146,7 +155,8 @@ void addEvaluateCommand(CLI::App& app) {
     if (opt->generate > 0) {
       rooms = eval::RoomGenerator(opt->difficulty, opt->seed, params).generate(0, opt->generate);
     } else if (!opt->rooms.empty()) {
-      rooms = eval::loadRoomDir(opt->rooms, params);
+      rooms = eval::loadRoomDir(opt->rooms, params, opt->world.model_paths);
+      for (auto& room : rooms) room.room = placed(std::move(room.room), opt->world);
     } else {
       throw Error("evaluate: give --rooms DIR or --generate N");
     }

@@ -9,6 +9,7 @@
 #include "apfm/sim/room_loader.h"
 #include "command.h"
 #include "method_options.h"
+#include "world_options.h"
 
 namespace apfm::cli {
 
@@ -20,6 +21,7 @@ void addSimulateCommand(CLI::App& app) {
   struct Options {
     std::string room, out, robot;
     MethodOptions method;
+    WorldOptions world;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--room", opt->room, "Room file (JSON) or Gazebo world (.sdf, .world)")
@@ -29,11 +31,14 @@ void addSimulateCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--robot", opt->robot, "The world's robot model (Gazebo worlds)");
   addMethodOptions(*cmd, opt->method);
+  addWorldOptions(*cmd, opt->world, true);
   cmd->callback([opt] {
     bag::recordingFormatFor(opt->out);  // a wrong extension fails before the run, not after it
     const Parameters params = resolveParameters(opt->method);
     std::vector<std::string> warnings;
-    const sim::Room room = sim::loadRoom(opt->room, params, opt->robot, &warnings);
+    const sim::Room room = placed(
+        sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths),
+        opt->world);
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
 
     sim::Navigator navigator(room, params);

@@ -116,7 +116,7 @@ bool Navigator::step() {
   progress_.push_back(progressCoordinate());
 
   if (goalReached(scan)) {
-    status_ = NavigationStatus::kReached;
+    status_ = room_.goal() ? NavigationStatus::kReached : NavigationStatus::kReachedWallAhead;
   } else if (params_.time_limit > 0.0 && time_s >= params_.time_limit) {
     status_ = NavigationStatus::kTimeout;
   } else if (params_.end_when_stuck && k >= kStuckWindow &&
