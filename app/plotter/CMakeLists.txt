@@ -8,12 +8,17 @@ add_library(apfm_plotter_lib STATIC
   run_model.cpp
   run_loader.cpp
   frame_series.cpp
+  frame_matching.cpp
+  run_facts.cpp
   timeline_widget.cpp
   theme.cpp
   recent_files.cpp
   scrub_bench.cpp
   panels/panel.cpp
   panels/chart_panel.cpp
+  panels/chart_interaction.cpp
+  panels/panel_table.cpp
+  panels/series_panel.cpp
   panels/marker_images.cpp
   panels/scan_panel.cpp
   panels/forces_panel.cpp
@@ -27,7 +32,7 @@ add_library(apfm_plotter_lib STATIC
   export/frame_list.cpp
   export/csv_tables.cpp
   export/export_options.cpp
-  export/figure_writer.cpp
+  figure_writer.cpp
   export/plot_renderer.cpp
   export/report_text.cpp
   export/report_writer.cpp
@@ -37,8 +42,8 @@ add_library(apfm_plotter_lib STATIC
   live/live_controller.cpp
   live/what_if.cpp
   live/changed_frames_strip.cpp
-  live/room_editor.cpp
-  live/room_edit_command.cpp
+  room_editor.cpp
+  room_edit_command.cpp
   panels/parameters_panel.cpp
   ${APFM_SOURCE_DIR}/resources/apfm_plotter.qrc
 )

@@ -6,6 +6,7 @@
 #include "apfm/angles.h"
 #include "apfm/kernel.h"
 #include "apfm/obstacle_detector.h"
+#include "apfm/run_resolver.h"
 
 namespace {
 
@@ -49,20 +50,6 @@ QList<QPointF> obstacleIntervals(const std::vector<apfm::Obstacle>& obstacles) {
   std::sort(out.begin(), out.end(),
             [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); });
   return out;
-}
-
-std::optional<double> safeAngleFromTotal(const apfm::FieldSeries& total, double goal_deg) {
-  if (total.empty()) return std::nullopt;
-  std::vector<double> values;
-  std::vector<double> angles_rad;
-  values.reserve(total.size());
-  angles_rad.reserve(total.size());
-  for (const apfm::FieldSample& sample : total) {
-    values.push_back(sample.magnitude);
-    angles_rad.push_back(apfm::degToRad(sample.angle_deg));
-  }
-  const std::size_t best = apfm::selectSafeBeam(values, angles_rad, apfm::degToRad(goal_deg));
-  return apfm::wrapAngleDeg(total[best].angle_deg);
 }
 
 }  // namespace
@@ -110,9 +97,9 @@ FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& pa
     out.obstacles = apfm::detectObstacles(*frame.scan,
                                           apfm::cleanRanges(frame.scan->ranges_m, range_max), used);
     try {
-      const double edge = apfm::kernelByName(params.kernel).edgeValue();
+      const apfm::Kernel& kernel = apfm::kernelByName(params.kernel);
       for (apfm::Obstacle& obstacle : out.obstacles) {
-        obstacle.amplitude = (range_max - obstacle.distance_m) / edge;
+        obstacle.amplitude = apfm::obstacleAmplitude(range_max, obstacle.distance_m, kernel);
       }
     } catch (const std::exception&) {
       // An unknown kernel leaves the amplitudes at 0: the rest of the frame is still worth showing.
@@ -120,11 +107,7 @@ FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& pa
   }
   out.obstacle_intervals_deg = obstacleIntervals(out.obstacles);
 
-  if (frame.safe_angle_deg) {
-    out.safe_angle_deg = apfm::wrapAngleDeg(*frame.safe_angle_deg);
-    out.safe_angle_from_file = true;
-  } else {
-    out.safe_angle_deg = safeAngleFromTotal(frame.total, params.goal_deg);
-  }
+  out.safe_angle_deg = apfm::recordedSafeAngleDeg(frame, params.goal_deg);
+  out.safe_angle_from_file = frame.safe_angle_deg.has_value();
   return out;
 }

@@ -51,8 +51,10 @@ int main(int argc, char** argv) {
       "a room file or a Gazebo world (.sdf, .world) opens a live simulation of it."));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The file to open."),
-                               QStringLiteral("[FILE]"));
+  parser.addPositionalArgument(
+      QStringLiteral("FILE"),
+      QStringLiteral("The file to open; more runs after it are compared with it on one timeline."),
+      QStringLiteral("[FILE...]"));
   QCommandLineOption bench(QStringLiteral("bench-scrub"),
                            QStringLiteral("Time frame switches with repaint over FILE."),
                            QStringLiteral("FILE"));
@@ -75,10 +77,6 @@ int main(int argc, char** argv) {
   if (exportRequested(parser)) return runExportCommand(parser, out, err);
 
   const QStringList files = parser.positionalArguments();
-  if (files.size() > 1) {
-    err << "apfm-plotter: give at most one FILE (see --help)" << Qt::endl;
-    return 2;
-  }
   bool frame_ok = false;
   const int first_frame = parser.value(frame).toInt(&frame_ok);
   if (!frame_ok || first_frame < 0) {
@@ -101,7 +99,9 @@ int main(int argc, char** argv) {
         window.loader(), &RunLoader::loaded, &window,
         [&window, first_frame] { window.model()->setCurrentIndex(first_frame); },
         Qt::SingleShotConnection);
-    window.openFile(QFileInfo(files.front()).absoluteFilePath());
+    QStringList paths;
+    for (const QString& file : files) paths.append(QFileInfo(file).absoluteFilePath());
+    window.openFiles(paths);
   }
   return QApplication::exec();
 }

@@ -20,8 +20,10 @@
 #include "live/live_session.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
+#include "panels/panel_table.h"
 #include "panels/room_panel.h"
 #include "panels/scan_panel.h"
+#include "panels/series_panel.h"
 #include "recent_files.h"
 #include "results/results_window.h"
 #include "run_loader.h"
@@ -30,22 +32,19 @@
 
 namespace {
 // Bump when the set or names of docks change, so an old saved layout is not half-applied.
-constexpr int kLayoutVersion = 1;
+constexpr int kLayoutVersion = 2;
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       model_(new RunModel(this)),
       loader_(new RunLoader(model_, this, this)),
-      scan_(new ScanPanel(model_, this)),
-      forces_(new ForcesPanel(model_, this)),
-      room_(new RoomPanel(model_, this)),
-      details_(new FrameDetailsPanel(model_, this)),
       timeline_(new TimelineWidget(model_, this)),
-      live_(new LiveController(this, model_, loader_, forces_)),
+      live_(new LiveController(this, model_, loader_)),
       file_label_(new QLabel(this)),
       frame_label_(new QLabel(this)),
-      safe_label_(new QLabel(this)) {
+      safe_label_(new QLabel(this)),
+      status_label_(new QLabel(this)) {
   Q_INIT_RESOURCE(apfm_plotter);
   setWindowTitle(tr("APFM Plotter"));
   setWindowIcon(QIcon(QStringLiteral(":/apfm/apfm-plotter.svg")));
@@ -58,11 +57,18 @@ MainWindow::MainWindow(QWidget* parent)
   setCentralWidget(central);
   central->hide();
 
-  room_->setEditor(live_->roomEditor());
-  addPanelDock(scan_, QStringLiteral("scanDock"), Qt::LeftDockWidgetArea);
-  addPanelDock(forces_, QStringLiteral("forcesDock"), Qt::LeftDockWidgetArea);
-  addPanelDock(room_, QStringLiteral("roomDock"), Qt::RightDockWidgetArea);
-  addPanelDock(details_, QStringLiteral("detailsDock"), Qt::RightDockWidgetArea);
+  for (const PanelSpec& spec : panelTable()) {
+    Panel* panel = spec.make(model_, this);
+    panels_.insert(spec.name, panel);
+    auto* dock = new QDockWidget(spec.title, this);
+    dock->setObjectName(spec.name + QStringLiteral("Dock"));
+    dock->setWidget(panel);
+    dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                      QDockWidget::DockWidgetFloatable);
+    addDockWidget(spec.area, dock);
+    docks_.append(dock);
+  }
+  roomPanel()->setEditor(live_->roomEditor());
   arrangeDefaultLayout();
 
   auto* timeline_bar = new QToolBar(tr("Timeline"), this);
@@ -75,15 +81,18 @@ MainWindow::MainWindow(QWidget* parent)
 
   file_label_->setToolTip(tr("The open file"));
   frame_label_->setToolTip(tr("Current frame (frames count from 0)"));
-  safe_label_->setToolTip(tr("Safe direction of the current frame, robot frame"));
+  safe_label_->setToolTip(tr("Safe direction of the current frame of each run, robot frame"));
+  status_label_->setToolTip(tr("How the run ended"));
   statusBar()->addWidget(file_label_, 1);
   statusBar()->addPermanentWidget(frame_label_);
   statusBar()->addPermanentWidget(safe_label_);
+  statusBar()->addPermanentWidget(status_label_);
 
   buildMenus();
   connect(model_, &RunModel::frameChanged, this, &MainWindow::updateStatus);
   connect(model_, &RunModel::framesAppended, this, &MainWindow::updateStatus);
   connect(model_, &RunModel::runChanged, this, &MainWindow::updateTitle);
+  connect(model_, &RunModel::comparisonChanged, this, &MainWindow::updateTitle);
   connect(loader_, &RunLoader::loaded, this, [this](const QString& path) {
     recent_->add(path);
     const auto& warnings = model_->run().warnings;
@@ -92,6 +101,10 @@ MainWindow::MainWindow(QWidget* parent)
             ? tr("Opened %1").arg(QFileInfo(path).fileName())
             : tr("Opened with warnings: %1").arg(QString::fromStdString(warnings.front())),
         8000);
+  });
+  connect(loader_, &RunLoader::compared, this, [this](const QString& path) {
+    statusBar()->showMessage(tr("Added %1 to the comparison").arg(QFileInfo(path).fileName()),
+                             8000);
   });
   connect(loader_, &RunLoader::failed, this, &MainWindow::showLoadError);
   connect(loader_, &RunLoader::cancelled, this, [this](const QString& path) {
@@ -103,33 +116,40 @@ MainWindow::MainWindow(QWidget* parent)
   updateStatus();
 }
 
-QList<Panel*> MainWindow::panels() const { return {scan_, forces_, room_, details_}; }
-
-QDockWidget* MainWindow::addPanelDock(Panel* panel, const QString& object_name,
-                                      Qt::DockWidgetArea area) {
-  auto* dock = new QDockWidget(panel->title(), this);
-  dock->setObjectName(object_name);
-  dock->setWidget(panel);
-  dock->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
-                    QDockWidget::DockWidgetFloatable);
-  addDockWidget(area, dock);
-  docks_.append(dock);
-  return dock;
+ScanPanel* MainWindow::scanPanel() const { return qobject_cast<ScanPanel*>(panel("scan")); }
+ForcesPanel* MainWindow::forcesPanel() const { return qobject_cast<ForcesPanel*>(panel("forces")); }
+RoomPanel* MainWindow::roomPanel() const { return qobject_cast<RoomPanel*>(panel("room")); }
+FrameDetailsPanel* MainWindow::detailsPanel() const {
+  return qobject_cast<FrameDetailsPanel*>(panel("details"));
 }
+SeriesPanel* MainWindow::seriesPanel() const { return qobject_cast<SeriesPanel*>(panel("series")); }
 
 void MainWindow::arrangeDefaultLayout() {
-  for (QDockWidget* dock : docks_) {
+  // The docks of one area are stacked in table order (side by side at the bottom); the
+  // parameters share a tab with the last dock on the right.
+  QMap<Qt::DockWidgetArea, QDockWidget*> last;
+  for (qsizetype i = 0; i < docks_.size(); ++i) {
+    QDockWidget* dock = docks_[i];
+    const Qt::DockWidgetArea area = panelTable()[i].area;
     dock->setFloating(false);
     dock->show();
+    if (QDockWidget* before = last.value(area)) {
+      splitDockWidget(before, dock,
+                      area == Qt::BottomDockWidgetArea ? Qt::Horizontal : Qt::Vertical);
+    } else {
+      addDockWidget(area, dock);
+    }
+    last.insert(area, dock);
   }
-  addDockWidget(Qt::LeftDockWidgetArea, docks_[0]);
-  splitDockWidget(docks_[0], docks_[1], Qt::Vertical);
-  addDockWidget(Qt::RightDockWidgetArea, docks_[2]);
-  splitDockWidget(docks_[2], docks_[3], Qt::Vertical);
-  tabifyDockWidget(docks_[3], live_->parametersDock());
-  docks_[3]->raise();
+  if (QDockWidget* right = last.value(Qt::RightDockWidgetArea)) {
+    tabifyDockWidget(right, live_->parametersDock());
+    right->raise();
+  }
   resizeDocks({docks_[0], docks_[2]}, {60, 40}, Qt::Horizontal);
   resizeDocks({docks_[2], docks_[3]}, {58, 42}, Qt::Vertical);
+  if (QDockWidget* bottom = last.value(Qt::BottomDockWidgetArea)) {
+    resizeDocks({bottom}, {220}, Qt::Vertical);
+  }
 }
 
 void MainWindow::buildMenus() {
@@ -139,6 +159,9 @@ void MainWindow::buildMenus() {
   open->setShortcut(QKeySequence::Open);
   open->setToolTip(tr("Open a forces file, a recording, or a room or world to simulate"));
   recent_ = new RecentFiles(file->addMenu(tr("Open &Recent")), this);
+  QAction* compare =
+      file->addAction(tr("&Add to Comparison…"), this, &MainWindow::chooseComparison);
+  compare->setToolTip(tr("Show another run (or the same scans re-solved) beside the open one"));
   live_->addFileActions(file);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
   file->addSeparator();
@@ -155,9 +178,9 @@ void MainWindow::buildMenus() {
   QAction* polar = view_menu_->addAction(tr("&Polar scan"));
   polar->setCheckable(true);
   polar->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_P));
-  connect(polar, &QAction::toggled, scan_, &ScanPanel::setPolar);
+  connect(polar, &QAction::toggled, scanPanel(), &ScanPanel::setPolar);
   connect(view_menu_, &QMenu::aboutToShow, polar,
-          [this, polar] { polar->setChecked(scan_->isPolar()); });
+          [this, polar] { polar->setChecked(scanPanel()->isPolar()); });
   QMenu* theme = view_menu_->addMenu(tr("&Theme"));
   auto* themes = new QActionGroup(this);
   for (const QString& name : {QStringLiteral("light"), QStringLiteral("dark")}) {
@@ -206,6 +229,30 @@ void MainWindow::chooseFile() {
   openFile(path);
 }
 
+void MainWindow::chooseComparison() {
+  if (model_->isEmpty()) {
+    statusBar()->showMessage(tr("Open a run first; then add others to compare with it"), 6000);
+    return;
+  }
+  QSettings settings;
+  const QString folder = settings.value(QStringLiteral("lastFolder"), QDir::homePath()).toString();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Add a run to the comparison"), folder,
+                                                    tr("Runs (*.json);;All files (*)"));
+  if (!path.isEmpty()) addToComparison(path);
+}
+
+void MainWindow::addToComparison(const QString& path) {
+  if (!loader_->load(path, RunLoader::Mode::Compare)) {
+    statusBar()->showMessage(tr("Still opening the previous file"), 4000);
+  }
+}
+
+void MainWindow::openFiles(const QStringList& paths) {
+  if (paths.isEmpty()) return;
+  openFile(paths.front());
+  if (paths.size() > 1) loader_->queueComparisons(paths.mid(1));
+}
+
 void MainWindow::openFile(const QString& path) {
   if (path.endsWith(QStringLiteral(".csv"), Qt::CaseInsensitive)) {
     openResults(path);
@@ -249,8 +296,10 @@ void MainWindow::showLoadError(const QString& path, const QString& message) {
 void MainWindow::updateTitle() {
   const QString source = model_->source();
   setWindowFilePath(source);
+  QStringList names;
+  for (int run = 0; run < model_->runCount(); ++run) names.append(model_->runName(run));
   setWindowTitle(source.isEmpty() ? tr("APFM Plotter")
-                                  : tr("%1 — APFM Plotter").arg(QFileInfo(source).fileName()));
+                                  : tr("%1 — APFM Plotter").arg(names.join(tr(" vs "))));
   file_label_->setText(source.isEmpty() ? tr("No file open — File → Open or drop a file here")
                                         : QDir::toNativeSeparators(source));
 }
@@ -259,12 +308,24 @@ void MainWindow::updateStatus() {
   if (model_->isEmpty()) {
     frame_label_->setText(QString());
     safe_label_->setText(QString());
+    status_label_->setText(QString());
     return;
   }
-  frame_label_->setText(
-      tr("Frame %1 / %2").arg(model_->currentIndex()).arg(model_->frameCount() - 1));
-  const auto& safe = model_->currentSeries().safe_angle_deg;
-  safe_label_->setText(safe ? tr("Safe direction %1°").arg(*safe, 0, 'f', 1) : QString());
+  frame_label_->setText(tr("Frame %1").arg(model_->frameText(model_->currentIndex())));
+  const auto degrees = [](const std::optional<double>& safe) {
+    return safe ? QStringLiteral("%1°").arg(*safe, 0, 'f', 1) : QStringLiteral("–");
+  };
+  QString safe = tr("Safe direction %1").arg(degrees(model_->currentSeries().safe_angle_deg));
+  for (const ComparedRun& run : model_->comparisons()) {
+    safe += QStringLiteral(" · %1 %2").arg(run.name, degrees(run.series.safe_angle_deg));
+  }
+  safe_label_->setText(safe);
+  // How the run ended, said loudest on the frame where it ended.
+  const QString ended = model_->statusText();
+  const bool last = model_->currentIndex() == model_->frameCount() - 1;
+  status_label_->setText(ended.isEmpty() ? QString()
+                         : last          ? tr("<b>%1</b>").arg(ended)
+                                         : tr("ended: %1").arg(ended));
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -289,7 +350,7 @@ void MainWindow::restoreSettings() {
   restoreState(settings.value(QStringLiteral("windowState")).toByteArray(), kLayoutVersion);
   timeline_->setSpeed(settings.value(QStringLiteral("playbackSpeed"), 1.0).toDouble());
   timeline_->setLoops(settings.value(QStringLiteral("loop"), false).toBool());
-  scan_->setPolar(settings.value(QStringLiteral("polarScan"), false).toBool());
+  scanPanel()->setPolar(settings.value(QStringLiteral("polarScan"), false).toBool());
 }
 
 void MainWindow::saveSettings() const {
@@ -299,7 +360,7 @@ void MainWindow::saveSettings() const {
   settings.setValue(QStringLiteral("theme"), theme_.name());
   settings.setValue(QStringLiteral("playbackSpeed"), timeline_->speed());
   settings.setValue(QStringLiteral("loop"), timeline_->loops());
-  settings.setValue(QStringLiteral("polarScan"), scan_->isPolar());
+  settings.setValue(QStringLiteral("polarScan"), scanPanel()->isPolar());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QMap>
 #include <QString>
+#include <QStringList>
 
 #include "theme.h"
 
@@ -17,10 +19,12 @@ class RoomPanel;
 class RunLoader;
 class RunModel;
 class ScanPanel;
+class SeriesPanel;
 class TimelineWidget;
 
 /// The plotter's window. It only wires things together: the model, the loader, the panels in
-/// docks, the timeline, menus, settings and the status bar; each of those does its own work.
+/// docks (one per row of panelTable()), the timeline, menus, settings and the status bar; each
+/// of those does its own work.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -29,18 +33,25 @@ class MainWindow : public QMainWindow {
 
   /// Starts loading `path` off the GUI thread; errors show in a message box, the open run stays.
   void openFile(const QString& path);
+  /// Opens `paths[0]` and adds the others to the comparison as each finishes loading.
+  void openFiles(const QStringList& paths);
+  /// Loads `path` off the GUI thread into the comparison with the open run.
+  void addToComparison(const QString& path);
   void setTheme(const Theme& theme);
   const Theme& theme() const { return theme_; }
 
   RunModel* model() const { return model_; }
   RunLoader* loader() const { return loader_; }
   TimelineWidget* timeline() const { return timeline_; }
-  ScanPanel* scanPanel() const { return scan_; }
-  ForcesPanel* forcesPanel() const { return forces_; }
-  RoomPanel* roomPanel() const { return room_; }
-  FrameDetailsPanel* detailsPanel() const { return details_; }
+  ScanPanel* scanPanel() const;
+  ForcesPanel* forcesPanel() const;
+  RoomPanel* roomPanel() const;
+  FrameDetailsPanel* detailsPanel() const;
+  SeriesPanel* seriesPanel() const;
   LiveController* live() const { return live_; }
-  QList<Panel*> panels() const;
+  /// The panel of panelTable() row `name`, or null.
+  Panel* panel(const QString& name) const { return panels_.value(name); }
+  QList<Panel*> panels() const { return panels_.values(); }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -48,10 +59,10 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
-  QDockWidget* addPanelDock(Panel* panel, const QString& object_name, Qt::DockWidgetArea area);
   void buildMenus();
   void arrangeDefaultLayout();
   void chooseFile();
+  void chooseComparison();
   void showLoadError(const QString& path, const QString& message);
   /// A results.csv of `apfm evaluate` opens in its own window.
   void openResults(const QString& path);
@@ -63,10 +74,7 @@ class MainWindow : public QMainWindow {
   Theme theme_ = Theme::light();
   RunModel* model_;
   RunLoader* loader_;
-  ScanPanel* scan_;
-  ForcesPanel* forces_;
-  RoomPanel* room_;
-  FrameDetailsPanel* details_;
+  QMap<QString, Panel*> panels_;
   TimelineWidget* timeline_;
   LiveController* live_;
   QList<QDockWidget*> docks_;
@@ -75,4 +83,5 @@ class MainWindow : public QMainWindow {
   QLabel* file_label_;
   QLabel* frame_label_;
   QLabel* safe_label_;
+  QLabel* status_label_;
 };

@@ -24,10 +24,21 @@ RunLoader::~RunLoader() {
   }
 }
 
-bool RunLoader::load(const QString& path) {
+void RunLoader::queueComparisons(const QStringList& paths) {
+  queue_.append(paths);
+  if (!busy_) loadNextQueued();
+}
+
+void RunLoader::loadNextQueued() {
+  if (queue_.isEmpty() || busy_) return;
+  load(queue_.takeFirst(), Mode::Compare);
+}
+
+bool RunLoader::load(const QString& path, Mode mode) {
   if (busy_) return false;
   busy_ = true;
   path_ = path;
+  mode_ = mode;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   permille_ = std::make_shared<std::atomic<int>>(0);
   auto cancel = cancel_;
@@ -80,12 +91,17 @@ void RunLoader::finish() {
   const bool was_cancelled = cancel_->load();
   busy_ = false;
   const QString path = path_;
-  if (result.run && !was_cancelled) {
+  if (result.run && !was_cancelled && mode_ == Mode::Compare) {
+    model_->addComparison(std::move(*result.run), QFileInfo(path).fileName());
+    emit compared(path);
+  } else if (result.run && !was_cancelled) {
     model_->setRun(std::move(*result.run), path);
     emit loaded(path);
   } else if (was_cancelled) {
+    queue_.clear();
     emit cancelled(path);
   } else {
     emit failed(path, QString::fromStdString(result.error));
   }
+  loadNextQueued();
 }

@@ -1,8 +1,31 @@
 #include "run_model.h"
 
+#include <QFileInfo>
 #include <algorithm>
 #include <cmath>
 #include <utility>
+
+#include "frame_matching.h"
+#include "theme.h"
+
+namespace {
+
+double largestField(const apfm::Frame& frame, double top) {
+  for (const apfm::FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
+    for (const apfm::FieldSample& sample : *field) {
+      if (std::isfinite(sample.magnitude)) top = std::max(top, sample.magnitude);
+    }
+  }
+  return top;
+}
+
+double largestField(const apfm::Run& run) {
+  double top = 0.0;
+  for (const apfm::Frame& frame : run.frames) top = largestField(frame, top);
+  return top;
+}
+
+}  // namespace
 
 RunModel::RunModel(QObject* parent) : QObject(parent) {}
 
@@ -16,6 +39,8 @@ void RunModel::setRun(apfm::Run run, const QString& source) {
   computeMedianStep();
   index_ = run_.frames.empty() ? -1 : 0;
   series_ = index_ < 0 ? FrameSeries{} : makeFrameSeries(run_.frames.front(), params_);
+  name_ = QFileInfo(source).fileName();
+  compared_.clear();
   emit runChanged();
   emit frameChanged(index_);
 }
@@ -52,18 +77,33 @@ double RunModel::rangeMaxM() const {
   return frame ? effectiveRangeMax(*frame, params_, params_from_run_) : params_.range_max;
 }
 
+QString RunModel::frameText(int index) const {
+  return QStringLiteral("%1 / %2").arg(index).arg(std::max(0, frameCount() - 1));
+}
+
+QString RunModel::statusText() const {
+  return run_.meta ? statusText(run_.meta->status) : QString();
+}
+
+QString RunModel::statusText(const std::string& status) {
+  if (status == "reached_wall_ahead") return QStringLiteral("reached (wall ahead)");
+  return QString::fromStdString(status);
+}
+
 void RunModel::setCurrentIndex(int index) {
   if (run_.frames.empty()) return;
   const int clamped = std::clamp(index, 0, frameCount() - 1);
   if (clamped == index_) return;
   index_ = clamped;
   series_ = makeFrameSeries(run_.frames[static_cast<std::size_t>(index_)], params_);
+  matchComparisons();
   emit frameChanged(index_);
 }
 
 void RunModel::refreshCurrent() {
   if (index_ < 0) return;
   series_ = makeFrameSeries(run_.frames[static_cast<std::size_t>(index_)], params_);
+  matchComparisons();
   emit frameChanged(index_);
 }
 
@@ -100,4 +140,104 @@ void RunModel::computeMedianStep() {
   }
   std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
   extents_.median_step_s = steps[steps.size() / 2];
+}
+
+void RunModel::addComparison(apfm::Run run, const QString& name) {
+  if (isEmpty()) return;
+  ComparedRun compared;
+  compared.by_index = sharesScans(run_, run);
+  compared.params_from_run = run.meta && run.meta->parameters;
+  compared.params = compared.params_from_run ? *run.meta->parameters : apfm::Parameters{};
+  compared.run = std::move(run);
+  compared.name = name;
+  compared.max_magnitude = largestField(compared.run);
+  compared_.push_back(std::move(compared));
+  emitComparisonChanged();
+}
+
+void RunModel::setWhatIf(std::optional<apfm::Run> run, const QString& name) {
+  const auto old = std::find_if(compared_.begin(), compared_.end(),
+                                [](const ComparedRun& c) { return c.what_if; });
+  if (!run) {
+    if (old == compared_.end()) return;
+    compared_.erase(old);
+    emitComparisonChanged();
+    return;
+  }
+  ComparedRun compared;
+  compared.what_if = true;
+  compared.by_index = true;
+  compared.params_from_run = run->meta && run->meta->parameters;
+  compared.params = compared.params_from_run ? *run->meta->parameters : params_;
+  compared.run = std::move(*run);
+  compared.name = name;
+  compared.max_magnitude = largestField(compared.run);
+  if (old == compared_.end()) {
+    compared_.push_back(std::move(compared));
+  } else {
+    *old = std::move(compared);
+  }
+  emitComparisonChanged();
+}
+
+void RunModel::replaceWhatIfFrame(int index, apfm::Frame frame) {
+  for (ComparedRun& compared : compared_) {
+    if (!compared.what_if || index < 0 || index >= static_cast<int>(compared.run.frames.size())) {
+      continue;
+    }
+    compared.max_magnitude = largestField(frame, compared.max_magnitude);
+    compared.run.frames[static_cast<std::size_t>(index)] = std::move(frame);
+    emitComparisonChanged();
+    return;
+  }
+}
+
+void RunModel::removeComparison(int position) {
+  if (position < 0 || position >= static_cast<int>(compared_.size())) return;
+  compared_.erase(compared_.begin() + position);
+  emitComparisonChanged();
+}
+
+const ComparedRun* RunModel::whatIf() const {
+  for (const ComparedRun& compared : compared_) {
+    if (compared.what_if) return &compared;
+  }
+  return nullptr;
+}
+
+QString RunModel::runName(int run) const {
+  if (run == 0) return name_.isEmpty() ? tr("run") : name_;
+  return run > 0 && run < runCount() ? compared_[static_cast<std::size_t>(run - 1)].name
+                                     : QString();
+}
+
+void RunModel::setRunName(int run, const QString& name) {
+  if (run < 0 || run >= runCount() || name.isEmpty() || name == runName(run)) return;
+  if (run == 0) {
+    name_ = name;
+  } else {
+    compared_[static_cast<std::size_t>(run - 1)].name = name;
+  }
+  emitComparisonChanged();
+}
+
+QColor RunModel::runColour(int run) const { return Theme::runColour(run); }
+
+void RunModel::matchComparisons() {
+  for (std::size_t i = 0; i < compared_.size(); ++i) {
+    ComparedRun& compared = compared_[i];
+    compared.colour = Theme::runColour(static_cast<int>(i) + 1);
+    const int matched = matchFrame(run_, index_, compared.run, compared.by_index);
+    compared.matched = matched;
+    compared.series = matched < 0
+                          ? FrameSeries{}
+                          : makeFrameSeries(compared.run.frames[static_cast<std::size_t>(matched)],
+                                            compared.params);
+  }
+}
+
+void RunModel::emitComparisonChanged() {
+  matchComparisons();
+  emit comparisonChanged();
+  emit frameChanged(index_);
 }

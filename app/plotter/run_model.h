@@ -1,10 +1,13 @@
 #pragma once
 
+#include <QColor>
 #include <QObject>
 #include <QString>
+#include <vector>
 
 #include "apfm/parameters.h"
 #include "apfm/run.h"
+#include "compared_run.h"
 #include "frame_series.h"
 
 /// Figures over the whole run, for axes that stay still while the user scrubs.
@@ -19,6 +22,9 @@ struct RunExtents {
 /// The one place the plotter keeps a run: the frames, the current frame, and that frame converted
 /// to Qt types. Panels observe it and never hold frames of their own. Replay (setRun) and a live
 /// simulation (appendFrame) fill the same model, so both show on the same screen.
+/// Other runs can be compared with the main one (addComparison, the what-if's setWhatIf): they
+/// share its timeline, each showing the frame that matches the current one (frame_matching.h).
+/// Runs are numbered 0 (the main run) to runCount() - 1 wherever they are listed.
 class RunModel : public QObject {
   Q_OBJECT
 
@@ -49,6 +55,25 @@ class RunModel : public QObject {
   const FrameSeries& currentSeries() const { return series_; }
   const RunExtents& extents() const { return extents_; }
 
+  /// Adds `run` to the comparison under `name`; it matches by index when it has the main run's
+  /// scans, by time otherwise. Does nothing on an empty model (there is no timeline to share).
+  void addComparison(apfm::Run run, const QString& name);
+  /// The what-if's re-solved run (replaces the previous one; nothing removes it). It has the
+  /// main run's scans, so it matches by index.
+  void setWhatIf(std::optional<apfm::Run> run, const QString& name);
+  /// Replaces frame `index` of the what-if's run (the current frame re-solved at once while the
+  /// whole run is re-solved off the GUI thread).
+  void replaceWhatIfFrame(int index, apfm::Frame frame);
+  void removeComparison(int position);
+  const std::vector<ComparedRun>& comparisons() const { return compared_; }
+  /// The what-if's run among the comparisons, or null.
+  const ComparedRun* whatIf() const;
+  /// 1 + the number of compared runs.
+  int runCount() const { return 1 + static_cast<int>(compared_.size()); }
+  QString runName(int run) const;
+  void setRunName(int run, const QString& name);
+  QColor runColour(int run) const;
+
   /// The run's parameters (meta.parameters), or the defaults for files that carry none.
   const apfm::Parameters& parameters() const { return params_; }
   bool hasRunParameters() const { return params_from_run_; }
@@ -56,6 +81,15 @@ class RunModel : public QObject {
   double thresholdM() const { return params_.threshold; }
   /// The range readings are cleaned against for the current frame (metres).
   double rangeMaxM() const;
+  /// Frame `index` written the one way the plotter writes frame numbers: "11 / 27", counting
+  /// from 0 as the files do, over the last frame's index.
+  QString frameText(int index) const;
+  /// How the run ended, as people read it ("collision", "reached (wall ahead)"); empty for a
+  /// run in progress or a file that does not say (the paper node's).
+  QString statusText() const;
+  /// The status word of formats.md shown to people: `reached_wall_ahead` is "reached (wall
+  /// ahead)", the others as written.
+  static QString statusText(const std::string& status);
 
  public slots:
   /// Moves to frame `index`, clamped into the run; emits frameChanged when it changes.
@@ -69,10 +103,15 @@ class RunModel : public QObject {
   void frameChanged(int index);
   /// Frames were appended; `count` is the new frame count.
   void framesAppended(int count);
+  /// Runs were added to or removed from the comparison, or one changed (its frames, its name);
+  /// frameChanged follows.
+  void comparisonChanged();
 
  private:
   void includeInExtents(const apfm::Frame& frame);
   void computeMedianStep();
+  void matchComparisons();
+  void emitComparisonChanged();
 
   apfm::Run run_;
   QString source_;
@@ -81,4 +120,6 @@ class RunModel : public QObject {
   int index_ = -1;
   FrameSeries series_;
   RunExtents extents_;
+  QString name_;
+  std::vector<ComparedRun> compared_;
 };

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QStyleFactory>
+#include <iterator>
 
 Theme Theme::light() {
   Theme t;
@@ -90,4 +91,13 @@ void Theme::applyToApplication() const {
     QApplication::setStyle(fusion);
   }
   QApplication::setPalette(palette);
+}
+
+QColor Theme::runColour(int run) {
+  // Okabe & Ito (2008), without black and yellow, which vanish on one of the two backgrounds.
+  static const QColor kColours[] = {QColor(0x00, 0x72, 0xB2), QColor(0xD5, 0x5E, 0x00),
+                                    QColor(0x00, 0x9E, 0x73), QColor(0xCC, 0x79, 0xA7),
+                                    QColor(0xE6, 0x9F, 0x00), QColor(0x56, 0xB4, 0xE9)};
+  const int n = static_cast<int>(std::size(kColours));
+  return kColours[((run % n) + n) % n];
 }

@@ -38,6 +38,10 @@ struct Theme {
   static Theme byName(const QString& name);  ///< "dark" or anything else for light
   QString name() const { return isDark() ? QStringLiteral("dark") : QStringLiteral("light"); }
 
+  /// The colour of run `run` of a comparison (0 the main run), from the Okabe-Ito palette that
+  /// stays distinguishable with the common colour-vision deficiencies; it repeats after six.
+  static QColor runColour(int run);
+
   /// Sets the Fusion style and this palette on the application.
   void applyToApplication() const;
 };

@@ -241,7 +241,8 @@ void TimelineWidget::updateRange() {
   slider_->setRange(0, std::max(0, count - 1));
   slider_->setPageStep(10);
   frame_box_->setRange(0, std::max(0, count - 1));
-  count_label_->setText(tr("of %1").arg(count));
+  // The spin box holds the index; with this label it reads as RunModel::frameText does.
+  count_label_->setText(tr("/ %1").arg(std::max(0, count - 1)));
   setEnabled(count > 0);
   if (count == 0) pause();
   showIndex(model_->currentIndex());

@@ -107,6 +107,10 @@ void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
   }
 }
 
+double obstacleAmplitude(double range_max_m, double distance_m, const Kernel& kernel) {
+  return (range_max_m - distance_m) / kernel.edgeValue();
+}
+
 std::size_t selectSafeBeam(const std::vector<double>& total, const std::vector<double>& angles_rad,
                            double goal_rad) {
   const std::size_t n = total.size();

@@ -3,12 +3,12 @@
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "apfm/obstacle_detector.h"
 
 namespace apfm {
 
 void setAmplitudes(std::vector<Obstacle>& obstacles, const Kernel& kernel, double range_max_m) {
-  const double edge = kernel.edgeValue();
-  for (Obstacle& o : obstacles) o.amplitude = (range_max_m - o.distance_m) / edge;
+  for (Obstacle& o : obstacles) o.amplitude = obstacleAmplitude(range_max_m, o.distance_m, kernel);
 }
 
 double obstacleFieldAt(const Obstacle& o, const Kernel& kernel, double theta_rad) {

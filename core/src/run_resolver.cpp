@@ -5,6 +5,7 @@
 #include "apfm/angles.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/obstacle_detector.h"
 #include "apfm/planner.h"
 
 namespace apfm {
@@ -37,22 +38,27 @@ Run resolveRun(const Run& run, const Parameters& params, const std::string& sour
   return out;
 }
 
-std::optional<double> recordedSafeAngleDeg(const Frame& frame) {
-  if (frame.safe_angle_deg) return frame.safe_angle_deg;
+std::optional<double> recordedSafeAngleDeg(const Frame& frame, double goal_deg) {
+  if (frame.safe_angle_deg) return wrapAngleDeg(*frame.safe_angle_deg);
   if (frame.total.empty()) return std::nullopt;
-  const FieldSample* best = &frame.total.front();
+  std::vector<double> values;
+  std::vector<double> angles_rad;
+  values.reserve(frame.total.size());
+  angles_rad.reserve(frame.total.size());
   for (const FieldSample& s : frame.total) {
-    if (s.magnitude < best->magnitude) best = &s;
+    values.push_back(s.magnitude);
+    angles_rad.push_back(degToRad(s.angle_deg));
   }
-  return wrapAngleDeg(best->angle_deg);
+  const std::size_t best = selectSafeBeam(values, angles_rad, degToRad(goal_deg));
+  return wrapAngleDeg(frame.total[best].angle_deg);
 }
 
-std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b) {
+std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg) {
   std::vector<std::size_t> changed;
   const std::size_t n = std::min(a.frames.size(), b.frames.size());
   for (std::size_t i = 0; i < n; ++i) {
-    const auto x = recordedSafeAngleDeg(a.frames[i]);
-    const auto y = recordedSafeAngleDeg(b.frames[i]);
+    const auto x = recordedSafeAngleDeg(a.frames[i], goal_deg);
+    const auto y = recordedSafeAngleDeg(b.frames[i], goal_deg);
     if (x.has_value() != y.has_value() || (x && std::abs(wrapAngleDeg(*x - *y)) > 1e-6)) {
       changed.push_back(i);
     }

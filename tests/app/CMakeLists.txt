@@ -26,3 +26,4 @@ target_compile_definitions(plotter_export_test PRIVATE
 add_dependencies(plotter_export_test apfm-plotter apfm)
 apfm_add_qt_test(plotter_live_test live_test.cpp)
 apfm_add_qt_test(plotter_room_edit_test room_edit_test.cpp)
+apfm_add_qt_test(plotter_analysis_test analysis_test.cpp)

@@ -249,8 +249,10 @@ void LiveTest::whatIfOnARecording() {
     QVERIFY(same.frames[i].repulsive == recorded.frames[i].repulsive);
   }
   QVERIFY(live->changedFramesStrip()->changedFrames().empty());
-  QVERIFY(window.forcesPanel()->comparisonSeries()->isVisible());
-  QCOMPARE(window.forcesPanel()->comparisonSeries()->points(),
+  // The re-solve is a compared run of the model: its own lines and marker in the forces panel.
+  QVERIFY(window.model()->whatIf());
+  QVERIFY(window.forcesPanel()->comparedTotalSeries(0)->isVisible());
+  QCOMPARE(window.forcesPanel()->comparedTotalSeries(0)->points(),
            window.forcesPanel()->totalSeries()->points());
 
   // Other parameters: the recorded frames stay, the changed ones are marked.
@@ -264,9 +266,19 @@ void LiveTest::whatIfOnARecording() {
   QVERIFY(!changed.empty());
   QCOMPARE(live->changedFramesStrip()->changedFrames(), changed);
   QVERIFY(window.model()->run().frames[0].total == recorded.frames[0].total);
-  QCOMPARE(
-      window.forcesPanel()->comparisonSeries()->points(),
-      fieldPoints(expected.frames[static_cast<std::size_t>(window.model()->currentIndex())].total));
+  const auto current = static_cast<std::size_t>(window.model()->currentIndex());
+  QCOMPARE(window.forcesPanel()->comparedTotalSeries(0)->points(),
+           fieldPoints(expected.frames[current].total));
+  // Its safe direction has its own marker and value, the recording's stays as recorded.
+  const auto resolved_safe = apfm::recordedSafeAngleDeg(expected.frames[current], other.goal_deg);
+  QVERIFY(resolved_safe);
+  QScatterSeries* marker = window.forcesPanel()->comparedSafeMarker(0);
+  QCOMPARE(marker->count(), 1);
+  QCOMPARE(marker->at(0).x(), *resolved_safe);
+  QVERIFY(marker->pointLabelsFormat().contains(QString::number(*resolved_safe, 'f', 1)));
+  QCOMPARE(window.forcesPanel()->safeMarkerSeries()->at(0).x(),
+           *window.model()->currentSeries().safe_angle_deg);
+  QCOMPARE(window.model()->whatIf()->series.safe_angle_deg, resolved_safe);
 }
 
 void LiveTest::journalOfAKilledRunIsRecovered() {

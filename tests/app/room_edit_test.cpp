@@ -18,11 +18,11 @@
 #include "live/live_controller.h"
 #include "live/live_controls.h"
 #include "live/live_session.h"
-#include "live/room_editor.h"
 #include "main_window.h"
 #include "panels/room_edit_tool.h"
 #include "panels/room_panel.h"
 #include "panels/room_view.h"
+#include "room_editor.h"
 #include "run_model.h"
 
 namespace {

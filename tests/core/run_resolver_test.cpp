@@ -3,8 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/kernel.h"
+#include "apfm/obstacle_detector.h"
 
 namespace apfm {
 namespace {
@@ -39,10 +43,22 @@ TEST(RunResolver, OtherParametersChangeTheSafeDirection) {
 TEST(RunResolver, RecordedSafeAngleFallsBackToTheSmallestTotal) {
   Frame f;
   f.total = {{-1, 3.0}, {0, 1.0}, {359, 0.5}, {1, 0.5}};
-  EXPECT_EQ(recordedSafeAngleDeg(f), -1.0);  // 359 is -1 deg, the first of the exact tie
+  EXPECT_EQ(recordedSafeAngleDeg(f), -1.0);  // 359 is -1 deg: equally far from 0, the first
+  // The spec's tie rule, not a plain minimum: the tied beam nearer the goal wins.
+  EXPECT_EQ(recordedSafeAngleDeg(f, 10.0), 1.0);
+  EXPECT_EQ(recordedSafeAngleDeg(f, -10.0), -1.0);
+  // Totals within 1e-9 relative count as a tie too.
+  f.total = {{-20, 0.5}, {3, 0.5 + 1e-12}};
+  EXPECT_EQ(recordedSafeAngleDeg(f), 3.0);
   f.safe_angle_deg = 12.0;
   EXPECT_EQ(recordedSafeAngleDeg(f), 12.0);
   EXPECT_FALSE(recordedSafeAngleDeg(Frame{}).has_value());
+}
+
+TEST(RunResolver, ObstacleAmplitudeIsTheSpecsOneRule) {
+  const Kernel& laplace = kernelByName("laplace");
+  EXPECT_NEAR(obstacleAmplitude(1.0, 0.5, laplace), 0.5 * std::exp(std::sqrt(2.0)), 1e-12);
+  EXPECT_NEAR(obstacleAmplitude(1.0, 0.25, kernelByName("gaussian")), 0.75 * std::exp(0.5), 1e-12);
 }
 
 TEST(RunResolver, ARunWithoutScansIsAnError) {

@@ -24,16 +24,28 @@ double beamDegrees(const apfm::Scan& scan, std::size_t beam) {
   return std::abs(deg - rounded) < 1e-9 ? rounded : deg;
 }
 
-}  // namespace
-
-std::string forcesCsv(const apfm::Frame& frame) {
-  std::map<double, std::array<std::optional<double>, 3>> rows;
-  const std::array<const apfm::FieldSeries*, 3> fields{&frame.repulsive, &frame.attractive,
-                                                       &frame.total};
-  for (std::size_t f = 0; f < fields.size(); ++f) {
-    for (const apfm::FieldSample& sample : *fields[f]) rows[sample.angle_deg][f] = sample.magnitude;
+/// The rows of forcesCsv over several frames: three cells per frame (a null frame leaves its
+/// cells empty), columns named with `suffix(n)` for the n-th frame.
+template <typename Suffix>
+std::string fieldRows(const std::vector<const apfm::Frame*>& frames, Suffix suffix) {
+  std::map<double, std::vector<std::optional<double>>> rows;
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    if (!frames[n]) continue;
+    const std::array<const apfm::FieldSeries*, 3> fields{&frames[n]->repulsive,
+                                                         &frames[n]->attractive, &frames[n]->total};
+    for (std::size_t f = 0; f < fields.size(); ++f) {
+      for (const apfm::FieldSample& sample : *fields[f]) {
+        auto& cells = rows[sample.angle_deg];
+        cells.resize(3 * frames.size());
+        cells[3 * n + f] = sample.magnitude;
+      }
+    }
   }
-  std::string out = "angle_deg,repulsive,attractive,total\n";
+  std::string out = "angle_deg";
+  for (std::size_t n = 0; n < frames.size(); ++n) {
+    for (const char* name : {"repulsive", "attractive", "total"}) out += "," + (name + suffix(n));
+  }
+  out += '\n';
   for (const auto& [angle, cells] : rows) {
     out += exact(angle);
     for (const std::optional<double>& cell : cells) {
@@ -41,6 +53,30 @@ std::string forcesCsv(const apfm::Frame& frame) {
       if (cell) out += exact(*cell);
     }
     out += '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string forcesCsv(const apfm::Frame& frame) {
+  return fieldRows({&frame}, [](std::size_t) { return std::string(); });
+}
+
+std::string comparisonForcesCsv(const std::vector<const apfm::Frame*>& frames) {
+  return fieldRows(frames, [](std::size_t n) { return "_" + std::to_string(n + 1); });
+}
+
+std::string seriesCsv(const std::vector<FrameFacts>& facts) {
+  std::string out =
+      "frame,time_s,safe_angle_deg,min_range_m,obstacles,repulsive_peak,clearance_m\n";
+  const auto cell = [](const std::optional<double>& value) {
+    return value ? exact(*value) : std::string();
+  };
+  for (const FrameFacts& f : facts) {
+    out += std::to_string(f.frame) + ',' + cell(f.time_s) + ',' + cell(f.safe_angle_deg) + ',' +
+           cell(f.min_range_m) + ',' + std::to_string(f.obstacles) + ',' + exact(f.repulsive_peak) +
+           ',' + cell(f.clearance_m) + '\n';
   }
   return out;
 }

@@ -11,10 +11,11 @@
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
 #include "export/csv_tables.h"
-#include "export/figure_writer.h"
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
 #include "export/report_writer.h"
+#include "figure_writer.h"
+#include "panels/series_panel.h"
 #include "results/results_window.h"
 #include "run_model.h"
 
@@ -27,20 +28,34 @@ const QString kFormat = QStringLiteral("format");
 const QString kSize = QStringLiteral("size");
 const QString kPanels = QStringLiteral("panels");
 
+const QString kSeries = QStringLiteral("series");
+
 QString fileName(int frame, const QString& panel, const QString& format) {
   return QStringLiteral("frame_%1_%2.%3").arg(frame, 4, 10, QLatin1Char('0')).arg(panel, format);
 }
 
+/// The current frame of every run of `model` (null where a compared run has no matching frame).
+std::vector<const apfm::Frame*> shownFrames(const RunModel& model) {
+  std::vector<const apfm::Frame*> frames{model.currentFrame()};
+  for (const ComparedRun& run : model.comparisons()) {
+    frames.push_back(run.matched < 0 ? nullptr
+                                     : &run.run.frames[static_cast<std::size_t>(run.matched)]);
+  }
+  return frames;
+}
+
 /// One plot file; false when that panel has nothing of this kind (the room as CSV, a frame
 /// without a scan as scan CSV).
-bool writeOne(PlotRenderer& renderer, const apfm::Frame& frame, const QString& panel,
-              const QString& format, const QSize& size, const QString& path) {
+bool writeOne(const RunModel& model, PlotRenderer& renderer, const apfm::Frame& frame,
+              const QString& panel, const QString& format, const QSize& size, const QString& path) {
   if (format == QLatin1String("png")) {
     renderer.writePng(panel, size, path);
   } else if (format == QLatin1String("svg")) {
     renderer.writeSvg(panel, size, path);
   } else if (format == QLatin1String("pdf")) {
     renderer.writePdf(panel, size, path);
+  } else if (panel == QLatin1String("forces") && !model.comparisons().empty()) {
+    apfm::writeFileAtomic(path.toStdString(), comparisonForcesCsv(shownFrames(model)));
   } else if (panel == QLatin1String("forces")) {
     apfm::writeFileAtomic(path.toStdString(), forcesCsv(frame));
   } else if (panel == QLatin1String("scan") && frame.scan) {
@@ -54,17 +69,34 @@ bool writeOne(PlotRenderer& renderer, const apfm::Frame& frame, const QString& p
 void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& options,
                  const std::vector<int>& frames, QTextStream& out, QTextStream& err) {
   const QDir dir(options.export_dir);
+  QStringList per_frame = options.panels;
+  if (per_frame.removeAll(kSeries) > 0) {
+    // The series are the whole run over time: one table and one figure per format, not per frame.
+    model.setCurrentIndex(frames.empty() ? 0 : frames.front());
+    for (const QString& format : options.formats) {
+      const QString path = dir.filePath(kSeries + QLatin1Char('.') + format);
+      if (format == QLatin1String("csv")) {
+        auto* series = qobject_cast<SeriesPanel*>(renderer.panel(kSeries));
+        apfm::writeFileAtomic(path.toStdString(), seriesCsv(series->facts().frames));
+      } else {
+        writeOne(model, renderer, *model.currentFrame(), kSeries, format, options.size, path);
+      }
+      out << path << Qt::endl;
+    }
+  }
   const qsizetype total =
-      static_cast<qsizetype>(frames.size()) * options.panels.size() * options.formats.size();
+      static_cast<qsizetype>(frames.size()) * per_frame.size() * options.formats.size();
   qsizetype done = 0;
   int reported_tenth = 0;
   for (const int index : frames) {
     model.setCurrentIndex(index);
     const apfm::Frame& frame = model.run().frames[static_cast<std::size_t>(index)];
-    for (const QString& panel : options.panels) {
+    for (const QString& panel : per_frame) {
       for (const QString& format : options.formats) {
         const QString path = dir.filePath(fileName(index, panel, format));
-        if (writeOne(renderer, frame, panel, format, options.size, path)) out << path << Qt::endl;
+        if (writeOne(model, renderer, frame, panel, format, options.size, path)) {
+          out << path << Qt::endl;
+        }
         ++done;
         // Long exports (dozens of files and more) say how far they are, every tenth.
         const int tenth = static_cast<int>(done * 10 / total);
@@ -146,7 +178,10 @@ void addExportOptions(QCommandLineParser& parser) {
                     QStringLiteral("LIST"), QStringLiteral("png")});
   parser.addOption({kSize, QStringLiteral("Plot size in pixels (default 900x560)."),
                     QStringLiteral("WxH"), QStringLiteral("900x560")});
-  parser.addOption({kPanels, QStringLiteral("Panels to export: scan,forces,room (default all)."),
+  parser.addOption({kPanels,
+                    QStringLiteral("Panels to export: %1 (default scan,forces,room; series is "
+                                   "the whole run over time: series.csv and one figure).")
+                        .arg(PlotRenderer::panelNames().join(QLatin1Char(','))),
                     QStringLiteral("LIST"), QStringLiteral("scan,forces,room")});
 }
 
@@ -158,8 +193,9 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
   ExportOptions options;
   try {
     const QStringList files = parser.positionalArguments();
-    if (files.size() != 1) throw apfm::Error("--export/--report: give exactly one FILE");
+    if (files.isEmpty()) throw apfm::Error("--export/--report: give a FILE");
     options.input = files.front();
+    options.compare = files.mid(1);
     options.export_dir = parser.value(kExport);
     options.report_path = parser.value(kReport);
     options.frames = parser.value(kFrames);
@@ -186,6 +222,13 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
     model.setRun(apfm::readForcesFile(options.input.toStdString()), options.input);
     if (model.isEmpty())
       throw apfm::Error(options.input.toStdString() + ": the file has no frames");
+    if (!options.compare.isEmpty() && isResultsTable(options.compare.front())) {
+      throw apfm::Error(options.compare.front().toStdString() +
+                        ": a results table cannot be compared with a run");
+    }
+    for (const QString& other : options.compare) {
+      model.addComparison(apfm::readForcesFile(other.toStdString()), QFileInfo(other).fileName());
+    }
     if (!options.export_dir.isEmpty()) {
       export_frames = parseFrameList(
           options.frames.isEmpty() ? QStringLiteral("all") : options.frames, model.frameCount());

@@ -8,6 +8,7 @@
 /// checkExportOptions before anything is read or written).
 struct ExportOptions {
   QString input;        ///< the forces file or recording
+  QStringList compare;  ///< further runs compared with it (the export overlays them)
   QString export_dir;   ///< --export DIR (empty: no plot export)
   QString report_path;  ///< --report FILE.pdf|FILE.html (empty: no report)
   QString frames;       ///< --frames LIST; empty means all (export) or the paper's (report)

@@ -8,10 +8,9 @@
 #include <algorithm>
 
 #include "apfm/error.h"
-#include "export/figure_writer.h"
-#include "panels/forces_panel.h"
-#include "panels/room_panel.h"
-#include "panels/scan_panel.h"
+#include "figure_writer.h"
+#include "panels/panel.h"
+#include "panels/panel_table.h"
 
 namespace {
 
@@ -27,31 +26,28 @@ void layOut(Panel& panel, const QSize& size) {
 
 }  // namespace
 
-PlotRenderer::PlotRenderer(RunModel* model)
-    : scan_(std::make_unique<ScanPanel>(model)),
-      forces_(std::make_unique<ForcesPanel>(model)),
-      room_(std::make_unique<RoomPanel>(model)) {
-  for (Panel* p : {scan_.get(), forces_.get(), room_.get()}) {
+PlotRenderer::PlotRenderer(RunModel* model) {
+  for (const PanelSpec& spec : panelTable()) {
+    if (!spec.exportable) continue;
+    std::shared_ptr<Panel> p(spec.make(model, nullptr));
     p->setAttribute(Qt::WA_DontShowOnScreen);
     p->setTheme(Theme::light());
     hideToolBars(*p);
+    panels_.insert(spec.name, p);
   }
 }
 
 PlotRenderer::~PlotRenderer() = default;
 
-QStringList PlotRenderer::panelNames() {
-  return {QStringLiteral("scan"), QStringLiteral("forces"), QStringLiteral("room")};
-}
+QStringList PlotRenderer::panelNames() { return exportablePanelNames(); }
 
 Panel* PlotRenderer::panel(const QString& name) const {
-  if (name == QLatin1String("scan")) return scan_.get();
-  if (name == QLatin1String("forces")) return forces_.get();
-  if (name == QLatin1String("room")) return room_.get();
-  throw apfm::Error("unknown panel: " + name.toStdString());
+  Panel* p = panels_.value(name).get();
+  if (!p) throw apfm::Error("unknown panel: " + name.toStdString());
+  return p;
 }
 
-int PlotRenderer::resolution() const { return scan_->logicalDpiX(); }
+int PlotRenderer::resolution() const { return panels_.first()->logicalDpiX(); }
 
 QImage PlotRenderer::image(const QString& name, const QSize& size) {
   return panel(name)->renderImage(size);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QImage>
+#include <QMap>
 #include <QRectF>
 #include <QSize>
 #include <QString>
@@ -11,9 +12,9 @@ class Panel;
 class QPainter;
 class RunModel;
 
-/// Draws the plotter's own panels (scan, forces, room) off screen for the exporter and the
-/// report, so that an exported plot is the panel the window shows, without its toolbar. Raster
-/// output grabs the widget; SVG and PDF paint it on a vector device.
+/// Draws the plotter's own panels (the exportable rows of panelTable()) off screen for the exporter
+/// and the report, so that an exported plot is the panel the window shows, without its toolbar.
+/// Raster output grabs the widget; SVG and PDF paint it on a vector device.
 class PlotRenderer {
  public:
   /// The panels follow `model` (its current frame is what they draw).
@@ -24,6 +25,8 @@ class PlotRenderer {
 
   /// The panel names the exporter accepts, in the order files are written.
   static QStringList panelNames();
+  /// The panel drawn for `name`; throws apfm::Error for a name that is not exportable.
+  Panel* panel(const QString& name) const;
 
   /// Dots per inch of the widgets' logical pixels. Vector devices use it so that text measures
   /// as on screen (at 72 dpi the legends' texts are laid out too wide and dropped).
@@ -40,9 +43,5 @@ class PlotRenderer {
   void writePdf(const QString& name, const QSize& size, const QString& path);
 
  private:
-  Panel* panel(const QString& name) const;
-
-  std::unique_ptr<Panel> scan_;
-  std::unique_ptr<Panel> forces_;
-  std::unique_ptr<Panel> room_;
+  QMap<QString, std::shared_ptr<Panel>> panels_;
 };

@@ -81,8 +81,7 @@ QString endStatusLine(const RunModel& model) {
   const auto& meta = model.run().meta;
   if (!meta) return text + QStringLiteral(" A file of the paper's ROS 2 node: no end status.");
   text += QStringLiteral(" End status: %1.")
-              .arg(meta->status.empty() ? QStringLiteral("in progress")
-                                        : QString::fromStdString(meta->status));
+              .arg(meta->status.empty() ? QStringLiteral("in progress") : model.statusText());
   if (meta->final_pose) {
     text += QStringLiteral(" Final pose x %1 m, y %2 m, heading %3.")
                 .arg(number(meta->final_pose->x_m), number(meta->final_pose->y_m),

@@ -30,8 +30,7 @@
 #include "run_model.h"
 #include "what_if.h"
 
-LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* loader,
-                               ForcesPanel* forces)
+LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* loader)
     : QObject(window),
       window_(window),
       model_(model),
@@ -42,7 +41,7 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
       params_dock_(new QDockWidget(tr("Parameters"), window)),
       strip_(new ChangedFramesStrip(model, window)),
       what_if_bar_(new QToolBar(tr("What-if changes"), window)),
-      what_if_(new WhatIf(model, forces, strip_, this)),
+      what_if_(new WhatIf(model, strip_, this)),
       editor_(new RoomEditor(this)) {
   what_if_bar_->setObjectName(QStringLiteral("whatIfBar"));
   what_if_bar_->setMovable(false);

@@ -8,7 +8,6 @@ class QMainWindow;
 class QMenu;
 class QToolBar;
 class ChangedFramesStrip;
-class ForcesPanel;
 class LiveControls;
 class WhatIf;
 class ParametersPanel;
@@ -25,8 +24,8 @@ class LiveController : public QObject {
   Q_OBJECT
 
  public:
-  /// `forces` shows the what-if comparison of a recorded run.
-  LiveController(QMainWindow* window, RunModel* model, RunLoader* loader, ForcesPanel* forces);
+  /// The what-if's re-solve of a recorded run goes into `model` as a compared run.
+  LiveController(QMainWindow* window, RunModel* model, RunLoader* loader);
 
   LiveSession* session() const { return session_; }
   LiveControls* controls() const { return controls_; }

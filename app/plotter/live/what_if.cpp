@@ -7,9 +7,7 @@
 #include "apfm/error.h"
 #include "apfm/run_resolver.h"
 #include "changed_frames_strip.h"
-#include "frame_series.h"
 #include "live_session.h"
-#include "panels/forces_panel.h"
 #include "run_model.h"
 
 namespace {
@@ -17,8 +15,8 @@ namespace {
 constexpr int kDebounceMs = 150;
 }  // namespace
 
-WhatIf::WhatIf(RunModel* model, ForcesPanel* forces, ChangedFramesStrip* strip, QObject* parent)
-    : QObject(parent), model_(model), forces_(forces), strip_(strip) {
+WhatIf::WhatIf(RunModel* model, ChangedFramesStrip* strip, QObject* parent)
+    : QObject(parent), model_(model), strip_(strip) {
   debounce_.setSingleShot(true);
   debounce_.setInterval(kDebounceMs);
   connect(&debounce_, &QTimer::timeout, this, &WhatIf::startResolve);
@@ -42,8 +40,9 @@ void WhatIf::clear() {
   recorded_.reset();
   params_.reset();
   resolved_.reset();
+  solved_.clear();
   again_ = false;
-  forces_->setComparisonTotal({});
+  model_->setWhatIf(std::nullopt, QString());
   strip_->setChangedFrames({});
 }
 
@@ -52,8 +51,29 @@ void WhatIf::apply(const apfm::Parameters& params) {
   params.validate();
   params_ = params;
   resolved_.reset();
+  solved_.clear();
+  // Until the whole run is re-solved the compared run is the recording with each frame
+  // re-solved as it is shown.
+  apfm::Run preview = *recorded_;
+  // As resolveRun makes its result: the recording's meta with the new parameters.
+  if (!preview.meta) preview.meta = apfm::RecordingMeta{};
+  preview.meta->parameters = params;
+  // Re-solved scans drove nowhere: the recording's end is not theirs.
+  preview.meta->status.clear();
+  model_->setWhatIf(std::move(preview), runName());
   showCurrent();
   debounce_.start();
+}
+
+QString WhatIf::runName() const {
+  if (!params_) return tr("what-if");
+  const apfm::Parameters recorded = recorded_ && recorded_->meta && recorded_->meta->parameters
+                                        ? *recorded_->meta->parameters
+                                        : apfm::Parameters{};
+  if (params_->kernel != recorded.kernel) {
+    return tr("what-if: %1").arg(QString::fromStdString(params_->kernel));
+  }
+  return tr("what-if");
 }
 
 void WhatIf::showCurrent() {
@@ -61,19 +81,15 @@ void WhatIf::showCurrent() {
   const int index = model_->currentIndex();
   if (index < 0 || index >= static_cast<int>(recorded_->frames.size())) return;
   const auto at = static_cast<std::size_t>(index);
-  if (resolved_ && at < resolved_->frames.size()) {
-    forces_->setComparisonTotal(fieldPoints(resolved_->frames[at].total));
-    return;
-  }
+  if (resolved_) return;  // the model has the whole re-solved run
   const apfm::Frame& frame = recorded_->frames[at];
-  if (!frame.scan) {
-    forces_->setComparisonTotal({});
-    return;
-  }
+  const ComparedRun* shown = model_->whatIf();
+  if (!frame.scan || !shown || at >= shown->run.frames.size() || solved_.count(at)) return;
   try {
-    forces_->setComparisonTotal(fieldPoints(LiveSession::resolveFrame(frame, *params_).total));
+    solved_.insert(at);
+    model_->replaceWhatIfFrame(index, LiveSession::resolveFrame(frame, *params_));
   } catch (const apfm::Error&) {
-    forces_->setComparisonTotal({});
+    // The recorded frame stays in the compared run; the whole-run re-solve reports the error.
   }
 }
 
@@ -109,8 +125,10 @@ void WhatIf::finishResolve() {
     emit resolvedRun(QString::fromStdString(result.error));
     return;
   }
-  strip_->setChangedFrames(apfm::changedSafeDirections(*recorded_, *result.run));
+  strip_->setChangedFrames(
+      apfm::changedSafeDirections(*recorded_, *result.run, params_ ? params_->goal_deg : 0.0));
   resolved_ = std::move(result.run);
-  showCurrent();
+  resolved_->meta->status.clear();
+  model_->setWhatIf(*resolved_, runName());
   emit resolvedRun(QString());
 }

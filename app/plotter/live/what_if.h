@@ -5,24 +5,24 @@
 #include <QTimer>
 #include <memory>
 #include <optional>
+#include <set>
 
 #include "apfm/parameters.h"
 #include "apfm/run.h"
 
 class ChangedFramesStrip;
-class ForcesPanel;
 class RunModel;
 
 /// What-if on a recorded run with scans: re-solves it with other parameters (apfm::resolveRun,
-/// off the GUI thread) and shows the recomputed total beside the recorded fields in the forces
-/// panel, with the frames whose safe direction changes marked on a strip under the timeline.
-/// The recorded frames in the model stay as recorded.
+/// off the GUI thread) and publishes the result through the model as a compared run
+/// (RunModel::setWhatIf), so every panel shows its fields, safe direction and values beside the
+/// recording's; the frames whose safe direction changes are marked on a strip under the
+/// timeline. The recorded frames in the model stay as recorded.
 class WhatIf : public QObject {
   Q_OBJECT
 
  public:
-  WhatIf(RunModel* model, ForcesPanel* forces, ChangedFramesStrip* strip,
-         QObject* parent = nullptr);
+  WhatIf(RunModel* model, ChangedFramesStrip* strip, QObject* parent = nullptr);
   ~WhatIf() override;
 
   /// Takes the model's run as the recorded one (nothing to compare when it has no scan).
@@ -49,9 +49,10 @@ class WhatIf : public QObject {
   void showCurrent();
   void startResolve();
   void finishResolve();
+  /// The compared run's name: what differs from the recording ("what-if: sech").
+  QString runName() const;
 
   RunModel* model_;
-  ForcesPanel* forces_;
   ChangedFramesStrip* strip_;
   std::shared_ptr<const apfm::Run> recorded_;
   std::optional<apfm::Parameters> params_;
@@ -59,4 +60,6 @@ class WhatIf : public QObject {
   QTimer debounce_;
   QFutureWatcher<Result> watcher_;
   bool again_ = false;
+  /// Frames of the preview already re-solved for the current parameters.
+  std::set<std::size_t> solved_;
 };

@@ -8,12 +8,14 @@
 #include <QValueAxis>
 #include <cmath>
 
+#include "panels/chart_interaction.h"
+
 ChartPanel::ChartPanel(RunModel* model, const QString& title, QWidget* parent)
     : Panel(model, title, parent), stack_(new QStackedWidget(this)) {
   contentLayout()->addWidget(stack_);
 }
 
-int ChartPanel::addChart(QChart* chart) {
+QChartView* ChartPanel::makeChartView(QChart* chart, QWidget* parent) {
   chart->setAnimationOptions(QChart::NoAnimation);
   chart->setBackgroundRoundness(0);
   // The view paints the same colour behind the chart (styleCharts), so the chart's own
@@ -21,14 +23,40 @@ int ChartPanel::addChart(QChart* chart) {
   chart->setBackgroundVisible(false);
   chart->setMargins(QMargins(6, 6, 6, 6));
   chart->legend()->setAlignment(Qt::AlignBottom);
-  auto* view = new QChartView(chart, stack_);
+  auto* view = new QChartView(chart, parent);
   view->setRenderHint(QPainter::Antialiasing);
   // Whole-viewport updates skip the per-item region bookkeeping that costs more than the redraw
   // itself when every series changes at once.
   view->setViewportUpdateMode(QGraphicsView::FullViewportUpdate);
   view->setFrameShape(QFrame::NoFrame);
   views_.append(view);
-  return stack_->addWidget(view);
+  ChartInteraction* interaction = nullptr;
+  if (chart->chartType() != QChart::ChartTypePolar) {
+    interaction = new ChartInteraction(view);
+    connect(interaction, &ChartInteraction::fitted, this, &ChartPanel::fitAxes);
+  }
+  interactions_.append(interaction);
+  return view;
+}
+
+int ChartPanel::addPage(QWidget* page) { return stack_->addWidget(page); }
+
+int ChartPanel::addChart(QChart* chart) { return stack_->addWidget(makeChartView(chart, stack_)); }
+
+ChartInteraction* ChartPanel::interactionOf(QChartView* view) const {
+  return interactions_.value(views_.indexOf(view));
+}
+
+ChartInteraction* ChartPanel::currentInteraction() const { return interactionOf(currentView()); }
+
+bool ChartPanel::isZoomed() const {
+  const ChartInteraction* interaction = currentInteraction();
+  return interaction && interaction->isZoomed();
+}
+
+void ChartPanel::fitAxes() {
+  showRun();
+  showFrame();
 }
 
 void ChartPanel::setCurrentChart(int position) { stack_->setCurrentIndex(position); }
@@ -41,7 +69,7 @@ QChart* ChartPanel::currentChart() const {
 }
 
 QChartView* ChartPanel::currentView() const {
-  return views_.isEmpty() ? nullptr : views_.value(stack_->currentIndex());
+  return qobject_cast<QChartView*>(stack_->currentWidget());
 }
 
 QValueAxis* ChartPanel::makeAngleAxis(const QString& title) {

@@ -4,6 +4,7 @@
 
 #include "panels/panel.h"
 
+class ChartInteraction;
 class QAbstractAxis;
 class QChart;
 class QChartView;
@@ -12,7 +13,8 @@ class QValueAxis;
 
 /// The base of the Qt Charts panels: one or more charts (e.g. cartesian and polar) in a stack,
 /// styled from the theme in one place, with the settings that keep a frame switch cheap (no
-/// animation, series updated with QXYSeries::replace, light markers).
+/// animation, series updated with QXYSeries::replace, light markers). Every cartesian chart reads
+/// values off under the mouse and zooms and pans (ChartInteraction).
 class ChartPanel : public Panel {
   Q_OBJECT
 
@@ -22,10 +24,24 @@ class ChartPanel : public Panel {
   /// The chart on display (what an export of this panel draws).
   QChart* currentChart() const;
   QChartView* currentView() const;
+  /// The mouse handling of the chart on display (null for a polar chart).
+  ChartInteraction* currentInteraction() const;
+  /// Whether the user zoomed or panned the chart on display.
+  bool isZoomed() const;
+  /// The mouse handling of `view` (one of this panel's), or null.
+  ChartInteraction* interactionOf(QChartView* view) const;
 
  protected:
   /// Takes ownership of `chart` and returns its position in the stack.
   int addChart(QChart* chart);
+  /// Adds a page holding several chart views (made with makeChartView); returns its position.
+  int addPage(QWidget* page);
+  /// A chart view that is not a page of the stack (e.g. one of several shown at once): styled and
+  /// given mouse handling like the others; the caller puts it in a layout.
+  QChartView* makeChartView(QChart* chart, QWidget* parent);
+  /// After a double click restored the axes: fits the panel's own axes again (showRun, then
+  /// showFrame, by default).
+  virtual void fitAxes();
   void setCurrentChart(int position);
   int currentChartPosition() const;
   /// Background, title, legend, axes and grid of every chart from the theme; subclasses call it
@@ -41,4 +57,5 @@ class ChartPanel : public Panel {
 
   QStackedWidget* stack_;
   QList<QChartView*> views_;
+  QList<ChartInteraction*> interactions_;  ///< parallel to views_; null for polar charts
 };

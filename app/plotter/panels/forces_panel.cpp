@@ -10,6 +10,7 @@
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "panels/marker_images.h"
 #include "run_model.h"
@@ -39,18 +40,15 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   safe_point_->setMarkerSize(12.0);
   safe_point_->setPointLabelsVisible(true);
   safe_point_->setPointLabelsClipping(false);
-  comparison_ = new QLineSeries;
-  comparison_->setName(tr("total, re-solved"));
   for (QAbstractSeries* series :
        {static_cast<QAbstractSeries*>(attractive_), static_cast<QAbstractSeries*>(repulsive_),
         static_cast<QAbstractSeries*>(total_), static_cast<QAbstractSeries*>(safe_line_),
-        static_cast<QAbstractSeries*>(safe_point_), static_cast<QAbstractSeries*>(comparison_)}) {
+        static_cast<QAbstractSeries*>(safe_point_)}) {
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(magnitude_axis_);
   }
   chart->legend()->markers(safe_line_).value(0)->setVisible(false);
-  comparison_->setVisible(false);
   addChart(chart);
 
   const QStringList names{tr("Repulsive"), tr("Attractive"), tr("Total")};
@@ -85,16 +83,100 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   if (series_actions_[which]->isChecked() != visible) series_actions_[which]->setChecked(visible);
 }
 
-void ForcesPanel::setComparisonTotal(const QList<QPointF>& points) {
-  comparison_->replace(points);
-  comparison_->setVisible(!points.isEmpty());
+void ForcesPanel::addSeries(QAbstractSeries* series) {
+  currentChart()->addSeries(series);
+  series->attachAxis(angle_axis_);
+  series->attachAxis(magnitude_axis_);
+}
+
+QLineSeries* ForcesPanel::comparedTotalSeries(int position) const {
+  return position >= 0 && position < overlays_.size() ? overlays_[position].total : nullptr;
+}
+
+QScatterSeries* ForcesPanel::comparedSafeMarker(int position) const {
+  return position >= 0 && position < overlays_.size() ? overlays_[position].safe_point : nullptr;
+}
+
+void ForcesPanel::showComparison() {
+  const auto& compared = model()->comparisons();
+  const auto count = static_cast<qsizetype>(compared.size());
+  while (overlays_.size() > count) {
+    const Overlay overlay = overlays_.takeLast();
+    for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(overlay.total),
+                                    static_cast<QAbstractSeries*>(overlay.repulsive),
+                                    static_cast<QAbstractSeries*>(overlay.safe_line),
+                                    static_cast<QAbstractSeries*>(overlay.safe_point)}) {
+      currentChart()->removeSeries(series);
+      delete series;
+    }
+  }
+  while (overlays_.size() < count) {
+    Overlay overlay{new QLineSeries, new QLineSeries, new QLineSeries, new QScatterSeries};
+    overlay.safe_point->setMarkerSize(11.0);
+    overlay.safe_point->setPointLabelsVisible(true);
+    overlay.safe_point->setPointLabelsClipping(false);
+    for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(overlay.total),
+                                    static_cast<QAbstractSeries*>(overlay.repulsive),
+                                    static_cast<QAbstractSeries*>(overlay.safe_line),
+                                    static_cast<QAbstractSeries*>(overlay.safe_point)}) {
+      addSeries(series);
+    }
+    currentChart()->legend()->markers(overlay.safe_line).value(0)->setVisible(false);
+    currentChart()->legend()->markers(overlay.safe_point).value(0)->setVisible(false);
+    overlays_.append(overlay);
+  }
+  for (qsizetype i = 0; i < count; ++i) {
+    const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+    overlays_[i].total->setName(tr("total, %1").arg(run.name));
+    overlays_[i].repulsive->setName(tr("repulsive, %1").arg(run.name));
+    styleOverlay(overlays_[i], run.colour);
+  }
+  // The main run's own series are named for it once there is something to tell apart.
+  const QString suffix = count > 0 ? QStringLiteral(", %1").arg(model()->runName(0)) : QString();
+  repulsive_->setName(tr("repulsive") + suffix);
+  attractive_->setName(tr("attractive") + suffix);
+  total_->setName(tr("total") + suffix);
+}
+
+void ForcesPanel::styleOverlay(const Overlay& overlay, const QColor& colour) {
+  overlay.total->setPen(QPen(colour, 2.0));
+  overlay.repulsive->setPen(QPen(colour, 1.4, Qt::DashLine));
+  overlay.safe_line->setPen(QPen(colour, 1.2, Qt::DotLine));
+  overlay.safe_point->setColor(colour);
+  overlay.safe_point->setBorderColor(colour);
+  overlay.safe_point->setLightMarker(markerImage(MarkerShape::Diamond, colour, colour, 11));
+  overlay.safe_point->setPointLabelsColor(colour);
+  QFont label_font = overlay.safe_point->pointLabelsFont();
+  label_font.setBold(true);
+  overlay.safe_point->setPointLabelsFont(label_font);
+}
+
+void ForcesPanel::placeSafeMarker(QLineSeries* line, QScatterSeries* point,
+                                  const QList<QPointF>& total, std::optional<double> safe_deg,
+                                  double height, const QString& label) {
+  if (!safe_deg) {
+    line->clear();
+    point->clear();
+    return;
+  }
+  double at = 0.0;
+  for (const QPointF& p : total) {
+    if (std::abs(p.x() - *safe_deg) < 1e-9) at = p.y();
+  }
+  line->replace({QPointF(*safe_deg, at), QPointF(*safe_deg, height)});
+  point->replace({QPointF(*safe_deg, height)});
+  if (point->pointLabelsFormat() != label) point->setPointLabelsFormat(label);
 }
 
 void ForcesPanel::showRun() { updateAxis(); }
 
 void ForcesPanel::updateAxis() {
-  const double top =
+  if (isZoomed()) return;
+  double top =
       fixed_axis_ ? model()->extents().max_magnitude : model()->currentSeries().max_magnitude;
+  for (const ComparedRun& run : model()->comparisons()) {
+    top = std::max(top, fixed_axis_ ? run.max_magnitude : run.series.max_magnitude);
+  }
   setNiceRange(magnitude_axis_, top * 1.05);
 }
 
@@ -104,22 +186,23 @@ void ForcesPanel::showFrame() {
   repulsive_->replace(s.repulsive);
   attractive_->replace(s.attractive);
   total_->replace(s.total);
-  if (s.safe_angle_deg) {
-    const double safe = *s.safe_angle_deg;
-    double at = 0.0;
-    for (const QPointF& p : s.total) {
-      if (std::abs(p.x() - safe) < 1e-9) at = p.y();
-    }
-    // The labelled marker rides at the top of the dotted line, clear of the data points, and the
-    // line runs down to the total's minimum.
-    const double top = magnitude_axis_->max() * 0.9;
-    safe_line_->replace({QPointF(safe, at), QPointF(safe, top)});
-    safe_point_->replace({QPointF(safe, top)});
-    const QString label = tr("safe %1°").arg(safe, 0, 'f', 1);
-    if (safe_point_->pointLabelsFormat() != label) safe_point_->setPointLabelsFormat(label);
-  } else {
-    safe_line_->clear();
-    safe_point_->clear();
+  // The labelled markers ride near the top of their dotted lines, clear of the data points, one
+  // step lower for each compared run so that their labels do not overlap; the lines run down to
+  // the total's value there.
+  const double top = magnitude_axis_->max();
+  const auto label = [](const QString& prefix, std::optional<double> safe) {
+    return safe ? QStringLiteral("%1 %2°").arg(prefix).arg(*safe, 0, 'f', 1) : QString();
+  };
+  placeSafeMarker(safe_line_, safe_point_, s.total, s.safe_angle_deg, top * 0.9,
+                  label(overlays_.isEmpty() ? tr("safe") : model()->runName(0), s.safe_angle_deg));
+  const auto& compared = model()->comparisons();
+  for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
+    const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+    overlays_[i].total->replace(run.series.total);
+    overlays_[i].repulsive->replace(run.series.repulsive);
+    const double height = top * std::max(0.3, 0.9 - 0.08 * static_cast<double>(i + 1));
+    placeSafeMarker(overlays_[i].safe_line, overlays_[i].safe_point, run.series.total,
+                    run.series.safe_angle_deg, height, label(run.name, run.series.safe_angle_deg));
   }
 }
 
@@ -134,7 +217,6 @@ void ForcesPanel::restyle() {
   total_->setLightMarker(markerImage(MarkerShape::Triangle, t.total, t.total, 7, false));
   attractive_->setPen(QPen(t.attractive, 1.8, Qt::DashLine));
   safe_line_->setPen(QPen(t.safe, 1.2, Qt::DotLine));
-  comparison_->setPen(QPen(t.safe, 1.6));
   safe_point_->setColor(t.safe);
   safe_point_->setBorderColor(t.safe);
   safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, t.safe, t.safe, 12));
@@ -142,4 +224,8 @@ void ForcesPanel::restyle() {
   QFont label_font = safe_point_->pointLabelsFont();
   label_font.setBold(true);
   safe_point_->setPointLabelsFont(label_font);
+  const auto& compared = model()->comparisons();
+  for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
+    styleOverlay(overlays_[i], compared[static_cast<std::size_t>(i)].colour);
+  }
 }

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <optional>
+
 #include "panels/chart_panel.h"
 
+class QAbstractSeries;
 class QAction;
 class QLineSeries;
 class QScatterSeries;
@@ -10,7 +13,8 @@ class QValueAxis;
 /// The three fields of the current frame (the paper's Fig. 7/9/11): repulsive as circles,
 /// attractive as a dashed line, total as triangles, and the safe direction marked with its value.
 /// Each field can be hidden; the magnitude axis is either fixed over the whole run (still while
-/// scrubbing) or fitted to the frame.
+/// scrubbing) or fitted to the frame. Every compared run (and the what-if's re-solve) overlays
+/// its total and repulsive fields as lines in its colour, with its own safe-direction marker.
 class ForcesPanel : public ChartPanel {
   Q_OBJECT
 
@@ -25,18 +29,31 @@ class ForcesPanel : public ChartPanel {
   QLineSeries* attractiveSeries() const { return attractive_; }
   QScatterSeries* totalSeries() const { return total_; }
   QScatterSeries* safeMarkerSeries() const { return safe_point_; }
-  /// A second total drawn over the recorded one (what-if: the frame re-solved with other
-  /// parameters), as (angle_deg, magnitude); an empty list hides it.
-  void setComparisonTotal(const QList<QPointF>& points);
-  QLineSeries* comparisonSeries() const { return comparison_; }
+  /// The series of compared run `position` (RunModel::comparisons order), null past the end.
+  QLineSeries* comparedTotalSeries(int position) const;
+  QScatterSeries* comparedSafeMarker(int position) const;
 
  protected:
   void showFrame() override;
   void showRun() override;
+  void showComparison() override;
   void restyle() override;
 
  private:
+  /// What one compared run adds to the chart.
+  struct Overlay {
+    QLineSeries* total = nullptr;
+    QLineSeries* repulsive = nullptr;
+    QLineSeries* safe_line = nullptr;
+    QScatterSeries* safe_point = nullptr;
+  };
+
   void updateAxis();
+  void addSeries(QAbstractSeries* series);
+  void styleOverlay(const Overlay& overlay, const QColor& colour);
+  /// The dotted line from the total's value at `safe_deg` up to the labelled marker at `height`.
+  void placeSafeMarker(QLineSeries* line, QScatterSeries* point, const QList<QPointF>& total,
+                       std::optional<double> safe_deg, double height, const QString& label);
 
   QValueAxis* angle_axis_ = nullptr;
   QValueAxis* magnitude_axis_ = nullptr;
@@ -45,7 +62,7 @@ class ForcesPanel : public ChartPanel {
   QScatterSeries* total_ = nullptr;
   QLineSeries* safe_line_ = nullptr;
   QScatterSeries* safe_point_ = nullptr;
-  QLineSeries* comparison_ = nullptr;
+  QList<Overlay> overlays_;
   QAction* fixed_action_ = nullptr;
   QList<QAction*> series_actions_;
   bool fixed_axis_ = true;

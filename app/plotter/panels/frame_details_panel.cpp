@@ -3,6 +3,7 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -57,7 +58,8 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   time_ = new QLabel(top);
   pose_ = new QLabel(top);
   safe_ = new QLabel(top);
-  for (QLabel* label : {frame_, time_, pose_, safe_}) {
+  status_ = new QLabel(top);
+  for (QLabel* label : {frame_, time_, pose_, safe_, status_}) {
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
   }
   safe_->setToolTip(tr("The safe direction in the robot frame (0° ahead, positive to the left)"));
@@ -65,6 +67,17 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   form->addRow(tr("Time:"), time_);
   form->addRow(tr("Pose (world):"), pose_);
   form->addRow(tr("Safe direction:"), safe_);
+  form->addRow(tr("Run ended:"), status_);
+
+  runs_ = makeTable({tr("run"), tr("frame"), tr("safe (°)"), tr("ended")}, splitter);
+  runs_->setToolTip(
+      tr("Every run of the comparison at this moment; double click a name to "
+         "rename the run"));
+  runs_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+  runs_->hide();
+  connect(runs_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+    if (item->column() == 0) this->model()->setRunName(item->row(), item->text().trimmed());
+  });
 
   auto* middle = new QWidget(splitter);
   auto* middle_layout = new QVBoxLayout(middle);
@@ -79,11 +92,51 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
 
   parameters_ = makeTable({tr("parameter"), tr("value")}, splitter);
   parameters_->setToolTip(tr("Parameters of the run (defaults when the file has none)"));
-  splitter->setStretchFactor(1, 2);
-  splitter->setStretchFactor(2, 1);
+  splitter->setStretchFactor(2, 2);
+  splitter->setStretchFactor(3, 1);
   contentLayout()->addWidget(splitter);
   showRun();
   showFrame();
+}
+
+void FrameDetailsPanel::showComparison() { runs_->setVisible(model()->runCount() > 1); }
+
+void FrameDetailsPanel::showRuns() {
+  const RunModel& m = *model();
+  const QSignalBlocker block(runs_);
+  runs_->setRowCount(m.runCount());
+  const auto degrees = [](const std::optional<double>& safe) {
+    return safe ? fixed(*safe, 1) : QStringLiteral("–");
+  };
+  // Items are kept and their texts set: this runs from the table's own itemChanged (a rename),
+  // which must not see its item deleted under it.
+  const auto cell = [this](int row, int column, const QString& text) {
+    QTableWidgetItem* item = runs_->item(row, column);
+    if (!item) {
+      item = new QTableWidgetItem;
+      if (column == 0) {
+        item->setFlags(item->flags() | Qt::ItemIsEditable);
+      } else {
+        item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+        item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      }
+      runs_->setItem(row, column, item);
+    }
+    if (item->text() != text) item->setText(text);
+    return item;
+  };
+  for (int run = 0; run < m.runCount(); ++run) {
+    const ComparedRun* other =
+        run == 0 ? nullptr : &m.comparisons()[static_cast<std::size_t>(run - 1)];
+    cell(run, 0, m.runName(run))->setForeground(m.runColour(run));
+    const int matched = other ? other->matched : m.currentIndex();
+    cell(run, 1, matched < 0 ? tr("none") : QString::number(matched));
+    cell(run, 2, degrees(other ? other->series.safe_angle_deg : m.currentSeries().safe_angle_deg));
+    const QString ended =
+        other ? (other->run.meta ? RunModel::statusText(other->run.meta->status) : QString())
+              : m.statusText();
+    cell(run, 3, ended.isEmpty() ? QStringLiteral("–") : ended);
+  }
 }
 
 void FrameDetailsPanel::showRun() {
@@ -103,12 +156,21 @@ void FrameDetailsPanel::showFrame() {
   const apfm::Frame* frame = model()->currentFrame();
   const FrameSeries& s = model()->currentSeries();
   if (!frame) {
-    for (QLabel* label : {frame_, time_, pose_, safe_}) label->setText(QStringLiteral("–"));
+    for (QLabel* label : {frame_, time_, pose_, safe_, status_}) {
+      label->setText(QStringLiteral("–"));
+    }
     obstacle_note_->setText(tr("Obstacles"));
     obstacles_->setRowCount(0);
+    runs_->setRowCount(0);
     return;
   }
-  frame_->setText(tr("%1 of %2").arg(model()->currentIndex()).arg(model()->frameCount()));
+  const QString ended = model()->statusText();
+  const bool last = model()->currentIndex() == model()->frameCount() - 1;
+  status_->setText(ended.isEmpty() ? tr("not known (in progress, or not recorded)")
+                   : last          ? tr("<b>%1</b> (this frame)").arg(ended)
+                                   : ended);
+  showRuns();
+  frame_->setText(model()->frameText(model()->currentIndex()));
   time_->setText(frame->time_s ? tr("%1 s").arg(*frame->time_s, 0, 'f', 2) : tr("not recorded"));
   if (frame->pose_world) {
     const apfm::Pose2D& p = *frame->pose_world;

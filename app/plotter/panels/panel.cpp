@@ -9,7 +9,11 @@ Panel::Panel(RunModel* model, const QString& title, QWidget* parent)
     : QWidget(parent), model_(model), title_(title), layout_(new QVBoxLayout(this)) {
   layout_->setContentsMargins(0, 0, 0, 0);
   layout_->setSpacing(0);
-  connect(model_, &RunModel::runChanged, this, [this] { showRun(); });
+  connect(model_, &RunModel::runChanged, this, [this] {
+    showRun();
+    showComparison();
+  });
+  connect(model_, &RunModel::comparisonChanged, this, [this] { showComparison(); });
   connect(model_, &RunModel::frameChanged, this, [this] { showFrame(); });
   connect(model_, &RunModel::framesAppended, this, [this] { showAppended(); });
 }

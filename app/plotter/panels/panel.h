@@ -38,6 +38,9 @@ class Panel : public QWidget {
   virtual void showRun() {}
   /// Frames were added at the end (a live run); the current frame may be unchanged.
   virtual void showAppended() {}
+  /// The compared runs changed (RunModel::comparisonChanged), and after a new run; showFrame
+  /// follows.
+  virtual void showComparison() {}
   /// Colours changed; showFrame is called afterwards.
   virtual void restyle() = 0;
 

@@ -5,7 +5,7 @@
 #include <QPointer>
 #include <QWidget>
 
-#include "live/room_editor.h"
+#include "room_editor.h"
 
 class QAction;
 class QGraphicsPathItem;

@@ -12,9 +12,10 @@
 #include <cmath>
 
 #include "apfm/angles.h"
-#include "live/room_editor.h"
+#include "apfm/sim/room.h"
 #include "panels/room_edit_tool.h"
 #include "panels/room_view.h"
+#include "room_editor.h"
 #include "run_model.h"
 
 namespace {
@@ -37,6 +38,23 @@ void addArrow(QPainterPath& path, const QPointF& from, double angle_rad, double 
     path.moveTo(tip);
     path.lineTo(tip + QPointF(std::cos(angle_rad + side), std::sin(angle_rad + side)) * head);
   }
+}
+
+std::optional<QPointF> touchPoint(const apfm::sim::Room& room, const apfm::Pose2D& pose,
+                                  double radius_m) {
+  // The rim point of the robot's disc nearest any shape: where it touched.
+  std::optional<QPointF> best;
+  double best_gap = INFINITY;
+  for (int step = 0; step < 360; step += 2) {
+    const double a = apfm::degToRad(step);
+    const Eigen::Vector2d rim(pose.x_m + radius_m * std::cos(a), pose.y_m + radius_m * std::sin(a));
+    const double gap = room.clearance(rim);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = QPointF(rim.x(), rim.y());
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -62,6 +80,11 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   robot_->addToGroup(robot_body_);
   robot_->addToGroup(robot_nose_);
   scene_->addItem(robot_);
+  end_mark_ = scene_->addPath(QPainterPath());
+  end_mark_->setZValue(6.5);
+  end_text_ = scene_->addSimpleText(QString());
+  end_text_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+  end_text_->setZValue(7);
   hint_ = scene_->addSimpleText(QString());
   hint_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
   floor_->setZValue(-10);
@@ -173,7 +196,98 @@ QRectF RoomPanel::rebuildFullPath() {
   return whole.boundingRect();
 }
 
-void RoomPanel::showAppended() { rebuildFullPath(); }
+void RoomPanel::showAppended() {
+  rebuildFullPath();
+  drawEnd();
+}
+
+QString RoomPanel::endText() const { return end_text_->text(); }
+
+QGraphicsPathItem* RoomPanel::comparedPath(int position) const {
+  return position >= 0 && position < others_.size() ? others_[position].path : nullptr;
+}
+
+void RoomPanel::drawEnd() {
+  contact_.reset();
+  const auto& meta = model()->run().meta;
+  const auto& frames = model()->run().frames;
+  std::optional<apfm::Pose2D> end;
+  if (meta && meta->final_pose) {
+    end = meta->final_pose;
+  } else if (!frames.empty()) {
+    end = frames.back().pose_world;
+  }
+  const QString status = model()->statusText();
+  if (!end || status.isEmpty()) {
+    end_mark_->setPath({});
+    end_text_->setText(QString());
+    return;
+  }
+  const QPointF at(end->x_m, end->y_m);
+  QPainterPath mark;
+  const double radius = model()->parameters().robot_width / 2.0;
+  mark.addEllipse(at, radius, radius);
+  if (meta->status == "collision") {
+    const apfm::sim::Room* room = shownRoom();
+    contact_ = room ? touchPoint(*room, *end, radius) : std::optional<QPointF>(at);
+    const double s = 0.06;
+    const QPointF c = *contact_;
+    mark.moveTo(c + QPointF(-s, -s));
+    mark.lineTo(c + QPointF(s, s));
+    mark.moveTo(c + QPointF(-s, s));
+    mark.lineTo(c + QPointF(s, -s));
+    mark.addEllipse(c, s * 0.6, s * 0.6);
+  }
+  end_mark_->setPath(mark);
+  end_text_->setText(status);
+  end_text_->setPos(at + QPointF(radius, radius));
+}
+
+void RoomPanel::showComparison() {
+  const auto& compared = model()->comparisons();
+  const auto count = static_cast<qsizetype>(compared.size());
+  while (others_.size() > count) {
+    const Other other = others_.takeLast();
+    delete other.path;
+    delete other.robot;
+    delete other.end;
+  }
+  while (others_.size() < count) {
+    Other other{scene_->addPath(QPainterPath()), scene_->addEllipse(QRectF()),
+                scene_->addSimpleText(QString())};
+    other.path->setZValue(3);
+    other.robot->setZValue(6);
+    other.end->setZValue(7);
+    other.end->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    others_.append(other);
+  }
+  const double radius = model()->parameters().robot_width / 2.0;
+  for (qsizetype i = 0; i < count; ++i) {
+    const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+    QPainterPath path;
+    std::optional<QPointF> last;
+    for (const apfm::Frame& frame : run.run.frames) {
+      if (!frame.pose_world) continue;
+      const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
+      if (last) {
+        path.lineTo(p);
+      } else {
+        path.moveTo(p);
+      }
+      last = p;
+    }
+    others_[i].path->setPath(path);
+    others_[i].path->setPen(cosmeticPen(run.colour, 2.0));
+    others_[i].robot->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
+    others_[i].robot->setPen(cosmeticPen(run.colour, 2.0));
+    const QString ended = run.run.meta ? RunModel::statusText(run.run.meta->status) : QString();
+    others_[i].end->setText(ended.isEmpty() ? run.name
+                                            : QStringLiteral("%1: %2").arg(run.name, ended));
+    others_[i].end->setBrush(run.colour);
+    others_[i].end->setVisible(last.has_value());
+    if (last) others_[i].end->setPos(*last);
+  }
+}
 
 void RoomPanel::showRun() {
   readRecordedRoom();
@@ -202,6 +316,7 @@ void RoomPanel::showRun() {
                        : (room_.isEmpty() ? tr("No room in this recording") : QString()));
   }
   hint_->setPos(bounds.left(), bounds.top());
+  drawEnd();
 }
 
 void RoomPanel::showFrame() {
@@ -237,6 +352,19 @@ void RoomPanel::showFrame() {
   }
   path_->setPath(path);
   headings_->setPath(headings);
+
+  // The end is marked on the frame where the run ended.
+  const bool at_end = index == model()->frameCount() - 1;
+  end_mark_->setVisible(at_end);
+  end_text_->setVisible(at_end);
+  const auto& compared = model()->comparisons();
+  for (qsizetype i = 0; i < others_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
+    const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+    const apfm::Frame* at =
+        run.matched < 0 ? nullptr : &run.run.frames[static_cast<std::size_t>(run.matched)];
+    others_[i].robot->setVisible(at && at->pose_world);
+    if (at && at->pose_world) others_[i].robot->setPos(at->pose_world->x_m, at->pose_world->y_m);
+  }
 
   const apfm::Pose2D pose = poseOf(*frame);
   const QPointF origin(pose.x_m, pose.y_m);
@@ -292,5 +420,7 @@ void RoomPanel::restyle() {
   robot_body_->setPen(cosmeticPen(t.robot, 2.0));
   robot_nose_->setPen(cosmeticPen(t.robot, 2.0));
   hint_->setBrush(t.text);
+  end_mark_->setPen(cosmeticPen(t.obstacle_points, 2.0));
+  end_text_->setBrush(t.obstacle_points);
   if (edit_tool_) edit_tool_->refresh(t);
 }

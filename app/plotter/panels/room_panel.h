@@ -17,7 +17,9 @@ class RoomView;
 /// The room and the trajectory (the paper's Fig. 12): walls and obstacles of the recording's
 /// room, the path so far, heading vectors where the safe direction differs from the goal, the
 /// robot, and the current scan's rays and obstacle points. Files without poses show the scan
-/// around a robot at the origin.
+/// around a robot at the origin. Where the run ended is marked with its status (a collision at
+/// the point where the robot touched); every compared run adds its trajectory, its robot at the
+/// matched frame and its end, in its colour.
 class RoomPanel : public Panel {
   Q_OBJECT
 
@@ -33,11 +35,18 @@ class RoomPanel : public Panel {
   QList<QPainterPath> drawnShapes() const;
   /// Number of points of the path drawn so far (for tests).
   int pathPointCount() const { return path_points_; }
+  /// The point of the room where the run's robot touched an obstacle (collision runs only).
+  std::optional<QPointF> contactPoint() const { return contact_; }
+  /// The text at the end of the main run's path ("collision"), empty when it says nothing.
+  QString endText() const;
+  /// The trajectory drawn for compared run `position`, null past the end.
+  QGraphicsPathItem* comparedPath(int position) const;
 
  protected:
   void showFrame() override;
   void showRun() override;
   void showAppended() override;
+  void showComparison() override;
   void restyle() override;
 
  private:
@@ -50,6 +59,15 @@ class RoomPanel : public Panel {
   void drawRoom();
   /// The whole run's path, faint; returns its bounds.
   QRectF rebuildFullPath();
+  /// The end marker and status text of the main run (after a new run or a live step).
+  void drawEnd();
+
+  /// What a compared run adds to the room.
+  struct Other {
+    QGraphicsPathItem* path = nullptr;
+    QGraphicsEllipseItem* robot = nullptr;
+    QGraphicsSimpleTextItem* end = nullptr;
+  };
 
   QGraphicsScene* scene_;
   RoomView* view_;
@@ -67,6 +85,10 @@ class RoomPanel : public Panel {
   QGraphicsLineItem* robot_nose_ = nullptr;
   QGraphicsSimpleTextItem* hint_ = nullptr;
   int path_points_ = 0;
+  QGraphicsPathItem* end_mark_ = nullptr;
+  QGraphicsSimpleTextItem* end_text_ = nullptr;
+  std::optional<QPointF> contact_;
+  QList<Other> others_;
   std::optional<apfm::sim::Room> recorded_room_;
   QString room_problem_;
   RoomEditor* editor_ = nullptr;

@@ -138,21 +138,73 @@ void ScanPanel::setPolar(bool polar) {
 }
 
 double ScanPanel::rangeAxisMax() const {
-  const double threshold = model()->thresholdM();
-  const double seen = model()->extents().max_range_m;
-  return std::max({std::min(seen, model()->rangeMaxM()), threshold * 1.2, 0.5});
+  // The sensor's range, not the readings seen so far: a live run's first frames (or an empty
+  // room) would otherwise fit the axis to a few centimetres and keep it there.
+  return std::max({model()->rangeMaxM(), model()->thresholdM() * 1.2, 0.5});
+}
+
+void ScanPanel::updateRangeAxis() {
+  if (isZoomed()) return;
+  const double top = rangeAxisMax();
+  if (top == fitted_top_m_) return;
+  fitted_top_m_ = top;
+  setNiceRange(range_axis_, top);
+  polar_range_axis_->setRange(0.0, range_axis_->max());
+}
+
+void ScanPanel::showAppended() { updateRangeAxis(); }
+
+QLineSeries* ScanPanel::comparedScanSeries(int position) const { return others_.value(position); }
+
+void ScanPanel::showComparison() {
+  QChart* chart = range_->chart();
+  const auto& compared = model()->comparisons();
+  bool same = others_.size() == static_cast<qsizetype>(compared.size());
+  for (qsizetype i = 0; same && i < others_.size(); ++i) {
+    same = (others_[i] == nullptr) == compared[static_cast<std::size_t>(i)].by_index;
+  }
+  if (same) {
+    // The same runs (a what-if frame re-solved, a rename): only names and colours.
+    for (qsizetype i = 0; i < others_.size(); ++i) {
+      if (!others_[i]) continue;
+      const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+      others_[i]->setName(tr("scan, %1").arg(run.name));
+      others_[i]->setPen(QPen(run.colour, 1.4));
+    }
+    return;
+  }
+  for (QLineSeries* series : others_) {
+    if (!series) continue;
+    chart->removeSeries(series);
+    delete series;
+  }
+  others_.clear();
+  for (const ComparedRun& run : model()->comparisons()) {
+    if (run.by_index) {
+      others_.append(nullptr);
+      continue;
+    }
+    auto* series = new QLineSeries;
+    series->setName(tr("scan, %1").arg(run.name));
+    series->setPen(QPen(run.colour, 1.4));
+    chart->addSeries(series);
+    series->attachAxis(angle_axis_);
+    series->attachAxis(range_axis_);
+    others_.append(series);
+  }
 }
 
 void ScanPanel::showRun() {
-  const double top = rangeAxisMax();
-  setNiceRange(range_axis_, top);
-  polar_range_axis_->setRange(0.0, range_axis_->max());
+  fitted_top_m_ = -1.0;
+  updateRangeAxis();
   const QString label = tr("threshold %1 m").arg(model()->thresholdM(), 0, 'f', 2);
   threshold_->setName(label);
   polar_threshold_->setName(label);
 }
 
 void ScanPanel::showFrame() {
+  // The range can change with the frame (a live run's first scan brings the sensor's range).
+  updateRangeAxis();
   if (isPolar()) {
     showPolar();
   } else {
@@ -167,6 +219,18 @@ void ScanPanel::showCartesian() {
                                    [](double angle_deg) { return angle_deg; });
   range_->replace(scan.ranges);
   obstacle_points_->replace(scan.blocked);
+  const auto& compared = model()->comparisons();
+  for (qsizetype i = 0; i < others_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
+    if (!others_[i]) continue;
+    const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+    const double other_max =
+        run.matched < 0 ? model()->rangeMaxM()
+                        : effectiveRangeMax(run.run.frames[static_cast<std::size_t>(run.matched)],
+                                            run.params, run.params_from_run);
+    others_[i]->replace(drawnScan(run.series.ranges_m, other_max, threshold, [](double angle_deg) {
+                          return angle_deg;
+                        }).ranges);
+  }
 
   const double top = range_axis_->max();
   QList<QPointF> upper{QPointF(-180.0, 0.0)};

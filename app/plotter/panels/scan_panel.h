@@ -11,7 +11,9 @@ class QValueAxis;
 
 /// The LiDAR scan of the current frame (the paper's Fig. 6/8/10): range against angle, the
 /// obstacle threshold as a dashed line, the obstacles' beams shaded and their readings marked.
-/// A polar view shows the same scan around the robot (ahead up, left to the left).
+/// A polar view shows the same scan around the robot (ahead up, left to the left). Compared runs
+/// whose scans differ from the main run's (another recording) overlay their scan in their
+/// colour; re-solves of the same scans add nothing here.
 class ScanPanel : public ChartPanel {
   Q_OBJECT
 
@@ -23,12 +25,17 @@ class ScanPanel : public ChartPanel {
 
   // For tests and the exporter: the series as drawn.
   QLineSeries* rangeSeries() const { return range_; }
+  QValueAxis* rangeAxis() const { return range_axis_; }
+  /// The overlaid scan of compared run `position` (null when it shares the main run's scans).
+  QLineSeries* comparedScanSeries(int position) const;
   QLineSeries* thresholdSeries() const { return threshold_; }
   QScatterSeries* obstaclePointSeries() const { return obstacle_points_; }
 
  protected:
   void showFrame() override;
   void showRun() override;
+  void showAppended() override;
+  void showComparison() override;
   void restyle() override;
 
  private:
@@ -37,8 +44,11 @@ class ScanPanel : public ChartPanel {
   void showCartesian();
   void showPolar();
   double rangeAxisMax() const;
+  /// Fits the range axis to rangeAxisMax() when that changed (and the user has not zoomed).
+  void updateRangeAxis();
 
   QAction* polar_action_ = nullptr;
+  double fitted_top_m_ = -1.0;
   int cartesian_position_ = 0;
   int polar_position_ = 0;
 
@@ -56,4 +66,6 @@ class ScanPanel : public ChartPanel {
   QLineSeries* polar_range_ = nullptr;
   QLineSeries* polar_threshold_ = nullptr;
   QScatterSeries* polar_points_ = nullptr;
+  /// Per compared run (RunModel::comparisons order): its cartesian scan, null when by index.
+  QList<QLineSeries*> others_;
 };

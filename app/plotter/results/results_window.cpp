@@ -14,7 +14,7 @@
 #include "apfm/error.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
-#include "export/figure_writer.h"
+#include "figure_writer.h"
 #include "results/results_charts.h"
 
 namespace apfm::plotter {

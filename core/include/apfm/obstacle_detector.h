@@ -3,6 +3,7 @@
 #include <span>
 #include <vector>
 
+#include "apfm/kernel.h"
 #include "apfm/obstacle.h"
 #include "apfm/parameters.h"
 #include "apfm/scan.h"
@@ -20,6 +21,11 @@ std::vector<Obstacle> detectObstacles(const Scan& scan, const std::vector<double
 void detectObstacles(const Scan& scan, const std::vector<double>& cleaned_m,
                      const Parameters& params, std::vector<Obstacle>& out,
                      std::vector<double>* tan_half_width = nullptr);
+
+/// Spec section 4: the amplitude A_k = (range_max_m - distance_m) / g(1) of an obstacle at mean
+/// distance `distance_m`, so that its field at the edge of its sigma equals its closeness. The
+/// one place the formula lives: the planners and the plotter's detected obstacles both call it.
+double obstacleAmplitude(double range_max_m, double distance_m, const Kernel& kernel);
 
 /// Spec section 5: the beam with the smallest total; totals within 1e-9 * max(1, |min|) tie, and
 /// among ties the beam closest to `goal_rad` (within 1e-9 rad counts equal), then the lowest index.

@@ -14,13 +14,14 @@ namespace apfm {
 /// no frame has a scan.
 Run resolveRun(const Run& run, const Parameters& params, const std::string& source);
 
-/// The safe direction a frame records: its `safe_angle_deg`, or for a file of the paper's node
-/// (which has none) the angle of the smallest `total` (the first, when several tie exactly).
-/// Nothing for a frame with an empty `total`.
-std::optional<double> recordedSafeAngleDeg(const Frame& frame);
+/// The one definition of a frame's safe direction (degrees, robot frame, wrapped into
+/// (-180, 180]): its `safe_angle_deg`, or for a file of the paper's node (which has none) the
+/// angle of the smallest `total` chosen by the spec's tie rule (selectSafeBeam: near-equal totals
+/// tie, then the angle closest to `goal_deg`, then the first). Nothing for an empty `total`.
+std::optional<double> recordedSafeAngleDeg(const Frame& frame, double goal_deg = 0.0);
 
 /// Indices of the frames whose safe direction differs (by more than 1e-6 deg) between two runs
-/// of the same scans.
-std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b);
+/// of the same scans; ties in files without a recorded direction break towards `goal_deg`.
+std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg = 0.0);
 
 }  // namespace apfm

@@ -1,8 +1,8 @@
-#include "live/room_edit_command.h"
+#include "room_edit_command.h"
 
 #include <utility>
 
-#include "live/room_editor.h"
+#include "room_editor.h"
 
 RoomEditCommand::RoomEditCommand(RoomEditor* editor, apfm::sim::Room before, int selected_before,
                                  apfm::sim::Room after, int selected_after, const QString& text)

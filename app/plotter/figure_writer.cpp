@@ -1,4 +1,4 @@
-#include "export/figure_writer.h"
+#include "figure_writer.h"
 
 #include <QPageSize>
 #include <QPainter>

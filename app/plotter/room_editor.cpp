@@ -1,4 +1,4 @@
-#include "live/room_editor.h"
+#include "room_editor.h"
 
 #include <QUndoStack>
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include "apfm/sim/box.h"
 #include "apfm/sim/cylinder.h"
 #include "apfm/sim/room_file.h"
-#include "live/room_edit_command.h"
+#include "room_edit_command.h"
 
 namespace {
 

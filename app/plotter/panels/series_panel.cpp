@@ -1,0 +1,250 @@
+#include "panels/series_panel.h"
+
+#include <QAction>
+#include <QChart>
+#include <QChartView>
+#include <QLegend>
+#include <QLineSeries>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "frame_matching.h"
+#include "panels/chart_interaction.h"
+#include "run_model.h"
+
+namespace {
+
+struct MetricInfo {
+  const char* button;
+  const char* axis;
+  bool shown;
+};
+
+// The toolbar's names and the charts' axis titles, in Metric order.
+constexpr MetricInfo kInfo[] = {
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Safe direction"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "safe (deg)"), true},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Nearest range"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "nearest (m)"), true},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Obstacles"), QT_TRANSLATE_NOOP("SeriesPanel", "obstacles"),
+     false},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Peak repulsive"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "peak repulsive"), false},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Clearance"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "clearance (m)"), true},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Turn rate"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "turn (deg/s)"), false},
+};
+
+std::optional<double> valueOf(const FrameFacts& f, int metric) {
+  switch (metric) {
+    case SeriesPanel::SafeAngle:
+      return f.safe_angle_deg;
+    case SeriesPanel::MinRange:
+      return f.min_range_m;
+    case SeriesPanel::Obstacles:
+      return f.obstacles;
+    case SeriesPanel::RepulsivePeak:
+      return f.repulsive_peak;
+    case SeriesPanel::Clearance:
+      return f.clearance_m;
+    default:
+      return f.safe_rate;
+  }
+}
+
+/// [min, max] of the values with a little room, never empty.
+std::pair<double, double> paddedRange(double low, double high) {
+  if (!(low <= high)) return {0.0, 1.0};
+  if (high - low < 1e-9) return {low - 1.0, high + 1.0};
+  const double pad = 0.06 * (high - low);
+  return {low - pad, high + pad};
+}
+
+}  // namespace
+
+SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
+    : ChartPanel(model, tr("Series"), parent) {
+  auto* column = new QWidget(this);
+  auto* layout = new QVBoxLayout(column);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  for (int m = 0; m < kMetrics; ++m) {
+    MetricChart& c = charts_[static_cast<std::size_t>(m)];
+    auto* chart = new QChart;
+    chart->legend()->hide();
+    chart->setMargins(QMargins(4, 2, 4, 2));
+    c.x_axis = new QValueAxis;
+    c.x_axis->setLabelFormat(QStringLiteral("%d"));
+    c.x_axis->setTitleText(tr("frame"));
+    c.y_axis = new QValueAxis;
+    c.y_axis->setTitleText(tr(kInfo[m].axis));
+    c.y_axis->setTickCount(3);
+    chart->addAxis(c.x_axis, Qt::AlignBottom);
+    chart->addAxis(c.y_axis, Qt::AlignLeft);
+    c.cursor = new QLineSeries;
+    chart->addSeries(c.cursor);
+    c.cursor->attachAxis(c.x_axis);
+    c.cursor->attachAxis(c.y_axis);
+    c.view = makeChartView(chart, column);
+    c.view->setMinimumHeight(90);
+    ChartInteraction* interaction = interactionOf(c.view);
+    interaction->setClickMoves(true);
+    connect(interaction, &ChartInteraction::clickedAt, this,
+            [this](double x) { this->model()->setCurrentIndex(static_cast<int>(std::lround(x))); });
+    layout->addWidget(c.view);
+
+    c.toggle = toolBar()->addAction(tr(kInfo[m].button));
+    c.toggle->setCheckable(true);
+    c.toggle->setChecked(kInfo[m].shown);
+    c.toggle->setToolTip(tr("Show or hide the %1 over time").arg(tr(kInfo[m].button).toLower()));
+    c.view->setVisible(kInfo[m].shown);
+    connect(c.toggle, &QAction::toggled, this, [this, m](bool on) { setMetricVisible(m, on); });
+  }
+  setCurrentChart(addPage(column));
+  restyle();
+  showRun();
+  showComparison();
+}
+
+void SeriesPanel::setMetricVisible(int metric, bool visible) {
+  if (metric < 0 || metric >= kMetrics) return;
+  MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+  c.view->setVisible(visible);
+  if (c.toggle->isChecked() != visible) c.toggle->setChecked(visible);
+}
+
+bool SeriesPanel::isMetricVisible(int metric) const {
+  return metric >= 0 && metric < kMetrics &&
+         charts_[static_cast<std::size_t>(metric)].toggle->isChecked();
+}
+
+QChartView* SeriesPanel::metricView(int metric) const {
+  return metric >= 0 && metric < kMetrics ? charts_[static_cast<std::size_t>(metric)].view
+                                          : nullptr;
+}
+
+QLineSeries* SeriesPanel::runSeries(int metric, int run) const {
+  if (metric < 0 || metric >= kMetrics) return nullptr;
+  return charts_[static_cast<std::size_t>(metric)].runs.value(run);
+}
+
+QLineSeries* SeriesPanel::cursorSeries(int metric) const {
+  return metric >= 0 && metric < kMetrics ? charts_[static_cast<std::size_t>(metric)].cursor
+                                          : nullptr;
+}
+
+void SeriesPanel::computeFacts(bool appended) {
+  const RunModel& m = *model();
+  if (appended) {
+    // A live run grows at the end: only its new frames are measured.
+    extendRunFacts(facts_.front(), m.run(), m.parameters(), m.hasRunParameters());
+    return;
+  }
+  facts_.assign(1, runFacts(m.run(), m.parameters(), m.hasRunParameters()));
+  for (const ComparedRun& compared : m.comparisons()) {
+    facts_.push_back(runFacts(compared.run, compared.params, compared.params_from_run));
+  }
+}
+
+void SeriesPanel::fillLines() {
+  const RunModel& m = *model();
+  const int count = m.frameCount();
+  bool any_room = false;
+  for (const RunFacts& f : facts_) any_room = any_room || f.has_room;
+  for (int metric = 0; metric < kMetrics; ++metric) {
+    MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+    QChart* chart = c.view->chart();
+    const auto runs = static_cast<qsizetype>(facts_.size());
+    while (c.runs.size() > runs) {
+      QLineSeries* line = c.runs.takeLast();
+      chart->removeSeries(line);
+      delete line;
+    }
+    while (c.runs.size() < runs) {
+      auto* line = new QLineSeries;
+      chart->addSeries(line);
+      line->attachAxis(c.x_axis);
+      line->attachAxis(c.y_axis);
+      c.runs.append(line);
+    }
+    double low = INFINITY;
+    double high = -INFINITY;
+    for (qsizetype r = 0; r < runs; ++r) {
+      const RunFacts& facts = facts_[static_cast<std::size_t>(r)];
+      const apfm::Run* other =
+          r == 0 ? nullptr : &m.comparisons()[static_cast<std::size_t>(r - 1)].run;
+      const bool by_index = r == 0 || m.comparisons()[static_cast<std::size_t>(r - 1)].by_index;
+      QList<QPointF> points;
+      points.reserve(count);
+      for (int i = 0; i < count; ++i) {
+        const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
+        if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
+        const auto value = valueOf(facts.frames[static_cast<std::size_t>(at)], metric);
+        if (!value || !std::isfinite(*value)) continue;
+        points.append(QPointF(i, *value));
+        low = std::min(low, *value);
+        high = std::max(high, *value);
+      }
+      c.runs[r]->setName(m.runName(static_cast<int>(r)));
+      c.runs[r]->setPen(QPen(m.runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
+      c.runs[r]->replace(points);
+    }
+    if (metric == SafeRate) {
+      c.y_axis->setTitleText(facts_.front().rate_per_second ? tr("turn (deg/s)")
+                                                            : tr("turn (deg/frame)"));
+    }
+    if (!interactionOf(c.view)->isZoomed()) {
+      const auto [y_min, y_max] = paddedRange(low, high);
+      c.y_axis->setRange(y_min, y_max);
+      c.x_axis->setRange(0.0, std::max(1, count - 1));
+    }
+    if (metric == Clearance && !any_room) {
+      const QString title = tr("clearance (no room)");
+      if (c.y_axis->titleText() != title) c.y_axis->setTitleText(title);
+    } else if (metric == Clearance) {
+      c.y_axis->setTitleText(tr(kInfo[metric].axis));
+    }
+  }
+}
+
+void SeriesPanel::showRun() {
+  computeFacts(false);
+  fillLines();
+}
+
+void SeriesPanel::showAppended() {
+  computeFacts(true);
+  fillLines();
+}
+
+void SeriesPanel::showComparison() {
+  computeFacts(false);
+  fillLines();
+}
+
+void SeriesPanel::fitAxes() { fillLines(); }
+
+void SeriesPanel::showFrame() {
+  const int index = model()->currentIndex();
+  for (MetricChart& c : charts_) {
+    if (index < 0) {
+      c.cursor->clear();
+      continue;
+    }
+    c.cursor->replace({QPointF(index, c.y_axis->min()), QPointF(index, c.y_axis->max())});
+  }
+}
+
+void SeriesPanel::restyle() {
+  styleCharts();
+  for (MetricChart& c : charts_) {
+    c.cursor->setPen(QPen(theme().safe, 1.2, Qt::DashLine));
+    for (qsizetype r = 0; r < c.runs.size(); ++r) {
+      c.runs[r]->setPen(QPen(model()->runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
+    }
+  }
+}

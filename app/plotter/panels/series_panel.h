@@ -1,0 +1,61 @@
+#pragma once
+
+#include <QList>
+#include <array>
+#include <vector>
+
+#include "panels/chart_panel.h"
+#include "run_facts.h"
+
+class QAction;
+class QLineSeries;
+
+/// A run over time: per frame the safe direction, the nearest range, the number of obstacles,
+/// the peak repulsive value, the clearance (when the run has a room) and how fast the safe
+/// direction turns, each a small chart over the frames that can be shown or hidden. Every run
+/// of a comparison is a line in its colour (its frame matched to each frame of the main run);
+/// a cursor marks the current frame, and a click or drag on a chart moves the timeline there
+/// (the right button pans, the wheel zooms, as on every chart).
+class SeriesPanel : public ChartPanel {
+  Q_OBJECT
+
+ public:
+  enum Metric { SafeAngle, MinRange, Obstacles, RepulsivePeak, Clearance, SafeRate, kMetrics };
+
+  explicit SeriesPanel(RunModel* model, QWidget* parent = nullptr);
+
+  void setMetricVisible(int metric, bool visible);
+  bool isMetricVisible(int metric) const;
+  QChartView* metricView(int metric) const;
+  /// The line of run `run` (0 the main run) in chart `metric`; null past the runs.
+  QLineSeries* runSeries(int metric, int run) const;
+  QLineSeries* cursorSeries(int metric) const;
+  /// The main run's facts, as series.csv writes them.
+  const RunFacts& facts() const { return facts_.front(); }
+
+ protected:
+  void showFrame() override;
+  void showRun() override;
+  void showAppended() override;
+  void showComparison() override;
+  void restyle() override;
+
+ private:
+  struct MetricChart {
+    QChartView* view = nullptr;
+    QValueAxis* x_axis = nullptr;
+    QValueAxis* y_axis = nullptr;
+    QLineSeries* cursor = nullptr;
+    QList<QLineSeries*> runs;
+    QAction* toggle = nullptr;
+  };
+
+  /// Facts of every run again (a new run or comparison); only the new frames for `appended`.
+  void computeFacts(bool appended);
+  /// The lines of every chart from facts_ and their axes.
+  void fillLines();
+  void fitAxes() override;
+
+  std::array<MetricChart, kMetrics> charts_;
+  std::vector<RunFacts> facts_{1};
+};

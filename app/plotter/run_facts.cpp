@@ -1,0 +1,78 @@
+#include "run_facts.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "apfm/angles.h"
+#include "apfm/json_path.h"
+#include "apfm/sim/room.h"
+#include "apfm/sim/room_file.h"
+#include "frame_series.h"
+
+namespace {
+
+std::optional<apfm::sim::Room> roomOf(const apfm::Run& run) {
+  if (!run.meta || !run.meta->room.is_object()) return std::nullopt;
+  try {
+    return apfm::sim::roomFromJson(run.meta->room, apfm::JsonPath("recording", "meta.room"));
+  } catch (const std::exception&) {
+    return std::nullopt;  // the room panel says why; the series just go without clearance
+  }
+}
+
+std::optional<double> nearestReturn(const apfm::Frame& frame, double range_max_m) {
+  if (!frame.scan) return std::nullopt;
+  std::optional<double> best;
+  for (double r : frame.scan->ranges_m) {
+    if (std::isfinite(r) && r > 0.0 && r <= range_max_m) best = std::min(best.value_or(r), r);
+  }
+  return best.value_or(range_max_m);
+}
+
+}  // namespace
+
+RunFacts runFacts(const apfm::Run& run, const apfm::Parameters& params, bool params_from_run) {
+  RunFacts out;
+  extendRunFacts(out, run, params, params_from_run);
+  return out;
+}
+
+void extendRunFacts(RunFacts& out, const apfm::Run& run, const apfm::Parameters& params,
+                    bool params_from_run) {
+  const std::optional<apfm::sim::Room> room = roomOf(run);
+  out.has_room = room.has_value();
+  out.rate_per_second = !run.frames.empty() && run.frames.front().time_s.has_value();
+  if (out.frames.size() > run.frames.size()) out.frames.clear();
+  out.frames.reserve(run.frames.size());
+  for (std::size_t i = out.frames.size(); i < run.frames.size(); ++i) {
+    const apfm::Frame& frame = run.frames[i];
+    const FrameSeries series = makeFrameSeries(frame, params);
+    FrameFacts f;
+    f.frame = static_cast<int>(i);
+    f.time_s = frame.time_s;
+    f.safe_angle_deg = series.safe_angle_deg;
+    f.min_range_m = nearestReturn(frame, effectiveRangeMax(frame, params, params_from_run));
+    f.obstacles = static_cast<int>(series.obstacles.size());
+    for (const QPointF& p : series.repulsive) {
+      if (std::isfinite(p.y())) f.repulsive_peak = std::max(f.repulsive_peak, p.y());
+    }
+    if (room && frame.pose_world) {
+      const apfm::sim::Room at = room->hasMovingObstacles() && frame.time_s
+                                     ? room->at(std::max(0.0, *frame.time_s))
+                                     : *room;
+      const double gap = at.clearance({frame.pose_world->x_m, frame.pose_world->y_m});
+      if (std::isfinite(gap)) f.clearance_m = gap - params.robot_width / 2.0;
+    }
+    if (i > 0 && f.safe_angle_deg && out.frames.back().safe_angle_deg) {
+      const double turn =
+          std::abs(apfm::wrapAngleDeg(*f.safe_angle_deg - *out.frames.back().safe_angle_deg));
+      const auto& before = run.frames[i - 1].time_s;
+      if (!out.rate_per_second) {
+        f.safe_rate = turn;
+      } else if (before && frame.time_s && *frame.time_s > *before) {
+        f.safe_rate = turn / (*frame.time_s - *before);
+      }
+    }
+    out.frames.push_back(f);
+  }
+}
