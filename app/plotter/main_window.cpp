@@ -50,6 +50,8 @@ MainWindow::MainWindow(QWidget* parent)
   setWindowIcon(QIcon(QStringLiteral(":/apfm/apfm-plotter.svg")));
   setAcceptDrops(true);
   setDockNestingEnabled(true);
+  // The bottom docks (the series) sit under the left ones; the right column runs down.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowNestedDocks |
                  QMainWindow::AllowTabbedDocks);
   // Every view is a dock; the (empty) central widget is hidden so the docks share the window.
@@ -148,7 +150,7 @@ void MainWindow::arrangeDefaultLayout() {
   resizeDocks({docks_[0], docks_[2]}, {60, 40}, Qt::Horizontal);
   resizeDocks({docks_[2], docks_[3]}, {58, 42}, Qt::Vertical);
   if (QDockWidget* bottom = last.value(Qt::BottomDockWidgetArea)) {
-    resizeDocks({bottom}, {220}, Qt::Vertical);
+    resizeDocks({bottom}, {300}, Qt::Vertical);
   }
 }
 

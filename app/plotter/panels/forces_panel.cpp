@@ -131,11 +131,25 @@ void ForcesPanel::showComparison() {
     overlays_[i].repulsive->setName(tr("repulsive, %1").arg(run.name));
     styleOverlay(overlays_[i], run.colour);
   }
-  // The main run's own series are named for it once there is something to tell apart.
-  const QString suffix = count > 0 ? QStringLiteral(", %1").arg(model()->runName(0)) : QString();
-  repulsive_->setName(tr("repulsive") + suffix);
-  attractive_->setName(tr("attractive") + suffix);
-  total_->setName(tr("total") + suffix);
+  restyle();
+}
+
+void ForcesPanel::styleMainRun() {
+  // In a comparison the colour tells the run and the style the field: the main run's repulsive
+  // and total take its run colour, so that no field colour of the theme reads as another run.
+  if (overlays_.isEmpty()) return;
+  const QColor colour = model()->runColour(0);
+  repulsive_->setColor(colour);
+  repulsive_->setBorderColor(colour);
+  repulsive_->setLightMarker(markerImage(MarkerShape::Circle, colour, colour, 6, false));
+  total_->setColor(colour);
+  total_->setBorderColor(colour);
+  total_->setLightMarker(markerImage(MarkerShape::Triangle, colour, colour, 7, false));
+  safe_line_->setPen(QPen(colour, 1.2, Qt::DotLine));
+  safe_point_->setColor(colour);
+  safe_point_->setBorderColor(colour);
+  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, colour, colour, 12));
+  safe_point_->setPointLabelsColor(colour);
 }
 
 void ForcesPanel::styleOverlay(const Overlay& overlay, const QColor& colour) {
@@ -228,4 +242,5 @@ void ForcesPanel::restyle() {
   for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
     styleOverlay(overlays_[i], compared[static_cast<std::size_t>(i)].colour);
   }
+  styleMainRun();
 }

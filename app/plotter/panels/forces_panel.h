@@ -51,6 +51,7 @@ class ForcesPanel : public ChartPanel {
   void updateAxis();
   void addSeries(QAbstractSeries* series);
   void styleOverlay(const Overlay& overlay, const QColor& colour);
+  void styleMainRun();
   /// The dotted line from the total's value at `safe_deg` up to the labelled marker at `height`.
   void placeSafeMarker(QLineSeries* line, QScatterSeries* point, const QList<QPointF>& total,
                        std::optional<double> safe_deg, double height, const QString& label);

@@ -76,13 +76,18 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     MetricChart& c = charts_[static_cast<std::size_t>(m)];
     auto* chart = new QChart;
     chart->legend()->hide();
-    chart->setMargins(QMargins(4, 2, 4, 2));
+    chart->setMargins(QMargins(4, 0, 4, 0));
+    // The charts are short: the metric's name is the title, the axes carry only numbers.
+    chart->setTitle(tr(kInfo[m].axis));
     c.x_axis = new QValueAxis;
     c.x_axis->setLabelFormat(QStringLiteral("%d"));
     c.x_axis->setTitleText(tr("frame"));
+    c.x_axis->setTitleVisible(false);
     c.y_axis = new QValueAxis;
     c.y_axis->setTitleText(tr(kInfo[m].axis));
+    c.y_axis->setTitleVisible(false);
     c.y_axis->setTickCount(3);
+    c.y_axis->setLabelFormat(QStringLiteral("%.3g"));
     chart->addAxis(c.x_axis, Qt::AlignBottom);
     chart->addAxis(c.y_axis, Qt::AlignLeft);
     c.cursor = new QLineSeries;
@@ -90,7 +95,7 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     c.cursor->attachAxis(c.x_axis);
     c.cursor->attachAxis(c.y_axis);
     c.view = makeChartView(chart, column);
-    c.view->setMinimumHeight(90);
+    c.view->setMinimumHeight(100);
     ChartInteraction* interaction = interactionOf(c.view);
     interaction->setClickMoves(true);
     connect(interaction, &ChartInteraction::clickedAt, this,
@@ -208,6 +213,8 @@ void SeriesPanel::fillLines() {
     } else if (metric == Clearance) {
       c.y_axis->setTitleText(tr(kInfo[metric].axis));
     }
+    // Setting even the same title lays the chart out again.
+    if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
   }
 }
 
