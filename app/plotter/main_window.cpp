@@ -150,7 +150,7 @@ void MainWindow::arrangeDefaultLayout() {
   resizeDocks({docks_[0], docks_[2]}, {60, 40}, Qt::Horizontal);
   resizeDocks({docks_[2], docks_[3]}, {58, 42}, Qt::Vertical);
   if (QDockWidget* bottom = last.value(Qt::BottomDockWidgetArea)) {
-    resizeDocks({bottom}, {300}, Qt::Vertical);
+    resizeDocks({bottom}, {240}, Qt::Vertical);
   }
 }
 

@@ -57,6 +57,23 @@ std::optional<QPointF> touchPoint(const apfm::sim::Room& room, const apfm::Pose2
   return best;
 }
 
+/// The path through every pose of `run`, in frame order (empty without poses).
+QPainterPath trajectoryOf(const apfm::Run& run) {
+  QPainterPath path;
+  bool first = true;
+  for (const apfm::Frame& frame : run.frames) {
+    if (!frame.pose_world) continue;
+    const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
+    if (first) {
+      path.moveTo(p);
+    } else {
+      path.lineTo(p);
+    }
+    first = false;
+  }
+  return path;
+}
+
 }  // namespace
 
 RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
@@ -180,18 +197,7 @@ void RoomPanel::drawRoom() {
 }
 
 QRectF RoomPanel::rebuildFullPath() {
-  QPainterPath whole;
-  bool first = true;
-  for (const apfm::Frame& frame : model()->run().frames) {
-    if (!frame.pose_world) continue;
-    const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
-    if (first) {
-      whole.moveTo(p);
-    } else {
-      whole.lineTo(p);
-    }
-    first = false;
-  }
+  const QPainterPath whole = trajectoryOf(model()->run());
   full_path_->setPath(whole);
   return whole.boundingRect();
 }
@@ -264,18 +270,9 @@ void RoomPanel::showComparison() {
   const double radius = model()->parameters().robot_width / 2.0;
   for (qsizetype i = 0; i < count; ++i) {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
-    QPainterPath path;
-    std::optional<QPointF> last;
-    for (const apfm::Frame& frame : run.run.frames) {
-      if (!frame.pose_world) continue;
-      const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
-      if (last) {
-        path.lineTo(p);
-      } else {
-        path.moveTo(p);
-      }
-      last = p;
-    }
+    const QPainterPath path = trajectoryOf(run.run);
+    const std::optional<QPointF> last =
+        path.isEmpty() ? std::nullopt : std::optional<QPointF>(path.currentPosition());
     others_[i].path->setPath(path);
     others_[i].path->setPen(cosmeticPen(run.colour, 2.0));
     others_[i].robot->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));

@@ -95,7 +95,7 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     c.cursor->attachAxis(c.x_axis);
     c.cursor->attachAxis(c.y_axis);
     c.view = makeChartView(chart, column);
-    c.view->setMinimumHeight(100);
+    c.view->setMinimumHeight(85);
     ChartInteraction* interaction = interactionOf(c.view);
     interaction->setClickMoves(true);
     connect(interaction, &ChartInteraction::clickedAt, this,
