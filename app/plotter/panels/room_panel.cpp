@@ -272,7 +272,7 @@ void RoomPanel::showComparison() {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
     const QPainterPath path = trajectoryOf(run.run);
     const std::optional<QPointF> last =
-        path.isEmpty() ? std::nullopt : std::optional<QPointF>(path.currentPosition());
+        path.elementCount() == 0 ? std::nullopt : std::optional<QPointF>(path.currentPosition());
     others_[i].path->setPath(path);
     others_[i].path->setPen(cosmeticPen(run.colour, 2.0));
     others_[i].robot->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
