@@ -16,6 +16,8 @@ add_library(apfm_core STATIC
   src/planner.cpp
   src/json_file.cpp
   src/atomic_file_writer.cpp
+  src/input_files.cpp
+  src/quoted.cpp
   src/json_path.cpp
   src/text_position.cpp
   src/scan_file.cpp

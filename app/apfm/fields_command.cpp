@@ -31,10 +31,16 @@ void addFieldsCommand(CLI::App& app) {
     const Parameters params = resolveParameters(opt->method, scan.range_max_m);
     const Solution solution = makePlanner(params)->solve(scan);
     const Frame frame = frameFromSolution(scan, solution);
-    nlohmann::json out = frameToJson(frame);
-    out.erase("safe_angle_deg");
-    out["safe_angle_deg"] = *frame.safe_angle_deg;
-    std::cout << out.dump(opt->pretty ? 2 : -1) << '\n';
+    // Written straight from the frame: a JSON document of the three fields cost about 1.1 KB
+    // per beam (an object of two members per sample), ten million beams 11 GB.
+    // --pretty is for reading by eye, on scans of a size one reads.
+    if (opt->pretty) {
+      std::cout << frameToJson(frame).dump(2) << '\n';
+      return;
+    }
+    std::string out;
+    appendFrameJson(out, frame);
+    std::cout << out << '\n';
   });
 }
 

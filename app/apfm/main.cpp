@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "apfm/error.h"
+#include "apfm/input_files.h"
 #include "command.h"
 
 int main(int argc, char** argv) {
@@ -20,6 +21,8 @@ int main(int argc, char** argv) {
   apfm::cli::addEvaluateCommand(app);
   apfm::cli::addRecoverCommand(app);
   apfm::cli::addBenchCommand(app);
+  // Every command is one shot: none may write over a file it read.
+  apfm::InputFiles::guardOutputs();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,10 +1,42 @@
+#include <fstream>
 #include <iostream>
+#include <string>
 
+#include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/json_file.h"
+#include "apfm/json_path.h"
+#include "apfm/quoted.h"
 #include "apfm/sim/journal_reader.h"
+#include "apfm/sim/room_file.h"
 #include "command.h"
 
 namespace apfm::cli {
+namespace {
+
+/// The journal's header as the recording's meta will hold it, checked as strictly as any file
+/// this program reads (the journal reader takes what a kill left and is lenient by design):
+/// duplicate keys, a version newer than this program's, and a room the simulator rejects are
+/// refused rather than carried into the recording.
+void checkJournalHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  std::getline(in, first);
+  const std::string where = path + ": line 1";
+  const nlohmann::json header = parseJsonText(first, where);
+  if (!header.is_object()) return;  // the reader names that itself
+  if (const auto v = header.find("version"); v != header.end()) {
+    if (!v->is_number_integer() || v->get<long long>() != 1) {
+      throw Error(where + ": journal version " + quotedExcerpt(v->dump()) +
+                  ", this apfm reads version 1");
+    }
+  }
+  if (const auto room = header.find("room"); room != header.end() && !room->is_null()) {
+    (void)sim::roomFromJson(*room, JsonPath(where).key("room"));
+  }
+}
+
+}  // namespace
 
 void addRecoverCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -17,6 +49,7 @@ void addRecoverCommand(CLI::App& app) {
   cmd->add_option("--out", opt->out, "The recording to write")->required();
   cmd->callback([opt] {
     const Run run = sim::readJournal(opt->journal);
+    checkJournalHeader(opt->journal);
     for (const auto& w : run.warnings) std::cerr << "apfm: warning: " << w << '\n';
     writeForcesFile(opt->out, run);
     std::cout << nlohmann::json{{"frames", run.frames.size()},

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "apfm/input_files.h"
 #include "apfm/sim/navigator.h"
 #include "apfm/sim/recorder.h"
 #include "apfm/sim/room_file.h"
@@ -32,6 +33,10 @@ void addSimulateCommand(CLI::App& app) {
     const sim::Room room = sim::loadRoom(opt->room, params, opt->robot, &warnings);
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
 
+    // Refused before the run rather than after it: the journal beside the output is written
+    // from the first step.
+    InputFiles::checkOutput(opt->out);
+    InputFiles::checkOutput(sim::Recorder::journalPath(opt->out));
     sim::Navigator navigator(room, params);
     sim::Recorder recorder(params, sim::roomToJson(room));
     recorder.openJournal(opt->out);

@@ -10,6 +10,7 @@ namespace apfm {
 ApfPlanner::ApfPlanner(const Parameters& params) : params_(params) {}
 
 Solution ApfPlanner::solve(const Scan& scan) const {
+  checkScanBounds(scan);
   Solution s;
   const std::size_t n = scan.size();
   const double range_max = params_.range_max;

@@ -95,6 +95,7 @@ Solution ApfmPlanner::solve(const Scan& scan) const {
 }
 
 void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
+  checkScanBounds(scan);
   const std::size_t n = scan.size();
   const bool attractive_finite = copyGeometry(scan, out);
   // `total` holds the cleaned ranges until the fields overwrite it: one buffer fewer.

@@ -1,15 +1,20 @@
 #include "apfm/json_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "apfm/atomic_file_writer.h"
 #include "apfm/error.h"
+#include "apfm/input_files.h"
+#include "apfm/quoted.h"
 #include "json_depth.h"
 #include "text_position.h"
 
@@ -26,6 +31,52 @@ void checkDepth(const std::string& text, const std::string& source) {
   }
 }
 
+/// Duplicate keys would otherwise pass silently (the last one winning). A second pass of SAX
+/// events keeps the keys of every open object: nlohmann's callback parser, which could do it in
+/// the same pass, scans the whole parent array at every object's end (quadratic: a room of 100k
+/// obstacles took a minute).
+class DuplicateKeyFinder : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  bool null() override { return true; }
+  bool boolean(bool) override { return true; }
+  bool number_integer(number_integer_t) override { return true; }
+  bool number_unsigned(number_unsigned_t) override { return true; }
+  bool number_float(number_float_t, const string_t&) override { return true; }
+  bool string(string_t&) override { return true; }
+  bool binary(binary_t&) override { return true; }
+  bool start_object(std::size_t) override {
+    keys_.emplace_back();
+    return true;
+  }
+  bool key(string_t& k) override {
+    if (!keys_.empty() && !keys_.back().insert(k).second) {
+      duplicate_ = k;
+      return false;  // the first one is enough
+    }
+    return true;
+  }
+  bool end_object() override {
+    if (!keys_.empty()) keys_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override { return true; }
+  bool end_array() override { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    return false;
+  }
+  const std::string& duplicate() const { return duplicate_; }
+
+ private:
+  std::vector<std::set<std::string>> keys_;
+  std::string duplicate_;
+};
+
+std::string firstDuplicateKey(const std::string& text) {
+  DuplicateKeyFinder finder;
+  nlohmann::json::sax_parse(text, &finder);
+  return finder.duplicate();
+}
+
 }  // namespace
 
 std::string readTextFile(const std::string& path, std::size_t max_bytes) {
@@ -33,43 +84,57 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw Error(path + ": no such file");
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > max_bytes) {
-    throw Error(path + ": the file is too large (" + std::to_string(size >> 20) + " MiB; at most " +
-                std::to_string(max_bytes >> 20) + " MiB)");
+  const std::string limit = std::to_string(max_bytes >> 20) + " MiB";
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(path + ": cannot be read: " + std::strerror(errno));
+  InputFiles::note(path);
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+      static_cast<std::uint64_t>(st.st_size) > max_bytes) {
+    ::close(fd);
+    throw Error(path + ": the file is too large (" +
+                std::to_string(static_cast<std::uint64_t>(st.st_size) >> 20) + " MiB; at most " +
+                limit + ")");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot be read: " + std::strerror(errno));
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw Error(path + ": read failed");
-  return buf.str();
+  // Read with the cap whatever the file is: a pipe, /dev/zero or a growing file has no size to
+  // check first.
+  std::string text;
+  if (S_ISREG(st.st_mode)) text.reserve(static_cast<std::size_t>(st.st_size));
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      throw Error(path + ": read failed: " + why);
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
+      ::close(fd);
+      throw Error(path + ": the file is too large (more than " + limit + ")");
+    }
+    text.append(buf, static_cast<std::size_t>(n));
+  }
+  ::close(fd);
+  return text;
 }
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& source) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw Error(source + ": the file is empty");
   }
+  // nlohmann ends a document at a NUL byte: without this a valid document followed by NULs
+  // would pass. JSON text holds no raw NUL anywhere (in strings it is written \u0000).
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    throw Error(source + ": " + textPosition(text, nul) + ": a NUL byte, not JSON text");
+  }
   checkDepth(text, source);
-  // Duplicate keys would otherwise pass silently (the last one winning); the callback keeps the
-  // keys of every open object and refuses a repeat.
-  std::vector<std::set<std::string>> keys;
-  std::string duplicate;
-  auto callback = [&](int /*depth*/, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
-    using E = nlohmann::json::parse_event_t;
-    if (event == E::object_start) {
-      keys.emplace_back();
-    } else if (event == E::object_end) {
-      if (!keys.empty()) keys.pop_back();
-    } else if (event == E::key && !keys.empty()) {
-      const std::string& k = parsed.get_ref<const std::string&>();
-      if (!keys.back().insert(k).second && duplicate.empty()) duplicate = k;
-    }
-    return true;
-  };
   try {
-    nlohmann::json doc = nlohmann::json::parse(text, callback, /*allow_exceptions=*/true);
-    if (!duplicate.empty()) throw Error(source + ": duplicate key '" + duplicate + "'");
+    nlohmann::json doc = nlohmann::json::parse(text);
+    if (const std::string duplicate = firstDuplicateKey(text); !duplicate.empty()) {
+      throw Error(source + ": duplicate key " + quotedExcerpt(duplicate));
+    }
     return doc;
   } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
@@ -89,7 +154,7 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
       const std::string token = what.substr(q1 + 1, q2 - q1 - 1);
       const auto at = text.find(token);
       throw Error(source + ": " + textPosition(text, at == std::string::npos ? 0 : at) +
-                  ": number out of range: " + token);
+                  ": number out of range: " + escapedExcerpt(token));
     }
     throw Error(source + ": number out of range");
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "apfm/error.h"
+#include "apfm/quoted.h"
 
 namespace apfm {
 namespace {
@@ -20,7 +21,9 @@ const char* typeName(const nlohmann::json& v) {
 }  // namespace
 
 JsonPath JsonPath::key(const std::string& name) const {
-  return JsonPath(source_, path_.empty() ? name : path_ + "." + name);
+  // A key is the file's text: escaped, so that it cannot cut or garble the message.
+  const std::string shown = escapedExcerpt(name);
+  return JsonPath(source_, path_.empty() ? shown : path_ + "." + shown);
 }
 
 JsonPath JsonPath::index(std::size_t i) const {
@@ -74,7 +77,7 @@ const nlohmann::json& JsonPath::required(const nlohmann::json& value,
                                          const std::string& name) const {
   object(value);
   const auto it = value.find(name);
-  if (it == value.end()) fail("missing key '" + name + "'");
+  if (it == value.end()) fail("missing key " + quotedExcerpt(name));
   return *it;
 }
 
@@ -84,7 +87,7 @@ void JsonPath::rejectUnknownKeys(const nlohmann::json& value,
   for (const auto& [k, v] : value.items()) {
     bool known = false;
     for (const auto& a : allowed) known = known || a == k;
-    if (!known) key(k).fail("unknown key '" + k + "'");
+    if (!known) key(k).fail("unknown key " + quotedExcerpt(k));
   }
 }
 

@@ -7,11 +7,14 @@
 
 #include <string_view>
 
+#include "apfm/input_files.h"
+
 namespace apfm {
 
 bool MappedJsonFile::open(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
+  InputFiles::note(path);
   struct stat st {};
   const long page = ::sysconf(_SC_PAGESIZE);
   bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);

@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "apfm/error.h"
 #include "apfm/kernel.h"
+#include "apfm/scan.h"
 
 namespace apfm {
 namespace {
@@ -14,6 +16,20 @@ void require(bool ok, const char* name, const std::string& must) {
 }
 
 bool finite(double v) { return std::isfinite(v); }
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+/// Past its named bound a finite value is refused too: "must be at most 1e+06 (kMax...)".
+void requireAtMost(double v, double bound, const char* name, const char* unit) {
+  if (std::abs(v) > bound) {
+    throw Error(std::string("parameter '") + name + "' must be at most " + number(bound) + unit +
+                " in size, is " + number(v));
+  }
+}
 
 }  // namespace
 
@@ -37,11 +53,29 @@ void Parameters::validate() const {
   require(finite(lidar_angle_min_deg), "lidar_angle_min_deg", "must be a finite angle (degrees)");
   require(finite(lidar_increment_deg) && lidar_increment_deg != 0.0, "lidar_increment_deg",
           "must be a non-zero finite angle (degrees)");
+  require(std::abs(lidar_increment_deg) >= kMinScanIncrementDeg &&
+              std::abs(lidar_increment_deg) <= kMaxScanIncrementDeg,
+          "lidar_increment_deg", "must be from 1e-06 to 360 degrees in size");
   require(lidar_beams >= 1 && lidar_beams <= 1000000, "lidar_beams",
           "must be a whole number from 1 to 1000000");
   require(finite(lidar_height), "lidar_height", "must be a finite height (m)");
   require(finite(lidar_noise_sigma) && lidar_noise_sigma >= 0.0, "lidar_noise_sigma",
           "must be a length >= 0 (m)");
+  for (const auto& [v, name] : {std::pair{threshold, "threshold"},
+                                {robot_width, "robot_width"},
+                                {range_max, "range_max"},
+                                {goal_tolerance, "goal_tolerance"},
+                                {lidar_height, "lidar_height"},
+                                {lidar_noise_sigma, "lidar_noise_sigma"}}) {
+    requireAtMost(v, kMaxParameterLengthM, name, " m");
+  }
+  for (const auto& [v, name] : {std::pair{gamma, "gamma"}, {k_att, "k_att"}, {k_rep, "k_rep"}}) {
+    requireAtMost(v, kMaxParameterGain, name, "");
+  }
+  requireAtMost(goal_deg, kMaxParameterAngleDeg, "goal_deg", " degrees");
+  requireAtMost(lidar_angle_min_deg, kMaxParameterAngleDeg, "lidar_angle_min_deg", " degrees");
+  requireAtMost(speed, kMaxParameterSpeedMps, "speed", " m/s");
+  requireAtMost(step_time, kMaxParameterTimeS, "step_time", " s");
   require(finite(lidar_dropout) && lidar_dropout >= 0.0 && lidar_dropout <= 1.0, "lidar_dropout",
           "must be a probability from 0 to 1");
 }

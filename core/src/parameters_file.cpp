@@ -4,6 +4,7 @@
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
+#include "apfm/quoted.h"
 
 namespace apfm {
 namespace {
@@ -82,7 +83,7 @@ Parameters parametersFromJson(const nlohmann::json& value, const JsonPath& where
     for (const Field& f : fields()) {
       if (key == f.name) field = &f;
     }
-    if (!field) where.key(key).fail("unknown parameter '" + key + "'");
+    if (!field) where.key(key).fail("unknown parameter " + quotedExcerpt(key));
     field->read(v, where.key(key), out);
   }
   try {

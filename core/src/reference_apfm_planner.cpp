@@ -12,6 +12,7 @@ ReferenceApfmPlanner::ReferenceApfmPlanner(const Parameters& params, const Kerne
     : params_(params), kernel_(kernel) {}
 
 Solution ReferenceApfmPlanner::solve(const Scan& scan) const {
+  checkScanBounds(scan);
   Solution s;
   const std::size_t n = scan.size();
   const double range_max = params_.range_max;

@@ -24,6 +24,10 @@ Scan scanFromJson(const nlohmann::json& value, const JsonPath& where) {
   const JsonPath rp = where.key("ranges");
   const nlohmann::json& ranges = rp.array(where.required(value, "ranges"));
   if (ranges.empty()) rp.fail("a scan needs at least one beam");
+  if (const std::string problem = scanBoundsProblem(min_deg, inc_deg, ranges.size());
+      !problem.empty()) {
+    where.fail(problem);
+  }
   scan.ranges_m.reserve(ranges.size());
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     scan.ranges_m.push_back(rp.index(i).numberOrNull(ranges[i]));

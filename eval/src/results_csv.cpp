@@ -1,5 +1,6 @@
 #include "apfm/eval/results_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
+#include "apfm/quoted.h"
 
 namespace apfm::eval {
 namespace {
@@ -65,14 +67,19 @@ std::vector<std::string> splitRow(const std::string& line, const std::string& wh
   return cells;
 }
 
-double parseNumber(const std::string& cell, const std::string& where, const std::string& column) {
-  if (cell == "inf") return INFINITY;
-  if (cell == "-inf") return -INFINITY;
-  if (cell == "nan") return NAN;
+/// A cell of a number column. The writer writes "inf" for a clearance in a room with nothing to
+/// meet, and no other non-finite value: any other nan or inf (spelled however strtod reads it)
+/// is no result of `apfm evaluate` and would poison the summary's means.
+double parseNumber(const std::string& cell, const std::string& where, const std::string& column,
+                   bool may_be_infinite = false) {
   char* end = nullptr;
   const double v = std::strtod(cell.c_str(), &end);
   if (cell.empty() || end != cell.c_str() + cell.size()) {
-    throw Error(where + ": column " + column + ": '" + cell + "' is not a number");
+    throw Error(where + ": column " + column + ": " + quotedExcerpt(cell) + " is not a number");
+  }
+  if (std::isnan(v) || (std::isinf(v) && !(may_be_infinite && v > 0))) {
+    throw Error(where + ": column " + column + ": " + quotedExcerpt(cell) +
+                (may_be_infinite ? " is not a number >= 0 or inf" : " is not a finite number"));
   }
   return v;
 }
@@ -98,6 +105,12 @@ void writeResultsCsv(const std::string& path, const std::vector<RunMetrics>& row
 }
 
 std::vector<RunMetrics> parseResultsCsv(const std::string& text, const std::string& source) {
+  // A NUL would end a cell's text early wherever it is read as a C string: refused, with its line.
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    const auto line =
+        std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    throw Error(source + ": line " + std::to_string(line + 1) + ": a NUL byte, not CSV text");
+  }
   std::istringstream in(text);
   std::string line;
   std::size_t line_no = 0;
@@ -127,14 +140,16 @@ std::vector<RunMetrics> parseResultsCsv(const std::string& text, const std::stri
     r.status = cells[3];
     const double steps = parseNumber(cells[4], where, kColumns[4]);
     if (steps < 0 || steps != std::floor(steps) || steps > 1e9) {
-      throw Error(where + ": column steps: '" + cells[4] + "' is not a step count");
+      throw Error(where + ": column steps: " + quotedExcerpt(cells[4]) + " is not a step count");
     }
     r.steps = static_cast<int>(steps);
     double* fields[] = {&r.path_length_m,    &r.path_efficiency,         &r.min_clearance_m,
                         &r.mean_clearance_m, &r.heading_oscillation_deg, &r.mean_compute_us,
                         &r.max_compute_us};
-    for (std::size_t i = 0; i < 7; ++i)
-      *fields[i] = parseNumber(cells[5 + i], where, kColumns[5 + i]);
+    for (std::size_t i = 0; i < 7; ++i) {
+      const bool clearance = fields[i] == &r.min_clearance_m || fields[i] == &r.mean_clearance_m;
+      *fields[i] = parseNumber(cells[5 + i], where, kColumns[5 + i], clearance);
+    }
     rows.push_back(std::move(r));
   }
   if (!header) throw Error(source + ": the file is empty");

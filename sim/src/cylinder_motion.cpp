@@ -53,8 +53,10 @@ std::vector<double> pieceTimes(const Cylinder& cylinder, const std::optional<Roo
     const double k_hi = std::ceil(std::max(w0, w1) / len) - 1.0;
     // A cylinder bouncing more than this within one drive is no obstacle anyone can simulate.
     constexpr double kMaxBounces = 1e5;
-    for (double k = k_lo; k <= k_hi && k - k_lo < kMaxBounces; k += 1.0) {
-      const double t = (k * len - base) / v;
+    // Counted in integers: past 2^53 `k += 1.0` would not advance k and the loop never end.
+    const double count = std::min(k_hi - k_lo + 1.0, kMaxBounces);
+    for (long c = 0; c < static_cast<long>(count); ++c) {
+      const double t = ((k_lo + static_cast<double>(c)) * len - base) / v;
       if (t > t0 && t < t1) times.push_back(t);
     }
   }

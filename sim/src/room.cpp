@@ -11,8 +11,19 @@
 namespace apfm::sim {
 
 void Room::addObstacle(ShapePtr shape) {
-  obstacles_.push_back(std::move(shape));
-  rebuild();
+  // Appending changes the derived lists at their ends only: a rebuild here made loading a room
+  // quadratic in its obstacles.
+  obstacles_.push_back(shape);
+  all_.push_back(shape);
+  if (shape->kind() == ShapeKind::kCylinder) {
+    auto cylinder = std::static_pointer_cast<const Cylinder>(shape);
+    if (cylinder->moves()) {
+      moving_.push_back(std::move(cylinder));
+      moving_index_.push_back(obstacles_.size() - 1);
+      return;
+    }
+  }
+  static_.push_back(std::move(shape));
 }
 
 void Room::replaceObstacle(std::size_t index, ShapePtr shape) {

@@ -1,5 +1,6 @@
 #include "apfm/sim/room_file.h"
 
+#include <cmath>
 #include <memory>
 
 #include "apfm/angles.h"
@@ -36,6 +37,14 @@ Room::ShapePtr obstacleFromJson(const nlohmann::json& value, const JsonPath& whe
     const double r = positiveAt(obj, where, "radius");
     const Eigen::Vector2d v(optionalNumberAt(obj, where, "vx", 0.0),
                             optionalNumberAt(obj, where, "vy", 0.0));
+    for (const char* name : {"vx", "vy"}) {
+      const double speed = std::abs(optionalNumberAt(obj, where, name, 0.0));
+      if (speed > kMaxObstacleSpeedMps) {
+        where.key(name).fail("a moving cylinder is at most " +
+                             nlohmann::json(kMaxObstacleSpeedMps).dump() + " m/s fast, is " +
+                             nlohmann::json(speed).dump());
+      }
+    }
     return std::make_shared<Cylinder>(c, r, v);
   }
   if (type == "box") {
@@ -84,6 +93,10 @@ Room roomFromJson(const nlohmann::json& doc, const JsonPath& where) {
   if (obj.contains("obstacles")) {
     const JsonPath at = where.key("obstacles");
     const auto& list = at.array(obj.at("obstacles"));
+    if (list.size() > kMaxRoomObstacles) {
+      at.fail("a room has at most " + std::to_string(kMaxRoomObstacles) + " obstacles, this one " +
+              std::to_string(list.size()));
+    }
     for (std::size_t i = 0; i < list.size(); ++i) {
       room.addObstacle(obstacleFromJson(list[i], at.index(i)));
     }

@@ -3,11 +3,16 @@
 // initialisers cost about 35 ms at every process start; kept out of the programs, they run only
 // for the runs that read a world.
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <ignition/math/Matrix3.hh>
 #include <ignition/math/Pose3.hh>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <sdf/Box.hh>
 #include <sdf/Collision.hh>
@@ -106,6 +111,38 @@ std::string geometryName(sdf::GeometryType type) {
   }
 }
 
+/// While alive, the process's stderr goes to /dev/null: libsdformat's URDF parser (urdfdom)
+/// prints its own lines through console_bridge, which SetQuiet does not reach. The reader's
+/// errors come back through sdf::Errors instead. Loads hold a lock, so no other load's
+/// redirection is undone early.
+class QuietStderr {
+ public:
+  QuietStderr() : lock_(mutex()) {
+    std::fflush(stderr);
+    saved_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  int saved_ = -1;
+};
+
 /// Walks the world's models and collects the collisions that cut the LiDAR's plane.
 class SdfWorldReader {
  public:
@@ -116,7 +153,11 @@ class SdfWorldReader {
     // The parser reports through its returned errors; its console would add lines of its own.
     sdf::Console::Instance()->SetQuiet(true);
     sdf::Root root;
-    const sdf::Errors errors = root.Load(path_);
+    sdf::Errors errors;
+    {
+      const QuietStderr quiet;
+      errors = root.Load(path_);
+    }
     if (!errors.empty()) failWith(path_, errors);
     if (root.WorldCount() == 0) throw std::runtime_error(path_ + ": no <world> in the file");
     const sdf::World& world = *root.WorldByIndex(0);
@@ -198,7 +239,9 @@ class SdfWorldReader {
         const double half_z =
             0.5 * (std::abs(rot(2, 0)) * size.X() + std::abs(rot(2, 1)) * size.Y() +
                    std::abs(rot(2, 2)) * size.Z());
-        if (holdsPlane(z, half_z) && size.X() > 0.0 && size.Y() > 0.0) {
+        if (!(size.X() > 0.0 && size.Y() > 0.0 && size.Z() > 0.0)) {
+          skipDegenerate(collision, "box", label);
+        } else if (holdsPlane(z, half_z)) {
           SdfObstacle o;
           o.is_box = true;
           o.x_m = world.Pos().X();
@@ -216,11 +259,19 @@ class SdfWorldReader {
         const double axis_z = std::abs(rot(2, 2));
         const double half_z =
             0.5 * axis_z * length + std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z)) * radius;
-        if (holdsPlane(z, half_z) && radius > 0.0) addCircle(world, radius);
+        if (!(radius > 0.0 && length > 0.0)) {
+          skipDegenerate(collision, "cylinder", label);
+        } else if (holdsPlane(z, half_z)) {
+          addCircle(world, radius);
+        }
         return;
       }
       case sdf::GeometryType::SPHERE: {
         const double radius = geom->SphereShape()->Radius() * scale.X();
+        if (!(radius > 0.0)) {
+          skipDegenerate(collision, "sphere", label);
+          return;
+        }
         const double dz = lidar_height_m_ - z;
         const double at_plane = std::sqrt(std::max(0.0, radius * radius - dz * dz));
         if (at_plane > 0.0) addCircle(world, at_plane);
@@ -232,6 +283,12 @@ class SdfWorldReader {
         out_.warnings.push_back(path_ + ": model '" + label + "': " + geometryName(geom->Type()) +
                                 " collision '" + collision.Name() + "' skipped");
     }
+  }
+
+  /// A shape of zero, negative or NaN size (or scale) is no obstacle, but the user is told.
+  void skipDegenerate(const sdf::Collision& collision, const char* kind, const std::string& label) {
+    out_.warnings.push_back(path_ + ": model '" + label + "': " + kind + " collision '" +
+                            collision.Name() + "' has a size or scale <= 0: skipped");
   }
 
   std::string path_;

@@ -1,9 +1,12 @@
 #include "apfm/sim/world_importer.h"
 
-#include <fstream>
+#include <sys/stat.h>
+
 #include <memory>
+#include <string_view>
 
 #include "apfm/error.h"
+#include "apfm/json_file.h"
 #include "apfm/json_path.h"
 #include "apfm/sim/box.h"
 #include "apfm/sim/cylinder.h"
@@ -14,7 +17,23 @@ namespace apfm::sim {
 
 ImportedWorld importWorld(const std::string& path, const Parameters& params,
                           const std::string& robot_name) {
-  if (!std::ifstream(path).good()) throw Error(path + ": cannot open the file");
+  // Read once with the cap (a pipe or /dev/zero has no size to check) to count the models;
+  // libsdformat then reads the file itself, so it must be a regular one.
+  const std::string text = readTextFile(path, kMaxWorldFileBytes);
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw Error(path + ": a world must be a regular file");
+  }
+  std::size_t models = 0;
+  for (const std::string_view tag : {"<model", "<include"}) {
+    for (std::size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+      ++models;
+    }
+  }
+  if (models > kMaxWorldModels) {
+    throw Error(path + ": a world has at most " + std::to_string(kMaxWorldModels) +
+                " models and includes, this one " + std::to_string(models));
+  }
   std::string why;
   const ReadSdfWorldFn read = SdfModule::reader(why);
   if (!read) throw Error(path + ": " + why);

@@ -1,6 +1,17 @@
-add_executable(cli_tests cli_test.cpp kill_test.cpp bad_input_test.cpp)
+# The fault injector of the checked-write tests (LD_PRELOAD): fails write() or fsync() for the
+# files of one folder; the plotter's export tests use it too.
+add_library(apfm_write_fault_shim SHARED write_fault_shim.cpp)
+target_link_libraries(apfm_write_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+apfm_set_warnings(apfm_write_fault_shim)
+
+add_executable(cli_tests cli_test.cpp kill_test.cpp bad_input_test.cpp write_fault_test.cpp)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
-target_compile_definitions(cli_tests PRIVATE ${APFM_TEST_DEFINES} APFM_CLI="$<TARGET_FILE:apfm>")
-add_dependencies(cli_tests apfm)
+target_compile_definitions(cli_tests PRIVATE ${APFM_TEST_DEFINES} APFM_CLI="$<TARGET_FILE:apfm>"
+                           APFM_FAULT_SHIM="$<TARGET_FILE:apfm_write_fault_shim>")
+add_dependencies(cli_tests apfm apfm_write_fault_shim)
+if(TARGET apfm-plotter)
+  # Not a dependency: building the CLI tests need not build the plotter; a whole build has both.
+  target_compile_definitions(cli_tests PRIVATE APFM_PLOTTER="$<TARGET_FILE:apfm-plotter>")
+endif()
 apfm_set_warnings(cli_tests)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)

@@ -3,9 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 namespace {
 
@@ -24,6 +27,13 @@ Outcome run(const std::string& args) {
   std::ifstream in(err_file);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
           std::string((std::istreambuf_iterator<char>(in)), {})};
+}
+
+std::string lastLine(const std::string& text) {
+  const std::size_t end = text.empty() || text.back() != '\n' ? text.size() : text.size() - 1;
+  const std::size_t start = text.rfind('\n', end == 0 ? 0 : end - 1);
+  return text.substr(start == std::string::npos ? 0 : start + 1,
+                     end - (start == std::string::npos ? 0 : start + 1));
 }
 
 std::string write(const std::string& name, const std::string& text) {
@@ -81,16 +91,32 @@ TEST(BadInput, EveryClassForEveryReader) {
       {"out of double range", "{\"a\": 1e400}", "number out of range"},
       {"nested 200000 deep", deep, "nested deeper"},
       {"duplicate keys", "{\"a\": 1, \"a\": 2}", "duplicate key 'a'"},
+      // A key's NUL, newline and ANSI escape are written escaped: the line is neither cut nor
+      // split, and nothing reaches the terminal raw.
+      {"control bytes in a key", "{\"a\\u0000b\\n\\u001b[31m\": 1, \"a\\u0000b\\n\\u001b[31m\": 2}",
+       "duplicate key 'a\\u0000b\\n\\u001b[31m'"},
   };
   for (const Reader& r : readers()) {
     for (const auto& [label, text, what] : classes) {
       expectClearError(r, write(r.name + "_bad.json", text), what, label);
     }
+    // A valid document followed by NUL bytes is not a valid file.
+    expectClearError(r, write(r.name + "_nul.json", r.valid + std::string(4, '\0')), "NUL byte",
+                     "trailing NUL bytes");
+    // A number of a million digits: refused with an excerpt of it, not a megabyte line.
+    const Outcome huge = run(
+        command(r, write(r.name + "_huge.json", "{\"a\": 1" + std::string(1000000, '0') + "}")));
+    EXPECT_EQ(huge.exit_code, 2) << r.name;
+    EXPECT_LT(huge.err.size(), 400u) << r.name;
+    EXPECT_THAT(huge.err, HasSubstr("bytes)")) << r.name << ": " << huge.err;
+    // Not a regular file: /dev/zero has no size to check first; it is read up to the cap.
+    expectClearError(r, "/dev/zero", "too large (more than", "/dev/zero");
     // The valid document passes, and with a UTF-8 byte-order mark too.
     EXPECT_EQ(run(command(r, write(r.name + "_ok.json", r.valid))).exit_code, 0) << r.name;
     EXPECT_EQ(run(command(r, write(r.name + "_bom.json", "\xEF\xBB\xBF" + r.valid))).exit_code, 0)
         << r.name;
     expectClearError(r, testing::TempDir(), "folder", "a folder");
+    EXPECT_EQ(huge.err.find('\x1b'), std::string::npos);
     expectClearError(r, testing::TempDir() + "/does_not_exist.json", "no such file", "missing");
   }
 }
@@ -158,6 +184,118 @@ TEST(BadInput, HugeArraysAreReadOrRefusedCleanly) {
       "huge_scan.json",
       R"({"angle_min_deg": -180, "angle_increment_deg": 0.0012, "ranges": [)" + ranges + "]}");
   EXPECT_EQ(run("fields --scan " + f).exit_code, 0);
+}
+
+TEST(BadInput, ExtremeButFiniteValuesAreRefusedWithTheirLimit) {
+  const auto& scan = readers()[0];
+  const auto& params = readers()[1];
+  const auto& room = readers()[3];
+  // Once a SIGSEGV (1 / increment infinite) and a hang (a += 1.0 loop past 2^53).
+  expectClearError(
+      scan,
+      write("x1.json",
+            R"({"angle_min_deg": 0, "angle_increment_deg": 1e-308, "ranges": [0.5, 1]})"),
+      "angle_increment_deg must be from 1e-06 to 360", "increment 1e-308");
+  expectClearError(
+      scan,
+      write("x2.json", R"({"angle_min_deg": 1e20, "angle_increment_deg": 1, "ranges": [0.5]})"),
+      "angle_min_deg must be within +-1e+06", "angle_min 1e20");
+  expectClearError(params, write("x3.json", R"({"gamma": 1e308})"), "'gamma' must be at most 1e+06",
+                   "gamma 1e308");
+  expectClearError(params, write("x4.json", R"({"range_max": 1e308})"),
+                   "'range_max' must be at most 1e+06", "range_max 1e308");
+  expectClearError(params, write("x5.json", R"({"lidar_increment_deg": 1e-310})"),
+                   "lidar_increment_deg", "lidar increment 1e-310");
+  // Once a hang in the bounce times of a cylinder this fast.
+  expectClearError(
+      room,
+      write(
+          "x6.json",
+          R"({"room": {"width": 4, "height": 4}, "start": {"x": 0, "y": 0}, "obstacles": [{"type": "cylinder", "x": 1, "y": 1, "radius": 0.2, "vx": 1e17}]})"),
+      "obstacles[0].vx: a moving cylinder is at most 1000", "vx 1e17");
+  // The options are the same parameters.
+  for (const std::string option : {"--gamma 1e308", "--range-max 1e308"}) {
+    const Outcome o = run("fields --scan " APFM_SAMPLES_DIR "/scans/two_obstacles.json " + option);
+    EXPECT_EQ(o.exit_code, 2) << option;
+    EXPECT_THAT(o.err, HasSubstr("must be at most 1e+06")) << option;
+  }
+  // simulate refuses the LiDAR before it starts: no journal is left behind.
+  const std::string out = testing::TempDir() + "/" + std::to_string(getpid()) + "_x7_run.json";
+  const Outcome sim = run("simulate --room " APFM_SAMPLES_DIR "/rooms/paper_room.json --params " +
+                          write("x7.json", R"({"lidar_increment_deg": 1e-310})") + " --out " + out);
+  EXPECT_EQ(sim.exit_code, 2) << sim.err;
+  EXPECT_THAT(sim.err, HasSubstr("lidar_increment_deg"));
+  EXPECT_FALSE(std::filesystem::exists(out + ".journal"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(BadInput, ARoomOfAHundredThousandObstaclesLoads) {
+  // Loading was quadratic (each obstacle rebuilt the whole list): 100k obstacles took 98 s.
+  std::string obstacles;
+  for (int i = 0; i < 100000; ++i) {
+    obstacles += (i ? "," : "") + std::string(R"({"type": "cylinder", "x": )") +
+                 std::to_string(2 + (i % 300) * 0.1) + R"(, "y": )" +
+                 std::to_string(2 + (i / 300) * 0.1) + R"(, "radius": 0.01})";
+  }
+  const std::string f =
+      write("many.json", R"({"start": {"x": 0, "y": 0}, "obstacles": [)" + obstacles + "]}");
+  const Outcome o = run("scan --pose 0,0,0 --room " + f);
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+}
+
+// The one output guard: no command writes over a file it read, whether the output names it,
+// links to it or is a hard link of it. The input stays as it was and the line names both.
+TEST(OutputGuard, NoCommandWritesOverItsInput) {
+  namespace fs = std::filesystem;
+  const std::string dir = testing::TempDir() + "/guard_" + std::to_string(getpid());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto copy = [&](const std::string& from, const std::string& name) {
+    const std::string to = dir + "/" + name;
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+    return to;
+  };
+  const std::string world = copy(APFM_SAMPLES_DIR "/worlds/obstacle_avoidance.sdf", "w.sdf");
+  const std::string room = copy(APFM_SAMPLES_DIR "/rooms/paper_room.json", "room.json");
+  const std::string node = copy(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json", "node.json");
+  const std::string journal = dir + "/run.json.journal";
+  std::ofstream(journal)
+      << R"({"format": "apfm-journal", "version": 1})" << '\n'
+      << R"({"forces": {"repulsive": [{"angle": 0, "magnitude": 1}], "attractive": [], "total": []}, "frame": 0, "lidar": null})"
+      << '\n';
+  const std::string results = dir + "/results.csv";
+  std::ofstream(results)
+      << "room,difficulty,method,status,steps,path_length_m,path_efficiency,min_clearance_m,"
+         "mean_clearance_m,heading_oscillation_deg,mean_compute_us,max_compute_us\n"
+         "r1,easy,laplace,reached,10,1,1,0.5,0.6,1,2,3\n";
+  fs::create_symlink(room, dir + "/link_to_room.json");
+  fs::create_hard_link(node, dir + "/hard_link_of_node.json");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"import-world " + world + " --out " + world, world},
+      {"simulate --room " + room + " --out " + room, room},
+      {"simulate --room " + room + " --out " + dir + "/link_to_room.json", room},
+      {"resolve " + node + " --out " + node, node},
+      {"resolve " + node + " --out " + dir + "/hard_link_of_node.json", node},
+      {"recover " + journal + " --out " + journal, journal},
+      {"evaluate merge " + results + " --out " + results, results},
+      {"evaluate merge " + results + " --summary " + results, results},
+  };
+  for (const auto& [args, input] : cases) {
+    std::ifstream before_in(input, std::ios::binary);
+    const std::string before((std::istreambuf_iterator<char>(before_in)), {});
+    const Outcome o = run(args);
+    EXPECT_EQ(o.exit_code, 2) << args << ": " << o.err;
+    EXPECT_THAT(o.err, HasSubstr("refusing to overwrite")) << args << ": " << o.err;
+    // Warnings may come first (a world's skipped plane); the error is one line, the last.
+    EXPECT_EQ(lastLine(o.err).rfind("apfm: ", 0), 0u) << args << ": " << o.err;
+    std::ifstream after_in(input, std::ios::binary);
+    const std::string after((std::istreambuf_iterator<char>(after_in)), {});
+    EXPECT_EQ(after, before) << args;
+  }
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

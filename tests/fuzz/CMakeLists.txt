@@ -18,3 +18,7 @@ apfm_add_fuzzer(fuzz_parameters_file apfm_core)
 apfm_add_fuzzer(fuzz_forces_file apfm_core)
 apfm_add_fuzzer(fuzz_room_file apfm_sim)
 apfm_add_fuzzer(fuzz_journal apfm_sim)
+apfm_add_fuzzer(fuzz_planner apfm_core)
+# The world import loads its SDFormat module with dlopen: building the fuzzer builds the module
+# too (apfm_sim depends on it), instrumented like every target of this build.
+apfm_add_fuzzer(fuzz_world_import apfm_sim)

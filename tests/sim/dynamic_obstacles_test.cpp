@@ -170,6 +170,22 @@ TEST(DynamicObstacles, NavigatorEndsInACollisionWithAFasterObstacle) {
   EXPECT_LT(nav.frames().size(), 10u);
 }
 
+TEST(DynamicObstacles, AnAbsurdlyFastCylinderEndsItsDriveInsteadOfHanging) {
+  // vx = 1e17 m/s: its bounce index is past 2^53, where a `k += 1.0` loop never advanced and
+  // the drive hung. The room file refuses such speeds; a room built in code still ends.
+  Room room = walledRoom(4.0);
+  room.addObstacle(
+      std::make_shared<Cylinder>(Eigen::Vector2d(1, 1), 0.2, Eigen::Vector2d(1e17, 0)));
+  const Robot robot(0.2);
+  const double gap = robot.sweptClearanceM(room, {-1, -1}, {-1, -0.9}, 0.0, 1.0);
+  EXPECT_FALSE(std::isnan(gap));
+  Parameters p;
+  p.max_steps = 3;
+  Navigator nav(room, p);
+  nav.run();
+  EXPECT_LE(nav.frames().size(), 3u);
+}
+
 TEST(DynamicObstacles, RunsAreDeterministic) {
   const Room room = readRoomFile(APFM_SAMPLES_DIR "/rooms/dynamic_crossing.json");
   ASSERT_TRUE(room.hasMovingObstacles());

@@ -9,6 +9,7 @@
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/input_files.h"
 #include "apfm/json_file.h"
 #include "export/csv_tables.h"
 #include "export/figure_writer.h"
@@ -107,7 +108,7 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
     }
   } catch (const std::exception& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;
-    return 1;
+    return 2;
   }
   return 0;
 }
@@ -176,6 +177,8 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
 }
 
 int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) {
+  // An export is one shot: no figure or report may replace the file it was made from.
+  apfm::InputFiles::guardOutputs();
   if (isResultsTable(options.input)) return runResultsExport(options, out, err);
   RunModel model;
   // The panels come first so that they see the run arrive (showRun) as in the window.
@@ -217,7 +220,7 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
     }
   } catch (const std::exception& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;
-    return 1;
+    return 2;
   }
   return 0;
 }

@@ -1,11 +1,13 @@
 #include "export/figure_writer.h"
 
+#include <QBuffer>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
+#include <string_view>
 
+#include "apfm/atomic_file_writer.h"
 #include "apfm/error.h"
 
 namespace {
@@ -14,17 +16,17 @@ namespace {
   throw apfm::Error(path.toStdString() + ": " + why.toStdString());
 }
 
-void openSave(QSaveFile& file, const QString& path) {
-  if (!file.open(QIODevice::WriteOnly)) {
-    fail(path, QStringLiteral("cannot write: ") + file.errorString());
-  }
-}
-
-void commit(QSaveFile& file, const QString& path) {
-  if (!file.commit()) fail(path, QStringLiteral("cannot write: ") + file.errorString());
+void openBuffer(QBuffer& buffer, const QString& path) {
+  if (!buffer.open(QIODevice::WriteOnly)) fail(path, QStringLiteral("cannot encode the figure"));
 }
 
 }  // namespace
+
+void FigureWriter::writeBytes(const QString& path, const QByteArray& bytes) {
+  apfm::AtomicFileWriter file(path.toStdString());
+  file.append(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  file.commit();
+}
 
 const QStringList& FigureWriter::formats() {
   static const QStringList kFormats = {QStringLiteral("png"), QStringLiteral("svg"),
@@ -42,16 +44,16 @@ void FigureWriter::checkFormats(const QStringList& wanted, const QString& what) 
 }
 
 void FigureWriter::writePng(const QString& path, const QImage& image) {
-  QSaveFile file(path);
-  openSave(file, path);
+  QBuffer file;
+  openBuffer(file, path);
   if (!image.save(&file, "PNG")) fail(path, QStringLiteral("cannot encode the PNG"));
-  commit(file, path);
+  writeBytes(path, file.data());
 }
 
 void FigureWriter::writeSvg(const QString& path, const QSize& size, int dpi, const QString& title,
                             const PaintFn& paint) {
-  QSaveFile file(path);
-  openSave(file, path);
+  QBuffer file;
+  openBuffer(file, path);
   {
     QSvgGenerator svg;
     svg.setOutputDevice(&file);
@@ -62,13 +64,13 @@ void FigureWriter::writeSvg(const QString& path, const QSize& size, int dpi, con
     QPainter painter(&svg);
     paint(painter);
   }
-  commit(file, path);
+  writeBytes(path, file.data());
 }
 
 void FigureWriter::writePdf(const QString& path, const QSize& size, int dpi, const QString& title,
                             const PaintFn& paint) {
-  QSaveFile file(path);
-  openSave(file, path);
+  QBuffer file;
+  openBuffer(file, path);
   {
     QPdfWriter pdf(&file);
     pdf.setResolution(dpi);
@@ -79,5 +81,5 @@ void FigureWriter::writePdf(const QString& path, const QSize& size, int dpi, con
     QPainter painter(&pdf);
     paint(painter);
   }
-  commit(file, path);
+  writeBytes(path, file.data());
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QByteArray>
 #include <QImage>
 #include <QSize>
 #include <QString>
@@ -8,7 +9,9 @@
 
 class QPainter;
 
-/// Writes one figure to a file in one of the export formats, whole or not at all (QSaveFile):
+/// Writes one figure to a file in one of the export formats, whole or not at all: the figure is
+/// encoded in memory and written through apfm::AtomicFileWriter, the one checked-write path, so a
+/// failed write (a full disk) throws before anything replaces the old file:
 /// the panels' exports (PlotRenderer) and the results charts share it. Sizes are logical pixels;
 /// a vector figure's page or view box is that size at `dpi`, so one figure pixel is one device
 /// pixel. Every failure throws apfm::Error "<path>: <why>".
@@ -23,6 +26,9 @@ class FigureWriter {
   /// `formats` that is none of them.
   static void checkFormats(const QStringList& formats, const QString& what);
 
+  /// Writes `bytes` to `path` through apfm::AtomicFileWriter; throws apfm::Error
+  /// "<path>: <step> failed: <OS reason>".
+  static void writeBytes(const QString& path, const QByteArray& bytes);
   static void writePng(const QString& path, const QImage& image);
   static void writeSvg(const QString& path, const QSize& size, int dpi, const QString& title,
                        const PaintFn& paint);

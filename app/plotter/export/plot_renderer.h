@@ -34,7 +34,8 @@ class PlotRenderer {
   /// `name` laid out at `size` and painted into `target` of `painter` (scaled to fit).
   void paint(const QString& name, const QSize& size, QPainter& painter, const QRectF& target);
 
-  /// Atomic writers (QSaveFile); throw apfm::Error "<path>: <why>" when the file cannot be made.
+  /// Written through FigureWriter (the one checked-write path); throw apfm::Error "<path>: <why>"
+  /// when the file cannot be made.
   void writePng(const QString& name, const QSize& size, const QString& path);
   void writeSvg(const QString& name, const QSize& size, const QString& path);
   void writePdf(const QString& name, const QSize& size, const QString& path);

@@ -1,15 +1,16 @@
 #include "export/report_writer.h"
 
+#include <QBuffer>
 #include <QDir>
 #include <QFileInfo>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
+#include "export/figure_writer.h"
 #include "export/plot_renderer.h"
 #include "export/report_text.h"
 #include "run_model.h"
@@ -38,10 +39,10 @@ ReportWriter::ReportWriter(RunModel* model, PlotRenderer* renderer)
     : model_(model), renderer_(renderer) {}
 
 void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
-    throw apfm::Error(path.toStdString() + ": cannot write: " + file.errorString().toStdString());
-  }
+  // Laid out in memory and written by the one checked-write path: no failed write reaches the
+  // rename over an old report.
+  QBuffer file;
+  file.open(QIODevice::WriteOnly);
   {
     QPdfWriter pdf(&file);
     pdf.setResolution(renderer_->resolution());
@@ -100,9 +101,7 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       figure += 2;
     }
   }
-  if (!file.commit()) {
-    throw apfm::Error(path.toStdString() + ": cannot write: " + file.errorString().toStdString());
-  }
+  FigureWriter::writeBytes(path, file.data());
 }
 
 QStringList ReportWriter::writeHtml(const QString& path, const std::vector<int>& frames) {

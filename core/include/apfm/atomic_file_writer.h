@@ -5,11 +5,15 @@
 
 namespace apfm {
 
-/// Writes a file in pieces so that readers only ever see the old file or the whole new one: the
-/// pieces go to a temporary file in the same folder, and commit() flushes it to disk and renames
-/// it over the path. Destroyed without commit() (an error, an exception on the way), it removes
-/// the temporary file and leaves an existing file at the path as it was. Every failure throws
-/// apfm::Error "<path>: <step> failed: <reason>".
+/// The one checked-write path of every file the programs write (command line and plotter): readers
+/// only ever see the old file or the whole new one. The pieces go to a temporary file
+/// ".<name>.tmp-<pid>-XXXXXX" in the same folder, each write checked; commit() fsyncs it, renames
+/// it over the path and fsyncs the folder, so after commit() returns the new file survives a
+/// power cut. Destroyed without commit() (an error, an exception on the way), it removes the
+/// temporary file and leaves an existing file at the path as it was. Every failure throws
+/// apfm::Error "<path>: <step> failed: <OS reason>". The path is refused when it is an input of
+/// the program (InputFiles). Temporaries of this naming whose owner process is gone (a writer
+/// killed mid-write) are removed by the first writer to the folder.
 class AtomicFileWriter {
  public:
   explicit AtomicFileWriter(std::string path);
@@ -25,6 +29,7 @@ class AtomicFileWriter {
   [[noreturn]] void fail(const char* step);
 
   std::string path_;
+  std::string dir_;
   std::string tmp_path_;
   int fd_ = -1;
 };

@@ -5,6 +5,15 @@
 
 namespace apfm {
 
+/// Bounds on the parameters' sizes, far past any robot's but short of where the fields' arithmetic
+/// overflows (a gamma of 1e308 makes every attractive magnitude infinite) or the beam arithmetic
+/// loses whole beams (an increment below 1e-6 degrees; see scan.h).
+inline constexpr double kMaxParameterLengthM = 1e6;   ///< threshold, robot_width, range_max, ...
+inline constexpr double kMaxParameterGain = 1e6;      ///< gamma, k_att, k_rep
+inline constexpr double kMaxParameterAngleDeg = 1e6;  ///< |goal_deg|, |lidar_angle_min_deg|
+inline constexpr double kMaxParameterSpeedMps = 1e3;
+inline constexpr double kMaxParameterTimeS = 1e6;  ///< step_time
+
 /// Every parameter of the method, the navigation loop and the simulated LiDAR.
 /// Defaults are the paper's Table 2 (see shared/spec/laplace-apfm.md and formats.md).
 /// Lengths in metres, times in seconds, angles in degrees (as in parameter files).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -7,6 +8,12 @@
 #include "apfm/sim/room.h"
 
 namespace apfm::sim {
+
+/// Bounds a room file is read within: more obstacles than any scene of this simulator (the
+/// list is read in linear time, but a million shapes already cost each scan its broad phase),
+/// and speeds past which a moving cylinder's bounces cannot be timed in doubles.
+inline constexpr std::size_t kMaxRoomObstacles = 1'000'000;
+inline constexpr double kMaxObstacleSpeedMps = 1e3;
 
 /// Room files (formats.md, "Room file"), plus two extensions: an obstacle of type "segment"
 /// (x1, y1, x2, y2), a wall of no thickness; and optional "vx", "vy" (m/s, world frame, 0 by

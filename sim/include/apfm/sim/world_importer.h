@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,12 @@ struct ImportedWorld {
   /// One line each, naming the world file and the model (a mesh or plane that was skipped).
   std::vector<std::string> warnings;
 };
+
+/// Bounds a world file is read within, checked before libsdformat sees it: sdformat's memory
+/// grows by megabytes per model (its frame graphs), so a few thousand tiny models in a file of
+/// a few hundred kilobytes would exhaust the machine. The largest BARN world has 732.
+inline constexpr std::size_t kMaxWorldFileBytes = std::size_t{64} << 20;
+inline constexpr std::size_t kMaxWorldModels = 2000;  ///< <model> and <include> elements
 
 /// Reads a Gazebo SDF world with libsdformat as formats.md, "Gazebo worlds", says: every box,
 /// cylinder and sphere collision whose height range holds `params.lidar_height` becomes an
