@@ -2,6 +2,7 @@
 #include <iostream>
 #include <string>
 
+#include "apfm/bag/recording_file.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
@@ -46,12 +47,13 @@ void addRecoverCommand(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("journal", opt->journal, "The journal, RUN.json.journal")->required();
-  cmd->add_option("--out", opt->out, "The recording to write")->required();
+  cmd->add_option("--out", opt->out, "The recording to write (.json or .mcap)")->required();
   cmd->callback([opt] {
+    bag::recordingFormatFor(opt->out);
     const Run run = sim::readJournal(opt->journal);
     checkJournalHeader(opt->journal);
     for (const auto& w : run.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    writeForcesFile(opt->out, run);
+    bag::writeRecording(opt->out, run);
     std::cout << nlohmann::json{{"frames", run.frames.size()},
                                 {"status", run.meta->status},
                                 {"out", opt->out}}

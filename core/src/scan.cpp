@@ -21,7 +21,8 @@ std::string numberText(double v) {
 bool Scan::coversFullCircle() const {
   const double covered_deg =
       static_cast<double>(ranges_m.size()) * radToDeg(std::abs(increment_rad));
-  return covered_deg >= 360.0 - 1e-9;
+  // 0.001 deg admits a ROS LaserScan's float32 increment (2*pi/N rounded to float).
+  return covered_deg >= 360.0 - 1e-3;
 }
 
 std::string scanBoundsProblem(double angle_min_deg, double increment_deg, std::size_t beams) {
