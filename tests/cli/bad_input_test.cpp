@@ -229,6 +229,69 @@ TEST(BadInput, ExtremeButFiniteValuesAreRefusedWithTheirLimit) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(BadInput, WorldsAreBoundedAndDegenerateShapesSaidSo) {
+  // libsdformat's memory grows faster than linearly in the models: refused before it starts.
+  std::string models;
+  for (int i = 0; i < 1001; ++i) models += "<model name=\"m" + std::to_string(i) + "\"/>";
+  const std::string many =
+      write("many.sdf", "<sdf version=\"1.6\"><world name=\"w\">" + models + "</world></sdf>");
+  const Outcome refused = run("import-world " + many + " --out " + many + ".json");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_THAT(refused.err, HasSubstr(many + ": a world has at most 1000 models and includes"));
+  // A box of size 0 is no obstacle, and the user is told.
+  const std::string zero = write(
+      "zero.sdf",
+      R"(<sdf version="1.6"><world name="w"><model name="z"><pose>1 1 0.1 0 0 0</pose><link name="l"><collision name="c"><geometry><box><size>0 1 1</size></box></geometry></collision></link></model></world></sdf>)");
+  const Outcome warned = run("import-world " + zero + " --out " + zero + ".json");
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_THAT(warned.err, HasSubstr("model 'z': box collision 'c' has a size or scale <= 0"));
+  // /dev/zero as a world: read with the cap, not by libsdformat forever.
+  const Outcome endless = run("import-world /dev/zero --out " + zero + ".json");
+  EXPECT_EQ(endless.exit_code, 2);
+  EXPECT_THAT(endless.err, HasSubstr("/dev/zero: the file is too large (more than 64 MiB)"));
+}
+
+TEST(BadInput, MergeAndRecoverRefuseWhatNoRunWrites) {
+  const std::string header =
+      "room,difficulty,method,status,steps,path_length_m,path_efficiency,min_clearance_m,"
+      "mean_clearance_m,heading_oscillation_deg,mean_compute_us,max_compute_us\n";
+  const std::vector<std::tuple<std::string, std::string, std::string>> shards = {
+      {"nan cell", "r1,easy,laplace,reached,10,nan,1,0.5,0.6,1,2,3\n",
+       "line 2: column path_length_m: 'nan' is not a finite number"},
+      {"inf cell", "r1,easy,laplace,reached,10,1,1,0.5,0.6,inf,2,3\n",
+       "column heading_oscillation_deg: 'inf' is not a finite number"},
+      {"NUL byte", std::string("r1,easy,laplace,reached,10,1,1,0.5,0.6,1,2,3\n\0", 46),
+       "line 3: a NUL byte"},
+  };
+  for (const auto& [label, rows, what] : shards) {
+    const std::string f = write("shard.csv", header + rows);
+    const Outcome o = run("evaluate merge " + f);
+    EXPECT_EQ(o.exit_code, 2) << label << ": " << o.err;
+    EXPECT_THAT(o.err, HasSubstr(f + ": " + what.substr(0, what.find(':') + 1))) << label;
+    EXPECT_THAT(o.err, HasSubstr(what)) << label << ": " << o.err;
+  }
+  // An empty room's clearance is inf: that one is what a run writes.
+  EXPECT_EQ(run("evaluate merge " +
+                write("inf.csv", header + "r1,easy,laplace,reached,10,1,1,inf,inf,1,2,3\n"))
+                .exit_code,
+            0);
+  const std::string frame =
+      R"({"forces": {"repulsive": [{"angle": 0, "magnitude": 1}], "attractive": [], "total": []}, "frame": 0, "lidar": null})";
+  const std::vector<std::pair<std::string, std::string>> journals = {
+      {R"({"format": "apfm-journal", "version": 1, "version": 1})", "duplicate key 'version'"},
+      {R"({"format": "apfm-journal", "version": 2})", "journal version '2'"},
+      {R"({"format": "apfm-journal", "version": 1, "room": {"start": {"x": 0, "y": 0}, "obstacles": [{"type": "cylinder", "x": 0, "y": 0, "radius": 1}]}})",
+       "room.start: inside obstacles[0]"},
+  };
+  for (const auto& [first_line, what] : journals) {
+    const std::string j = write("bad.journal", first_line + "\n" + frame + "\n");
+    const Outcome o = run("recover " + j + " --out " + j + ".json");
+    EXPECT_EQ(o.exit_code, 2) << what << ": " << o.err;
+    EXPECT_THAT(o.err, HasSubstr(j + ": line 1")) << o.err;
+    EXPECT_THAT(o.err, HasSubstr(what)) << o.err;
+  }
+}
+
 TEST(BadInput, ARoomOfAHundredThousandObstaclesLoads) {
   // Loading was quadratic (each obstacle rebuilt the whole list): 100k obstacles took 98 s.
   std::string obstacles;

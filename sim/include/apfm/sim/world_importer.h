@@ -16,11 +16,12 @@ struct ImportedWorld {
   std::vector<std::string> warnings;
 };
 
-/// Bounds a world file is read within, checked before libsdformat sees it: sdformat's memory
-/// grows by megabytes per model (its frame graphs), so a few thousand tiny models in a file of
-/// a few hundred kilobytes would exhaust the machine. The largest BARN world has 732.
+/// Bounds a world file is read within, checked before libsdformat sees it. libsdformat's cost
+/// grows faster than linearly in the models of a world (1000 one-box models: 2.5 GB and five
+/// minutes on a loaded 2-core VM), so this caps it rather than makes it cheap; the largest BARN
+/// world has 732.
 inline constexpr std::size_t kMaxWorldFileBytes = std::size_t{64} << 20;
-inline constexpr std::size_t kMaxWorldModels = 2000;  ///< <model> and <include> elements
+inline constexpr std::size_t kMaxWorldModels = 1000;  ///< <model> and <include> elements
 
 /// Reads a Gazebo SDF world with libsdformat as formats.md, "Gazebo worlds", says: every box,
 /// cylinder and sphere collision whose height range holds `params.lidar_height` becomes an
