@@ -267,7 +267,7 @@ TEST(BadInput, MergeAndRecoverRefuseWhatNoRunWrites) {
     const std::string f = write("shard.csv", header + rows);
     const Outcome o = run("evaluate merge " + f);
     EXPECT_EQ(o.exit_code, 2) << label << ": " << o.err;
-    EXPECT_THAT(o.err, HasSubstr(f + ": " + what.substr(0, what.find(':') + 1))) << label;
+    EXPECT_THAT(o.err, HasSubstr(f + ": line ")) << label;
     EXPECT_THAT(o.err, HasSubstr(what)) << label << ": " << o.err;
   }
   // An empty room's clearance is inf: that one is what a run writes.
