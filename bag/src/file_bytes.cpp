@@ -11,12 +11,14 @@
 #include <utility>
 
 #include "apfm/error.h"
+#include "apfm/input_files.h"
 
 namespace apfm::bag {
 
 FileBytes FileBytes::map(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
+  InputFiles::note(path);  // no output may replace it (the one output guard)
   struct stat st {};
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);

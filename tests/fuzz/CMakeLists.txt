@@ -21,3 +21,7 @@ apfm_add_fuzzer(fuzz_journal apfm_sim)
 apfm_add_fuzzer(fuzz_mcap_reader apfm_bag)
 apfm_add_fuzzer(fuzz_db3_reader apfm_bag)
 apfm_add_fuzzer(fuzz_cdr apfm_bag)
+apfm_add_fuzzer(fuzz_planner apfm_core)
+# The world import loads its SDFormat module with dlopen: building the fuzzer builds the module
+# too (apfm_sim depends on it), instrumented like every target of this build.
+apfm_add_fuzzer(fuzz_world_import apfm_sim)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,13 @@ struct ImportedWorld {
   /// One line each, naming the world file and the model (a mesh or plane that was skipped).
   std::vector<std::string> warnings;
 };
+
+/// Bounds a world file is read within, checked before libsdformat sees it. libsdformat's cost
+/// grows faster than linearly in the models of a world (1000 one-box models: 2.5 GB and five
+/// minutes on a loaded 2-core VM), so this caps it rather than makes it cheap; the largest BARN
+/// world has 732.
+inline constexpr std::size_t kMaxWorldFileBytes = std::size_t{64} << 20;
+inline constexpr std::size_t kMaxWorldModels = 1000;  ///< <model> and <include> elements
 
 /// Reads a Gazebo SDF world with libsdformat as formats.md, "Gazebo worlds", says: every box,
 /// cylinder and sphere collision whose height range holds `params.lidar_height` becomes an
