@@ -27,6 +27,7 @@ add_library(apfm_core STATIC
   src/fast_forces_reader.cpp
   src/mapped_json_file.cpp
   src/json_depth.cpp
+  src/nearest_name.cpp
 )
 add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)

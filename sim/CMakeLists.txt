@@ -18,6 +18,8 @@ add_library(apfm_sim STATIC
   src/navigator.cpp
   src/recorder.cpp
   src/journal_reader.cpp
+  src/journal_file.cpp
+  src/claimed_journal.cpp
   src/sdf_module.cpp
 )
 add_library(apfm::sim ALIAS apfm_sim)

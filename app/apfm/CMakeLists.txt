@@ -11,6 +11,7 @@ add_executable(apfm
   evaluate_command.cpp
   recover_command.cpp
   method_options.cpp
+  usage_error.cpp
   bench_command.cpp
   bench_fields_command.cpp
   bench_load_command.cpp

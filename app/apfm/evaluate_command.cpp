@@ -1,7 +1,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "apfm/error.h"
 #include "apfm/eval/evaluator.h"
@@ -66,7 +68,8 @@ void addEvaluateCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   auto* rooms_opt =
       cmd->add_option("--rooms", opt->rooms, "Folder of room files (or Gazebo worlds)");
-  auto* gen = cmd->add_option("--generate", opt->generate, "Generate N rooms in memory instead");
+  auto* gen = cmd->add_option("--generate", opt->generate, "Generate N rooms in memory instead")
+                  ->check(CLI::Range(1, 1000000));
   rooms_opt->excludes(gen);
   cmd->add_option("--difficulty", opt->difficulty,
                   "With --generate: easy|medium|hard|dynamic|mixed");
@@ -74,7 +77,7 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--kernels", opt->kernels,
                   "Comma-separated methods: laplace, gaussian, sech, logistic, apf");
   cmd->add_option("--params", opt->params, "Parameters file: the base of every run");
-  cmd->add_option("--jobs", opt->jobs, "Threads (default: every core)");
+  cmd->add_option("--jobs", opt->jobs, "Threads (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_option("--out", opt->out, "results.csv to write");
   cmd->add_option("--summary", opt->summary, "summary.json to write");
   cmd->add_option("--record", opt->record, "Folder for every run's recording and room");
@@ -86,8 +89,24 @@ void addEvaluateCommand(CLI::App& app) {
   merge->add_option("--out", opt->merge_out, "merged results.csv to write");
   merge->callback([opt] {
     std::vector<eval::RunMetrics> rows;
+    // A shard given twice, or two shards holding the same run, would count runs twice.
+    std::map<std::string, std::string> shard_of_file;
+    std::map<std::pair<std::string, std::string>, std::string> shard_of_run;
     for (const auto& f : opt->merge_inputs) {
+      std::error_code ec;
+      const std::string same = std::filesystem::weakly_canonical(f, ec).string();
+      if (const auto [at, added] = shard_of_file.emplace(ec ? f : same, f); !added) {
+        throw Error("evaluate merge: " + f + " is given twice" +
+                    (at->second == f ? std::string() : " (also as " + at->second + ")"));
+      }
       auto part = eval::readResultsCsv(f);
+      for (const auto& row : part) {
+        const auto [at, added] = shard_of_run.emplace(std::pair(row.room, row.method), f);
+        if (!added && at->second != f) {
+          throw Error("evaluate merge: " + at->second + " and " + f + " overlap: both hold room " +
+                      row.room + " with " + row.method);
+        }
+      }
       rows.insert(rows.end(), part.begin(), part.end());
     }
     if (!opt->merge_out.empty()) eval::writeResultsCsv(opt->merge_out, rows);

@@ -24,7 +24,8 @@ void addGenerateCommand(CLI::App& app) {
   cmd->add_option("--difficulty", opt->difficulty,
                   "easy|medium|hard|dynamic|mixed (mixed: easy, medium, hard in turn)");
   cmd->add_option("--seed", opt->seed, "Random seed: the same seed gives the same rooms");
-  cmd->add_option("--robot-width", opt->robot_width, "The disc the solvability check moves (m)");
+  cmd->add_option("--robot-width", opt->robot_width, "The disc the solvability check moves (m)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--out", opt->out, "Folder to write the rooms into")->required();
   cmd->callback([opt] {
     const eval::RoomGenerator generator(opt->difficulty, opt->seed, opt->robot_width);

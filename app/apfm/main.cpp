@@ -5,6 +5,7 @@
 
 #include "apfm/error.h"
 #include "command.h"
+#include "usage_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"apfm: the Laplace artificial potential field method on LiDAR scans and rooms"};
@@ -22,14 +23,19 @@ int main(int argc, char** argv) {
   apfm::cli::addBenchCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --help-all, --version: printed on stdout, exit 0
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Every usage error of every subcommand, whoever added its options: one line, exit 2.
+    std::cerr << apfm::cli::usageErrorLine(app, std::vector<std::string>(argv + 1, argv + argc), e)
+              << '\n';
+    return apfm::cli::kUsageExitCode;
   } catch (const apfm::Error& e) {
     std::cerr << "apfm: " << e.what() << '\n';
-    return 2;
+    return apfm::cli::kUsageExitCode;
   } catch (const std::exception& e) {
     std::cerr << "apfm: " << e.what() << '\n';
-    return 2;
+    return apfm::cli::kUsageExitCode;
   }
   return 0;
 }

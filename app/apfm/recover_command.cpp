@@ -1,6 +1,9 @@
 #include <iostream>
 
+#include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/sim/claimed_journal.h"
+#include "apfm/sim/journal_file.h"
 #include "apfm/sim/journal_reader.h"
 #include "command.h"
 
@@ -16,6 +19,16 @@ void addRecoverCommand(CLI::App& app) {
   cmd->add_option("journal", opt->journal, "The journal, RUN.json.journal")->required();
   cmd->add_option("--out", opt->out, "The recording to write")->required();
   cmd->callback([opt] {
+    // A journal being written is not an interrupted run; held while it is read, no other
+    // process moves or recovers it meanwhile. It stays: recover only adds the recording.
+    using State = sim::JournalFile::State;
+    const sim::JournalFile::Probe probe = sim::JournalFile::probe(opt->journal);
+    if (probe.state == State::kLive) {
+      throw Error(opt->journal + ": a live run" +
+                  (probe.owner_pid > 0 ? " (pid " + std::to_string(probe.owner_pid) + ")" : "") +
+                  " is still writing this journal: recover it once that run has stopped");
+    }
+    const auto claim = sim::ClaimedJournal::claim(opt->journal);
     const Run run = sim::readJournal(opt->journal);
     for (const auto& w : run.warnings) std::cerr << "apfm: warning: " << w << '\n';
     writeForcesFile(opt->out, run);

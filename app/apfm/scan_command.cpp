@@ -34,6 +34,7 @@ void addScanCommand(CLI::App& app) {
   struct Options {
     std::string room, pose, params, robot;
     bool pretty = false;
+    bool allow_outside = false;
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("--room", opt->room, "Room file (JSON) or Gazebo world (.sdf, .world)")
@@ -44,11 +45,20 @@ void addScanCommand(CLI::App& app) {
   cmd->add_option("--params", opt->params, "Parameters file (JSON): lidar_* keys, range_max");
   cmd->add_option("--robot", opt->robot, "The world's robot model (Gazebo worlds)");
   cmd->add_flag("--pretty", opt->pretty, "Indent the JSON output");
+  cmd->add_flag("--allow-outside", opt->allow_outside,
+                "Scan even from a pose outside the room's walls (every beam then sees nothing)");
   cmd->callback([opt] {
     const Parameters params = opt->params.empty() ? Parameters{} : readParametersFile(opt->params);
     const Pose2D pose = parsePose(opt->pose);
     std::vector<std::string> warnings;
     const sim::Room room = sim::loadRoom(opt->room, params, opt->robot, &warnings);
+    // Outside the walls every beam misses: an all-null scan that looks like an open field.
+    if (!opt->allow_outside && !room.insideWalls(Eigen::Vector2d(pose.x_m, pose.y_m))) {
+      std::ostringstream size;
+      size << room.walls()->width_m << " m x " << room.walls()->height_m << " m";
+      throw Error("scan: --pose " + opt->pose + " is outside the room (" + size.str() +
+                  ", centred on the origin): give --allow-outside to scan from there");
+    }
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     sim::Lidar lidar(params);
     std::cout << scanToJson(lidar.scan(room, pose)).dump(opt->pretty ? 2 : -1) << '\n';

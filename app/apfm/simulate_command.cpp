@@ -1,4 +1,5 @@
 #include <cmath>
+#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,36 @@
 #include "method_options.h"
 
 namespace apfm::cli {
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+void onStopSignal(int signal_number) { g_stop_signal = signal_number; }
+
+/// SIGINT and SIGTERM are taken between steps, never in the middle of a journal line or of the
+/// final write: a run still stepping stops with its journal whole (and recoverable), and a run
+/// that has ended is written and its journal removed before the program goes.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction action = {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &old_int_);
+    ::sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction old_int_ = {}, old_term_ = {};
+};
+
+}  // namespace
 
 void addSimulateCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -34,11 +65,24 @@ void addSimulateCommand(CLI::App& app) {
 
     sim::Navigator navigator(room, params);
     sim::Recorder recorder(params, sim::roomToJson(room));
-    recorder.openJournal(opt->out);
+    const StopSignals stop_signals;
+    warnings.clear();
+    recorder.openJournal(opt->out, &warnings);
+    for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     while (true) {
       const bool more = navigator.step();
       recorder.addFrame(navigator.frames().back());
       if (!more) break;
+      if (const int signal_number = g_stop_signal) {
+        std::cerr << "apfm: simulate: stopped by "
+                  << (signal_number == SIGINT ? "SIGINT" : "SIGTERM") << " after "
+                  << navigator.frames().size() << " steps; the journal "
+                  << sim::Recorder::journalPath(opt->out) << " keeps them (apfm recover)\n";
+        // Die of the signal as the caller asked, the journal left whole for recovery.
+        ::signal(signal_number, SIG_DFL);
+        ::raise(signal_number);
+        return;
+      }
     }
     recorder.finish(std::string(sim::statusName(navigator.status())), navigator.pose());
     recorder.write(opt->out);

@@ -1,5 +1,6 @@
 #include "apfm/json_file.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -24,6 +25,18 @@ void checkDepth(const std::string& text, const std::string& source) {
     throw Error(source + ": " + textPosition(text, at) + ": nested deeper than " +
                 std::to_string(kMaxDepth) + " levels");
   }
+}
+
+/// "Infinity", "-Infinity" or "NaN" when the literal nlohmann stopped at (`at`, the last byte it
+/// read) is one of them, else "".
+std::string nonJsonNumber(const std::string& text, std::size_t at) {
+  std::size_t start = at;
+  while (start > 0 && std::isalpha(static_cast<unsigned char>(text[start - 1]))) --start;
+  if (start > 0 && text[start - 1] == '-') --start;
+  for (const char* token : {"-Infinity", "Infinity", "NaN", "-NaN"}) {
+    if (text.compare(start, std::strlen(token), token) == 0) return token;
+  }
+  return {};
 }
 
 }  // namespace
@@ -78,6 +91,11 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     const auto colon = what.find(": ", what.find("parse error"));
     if (colon != std::string::npos) what = what.substr(colon + 2);
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
+    if (const std::string token = nonJsonNumber(text, at); !token.empty()) {
+      what = token +
+             " is not JSON: JSON has no infinity or NaN (Python's json.dumps writes them); "
+             "a beam with no return is written as null";
+    }
     throw Error(source + ": " + textPosition(text, at) + ": " + what);
   } catch (const nlohmann::json::out_of_range& e) {
     // A number beyond double's range ("1e999"): nlohmann gives no position, only the token,

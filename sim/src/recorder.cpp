@@ -1,12 +1,11 @@
 #include "apfm/sim/recorder.h"
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
+#include <unistd.h>
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/parameters_file.h"
+#include "apfm/sim/journal_file.h"
 
 namespace apfm::sim {
 
@@ -23,38 +22,45 @@ std::string Recorder::journalPath(const std::string& output_path) {
   return output_path + ".journal";
 }
 
-void Recorder::openJournal(const std::string& output_path) {
-  journal_path_ = journalPath(output_path);
-  journal_.open(journal_path_, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!journal_) {
-    throw Error(journal_path_ + ": cannot create the journal: " + std::strerror(errno));
-  }
+void Recorder::openJournal(const std::string& output_path, std::vector<std::string>* warnings) {
   const nlohmann::json header = {{"format", "apfm-journal"},
                                  {"version", 1},
+                                 {"pid", static_cast<long>(::getpid())},
                                  {"parameters", parametersToJson(*run_.meta->parameters)},
                                  {"room", run_.meta->room}};
-  journal_ << header.dump() << '\n' << std::flush;
-  if (!journal_) throw Error(journal_path_ + ": cannot write the journal");
+  std::string line = header.dump();
+  line += '\n';
+  journal_ = std::make_unique<JournalFile>(journalPath(output_path), line, warnings);
+  // Frames added before the journal started (a live run saved mid-way) go in first.
+  for (std::size_t i = 0; i < run_.frames.size(); ++i) journalFrame(i);
+}
+
+void Recorder::discardJournal() {
+  if (journal_) journal_->remove();
+  journal_.reset();
 }
 
 void Recorder::addFrame(const Frame& frame) {
   run_.frames.push_back(frame);
-  if (!journal_.is_open()) return;
+  if (journal_) journalFrame(run_.frames.size() - 1);
+}
+
+void Recorder::journalFrame(std::size_t index) {
+  const Frame& frame = run_.frames[index];
   const double range_max = run_.meta->parameters->range_max;
   // {"forces": ..., "frame": i, "lidar": ...} as dump() writes it, keys sorted, written straight.
   // One buffer for every line: a new string per frame would fault in fresh pages each time.
   std::string& line = line_;
   line.assign("{\"forces\":");
   appendFrameJson(line, frame);
-  line += ",\"frame\":" + std::to_string(run_.frames.size() - 1) + ",\"lidar\":";
+  line += ",\"frame\":" + std::to_string(index) + ",\"lidar\":";
   if (frame.scan) {
     appendLidarJson(line, *frame.scan, frame.scan->range_max_m.value_or(range_max));
   } else {
     line += "null";
   }
   line += "}\n";
-  journal_ << line << std::flush;
-  if (!journal_) throw Error(journal_path_ + ": cannot write the journal");
+  journal_->append(line);
 }
 
 void Recorder::finish(const std::string& status, const Pose2D& final_pose_world) {
@@ -64,11 +70,8 @@ void Recorder::finish(const std::string& status, const Pose2D& final_pose_world)
 
 void Recorder::write(const std::string& output_path) {
   writeForcesFile(output_path, run_);
-  if (journal_.is_open()) {
-    journal_.close();
-    std::error_code ignored;
-    std::filesystem::remove(journal_path_, ignored);
-  }
+  // Only now that the recording is on disk may its journal go.
+  discardJournal();
 }
 
 }  // namespace apfm::sim

@@ -10,6 +10,7 @@ add_executable(core_tests
   run_resolver_test.cpp
   fast_planner_test.cpp
   fast_forces_reader_test.cpp
+  nearest_name_test.cpp
 )
 target_link_libraries(core_tests PRIVATE apfm_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(core_tests PRIVATE ${APFM_TEST_DEFINES})

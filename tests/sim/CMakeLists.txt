@@ -5,12 +5,13 @@ add_executable(sim_tests
   lidar_test.cpp
   navigator_test.cpp
   recorder_test.cpp
+  journal_file_test.cpp
   paper_figures_test.cpp
   dynamic_obstacles_test.cpp
   beam_broad_phase_test.cpp
 )
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-target_link_libraries(sim_tests PRIVATE apfm_sim apfm_core GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE apfm_sim apfm_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(sim_tests PRIVATE ${APFM_TEST_DEFINES}
   APFM_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 apfm_set_warnings(sim_tests)

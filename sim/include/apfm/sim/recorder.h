@@ -1,8 +1,9 @@
 #pragma once
 
-#include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "apfm/frame.h"
 #include "apfm/parameters.h"
@@ -11,14 +12,18 @@
 
 namespace apfm::sim {
 
+class JournalFile;
+
 /// Collects the frames of a run into a recording (formats.md, "Recording"): the forces file the
 /// paper's Plotter reads, with `meta` (parameters, room, status, final pose). Optionally journals
 /// each frame as it comes, so that a killed run loses at most the frame in flight.
 ///
 /// The journal is JSON Lines beside the output, `<output>.journal`: a first line
-/// `{"format": "apfm-journal", "version": 1, "parameters": {...}, "room": {...}}`, then one line
-/// per frame `{"frame": i, "forces": <forces element>, "lidar": <lidar element or null>}`, each
-/// flushed as written. A successful write() removes it.
+/// `{"format": "apfm-journal", "version": 1, "parameters": {...}, "pid": P, "room": {...}}` (P:
+/// the writing process, for messages), then one line per frame `{"frame": i, "forces": <forces
+/// element>, "lidar": <lidar element or null>}`, each written whole as it comes. JournalFile says
+/// how it is created safely, who owns it and how durable it is. A successful write() removes it;
+/// a Recorder destroyed without write() leaves it (the run did not end: it is recoverable).
 class Recorder {
  public:
   /// `room` is the room as a room file holds it (roomToJson).
@@ -27,9 +32,13 @@ class Recorder {
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
 
-  /// Starts the journal of the recording that will be written to `output_path`. Throws
-  /// apfm::Error when the journal cannot be created.
-  void openJournal(const std::string& output_path);
+  /// Starts the journal of the recording that will be written to `output_path`. A journal an
+  /// interrupted run left there is moved aside (never truncated), with a line in `warnings`.
+  /// Throws apfm::Error when the journal cannot be created, when another live run owns it, or
+  /// when a symbolic link or other file has its name.
+  void openJournal(const std::string& output_path, std::vector<std::string>* warnings = nullptr);
+  /// Removes the journal (what it holds is saved, or thrown away) and stops journalling.
+  void discardJournal();
   /// The journal's path for an output path.
   static std::string journalPath(const std::string& output_path);
 
@@ -44,9 +53,10 @@ class Recorder {
   void write(const std::string& output_path);
 
  private:
+  void journalFrame(std::size_t index);
+
   Run run_;
-  std::string journal_path_;
-  std::ofstream journal_;
+  std::unique_ptr<JournalFile> journal_;
   std::string line_;  ///< the journal line being written
 };
 
