@@ -1,7 +1,7 @@
 #include <iostream>
 
+#include "apfm/bag/recording_file.h"
 #include "apfm/error.h"
-#include "apfm/forces_file.h"
 #include "apfm/sim/claimed_journal.h"
 #include "apfm/sim/journal_file.h"
 #include "apfm/sim/journal_reader.h"
@@ -17,8 +17,9 @@ void addRecoverCommand(CLI::App& app) {
   };
   auto opt = std::make_shared<Options>();
   cmd->add_option("journal", opt->journal, "The journal, RUN.json.journal")->required();
-  cmd->add_option("--out", opt->out, "The recording to write")->required();
+  cmd->add_option("--out", opt->out, "The recording to write (.json or .mcap)")->required();
   cmd->callback([opt] {
+    bag::recordingFormatFor(opt->out);
     // A journal being written is not an interrupted run; held while it is read, no other
     // process moves or recovers it meanwhile. It stays: recover only adds the recording.
     using State = sim::JournalFile::State;
@@ -31,7 +32,7 @@ void addRecoverCommand(CLI::App& app) {
     const auto claim = sim::ClaimedJournal::claim(opt->journal);
     const Run run = sim::readJournal(opt->journal);
     for (const auto& w : run.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    writeForcesFile(opt->out, run);
+    bag::writeRecording(opt->out, run);
     std::cout << nlohmann::json{{"frames", run.frames.size()},
                                 {"status", run.meta->status},
                                 {"out", opt->out}}

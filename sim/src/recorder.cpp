@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include "apfm/bag/mcap_recording_writer.h"
+#include "apfm/bag/recording_file.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/parameters_file.h"
@@ -32,7 +34,7 @@ void Recorder::openJournal(const std::string& output_path, std::vector<std::stri
   line += '\n';
   journal_ = std::make_unique<JournalFile>(journalPath(output_path), line, warnings);
   // Frames added before the journal started (a live run saved mid-way) go in first.
-  for (std::size_t i = 0; i < run_.frames.size(); ++i) journalFrame(i);
+  for (std::size_t i = 0; i < run_.frames.size(); ++i) journalFrame(run_.frames[i], i);
 }
 
 void Recorder::discardJournal() {
@@ -40,13 +42,23 @@ void Recorder::discardJournal() {
   journal_.reset();
 }
 
-void Recorder::addFrame(const Frame& frame) {
-  run_.frames.push_back(frame);
-  if (journal_) journalFrame(run_.frames.size() - 1);
+void Recorder::stream(const std::string& output_path) {
+  if (bag::recordingFormatFor(output_path) != bag::RecordingFormat::kMcap) return;
+  stream_ = std::make_unique<bag::McapRecordingWriter>(output_path, run_.meta);
+  stream_path_ = output_path;
 }
 
-void Recorder::journalFrame(std::size_t index) {
-  const Frame& frame = run_.frames[index];
+void Recorder::addFrame(const Frame& frame) {
+  if (stream_) {
+    stream_->addFrame(frame);
+  } else {
+    run_.frames.push_back(frame);
+  }
+  ++frames_;
+  if (journal_) journalFrame(frame, frames_ - 1);
+}
+
+void Recorder::journalFrame(const Frame& frame, std::size_t index) {
   const double range_max = run_.meta->parameters->range_max;
   // {"forces": ..., "frame": i, "lidar": ...} as dump() writes it, keys sorted, written straight.
   // One buffer for every line: a new string per frame would fault in fresh pages each time.
@@ -69,7 +81,16 @@ void Recorder::finish(const std::string& status, const Pose2D& final_pose_world)
 }
 
 void Recorder::write(const std::string& output_path) {
-  writeForcesFile(output_path, run_);
+  if (stream_ && output_path != stream_path_) {
+    throw Error(output_path + ": this recording streams to " + stream_path_);
+  }
+  if (stream_) {
+    // The writer is spent whatever happens: a failed close leaves no file to finish.
+    const std::unique_ptr<bag::McapRecordingWriter> stream = std::move(stream_);
+    stream->finish(run_.meta);
+  } else {
+    bag::writeRecording(output_path, run_);
+  }
   // Only now that the recording is on disk may its journal go.
   discardJournal();
 }
