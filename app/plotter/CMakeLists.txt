@@ -12,6 +12,8 @@ add_library(apfm_plotter_lib STATIC
   theme.cpp
   recent_files.cpp
   scrub_bench.cpp
+  plotter_command_line.cpp
+  signal_quitter.cpp
   panels/panel.cpp
   panels/chart_panel.cpp
   panels/marker_images.cpp
@@ -34,6 +36,7 @@ add_library(apfm_plotter_lib STATIC
   export/export_command.cpp
   live/live_session.cpp
   live/live_controls.cpp
+  live/recovery_bar.cpp
   live/live_controller.cpp
   live/what_if.cpp
   live/changed_frames_strip.cpp

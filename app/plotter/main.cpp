@@ -1,39 +1,37 @@
 #include <QApplication>
-#include <QCommandLineParser>
 #include <QFileInfo>
 #include <QTextStream>
 #include <QTimer>
-#include <cstring>
+#include <cstdio>
 
 #include "export/export_command.h"
 #include "live/live_controller.h"
 #include "main_window.h"
+#include "plotter_command_line.h"
 #include "run_loader.h"
 #include "run_model.h"
 #include "scrub_bench.h"
-
-namespace {
-
-/// The platform must be chosen before QApplication exists, so this looks at argv by hand.
-/// --help and --version print and exit, so they need no display either.
-bool wantsHeadless(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    for (const char* flag : {"--bench-scrub", "--help", "-h", "--help-all", "--version", "-v"}) {
-      if (std::strcmp(argv[i], flag) == 0) return true;
-    }
-  }
-  return false;
-}
-
-}  // namespace
+#include "signal_quitter.h"
 
 int main(int argc, char** argv) {
-  if (wantsHeadless(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
+  // The command line is checked before QApplication exists: a usage error, or a window asked
+  // for without a display, must be one line and exit 2, not Qt's abort for a missing platform.
+  QStringList arguments;
+  for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+  PlotterCommandLine command_line;
+  if (const QString error = command_line.parse(arguments); !error.isEmpty()) {
+    std::fprintf(stderr, "%s\n", error.toLocal8Bit().constData());
+    return 2;
   }
-  // An export needs no window: without a display it draws on the offscreen platform.
-  if (wantsExport(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
-      qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+  if (!command_line.isHeadless() && !command_line.displayAvailable()) {
+    std::fprintf(stderr, "%s\n", PlotterCommandLine::noDisplayLine().toLocal8Bit().constData());
+    return 2;
+  }
+  // Help, version, the benchmark and exports draw nothing on a screen: without a display (and
+  // for help and version always) they run on the offscreen platform.
+  const bool text_only = command_line.wantsHelp() || command_line.wantsVersion();
+  if (command_line.isHeadless() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
+      (text_only || command_line.wantsBench() || !command_line.displayAvailable())) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   }
   QApplication app(argc, argv);
@@ -43,60 +41,26 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(APFM_VERSION));
   QApplication::setDesktopFileName(QStringLiteral("apfm-plotter"));
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/apfm/apfm-plotter.svg")));
-
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral(
-      "Replays runs of the Laplace APFM: LiDAR scans, forces and the robot's path.\n"
-      "FILE is a forces file (the paper's ROS 2 node format) or a recording of `apfm simulate`;\n"
-      "a room file or a Gazebo world (.sdf, .world) opens a live simulation of it."));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The file to open."),
-                               QStringLiteral("[FILE]"));
-  QCommandLineOption bench(QStringLiteral("bench-scrub"),
-                           QStringLiteral("Time frame switches with repaint over FILE."),
-                           QStringLiteral("FILE"));
-  bench.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOption(bench);
-  QCommandLineOption frame(QStringLiteral("frame"),
-                           QStringLiteral("Show frame N of FILE first (frames count from 0)."),
-                           QStringLiteral("N"), QStringLiteral("0"));
-  parser.addOption(frame);
-  QCommandLineOption theme(QStringLiteral("theme"),
-                           QStringLiteral("Colours: light or dark (kept for the next start)."),
-                           QStringLiteral("NAME"));
-  parser.addOption(theme);
-  addExportOptions(parser);
-  parser.process(app);
+  if (command_line.wantsHelp()) command_line.parser().showHelp(0);
+  if (command_line.wantsVersion()) command_line.parser().showVersion();
 
   QTextStream out(stdout);
   QTextStream err(stderr);
-  if (parser.isSet(bench)) return runScrubBench(parser.value(bench), out, err);
-  if (exportRequested(parser)) return runExportCommand(parser, out, err);
-
-  const QStringList files = parser.positionalArguments();
-  if (files.size() > 1) {
-    err << "apfm-plotter: give at most one FILE (see --help)" << Qt::endl;
-    return 2;
-  }
-  bool frame_ok = false;
-  const int first_frame = parser.value(frame).toInt(&frame_ok);
-  if (!frame_ok || first_frame < 0) {
-    err << "apfm-plotter: --frame: not a frame number: " << parser.value(frame) << Qt::endl;
-    return 2;
-  }
-  if (parser.isSet(theme) && parser.value(theme) != QLatin1String("light") &&
-      parser.value(theme) != QLatin1String("dark")) {
-    err << "apfm-plotter: --theme: light or dark, not " << parser.value(theme) << Qt::endl;
-    return 2;
+  if (command_line.wantsBench()) return runScrubBench(command_line.benchFile(), out, err);
+  if (exportRequested(command_line.parser())) {
+    return runExportCommand(command_line.parser(), out, err);
   }
 
+  // SIGTERM and Ctrl+C quit as the window's close does, so that live journals are removed.
+  SignalQuitter quitter;
   MainWindow window;
-  if (parser.isSet(theme)) window.setTheme(Theme::byName(parser.value(theme)));
+  if (!command_line.theme().isEmpty()) window.setTheme(Theme::byName(command_line.theme()));
   window.show();
-  // After the window is up, so that the question has a parent to sit on.
+  // After the window is up: a bar in the window, never a question before the file opens.
   QTimer::singleShot(0, window.live(), &LiveController::offerRecovery);
+  const QStringList files = command_line.files();
   if (!files.isEmpty()) {
+    const int first_frame = command_line.firstFrame();
     QObject::connect(
         window.loader(), &RunLoader::loaded, &window,
         [&window, first_frame] { window.model()->setCurrentIndex(first_frame); },

@@ -26,3 +26,7 @@ target_compile_definitions(plotter_export_test PRIVATE
 add_dependencies(plotter_export_test apfm-plotter apfm)
 apfm_add_qt_test(plotter_live_test live_test.cpp)
 apfm_add_qt_test(plotter_room_edit_test room_edit_test.cpp)
+# The plotter's command line as a table of rows run on the program itself.
+apfm_add_qt_test(plotter_cli_test plotter_cli_test.cpp)
+target_compile_definitions(plotter_cli_test PRIVATE APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>")
+add_dependencies(plotter_cli_test apfm-plotter)

@@ -9,9 +9,11 @@
 #include <QScatterSeries>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <cmath>
+#include <csignal>
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
@@ -27,11 +29,14 @@
 #include "live/live_controller.h"
 #include "live/live_controls.h"
 #include "live/live_session.h"
+#include "live/recovery_bar.h"
 #include "live/what_if.h"
 #include "main_window.h"
 #include "panels/forces_panel.h"
 #include "panels/parameters_panel.h"
+#include "run_loader.h"
 #include "run_model.h"
+#include "signal_quitter.h"
 #include "test_support.h"
 
 namespace {
@@ -50,7 +55,11 @@ class LiveTest : public QObject {
   Q_OBJECT
 
  private slots:
-  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    // Journals a failed earlier run of these tests left would be offered here.
+    QDir(LiveSession::journalDir()).removeRecursively();
+  }
   void tellsRoomsFromForcesFiles();
   void steppingMatchesTheSimulator();
   void journalHoldsTheRunUntilStopped();
@@ -60,7 +69,16 @@ class LiveTest : public QObject {
   void parameterChangeAppliesToTheNextSteps();
   void savedRoomAndRecordingReadBack();
   void whatIfOnARecording();
+  void journalGoesWhenTheRunEndsIsSavedOrReset();
   void journalOfAKilledRunIsRecovered();
+  void recoveryBarCanBeDismissedOrDiscarded();
+  void anotherPlottersLiveJournalIsLeftAlone();
+  void fileOnTheCommandLineOpensDespiteAJournal();
+  // Last: it runs the event loop to its end.
+  void sigtermQuitsAndRemovesTheJournal();
+
+ private:
+  std::vector<apfm::Frame> leaveKilledJournal(const QString& name, int steps);
 };
 
 void LiveTest::tellsRoomsFromForcesFiles() {
@@ -99,9 +117,10 @@ void LiveTest::journalHoldsTheRunUntilStopped() {
   RunModel model;
   LiveSession session(&model);
   session.open(kPaperRoom, apfm::Parameters{});
+  QVERIFY2(session.journalPath().isEmpty(), "no journal before the first step");
+  for (int i = 0; i < 3; ++i) QVERIFY(session.step());
   const QString journal = session.journalPath();
   QVERIFY(!journal.isEmpty());
-  for (int i = 0; i < 3; ++i) QVERIFY(session.step());
   const apfm::Run recovered = apfm::sim::readJournal(journal.toStdString());
   QCOMPARE(recovered.frames.size(), std::size_t{3});
   QVERIFY(sameFrame(recovered.frames[2], model.run().frames[2]));
@@ -110,13 +129,59 @@ void LiveTest::journalHoldsTheRunUntilStopped() {
   QVERIFY(!session.isActive());
 }
 
+void LiveTest::journalGoesWhenTheRunEndsIsSavedOrReset() {
+  QTemporaryDir dir;
+  RunModel model;
+  LiveSession session(&model);
+  session.open(kPaperRoom, apfm::Parameters{});
+  QVERIFY(session.step());
+  QString journal = session.journalPath();
+  QVERIFY(QFile::exists(journal));
+  // Reset: a new, empty run has nothing to journal yet.
+  session.reset();
+  QVERIFY(!QFile::exists(journal));
+  QVERIFY(session.journalPath().isEmpty());
+  // Saved: the file holds it all; the next step starts a journal of the whole run again.
+  QVERIFY(session.step());
+  QVERIFY(session.step());
+  journal = session.journalPath();
+  session.saveRecording(dir.filePath(QStringLiteral("saved.json")));
+  QVERIFY(!QFile::exists(journal));
+  QVERIFY(session.journalPath().isEmpty());
+  QVERIFY(session.step());
+  QCOMPARE(apfm::sim::readJournal(session.journalPath().toStdString()).frames.size(),
+           std::size_t{3});
+  // Ended: the run is whole in the window.
+  journal = session.journalPath();
+  int steps = 0;
+  while (session.step()) QVERIFY(++steps < 10000);
+  QVERIFY(!QFile::exists(journal));
+  QVERIFY(session.journalPath().isEmpty());
+}
+
+void LiveTest::sigtermQuitsAndRemovesTheJournal() {
+  auto* window = new MainWindow;
+  window->openFile(kPaperRoom);
+  LiveSession* session = window->live()->session();
+  QVERIFY(session->step());
+  const QString journal = session->journalPath();
+  QVERIFY(QFile::exists(journal));
+  SignalQuitter quitter;
+  QTimer::singleShot(0, [] { ::raise(SIGTERM); });
+  QCOMPARE(QApplication::exec(), 0);  // quit as a closed window quits, not killed
+  QCOMPARE(quitter.received(), SIGTERM);
+  delete window;  // what main() does after exec()
+  QVERIFY(!QFile::exists(journal));
+}
+
 void LiveTest::windowOpensARoomAndRunsToTheEnd() {
   MainWindow window;
   window.openFile(kPaperRoom);
   LiveSession* session = window.live()->session();
   QVERIFY(session->isActive());
-  QVERIFY(QFile::exists(session->journalPath()));
-  window.live()->offerRecovery();  // returns at once: the session's own journal is no lost run
+  QVERIFY(session->journalPath().isEmpty());
+  window.live()->offerRecovery();
+  QVERIFY(window.live()->recoveryBar()->isHidden());
   QCOMPARE(window.model()->frameCount(), 0);
   LiveControls* controls = window.live()->controls();
   QVERIFY(controls->stepButton()->isEnabled());
@@ -269,37 +334,103 @@ void LiveTest::whatIfOnARecording() {
       fieldPoints(expected.frames[static_cast<std::size_t>(window.model()->currentIndex())].total));
 }
 
-void LiveTest::journalOfAKilledRunIsRecovered() {
-  QVERIFY(QDir().mkpath(LiveSession::journalDir()));
-  const std::string output =
-      (LiveSession::journalDir() + QStringLiteral("/killed.json")).toStdString();
+/// What a killed plotter leaves in the journal folder: a journal of `steps` frames nobody owns.
+std::vector<apfm::Frame> LiveTest::leaveKilledJournal(const QString& name, int steps) {
+  [&] { QVERIFY(QDir().mkpath(LiveSession::journalDir())); }();
+  const std::string output = (LiveSession::journalDir() + QLatin1Char('/') + name).toStdString();
   apfm::sim::Navigator navigator(apfm::sim::loadRoom(kPaperRoom.toStdString()), apfm::Parameters{});
-  for (int i = 0; i < 4; ++i) navigator.step();
-  {
-    // A Recorder that never writes: what a killed plotter leaves behind.
-    apfm::sim::Recorder recorder(navigator.parameters(), apfm::sim::roomToJson(navigator.room()));
-    recorder.openJournal(output);
-    for (const apfm::Frame& frame : navigator.frames()) recorder.addFrame(frame);
-  }
-  const QString journal = QString::fromStdString(apfm::sim::Recorder::journalPath(output));
+  for (int i = 0; i < steps; ++i) navigator.step();
+  // A Recorder that never writes: its journal stays when it goes, as a kill leaves it.
+  apfm::sim::Recorder recorder(navigator.parameters(), apfm::sim::roomToJson(navigator.room()));
+  recorder.openJournal(output);
+  for (const apfm::Frame& frame : navigator.frames()) recorder.addFrame(frame);
+  return navigator.frames();
+}
+
+void LiveTest::journalOfAKilledRunIsRecovered() {
+  const std::vector<apfm::Frame> frames = leaveKilledJournal(QStringLiteral("killed.json"), 4);
+  const QString journal = LiveSession::journalDir() + QStringLiteral("/killed.json.journal");
   QVERIFY(QFile::exists(journal));
 
   MainWindow window;
-  QTimer answer;
-  connect(&answer, &QTimer::timeout, &answer, [&answer] {
-    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
-      answer.stop();
-      box->button(QMessageBox::Open)->click();
-    }
-  });
-  answer.start(20);
+  window.show();
+  // A bar in the window, no question before anything else: the window works meanwhile.
   window.live()->offerRecovery();
+  QVERIFY(QApplication::activeModalWidget() == nullptr);
+  RecoveryBar* bar = window.live()->recoveryBar();
+  QVERIFY(!bar->isHidden());
+  QVERIFY(bar->label()->text().contains(QStringLiteral("interrupted")));
+  QCOMPARE(window.model()->frameCount(), 0);
+  bar->recoverButton()->click();
+  QVERIFY(bar->isHidden());
   QCOMPARE(window.model()->frameCount(), 4);
   for (std::size_t i = 0; i < 4; ++i) {
-    QVERIFY(sameFrame(window.model()->run().frames[i], navigator.frames()[i]));
+    QVERIFY(sameFrame(window.model()->run().frames[i], frames[i]));
   }
+  // The journal went only once its frames were saved, and the saved file is what is open.
   QVERIFY(!QFile::exists(journal));
+  const QString saved = LiveController::recoveredDir() + QStringLiteral("/killed.json");
+  QCOMPARE(apfm::readForcesFile(saved.toStdString()).frames.size(), std::size_t{4});
+  QCOMPARE(window.model()->source(), saved);
   QVERIFY(window.live()->whatIf()->hasRecorded());
+  QFile::remove(saved);
+}
+
+void LiveTest::recoveryBarCanBeDismissedOrDiscarded() {
+  leaveKilledJournal(QStringLiteral("dismissed.json"), 2);
+  const QString journal = LiveSession::journalDir() + QStringLiteral("/dismissed.json.journal");
+  {
+    MainWindow window;
+    window.show();
+    window.live()->offerRecovery();
+    QVERIFY(!window.live()->recoveryBar()->isHidden());
+    // Offered here: a second plotter does not offer it at the same time.
+    MainWindow second;
+    second.live()->offerRecovery();
+    QVERIFY(second.live()->recoveryBar()->isHidden());
+    window.live()->recoveryBar()->dismissButton()->click();
+    QVERIFY(window.live()->recoveryBar()->isHidden());
+    QVERIFY(QFile::exists(journal));  // kept for the next start
+  }
+  MainWindow window;
+  window.show();
+  window.live()->offerRecovery();
+  QVERIFY(!window.live()->recoveryBar()->isHidden());
+  window.live()->recoveryBar()->discardButton()->click();
+  QVERIFY(!QFile::exists(journal));
+  QVERIFY(window.live()->recoveryBar()->isHidden());
+}
+
+void LiveTest::anotherPlottersLiveJournalIsLeftAlone() {
+  // A second plotter's live run: a journal owned (locked) by a live session.
+  RunModel model;
+  LiveSession other(&model);
+  other.open(kPaperRoom, apfm::Parameters{});
+  QVERIFY(other.step());
+  const QString journal = other.journalPath();
+  QVERIFY(QFile::exists(journal));
+  MainWindow window;
+  window.live()->offerRecovery();
+  QVERIFY2(window.live()->recoveryBar()->isHidden(), "a live run is no interrupted run");
+  QVERIFY(QFile::exists(journal));
+  QVERIFY(other.step());
+  QCOMPARE(apfm::sim::readJournal(journal.toStdString()).frames.size(), std::size_t{2});
+}
+
+void LiveTest::fileOnTheCommandLineOpensDespiteAJournal() {
+  leaveKilledJournal(QStringLiteral("left.json"), 2);
+  const QString journal = LiveSession::journalDir() + QStringLiteral("/left.json.journal");
+  MainWindow window;
+  window.show();
+  QSignalSpy loaded(window.loader(), &RunLoader::loaded);
+  window.openFile(QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json"));
+  window.live()->offerRecovery();  // as main() does once the window is up
+  QVERIFY(QApplication::activeModalWidget() == nullptr);
+  QTRY_COMPARE_WITH_TIMEOUT(loaded.count(), 1, 60000);
+  QVERIFY(window.model()->frameCount() > 0);
+  QVERIFY(!window.live()->recoveryBar()->isHidden());
+  window.live()->recoveryBar()->discardButton()->click();
+  QVERIFY(!QFile::exists(journal));
 }
 
 QTEST_MAIN(LiveTest)

@@ -3,7 +3,6 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
-#include <cstring>
 #include <exception>
 #include <memory>
 
@@ -116,19 +115,6 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
 
 bool isResultsTable(const QString& path) {
   return path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive);
-}
-
-bool wantsExport(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    for (const char* flag : {"--export", "--report"}) {
-      const std::size_t length = std::strlen(flag);
-      if (std::strncmp(argv[i], flag, length) == 0 &&
-          (argv[i][length] == '\0' || argv[i][length] == '=')) {
-        return true;
-      }
-    }
-  }
-  return false;
 }
 
 void addExportOptions(QCommandLineParser& parser) {

@@ -8,9 +8,6 @@ class QCommandLineParser;
 
 /// The headless side of apfm-plotter: `--export DIR` and `--report FILE` with their options.
 
-/// True when argv asks for a headless export (main() must decide the platform before
-/// QApplication exists).
-bool wantsExport(int argc, char** argv);
 /// Adds --export, --report, --frames, --format, --size and --panels to `parser`.
 void addExportOptions(QCommandLineParser& parser);
 /// True when the parsed command line asked for an export or a report.

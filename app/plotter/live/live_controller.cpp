@@ -8,9 +8,11 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
@@ -18,13 +20,16 @@
 #include <utility>
 
 #include "apfm/error.h"
+#include "apfm/forces_file.h"
 #include "apfm/json_file.h"
+#include "apfm/sim/claimed_journal.h"
 #include "apfm/sim/journal_reader.h"
 #include "apfm/sim/room_file.h"
 #include "changed_frames_strip.h"
 #include "live_controls.h"
 #include "live_session.h"
 #include "panels/parameters_panel.h"
+#include "recovery_bar.h"
 #include "room_editor.h"
 #include "run_loader.h"
 #include "run_model.h"
@@ -43,7 +48,15 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
       strip_(new ChangedFramesStrip(model, window)),
       what_if_bar_(new QToolBar(tr("What-if changes"), window)),
       what_if_(new WhatIf(model, forces, strip_, this)),
-      editor_(new RoomEditor(this)) {
+      editor_(new RoomEditor(this)),
+      recovery_bar_(new RecoveryBar(window)) {
+  // A row of its own above the other bars.
+  window_->addToolBar(Qt::TopToolBarArea, recovery_bar_);
+  window_->addToolBarBreak(Qt::TopToolBarArea);
+  connect(recovery_bar_, &RecoveryBar::recoverClicked, this, &LiveController::recoverClaimed);
+  connect(recovery_bar_, &RecoveryBar::discardClicked, this, &LiveController::discardClaimed);
+  // Not now: let the journal go for another plotter or the next start.
+  connect(recovery_bar_, &RecoveryBar::dismissed, this, [this] { claim_.reset(); });
   what_if_bar_->setObjectName(QStringLiteral("whatIfBar"));
   what_if_bar_->setMovable(false);
   what_if_bar_->addWidget(new QLabel(tr("Safe direction changes:"), what_if_bar_));
@@ -85,6 +98,8 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
     }
   });
 }
+
+LiveController::~LiveController() = default;
 
 void LiveController::addEditActions(QMenu* edit) {
   QAction* undo = editor_->undoStack()->createUndoAction(edit, tr("&Undo"));
@@ -201,31 +216,67 @@ void LiveController::openRoom(const QString& path) {
 }
 
 void LiveController::offerRecovery() {
+  claim_.reset();
   const QDir dir(LiveSession::journalDir());
-  QStringList journals = dir.entryList({QStringLiteral("*.journal")}, QDir::Files, QDir::Time);
-  // The running session's own journal is not a run to recover.
-  journals.removeAll(QFileInfo(session_->journalPath()).fileName());
-  if (journals.isEmpty()) return;
-  const QString path = dir.filePath(journals.front());
-  const auto answer = QMessageBox::question(
-      window_, tr("Recover live run"),
-      tr("A live run was interrupted (%1). Open what was journalled?").arg(journals.front()),
-      QMessageBox::Open | QMessageBox::Discard | QMessageBox::Ignore, QMessageBox::Open);
-  if (answer == QMessageBox::Ignore) return;
-  if (answer == QMessageBox::Open) {
-    try {
-      apfm::Run run = apfm::sim::readJournal(path.toStdString());
-      session_->stop();
-      model_->setRun(std::move(run), tr("%1 (recovered)").arg(path));
-      what_if_->takeRecorded();
-      params_panel_->setParameters(model_->parameters());
-      showMessage(tr("Recovered %1 frames").arg(model_->frameCount()));
-    } catch (const apfm::Error& error) {
-      QMessageBox::warning(window_, tr("Cannot recover"), QString::fromUtf8(error.what()));
-      return;  // keep the journal: a later version may read it
-    }
+  // Newest first; a journal another plotter writes (live) or offers (claimed) is not claimable.
+  for (const QString& name :
+       dir.entryList({QStringLiteral("*.journal")}, QDir::Files, QDir::Time)) {
+    auto claim = apfm::sim::ClaimedJournal::claim(dir.filePath(name).toStdString());
+    if (!claim) continue;
+    const QFileInfo info(dir.filePath(name));
+    claim_ = std::move(claim);
+    recovery_bar_->offer(tr("A live run was interrupted when the plotter stopped (%1, %2). "
+                            "Recover what was journalled?")
+                             .arg(info.lastModified().toString(QStringLiteral("yyyy-MM-dd hh:mm")),
+                                  QLocale().formattedDataSize(info.size())));
+    return;
   }
-  QFile::remove(path);
+  recovery_bar_->hide();
+}
+
+QString LiveController::recoveredDir() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+         QStringLiteral("/recovered");
+}
+
+void LiveController::recoverClaimed() {
+  if (!claim_) return;
+  const QString journal = QString::fromStdString(claim_->path());
+  try {
+    apfm::Run run = apfm::sim::readJournal(claim_->path());
+    // Saved before the journal goes: a recording beside the other recovered runs.
+    if (!QDir().mkpath(recoveredDir())) {
+      throw apfm::Error(recoveredDir().toStdString() + ": cannot create the folder");
+    }
+    QString name = QFileInfo(journal).fileName();
+    name.chop(static_cast<int>(QStringLiteral(".journal").size()));
+    const QString saved = recoveredDir() + QLatin1Char('/') + name;
+    apfm::writeForcesFile(saved.toStdString(), run);
+    claim_->remove();
+    claim_.reset();
+    recovery_bar_->hide();
+    session_->stop();
+    model_->setRun(std::move(run), saved);
+    what_if_->takeRecorded();
+    params_panel_->setParameters(model_->parameters());
+    showMessage(tr("Recovered %n frame(s) to %1", nullptr, model_->frameCount()).arg(saved), 0);
+  } catch (const apfm::Error& error) {
+    // The journal stays: a later version may read it, or the disk may have room later.
+    recovery_bar_->offer(tr("Cannot recover: %1").arg(QString::fromUtf8(error.what())));
+    recovery_bar_->recoverButton()->setEnabled(false);  // Discard, or keep it (×)
+  }
+}
+
+void LiveController::discardClaimed() {
+  if (!claim_) return;
+  try {
+    claim_->remove();
+    showMessage(tr("Discarded the interrupted live run"));
+  } catch (const apfm::Error& error) {
+    showMessage(QString::fromUtf8(error.what()));
+  }
+  claim_.reset();
+  recovery_bar_->hide();
 }
 
 void LiveController::shutdown() { session_->stop(); }

@@ -3,6 +3,11 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <memory>
+
+namespace apfm::sim {
+class ClaimedJournal;
+}  // namespace apfm::sim
 
 class QMainWindow;
 class QMenu;
@@ -13,6 +18,7 @@ class LiveControls;
 class WhatIf;
 class ParametersPanel;
 class QDockWidget;
+class RecoveryBar;
 class LiveSession;
 class RunLoader;
 class RoomEditor;
@@ -27,6 +33,7 @@ class LiveController : public QObject {
  public:
   /// `forces` shows the what-if comparison of a recorded run.
   LiveController(QMainWindow* window, RunModel* model, RunLoader* loader, ForcesPanel* forces);
+  ~LiveController() override;
 
   LiveSession* session() const { return session_; }
   LiveControls* controls() const { return controls_; }
@@ -46,8 +53,17 @@ class LiveController : public QObject {
   void addEditActions(QMenu* edit);
   /// Starts a live session on a room file or world; errors show in a message box.
   void openRoom(const QString& path);
-  /// Offers to recover journals of live runs that a killed plotter left behind.
+  /// Offers, in the recovery bar, the newest journal a killed plotter left behind (one no other
+  /// plotter writes or offers); claims it meanwhile. Hides the bar when there is none.
   void offerRecovery();
+  /// The bar's Recover: writes the claimed journal as a recording into recoveredDir(), then
+  /// removes the journal and opens the recording. On failure the journal stays.
+  void recoverClaimed();
+  /// The bar's Discard: removes the claimed journal.
+  void discardClaimed();
+  RecoveryBar* recoveryBar() const { return recovery_bar_; }
+  /// Where recovered live runs are saved (QStandardPaths::AppDataLocation/recovered).
+  static QString recoveredDir();
   /// The edited parameters. In a live session the current frame is re-solved from its scan at
   /// once and shown in place, and the run goes on with them; on a recorded run with scans the
   /// run is re-solved beside the recording (WhatIf). Bad values show in the status bar.
@@ -83,4 +99,6 @@ class LiveController : public QObject {
   QToolBar* what_if_bar_;
   WhatIf* what_if_;
   RoomEditor* editor_;
+  RecoveryBar* recovery_bar_;
+  std::unique_ptr<apfm::sim::ClaimedJournal> claim_;  ///< the journal the bar offers
 };

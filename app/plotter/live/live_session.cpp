@@ -1,5 +1,6 @@
 #include "live_session.h"
 
+#include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
@@ -65,7 +66,7 @@ void LiveSession::start(apfm::sim::Room room, const apfm::Parameters& params, co
   run.meta->parameters = params_;
   run.meta->room = apfm::sim::roomToJson(room_);
   model_->setRun(std::move(run), name_);
-  openJournal();
+  journal_failed_ = false;  // the journal starts with the first step (stepOnce)
   emit started();
 }
 
@@ -110,7 +111,7 @@ apfm::Frame LiveSession::resolveFrame(const apfm::Frame& frame, const apfm::Para
   return solved;
 }
 
-void LiveSession::saveRecording(const QString& path) const {
+void LiveSession::saveRecording(const QString& path) {
   if (!navigator_) throw apfm::Error(path.toStdString() + ": no live run to save");
   apfm::sim::Recorder recorder(params_, apfm::sim::roomToJson(room_));
   for (const apfm::Frame& frame : frames_) recorder.addFrame(frame);
@@ -118,6 +119,8 @@ void LiveSession::saveRecording(const QString& path) const {
     recorder.finish(std::string(apfm::sim::statusName(navigator_->status())), navigator_->pose());
   }
   recorder.write(path.toStdString());
+  // Saved: the journal has nothing the file lacks. A next step starts a new one.
+  closeJournal(true);
 }
 
 void LiveSession::setRate(double steps_per_s) {
@@ -173,12 +176,14 @@ bool LiveSession::stepOnce() {
   if (navigator_->frames().size() > before) {
     apfm::Frame frame = navigator_->frames().back();
     if (frame.time_s) *frame.time_s += time_offset_s_;
+    if (!recorder_ && !journal_failed_) openJournal();
     if (recorder_) {
       try {
         recorder_->addFrame(frame);
       } catch (const apfm::Error& error) {
         recorder_.reset();
         journal_path_.clear();
+        journal_failed_ = true;
         emit warning(tr("Journal stopped: %1").arg(QString::fromUtf8(error.what())));
       }
     }
@@ -188,7 +193,8 @@ bool LiveSession::stepOnce() {
   if (!more) {
     const QString status =
         QString::fromStdString(std::string(apfm::sim::statusName(navigator_->status())));
-    if (recorder_) recorder_->finish(status.toStdString(), navigator_->pose());
+    // An ended run is whole in the window; only a run cut short needs its journal.
+    closeJournal(true);
     emit ended(status);
   }
   return more;
@@ -197,25 +203,30 @@ bool LiveSession::stepOnce() {
 void LiveSession::openJournal() {
   const QString dir = journalDir();
   if (!QDir().mkpath(dir)) {
+    journal_failed_ = true;
     emit warning(tr("Cannot create %1: the live run is not journalled").arg(dir));
     return;
   }
+  // The pid keeps two plotters started in the same millisecond apart.
   const QString output =
-      dir +
-      QStringLiteral("/live-%1.json")
-          .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-hhmmsszzz")));
+      dir + QStringLiteral("/live-%1-%2.json")
+                .arg(QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-hhmmsszzz")))
+                .arg(QCoreApplication::applicationPid());
   try {
     auto recorder = std::make_unique<apfm::sim::Recorder>(params_, apfm::sim::roomToJson(room_));
+    for (const apfm::Frame& frame : frames_) recorder->addFrame(frame);
     recorder->openJournal(output.toStdString());
     recorder_ = std::move(recorder);
     journal_path_ = QString::fromStdString(apfm::sim::Recorder::journalPath(output.toStdString()));
   } catch (const apfm::Error& error) {
+    journal_failed_ = true;
     emit warning(tr("The live run is not journalled: %1").arg(QString::fromUtf8(error.what())));
   }
 }
 
 void LiveSession::closeJournal(bool remove) {
-  recorder_.reset();  // closes the file before it is removed
-  if (remove && !journal_path_.isEmpty()) QFile::remove(journal_path_);
+  // Removed while still owned, so that no other plotter takes it in between.
+  if (recorder_ && remove) recorder_->discardJournal();
+  recorder_.reset();
   journal_path_.clear();
 }

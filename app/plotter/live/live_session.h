@@ -23,7 +23,10 @@ class RunModel;
 /// step's frame to the RunModel so the live run shows on the same screen as a replay. Steps run
 /// on the GUI thread in timer slices that stop after a few milliseconds, so the window never
 /// blocks and closing mid-run needs no thread to be joined. Each frame is journalled (Recorder)
-/// into `journalDir()` so that a killed plotter loses at most the scan in flight.
+/// into `journalDir()` so that a killed plotter loses at most the scan in flight. The journal
+/// starts with the first step and goes when the run ends, is saved, is reset or stopped, and
+/// when the session is destroyed (the plotter quits, SIGTERM and SIGINT included): what is left
+/// behind is only ever a run that was stepping when the plotter died.
 class LiveSession : public QObject {
   Q_OBJECT
 
@@ -65,13 +68,14 @@ class LiveSession : public QObject {
   /// `frame` re-solved from its own scan with `params` (makePlanner + frameFromSolution), its
   /// time and pose kept. Throws apfm::Error on bad parameters or a frame without a scan.
   static apfm::Frame resolveFrame(const apfm::Frame& frame, const apfm::Parameters& params);
-  /// Writes the live run so far as a recording (formats.md) atomically to `path`. Throws
-  /// apfm::Error.
-  void saveRecording(const QString& path) const;
+  /// Writes the live run so far as a recording (formats.md) atomically to `path`, then removes
+  /// the journal (a next step starts a new one). Throws apfm::Error (the journal stays then).
+  void saveRecording(const QString& path);
   /// Steps per second while running; 0 runs as fast as it goes.
   void setRate(double steps_per_s);
   double rate() const { return rate_; }
-  /// The journal of the current run ("" when journalling failed or no session).
+  /// The journal of the current run ("" before the first step, after the run ended or was
+  /// saved, when journalling failed, or without a session).
   const QString& journalPath() const { return journal_path_; }
 
  public slots:
@@ -114,6 +118,7 @@ class LiveSession : public QObject {
   /// parameters the run goes on with a new navigator whose clock starts at 0).
   double time_offset_s_ = 0.0;
   QString journal_path_;
+  bool journal_failed_ = false;  ///< journalling failed in this run: not tried at every step
   QTimer timer_;
   double rate_ = 10.0;
 };

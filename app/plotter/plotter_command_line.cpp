@@ -1,0 +1,200 @@
+#include "plotter_command_line.h"
+
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <string>
+#include <vector>
+
+#include "apfm/error.h"
+#include "apfm/nearest_name.h"
+#include "export/export_command.h"
+#include "export/export_options.h"
+#include "export/plot_renderer.h"
+
+namespace {
+
+const QString kPrefix = QStringLiteral("apfm-plotter: ");
+
+/// Every --name the help lists: the options anyone added, without keeping a second list.
+std::vector<std::string> visibleOptionNames(const QCommandLineParser& parser) {
+  std::vector<std::string> names;
+  static const QRegularExpression option(QStringLiteral("(?:^|[ ,])(--?[A-Za-z][A-Za-z0-9-]*)"));
+  for (const QString& line : parser.helpText().split(QLatin1Char('\n'))) {
+    if (!line.startsWith(QLatin1Char(' '))) continue;
+    // Only the names column, before the description.
+    const QString names_part = line.trimmed().section(QStringLiteral("  "), 0, 0);
+    auto it = option.globalMatch(names_part);
+    while (it.hasNext()) names.push_back(it.next().captured(1).toStdString());
+  }
+  return names;
+}
+
+QString quoted(const QString& word) { return QLatin1Char('\'') + word + QLatin1Char('\''); }
+
+}  // namespace
+
+PlotterCommandLine::PlotterCommandLine()
+    : help_({QStringLiteral("h"), QStringLiteral("help")},
+            QStringLiteral("Displays help on commandline options.")),
+      version_({QStringLiteral("v"), QStringLiteral("version")},
+               QStringLiteral("Displays version information.")),
+      bench_(QStringLiteral("bench-scrub"),
+             QStringLiteral("Time frame switches with repaint over FILE."), QStringLiteral("FILE")),
+      frame_(QStringLiteral("frame"),
+             QStringLiteral("Show frame N of FILE first (frames count from 0)."),
+             QStringLiteral("N"), QStringLiteral("0")),
+      theme_(QStringLiteral("theme"),
+             QStringLiteral("Colours: light or dark (kept for the next start)."),
+             QStringLiteral("NAME")),
+      platform_(QStringLiteral("platform"), QStringLiteral("Qt's platform plugin."),
+                QStringLiteral("NAME")) {
+  parser_.setApplicationDescription(QStringLiteral(
+      "Replays runs of the Laplace APFM: LiDAR scans, forces and the robot's path.\n"
+      "FILE is a forces file (the paper's ROS 2 node format) or a recording of `apfm simulate`;\n"
+      "a room file or a Gazebo world (.sdf, .world) opens a live simulation of it."));
+  // Qt's own options are single-dash words (-platform offscreen, -reverse).
+  parser_.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+  parser_.addOption(help_);
+  parser_.addOption(version_);
+  parser_.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("The file to open."),
+                                QStringLiteral("[FILE]"));
+  bench_.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser_.addOption(bench_);
+  parser_.addOption(frame_);
+  parser_.addOption(theme_);
+  addExportOptions(parser_);
+  // QGuiApplication's options that take a value, then its flags (QGuiApplication's
+  // documentation); QApplication removes them from argv itself.
+  platform_.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser_.addOption(platform_);
+  for (const char* name :
+       {"platformpluginpath", "platformtheme", "plugin", "qwindowgeometry", "qwindowicon",
+        "qwindowtitle", "style", "stylesheet", "session", "display", "geometry", "name", "title"}) {
+    QCommandLineOption qt(QString::fromLatin1(name), QString(), QStringLiteral("VALUE"));
+    qt.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser_.addOption(qt);
+  }
+  for (const char* name : {"reverse", "widgetcount", "nograb", "dograb", "sync"}) {
+    QCommandLineOption qt(QString::fromLatin1(name));
+    qt.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser_.addOption(qt);
+  }
+}
+
+QString PlotterCommandLine::parse(const QStringList& arguments) {
+  if (!parser_.parse(arguments)) {
+    const QStringList unknown = parser_.unknownOptionNames();
+    if (!unknown.isEmpty()) {
+      const QString name =
+          (unknown.front().size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) +
+          unknown.front();
+      QString line = kPrefix + QStringLiteral("unknown option ") + name;
+      if (const auto near = apfm::nearestName(name.toStdString(), visibleOptionNames(parser_))) {
+        return line + QStringLiteral(" (did you mean %1?)").arg(QString::fromStdString(*near));
+      }
+      return line + QStringLiteral(" (apfm-plotter --help lists the options)");
+    }
+    // "Missing value after '--frame'." and the like: Qt names the option already.
+    QString text = parser_.errorText();
+    static const QRegularExpression missing(QStringLiteral("^Missing value after '(.*)'\\.?$"));
+    if (const auto m = missing.match(text); m.hasMatch()) {
+      return kPrefix + m.captured(1) + QStringLiteral(" needs a value");
+    }
+    if (text.endsWith(QLatin1Char('.'))) text.chop(1);
+    if (!text.isEmpty()) text[0] = text[0].toLower();
+    return kPrefix + text;
+  }
+  if (wantsHelp() || wantsVersion()) return {};
+  return check();
+}
+
+QString PlotterCommandLine::check() const {
+  const QStringList positional = parser_.positionalArguments();
+  const bool exporting = exportRequested(parser_);
+  try {
+    bool ok = false;
+    const int frame = parser_.value(frame_).toInt(&ok);
+    if (!ok || frame < 0) {
+      throw apfm::Error("--frame: " + quoted(parser_.value(frame_)).toStdString() +
+                        " is not a frame number (0, 1, 2...)");
+    }
+    if (parser_.isSet(theme_) && parser_.value(theme_) != QLatin1String("light") &&
+        parser_.value(theme_) != QLatin1String("dark")) {
+      throw apfm::Error("--theme: light or dark, not " +
+                        quoted(parser_.value(theme_)).toStdString());
+    }
+    for (const char* name : {"frames", "format", "size", "panels"}) {
+      if (parser_.isSet(QString::fromLatin1(name)) && !exporting) {
+        throw apfm::Error(std::string("--") + name +
+                          " applies to an export: give --export DIR or --report FILE with it");
+      }
+    }
+    if (exporting) {
+      parseNameList(QStringLiteral("--format"), parser_.value(QStringLiteral("format")),
+                    {QStringLiteral("png"), QStringLiteral("svg"), QStringLiteral("pdf"),
+                     QStringLiteral("csv")});
+      parseNameList(QStringLiteral("--panels"), parser_.value(QStringLiteral("panels")),
+                    PlotRenderer::panelNames());
+      parseSize(parser_.value(QStringLiteral("size")));
+      if (parser_.isSet(QStringLiteral("frames")) &&
+          parser_.value(QStringLiteral("frames")).trimmed().isEmpty()) {
+        throw apfm::Error("--frames: empty list (all, N, A-B, comma separated)");
+      }
+      const QString report = parser_.value(QStringLiteral("report"));
+      const QString suffix = QFileInfo(report).suffix().toLower();
+      if (!report.isEmpty() && suffix != QLatin1String("pdf") && suffix != QLatin1String("html")) {
+        throw apfm::Error("--report " + report.toStdString() +
+                          ": a report is PDF or HTML, so its name ends in .pdf or .html" +
+                          (suffix.isEmpty() ? std::string() : ", not ." + suffix.toStdString()));
+      }
+      if (parser_.isSet(QStringLiteral("export")) &&
+          parser_.value(QStringLiteral("export")).isEmpty()) {
+        throw apfm::Error("--export: give the folder to write into");
+      }
+      if (positional.size() != 1) {
+        throw apfm::Error(positional.isEmpty() ? "--export/--report: give the FILE to export"
+                                               : "--export/--report: give exactly one FILE, not " +
+                                                     std::to_string(positional.size()));
+      }
+    } else if (positional.size() > 1) {
+      throw apfm::Error("give at most one FILE, not " + std::to_string(positional.size()) + " (" +
+                        quoted(positional.at(1)).toStdString() + " is one too many)");
+    }
+  } catch (const apfm::Error& error) {
+    return kPrefix + QString::fromUtf8(error.what());
+  }
+  return {};
+}
+
+bool PlotterCommandLine::wantsHelp() const { return parser_.isSet(help_); }
+bool PlotterCommandLine::wantsVersion() const { return parser_.isSet(version_); }
+bool PlotterCommandLine::wantsBench() const { return parser_.isSet(bench_); }
+QString PlotterCommandLine::benchFile() const { return parser_.value(bench_); }
+
+bool PlotterCommandLine::isHeadless() const {
+  return wantsHelp() || wantsVersion() || wantsBench() || exportRequested(parser_);
+}
+
+int PlotterCommandLine::firstFrame() const { return parser_.value(frame_).toInt(); }
+QString PlotterCommandLine::theme() const { return parser_.value(theme_); }
+QStringList PlotterCommandLine::files() const { return parser_.positionalArguments(); }
+
+bool PlotterCommandLine::displayAvailable() const {
+  QString platform =
+      parser_.isSet(platform_) ? parser_.value(platform_) : qEnvironmentVariable("QT_QPA_PLATFORM");
+  platform = platform.section(QLatin1Char(':'), 0, 0).section(QLatin1Char(';'), 0, 0).trimmed();
+  const bool x11 = !qEnvironmentVariableIsEmpty("DISPLAY");
+  const bool wayland = !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY");
+  if (platform.isEmpty()) return x11 || wayland;
+  if (platform == QLatin1String("xcb")) return x11;
+  if (platform.startsWith(QLatin1String("wayland"))) return wayland;
+  // offscreen, minimal, vnc, eglfs, linuxfb...: no display server needed.
+  return true;
+}
+
+QString PlotterCommandLine::noDisplayLine() {
+  return kPrefix + QStringLiteral(
+                       "no display to open a window on (DISPLAY and WAYLAND_DISPLAY are unset): "
+                       "set DISPLAY, or export without a window with --export DIR or "
+                       "--report FILE.pdf");
+}

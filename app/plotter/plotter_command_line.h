@@ -1,0 +1,50 @@
+#pragma once
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+/// The command line of apfm-plotter, parsed and checked before QApplication exists (whether a
+/// display is needed decides the Qt platform, which must be chosen before it). Every usage error
+/// is one line, "apfm-plotter: <what>" naming the option or word at fault and what was
+/// expected, with "did you mean --export?" for a mistyped option; main() prints it and exits 2.
+/// Qt's own options (-platform, -style, ...) are known too, so that QApplication still gets them.
+class PlotterCommandLine {
+ public:
+  PlotterCommandLine();
+
+  QCommandLineParser& parser() { return parser_; }
+  const QCommandLineParser& parser() const { return parser_; }
+
+  /// Parses `arguments` (argv, the program first) and checks every value: --frame, --theme,
+  /// the export options (--frames, --format, --size, --panels only with --export or --report;
+  /// a report named .pdf or .html), and the number of FILEs. Returns the usage-error line, or
+  /// "" when the command line is good.
+  QString parse(const QStringList& arguments);
+
+  bool wantsHelp() const;
+  bool wantsVersion() const;
+  /// --help, --version, --bench-scrub, --export or --report: nothing is shown on a screen.
+  bool isHeadless() const;
+  QString benchFile() const;
+  bool wantsBench() const;
+  /// The frame to show first (--frame, 0 without it).
+  int firstFrame() const;
+  /// --theme's value, "" when not given.
+  QString theme() const;
+  QStringList files() const;
+
+  /// Whether the Qt platform that will be used can show a window: QT_QPA_PLATFORM (or
+  /// -platform) names one that needs no display (offscreen, minimal, vnc, eglfs, linuxfb...), or
+  /// DISPLAY / WAYLAND_DISPLAY is set for xcb / wayland.
+  bool displayAvailable() const;
+  /// The line said when no display is found for a window.
+  static QString noDisplayLine();
+
+ private:
+  QString check() const;
+
+  QCommandLineParser parser_;
+  QCommandLineOption help_, version_, bench_, frame_, theme_, platform_;
+};
