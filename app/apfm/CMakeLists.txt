@@ -12,6 +12,7 @@ add_executable(apfm
   recover_command.cpp
   method_options.cpp
   world_options.cpp
+  usage_error.cpp
   bench_command.cpp
   bench_fields_command.cpp
   bench_load_command.cpp

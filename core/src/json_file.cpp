@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -77,6 +78,18 @@ std::string firstDuplicateKey(const std::string& text) {
   return finder.duplicate();
 }
 
+/// "Infinity", "-Infinity" or "NaN" when the literal nlohmann stopped at (`at`, the last byte it
+/// read) is one of them, else "".
+std::string nonJsonNumber(const std::string& text, std::size_t at) {
+  std::size_t start = at;
+  while (start > 0 && std::isalpha(static_cast<unsigned char>(text[start - 1]))) --start;
+  if (start > 0 && text[start - 1] == '-') --start;
+  for (const char* token : {"-Infinity", "Infinity", "NaN", "-NaN"}) {
+    if (text.compare(start, std::strlen(token), token) == 0) return token;
+  }
+  return {};
+}
+
 }  // namespace
 
 std::string readTextFile(const std::string& path, std::size_t max_bytes) {
@@ -143,6 +156,11 @@ nlohmann::json parseJsonText(const std::string& text, const std::string& source)
     const auto colon = what.find(": ", what.find("parse error"));
     if (colon != std::string::npos) what = what.substr(colon + 2);
     const std::size_t at = e.byte == 0 ? 0 : e.byte - 1;
+    if (const std::string token = nonJsonNumber(text, at); !token.empty()) {
+      what = token +
+             " is not JSON: JSON has no infinity or NaN (Python's json.dumps writes them); "
+             "a beam with no return is written as null";
+    }
     throw Error(source + ": " + textPosition(text, at) + ": " + what);
   } catch (const nlohmann::json::out_of_range& e) {
     // A number beyond double's range ("1e999"): nlohmann gives no position, only the token,

@@ -8,6 +8,11 @@
 
 #include "apfm/pose2d.h"
 #include "apfm/sim/world_sample.h"
+#include <memory>
+
+namespace apfm::sim {
+class ClaimedJournal;
+}  // namespace apfm::sim
 
 class QMainWindow;
 class QMenu;
@@ -17,6 +22,7 @@ class LiveControls;
 class WhatIf;
 class ParametersPanel;
 class QDockWidget;
+class RecoveryBar;
 class LiveSession;
 class RunLoader;
 class RoomEditor;
@@ -31,6 +37,7 @@ class LiveController : public QObject {
  public:
   /// The what-if's re-solve of a recorded run goes into `model` as a compared run.
   LiveController(QMainWindow* window, RunModel* model, RunLoader* loader);
+  ~LiveController() override;
 
   LiveSession* session() const { return session_; }
   LiveControls* controls() const { return controls_; }
@@ -51,8 +58,17 @@ class LiveController : public QObject {
   /// Starts a live session on a room file or world (its models looked for in modelPaths()
   /// first; `start_world` replacing its start when given); errors show in a message box.
   void openRoom(const QString& path, std::optional<apfm::Pose2D> start_world = std::nullopt);
-  /// Offers to recover journals of live runs that a killed plotter left behind.
+  /// Offers, in the recovery bar, the newest journal a killed plotter left behind (one no other
+  /// plotter writes or offers); claims it meanwhile. Hides the bar when there is none.
   void offerRecovery();
+  /// The bar's Recover: writes the claimed journal as a recording into recoveredDir(), then
+  /// removes the journal and opens the recording. On failure the journal stays.
+  void recoverClaimed();
+  /// The bar's Discard: removes the claimed journal.
+  void discardClaimed();
+  RecoveryBar* recoveryBar() const { return recovery_bar_; }
+  /// Where recovered live runs are saved (QStandardPaths::AppDataLocation/recovered).
+  static QString recoveredDir();
   /// The edited parameters. In a live session the current frame is re-solved from its scan at
   /// once and shown in place, and the run goes on with them; on a recorded run with scans the
   /// run is re-solved beside the recording (WhatIf). Bad values show in the status bar.
@@ -95,4 +111,6 @@ class LiveController : public QObject {
   QToolBar* what_if_bar_;
   WhatIf* what_if_;
   RoomEditor* editor_;
+  RecoveryBar* recovery_bar_;
+  std::unique_ptr<apfm::sim::ClaimedJournal> claim_;  ///< the journal the bar offers
 };
