@@ -37,6 +37,8 @@ void addSimulateCommand(CLI::App& app) {
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
 
     sim::Navigator navigator(room, params);
+    // Each frame goes to the recorder as it comes: the navigator need not keep them too.
+    navigator.keepNewestFrameOnly();
     sim::Recorder recorder(params, sim::roomToJson(room));
     recorder.openJournal(opt->out);
     recorder.stream(opt->out);
@@ -53,7 +55,7 @@ void addSimulateCommand(CLI::App& app) {
     };
     nlohmann::ordered_json summary;
     summary["status"] = sim::statusName(navigator.status());
-    summary["steps"] = navigator.frames().size();
+    summary["steps"] = navigator.frameCount();
     summary["path_length"] = navigator.pathLengthM();
     summary["min_clearance"] = finiteOrNull(navigator.minClearanceM());
     std::cout << summary.dump() << '\n';

@@ -57,7 +57,7 @@ double Navigator::progressCoordinate() const {
 
 bool Navigator::step() {
   if (finished()) return false;
-  const std::size_t k = frames_.size();
+  const std::size_t k = frame_count_;
   const double heading = goalHeadingRad();
   robot_.setYaw(heading);
 
@@ -69,14 +69,16 @@ bool Navigator::step() {
   Frame frame = frameFromSolution(scan, solution);
   frame.time_s = time_s;
   frame.pose_world = robot_.pose();
+  if (!keep_all_frames_) frames_.clear();
   frames_.push_back(std::move(frame));
+  ++frame_count_;
   progress_.push_back(progressCoordinate());
 
   if (goalReached(scan)) {
     status_ = NavigationStatus::kReached;
   } else if (k >= kStuckWindow && progress_[k] - progress_[k - kStuckWindow] < kStuckProgressM) {
     status_ = NavigationStatus::kStuck;
-  } else if (frames_.size() >= static_cast<std::size_t>(params_.max_steps)) {
+  } else if (frame_count_ >= static_cast<std::size_t>(params_.max_steps)) {
     status_ = NavigationStatus::kMaxSteps;
   }
   if (finished()) return false;

@@ -48,7 +48,7 @@ void Recorder::stream(const std::string& output_path) {
 void Recorder::addFrame(const Frame& frame) {
   if (stream_) {
     stream_->addFrame(frame);
-  } else {
+  } else if (keep_frames_) {
     run_.frames.push_back(frame);
   }
   ++frames_;

@@ -3,12 +3,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -230,6 +233,91 @@ TEST(ApfmCli, GenerateEvaluateAndMergeShards) {
   EXPECT_EQ(apfm("evaluate --rooms " + dir + " --shard 3/2 --out " + all).exit_code, 2);
   EXPECT_EQ(apfm("evaluate merge " + writeTemp("bad.csv", "x,y\n")).exit_code, 2);
   EXPECT_EQ(apfm("generate --count 2 --difficulty brutal --out " + dir).exit_code, 2);
+}
+
+}  // namespace
+
+namespace {
+
+// The output's extension chooses the recording's format; any other is refused before any work,
+// in one line, with nothing written.
+TEST(ApfmCli, RecordingFormatIsTheOutputsExtension) {
+  const std::string dir = testing::TempDir() + "/apfm_cli_formats";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string room = sample("rooms/corridor.json");
+  for (const std::string& cmd :
+       {"simulate --room " + room + " --out " + dir + "/run.txt",
+        "resolve " + sample("runs/paper_room.json") + " --out " + dir + "/run.bag"}) {
+    const Result r = apfm(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd;
+    EXPECT_THAT(r.err, HasSubstr("unknown recording format"));
+    EXPECT_THAT(r.err, HasSubstr("(want .json or .mcap)"));
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+
+  ASSERT_EQ(apfm("simulate --room " + room + " --out " + dir + "/run.mcap").exit_code, 0);
+  ASSERT_EQ(apfm("simulate --room " + room + " --out " + dir + "/run.json").exit_code, 0);
+  std::ifstream mcap(dir + "/run.mcap", std::ios::binary);
+  std::string magic(8, '\0');
+  mcap.read(magic.data(), 8);
+  EXPECT_EQ(magic, std::string("\x89MCAP0\r\n", 8));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run.mcap.journal"));
+  std::ifstream json(dir + "/run.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), {});
+  EXPECT_EQ(text.find('\n'), text.size() - 1) << "compact: one line";
+  EXPECT_EQ(text.find("  "), std::string::npos);
+  EXPECT_LT(std::filesystem::file_size(dir + "/run.mcap"), text.size() / 4);
+}
+
+TEST(ApfmCli, EvaluateRecordsMcapByDefaultJsonOnAskingAndFailuresOnly) {
+  const std::string dir = testing::TempDir() + "/apfm_cli_record";
+  std::filesystem::remove_all(dir);
+  const std::string base =
+      "evaluate --generate 4 --difficulty hard --seed 7 --kernels laplace,apf ";
+  auto list = [](const std::string& folder, const std::string& ext) {
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(folder)) {
+      const std::string name = e.path().filename().string();
+      if (e.path().extension() == ext && !name.ends_with(".room.json")) names.push_back(name);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  ASSERT_EQ(apfm(base + "--record " + dir + "/all --out " + dir + "/all.csv").exit_code, 0);
+  EXPECT_EQ(list(dir + "/all", ".mcap").size(), 8u);
+  EXPECT_TRUE(list(dir + "/all", ".json").empty());
+  ASSERT_EQ(apfm(base + "--record " + dir + "/json --record-format json --out " + dir + "/j.csv")
+                .exit_code,
+            0);
+  EXPECT_EQ(list(dir + "/json", ".json").size(), 8u);
+
+  const Result only =
+      apfm(base + "--record " + dir + "/failed --record-only failures --out " + dir + "/f.csv");
+  ASSERT_EQ(only.exit_code, 0) << only.err;
+  std::vector<std::string> failed;
+  std::ifstream csv(dir + "/f.csv");
+  std::string line;
+  std::getline(csv, line);  // header: room,difficulty,method,status,...
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (cells.at(3) != "reached") failed.push_back(cells[0] + "_" + cells[2] + ".mcap");
+  }
+  std::sort(failed.begin(), failed.end());
+  EXPECT_FALSE(failed.empty()) << "hard rooms: some runs fail";
+  EXPECT_EQ(list(dir + "/failed", ".mcap"), failed);
+  EXPECT_EQ(std::filesystem::exists(dir + "/failed/room_0000_hard.room.json"), true);
+
+  const Result bad =
+      apfm(base + "--record " + dir + "/x --record-format yaml --out " + dir + "/x.csv");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--record-format 'yaml'"));
+  EXPECT_EQ(
+      apfm(base + "--record " + dir + "/x --record-only some --out " + dir + "/x.csv").exit_code,
+      2);
 }
 
 }  // namespace

@@ -132,5 +132,24 @@ TEST(NavigationStatus, NamesRoundTrip) {
   EXPECT_FALSE(statusFromName("lost").has_value());
 }
 
+// A streamed run keeps one frame: the same run, the same frames as they come, the same end.
+TEST(Navigator, KeepingTheNewestFrameOnlyRunsTheSameRun) {
+  const Room room = readRoomFile(APFM_SAMPLES_DIR "/rooms/u_trap.json");
+  Navigator all(room, Parameters{});
+  Navigator newest(room, Parameters{});
+  newest.keepNewestFrameOnly();
+  while (true) {
+    const bool more = all.step();
+    EXPECT_EQ(newest.step(), more);
+    ASSERT_EQ(newest.frames().size(), 1u);
+    EXPECT_EQ(frameToJson(newest.frames().back()), frameToJson(all.frames().back()));
+    if (!more) break;
+  }
+  EXPECT_EQ(newest.frameCount(), all.frames().size());
+  EXPECT_EQ(all.frameCount(), all.frames().size());
+  EXPECT_EQ(newest.status(), all.status());
+  EXPECT_EQ(newest.pose(), all.pose());
+}
+
 }  // namespace
 }  // namespace apfm::sim

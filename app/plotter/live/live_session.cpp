@@ -207,6 +207,7 @@ void LiveSession::openJournal() {
   try {
     auto recorder = std::make_unique<apfm::sim::Recorder>(params_, apfm::sim::roomToJson(room_));
     recorder->openJournal(output.toStdString());
+    recorder->keepNoFrames();  // frames_ has them; saveRecording writes from there
     recorder_ = std::move(recorder);
     journal_path_ = QString::fromStdString(apfm::sim::Recorder::journalPath(output.toStdString()));
   } catch (const apfm::Error& error) {

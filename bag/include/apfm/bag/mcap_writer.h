@@ -25,7 +25,8 @@ class McapWriter {
     std::string profile = "ros2";
     std::string library = "apfm-plotter";
     std::size_t chunk_bytes = 1 << 20;  ///< uncompressed size at which a chunk is written
-    int zstd_level = 9;
+    int zstd_level =
+        3;  // higher levels gain under 1% on our fields (their doubles barely compress)
   };
 
   /// Opens the temporary file beside `path` and writes the magic and the header. Throws

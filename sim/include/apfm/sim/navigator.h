@@ -37,7 +37,13 @@ class Navigator {
   /// scan (facing the goal heading) or, between steps, where the next scan will be taken.
   const Pose2D& pose() const { return robot_.pose(); }
   /// Every frame so far, frame 0 first; each has time_s, pose_world, scan, fields and obstacles.
+  /// After keepNewestFrameOnly(), the newest frame alone.
   const std::vector<Frame>& frames() const { return frames_; }
+  /// Frames taken so far (all of them, kept or not).
+  std::size_t frameCount() const { return frame_count_; }
+  /// From now on frames() keeps only the newest frame, so that a run of any length holds one
+  /// frame: for callers that pass each frame on as it comes (a streamed recording).
+  void keepNewestFrameOnly() { keep_all_frames_ = false; }
   /// The robot centre's positions: the start, then the end of each drive (world frame, m).
   const std::vector<Eigen::Vector2d>& path() const { return path_; }
   /// Metres driven so far.
@@ -65,6 +71,8 @@ class Navigator {
   Robot robot_;
   NavigationStatus status_ = NavigationStatus::kRunning;
   std::vector<Frame> frames_;
+  std::size_t frame_count_ = 0;
+  bool keep_all_frames_ = true;
   std::vector<double> progress_;
   std::vector<Eigen::Vector2d> path_;
   double path_length_m_ = 0.0;

@@ -48,6 +48,10 @@ class Recorder {
   /// frames are kept. Throws apfm::Error for an output that is neither `.json` nor `.mcap`.
   void stream(const std::string& output_path);
 
+  /// Keeps no frames from now on: a recorder that only journals (the live plotter holds the run
+  /// itself and saves it with a recorder of its own), so a long run is not held twice.
+  void keepNoFrames() { keep_frames_ = false; }
+
   /// Appends a frame (and journals it; streams it when streaming). Throws apfm::Error when the
   /// journal cannot be written.
   void addFrame(const Frame& frame);
@@ -65,7 +69,8 @@ class Recorder {
   std::string journal_path_;
   std::ofstream journal_;
   std::string line_;        ///< the journal line being written
-  std::size_t frames_ = 0;  ///< frames added (kept in run_ or streamed)
+  std::size_t frames_ = 0;  ///< frames added (kept in run_, streamed or only journalled)
+  bool keep_frames_ = true;
   std::string stream_path_;
   std::unique_ptr<bag::McapRecordingWriter> stream_;
 };
