@@ -10,6 +10,7 @@
 #include "apfm/bag/recording_file.h"
 #include "apfm/bag/recording_messages.h"
 #include "apfm/bag/recording_schemas.h"
+#include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/sim/navigator.h"
@@ -253,6 +254,59 @@ TEST(RecordingFile, AFailedWriteLeavesTheOldFile) {
   EXPECT_THROW(writeRecording(dir.file("blocked.mcap"), run), apfm::Error);
   EXPECT_THROW(writeRecording(dir.file("nofolder/run.mcap"), run), apfm::Error);
   EXPECT_EQ(test::readBytes(path), "old");
+}
+
+}  // namespace
+}  // namespace apfm::bag
+
+namespace apfm::bag {
+namespace {
+
+// What we write, our reader reads back as the recording it is (not as a foreign bag): the meta,
+// and frame by frame the fields exactly, the scan to float32, pose, time, safe angle, obstacles.
+TEST(McapRecordingWriter, OurReaderLoadsItAsTheRecordingItIs) {
+  apfm::test::TempDir dir;
+  const apfm::Run run = simulate(APFM_SAMPLES_DIR "/rooms/cluttered.json", 40);
+  const std::string path = dir.file("run.mcap");
+  writeRecording(path, run);
+  const apfm::Run back = loadRun(path);
+  ASSERT_TRUE(back.meta.has_value());
+  EXPECT_EQ(runToJson(apfm::Run{{}, back.meta, {}}), runToJson(apfm::Run{{}, run.meta, {}}));
+  EXPECT_TRUE(back.warnings.empty());
+  ASSERT_EQ(back.frames.size(), run.frames.size());
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    const Frame& a = run.frames[i];
+    const Frame& b = back.frames[i];
+    SCOPED_TRACE("frame " + std::to_string(i));
+    for (const auto& [x, y] :
+         {std::pair{&a.repulsive, &b.repulsive}, std::pair{&a.attractive, &b.attractive},
+          std::pair{&a.total, &b.total}}) {
+      ASSERT_EQ(x->size(), y->size());
+      for (std::size_t k = 0; k < x->size(); ++k) {
+        EXPECT_EQ((*x)[k].magnitude, (*y)[k].magnitude);
+        EXPECT_NEAR(wrapAngleDeg((*x)[k].angle_deg - (*y)[k].angle_deg), 0.0, 1e-9);
+      }
+    }
+    ASSERT_TRUE(b.time_s && b.pose_world && b.safe_angle_deg && b.obstacles && b.scan);
+    EXPECT_NEAR(*b.time_s, *a.time_s, 1e-9);
+    EXPECT_EQ(b.pose_world->x_m, a.pose_world->x_m);
+    EXPECT_EQ(b.pose_world->y_m, a.pose_world->y_m);
+    EXPECT_NEAR(wrapAngle(b.pose_world->yaw_rad - a.pose_world->yaw_rad), 0.0, 1e-12);
+    EXPECT_NEAR(*b.safe_angle_deg, *a.safe_angle_deg, 1e-9);
+    ASSERT_EQ(b.obstacles->size(), a.obstacles->size());
+    for (std::size_t k = 0; k < a.obstacles->size(); ++k) {
+      EXPECT_EQ((*b.obstacles)[k].distance_m, (*a.obstacles)[k].distance_m);
+      EXPECT_EQ((*b.obstacles)[k].first_beam, (*a.obstacles)[k].first_beam);
+      EXPECT_EQ((*b.obstacles)[k].count, (*a.obstacles)[k].count);
+    }
+    ASSERT_EQ(b.scan->size(), a.scan->size());
+    for (std::size_t k = 0; k < a.scan->size(); ++k) {
+      const double r = a.scan->ranges_m[k];
+      if (std::isfinite(r) && r > 0.0 && r <= 6.0) {
+        EXPECT_EQ(b.scan->ranges_m[k], static_cast<double>(static_cast<float>(r)));
+      }
+    }
+  }
 }
 
 }  // namespace

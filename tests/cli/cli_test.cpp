@@ -269,6 +269,15 @@ TEST(ApfmCli, RecordingFormatIsTheOutputsExtension) {
   EXPECT_EQ(text.find('\n'), text.size() - 1) << "compact: one line";
   EXPECT_EQ(text.find("  "), std::string::npos);
   EXPECT_LT(std::filesystem::file_size(dir + "/run.mcap"), text.size() / 4);
+  // inspect reads the MCAP as the recording it is: the same summary as its JSON twin's.
+  const Result from_mcap = apfm("inspect " + dir + "/run.mcap");
+  const Result from_json = apfm("inspect " + dir + "/run.json");
+  ASSERT_EQ(from_mcap.exit_code, 0) << from_mcap.err;
+  const auto m = nlohmann::json::parse(from_mcap.out), j = nlohmann::json::parse(from_json.out);
+  EXPECT_EQ(m["format"], "apfm-recording");
+  for (const char* key : {"frames", "beams", "has_lidar", "total_min", "total_max", "format"}) {
+    EXPECT_EQ(m[key], j[key]) << key;
+  }
 }
 
 TEST(ApfmCli, EvaluateRecordsMcapByDefaultJsonOnAskingAndFailuresOnly) {
