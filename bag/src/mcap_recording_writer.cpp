@@ -55,7 +55,7 @@ void McapRecordingWriter::addFrame(const Frame& frame) {
   if (frame.scan) {
     if (!scan_channel_) {
       scan_channel_ = mcap_.addChannel(
-          "/scan", "cdr", mcap_.addSchema(kLaserScanType, "ros2msg", kLaserScanDefinition));
+          "/scan", "cdr", mcap_.addSchema(kLaserScanSchemaName, "ros2msg", kLaserScanDefinition));
     }
     encodeLaserScan(message_, *frame.scan, stamp, frame.scan->range_max_m.value_or(range_max_m_));
     mcap_.addMessage(*scan_channel_, stamp, stamp, message_);

@@ -4,7 +4,7 @@
 
 namespace apfm::bag {
 
-const std::string_view kLaserScanType = "sensor_msgs/msg/LaserScan";
+const std::string_view kLaserScanSchemaName = "sensor_msgs/msg/LaserScan";
 const std::string_view kFieldsType = "apfm_msgs/msg/Fields";
 const std::string_view kPoseStampedType = "geometry_msgs/msg/PoseStamped";
 const std::string_view kSceneUpdateType = "foxglove.SceneUpdate";

@@ -9,7 +9,7 @@ namespace apfm::bag {
 /// ROS 2 type's whole definition as rosbag2 stores it (schema encoding `ros2msg`: the type's own
 /// fields, then every type it uses after a line of 80 `=` and `MSG: package/Type`), and the JSON
 /// Schema of the room's `foxglove.SceneUpdate`.
-extern const std::string_view kLaserScanType;  ///< "sensor_msgs/msg/LaserScan"
+extern const std::string_view kLaserScanSchemaName;  ///< "sensor_msgs/msg/LaserScan"
 extern const std::string_view kLaserScanDefinition;
 extern const std::string_view kFieldsType;  ///< "apfm_msgs/msg/Fields"
 extern const std::string_view kFieldsDefinition;
