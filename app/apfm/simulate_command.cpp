@@ -78,6 +78,8 @@ void addSimulateCommand(CLI::App& app) {
     InputFiles::checkOutput(opt->out);
     InputFiles::checkOutput(sim::Recorder::journalPath(opt->out));
     sim::Navigator navigator(room, params);
+    // Each frame goes to the recorder as it comes: the navigator need not keep them too.
+    navigator.keepNewestFrameOnly();
     sim::Recorder recorder(params, sim::roomToJson(room));
     const StopSignals stop_signals;
     warnings.clear();
@@ -107,7 +109,7 @@ void addSimulateCommand(CLI::App& app) {
     };
     nlohmann::ordered_json summary;
     summary["status"] = sim::statusName(navigator.status());
-    summary["steps"] = navigator.frames().size();
+    summary["steps"] = navigator.frameCount();
     summary["path_length"] = navigator.pathLengthM();
     summary["min_clearance"] = finiteOrNull(navigator.minClearanceM());
     std::cout << summary.dump() << '\n';
