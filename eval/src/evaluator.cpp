@@ -13,6 +13,7 @@
 #include "apfm/json_file.h"
 #include "apfm/kernel.h"
 #include "apfm/planner.h"
+#include "apfm/sim/navigation_status.h"
 #include "apfm/sim/navigator.h"
 #include "apfm/sim/recorder.h"
 #include "apfm/sim/room_file.h"
@@ -102,7 +103,7 @@ RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& metho
   const Parameters params = parametersFor(method);
   sim::Navigator nav(room.room, params);
   nav.run();
-  const bool failed = nav.status() != sim::NavigationStatus::kReached;
+  const bool failed = !sim::isReachedStatus(sim::statusName(nav.status()));
   if (!record_dir_.empty() && (failed || !record_only_failures_)) {
     sim::Recorder recorder(params, sim::roomToJson(room.room));
     for (const Frame& f : nav.frames()) recorder.addFrame(f);
