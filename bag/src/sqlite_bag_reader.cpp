@@ -36,6 +36,24 @@ std::string text(sqlite3_stmt* s, int col) {
   return t ? reinterpret_cast<const char*>(t) : "";
 }
 
+/// The database as an SQLite URI opened immutable: a bag is only read, and a read-only open of a
+/// WAL-mode database would still leave -shm and -wal files beside the user's bag. (A WAL that a
+/// crashed recorder never checkpointed is not read; rosbag2 checkpoints when it closes.)
+std::string immutableUri(const std::string& path) {
+  std::string uri = "file:";
+  for (const char c : path) {
+    if (c == '%' || c == '?' || c == '#') {
+      static const char* kHex = "0123456789ABCDEF";
+      uri += '%';
+      uri += kHex[(static_cast<unsigned char>(c) >> 4) & 0xF];
+      uri += kHex[static_cast<unsigned char>(c) & 0xF];
+    } else {
+      uri += c;
+    }
+  }
+  return uri + "?immutable=1";
+}
+
 }  // namespace
 
 SqliteBagReader::SqliteBagReader(const std::string& path, const std::string& name,
@@ -43,7 +61,8 @@ SqliteBagReader::SqliteBagReader(const std::string& path, const std::string& nam
     : name_(name), zstd_messages_(zstd_messages) {
   info_.storage = "sqlite3";
   info_.files = {name};
-  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(immutableUri(path).c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI,
+                      nullptr) != SQLITE_OK) {
     const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
