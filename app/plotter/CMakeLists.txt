@@ -10,11 +10,14 @@ add_library(apfm_plotter_lib STATIC
   frame_series.cpp
   timeline_widget.cpp
   theme.cpp
+  figure_style.cpp
+  figure_style_dialog.cpp
   recent_files.cpp
   scrub_bench.cpp
   panels/panel.cpp
   panels/chart_panel.cpp
   panels/marker_images.cpp
+  panels/nice_ticks.cpp
   panels/scan_panel.cpp
   panels/forces_panel.cpp
   panels/room_panel.cpp

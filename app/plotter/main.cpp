@@ -4,6 +4,8 @@
 #include <QTextStream>
 #include <QTimer>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "export/export_command.h"
 #include "live/live_controller.h"
@@ -35,6 +37,17 @@ int main(int argc, char** argv) {
   if (wantsExport(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
       qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
+  // QApplication takes "--style NAME" for a widget style and drops it from argv; the figure style
+  // of --export and --report is renamed before it can (the parser knows both names).
+  std::vector<std::string> renamed;
+  renamed.reserve(static_cast<std::size_t>(argc));
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--style" || arg.rfind("--style=", 0) == 0) {
+      renamed.push_back("--figure-style" + arg.substr(7));
+      argv[i] = renamed.back().data();
+    }
   }
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("APFM"));

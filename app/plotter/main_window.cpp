@@ -16,6 +16,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "apfm/json_file.h"
+#include "figure_style_dialog.h"
 #include "live/live_controller.h"
 #include "live/live_session.h"
 #include "panels/forces_panel.h"
@@ -142,6 +144,15 @@ void MainWindow::buildMenus() {
   live_->addFileActions(file);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
   file->addSeparator();
+  QAction* style = file->addAction(tr("Figure &Style…"), this, [this] {
+    auto* dialog = new FigureStyleDialog(style_, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] { setFigureStyle(dialog->style()); });
+    dialog->open();
+  });
+  style->setToolTip(
+      tr("Fonts, lines, markers, palette, legend, axis ranges and grid of the plots"));
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
@@ -192,6 +203,11 @@ void MainWindow::setTheme(const Theme& theme) {
   theme_ = theme;
   theme_.applyToApplication();
   for (Panel* panel : panels()) panel->setTheme(theme_);
+}
+
+void MainWindow::setFigureStyle(const FigureStyle& style) {
+  style_ = style;
+  for (Panel* panel : panels()) panel->setFigureStyle(style_);
 }
 
 void MainWindow::chooseFile() {
@@ -283,6 +299,15 @@ void MainWindow::dropEvent(QDropEvent* event) {
 void MainWindow::restoreSettings() {
   QSettings settings;
   setTheme(Theme::byName(settings.value(QStringLiteral("theme")).toString()));
+  const QString style = settings.value(QStringLiteral("figureStyle")).toString();
+  if (!style.isEmpty()) {
+    try {
+      setFigureStyle(FigureStyle::fromJson(apfm::parseJsonText(style.toStdString(), "settings"),
+                                           "settings", FigureStyle{}));
+    } catch (const std::exception&) {
+      // A style saved by another version that no longer reads: the screen style stays.
+    }
+  }
   if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) {
     resize(1600, 900);
   }
@@ -297,6 +322,7 @@ void MainWindow::saveSettings() const {
   settings.setValue(QStringLiteral("geometry"), saveGeometry());
   settings.setValue(QStringLiteral("windowState"), saveState(kLayoutVersion));
   settings.setValue(QStringLiteral("theme"), theme_.name());
+  settings.setValue(QStringLiteral("figureStyle"), QString::fromStdString(style_.toJson().dump()));
   settings.setValue(QStringLiteral("playbackSpeed"), timeline_->speed());
   settings.setValue(QStringLiteral("loop"), timeline_->loops());
   settings.setValue(QStringLiteral("polarScan"), scan_->isPolar());

@@ -3,6 +3,7 @@
 #include <QMainWindow>
 #include <QString>
 
+#include "figure_style.h"
 #include "theme.h"
 
 class QDockWidget;
@@ -31,6 +32,9 @@ class MainWindow : public QMainWindow {
   void openFile(const QString& path);
   void setTheme(const Theme& theme);
   const Theme& theme() const { return theme_; }
+  /// The figure style of every panel (File → Figure Style, kept in the settings).
+  void setFigureStyle(const FigureStyle& style);
+  const FigureStyle& figureStyle() const { return style_; }
 
   RunModel* model() const { return model_; }
   RunLoader* loader() const { return loader_; }
@@ -61,6 +65,7 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
 
   Theme theme_ = Theme::light();
+  FigureStyle style_ = FigureStyle::screen();
   RunModel* model_;
   RunLoader* loader_;
   ScanPanel* scan_;

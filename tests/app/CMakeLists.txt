@@ -19,6 +19,7 @@ apfm_add_qt_test(plotter_window_test window_test.cpp)
 apfm_add_qt_test(plotter_render_test render_test.cpp)
 apfm_add_qt_test(plotter_results_test results_test.cpp)
 apfm_add_qt_test(plotter_export_test export_test.cpp)
+apfm_add_qt_test(plotter_figure_style_test figure_style_test.cpp)
 # The export test runs the programs themselves: the plotter without a display, and the CLI for
 # the paper's simulate-then-report pipeline.
 target_compile_definitions(plotter_export_test PRIVATE

@@ -313,8 +313,11 @@ void ExportTest::reportOfASimulatedRun() {
   const QByteArray pdf = readAll(options.report_path);
   QVERIFY(pdf.startsWith("%PDF-"));
   QVERIFY(pdf.trimmed().endsWith("%%EOF"));
-  QCOMPARE(pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") + pdf.count("/Type /Page "),
-           4);  // the run and trajectory, then one page per frame (first, middle, last)
+  // The run and its trajectory, then the rows of the three frames (first, middle, last): more
+  // than one page, fewer than a page a frame.
+  const qsizetype pages =
+      pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") + pdf.count("/Type /Page ");
+  QVERIFY2(pages >= 2 && pages <= 3, qPrintable(QString::number(pages)));
 
   options.report_path = QDir(dir.path()).filePath(QStringLiteral("report.html"));
   options.frames = QStringLiteral("0,15");
@@ -326,8 +329,8 @@ void ExportTest::reportOfASimulatedRun() {
     QVERIFY2(page.contains(QString::fromLatin1(image)), image);
     QVERIFY(!QImage(QDir(dir.path()).filePath(QString::fromLatin1(image))).isNull());
   }
-  QVERIFY(page.contains(QStringLiteral("Fig. 8. 1D LiDAR scan at frame 15")));
-  QVERIFY(page.contains(QStringLiteral("safe angle")));
+  QVERIFY(page.contains(QStringLiteral("Figure 3. Frame 15 of ")));
+  QVERIFY(page.contains(QStringLiteral("The safe direction")));
   QVERIFY(page.contains(QStringLiteral("End status: ")));
 }
 

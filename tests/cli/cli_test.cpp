@@ -146,6 +146,36 @@ TEST(ApfmCli, WorldsNeedTheSdfModuleAndRoomsDoNot) {
   EXPECT_TRUE(std::filesystem::exists(run));
 }
 
+// The heavy files of the scrubbing benchmark (docs/performance.md) come from make-file options:
+// noisy scans, 2048 beams over 360 degrees, and a simulated 1081-beam 270-degree LiDAR.
+TEST(ApfmCli, BenchMakeFileMakesTheScrubbingFiles) {
+  const std::string noisy = writeTemp("noisy.json", "");
+  ASSERT_EQ(apfm("bench make-file " + noisy + " --scans 2 --ranges uniform").exit_code, 0);
+  auto j = nlohmann::json::parse(apfm("inspect " + noisy).out);
+  EXPECT_EQ(j["frames"], 2);
+  EXPECT_EQ(j["beams"]["repulsive"], 360);
+
+  const std::string wide = writeTemp("wide.json", "");
+  ASSERT_EQ(apfm("bench make-file " + wide + " --scans 2 --beams 2048").exit_code, 0);
+  j = nlohmann::json::parse(apfm("inspect " + wide).out);
+  EXPECT_EQ(j["beams"]["repulsive"], 2048);
+  EXPECT_NEAR(j["angle_max_deg"].get<double>(), 180.0, 1e-9);
+
+  const std::string lidar = writeTemp("lidar.json", "");
+  const Result sim = apfm("bench make-file " + lidar + " --room " + sample("rooms/cluttered.json") +
+                          " --beams 1081 --fov 270 --noise 0.01");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  j = nlohmann::json::parse(apfm("inspect " + lidar).out);
+  EXPECT_GT(j["frames"].get<int>(), 1);
+  EXPECT_EQ(j["beams"]["repulsive"], 1081);
+  EXPECT_NEAR(j["angle_min_deg"].get<double>(), -135.0, 1e-9);
+  EXPECT_NEAR(j["angle_max_deg"].get<double>(), 135.0, 1e-9);
+
+  const Result few = apfm("bench make-file " + wide + " --beams 30");
+  EXPECT_EQ(few.exit_code, 2);
+  EXPECT_THAT(few.err, HasSubstr("--beams"));
+}
+
 TEST(ApfmCli, InspectSummarizesAPaperNodeFile) {
   const Result r = apfm("inspect " + sample("paper_node/paper_node_small.json"));
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -15,6 +15,7 @@
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
 #include "export/report_writer.h"
+#include "figure_style.h"
 #include "results/results_window.h"
 #include "run_model.h"
 
@@ -26,6 +27,7 @@ const QString kFrames = QStringLiteral("frames");
 const QString kFormat = QStringLiteral("format");
 const QString kSize = QStringLiteral("size");
 const QString kPanels = QStringLiteral("panels");
+const QString kStyle = QStringLiteral("style");
 
 QString fileName(int frame, const QString& panel, const QString& format) {
   return QStringLiteral("frame_%1_%2.%3").arg(frame, 4, 10, QLatin1Char('0')).arg(panel, format);
@@ -135,8 +137,9 @@ void addExportOptions(QCommandLineParser& parser) {
   parser.addOption({kExport, QStringLiteral("Write the plots of FILE to DIR without a window."),
                     QStringLiteral("DIR")});
   parser.addOption({kReport,
-                    QStringLiteral("Write the paper-figure report of FILE (PDF; a name ending "
-                                   "in .html gives HTML with PNGs beside it)."),
+                    QStringLiteral("Write the report of FILE (PDF; a name ending in .html gives "
+                                   "HTML with PNGs beside it). More FILEs make a comparison: a "
+                                   "table of their outcomes and each frame's totals overlaid."),
                     QStringLiteral("REPORT")});
   parser.addOption({kFrames,
                     QStringLiteral("Frames to export: all, N, A-B, comma separated (export "
@@ -148,6 +151,12 @@ void addExportOptions(QCommandLineParser& parser) {
                     QStringLiteral("WxH"), QStringLiteral("900x560")});
   parser.addOption({kPanels, QStringLiteral("Panels to export: scan,forces,room (default all)."),
                     QStringLiteral("LIST"), QStringLiteral("scan,forces,room")});
+  parser.addOption({QStringList{kStyle, QStringLiteral("figure-style")},
+                    QStringLiteral("Figure style of the export and the report (JSON, e.g. "
+                                   "samples/styles/paper.json): sizes, fonts, lines, markers, "
+                                   "palette, legend, axis ranges, grid; its figure size and "
+                                   "formats apply where --size and --format are not given."),
+                    QStringLiteral("FILE")});
 }
 
 bool exportRequested(const QCommandLineParser& parser) {
@@ -158,8 +167,16 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
   ExportOptions options;
   try {
     const QStringList files = parser.positionalArguments();
-    if (files.size() != 1) throw apfm::Error("--export/--report: give exactly one FILE");
+    if (files.isEmpty()) throw apfm::Error("--export/--report: give a FILE");
+    if (files.size() > 1 && (parser.isSet(kExport) || !parser.isSet(kReport))) {
+      throw apfm::Error(
+          "--export: give exactly one FILE (several FILEs make a comparison --report)");
+    }
     options.input = files.front();
+    options.compare = files.mid(1);
+    options.style_path = parser.value(kStyle);
+    options.size_from_style = !parser.isSet(kSize);
+    options.formats_from_style = !parser.isSet(kFormat);
     options.export_dir = parser.value(kExport);
     options.report_path = parser.value(kReport);
     options.frames = parser.value(kFrames);
@@ -182,7 +199,16 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
   PlotRenderer renderer(&model);
   std::vector<int> export_frames;
   std::vector<int> report_frames;
+  ExportOptions effective = options;
+  std::vector<std::unique_ptr<RunModel>> compared;
+  FigureStyle style = FigureStyle::screen();
   try {
+    if (!options.style_path.isEmpty()) style = FigureStyle::readFile(options.style_path);
+    if (options.size_from_style) {
+      effective.size = style.figureSizePx(renderer.resolution(), options.size);
+    }
+    if (options.formats_from_style) effective.formats = style.formats;
+    renderer.setFigureStyle(style);
     model.setRun(apfm::readForcesFile(options.input.toStdString()), options.input);
     if (model.isEmpty())
       throw apfm::Error(options.input.toStdString() + ": the file has no frames");
@@ -192,6 +218,12 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
     }
     report_frames = options.frames.isEmpty() ? paperFrames(model.frameCount())
                                              : parseFrameList(options.frames, model.frameCount());
+    for (const QString& path : options.compare) {
+      auto other = std::make_unique<RunModel>();
+      other->setRun(apfm::readForcesFile(path.toStdString()), path);
+      if (other->isEmpty()) throw apfm::Error(path.toStdString() + ": the file has no frames");
+      compared.push_back(std::move(other));
+    }
   } catch (const std::exception& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;
     return 2;
@@ -202,10 +234,13 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
       if (!QDir().mkpath(options.export_dir)) {
         throw apfm::Error(options.export_dir.toStdString() + ": cannot create the folder");
       }
-      exportPlots(model, renderer, options, export_frames, out, err);
+      exportPlots(model, renderer, effective, export_frames, out, err);
     }
     if (!options.report_path.isEmpty()) {
-      ReportWriter report(&model, &renderer);
+      ReportWriter report(&model, &renderer, style);
+      std::vector<const RunModel*> others;
+      for (const auto& other : compared) others.push_back(other.get());
+      report.setComparison(std::move(others));
       if (options.report_path.endsWith(QLatin1String(".html"), Qt::CaseInsensitive)) {
         for (const QString& path : report.writeHtml(options.report_path, report_frames)) {
           out << path << Qt::endl;

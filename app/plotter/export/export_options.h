@@ -14,6 +14,12 @@ struct ExportOptions {
   QStringList formats{QStringLiteral("png")};  ///< png, svg, pdf, csv
   QStringList panels{QStringLiteral("scan"), QStringLiteral("forces"), QStringLiteral("room")};
   QSize size{900, 560};  ///< logical pixels (also PDF and SVG points)
+  QString style_path;    ///< --style FILE.json (empty: the screen style)
+  /// --size / --format not given: the style's figure size and formats where it has them.
+  bool size_from_style = false;
+  bool formats_from_style = false;
+  /// Further runs for a comparison report (more than one FILE with --report).
+  QStringList compare;
 };
 
 /// Splits "a,b" lists and "WxH" sizes and checks names; throws apfm::Error naming the option

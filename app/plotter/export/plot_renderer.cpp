@@ -40,6 +40,10 @@ PlotRenderer::PlotRenderer(RunModel* model)
 
 PlotRenderer::~PlotRenderer() = default;
 
+void PlotRenderer::setFigureStyle(const FigureStyle& style) {
+  for (Panel* p : {scan_.get(), forces_.get(), room_.get()}) p->setFigureStyle(style);
+}
+
 QStringList PlotRenderer::panelNames() {
   return {QStringLiteral("scan"), QStringLiteral("forces"), QStringLiteral("room")};
 }
@@ -50,6 +54,8 @@ Panel* PlotRenderer::panel(const QString& name) const {
   if (name == QLatin1String("room")) return room_.get();
   throw apfm::Error("unknown panel: " + name.toStdString());
 }
+
+ForcesPanel* PlotRenderer::forcesPanel() const { return static_cast<ForcesPanel*>(forces_.get()); }
 
 int PlotRenderer::resolution() const { return scan_->logicalDpiX(); }
 

@@ -7,7 +7,9 @@
 #include <QStringList>
 #include <memory>
 
+class ForcesPanel;
 class Panel;
+struct FigureStyle;
 class QPainter;
 class RunModel;
 
@@ -22,8 +24,15 @@ class PlotRenderer {
   PlotRenderer(const PlotRenderer&) = delete;
   PlotRenderer& operator=(const PlotRenderer&) = delete;
 
+  /// Every panel draws in `style` from now on (with the light theme's colours where the style
+  /// keeps the theme's).
+  void setFigureStyle(const FigureStyle& style);
+
   /// The panel names the exporter accepts, in the order files are written.
   static QStringList panelNames();
+
+  /// The forces panel itself (a comparison report overlays other runs on it).
+  ForcesPanel* forcesPanel() const;
 
   /// Dots per inch of the widgets' logical pixels. Vector devices use it so that text measures
   /// as on screen (at 72 dpi the legends' texts are laid out too wide and dropped).

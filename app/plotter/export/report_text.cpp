@@ -4,22 +4,25 @@
 #include <cmath>
 #include <numbers>
 
+#include "figure_style.h"
 #include "run_model.h"
 
 namespace {
 
 const QString kDegree = QString(QChar(0x00B0));
 
-QString number(double value, int decimals = 2) { return QString::number(value, 'f', decimals); }
+QString number(double value, int decimals = 2) {
+  // A typographic minus: captions go into papers.
+  return QString::number(value, 'f', decimals).replace(QLatin1Char('-'), QChar(0x2212));
+}
 
 QString degrees(double rad) { return number(rad * 180.0 / std::numbers::pi, 1) + kDegree; }
 
 QString frameAndTime(const RunModel& model) {
   const apfm::Frame* frame = model.currentFrame();
-  QString text = QStringLiteral("frame %1").arg(model.currentIndex());
-  text += QStringLiteral(" (the paper's t%1").arg(model.currentIndex() + 1);
-  if (frame && frame->time_s) text += QStringLiteral(", time %1 s").arg(number(*frame->time_s, 1));
-  return text + QLatin1Char(')');
+  QString text = QStringLiteral("Frame %1 of %2").arg(model.currentIndex()).arg(model.frameCount());
+  if (frame && frame->time_s) text += QStringLiteral(" (t = %1 s)").arg(number(*frame->time_s, 1));
+  return text;
 }
 
 QString obstacleSentence(const RunModel& model) {
@@ -28,24 +31,47 @@ QString obstacleSentence(const RunModel& model) {
                              ? QStringLiteral("")
                              : QStringLiteral(" (detected from the scan)");
   if (obstacles.empty()) {
-    return QStringLiteral("No region lies under the threshold line: APFM detects no obstacle%1.")
+    return QStringLiteral("no region lies under the threshold line: APFM detects no obstacle%1.")
         .arg(source);
   }
   QStringList parts;
-  for (const apfm::Obstacle& obstacle : obstacles) {
+  // A cluttered scan lists its first few regions; the count says the rest.
+  const std::size_t listed = std::min<std::size_t>(obstacles.size(), 4);
+  for (std::size_t i = 0; i < listed; ++i) {
+    const apfm::Obstacle& obstacle = obstacles[i];
     const double half = obstacle.width_rad / 2.0;
     parts << QStringLiteral("[%1, %2] at %3 m")
                  .arg(degrees(obstacle.center_rad - half), degrees(obstacle.center_rad + half),
                       number(obstacle.distance_m));
   }
+  if (listed < obstacles.size()) parts << QStringLiteral("%1 more").arg(obstacles.size() - listed);
   const bool one = obstacles.size() == 1;
   return QStringLiteral(
-             "%1 continuous region%2 under the threshold line, at %3: APFM detects %4 "
-             "obstacle%5%6.")
-      .arg(one ? QStringLiteral("One") : QString::number(obstacles.size()),
-           one ? QString() : QStringLiteral("s"), parts.join(QStringLiteral(" and ")),
+             "%1 continuous region%2 lie%3 under the threshold line, at %4: APFM detects %5 "
+             "obstacle%6%7.")
+      .arg(one ? QStringLiteral("one") : QString::number(obstacles.size()),
+           one ? QString() : QStringLiteral("s"), one ? QStringLiteral("s") : QString(),
+           parts.join(QStringLiteral(", ")),
            one ? QStringLiteral("one") : QString::number(obstacles.size()),
            one ? QString() : QStringLiteral("s"), source);
+}
+
+QString dashWord(Qt::PenStyle dash) {
+  switch (dash) {
+    case Qt::DashLine:
+      return QStringLiteral("dashed line");
+    case Qt::DotLine:
+      return QStringLiteral("dotted line");
+    case Qt::DashDotLine:
+      return QStringLiteral("dash-dotted line");
+    default:
+      return QStringLiteral("solid line");
+  }
+}
+
+bool reachedAtLastFrame(const RunModel& model) {
+  const auto& meta = model.run().meta;
+  return meta && meta->status == "reached" && model.currentIndex() == model.frameCount() - 1;
 }
 
 }  // namespace
@@ -91,37 +117,123 @@ QString endStatusLine(const RunModel& model) {
   return text;
 }
 
-QString trajectoryCaption(const RunModel& model, int figure) {
-  return QStringLiteral(
-             "Fig. %1. Traversed path over the %2 frames of the run, with the room's "
-             "walls and obstacles, the heading where the safe direction differs from "
-             "the goal, and the robot at the last frame.")
-      .arg(figure)
-      .arg(model.frameCount());
+QString fieldLook(const FigureStyle& style, int which) {
+  const FigureStyle::Line* lines[] = {&style.repulsive, &style.attractive, &style.total};
+  const char* marks[] = {"circles", "diamonds", "triangles"};
+  QString look = dashWord(lines[which]->dash);
+  if (style.marker_every == 1) {
+    look += QStringLiteral(" with %1").arg(QLatin1String(marks[which]));
+  } else if (style.marker_every > 1) {
+    look += QStringLiteral(" with %1 every %2 beams")
+                .arg(QLatin1String(marks[which]))
+                .arg(style.marker_every);
+  }
+  return look;
 }
 
-QString scanCaption(const RunModel& model, int figure) {
+QString trajectoryCaption(const RunModel& model, int figure, const FigureStyle& style) {
   return QStringLiteral(
-             "Fig. %1. 1D LiDAR scan at %2. Solid curve: the scan; dashed line: the "
-             "threshold distance (%3 m). %4")
+             "Figure %1. Traversed path (%2) over the %3 frames of the run, to scale, with the "
+             "room's walls and obstacles, the start and the goal. Heading vectors (%4) mark the "
+             "local heading adjustments where the calculated safe direction differs from the "
+             "target direction; the robot is drawn at the last frame.")
       .arg(figure)
-      .arg(frameAndTime(model), number(model.thresholdM()), obstacleSentence(model));
+      .arg(dashWord(style.path.dash))
+      .arg(model.frameCount())
+      .arg(
+          dashWord(style.heading.dash).replace(QStringLiteral(" line"), QStringLiteral(" arrows")));
 }
 
-QString forcesCaption(const RunModel& model, int figure) {
+QString safeDirectionSentence(const RunModel& model) {
   const FrameSeries& series = model.currentSeries();
-  QString safe = QStringLiteral("The frame has no safe angle.");
-  if (series.safe_angle_deg) {
-    const double goal = model.parameters().goal_deg;
-    safe = QStringLiteral("The safe angle is %1%2 (goal direction %3%2)%4.")
-               .arg(number(*series.safe_angle_deg, 1), kDegree, number(goal, 1),
-                    std::abs(*series.safe_angle_deg - goal) < 0.5
-                        ? QStringLiteral(": it aligns with the target direction")
-                        : QString());
+  if (!series.safe_angle_deg) return QStringLiteral("The frame has no safe direction.");
+  const double goal = model.parameters().goal_deg;
+  const QString safe = number(*series.safe_angle_deg, 1) + kDegree;
+  if (reachedAtLastFrame(model)) {
+    // The paper (Section V): once the target is reached the computed direction is disregarded.
+    return QStringLiteral("The goal is reached; the safe direction %1 is ignored.").arg(safe);
+  }
+  if (std::abs(*series.safe_angle_deg - goal) < 0.5) {
+    return QStringLiteral(
+               "The safe direction, the minimum of the total field, is %1: it aligns with the "
+               "target direction.")
+        .arg(safe);
   }
   return QStringLiteral(
-             "Fig. %1. Repulsive (circles), attractive (dashed line) and total "
-             "(triangles) forces at %2. %3")
+             "The safe direction, the minimum of the total field, is %1 (target direction "
+             "%2%3): the robot adjusts its heading to avoid the obstacles.")
+      .arg(safe, number(goal, 1), kDegree);
+}
+
+QString frameCaption(const RunModel& model, int figure, const FigureStyle& style) {
+  return QStringLiteral(
+             "Figure %1. %2. (a) 1D LiDAR scan (%3) with the threshold distance %4 m (%5); %6 "
+             "(b) Repulsive (%7), attractive (%8) and total (%9) fields. %10")
       .arg(figure)
-      .arg(frameAndTime(model), safe);
+      .arg(frameAndTime(model), dashWord(style.scan.dash), number(model.thresholdM()),
+           dashWord(style.threshold.dash), obstacleSentence(model), fieldLook(style, 0),
+           fieldLook(style, 1), fieldLook(style, 2))
+      .arg(safeDirectionSentence(model));
+}
+
+QString runLabel(const RunModel& model, bool with_file) {
+  const apfm::Parameters& p = model.parameters();
+  QString label =
+      p.method == "apfm" ? QString::fromStdString(p.kernel) : QString::fromStdString(p.method);
+  if (with_file) label += QStringLiteral(" (%1)").arg(QFileInfo(model.source()).fileName());
+  return label;
+}
+
+QStringList outcomeHeader() {
+  return {QStringLiteral("run"),        QStringLiteral("kernel"), QStringLiteral("method"),
+          QStringLiteral("frames"),     QStringLiteral("status"), QStringLiteral("path (m)"),
+          QStringLiteral("to goal (m)")};
+}
+
+QStringList outcomeRow(const RunModel& model) {
+  const apfm::Parameters& p = model.parameters();
+  double length = 0.0;
+  const apfm::Pose2D* previous = nullptr;
+  for (const apfm::Frame& frame : model.run().frames) {
+    if (!frame.pose_world) continue;
+    if (previous) {
+      length +=
+          std::hypot(frame.pose_world->x_m - previous->x_m, frame.pose_world->y_m - previous->y_m);
+    }
+    previous = &*frame.pose_world;
+  }
+  const auto& meta = model.run().meta;
+  QString to_goal = QStringLiteral("–");
+  if (meta && meta->final_pose && meta->room.is_object() && meta->room.contains("goal")) {
+    const auto& goal = meta->room["goal"];
+    if (goal.is_object() && goal.contains("x") && goal.contains("y") && goal["x"].is_number() &&
+        goal["y"].is_number()) {
+      to_goal = number(std::hypot(goal["x"].get<double>() - meta->final_pose->x_m,
+                                  goal["y"].get<double>() - meta->final_pose->y_m));
+    }
+  }
+  return {
+      QFileInfo(model.source()).fileName(),
+      QString::fromStdString(p.kernel),
+      QString::fromStdString(p.method),
+      QString::number(model.frameCount()),
+      meta && !meta->status.empty() ? QString::fromStdString(meta->status) : QStringLiteral("–"),
+      previous ? number(length) : QStringLiteral("–"),
+      to_goal};
+}
+
+QString outcomeCaption(int table) {
+  return QStringLiteral(
+             "Table %1. Outcomes of the runs compared: how each ended, its frames, the length "
+             "of its path and its final distance to the goal.")
+      .arg(table);
+}
+
+QString comparisonCaption(int figure, int frame, const QStringList& labels) {
+  return QStringLiteral(
+             "Figure %1. Total fields of the runs compared at frame %2 (a shorter run at its "
+             "last frame): %3. Each run's safe direction is the minimum of its own curve.")
+      .arg(figure)
+      .arg(frame)
+      .arg(labels.join(QStringLiteral(", ")));
 }

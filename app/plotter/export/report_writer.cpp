@@ -7,35 +7,105 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSaveFile>
+#include <algorithm>
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
 #include "export/plot_renderer.h"
 #include "export/report_text.h"
+#include "frame_series.h"
+#include "panels/forces_panel.h"
 #include "run_model.h"
 
 namespace {
 
-constexpr int kFirstFigure = 6;   // the paper's Fig. 6 is the first scan
-const QSize kPlotSize(720, 540);  // logical pixels each panel is laid out at
-const QSize kRoomSize(720, 560);
-
-/// Draws `text` wrapped into the page width from `top`; returns the height used.
-double drawParagraph(QPainter& painter, const QRectF& page, double top, const QString& text,
-                     const QFont& font) {
-  painter.setFont(font);
-  const QRectF area(page.left(), top, page.width(), page.bottom() - top);
-  const QRectF used = painter.boundingRect(area, Qt::TextWordWrap | Qt::AlignLeft, text);
-  painter.drawText(area, Qt::TextWordWrap | Qt::AlignLeft, text);
-  return used.height();
-}
+/// The report's figures when the style gives no figure size: panels 4:3, the room 16:10.
+constexpr double kPanelAspect = 3.0 / 4.0;
+constexpr double kRoomAspect = 0.62;
+const QSize kHtmlPanel(720, 540);
+const QSize kHtmlRoom(900, 560);
 
 QString html(const QString& text) { return text.toHtmlEscaped(); }
 
+/// Lays out text and figures down the pages of one PDF, all pages alike (the style's page and
+/// orientation), starting a new page when the next block does not fit.
+class PageFlow {
+ public:
+  PageFlow(QPdfWriter& pdf, QPainter& painter) : pdf_(pdf), painter_(painter) { reset(); }
+
+  QRectF page() const { return page_; }
+  double top() const { return y_; }
+  double remaining() const { return page_.bottom() - y_; }
+
+  double measure(const QString& text, const QFont& font, double width) const {
+    painter_.setFont(font);
+    return painter_.boundingRect(QRectF(0, 0, width, 1e6), Qt::TextWordWrap | Qt::AlignLeft, text)
+        .height();
+  }
+  /// Starts a new page unless `height` fits on this one (or the page is still empty).
+  void need(double height) {
+    if (height <= remaining() || y_ <= page_.top()) return;
+    pdf_.newPage();
+    reset();
+  }
+  void paragraph(const QString& text, const QFont& font, double space_after) {
+    const double height = measure(text, font, page_.width());
+    need(height);
+    painter_.setFont(font);
+    painter_.drawText(QRectF(page_.left(), y_, page_.width(), height),
+                      Qt::TextWordWrap | Qt::AlignLeft, text);
+    y_ += height + space_after;
+  }
+  void advance(double height) { y_ += height; }
+
+ private:
+  void reset() {
+    page_ = QRectF(QPointF(0, 0), QSizeF(pdf_.width(), pdf_.height()));
+    y_ = page_.top();
+  }
+
+  QPdfWriter& pdf_;
+  QPainter& painter_;
+  QRectF page_;
+  double y_ = 0.0;
+};
+
 }  // namespace
 
-ReportWriter::ReportWriter(RunModel* model, PlotRenderer* renderer)
-    : model_(model), renderer_(renderer) {}
+ReportWriter::ReportWriter(RunModel* model, PlotRenderer* renderer, const FigureStyle& style)
+    : model_(model), renderer_(renderer), style_(style) {}
+
+void ReportWriter::setComparison(std::vector<const RunModel*> others) {
+  others_ = std::move(others);
+}
+
+QStringList ReportWriter::runLabels() const {
+  QStringList labels{runLabel(*model_, false)};
+  for (const RunModel* other : others_) labels << runLabel(*other, false);
+  // Two runs of one kernel are told apart by their files.
+  if (labels.removeDuplicates() != 0) {
+    labels = QStringList{runLabel(*model_, true)};
+    for (const RunModel* other : others_) labels << runLabel(*other, true);
+  }
+  return labels;
+}
+
+template <typename Paint>
+void ReportWriter::withOverlay(int frame, const Paint& paint) {
+  const QStringList labels = runLabels();
+  QList<QPair<QString, QList<QPointF>>> totals;
+  for (std::size_t i = 0; i < others_.size(); ++i) {
+    const auto& frames = others_[i]->run().frames;
+    if (frames.empty()) continue;
+    const std::size_t at =
+        std::min<std::size_t>(static_cast<std::size_t>(frame), frames.size() - 1);
+    totals.append({labels.value(static_cast<qsizetype>(i) + 1), fieldPoints(frames[at].total)});
+  }
+  ForcesPanel* forces = renderer_->forcesPanel();
+  forces->setOverlayTotals(labels.value(0), totals);
+  paint(QStringLiteral("forces"));
+  forces->setOverlayTotals(QString(), {});
+}
 
 void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames) {
   QSaveFile file(path);
@@ -47,57 +117,106 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
     pdf.setResolution(renderer_->resolution());
     pdf.setTitle(reportTitle(*model_));
     pdf.setCreator(QStringLiteral("apfm-plotter"));
-    pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait,
-                                  QMarginsF(40, 40, 40, 40), QPageLayout::Point));
+    const double margin = style_.margin_mm;
+    // One layout for every page: a paper's pages do not turn.
+    pdf.setPageLayout(QPageLayout(QPageSize(style_.page), style_.orientation,
+                                  QMarginsF(margin, margin, margin, margin),
+                                  QPageLayout::Millimeter));
     QPainter painter(&pdf);
-    QFont body(QStringLiteral("DejaVu Sans"));
-    body.setPointSize(9);
+    PageFlow flow(pdf, painter);
+    QFont body(style_.font_family);
+    body.setPointSizeF(style_.caption_pt + 1.0);
     QFont heading = body;
-    heading.setPointSize(14);
+    heading.setPointSizeF(style_.caption_pt * 1.6);
     heading.setBold(true);
-    QFont caption = body;
-    caption.setPointSize(8);
+    QFont caption(style_.font_family);
+    caption.setPointSizeF(style_.caption_pt);
+    const double gap = body.pointSizeF() * renderer_->resolution() / 72.0;
 
-    // Page 1: the run and its trajectory.
-    QRectF page = QRectF(QPointF(0, 0), QSizeF(pdf.width(), pdf.height()));
-    double y = page.top();
-    y += drawParagraph(painter, page, y, reportTitle(*model_), heading) + 12;
-    for (const QString& line : parameterLines(*model_)) {
-      y += drawParagraph(painter, page, y, line, body) + 2;
+    flow.paragraph(reportTitle(*model_), heading, gap);
+    for (const QString& line : parameterLines(*model_)) flow.paragraph(line, body, gap * 0.2);
+    flow.paragraph(endStatusLine(*model_), body, gap);
+
+    int figure = 1;
+    if (!others_.empty()) {
+      // The table of outcomes: one row per run, columns at fixed fractions of the width.
+      QList<QStringList> rows{outcomeHeader(), outcomeRow(*model_)};
+      for (const RunModel* other : others_) rows << outcomeRow(*other);
+      const double fractions[] = {0.28, 0.12, 0.1, 0.1, 0.12, 0.13, 0.15};
+      const double line = flow.measure(QStringLiteral("Ag"), caption, width) * 1.3;
+      flow.need(line * rows.size() + line * 3);
+      painter.setFont(caption);
+      for (qsizetype r = 0; r < rows.size(); ++r) {
+        double x = flow.page().left();
+        for (qsizetype c = 0; c < rows[r].size(); ++c) {
+          const double w = width * fractions[c];
+          QFont cell = caption;
+          cell.setBold(r == 0);
+          painter.setFont(cell);
+          painter.drawText(QRectF(x, flow.top(), w - 4, line),
+                           (c == 0 ? Qt::AlignLeft : Qt::AlignRight) | Qt::AlignVCenter,
+                           painter.fontMetrics().elidedText(rows[r][c], Qt::ElideMiddle,
+                                                            static_cast<int>(w - 4)));
+          x += w;
+        }
+        if (r == 0) {
+          painter.drawLine(QPointF(flow.page().left(), flow.top() + line),
+                           QPointF(flow.page().left() + width, flow.top() + line));
+        }
+        flow.advance(line);
+      }
+      flow.advance(gap * 0.4);
+      flow.paragraph(outcomeCaption(1), caption, gap * 1.5);
     }
-    y += drawParagraph(painter, page, y, endStatusLine(*model_), body) + 12;
-    const int room_figure = kFirstFigure + 2 * static_cast<int>(frames.size());
-    model_->setCurrentIndex(model_->frameCount() - 1);
-    const double room_height = page.width() * kRoomSize.height() / kRoomSize.width();
-    // Panels are laid out at their size on the page: a scaled vector pass drops legend entries.
-    const QRectF room_area(page.left(), y, page.width(), room_height);
-    renderer_->paint(QStringLiteral("room"), room_area.size().toSize(), painter, room_area);
-    y += room_height + 6;
-    drawParagraph(painter, page, y, trajectoryCaption(*model_, room_figure), caption);
+    const double width = flow.page().width();
+    const double aspect = style_.width_mm > 0.0 ? style_.height_mm / style_.width_mm : kPanelAspect;
 
-    // Then one landscape page per frame: scan and forces side by side.
-    int figure = kFirstFigure;
+    // The trajectory over the full width (as tall as the page allows).
+    model_->setCurrentIndex(model_->frameCount() - 1);
+    const QString room_caption = trajectoryCaption(*model_, figure, style_);
+    const double room_caption_height = flow.measure(room_caption, caption, width);
+    const double room_height =
+        std::min(width * kRoomAspect, flow.page().height() * 0.6 - room_caption_height);
+    flow.need(room_height + room_caption_height);
+    const QRectF room_area(flow.page().left(), flow.top(), width, room_height);
+    // Panels are laid out at their size on the page: fonts and lines at the style's points.
+    renderer_->paint(QStringLiteral("room"), room_area.size().toSize(), painter, room_area);
+    flow.advance(room_height + gap * 0.4);
+    flow.paragraph(room_caption, caption, gap * 1.5);
+    ++figure;
+
+    // Each chosen frame one row: scan (a) and forces (b) side by side, one caption.
+    const double half = (width - gap) / 2.0;
+    const double row_height = half * aspect;
     for (const int frame : frames) {
-      pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Landscape,
-                                    QMarginsF(30, 30, 30, 30), QPageLayout::Point));
-      pdf.newPage();
-      page = QRectF(QPointF(0, 0), QSizeF(pdf.width(), pdf.height()));
       model_->setCurrentIndex(frame);
-      y = page.top();
-      y += drawParagraph(painter, page, y, QStringLiteral("Frame %1").arg(frame), heading) + 8;
-      const double gap = 16;
-      const double width = (page.width() - gap) / 2;
-      const double height = width * kPlotSize.height() / kPlotSize.width();
-      const QRectF left(page.left(), y, width, height);
-      const QRectF right(page.left() + width + gap, y, width, height);
+      const QString text = frameCaption(*model_, figure, style_);
+      const double text_height = flow.measure(text, caption, width);
+      flow.need(row_height + gap * 0.4 + text_height);
+      const QRectF left(flow.page().left(), flow.top(), half, row_height);
+      const QRectF right(left.right() + gap, flow.top(), half, row_height);
       renderer_->paint(QStringLiteral("scan"), left.size().toSize(), painter, left);
       renderer_->paint(QStringLiteral("forces"), right.size().toSize(), painter, right);
-      const double below = y + height + 8;
-      drawParagraph(painter, QRectF(left.left(), 0, width, page.bottom()), below,
-                    scanCaption(*model_, figure), caption);
-      drawParagraph(painter, QRectF(right.left(), 0, width, page.bottom()), below,
-                    forcesCaption(*model_, figure + 1), caption);
-      figure += 2;
+      painter.setFont(caption);
+      painter.drawText(QRectF(left.left(), left.top(), 3 * gap, 2 * gap), QStringLiteral("(a)"));
+      painter.drawText(QRectF(right.left(), right.top(), 3 * gap, 2 * gap), QStringLiteral("(b)"));
+      flow.advance(row_height + gap * 0.4);
+      flow.paragraph(text, caption, gap * 1.5);
+      ++figure;
+      if (others_.empty()) continue;
+      // The runs overlaid at this frame: one forces figure, half the width, its caption beside.
+      const QString overlay_text = comparisonCaption(figure, frame, runLabels());
+      const double overlay_text_height = flow.measure(overlay_text, caption, half);
+      flow.need(std::max(row_height, overlay_text_height));
+      const QRectF area(flow.page().left(), flow.top(), half, row_height);
+      withOverlay(frame, [&](const QString& panel) {
+        renderer_->paint(panel, area.size().toSize(), painter, area);
+      });
+      painter.setFont(caption);
+      painter.drawText(QRectF(area.right() + gap, area.top(), half, row_height),
+                       Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignVCenter, overlay_text);
+      flow.advance(row_height + gap * 1.5);
+      ++figure;
     }
   }
   if (!file.commit()) {
@@ -116,6 +235,7 @@ QStringList ReportWriter::writeHtml(const QString& path, const std::vector<int>&
     written << dir.filePath(name);
     return name;
   };
+  const QSize panel_size = style_.figureSizePx(renderer_->resolution(), kHtmlPanel);
 
   QString body;
   body += QStringLiteral("<h1>%1</h1>\n").arg(html(reportTitle(*model_)));
@@ -124,38 +244,57 @@ QStringList ReportWriter::writeHtml(const QString& path, const std::vector<int>&
     body += QStringLiteral("<li>%1</li>\n").arg(html(line));
   }
   body += QStringLiteral("</ul>\n<p>%1</p>\n").arg(html(endStatusLine(*model_)));
-
-  int figure = kFirstFigure;
-  QString frames_html;
-  for (const int frame : frames) {
-    model_->setCurrentIndex(frame);
-    const QString tag = QStringLiteral("frame_%1").arg(frame, 4, 10, QLatin1Char('0'));
-    const QString scan = image(QStringLiteral("scan"), kPlotSize, tag + QStringLiteral("_scan"));
-    const QString forces =
-        image(QStringLiteral("forces"), kPlotSize, tag + QStringLiteral("_forces"));
-    frames_html += QStringLiteral(
-                       "<h2>Frame %1</h2>\n<div class=\"pair\">\n"
-                       "<figure><img src=\"%2\" alt=\"scan\"><figcaption>%3</figcaption></figure>\n"
-                       "<figure><img src=\"%4\" alt=\"forces\"><figcaption>%5</figcaption>"
-                       "</figure>\n</div>\n")
-                       .arg(QString::number(frame), scan, html(scanCaption(*model_, figure)),
-                            forces, html(forcesCaption(*model_, figure + 1)));
-    figure += 2;
+  if (!others_.empty()) {
+    QList<QStringList> rows{outcomeRow(*model_)};
+    for (const RunModel* other : others_) rows << outcomeRow(*other);
+    body += QStringLiteral("<table>\n<caption>%1</caption>\n<tr>").arg(html(outcomeCaption(1)));
+    for (const QString& cell : outcomeHeader())
+      body += QStringLiteral("<th>%1</th>").arg(html(cell));
+    body += QStringLiteral("</tr>\n");
+    for (const QStringList& row : rows) {
+      body += QStringLiteral("<tr>");
+      for (const QString& cell : row) body += QStringLiteral("<td>%1</td>").arg(html(cell));
+      body += QStringLiteral("</tr>\n");
+    }
+    body += QStringLiteral("</table>\n");
   }
+
+  int figure = 1;
   model_->setCurrentIndex(model_->frameCount() - 1);
-  const QString room = image(QStringLiteral("room"), kRoomSize, QStringLiteral("room"));
+  const QString room = image(QStringLiteral("room"), kHtmlRoom, QStringLiteral("room"));
   body += QStringLiteral(
               "<figure><img src=\"%1\" alt=\"trajectory\"><figcaption>%2</figcaption>"
               "</figure>\n")
-              .arg(room, html(trajectoryCaption(*model_, figure)));
-  body += frames_html;
+              .arg(room, html(trajectoryCaption(*model_, figure++, style_)));
+  for (const int frame : frames) {
+    model_->setCurrentIndex(frame);
+    const QString tag = QStringLiteral("frame_%1").arg(frame, 4, 10, QLatin1Char('0'));
+    const QString scan = image(QStringLiteral("scan"), panel_size, tag + QStringLiteral("_scan"));
+    const QString forces =
+        image(QStringLiteral("forces"), panel_size, tag + QStringLiteral("_forces"));
+    body += QStringLiteral(
+                "<figure><div class=\"pair\"><img src=\"%1\" alt=\"(a) scan\">"
+                "<img src=\"%2\" alt=\"(b) forces\"></div><figcaption>%3</figcaption>"
+                "</figure>\n")
+                .arg(scan, forces, html(frameCaption(*model_, figure++, style_)));
+    if (others_.empty()) continue;
+    QString overlay;
+    withOverlay(frame, [&](const QString& panel) {
+      overlay = image(panel, panel_size, tag + QStringLiteral("_runs"));
+    });
+    body += QStringLiteral(
+                "<figure><img src=\"%1\" alt=\"runs compared\"><figcaption>%2</figcaption>"
+                "</figure>\n")
+                .arg(overlay, html(comparisonCaption(figure++, frame, runLabels())));
+  }
 
   const QString page =
       QStringLiteral(
           "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
           "<title>%1</title>\n<style>body{font-family:sans-serif;max-width:1200px;margin:auto}"
-          ".pair{display:flex;gap:1em}figure{margin:0;flex:1}img{max-width:100%}"
-          "figcaption{font-size:90%}</style>\n</head>\n<body>\n%2</body>\n</html>\n")
+          ".pair{display:flex;gap:1em}.pair img{flex:1;min-width:0}figure{margin:1em 0}"
+          "img{max-width:100%}figcaption{font-size:90%}</style>\n</head>\n<body>\n%2</body>\n"
+          "</html>\n")
           .arg(html(reportTitle(*model_)), body);
   apfm::writeFileAtomic(path.toStdString(), page.toStdString());
   written << path;

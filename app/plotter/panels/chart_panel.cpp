@@ -6,7 +6,11 @@
 #include <QStackedWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
+#include <algorithm>
 #include <cmath>
+
+#include "panels/marker_images.h"
+#include "panels/nice_ticks.h"
 
 ChartPanel::ChartPanel(RunModel* model, const QString& title, QWidget* parent)
     : Panel(model, title, parent), stack_(new QStackedWidget(this)) {
@@ -49,43 +53,103 @@ QValueAxis* ChartPanel::makeAngleAxis(const QString& title) {
   axis->setRange(-180.0, 180.0);
   axis->setTickType(QValueAxis::TicksDynamic);
   axis->setTickAnchor(0.0);
-  axis->setTickInterval(30.0);
+  axis->setTickInterval(60.0);
   axis->setLabelFormat(QStringLiteral("%d"));
   axis->setTitleText(title);
   return axis;
 }
 
+void ChartPanel::setTicks(QValueAxis* axis, double min, double max) {
+  if (axis->max() != max || axis->min() != min) axis->setRange(min, max);
+  axis->setTickType(QValueAxis::TicksDynamic);
+  const double interval = niceTickInterval(max - min);
+  const double anchor = std::ceil(min / interval - 1e-9) * interval;
+  if (axis->tickAnchor() != anchor) axis->setTickAnchor(anchor);
+  if (axis->tickInterval() != interval) axis->setTickInterval(interval);
+}
+
 void ChartPanel::setNiceRange(QValueAxis* axis, double top) {
   // Ticks at round values (0, 10, 20, ...) read better than Qt's even division of the range.
-  double interval = 1.0;
-  if (top > 0.0) {
-    const double rough = top / 5.0;
-    const double power = std::pow(10.0, std::floor(std::log10(rough)));
-    for (double step : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-      interval = step * power;
-      if (interval >= rough) break;
-    }
-  }
+  const double interval = niceTickInterval(top);
   const double nice_top = top > 0.0 ? std::ceil(top / interval - 1e-9) * interval : 1.0;
-  if (axis->max() != nice_top || axis->min() != 0.0) axis->setRange(0.0, nice_top);
-  axis->setTickType(QValueAxis::TicksDynamic);
-  axis->setTickAnchor(0.0);
-  if (axis->tickInterval() != interval) axis->setTickInterval(interval);
+  setTicks(axis, 0.0, nice_top);
+}
+
+void ChartPanel::setStyledRange(QValueAxis* axis, const FigureStyle::Range& range, double top) {
+  if (range.isAuto()) {
+    setNiceRange(axis, top);
+    return;
+  }
+  const double min = range.min.value_or(0.0);
+  double max = range.max.value_or(0.0);
+  if (!range.max) {
+    const double span = std::max(top - min, 1e-9);
+    const double interval = niceTickInterval(span);
+    max = min + std::ceil(span / interval - 1e-9) * interval;
+  }
+  if (!(max > min)) max = min + 1.0;
+  setTicks(axis, min, max);
+}
+
+void ChartPanel::setAngleRange(QValueAxis* axis, const FigureStyle::Range& range) {
+  const double min = range.min.value_or(-180.0);
+  const double max = range.max.value_or(180.0);
+  if (max - min > 150.0) {
+    // Whole turns in 60-degree steps: 30 crowd the labels of a column-wide figure.
+    if (axis->max() != max || axis->min() != min) axis->setRange(min, max);
+    axis->setTickType(QValueAxis::TicksDynamic);
+    axis->setTickAnchor(0.0);
+    axis->setTickInterval(60.0);
+  } else {
+    setTicks(axis, min, max);
+  }
+}
+
+QImage ChartPanel::markerFor(int shape, const QColor& color, double size_pt) const {
+  const int size = std::max(2, static_cast<int>(std::lround(px(size_pt))));
+  return markerImage(static_cast<MarkerShape>(shape), color, color, size, false);
+}
+
+void ChartPanel::setChartTitle(QChart* chart, const QString& title) const {
+  const QString shown = figureStyle().titles ? title : QString();
+  if (chart->title() != shown) chart->setTitle(shown);
 }
 
 void ChartPanel::styleCharts() {
   const Theme& t = theme();
+  const FigureStyle& style = figureStyle();
   for (QChartView* view : views_) {
     QChart* chart = view->chart();
     chart->setBackgroundBrush(t.plot_background);
     chart->setPlotAreaBackgroundBrush(t.plot_area);
     chart->setPlotAreaBackgroundVisible(true);
     chart->setTitleBrush(t.text);
-    QFont title_font = chart->titleFont();
-    title_font.setPointSizeF(10.5);
+    QFont title_font(style.font_family);
+    title_font.setPointSizeF(style.title_pt);
     title_font.setBold(true);
     chart->setTitleFont(title_font);
-    chart->legend()->setLabelColor(t.text);
+    QLegend* legend = chart->legend();
+    legend->setLabelColor(t.text);
+    QFont legend_font(style.font_family);
+    legend_font.setPointSizeF(style.legend_pt);
+    legend->setFont(legend_font);
+    // A line series' legend entry is a stretch of its own pen, dash included: the fields are told
+    // apart by dash in grayscale.
+    legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
+    legend->setVisible(style.legend != FigureStyle::LegendPlace::None);
+    switch (style.legend) {
+      case FigureStyle::LegendPlace::Top:
+        legend->setAlignment(Qt::AlignTop);
+        break;
+      case FigureStyle::LegendPlace::Left:
+        legend->setAlignment(Qt::AlignLeft);
+        break;
+      case FigureStyle::LegendPlace::Right:
+        legend->setAlignment(Qt::AlignRight);
+        break;
+      default:
+        legend->setAlignment(Qt::AlignBottom);
+    }
     view->setBackgroundBrush(t.plot_background);
     for (QAbstractAxis* axis : chart->axes()) styleAxis(axis);
   }
@@ -93,10 +157,20 @@ void ChartPanel::styleCharts() {
 
 void ChartPanel::styleAxis(QAbstractAxis* axis) const {
   const Theme& t = theme();
+  const FigureStyle& style = figureStyle();
   axis->setLabelsColor(t.text);
   axis->setTitleBrush(t.text);
-  axis->setGridLineColor(t.grid);
-  axis->setMinorGridLineColor(t.grid);
+  QFont labels(style.font_family);
+  labels.setPointSizeF(style.tick_pt);
+  axis->setLabelsFont(labels);
+  QFont title(style.font_family);
+  title.setPointSizeF(style.label_pt);
+  axis->setTitleFont(title);
+  QPen grid(t.grid, px(style.grid_width_pt));
+  grid.setCosmetic(true);
+  axis->setGridLinePen(grid);
+  axis->setMinorGridLinePen(grid);
+  axis->setGridLineVisible(style.grid);
   axis->setLinePenColor(t.axis);
   axis->setShadesVisible(false);
 }

@@ -25,14 +25,13 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   chart->addAxis(angle_axis_, Qt::AlignBottom);
   chart->addAxis(magnitude_axis_, Qt::AlignLeft);
 
-  repulsive_ = new QScatterSeries;
+  repulsive_ = new QLineSeries;
   repulsive_->setName(tr("repulsive"));
-  repulsive_->setMarkerSize(7.0);
   attractive_ = new QLineSeries;
   attractive_->setName(tr("attractive"));
-  total_ = new QScatterSeries;
+  total_ = new QLineSeries;
   total_->setName(tr("total"));
-  total_->setMarkerSize(7.0);
+  for (QScatterSeries*& marks : marks_) marks = new QScatterSeries;
   safe_line_ = new QLineSeries;
   safe_point_ = new QScatterSeries;
   safe_point_->setName(tr("safe direction"));
@@ -44,12 +43,18 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   for (QAbstractSeries* series :
        {static_cast<QAbstractSeries*>(attractive_), static_cast<QAbstractSeries*>(repulsive_),
         static_cast<QAbstractSeries*>(total_), static_cast<QAbstractSeries*>(safe_line_),
-        static_cast<QAbstractSeries*>(safe_point_), static_cast<QAbstractSeries*>(comparison_)}) {
+        static_cast<QAbstractSeries*>(safe_point_), static_cast<QAbstractSeries*>(comparison_),
+        static_cast<QAbstractSeries*>(marks_[0]), static_cast<QAbstractSeries*>(marks_[1]),
+        static_cast<QAbstractSeries*>(marks_[2])}) {
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(magnitude_axis_);
   }
-  chart->legend()->markers(safe_line_).value(0)->setVisible(false);
+  for (QAbstractSeries* unnamed :
+       {static_cast<QAbstractSeries*>(safe_line_), static_cast<QAbstractSeries*>(marks_[0]),
+        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
+    chart->legend()->markers(unnamed).value(0)->setVisible(false);
+  }
   comparison_->setVisible(false);
   addChart(chart);
 
@@ -82,6 +87,7 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   QAbstractSeries* series[] = {repulsive_, attractive_, total_};
   if (which < 0 || which > 2) return;
   series[which]->setVisible(visible);
+  marks_[which]->setVisible(visible);
   if (series_actions_[which]->isChecked() != visible) series_actions_[which]->setChecked(visible);
 }
 
@@ -90,13 +96,69 @@ void ForcesPanel::setComparisonTotal(const QList<QPointF>& points) {
   comparison_->setVisible(!points.isEmpty());
 }
 
+void ForcesPanel::setOverlayTotals(const QString& own_name,
+                                   const QList<QPair<QString, QList<QPointF>>>& totals) {
+  QChart* chart = currentChart();
+  while (overlays_.size() > totals.size()) {
+    QLineSeries* gone = overlays_.takeLast();
+    chart->removeSeries(gone);
+    delete gone;
+  }
+  while (overlays_.size() < totals.size()) {
+    auto* series = new QLineSeries;
+    chart->addSeries(series);
+    series->attachAxis(angle_axis_);
+    series->attachAxis(magnitude_axis_);
+    overlays_.append(series);
+  }
+  const bool overlaid = !totals.isEmpty();
+  for (int i : {0, 1}) setSeriesVisible(i, !overlaid);
+  safe_line_->setVisible(!overlaid);
+  safe_point_->setVisible(!overlaid);
+  total_->setName(overlaid ? own_name : tr("total"));
+  marks_[2]->setVisible(!overlaid);
+  // The other runs take the palette's other lines: each its colour and its dash.
+  const FigureStyle& style = figureStyle();
+  const Theme& t = theme();
+  const QPair<const FigureStyle::Line*, QColor> looks[] = {
+      {&style.repulsive, t.repulsive}, {&style.attractive, t.attractive},
+      {&style.safe, t.safe},           {&style.heading, t.heading},
+      {&style.scan, t.scan},           {&style.threshold, t.threshold}};
+  double top = model()->extents().max_magnitude;
+  for (qsizetype i = 0; i < totals.size(); ++i) {
+    const auto& look = looks[i % std::size(looks)];
+    FigureStyle::Line line = *look.first;
+    line.width_pt = style.total.width_pt;
+    overlays_[i]->setPen(style.pen(line, look.second, logicalDpiX()));
+    overlays_[i]->setName(totals[i].first);
+    overlays_[i]->replace(totals[i].second);
+    for (const QPointF& p : totals[i].second) {
+      if (std::isfinite(p.y())) top = std::max(top, p.y());
+    }
+  }
+  if (overlaid) setStyledRange(magnitude_axis_, style.forces_magnitude, top * 1.05);
+}
+
 void ForcesPanel::showRun() { updateAxis(); }
 
 void ForcesPanel::updateAxis() {
   const double top =
       fixed_axis_ ? model()->extents().max_magnitude : model()->currentSeries().max_magnitude;
-  setNiceRange(magnitude_axis_, top * 1.05);
+  setAngleRange(angle_axis_, figureStyle().forces_angle);
+  setStyledRange(magnitude_axis_, figureStyle().forces_magnitude, top * 1.05);
 }
+
+namespace {
+
+QList<QPointF> everyNth(const QList<QPointF>& points, int every) {
+  QList<QPointF> out;
+  if (every <= 0) return out;
+  out.reserve(points.size() / every + 1);
+  for (qsizetype i = 0; i < points.size(); i += every) out.append(points[i]);
+  return out;
+}
+
+}  // namespace
 
 void ForcesPanel::showFrame() {
   const FrameSeries& s = model()->currentSeries();
@@ -104,6 +166,9 @@ void ForcesPanel::showFrame() {
   repulsive_->replace(s.repulsive);
   attractive_->replace(s.attractive);
   total_->replace(s.total);
+  const int every = figureStyle().marker_every;
+  const QList<QPointF>* fields[] = {&s.repulsive, &s.attractive, &s.total};
+  for (int i = 0; i < 3; ++i) marks_[i]->replace(everyNth(*fields[i], every));
   if (s.safe_angle_deg) {
     const double safe = *s.safe_angle_deg;
     double at = 0.0;
@@ -115,7 +180,11 @@ void ForcesPanel::showFrame() {
     const double top = magnitude_axis_->max() * 0.9;
     safe_line_->replace({QPointF(safe, at), QPointF(safe, top)});
     safe_point_->replace({QPointF(safe, top)});
-    const QString label = tr("safe %1°").arg(safe, 0, 'f', 1);
+    // The paper: once the goal is reached, the direction computed at the last frame is not taken.
+    const bool ignored = model()->currentIndex() == model()->frameCount() - 1 &&
+                         model()->run().meta && model()->run().meta->status == "reached";
+    const QString label = ignored ? tr("safe %1° (ignored: goal reached)").arg(safe, 0, 'f', 1)
+                                  : tr("safe %1°").arg(safe, 0, 'f', 1);
     if (safe_point_->pointLabelsFormat() != label) safe_point_->setPointLabelsFormat(label);
   } else {
     safe_line_->clear();
@@ -126,20 +195,32 @@ void ForcesPanel::showFrame() {
 void ForcesPanel::restyle() {
   styleCharts();
   const Theme& t = theme();
-  repulsive_->setColor(t.repulsive);
-  repulsive_->setBorderColor(t.repulsive);
-  repulsive_->setLightMarker(markerImage(MarkerShape::Circle, t.repulsive, t.repulsive, 7, false));
-  total_->setColor(t.total);
-  total_->setBorderColor(t.total);
-  total_->setLightMarker(markerImage(MarkerShape::Triangle, t.total, t.total, 7, false));
-  attractive_->setPen(QPen(t.attractive, 1.8, Qt::DashLine));
-  safe_line_->setPen(QPen(t.safe, 1.2, Qt::DotLine));
-  comparison_->setPen(QPen(t.safe, 1.6));
-  safe_point_->setColor(t.safe);
-  safe_point_->setBorderColor(t.safe);
-  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, t.safe, t.safe, 12));
-  safe_point_->setPointLabelsColor(t.safe);
-  QFont label_font = safe_point_->pointLabelsFont();
+  const FigureStyle& style = figureStyle();
+  const double dpi = logicalDpiX();
+  const FigureStyle::Line* lines[] = {&style.repulsive, &style.attractive, &style.total};
+  const QColor theme_colors[] = {t.repulsive, t.attractive, t.total};
+  QLineSeries* fields[] = {repulsive_, attractive_, total_};
+  const MarkerShape shapes[] = {MarkerShape::Circle, MarkerShape::Diamond, MarkerShape::Triangle};
+  for (int i = 0; i < 3; ++i) {
+    fields[i]->setPen(style.pen(*lines[i], theme_colors[i], dpi));
+    const QColor color = style.color(lines[i]->color, theme_colors[i]);
+    marks_[i]->setColor(color);
+    marks_[i]->setBorderColor(color);
+    marks_[i]->setMarkerSize(px(style.marker_pt));
+    marks_[i]->setLightMarker(markerFor(static_cast<int>(shapes[i]), color, style.marker_pt));
+  }
+  const QColor safe = style.color(style.safe.color, t.safe);
+  safe_line_->setPen(style.pen(style.safe, t.safe, dpi));
+  comparison_->setPen(QPen(safe, px(style.total.width_pt)));
+  safe_point_->setColor(safe);
+  safe_point_->setBorderColor(safe);
+  const int diamond = std::max(4, static_cast<int>(std::lround(px(style.marker_pt * 2.0))));
+  safe_point_->setMarkerSize(diamond);
+  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, safe, safe, diamond));
+  safe_point_->setPointLabelsColor(safe);
+  QFont label_font(style.font_family);
+  label_font.setPointSizeF(style.legend_pt);
   label_font.setBold(true);
   safe_point_->setPointLabelsFont(label_font);
+  setChartTitle(currentChart(), tr("Potential fields"));
 }

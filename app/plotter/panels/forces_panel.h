@@ -7,8 +7,9 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 
-/// The three fields of the current frame (the paper's Fig. 7/9/11): repulsive as circles,
-/// attractive as a dashed line, total as triangles, and the safe direction marked with its value.
+/// The three fields of the current frame (the paper's Fig. 7/9/11), each one line (one path in a
+/// vector figure) in the figure style's colour and dash, with a marker every Nth point when the
+/// style asks (circles, diamonds, triangles), and the safe direction marked with its value.
 /// Each field can be hidden; the magnitude axis is either fixed over the whole run (still while
 /// scrubbing) or fitted to the frame.
 class ForcesPanel : public ChartPanel {
@@ -21,14 +22,22 @@ class ForcesPanel : public ChartPanel {
   void setFixedAxis(bool fixed);
   void setSeriesVisible(int which, bool visible);  ///< 0 repulsive, 1 attractive, 2 total
 
-  QScatterSeries* repulsiveSeries() const { return repulsive_; }
+  QLineSeries* repulsiveSeries() const { return repulsive_; }
   QLineSeries* attractiveSeries() const { return attractive_; }
-  QScatterSeries* totalSeries() const { return total_; }
+  QLineSeries* totalSeries() const { return total_; }
+  /// The markers of field `which` (0 repulsive, 1 attractive, 2 total): every Nth point.
+  QScatterSeries* markerSeries(int which) const { return marks_[which]; }
   QScatterSeries* safeMarkerSeries() const { return safe_point_; }
   /// A second total drawn over the recorded one (what-if: the frame re-solved with other
   /// parameters), as (angle_deg, magnitude); an empty list hides it.
   void setComparisonTotal(const QList<QPointF>& points);
   QLineSeries* comparisonSeries() const { return comparison_; }
+  /// Totals of other runs at this frame drawn over this one (a comparison figure), each
+  /// (name, (angle_deg, magnitude) points), in the palette's order of colours and dashes; the
+  /// run's own repulsive and attractive fields are hidden meanwhile and its total is named
+  /// `own_name`. An empty list draws the panel as usual again.
+  void setOverlayTotals(const QString& own_name,
+                        const QList<QPair<QString, QList<QPointF>>>& totals);
 
  protected:
   void showFrame() override;
@@ -40,12 +49,14 @@ class ForcesPanel : public ChartPanel {
 
   QValueAxis* angle_axis_ = nullptr;
   QValueAxis* magnitude_axis_ = nullptr;
-  QScatterSeries* repulsive_ = nullptr;
+  QLineSeries* repulsive_ = nullptr;
   QLineSeries* attractive_ = nullptr;
-  QScatterSeries* total_ = nullptr;
+  QLineSeries* total_ = nullptr;
+  QScatterSeries* marks_[3] = {nullptr, nullptr, nullptr};
   QLineSeries* safe_line_ = nullptr;
   QScatterSeries* safe_point_ = nullptr;
   QLineSeries* comparison_ = nullptr;
+  QList<QLineSeries*> overlays_;
   QAction* fixed_action_ = nullptr;
   QList<QAction*> series_actions_;
   bool fixed_axis_ = true;

@@ -16,7 +16,16 @@ Panel::Panel(RunModel* model, const QString& title, QWidget* parent)
 
 void Panel::setTheme(const Theme& theme) {
   theme_ = theme;
+  drawn_theme_ = style_.chartTheme(theme_);
   restyle();
+  showFrame();
+}
+
+void Panel::setFigureStyle(const FigureStyle& style) {
+  style_ = style;
+  drawn_theme_ = style_.chartTheme(theme_);
+  restyle();
+  showRun();
   showFrame();
 }
 

@@ -4,6 +4,7 @@
 #include <QSize>
 #include <QWidget>
 
+#include "figure_style.h"
 #include "theme.h"
 
 class QToolBar;
@@ -21,8 +22,15 @@ class Panel : public QWidget {
 
   RunModel* model() const { return model_; }
   QString title() const { return title_; }
-  const Theme& theme() const { return theme_; }
+  /// The colours drawn with: the program's theme, or the style's black on white when the style
+  /// has its own palette.
+  const Theme& theme() const { return drawn_theme_; }
   void setTheme(const Theme& theme);
+  const FigureStyle& figureStyle() const { return style_; }
+  /// Fonts, lines, markers, palette, legend, grid and axis ranges of every figure of the panel.
+  void setFigureStyle(const FigureStyle& style);
+  /// Points to this panel's logical pixels.
+  double px(double pt) const { return FigureStyle::px(pt, logicalDpiX()); }
 
   /// The panel drawn at `size` (logical pixels) whether or not it is shown.
   QImage renderImage(const QSize& size);
@@ -45,6 +53,8 @@ class Panel : public QWidget {
   RunModel* model_;
   QString title_;
   Theme theme_ = Theme::light();
+  FigureStyle style_ = FigureStyle::screen();
+  Theme drawn_theme_ = Theme::light();
   QVBoxLayout* layout_;
   QToolBar* toolbar_ = nullptr;
 };

@@ -64,6 +64,12 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   scene_->addItem(robot_);
   hint_ = scene_->addSimpleText(QString());
   hint_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+  start_label_ = scene_->addSimpleText(tr("start"));
+  goal_label_ = scene_->addSimpleText(tr("goal"));
+  for (QGraphicsSimpleTextItem* label : {start_label_, goal_label_}) {
+    label->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    label->setZValue(7);
+  }
   floor_->setZValue(-10);
   full_path_->setZValue(1);
   rays_->setZValue(2);
@@ -136,6 +142,14 @@ void RoomPanel::drawRoom() {
 
   QPainterPath markers;
   const double mark = 0.08;
+  start_label_->setVisible(room_.start.has_value() && !editing);
+  goal_label_->setVisible(room_.goal.has_value());
+  if (room_.start && !editing) {
+    const QPointF s = *room_.start;
+    markers.addRect(QRectF(s - QPointF(mark, mark), s + QPointF(mark, mark)));
+    start_label_->setPos(s);
+  }
+  if (room_.goal) goal_label_->setPos(*room_.goal);
   if (room_.goal) {
     const QPointF g = *room_.goal;
     markers.moveTo(g + QPointF(-mark, -mark));
@@ -183,8 +197,16 @@ void RoomPanel::showRun() {
   if (bounds.width() < 1e-6 || bounds.height() < 1e-6) {
     bounds = QRectF(-reach, -reach, 2 * reach, 2 * reach);
   }
-  const double pad = 0.06 * std::max(bounds.width(), bounds.height());
-  view_->setHomeRect(bounds.adjusted(-pad, -pad, pad, pad));
+  const double pad = 0.04 * std::max(bounds.width(), bounds.height());
+  QRectF home = bounds.adjusted(-pad, -pad, pad, pad);
+  // The style's fixed ranges replace the fitted ones, end by end.
+  const FigureStyle& style = figureStyle();
+  const double left = style.room_x.min.value_or(home.left());
+  const double right = style.room_x.max.value_or(home.right());
+  const double bottom = style.room_y.min.value_or(home.top());
+  const double top = style.room_y.max.value_or(home.bottom());
+  if (right > left && top > bottom) home = QRectF(QPointF(left, bottom), QPointF(right, top));
+  view_->setHomeRect(home);
 
   const double radius = model()->parameters().robot_width / 2.0;
   robot_body_->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
@@ -274,7 +296,8 @@ void RoomPanel::showFrame() {
 void RoomPanel::restyle() {
   const Theme& t = theme();
   view_->setBackgroundBrush(t.plot_background);
-  floor_->setBrush(t.room_floor);
+  // The grid is drawn behind the scene: a filled floor would hide it inside the room.
+  floor_->setBrush(figureStyle().grid ? QBrush(Qt::NoBrush) : QBrush(t.room_floor));
   floor_->setPen(cosmeticPen(t.wall, 3.0));
   for (QGraphicsPathItem* item : shapes_) {
     item->setBrush(t.shape_fill);
@@ -282,9 +305,36 @@ void RoomPanel::restyle() {
   }
   markers_->setPen(cosmeticPen(t.attractive, 2.0));
   full_path_->setPen(cosmeticPen(t.path.lighter(t.isDark() ? 60 : 160), 1.0, Qt::DashLine));
-  path_->setPen(cosmeticPen(t.path, 2.2));
-  headings_->setPen(cosmeticPen(t.heading, 1.6));
-  rays_->setPen(cosmeticPen(t.rays.darker(t.isDark() ? 100 : 130), 1.0));
+  const FigureStyle& style = figureStyle();
+  const double dpi = logicalDpiX();
+  QPen path_pen = style.pen(style.path, t.path, dpi);
+  path_pen.setCosmetic(true);
+  path_->setPen(path_pen);
+  QPen heading_pen = style.pen(style.heading, t.heading, dpi);
+  heading_pen.setCosmetic(true);
+  headings_->setPen(heading_pen);
+  QFont label_font(style.font_family);
+  label_font.setPointSizeF(style.legend_pt);
+  for (QGraphicsSimpleTextItem* label : {start_label_, goal_label_}) {
+    label->setFont(label_font);
+    label->setBrush(t.text);
+    // Beside the marker, up and to the right, at the same size at any zoom.
+    label->setTransform(
+        QTransform::fromTranslate(px(style.marker_pt) + 2.0, -px(style.legend_pt) * 1.6 - 2.0));
+  }
+  RoomView::Axes axes;
+  axes.grid = style.grid;
+  axes.font = QFont(style.font_family);
+  axes.font.setPointSizeF(style.tick_pt);
+  axes.text = t.text;
+  axes.frame = t.axis;
+  axes.grid_color = t.grid;
+  axes.background = t.plot_background;
+  axes.grid_width_px = px(style.grid_width_pt);
+  view_->setAxes(axes);
+  // The fan is filled only: the outline of a noisy scan's fan is hundreds of long spikes, whose
+  // stroke cost more than the rest of the room together.
+  rays_->setPen(Qt::NoPen);
   rays_->setBrush(t.rays);
   hits_->setPen(Qt::NoPen);
   hits_->setBrush(t.obstacle_points);

@@ -14,10 +14,11 @@ class RoomEditTool;
 class RoomEditor;
 class RoomView;
 
-/// The room and the trajectory (the paper's Fig. 12): walls and obstacles of the recording's
-/// room, the path so far, heading vectors where the safe direction differs from the goal, the
-/// robot, and the current scan's rays and obstacle points. Files without poses show the scan
-/// around a robot at the origin.
+/// The room and the trajectory (the paper's Fig. 12), to scale with axes in metres and a grid:
+/// walls and obstacles of the recording's room, the labelled start and goal, the path so far,
+/// heading vectors where the safe direction differs from the goal, the robot, and the current
+/// scan's rays and obstacle points. Files without poses show the scan around a robot at the
+/// origin.
 class RoomPanel : public Panel {
   Q_OBJECT
 
@@ -66,6 +67,8 @@ class RoomPanel : public Panel {
   QGraphicsEllipseItem* robot_body_ = nullptr;
   QGraphicsLineItem* robot_nose_ = nullptr;
   QGraphicsSimpleTextItem* hint_ = nullptr;
+  QGraphicsSimpleTextItem* start_label_ = nullptr;
+  QGraphicsSimpleTextItem* goal_label_ = nullptr;
   int path_points_ = 0;
   std::optional<apfm::sim::Room> recorded_room_;
   QString room_problem_;

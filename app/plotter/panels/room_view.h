@@ -1,15 +1,33 @@
 #pragma once
 
+#include <QColor>
+#include <QFont>
 #include <QGraphicsView>
 #include <QRectF>
 
 /// A QGraphicsView of the world frame (y up): the wheel zooms about the cursor, dragging pans,
-/// and a double click fits the room again.
+/// and a double click fits the room again. With axes on, the world is drawn to scale inside a
+/// frame with ticks and labels in metres along its left and bottom edges and a grid at the ticks.
 class RoomView : public QGraphicsView {
   Q_OBJECT
 
  public:
   explicit RoomView(QGraphicsScene* scene, QWidget* parent = nullptr);
+
+  /// How the axes look; `visible` false draws the bare world over the whole view.
+  struct Axes {
+    bool visible = true;
+    bool grid = true;
+    QFont font;
+    QColor text;
+    QColor frame;
+    QColor grid_color;
+    QColor background;
+    double grid_width_px = 0.7;
+  };
+  void setAxes(const Axes& axes);
+  /// The part of the viewport the world is drawn in (inside the axes' frame), viewport pixels.
+  QRectF plotRect() const;
 
   /// The part of the world that "fit" shows (metres), fitted at once; the same rect again keeps
   /// the user's zoom and pan.
@@ -21,8 +39,14 @@ class RoomView : public QGraphicsView {
   void wheelEvent(QWheelEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
+  void drawBackground(QPainter* painter, const QRectF& rect) override;
+  void drawForeground(QPainter* painter, const QRectF& rect) override;
 
  private:
+  /// Tick positions (metres) along x (horizontal) or y inside plotRect().
+  QList<double> ticks(bool horizontal) const;
+
+  Axes axes_;
   QRectF home_;
   bool user_zoomed_ = false;
 };

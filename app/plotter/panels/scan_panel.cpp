@@ -100,7 +100,7 @@ void ScanPanel::buildCartesian() {
 
 void ScanPanel::buildPolar() {
   auto* chart = new QPolarChart;
-  chart->setTitle(tr("LiDAR scan (polar, ahead up)"));
+  polar_chart_ = chart;
   polar_angle_axis_ = new QCategoryAxis;
   polar_angle_axis_->setRange(0.0, 360.0);
   polar_angle_axis_->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
@@ -145,7 +145,8 @@ double ScanPanel::rangeAxisMax() const {
 
 void ScanPanel::showRun() {
   const double top = rangeAxisMax();
-  setNiceRange(range_axis_, top);
+  setAngleRange(angle_axis_, figureStyle().scan_angle);
+  setStyledRange(range_axis_, figureStyle().scan_range, top);
   polar_range_axis_->setRange(0.0, range_axis_->max());
   const QString label = tr("threshold %1 m").arg(model()->thresholdM(), 0, 'f', 2);
   threshold_->setName(label);
@@ -169,21 +170,21 @@ void ScanPanel::showCartesian() {
   obstacle_points_->replace(scan.blocked);
 
   const double top = range_axis_->max();
-  QList<QPointF> upper{QPointF(-180.0, 0.0)};
+  const double bottom = range_axis_->min();
+  QList<QPointF> upper{QPointF(-180.0, bottom)};
   for (const QPointF& interval : s.obstacle_intervals_deg) {
-    upper.append({QPointF(interval.x(), 0.0), QPointF(interval.x(), top),
-                  QPointF(interval.y(), top), QPointF(interval.y(), 0.0)});
+    upper.append({QPointF(interval.x(), bottom), QPointF(interval.x(), top),
+                  QPointF(interval.y(), top), QPointF(interval.y(), bottom)});
   }
-  upper.append(QPointF(180.0, 0.0));
+  upper.append(QPointF(180.0, bottom));
   shade_upper_->replace(upper);
-  shade_lower_->replace({QPointF(-180.0, 0.0), QPointF(180.0, 0.0)});
+  shade_lower_->replace({QPointF(-180.0, bottom), QPointF(180.0, bottom)});
   threshold_->replace({QPointF(-180.0, threshold), QPointF(180.0, threshold)});
   // An empty run (nothing open, a live run not yet stepped) is no file without scans.
   const QString title = s.ranges_m.isEmpty() && !model()->isEmpty()
                             ? tr("LiDAR scan — this file has no scans")
                             : tr("LiDAR scan");
-  // Setting even the same title re-lays out the whole chart.
-  if (currentChart()->title() != title) currentChart()->setTitle(title);
+  setChartTitle(currentChart(), title);
 }
 
 void ScanPanel::showPolar() {
@@ -202,18 +203,26 @@ void ScanPanel::showPolar() {
 void ScanPanel::restyle() {
   styleCharts();
   const Theme& t = theme();
-  QPen scan_pen(t.scan, 1.6);
+  const FigureStyle& style = figureStyle();
+  const double dpi = logicalDpiX();
+  const QPen scan_pen = style.pen(style.scan, t.scan, dpi);
   range_->setPen(scan_pen);
   polar_range_->setPen(scan_pen);
-  QPen dashed(t.threshold, 1.4, Qt::DashLine);
+  const QPen dashed = style.pen(style.threshold, t.threshold, dpi);
   threshold_->setPen(dashed);
   polar_threshold_->setPen(dashed);
-  shade_->setBrush(t.obstacle_fill);
+  QColor fill = style.obstacles;
+  fill.setAlpha(60);
+  shade_->setBrush(style.color(fill, t.obstacle_fill));
   shade_->setPen(Qt::NoPen);
-  const QImage dot = markerImage(MarkerShape::Circle, t.obstacle_points, t.obstacle_points, 6);
+  const QColor points_color = style.color(style.obstacles, t.obstacle_points);
+  const int size = std::max(3, static_cast<int>(std::lround(px(style.marker_pt))));
+  const QImage dot = markerImage(MarkerShape::Circle, points_color, points_color, size);
   for (QScatterSeries* points : {obstacle_points_, polar_points_}) {
-    points->setColor(t.obstacle_points);
-    points->setBorderColor(t.obstacle_points);
+    points->setColor(points_color);
+    points->setBorderColor(points_color);
+    points->setMarkerSize(size);
     points->setLightMarker(dot);
   }
+  setChartTitle(polar_chart_, tr("LiDAR scan (polar, ahead up)"));
 }

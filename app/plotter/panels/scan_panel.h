@@ -9,8 +9,9 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 
-/// The LiDAR scan of the current frame (the paper's Fig. 6/8/10): range against angle, the
-/// obstacle threshold as a dashed line, the obstacles' beams shaded and their readings marked.
+/// The LiDAR scan of the current frame (the paper's Fig. 6/8/10): range against angle as one
+/// line, the obstacle threshold as a dashed line, every obstacle's beams shaded by one area (one
+/// path however many obstacles) and their readings marked.
 /// A polar view shows the same scan around the robot (ahead up, left to the left).
 class ScanPanel : public ChartPanel {
   Q_OBJECT
@@ -51,6 +52,7 @@ class ScanPanel : public ChartPanel {
   QAreaSeries* shade_ = nullptr;
   QScatterSeries* obstacle_points_ = nullptr;
 
+  QChart* polar_chart_ = nullptr;
   QCategoryAxis* polar_angle_axis_ = nullptr;
   QValueAxis* polar_range_axis_ = nullptr;
   QLineSeries* polar_range_ = nullptr;

@@ -30,13 +30,14 @@ Json series(const std::vector<double>& angles_rad, const std::vector<double>& va
 
 }  // namespace
 
-std::string paperForcesText(std::size_t scans, std::uint64_t seed) {
+std::string paperForcesText(std::size_t scans, std::uint64_t seed,
+                            const SyntheticScanOptions& options) {
   const Parameters params;
   const auto planner = makePlanner(params);
   Json forces = Json::array();
   Json lidar = Json::array();
   Solution s;
-  for (const Scan& scan : makeRoomScans(scans, seed, params)) {
+  for (const Scan& scan : makeSyntheticScans(scans, seed, params, options)) {
     planner->solveInto(scan, s);
     forces.push_back(Json{{"repulsive", series(s.angles_rad, s.repulsive)},
                           {"attractive", series(s.angles_rad, s.attractive)},
@@ -53,8 +54,9 @@ std::string paperForcesText(std::size_t scans, std::uint64_t seed) {
   return doc.dump(4) + "\n";
 }
 
-std::size_t writePaperForcesFile(const std::string& path, std::size_t scans, std::uint64_t seed) {
-  const std::string text = paperForcesText(scans, seed);
+std::size_t writePaperForcesFile(const std::string& path, std::size_t scans, std::uint64_t seed,
+                                 const SyntheticScanOptions& options) {
+  const std::string text = paperForcesText(scans, seed, options);
   writeFileAtomic(path, text);
   return text.size();
 }

@@ -17,4 +17,21 @@ namespace apfm::bench {
 std::vector<Scan> makeRoomScans(std::size_t count, std::uint64_t seed, const Parameters& params,
                                 int max_obstacles = 12);
 
+/// What a synthetic scan looks like beyond the paper's LiDAR (the heavy scans of the scrubbing
+/// benchmark): `beams` beams over `fov_deg` degrees centred ahead (360: -180 + step .. 180 by
+/// 360/beams, the paper's layout for 360 beams; less: -fov/2 .. fov/2 by fov/(beams - 1)), and
+/// either makeRoomScans' rooms (the sectors and obstacle widths scaled with the beams) or every
+/// range uniform in (0, range_max] (noise as a cheap sensor gives it: about 50 obstacles a scan
+/// at 360 beams with the default threshold and range).
+struct SyntheticScanOptions {
+  std::size_t beams = 360;  ///< >= 60 for rooms (12 sectors of at least 5 beams)
+  double fov_deg = 360.0;   ///< (0, 360]
+  bool uniform_ranges = false;
+  int max_obstacles = 12;
+};
+
+/// makeRoomScans for any layout; with the default options the very same scans.
+std::vector<Scan> makeSyntheticScans(std::size_t count, std::uint64_t seed,
+                                     const Parameters& params, const SyntheticScanOptions& options);
+
 }  // namespace apfm::bench

@@ -1,0 +1,272 @@
+#include "figure_style.h"
+
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "apfm/error.h"
+#include "apfm/json_file.h"
+#include "export/export_command.h"
+#include "export/export_options.h"
+
+namespace {
+
+const QString kPaperRun = QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json");
+const QString kStyles = QStringLiteral(APFM_SAMPLES_DIR "/styles/");
+
+QByteArray readAll(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+QString writeStyle(const QTemporaryDir& dir, const QString& name, const char* json) {
+  const QString path = QDir(dir.path()).filePath(name);
+  apfm::writeFileAtomic(path.toStdString(), json);
+  return path;
+}
+
+/// `--export` of one panel of frame `frame` of the paper run in `style_path`; returns the file.
+QString exportPanel(const QTemporaryDir& dir, const QString& style_path, const QString& panel,
+                    const QString& format, int frame = 0) {
+  ExportOptions options;
+  options.input = kPaperRun;
+  options.export_dir = dir.path();
+  options.frames = QString::number(frame);
+  options.panels = {panel};
+  options.formats = {format};
+  options.style_path = style_path;
+  options.size_from_style = true;
+  QString out;
+  QString err;
+  QTextStream out_stream(&out);
+  QTextStream err_stream(&err);
+  if (runExport(options, out_stream, err_stream) != 0) {
+    qWarning("%s", qPrintable(err));
+    return {};
+  }
+  return out.trimmed();
+}
+
+/// Every number of an SVG attribute `name` ("stroke-width") in the document.
+QList<double> attributeNumbers(const QString& svg, const QString& name) {
+  QList<double> out;
+  const QRegularExpression pattern(name + QStringLiteral("=\"([0-9.]+)"));
+  for (auto it = pattern.globalMatch(svg); it.hasNext();) out << it.next().captured(1).toDouble();
+  return out;
+}
+
+bool containsNear(const QList<double>& values, double wanted, double tolerance) {
+  return std::any_of(values.begin(), values.end(),
+                     [&](double v) { return std::abs(v - wanted) <= tolerance; });
+}
+
+/// The texts drawn in an SVG (tick labels, legend, titles).
+QStringList svgTexts(const QString& svg) {
+  QStringList out;
+  const QRegularExpression pattern(QStringLiteral(">([^<>]+)</text>"));
+  for (auto it = pattern.globalMatch(svg); it.hasNext();) out << it.next().captured(1).trimmed();
+  return out;
+}
+
+int pageCount(const QByteArray& pdf) {
+  return static_cast<int>(pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") +
+                          pdf.count("/Type /Page "));
+}
+
+}  // namespace
+
+/// Figure styles: their values reach what is drawn (checked in the SVG the exporter writes), the
+/// report has one page layout and its own figure numbers, and vector figures stay small.
+class FigureStyleTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void shippedStylesRead();
+  void badStyleFilesNameTheKey();
+  void styleValuesReachTheSvg_data();
+  void styleValuesReachTheSvg();
+  void fixedAxisRangeReachesTheSvg();
+  void forcesVectorFiguresAreSmall_data();
+  void forcesVectorFiguresAreSmall();
+  void reportHasOnePageLayout();
+  void captionsAreTheReportsOwn();
+};
+
+void FigureStyleTest::shippedStylesRead() {
+  for (const char* name : {"screen", "paper", "slides"}) {
+    const FigureStyle style = FigureStyle::readFile(kStyles + QLatin1String(name) + ".json");
+    QCOMPARE(style.name, QString::fromLatin1(name));
+    // What a file says survives a round trip through toJson (the dialog saves that way).
+    const FigureStyle again = FigureStyle::fromJson(style.toJson(), "again", FigureStyle{});
+    QCOMPARE(again.toJson(), style.toJson());
+  }
+  // The screen sample is the program's own default look.
+  QCOMPARE(FigureStyle::readFile(kStyles + "screen.json").toJson(), FigureStyle::screen().toJson());
+  const FigureStyle paper = FigureStyle::readFile(kStyles + "paper.json");
+  QCOMPARE(paper.width_mm, 85.0);
+  QCOMPARE(paper.marker_every, 0);
+  QCOMPARE(paper.legend_pt, 7.0);
+  QVERIFY(paper.formats.contains(QStringLiteral("pdf")));
+  // Grayscale-safe: the three fields differ by dash as well as colour.
+  QVERIFY(paper.repulsive.dash != paper.attractive.dash);
+  QVERIFY(paper.attractive.dash != paper.total.dash);
+  QVERIFY(paper.repulsive.dash != paper.total.dash);
+}
+
+void FigureStyleTest::badStyleFilesNameTheKey() {
+  QTemporaryDir dir;
+  const QList<QPair<const char*, const char*>> cases{
+      {R"({"font": {"tick_pt": -3}})", "font.tick_pt"},
+      {R"({"legend": "middle"})", "legend"},
+      {R"({"palette": {"total": "not a colour"}})", "palette.total"},
+      {R"({"lines": {"total": {"dash": "wavy"}}})", "lines.total.dash"},
+      {R"({"axes": {"forces": {"magnitude": [5, 1]}}})", "axes.forces.magnitude"},
+      {R"({"markers": {"every": 0}})", "markers.every"},
+      {R"({"colour": "red"})", "colour"},
+      {R"({"font": )", "line"}};
+  for (const auto& [text, where] : cases) {
+    const QString path = writeStyle(dir, QStringLiteral("bad.json"), text);
+    try {
+      FigureStyle::readFile(path);
+      QFAIL(text);
+    } catch (const apfm::Error& error) {
+      const QString message = QString::fromUtf8(error.what());
+      QVERIFY2(message.startsWith(path), qPrintable(message));
+      QVERIFY2(message.contains(QLatin1String(where)), qPrintable(message));
+    }
+  }
+}
+
+void FigureStyleTest::styleValuesReachTheSvg_data() {
+  QTest::addColumn<QString>("style");
+  QTest::newRow("paper") << QStringLiteral("paper");
+  QTest::newRow("slides") << QStringLiteral("slides");
+}
+
+void FigureStyleTest::styleValuesReachTheSvg() {
+  QFETCH(QString, style);
+  const QString path = kStyles + style + QStringLiteral(".json");
+  const FigureStyle s = FigureStyle::readFile(path);
+  QTemporaryDir dir;
+  const QString file = exportPanel(dir, path, QStringLiteral("forces"), QStringLiteral("svg"), 15);
+  QVERIFY(!file.isEmpty());
+  const QString svg = QString::fromUtf8(readAll(file));
+  // The figure's size: width_mm, and the resolution that maps points to the SVG's units.
+  const QRegularExpressionMatch size =
+      QRegularExpression(QStringLiteral("width=\"([0-9.]+)mm\"")).match(svg);
+  QVERIFY2(size.hasMatch(), qPrintable(svg.left(600)));
+  QVERIFY(std::abs(size.captured(1).toDouble() - s.width_mm) < 0.5);
+  const QRegularExpressionMatch box =
+      QRegularExpression(QStringLiteral("viewBox=\"0 0 ([0-9.]+) ")).match(svg);
+  QVERIFY(box.hasMatch());
+  const double dpi = box.captured(1).toDouble() / (size.captured(1).toDouble() / 25.4);
+  // The palette's colour of each field and the total's line width (points at the SVG's
+  // resolution: one SVG unit is one logical pixel).
+  for (const QColor& colour : {s.repulsive.color, s.attractive.color, s.total.color}) {
+    QVERIFY2(svg.contains(QStringLiteral("stroke=\"%1\"").arg(colour.name())),
+             qPrintable(colour.name()));
+  }
+  QVERIFY2(containsNear(attributeNumbers(svg, QStringLiteral("stroke-width")),
+                        FigureStyle::px(s.total.width_pt, dpi), 0.05),
+           "the total's line width is not drawn");
+  // The font: the family and the tick labels' size in points.
+  QVERIFY(svg.contains(QStringLiteral("font-family=\"%1\"").arg(s.font_family)));
+  QVERIFY2(containsNear(attributeNumbers(svg, QStringLiteral("font-size")), s.tick_pt, 0.01),
+           "no text at the tick size");
+  QVERIFY2(containsNear(attributeNumbers(svg, QStringLiteral("font-size")), s.legend_pt, 0.01),
+           "no text at the legend size");
+}
+
+void FigureStyleTest::fixedAxisRangeReachesTheSvg() {
+  QTemporaryDir dir;
+  const QString fixed = writeStyle(
+      dir, QStringLiteral("fixed.json"),
+      R"({"axes": {"forces": {"magnitude": [0, 250], "angle": [-90, 90]}}, "legend": "none"})");
+  const QString file = exportPanel(dir, fixed, QStringLiteral("forces"), QStringLiteral("svg"));
+  QVERIFY(!file.isEmpty());
+  const QStringList texts = svgTexts(QString::fromUtf8(readAll(file)));
+  for (const char* tick : {"250", "200", "-90", "90"}) {
+    QVERIFY2(texts.contains(QLatin1String(tick)), qPrintable(texts.join(QLatin1Char('|'))));
+  }
+  for (const char* gone : {"300", "-180", "180", "repulsive"}) {
+    QVERIFY2(!texts.contains(QLatin1String(gone)), gone);
+  }
+}
+
+void FigureStyleTest::forcesVectorFiguresAreSmall_data() {
+  QTest::addColumn<QString>("style");
+  QTest::addColumn<QString>("format");
+  for (const char* style : {"screen", "paper"}) {
+    for (const char* format : {"pdf", "svg"}) {
+      QTest::newRow(qPrintable(QStringLiteral("%1-%2").arg(style, format))) << style << format;
+    }
+  }
+}
+
+void FigureStyleTest::forcesVectorFiguresAreSmall() {
+  QFETCH(QString, style);
+  QFETCH(QString, format);
+  QTemporaryDir dir;
+  const QString file =
+      exportPanel(dir, kStyles + style + QStringLiteral(".json"), QStringLiteral("forces"), format);
+  QVERIFY(!file.isEmpty());
+  const qint64 bytes = QFileInfo(file).size();
+  qInfo("%s %s: %lld bytes", qPrintable(style), qPrintable(format), bytes);
+  QVERIFY2(bytes < 150 * 1024, qPrintable(QString::number(bytes)));
+  QVERIFY(bytes > 1000);
+}
+
+void FigureStyleTest::reportHasOnePageLayout() {
+  QTemporaryDir dir;
+  ExportOptions options;
+  options.input = kPaperRun;
+  options.report_path = QDir(dir.path()).filePath(QStringLiteral("report.pdf"));
+  options.frames = QStringLiteral("0,5,10,15,20,27");
+  options.style_path = kStyles + QStringLiteral("paper.json");
+  QString out;
+  QString err;
+  QTextStream out_stream(&out);
+  QTextStream err_stream(&err);
+  QCOMPARE(runExport(options, out_stream, err_stream), 0);
+  const QByteArray pdf = readAll(options.report_path);
+  QVERIFY(pageCount(pdf) >= 2);
+  const QRegularExpression box(QStringLiteral("/MediaBox \\[([^\\]]+)\\]"));
+  QSet<QString> boxes;
+  for (auto it = box.globalMatch(QString::fromLatin1(pdf)); it.hasNext();) {
+    boxes << it.next().captured(1).simplified();
+  }
+  QCOMPARE(boxes.size(), 1);  // every page A4 portrait
+  const QStringList sides = boxes.values().front().split(QLatin1Char(' '));
+  QVERIFY(sides.value(3).toDouble() > sides.value(2).toDouble());
+}
+
+void FigureStyleTest::captionsAreTheReportsOwn() {
+  QTemporaryDir dir;
+  ExportOptions options;
+  options.input = kPaperRun;
+  options.report_path = QDir(dir.path()).filePath(QStringLiteral("report.html"));
+  options.style_path = kStyles + QStringLiteral("paper.json");
+  QString out;
+  QString err;
+  QTextStream out_stream(&out);
+  QTextStream err_stream(&err);
+  QCOMPARE(runExport(options, out_stream, err_stream), 0);
+  const QString page = QString::fromUtf8(readAll(options.report_path));
+  for (const char* own : {"Figure 1. Traversed path", "Figure 2. Frame 0 of 28",
+                          "Figure 3. Frame 15 of 28", "Figure 4. Frame 27 of 28"}) {
+    QVERIFY2(page.contains(QLatin1String(own)), own);
+  }
+  QVERIFY(!page.contains(QRegularExpression(QStringLiteral("Fig\\. ?\\d"))));
+  QVERIFY(!page.contains(QStringLiteral("Figure 5")));
+  // The paper run reached its goal: the last frame's safe direction is not taken.
+  const qsizetype last = page.indexOf(QStringLiteral("Figure 4."));
+  QVERIFY(page.indexOf(QStringLiteral("The goal is reached; the safe direction"), last) > last);
+  QCOMPARE(page.count(QStringLiteral("is ignored")), 1);
+  // The words follow the style: the paper style draws the repulsive field dashed, no markers.
+  QVERIFY(page.contains(QStringLiteral("Repulsive (dashed line)")));
+}
+
+QTEST_MAIN(FigureStyleTest)
+#include "figure_style_test.moc"
