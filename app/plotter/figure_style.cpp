@@ -345,6 +345,11 @@ QPen FigureStyle::pen(const Line& line, const QColor& theme_color, double dpi) c
   // Round caps would turn a dotted line into a row of beads at small widths; flat ones keep the
   // dash pattern readable, and mitre joins are cheaper to stroke than round ones.
   result.setCapStyle(Qt::FlatCap);
+  if (line.dash == Qt::SolidLine) {
+    // Qt Charts strokes a solid series one segment at a time (one SVG element per beam) and any
+    // other pen as one path: a single dash longer than any chart is solid and one path.
+    result.setDashPattern({1e6, 1e-6});
+  }
   return result;
 }
 

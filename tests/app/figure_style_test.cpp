@@ -100,10 +100,11 @@ void FigureStyleTest::shippedStylesRead() {
     QCOMPARE(style.name, QString::fromLatin1(name));
     // What a file says survives a round trip through toJson (the dialog saves that way).
     const FigureStyle again = FigureStyle::fromJson(style.toJson(), "again", FigureStyle{});
-    QCOMPARE(again.toJson(), style.toJson());
+    QVERIFY(again.toJson() == style.toJson());
   }
   // The screen sample is the program's own default look.
-  QCOMPARE(FigureStyle::readFile(kStyles + "screen.json").toJson(), FigureStyle::screen().toJson());
+  QVERIFY(FigureStyle::readFile(kStyles + "screen.json").toJson() ==
+          FigureStyle::screen().toJson());
   const FigureStyle paper = FigureStyle::readFile(kStyles + "paper.json");
   QCOMPARE(paper.width_mm, 85.0);
   QCOMPARE(paper.marker_every, 0);
@@ -171,11 +172,11 @@ void FigureStyleTest::styleValuesReachTheSvg() {
   QVERIFY2(containsNear(attributeNumbers(svg, QStringLiteral("stroke-width")),
                         FigureStyle::px(s.total.width_pt, dpi), 0.05),
            "the total's line width is not drawn");
-  // The font: the family and the tick labels' size in points.
+  // The font: the family and the tick labels' and legend's sizes (points, in the SVG's units).
   QVERIFY(svg.contains(QStringLiteral("font-family=\"%1\"").arg(s.font_family)));
-  QVERIFY2(containsNear(attributeNumbers(svg, QStringLiteral("font-size")), s.tick_pt, 0.01),
-           "no text at the tick size");
-  QVERIFY2(containsNear(attributeNumbers(svg, QStringLiteral("font-size")), s.legend_pt, 0.01),
+  const QList<double> sizes = attributeNumbers(svg, QStringLiteral("font-size"));
+  QVERIFY2(containsNear(sizes, FigureStyle::px(s.tick_pt, dpi), 0.05), "no text at the tick size");
+  QVERIFY2(containsNear(sizes, FigureStyle::px(s.legend_pt, dpi), 0.05),
            "no text at the legend size");
 }
 
@@ -183,11 +184,11 @@ void FigureStyleTest::fixedAxisRangeReachesTheSvg() {
   QTemporaryDir dir;
   const QString fixed = writeStyle(
       dir, QStringLiteral("fixed.json"),
-      R"({"axes": {"forces": {"magnitude": [0, 250], "angle": [-90, 90]}}, "legend": "none"})");
+      R"({"axes": {"forces": {"magnitude": [0, 250], "angle": [-120, 120]}}, "legend": "none"})");
   const QString file = exportPanel(dir, fixed, QStringLiteral("forces"), QStringLiteral("svg"));
   QVERIFY(!file.isEmpty());
   const QStringList texts = svgTexts(QString::fromUtf8(readAll(file)));
-  for (const char* tick : {"250", "200", "-90", "90"}) {
+  for (const char* tick : {"250", "200", "-120", "120"}) {
     QVERIFY2(texts.contains(QLatin1String(tick)), qPrintable(texts.join(QLatin1Char('|'))));
   }
   for (const char* gone : {"300", "-180", "180", "repulsive"}) {
@@ -198,7 +199,9 @@ void FigureStyleTest::fixedAxisRangeReachesTheSvg() {
 void FigureStyleTest::forcesVectorFiguresAreSmall_data() {
   QTest::addColumn<QString>("style");
   QTest::addColumn<QString>("format");
-  for (const char* style : {"screen", "paper"}) {
+  // The styles drawn as lines only: the paper's and the defaults (a style file of "{}"). The
+  // screen style's markers are images in a vector file (Qt Charts' light markers).
+  for (const char* style : {"default", "paper"}) {
     for (const char* format : {"pdf", "svg"}) {
       QTest::newRow(qPrintable(QStringLiteral("%1-%2").arg(style, format))) << style << format;
     }
@@ -209,8 +212,10 @@ void FigureStyleTest::forcesVectorFiguresAreSmall() {
   QFETCH(QString, style);
   QFETCH(QString, format);
   QTemporaryDir dir;
-  const QString file =
-      exportPanel(dir, kStyles + style + QStringLiteral(".json"), QStringLiteral("forces"), format);
+  const QString path = style == QLatin1String("default")
+                           ? writeStyle(dir, QStringLiteral("default.json"), "{}")
+                           : kStyles + style + QStringLiteral(".json");
+  const QString file = exportPanel(dir, path, QStringLiteral("forces"), format);
   QVERIFY(!file.isEmpty());
   const qint64 bytes = QFileInfo(file).size();
   qInfo("%s %s: %lld bytes", qPrintable(style), qPrintable(format), bytes);

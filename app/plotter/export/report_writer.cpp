@@ -138,6 +138,7 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
     flow.paragraph(endStatusLine(*model_), body, gap);
 
     int figure = 1;
+    const double width = flow.page().width();
     if (!others_.empty()) {
       // The table of outcomes: one row per run, columns at fixed fractions of the width.
       QList<QStringList> rows{outcomeHeader(), outcomeRow(*model_)};
@@ -168,7 +169,6 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       flow.advance(gap * 0.4);
       flow.paragraph(outcomeCaption(1), caption, gap * 1.5);
     }
-    const double width = flow.page().width();
     const double aspect = style_.width_mm > 0.0 ? style_.height_mm / style_.width_mm : kPanelAspect;
 
     // The trajectory over the full width (as tall as the page allows).
