@@ -137,6 +137,12 @@ void ForcesPanel::setOverlayTotals(const QString& own_name,
     }
   }
   if (overlaid) setStyledRange(magnitude_axis_, style.forces_magnitude, top * 1.05);
+  // Showing a series again shows its legend entry again: the unnamed ones stay out of it.
+  for (QAbstractSeries* unnamed :
+       {static_cast<QAbstractSeries*>(safe_line_), static_cast<QAbstractSeries*>(marks_[0]),
+        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
+    for (QLegendMarker* marker : chart->legend()->markers(unnamed)) marker->setVisible(false);
+  }
 }
 
 void ForcesPanel::showRun() { updateAxis(); }
