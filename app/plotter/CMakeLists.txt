@@ -12,6 +12,8 @@ add_library(apfm_plotter_lib STATIC
   run_facts.cpp
   timeline_widget.cpp
   theme.cpp
+  figure_style.cpp
+  figure_style_dialog.cpp
   recent_files.cpp
   scrub_bench.cpp
   plotter_command_line.cpp
@@ -22,6 +24,7 @@ add_library(apfm_plotter_lib STATIC
   panels/panel_table.cpp
   panels/series_panel.cpp
   panels/marker_images.cpp
+  panels/nice_ticks.cpp
   panels/scan_panel.cpp
   panels/forces_panel.cpp
   panels/room_panel.cpp

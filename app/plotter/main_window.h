@@ -5,6 +5,7 @@
 #include <QString>
 #include <QStringList>
 
+#include "figure_style.h"
 #include "theme.h"
 
 class QDockWidget;
@@ -39,6 +40,9 @@ class MainWindow : public QMainWindow {
   void addToComparison(const QString& path);
   void setTheme(const Theme& theme);
   const Theme& theme() const { return theme_; }
+  /// The figure style of every panel (File → Figure Style, kept in the settings).
+  void setFigureStyle(const FigureStyle& style);
+  const FigureStyle& figureStyle() const { return style_; }
 
   RunModel* model() const { return model_; }
   RunLoader* loader() const { return loader_; }
@@ -72,6 +76,7 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
 
   Theme theme_ = Theme::light();
+  FigureStyle style_ = FigureStyle::screen();
   RunModel* model_;
   RunLoader* loader_;
   QMap<QString, Panel*> panels_;

@@ -39,12 +39,20 @@ PlotRenderer::PlotRenderer(RunModel* model) {
 
 PlotRenderer::~PlotRenderer() = default;
 
+void PlotRenderer::setFigureStyle(const FigureStyle& style) {
+  for (const auto& p : panels_) p->setFigureStyle(style);
+}
+
 QStringList PlotRenderer::panelNames() { return exportablePanelNames(); }
 
 Panel* PlotRenderer::panel(const QString& name) const {
   Panel* p = panels_.value(name).get();
   if (!p) throw apfm::Error("unknown panel: " + name.toStdString());
   return p;
+}
+
+ForcesPanel* PlotRenderer::forcesPanel() const {
+  return static_cast<ForcesPanel*>(panels_.value(QStringLiteral("forces")).get());
 }
 
 int PlotRenderer::resolution() const { return panels_.first()->logicalDpiX(); }

@@ -26,14 +26,13 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   chart->addAxis(angle_axis_, Qt::AlignBottom);
   chart->addAxis(magnitude_axis_, Qt::AlignLeft);
 
-  repulsive_ = new QScatterSeries;
+  repulsive_ = new QLineSeries;
   repulsive_->setName(tr("repulsive"));
-  repulsive_->setMarkerSize(7.0);
   attractive_ = new QLineSeries;
   attractive_->setName(tr("attractive"));
-  total_ = new QScatterSeries;
+  total_ = new QLineSeries;
   total_->setName(tr("total"));
-  total_->setMarkerSize(7.0);
+  for (QScatterSeries*& marks : marks_) marks = new QScatterSeries;
   safe_line_ = new QLineSeries;
   safe_point_ = new QScatterSeries;
   safe_point_->setName(tr("safe direction"));
@@ -43,12 +42,17 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   for (QAbstractSeries* series :
        {static_cast<QAbstractSeries*>(attractive_), static_cast<QAbstractSeries*>(repulsive_),
         static_cast<QAbstractSeries*>(total_), static_cast<QAbstractSeries*>(safe_line_),
-        static_cast<QAbstractSeries*>(safe_point_)}) {
+        static_cast<QAbstractSeries*>(safe_point_), static_cast<QAbstractSeries*>(marks_[0]),
+        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(magnitude_axis_);
   }
-  chart->legend()->markers(safe_line_).value(0)->setVisible(false);
+  for (QAbstractSeries* unnamed :
+       {static_cast<QAbstractSeries*>(safe_line_), static_cast<QAbstractSeries*>(marks_[0]),
+        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
+    chart->legend()->markers(unnamed).value(0)->setVisible(false);
+  }
   addChart(chart);
 
   const QStringList names{tr("Repulsive"), tr("Attractive"), tr("Total")};
@@ -80,6 +84,7 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   QAbstractSeries* series[] = {repulsive_, attractive_, total_};
   if (which < 0 || which > 2) return;
   series[which]->setVisible(visible);
+  marks_[which]->setVisible(visible);
   if (series_actions_[which]->isChecked() != visible) series_actions_[which]->setChecked(visible);
 }
 
@@ -139,12 +144,13 @@ void ForcesPanel::styleMainRun() {
   // and total take its run colour, so that no field colour of the theme reads as another run.
   if (overlays_.isEmpty()) return;
   const QColor colour = model()->runColour(0);
-  repulsive_->setColor(colour);
-  repulsive_->setBorderColor(colour);
-  repulsive_->setLightMarker(markerImage(MarkerShape::Circle, colour, colour, 6, false));
-  total_->setColor(colour);
-  total_->setBorderColor(colour);
-  total_->setLightMarker(markerImage(MarkerShape::Triangle, colour, colour, 7, false));
+  const FigureStyle& style = figureStyle();
+  repulsive_->setPen(style.pen(style.repulsive, colour, logicalDpiX()));
+  total_->setPen(style.pen(style.total, colour, logicalDpiX()));
+  for (int i : {0, 2}) {
+    marks_[i]->setColor(colour);
+    marks_[i]->setBorderColor(colour);
+  }
   safe_line_->setPen(QPen(colour, 1.2, Qt::DotLine));
   safe_point_->setColor(colour);
   safe_point_->setBorderColor(colour);
@@ -182,6 +188,55 @@ void ForcesPanel::placeSafeMarker(QLineSeries* line, QScatterSeries* point,
   if (point->pointLabelsFormat() != label) point->setPointLabelsFormat(label);
 }
 
+void ForcesPanel::setOverlayTotals(const QString& own_name,
+                                   const QList<QPair<QString, QList<QPointF>>>& totals) {
+  QChart* chart = currentChart();
+  while (figure_overlays_.size() > totals.size()) {
+    QLineSeries* gone = figure_overlays_.takeLast();
+    chart->removeSeries(gone);
+    delete gone;
+  }
+  while (figure_overlays_.size() < totals.size()) {
+    auto* series = new QLineSeries;
+    chart->addSeries(series);
+    series->attachAxis(angle_axis_);
+    series->attachAxis(magnitude_axis_);
+    figure_overlays_.append(series);
+  }
+  const bool overlaid = !totals.isEmpty();
+  for (int i : {0, 1}) setSeriesVisible(i, !overlaid);
+  safe_line_->setVisible(!overlaid);
+  safe_point_->setVisible(!overlaid);
+  total_->setName(overlaid ? own_name : tr("total"));
+  marks_[2]->setVisible(!overlaid);
+  // The other runs take the palette's other lines: each its colour and its dash.
+  const FigureStyle& style = figureStyle();
+  const Theme& t = theme();
+  const QPair<const FigureStyle::Line*, QColor> looks[] = {
+      {&style.repulsive, t.repulsive}, {&style.attractive, t.attractive},
+      {&style.safe, t.safe},           {&style.heading, t.heading},
+      {&style.scan, t.scan},           {&style.threshold, t.threshold}};
+  double top = model()->extents().max_magnitude;
+  for (qsizetype i = 0; i < totals.size(); ++i) {
+    const auto& look = looks[i % std::size(looks)];
+    FigureStyle::Line line = *look.first;
+    line.width_pt = style.total.width_pt;
+    figure_overlays_[i]->setPen(style.pen(line, look.second, logicalDpiX()));
+    figure_overlays_[i]->setName(totals[i].first);
+    figure_overlays_[i]->replace(totals[i].second);
+    for (const QPointF& p : totals[i].second) {
+      if (std::isfinite(p.y())) top = std::max(top, p.y());
+    }
+  }
+  if (overlaid) setStyledRange(magnitude_axis_, style.forces_magnitude, top * 1.05);
+  // Showing a series again shows its legend entry again: the unnamed ones stay out of it.
+  for (QAbstractSeries* unnamed :
+       {static_cast<QAbstractSeries*>(safe_line_), static_cast<QAbstractSeries*>(marks_[0]),
+        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
+    for (QLegendMarker* marker : chart->legend()->markers(unnamed)) marker->setVisible(false);
+  }
+}
+
 void ForcesPanel::showRun() { updateAxis(); }
 
 void ForcesPanel::updateAxis() {
@@ -191,8 +246,21 @@ void ForcesPanel::updateAxis() {
   for (const ComparedRun& run : model()->comparisons()) {
     top = std::max(top, fixed_axis_ ? run.max_magnitude : run.series.max_magnitude);
   }
-  setNiceRange(magnitude_axis_, top * 1.05);
+  setAngleRange(angle_axis_, figureStyle().forces_angle);
+  setStyledRange(magnitude_axis_, figureStyle().forces_magnitude, top * 1.05);
 }
+
+namespace {
+
+QList<QPointF> everyNth(const QList<QPointF>& points, int every) {
+  QList<QPointF> out;
+  if (every <= 0) return out;
+  out.reserve(points.size() / every + 1);
+  for (qsizetype i = 0; i < points.size(); i += every) out.append(points[i]);
+  return out;
+}
+
+}  // namespace
 
 void ForcesPanel::showFrame() {
   const FrameSeries& s = model()->currentSeries();
@@ -200,6 +268,9 @@ void ForcesPanel::showFrame() {
   repulsive_->replace(s.repulsive);
   attractive_->replace(s.attractive);
   total_->replace(s.total);
+  const int every = figureStyle().marker_every;
+  const QList<QPointF>* fields[] = {&s.repulsive, &s.attractive, &s.total};
+  for (int i = 0; i < 3; ++i) marks_[i]->replace(everyNth(*fields[i], every));
   // The labelled markers ride near the top of their dotted lines, clear of the data points, one
   // step lower for each compared run so that their labels do not overlap; the lines run down to
   // the total's value there.
@@ -207,8 +278,14 @@ void ForcesPanel::showFrame() {
   const auto label = [](const QString& prefix, std::optional<double> safe) {
     return safe ? QStringLiteral("%1 %2°").arg(prefix).arg(*safe, 0, 'f', 1) : QString();
   };
-  placeSafeMarker(safe_line_, safe_point_, s.total, s.safe_angle_deg, top * 0.9,
-                  label(overlays_.isEmpty() ? tr("safe") : model()->runName(0), s.safe_angle_deg));
+  // The paper: once the goal is reached, the direction computed at the last frame is not taken.
+  const auto& meta = model()->run().meta;
+  const bool ignored = model()->currentIndex() == model()->frameCount() - 1 && meta &&
+                       (meta->status == "reached" || meta->status == "reached_wall_ahead");
+  QString main_label =
+      label(overlays_.isEmpty() ? tr("safe") : model()->runName(0), s.safe_angle_deg);
+  if (ignored && !main_label.isEmpty()) main_label += tr(" (ignored: goal reached)");
+  placeSafeMarker(safe_line_, safe_point_, s.total, s.safe_angle_deg, top * 0.9, main_label);
   const auto& compared = model()->comparisons();
   for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
@@ -223,21 +300,33 @@ void ForcesPanel::showFrame() {
 void ForcesPanel::restyle() {
   styleCharts();
   const Theme& t = theme();
-  repulsive_->setColor(t.repulsive);
-  repulsive_->setBorderColor(t.repulsive);
-  repulsive_->setLightMarker(markerImage(MarkerShape::Circle, t.repulsive, t.repulsive, 7, false));
-  total_->setColor(t.total);
-  total_->setBorderColor(t.total);
-  total_->setLightMarker(markerImage(MarkerShape::Triangle, t.total, t.total, 7, false));
-  attractive_->setPen(QPen(t.attractive, 1.8, Qt::DashLine));
-  safe_line_->setPen(QPen(t.safe, 1.2, Qt::DotLine));
-  safe_point_->setColor(t.safe);
-  safe_point_->setBorderColor(t.safe);
-  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, t.safe, t.safe, 12));
-  safe_point_->setPointLabelsColor(t.safe);
-  QFont label_font = safe_point_->pointLabelsFont();
+  const FigureStyle& style = figureStyle();
+  const double dpi = logicalDpiX();
+  const FigureStyle::Line* lines[] = {&style.repulsive, &style.attractive, &style.total};
+  const QColor theme_colors[] = {t.repulsive, t.attractive, t.total};
+  QLineSeries* fields[] = {repulsive_, attractive_, total_};
+  const MarkerShape shapes[] = {MarkerShape::Circle, MarkerShape::Diamond, MarkerShape::Triangle};
+  for (int i = 0; i < 3; ++i) {
+    fields[i]->setPen(style.pen(*lines[i], theme_colors[i], dpi));
+    const QColor color = style.color(lines[i]->color, theme_colors[i]);
+    marks_[i]->setColor(color);
+    marks_[i]->setBorderColor(color);
+    marks_[i]->setMarkerSize(px(style.marker_pt));
+    marks_[i]->setLightMarker(markerFor(static_cast<int>(shapes[i]), color, style.marker_pt));
+  }
+  const QColor safe = style.color(style.safe.color, t.safe);
+  safe_line_->setPen(style.pen(style.safe, t.safe, dpi));
+  safe_point_->setColor(safe);
+  safe_point_->setBorderColor(safe);
+  const int diamond = std::max(4, static_cast<int>(std::lround(px(style.marker_pt * 2.0))));
+  safe_point_->setMarkerSize(diamond);
+  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, safe, safe, diamond));
+  safe_point_->setPointLabelsColor(safe);
+  QFont label_font(style.font_family);
+  label_font.setPointSizeF(style.legend_pt);
   label_font.setBold(true);
   safe_point_->setPointLabelsFont(label_font);
+  setChartTitle(currentChart(), tr("Potential fields"));
   const auto& compared = model()->comparisons();
   for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
     styleOverlay(overlays_[i], compared[static_cast<std::size_t>(i)].colour);

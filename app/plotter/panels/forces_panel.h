@@ -10,8 +10,9 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 
-/// The three fields of the current frame (the paper's Fig. 7/9/11): repulsive as circles,
-/// attractive as a dashed line, total as triangles, and the safe direction marked with its value.
+/// The three fields of the current frame (the paper's Fig. 7/9/11), each one line (one path in a
+/// vector figure) in the figure style's colour and dash, with a marker every Nth point when the
+/// style asks (circles, diamonds, triangles), and the safe direction marked with its value.
 /// Each field can be hidden; the magnitude axis is either fixed over the whole run (still while
 /// scrubbing) or fitted to the frame. Every compared run (and the what-if's re-solve) overlays
 /// its total and repulsive fields as lines in its colour, with its own safe-direction marker.
@@ -25,13 +26,21 @@ class ForcesPanel : public ChartPanel {
   void setFixedAxis(bool fixed);
   void setSeriesVisible(int which, bool visible);  ///< 0 repulsive, 1 attractive, 2 total
 
-  QScatterSeries* repulsiveSeries() const { return repulsive_; }
+  QLineSeries* repulsiveSeries() const { return repulsive_; }
   QLineSeries* attractiveSeries() const { return attractive_; }
-  QScatterSeries* totalSeries() const { return total_; }
+  QLineSeries* totalSeries() const { return total_; }
+  /// The markers of field `which` (0 repulsive, 1 attractive, 2 total): every Nth point.
+  QScatterSeries* markerSeries(int which) const { return marks_[which]; }
   QScatterSeries* safeMarkerSeries() const { return safe_point_; }
   /// The series of compared run `position` (RunModel::comparisons order), null past the end.
   QLineSeries* comparedTotalSeries(int position) const;
   QScatterSeries* comparedSafeMarker(int position) const;
+  /// Totals of other runs at this frame drawn over this one (a report's comparison figure), each
+  /// (name, (angle_deg, magnitude) points), in the palette's order of colours and dashes; the
+  /// run's own repulsive and attractive fields are hidden meanwhile and its total is named
+  /// `own_name`. An empty list draws the panel as usual again.
+  void setOverlayTotals(const QString& own_name,
+                        const QList<QPair<QString, QList<QPointF>>>& totals);
 
  protected:
   void showFrame() override;
@@ -58,12 +67,14 @@ class ForcesPanel : public ChartPanel {
 
   QValueAxis* angle_axis_ = nullptr;
   QValueAxis* magnitude_axis_ = nullptr;
-  QScatterSeries* repulsive_ = nullptr;
+  QLineSeries* repulsive_ = nullptr;
   QLineSeries* attractive_ = nullptr;
-  QScatterSeries* total_ = nullptr;
+  QLineSeries* total_ = nullptr;
+  QScatterSeries* marks_[3] = {nullptr, nullptr, nullptr};
   QLineSeries* safe_line_ = nullptr;
   QScatterSeries* safe_point_ = nullptr;
   QList<Overlay> overlays_;
+  QList<QLineSeries*> figure_overlays_;  // setOverlayTotals
   QAction* fixed_action_ = nullptr;
   QList<QAction*> series_actions_;
   bool fixed_axis_ = true;
