@@ -7,7 +7,7 @@ namespace apfm::sim {
 
 namespace {
 
-constexpr std::array<std::pair<NavigationStatus, std::string_view>, 6> kNames{{
+constexpr std::array<std::pair<NavigationStatus, std::string_view>, 7> kNames{{
     {NavigationStatus::kRunning, "running"},
     {NavigationStatus::kReached, "reached"},
     {NavigationStatus::kReachedWallAhead, "reached_wall_ahead"},

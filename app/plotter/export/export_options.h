@@ -19,8 +19,6 @@ struct ExportOptions {
   /// --size / --format not given: the style's figure size and formats where it has them.
   bool size_from_style = false;
   bool formats_from_style = false;
-  /// Further runs for a comparison report (more than one FILE with --report).
-  QStringList compare;
 };
 
 /// Splits "a,b" lists and "WxH" sizes and checks names; throws apfm::Error naming the option

@@ -9,6 +9,7 @@
 
 #include "apfm/error.h"
 #include "figure_writer.h"
+#include "panels/forces_panel.h"
 #include "panels/panel.h"
 #include "panels/panel_table.h"
 

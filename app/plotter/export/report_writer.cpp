@@ -7,12 +7,11 @@
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <algorithm>
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
-#include "export/figure_writer.h"
+#include "figure_writer.h"
 #include "export/plot_renderer.h"
 #include "export/report_text.h"
 #include "frame_series.h"
