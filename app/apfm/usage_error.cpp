@@ -137,7 +137,9 @@ std::string leadingName(const std::string& text, const std::string& stop) {
 }
 
 std::string whatTypeWants(const CLI::Option* opt) {
-  const std::string type = opt ? opt->get_type_name() : std::string();
+  std::string type = opt ? opt->get_type_name() : std::string();
+  // A validator appends its description ("INT:INT in [1 - 10]"): the kind is the first word.
+  type = type.substr(0, type.find_first_of(": "));
   if (type == "FLOAT") return "a number";
   if (type == "INT") return "a whole number";
   if (type == "UINT") return "a whole number of at least 0";

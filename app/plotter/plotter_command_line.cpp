@@ -72,7 +72,7 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(platform_);
   for (const char* name :
        {"platformpluginpath", "platformtheme", "plugin", "qwindowgeometry", "qwindowicon",
-        "qwindowtitle", "style", "stylesheet", "session", "display", "geometry", "name", "title"}) {
+        "qwindowtitle", "stylesheet", "session", "display", "geometry", "name", "title"}) {
     QCommandLineOption qt(QString::fromLatin1(name), QString(), QStringLiteral("VALUE"));
     qt.setFlags(QCommandLineOption::HiddenFromHelp);
     parser_.addOption(qt);

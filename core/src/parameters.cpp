@@ -61,7 +61,7 @@ void Parameters::validate() const {
           "must be a non-zero finite angle (degrees)");
   require(std::abs(lidar_increment_deg) >= kMinScanIncrementDeg &&
               std::abs(lidar_increment_deg) <= kMaxScanIncrementDeg,
-          "lidar_increment_deg", "must be from 1e-06 to 360 degrees in size");
+          "lidar_increment_deg", "must be from 1e-06 to 3600 degrees in size");
   require(lidar_beams >= 1 && lidar_beams <= 1000000, "lidar_beams",
           "must be a whole number from 1 to 1000000");
   require(finite(lidar_height), "lidar_height", "must be a finite height (m)");

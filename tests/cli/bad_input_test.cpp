@@ -115,7 +115,10 @@ TEST(BadInput, EveryClassForEveryReader) {
     EXPECT_EQ(run(command(r, write(r.name + "_ok.json", r.valid))).exit_code, 0) << r.name;
     EXPECT_EQ(run(command(r, write(r.name + "_bom.json", "\xEF\xBB\xBF" + r.valid))).exit_code, 0)
         << r.name;
-    expectClearError(r, testing::TempDir(), "folder", "a folder");
+    // An empty folder: the shared temporary folder may hold other tests' bags.
+    const std::string folder = testing::TempDir() + "/apfm_empty_folder_" + r.name;
+    std::filesystem::create_directories(folder);
+    expectClearError(r, folder, "folder", "a folder");
     EXPECT_EQ(huge.err.find('\x1b'), std::string::npos);
     expectClearError(r, testing::TempDir() + "/does_not_exist.json", "no such file", "missing");
   }
@@ -331,6 +334,8 @@ TEST(OutputGuard, NoCommandWritesOverItsInput) {
       << "room,difficulty,method,status,steps,path_length_m,path_efficiency,min_clearance_m,"
          "mean_clearance_m,heading_oscillation_deg,mean_compute_us,max_compute_us\n"
          "r1,easy,laplace,reached,10,1,1,0.5,0.6,1,2,3\n";
+  const std::string journal_json = dir + "/journal_named.json";
+  fs::copy_file(journal, journal_json);
   fs::create_symlink(room, dir + "/link_to_room.json");
   fs::create_hard_link(node, dir + "/hard_link_of_node.json");
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -339,7 +344,8 @@ TEST(OutputGuard, NoCommandWritesOverItsInput) {
       {"simulate --room " + room + " --out " + dir + "/link_to_room.json", room},
       {"resolve " + node + " --out " + node, node},
       {"resolve " + node + " --out " + dir + "/hard_link_of_node.json", node},
-      {"recover " + journal + " --out " + journal, journal},
+      // A journal named like a recording: the output's extension alone would refuse the other.
+      {"recover " + journal_json + " --out " + journal_json, journal_json},
       {"evaluate merge " + results + " --out " + results, results},
       {"evaluate merge " + results + " --summary " + results, results},
   };

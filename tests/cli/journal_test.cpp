@@ -50,10 +50,12 @@ class SharedOutput : public testing::Test {
     dir_ = testing::TempDir() + "/apfm_journal_" + std::to_string(getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // 3600 beams make each step slow enough to catch the run in the middle.
+    // 3600 beams make each step slow enough to catch the run in the middle, and the U trap
+    // (never left, with the stuck rule off) keeps it going until it is stopped.
     params_ = dir_ + "/slow.json";
     std::ofstream(params_) << R"({"lidar_beams": 3600, "lidar_increment_deg": 0.1, )"
-                              R"("lidar_angle_min_deg": -179.9, "max_steps": 100000})";
+                              R"("lidar_angle_min_deg": -179.9, "max_steps": 100000, )"
+                              R"("end_when_stuck": false})";
     out_ = dir_ + "/run.json";
     journal_ = out_ + ".journal";
   }
@@ -66,14 +68,14 @@ class SharedOutput : public testing::Test {
   }
 
   std::string simulateArgs() const {
-    return "simulate --room " + std::string(APFM_SAMPLES_DIR) + "/rooms/corridor.json --params " +
+    return "simulate --room " + std::string(APFM_SAMPLES_DIR) + "/rooms/u_trap.json --params " +
            params_ + " --out " + out_;
   }
 
   /// Starts a long simulate and waits until its journal holds `lines` lines.
   void startLongRun(std::size_t lines) {
     std::vector<std::string> args = {
-        APFM_CLI,   "simulate", "--room", std::string(APFM_SAMPLES_DIR) + "/rooms/corridor.json",
+        APFM_CLI,   "simulate", "--room", std::string(APFM_SAMPLES_DIR) + "/rooms/u_trap.json",
         "--params", params_,    "--out",  out_};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

@@ -82,7 +82,7 @@ TEST(WriteFault, EveryCommandKeepsTheOldFileWhenTheDiskFails) {
       if (c.journal && fault.find("WRITE") != std::string::npos) continue;
       fs::remove_all(dir);
       fs::create_directories(dir);
-      const std::string out = dir + "/out.file";
+      const std::string out = dir + "/out.json";
       std::ofstream(out) << "the old file";
       std::string args = c.args;
       args.replace(args.find("{}"), 2, out);

@@ -27,7 +27,7 @@ TEST(JsonFile, EmptyTruncatedAndGarbage) {
   EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("t.json", "{\"forces\": [1, 2")); }),
               HasSubstr("line 1, column"));
   EXPECT_THAT(
-      errorOf([&] { readJsonFile(dir.write("g.json", std::string("\x7f\x00\xff\x12", 4))); }),
+      errorOf([&] { readJsonFile(dir.write("g.json", std::string("\x7f\x01\xff\x12", 4))); }),
       HasSubstr("line 1, column 1"));
   // Invalid UTF-8 inside a string.
   EXPECT_THAT(errorOf([&] { readJsonFile(dir.write("u.json", "{\"a\": \"\xc3\x28\"}")); }),

@@ -138,7 +138,7 @@ TEST(ResultsCsv, RoundTripsExactly) {
   EXPECT_THAT(
       [] {
         try {
-          parseResultsCsv(resultsToCsv({}) + "r,,laplace,reached,ten,1,1,1,1,1,1,1\n", "x.csv");
+          parseResultsCsv(resultsToCsv({}) + "r,,laplace,reached,ten,1,1,1,1,1,1,1,1,\n", "x.csv");
         } catch (const Error& e) {
           return std::string(e.what());
         }

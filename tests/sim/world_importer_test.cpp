@@ -81,7 +81,7 @@ TEST(WorldImporter, ClearErrors) {
   EXPECT_EQ(errorOf([] { importWorld(kData + "/broken_world.sdf", Parameters{}); }),
             kData + "/broken_world.sdf: not an SDF world (broken XML?)");
   EXPECT_EQ(errorOf([] { importWorld(kData + "/missing.sdf", Parameters{}); }),
-            kData + "/missing.sdf: cannot open the file");
+            kData + "/missing.sdf: no such file");
   test::TempDir dir;
   const std::string no_world = dir.write("model.sdf", R"(<?xml version="1.0"?>
 <sdf version="1.7"><model name="m"><link name="l"/></model></sdf>)");

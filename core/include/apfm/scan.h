@@ -33,7 +33,7 @@ struct Scan {
 /// 2^53 radians cannot be stepped by one turn) or the scan is no sensor's (memory).
 inline constexpr std::size_t kMaxScanBeams = 10'000'000;
 inline constexpr double kMinScanIncrementDeg = 1e-6;   ///< |increment| at least this
-inline constexpr double kMaxScanIncrementDeg = 360.0;  ///< |increment| at most this
+inline constexpr double kMaxScanIncrementDeg = 3600.0;  ///< |increment| at most this
 inline constexpr double kMaxScanAngleDeg = 1e6;        ///< |angle_min| at most this
 
 /// Why `scan` is outside the bounds above ("angle_increment_deg must be ..."), or empty when
