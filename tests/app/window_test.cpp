@@ -133,7 +133,10 @@ void WindowTest::everyClassOfBadInputGivesTheReadersMessage_data() {
   QTest::newRow("string for a number")
       << QByteArray("{\"forces\": [{\"repulsive\": [{\"angle\": \"ten\", \"magnitude\": 1}]}]}")
       << QString();
-  QTest::newRow("a folder") << QByteArray() << QDir::tempPath();
+  // An empty folder of its own: the shared temporary folder may hold other tests' bags.
+  QDir::temp().mkpath(QStringLiteral("apfm_window_test_empty_folder"));
+  QTest::newRow("a folder") << QByteArray()
+                            << QDir::temp().filePath(QStringLiteral("apfm_window_test_empty_folder"));
   QTest::newRow("missing file") << QByteArray() << QStringLiteral("/no/such/file.json");
   QTest::newRow("start inside an obstacle (room)")
       << QByteArray(

@@ -136,7 +136,10 @@ QString ResultsWindow::findBeside(const QString& file_name) const {
 
 QString ResultsWindow::recordingFor(int row) const {
   const auto& r = rows_.at(static_cast<std::size_t>(row));
-  return findBeside(QString::fromStdString(r.room + "_" + r.method + ".json"));
+  // `evaluate --record` writes MCAP unless asked for JSON.
+  const QString stem = QString::fromStdString(r.room + "_" + r.method);
+  const QString mcap = findBeside(stem + QStringLiteral(".mcap"));
+  return mcap.isEmpty() ? findBeside(stem + QStringLiteral(".json")) : mcap;
 }
 
 QString ResultsWindow::roomFor(int row) const {
