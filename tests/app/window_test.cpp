@@ -14,6 +14,7 @@
 #include <exception>
 #include <string>
 
+#include "apfm/bag/run_reader.h"
 #include "apfm/forces_file.h"
 #include "apfm/sim/room_loader.h"
 #include "main_window.h"
@@ -162,7 +163,7 @@ void WindowTest::everyClassOfBadInputGivesTheReadersMessage() {
     if (room) {
       apfm::sim::loadRoom(path.toStdString());
     } else {
-      apfm::readForcesFile(path.toStdString());
+      apfm::bag::loadRun(path.toStdString());
     }
   } catch (const std::exception& error) {
     expected = error.what();
