@@ -68,9 +68,9 @@ void addSimulateCommand(CLI::App& app) {
     bag::recordingFormatFor(opt->out);  // a wrong extension fails before the run, not after it
     const Parameters params = resolveParameters(opt->method);
     std::vector<std::string> warnings;
-    const sim::Room room = placed(
-        sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths),
-        opt->world);
+    const sim::Room room =
+        placed(sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths),
+               opt->world);
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
 
     // Refused before the run rather than after it: the journal beside the output is written
@@ -93,7 +93,7 @@ void addSimulateCommand(CLI::App& app) {
       if (const int signal_number = g_stop_signal) {
         std::cerr << "apfm: simulate: stopped by "
                   << (signal_number == SIGINT ? "SIGINT" : "SIGTERM") << " after "
-                  << navigator.frames().size() << " steps; the journal "
+                  << navigator.frameCount() << " steps; the journal "
                   << sim::Recorder::journalPath(opt->out) << " keeps them (apfm recover)\n";
         // Die of the signal as the caller asked, the journal left whole for recovery.
         ::signal(signal_number, SIG_DFL);

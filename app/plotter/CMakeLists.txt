@@ -7,6 +7,7 @@ add_library(apfm_plotter_lib STATIC
   main_window.cpp
   run_model.cpp
   run_loader.cpp
+  run_status_labels.cpp
   frame_series.cpp
   frame_matching.cpp
   run_facts.cpp

@@ -7,6 +7,8 @@
 #include "apfm/run.h"
 #include "frame_series.h"
 
+namespace apfm::plotter {
+
 /// One run shown beside the model's main run on the same timeline: another recording, a
 /// paper-node file, or the same scans re-solved (`apfm resolve`, the what-if). RunModel keeps it
 /// with the frame that matches the main run's current frame already converted.
@@ -26,3 +28,5 @@ struct ComparedRun {
   FrameSeries series;          ///< frame `matched` as the panels draw it (empty when none)
   double max_magnitude = 0.0;  ///< largest field value of any frame (for axes fixed over runs)
 };
+
+}  // namespace apfm::plotter

@@ -7,6 +7,8 @@
 #include "apfm/json_file.h"
 #include "apfm/json_path.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 using nlohmann::json;
@@ -363,3 +365,5 @@ Theme FigureStyle::chartTheme(const Theme& theme) const {
   paper.grid = grid_color;
   return paper;
 }
+
+}  // namespace apfm::plotter

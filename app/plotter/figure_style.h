@@ -11,6 +11,8 @@
 
 #include "theme.h"
 
+namespace apfm::plotter {
+
 /// How the figures look, under the author's control: the panels on screen, `--export` and
 /// `--report` all draw with one (samples/styles/*.json, `--style FILE.json`, File → Figure
 /// Style). Sizes of text and lines are in typographic points (1/72 inch), so a figure of
@@ -104,3 +106,5 @@ struct FigureStyle {
   /// Background, text, grid and axis colours: the theme's, or black on white.
   Theme chartTheme(const Theme& theme) const;
 };
+
+}  // namespace apfm::plotter

@@ -16,6 +16,8 @@
 
 #include "apfm/json_file.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 QDoubleSpinBox* spin(double min, double max, double step, const QString& suffix, QWidget* parent) {
@@ -193,3 +195,5 @@ void FigureStyleDialog::saveFile() {
     problem_->show();
   }
 }
+
+}  // namespace apfm::plotter

@@ -11,6 +11,8 @@ class QFontComboBox;
 class QLabel;
 class QSpinBox;
 
+namespace apfm::plotter {
+
 /// File → Figure Style: the style the panels draw with (and that a report or an export made from
 /// the window would use), started from one of the shipped styles or a style file, its common
 /// values editable, loaded from and saved to JSON (`--style FILE.json` takes the same file).
@@ -49,3 +51,5 @@ class FigureStyleDialog : public QDialog {
   QDoubleSpinBox* width_mm_;
   QDoubleSpinBox* height_mm_;
 };
+
+}  // namespace apfm::plotter

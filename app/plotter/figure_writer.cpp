@@ -10,6 +10,8 @@
 #include "apfm/atomic_file_writer.h"
 #include "apfm/error.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 [[noreturn]] void fail(const QString& path, const QString& why) {
@@ -83,3 +85,5 @@ void FigureWriter::writePdf(const QString& path, const QSize& size, int dpi, con
   }
   writeBytes(path, file.data());
 }
+
+}  // namespace apfm::plotter

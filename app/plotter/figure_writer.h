@@ -9,6 +9,8 @@
 
 class QPainter;
 
+namespace apfm::plotter {
+
 /// Writes one figure to a file in one of the export formats, whole or not at all: the figure is
 /// encoded in memory and written through apfm::AtomicFileWriter, the one checked-write path, so a
 /// failed write (a full disk) throws before anything replaces the old file:
@@ -35,3 +37,5 @@ class FigureWriter {
   static void writePdf(const QString& path, const QSize& size, int dpi, const QString& title,
                        const PaintFn& paint);
 };
+
+}  // namespace apfm::plotter

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+namespace apfm::plotter {
+
 namespace {
 
 /// Equal readings, where "no return" written as NaN equals NaN.
@@ -38,3 +40,5 @@ int matchFrame(const apfm::Run& main, int index, const apfm::Run& other, bool by
       [](double t, const apfm::Frame& f) { return t < f.time_s.value_or(-1e300); });
   return static_cast<int>(after - other.frames.begin()) - 1;
 }
+
+}  // namespace apfm::plotter

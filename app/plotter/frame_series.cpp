@@ -8,6 +8,8 @@
 #include "apfm/obstacle_detector.h"
 #include "apfm/run_resolver.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 void sortByAngle(QList<QPointF>& points) {
@@ -111,3 +113,5 @@ FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& pa
   out.safe_angle_from_file = frame.safe_angle_deg.has_value();
   return out;
 }
+
+}  // namespace apfm::plotter

@@ -9,6 +9,8 @@
 #include "apfm/obstacle.h"
 #include "apfm/parameters.h"
 
+namespace apfm::plotter {
+
 /// One frame in the shapes the panels draw: every series as points (x = angle in degrees wrapped
 /// into (-180, 180] and sorted by it, y = the file's value, untouched), the obstacles and the safe
 /// direction. Built once per frame switch so that every panel reads the same numbers.
@@ -38,3 +40,5 @@ QList<QPointF> fieldPoints(const apfm::FieldSeries& field);
 /// parameters, else the scan's own, else the default.
 double effectiveRangeMax(const apfm::Frame& frame, const apfm::Parameters& params,
                          bool params_from_run);
+
+}  // namespace apfm::plotter

@@ -16,7 +16,9 @@
 #include "scrub_bench.h"
 #include "signal_quitter.h"
 
-int main(int argc, char** argv) {
+namespace apfm::plotter {
+
+int runPlotter(int argc, char** argv) {
   // The command line is checked before QApplication exists: a usage error, or a window asked
   // for without a display, must be one line and exit 2, not Qt's abort for a missing platform.
   QStringList arguments;
@@ -85,3 +87,7 @@ int main(int argc, char** argv) {
   }
   return QApplication::exec();
 }
+
+}  // namespace apfm::plotter
+
+int main(int argc, char** argv) { return apfm::plotter::runPlotter(argc, argv); }

@@ -8,7 +8,6 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -30,7 +29,13 @@
 #include "results/results_window.h"
 #include "run_loader.h"
 #include "run_model.h"
+#include "run_status_labels.h"
 #include "timeline_widget.h"
+
+// Q_INIT_RESOURCE declares a function of the global namespace: it cannot be used inside ours.
+static void initPlotterResources() { Q_INIT_RESOURCE(apfm_plotter); }
+
+namespace apfm::plotter {
 
 namespace {
 // Bump when the set or names of docks change, so an old saved layout is not half-applied.
@@ -42,12 +47,8 @@ MainWindow::MainWindow(QWidget* parent)
       model_(new RunModel(this)),
       loader_(new RunLoader(model_, this, this)),
       timeline_(new TimelineWidget(model_, this)),
-      live_(new LiveController(this, model_, loader_)),
-      file_label_(new QLabel(this)),
-      frame_label_(new QLabel(this)),
-      safe_label_(new QLabel(this)),
-      status_label_(new QLabel(this)) {
-  Q_INIT_RESOURCE(apfm_plotter);
+      live_(new LiveController(this, model_, loader_)) {
+  initPlotterResources();
   setWindowTitle(tr("APFM Plotter"));
   setWindowIcon(QIcon(QStringLiteral(":/apfm/apfm-plotter.svg")));
   setAcceptDrops(true);
@@ -83,18 +84,9 @@ MainWindow::MainWindow(QWidget* parent)
   addToolBarBreak(Qt::BottomToolBarArea);
   addToolBar(Qt::BottomToolBarArea, live_->whatIfBar());
 
-  file_label_->setToolTip(tr("The open file"));
-  frame_label_->setToolTip(tr("Current frame (frames count from 0)"));
-  safe_label_->setToolTip(tr("Safe direction of the current frame of each run, robot frame"));
-  status_label_->setToolTip(tr("How the run ended"));
-  statusBar()->addWidget(file_label_, 1);
-  statusBar()->addPermanentWidget(frame_label_);
-  statusBar()->addPermanentWidget(safe_label_);
-  statusBar()->addPermanentWidget(status_label_);
+  new RunStatusLabels(model_, statusBar());
 
   buildMenus();
-  connect(model_, &RunModel::frameChanged, this, &MainWindow::updateStatus);
-  connect(model_, &RunModel::framesAppended, this, &MainWindow::updateStatus);
   connect(model_, &RunModel::runChanged, this, &MainWindow::updateTitle);
   connect(model_, &RunModel::comparisonChanged, this, &MainWindow::updateTitle);
   connect(loader_, &RunLoader::loaded, this, [this](const QString& path) {
@@ -117,7 +109,6 @@ MainWindow::MainWindow(QWidget* parent)
 
   restoreSettings();
   updateTitle();
-  updateStatus();
 }
 
 ScanPanel* MainWindow::scanPanel() const { return qobject_cast<ScanPanel*>(panel("scan")); }
@@ -320,32 +311,6 @@ void MainWindow::updateTitle() {
   for (int run = 0; run < model_->runCount(); ++run) names.append(model_->runName(run));
   setWindowTitle(source.isEmpty() ? tr("APFM Plotter")
                                   : tr("%1 — APFM Plotter").arg(names.join(tr(" vs "))));
-  file_label_->setText(source.isEmpty() ? tr("No file open — File → Open or drop a file here")
-                                        : QDir::toNativeSeparators(source));
-}
-
-void MainWindow::updateStatus() {
-  if (model_->isEmpty()) {
-    frame_label_->setText(QString());
-    safe_label_->setText(QString());
-    status_label_->setText(QString());
-    return;
-  }
-  frame_label_->setText(tr("Frame %1").arg(model_->frameText(model_->currentIndex())));
-  const auto degrees = [](const std::optional<double>& safe) {
-    return safe ? QStringLiteral("%1°").arg(*safe, 0, 'f', 1) : QStringLiteral("–");
-  };
-  QString safe = tr("Safe direction %1").arg(degrees(model_->currentSeries().safe_angle_deg));
-  for (const ComparedRun& run : model_->comparisons()) {
-    safe += QStringLiteral(" · %1 %2").arg(run.name, degrees(run.series.safe_angle_deg));
-  }
-  safe_label_->setText(safe);
-  // How the run ended, said loudest on the frame where it ended.
-  const QString ended = model_->statusText();
-  const bool last = model_->currentIndex() == model_->frameCount() - 1;
-  status_label_->setText(ended.isEmpty() ? QString()
-                         : last          ? tr("<b>%1</b>").arg(ended)
-                                         : tr("ended: %1").arg(ended));
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -399,3 +364,5 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   live_->shutdown();
   event->accept();
 }
+
+}  // namespace apfm::plotter

@@ -9,8 +9,10 @@
 #include "theme.h"
 
 class QDockWidget;
-class QLabel;
 class QMenu;
+
+namespace apfm::plotter {
+
 class ForcesPanel;
 class LiveController;
 class FrameDetailsPanel;
@@ -70,7 +72,6 @@ class MainWindow : public QMainWindow {
   void showLoadError(const QString& path, const QString& message);
   /// A results.csv of `apfm evaluate` opens in its own window.
   void openResults(const QString& path);
-  void updateStatus();
   void updateTitle();
   void restoreSettings();
   void saveSettings() const;
@@ -85,8 +86,6 @@ class MainWindow : public QMainWindow {
   QList<QDockWidget*> docks_;
   QMenu* view_menu_ = nullptr;
   RecentFiles* recent_ = nullptr;
-  QLabel* file_label_;
-  QLabel* frame_label_;
-  QLabel* safe_label_;
-  QLabel* status_label_;
 };
+
+}  // namespace apfm::plotter

@@ -11,6 +11,8 @@
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kPrefix = QStringLiteral("apfm-plotter: ");
@@ -195,3 +197,5 @@ QString PlotterCommandLine::noDisplayLine() {
                        "set DISPLAY, or export without a window with --export DIR or "
                        "--report FILE.pdf");
 }
+
+}  // namespace apfm::plotter

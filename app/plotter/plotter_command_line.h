@@ -5,6 +5,8 @@
 #include <QString>
 #include <QStringList>
 
+namespace apfm::plotter {
+
 /// The command line of apfm-plotter, parsed and checked before QApplication exists (whether a
 /// display is needed decides the Qt platform, which must be chosen before it). Every usage error
 /// is one line, "apfm-plotter: <what>" naming the option or word at fault and what was
@@ -48,3 +50,5 @@ class PlotterCommandLine {
   QCommandLineParser parser_;
   QCommandLineOption help_, version_, bench_, frame_, theme_, platform_;
 };
+
+}  // namespace apfm::plotter

@@ -6,6 +6,8 @@
 #include <QMenu>
 #include <QSettings>
 
+namespace apfm::plotter {
+
 namespace {
 constexpr int kMaxRecent = 10;
 const char* const kKey = "recentFiles";
@@ -54,3 +56,5 @@ void RecentFiles::rebuildMenu() {
     });
   }
 }
+
+}  // namespace apfm::plotter

@@ -5,6 +5,8 @@
 
 class QMenu;
 
+namespace apfm::plotter {
+
 /// The "Open Recent" list, kept in QSettings (newest first, at most 10, files that vanished are
 /// dropped when the menu is shown).
 class RecentFiles : public QObject {
@@ -25,3 +27,5 @@ class RecentFiles : public QObject {
 
   QMenu* menu_;
 };
+
+}  // namespace apfm::plotter

@@ -4,6 +4,8 @@
 
 #include "room_editor.h"
 
+namespace apfm::plotter {
+
 RoomEditCommand::RoomEditCommand(RoomEditor* editor, apfm::sim::Room before, int selected_before,
                                  apfm::sim::Room after, int selected_after, const QString& text)
     : QUndoCommand(text),
@@ -16,3 +18,5 @@ RoomEditCommand::RoomEditCommand(RoomEditor* editor, apfm::sim::Room before, int
 void RoomEditCommand::undo() { editor_->applyStep(before_, selected_before_); }
 
 void RoomEditCommand::redo() { editor_->applyStep(after_, selected_after_); }
+
+}  // namespace apfm::plotter

@@ -4,6 +4,8 @@
 
 #include "apfm/sim/room.h"
 
+namespace apfm::plotter {
+
 class RoomEditor;
 
 /// One edit of the room as an undo step: the whole room before and after (rooms share their
@@ -24,3 +26,5 @@ class RoomEditCommand : public QUndoCommand {
   int selected_before_;
   int selected_after_;
 };
+
+}  // namespace apfm::plotter

@@ -13,6 +13,8 @@
 #include "apfm/sim/room_file.h"
 #include "room_edit_command.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 // Smaller obstacles would vanish under the cursor and could not be picked again.
@@ -269,3 +271,5 @@ void RoomEditor::restore(const apfm::sim::Room& room, int selected) {
   }
   emit roomChanged();
 }
+
+}  // namespace apfm::plotter

@@ -9,6 +9,8 @@
 
 class QUndoStack;
 
+namespace apfm::plotter {
+
 /// The room of a live session as the user edits it: obstacles dragged, added, deleted and
 /// resized, the start and the goal dragged, every change one step of an undo stack. World frame,
 /// metres. An edit that would leave an invalid room (the start inside an obstacle, the goal
@@ -100,3 +102,5 @@ class RoomEditor : public QObject {
   std::optional<Drag> drag_;
   QUndoStack* stack_;
 };
+
+}  // namespace apfm::plotter

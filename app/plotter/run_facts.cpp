@@ -9,6 +9,8 @@
 #include "apfm/sim/room_file.h"
 #include "frame_series.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 std::optional<apfm::sim::Room> roomOf(const apfm::Run& run) {
@@ -76,3 +78,5 @@ void extendRunFacts(RunFacts& out, const apfm::Run& run, const apfm::Parameters&
     out.frames.push_back(f);
   }
 }
+
+}  // namespace apfm::plotter

@@ -6,6 +6,8 @@
 #include "apfm/parameters.h"
 #include "apfm/run.h"
 
+namespace apfm::plotter {
+
 /// What the Series panel and series.csv show of one frame.
 struct FrameFacts {
   int frame = 0;
@@ -35,3 +37,5 @@ RunFacts runFacts(const apfm::Run& run, const apfm::Parameters& params, bool par
 /// Adds the facts of the frames of `run` past the ones `facts` has (a live run that grew).
 void extendRunFacts(RunFacts& facts, const apfm::Run& run, const apfm::Parameters& params,
                     bool params_from_run);
+
+}  // namespace apfm::plotter

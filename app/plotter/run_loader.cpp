@@ -10,6 +10,8 @@
 #include "apfm/error.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 RunLoader::RunLoader(RunModel* model, QWidget* dialog_parent, QObject* parent)
     : QObject(parent), model_(model), dialog_parent_(dialog_parent) {
   connect(&watcher_, &QFutureWatcher<Result>::finished, this, &RunLoader::finish);
@@ -106,3 +108,5 @@ void RunLoader::finish() {
   }
   loadNextQueued();
 }
+
+}  // namespace apfm::plotter

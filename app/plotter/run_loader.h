@@ -14,6 +14,9 @@
 
 class QProgressDialog;
 class QWidget;
+
+namespace apfm::plotter {
+
 class RunModel;
 
 /// Reads runs (forces files, recordings, ROS 2 bags: whatever apfm::bag::loadRun reads) off the GUI
@@ -70,3 +73,5 @@ class RunLoader : public QObject {
   std::shared_ptr<std::atomic<int>> permille_;
   bool busy_ = false;
 };
+
+}  // namespace apfm::plotter

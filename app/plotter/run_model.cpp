@@ -10,6 +10,8 @@
 #include "frame_matching.h"
 #include "theme.h"
 
+namespace apfm::plotter {
+
 namespace {
 bool needsSolving(const apfm::Frame& frame) { return frame.scan && frame.total.empty(); }
 
@@ -275,3 +277,5 @@ void RunModel::emitComparisonChanged() {
   emit comparisonChanged();
   emit frameChanged(index_);
 }
+
+}  // namespace apfm::plotter

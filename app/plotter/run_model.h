@@ -13,6 +13,8 @@
 #include "compared_run.h"
 #include "frame_series.h"
 
+namespace apfm::plotter {
+
 /// Figures over the whole run, for axes that stay still while the user scrubs.
 struct RunExtents {
   double max_magnitude = 0.0;  ///< largest field value of any frame
@@ -134,3 +136,5 @@ class RunModel : public QObject {
   QString name_;
   std::vector<ComparedRun> compared_;
 };
+
+}  // namespace apfm::plotter

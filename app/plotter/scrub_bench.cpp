@@ -23,6 +23,8 @@
 #include "run_loader.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 /// Notes which panels got a paint event since the last reset. A panel counts as repainted when
@@ -144,3 +146,5 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   out << "p95_cpu_ms " << QString::number(percentile(cpu_ms, 0.95), 'f', 2) << Qt::endl;
   return 0;
 }
+
+}  // namespace apfm::plotter

@@ -8,6 +8,8 @@
 #include <QSocketNotifier>
 #include <csignal>
 
+namespace apfm::plotter {
+
 namespace {
 
 int g_fds[2] = {-1, -1};  // [0] written by the handler, [1] read by the notifier
@@ -49,3 +51,5 @@ void SignalQuitter::readSignal() {
   if (::read(g_fds[1], &byte, 1) == 1) received_ = byte;
   QCoreApplication::quit();
 }
+
+}  // namespace apfm::plotter

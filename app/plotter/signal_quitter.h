@@ -4,6 +4,8 @@
 
 class QSocketNotifier;
 
+namespace apfm::plotter {
+
 /// Makes SIGTERM and SIGINT (Ctrl+C) quit the event loop, so that the program ends the way
 /// closing its window does (destructors run: live journals are removed, settings kept) instead
 /// of dying where it stood. The handler only writes the signal's number to a socket pair (the
@@ -27,3 +29,5 @@ class SignalQuitter : public QObject {
   QSocketNotifier* notifier_ = nullptr;
   int received_ = 0;
 };
+
+}  // namespace apfm::plotter

@@ -4,6 +4,8 @@
 #include <QStyleFactory>
 #include <iterator>
 
+namespace apfm::plotter {
+
 Theme Theme::light() {
   Theme t;
   t.kind = Kind::Light;
@@ -101,3 +103,5 @@ QColor Theme::runColour(int run) {
   const int n = static_cast<int>(std::size(kColours));
   return kColours[((run % n) + n) % n];
 }
+
+}  // namespace apfm::plotter

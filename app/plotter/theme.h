@@ -4,6 +4,8 @@
 #include <QPalette>
 #include <QString>
 
+namespace apfm::plotter {
+
 /// Colours of the whole program for one look (light or dark): the widget palette and the colours
 /// of every plotted thing, chosen so that each series stays readable on its background.
 struct Theme {
@@ -45,3 +47,5 @@ struct Theme {
   /// Sets the Fusion style and this palette on the application.
   void applyToApplication() const;
 };
+
+}  // namespace apfm::plotter

@@ -17,6 +17,8 @@
 
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
@@ -257,3 +259,5 @@ void TimelineWidget::showIndex(int index) {
   time_label_->setText(frame && frame->time_s ? tr("t = %1 s").arg(*frame->time_s, 0, 'f', 1)
                                               : QString());
 }
+
+}  // namespace apfm::plotter

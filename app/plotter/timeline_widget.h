@@ -11,6 +11,9 @@ class QLabel;
 class QSlider;
 class QSpinBox;
 class QToolButton;
+
+namespace apfm::plotter {
+
 class RunModel;
 
 /// The timeline under the panels: a slider over the scans, the frame number (editable),
@@ -62,3 +65,5 @@ class TimelineWidget : public QWidget {
   QList<QAction*> actions_;
   QTimer timer_;
 };
+
+}  // namespace apfm::plotter

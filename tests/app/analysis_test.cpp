@@ -37,6 +37,8 @@
 #include "test_support.h"
 #include "timeline_widget.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kPaperRun = QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json");
@@ -467,5 +469,7 @@ void AnalysisTest::comparisonExportWritesOneForcesTable() {
   QVERIFY(hasColour(figure, Theme::runColour(1)));
 }
 
-QTEST_MAIN(AnalysisTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::AnalysisTest)
 #include "analysis_test.moc"

@@ -19,6 +19,8 @@
 #include "test_support.h"
 #include "theme.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kPaperRun = QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json");
@@ -334,5 +336,7 @@ void ExportTest::reportOfASimulatedRun() {
   QVERIFY(page.contains(QStringLiteral("End status: ")));
 }
 
-QTEST_MAIN(ExportTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::ExportTest)
 #include "export_test.moc"

@@ -11,6 +11,8 @@
 #include "export/export_command.h"
 #include "export/export_options.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kPaperRun = QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json");
@@ -273,5 +275,7 @@ void FigureStyleTest::captionsAreTheReportsOwn() {
   QVERIFY(page.contains(QStringLiteral("Repulsive (dashed line)")));
 }
 
-QTEST_MAIN(FigureStyleTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::FigureStyleTest)
 #include "figure_style_test.moc"

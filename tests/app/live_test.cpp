@@ -39,6 +39,8 @@
 #include "signal_quitter.h"
 #include "test_support.h"
 
+namespace apfm::plotter {
+
 namespace {
 const QString kPaperRoom = QStringLiteral(APFM_SAMPLES_DIR "/rooms/paper_room.json");
 
@@ -445,5 +447,7 @@ void LiveTest::fileOnTheCommandLineOpensDespiteAJournal() {
   QVERIFY(!QFile::exists(journal));
 }
 
-QTEST_MAIN(LiveTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::LiveTest)
 #include "live_test.moc"

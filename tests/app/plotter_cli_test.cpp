@@ -9,6 +9,8 @@
 
 #include "test_support.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kNode = QStringLiteral(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json");
@@ -108,5 +110,7 @@ void PlotterCliTest::usageErrors() {
   QVERIFY2(QDir(dir.path()).isEmpty(), "nothing written");
 }
 
-QTEST_MAIN(PlotterCliTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::PlotterCliTest)
 #include "plotter_cli_test.moc"

@@ -10,6 +10,8 @@
 #include "run_model.h"
 #include "test_support.h"
 
+namespace apfm::plotter {
+
 /// The panels draw when they are not on screen (what the exporter relies on), and their text
 /// really renders: fonts are found and the title is not an empty band.
 class RenderTest : public QObject {
@@ -113,5 +115,7 @@ void RenderTest::roomPanelDrawsARecording() {
   QVERIFY2(hasColour(image, light.heading), "no heading vector for the frame that turned");
 }
 
-QTEST_MAIN(RenderTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::RenderTest)
 #include "render_test.moc"

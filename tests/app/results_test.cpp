@@ -12,6 +12,8 @@
 #include "export/export_command.h"
 #include "results/results_window.h"
 
+namespace apfm::plotter {
+
 using apfm::plotter::ResultsWindow;
 
 class ResultsTest : public QObject {
@@ -117,5 +119,7 @@ class ResultsTest : public QObject {
   std::vector<apfm::eval::RunMetrics> rows_;
 };
 
-QTEST_MAIN(ResultsTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::ResultsTest)
 #include "results_test.moc"

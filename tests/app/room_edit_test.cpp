@@ -25,6 +25,8 @@
 #include "room_editor.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 const QString kPaperRoom = QStringLiteral(APFM_SAMPLES_DIR "/rooms/paper_room.json");
 const QString kDynamicRoom = QStringLiteral(APFM_SAMPLES_DIR "/rooms/dynamic_crossing.json");
@@ -311,5 +313,7 @@ void RoomEditTest::movingObstaclesAreDrawnWhereTheyAre() {
   check(session->room());
 }
 
-QTEST_MAIN(RoomEditTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::RoomEditTest)
 #include "room_edit_test.moc"

@@ -8,6 +8,8 @@
 #include "run_model.h"
 #include "test_support.h"
 
+namespace apfm::plotter {
+
 /// The plots hold exactly the numbers of the file: every sample, every frame.
 class SeriesTest : public QObject {
   Q_OBJECT
@@ -96,5 +98,7 @@ void SeriesTest::bothAngleConventionsPlotTheSame() {
   }
 }
 
-QTEST_MAIN(SeriesTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::SeriesTest)
 #include "series_test.moc"

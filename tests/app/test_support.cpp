@@ -11,6 +11,8 @@
 #include "main_window.h"
 #include "run_loader.h"
 
+namespace apfm::plotter {
+
 QStringList sampleForcesFiles() {
   QStringList files;
   for (const QString& folder : {QStringLiteral("runs"), QStringLiteral("paper_node")}) {
@@ -84,3 +86,5 @@ bool hasColour(const QImage& image, const QColor& colour) {
   }
   return false;
 }
+
+}  // namespace apfm::plotter

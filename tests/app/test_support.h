@@ -9,6 +9,8 @@
 #include <QStringList>
 #include <nlohmann/json.hpp>
 
+namespace apfm::plotter {
+
 class MainWindow;
 
 /// Every forces file among the samples: recordings in samples/runs and files of the paper's node
@@ -32,3 +34,5 @@ int inkPixels(const QImage& image, const QRect& area, const QColor& background);
 
 /// True when some pixel of `image` is close to `colour` (anti-aliasing blends the edges).
 bool hasColour(const QImage& image, const QColor& colour);
+
+}  // namespace apfm::plotter

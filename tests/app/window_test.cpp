@@ -23,6 +23,8 @@
 #include "test_support.h"
 #include "timeline_widget.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kSmall = QStringLiteral(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json");
@@ -137,7 +139,8 @@ void WindowTest::everyClassOfBadInputGivesTheReadersMessage_data() {
   // An empty folder of its own: the shared temporary folder may hold other tests' bags.
   QDir::temp().mkpath(QStringLiteral("apfm_window_test_empty_folder"));
   QTest::newRow("a folder") << QByteArray()
-                            << QDir::temp().filePath(QStringLiteral("apfm_window_test_empty_folder"));
+                            << QDir::temp().filePath(
+                                   QStringLiteral("apfm_window_test_empty_folder"));
   QTest::newRow("missing file") << QByteArray() << QStringLiteral("/no/such/file.json");
   QTest::newRow("start inside an obstacle (room)")
       << QByteArray(
@@ -245,5 +248,7 @@ void WindowTest::droppedFileOpensAndJoinsRecentFiles() {
   QCOMPARE(QSettings().value(QStringLiteral("recentFiles")).toStringList().value(0), kSmall);
 }
 
-QTEST_MAIN(WindowTest)
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::WindowTest)
 #include "window_test.moc"

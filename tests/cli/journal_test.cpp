@@ -27,8 +27,16 @@ std::string contents(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+/// The lines of `path` as far as it was written when asked: a run's journal grows faster than a
+/// reader to its end could follow, so the read stops at the size the file had.
 std::size_t completeLines(const std::string& path) {
-  const std::string text = contents(path);
+  std::error_code error;
+  const auto size = fs::file_size(path, error);
+  if (error) return 0;
+  std::ifstream in(path, std::ios::binary);
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
@@ -44,20 +52,20 @@ Outcome run(const std::string& args, const std::string& dir) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, contents(err)};
 }
 
-// The three DISABLED_ tests below catch a simulate in the middle of its run. After this
-// session's merges the run they start either ends before it is caught or the test hangs on it;
-// they are off until that is found (see the issue notes), the journal's own tests stay on.
+// A run is caught in the middle by SIGSTOP as soon as its journal holds a few steps: a step takes
+// well under a millisecond now, so any "slow enough" run is a race, and a long one fills the disk
+// with its journal. Stopped, the run is alive and owns its journal but writes nothing more.
 class SharedOutput : public testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::TempDir() + "/apfm_journal_" + std::to_string(getpid());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // 3600 beams make each step slow enough to catch the run in the middle, and the U trap
-    // (never left, with the stuck rule off) keeps it going until it is stopped.
-    params_ = dir_ + "/slow.json";
-    std::ofstream(params_) << R"({"lidar_beams": 3600, "lidar_increment_deg": 0.1, )"
-                              R"("lidar_angle_min_deg": -179.9, "max_steps": 100000, )"
+    // The U trap (never left, with the stuck rule off) keeps the run going until it is stopped;
+    // few beams keep its journal small, and max_steps bounds it should the test lose it.
+    params_ = dir_ + "/long.json";
+    std::ofstream(params_) << R"({"lidar_beams": 90, "lidar_increment_deg": 4, )"
+                              R"("lidar_angle_min_deg": -178, "max_steps": 5000, )"
                               R"("end_when_stuck": false})";
     out_ = dir_ + "/run.json";
     journal_ = out_ + ".journal";
@@ -75,7 +83,8 @@ class SharedOutput : public testing::Test {
            params_ + " --out " + out_;
   }
 
-  /// Starts a long simulate and waits until its journal holds `lines` lines.
+  /// Starts a long simulate, waits until its journal holds `lines` lines and pauses it there
+  /// (SIGSTOP); resume() lets it go on.
   void startLongRun(std::size_t lines) {
     std::vector<std::string> args = {
         APFM_CLI,   "simulate", "--room", std::string(APFM_SAMPLES_DIR) + "/rooms/u_trap.json",
@@ -86,14 +95,22 @@ class SharedOutput : public testing::Test {
     ASSERT_EQ(posix_spawn(&pid_, APFM_CLI, nullptr, nullptr, argv.data(), environ), 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (completeLines(journal_) < lines && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
+    kill(pid_, SIGSTOP);
     ASSERT_GE(completeLines(journal_), lines);
+    // Still running when paused: its journal has no final line, and it exited with no status.
+    int status = 0;
+    ASSERT_EQ(waitpid(pid_, &status, WUNTRACED), pid_);
+    ASSERT_TRUE(WIFSTOPPED(status)) << "the run ended before it was caught";
   }
 
-  /// Sends `sig` and returns the wait status.
+  void resume() { kill(pid_, SIGCONT); }
+
+  /// Sends `sig` to the paused run, lets it take it, and returns the wait status.
   int stop(int sig) {
     kill(pid_, sig);
+    resume();
     int status = 0;
     waitpid(pid_, &status, 0);
     pid_ = 0;
@@ -104,7 +121,7 @@ class SharedOutput : public testing::Test {
   pid_t pid_ = 0;
 };
 
-TEST_F(SharedOutput, DISABLED_ASecondRunLeavesTheLiveJournalAlone) {
+TEST_F(SharedOutput, ASecondRunLeavesTheLiveJournalAlone) {
   startLongRun(3);
   const Outcome second = run(simulateArgs(), dir_);
   EXPECT_EQ(second.exit_code, 2);
@@ -118,6 +135,7 @@ TEST_F(SharedOutput, DISABLED_ASecondRunLeavesTheLiveJournalAlone) {
   EXPECT_FALSE(fs::exists(dir_ + "/r.json"));
   // The first run goes on writing its journal: nothing was deleted or interleaved.
   const std::size_t before = completeLines(journal_);
+  resume();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (completeLines(journal_) <= before && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -127,7 +145,7 @@ TEST_F(SharedOutput, DISABLED_ASecondRunLeavesTheLiveJournalAlone) {
   EXPECT_EQ(text.find("\"format\":\"apfm-journal\"", 2), std::string::npos) << "one header";
 }
 
-TEST_F(SharedOutput, DISABLED_ARerunAfterAKillKeepsTheOldJournal) {
+TEST_F(SharedOutput, ARerunAfterAKillKeepsTheOldJournal) {
   startLongRun(4);
   ASSERT_TRUE(WIFSIGNALED(stop(SIGKILL)));
   const std::string old = contents(journal_);
@@ -144,7 +162,7 @@ TEST_F(SharedOutput, DISABLED_ARerunAfterAKillKeepsTheOldJournal) {
   EXPECT_EQ(recovered.exit_code, 0) << recovered.err;
 }
 
-TEST_F(SharedOutput, DISABLED_SigtermStopsARunWithItsJournalWhole) {
+TEST_F(SharedOutput, SigtermStopsARunWithItsJournalWhole) {
   startLongRun(3);
   const int status = stop(SIGTERM);
   ASSERT_TRUE(WIFSIGNALED(status));

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <optional>
 
+namespace apfm::plotter {
+
 namespace {
 
 std::string exact(double value) {
@@ -91,3 +93,5 @@ std::string scanCsv(const apfm::Scan& scan) {
   }
   return out;
 }
+
+}  // namespace apfm::plotter

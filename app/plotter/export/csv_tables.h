@@ -7,6 +7,8 @@
 #include "apfm/scan.h"
 #include "run_facts.h"
 
+namespace apfm::plotter {
+
 /// The forces of `frame` as CSV (formats.md, "CSV export"): `angle_deg,repulsive,attractive,total`,
 /// one row per angle of any series in ascending order, the angles as the file writes them, a cell
 /// empty where a series has no value at that angle, numbers with 17 significant digits so that
@@ -26,3 +28,5 @@ std::string seriesCsv(const std::vector<FrameFacts>& facts);
 /// The scan as CSV: `angle_deg,range`, one row per beam in beam order; an empty range is a beam
 /// with no return.
 std::string scanCsv(const apfm::Scan& scan);
+
+}  // namespace apfm::plotter

@@ -14,11 +14,13 @@
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
 #include "export/report_writer.h"
+#include "figure_style.h"
 #include "figure_writer.h"
 #include "panels/series_panel.h"
-#include "figure_style.h"
 #include "results/results_window.h"
 #include "run_model.h"
+
+namespace apfm::plotter {
 
 namespace {
 
@@ -283,3 +285,5 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
   }
   return 0;
 }
+
+}  // namespace apfm::plotter

@@ -6,6 +6,8 @@
 
 class QCommandLineParser;
 
+namespace apfm::plotter {
+
 /// The headless side of apfm-plotter: `--export DIR` and `--report FILE` with their options.
 
 /// Adds --export, --report, --frames, --format, --size and --panels to `parser`.
@@ -22,3 +24,5 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
 bool isResultsTable(const QString& path);
 /// The same from options already gathered.
 int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err);
+
+}  // namespace apfm::plotter

@@ -2,6 +2,8 @@
 
 #include "apfm/error.h"
 
+namespace apfm::plotter {
+
 QStringList parseNameList(const QString& option, const QString& text, const QStringList& known) {
   // "--panels" -> "panel", "--format" -> "format"
   const std::string noun =
@@ -31,3 +33,5 @@ QSize parseSize(const QString& text) {
   }
   return {width, height};
 }
+
+}  // namespace apfm::plotter

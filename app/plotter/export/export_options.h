@@ -4,6 +4,8 @@
 #include <QString>
 #include <QStringList>
 
+namespace apfm::plotter {
+
 /// What `--export` / `--report` were asked for, as given on the command line (checked by
 /// checkExportOptions before anything is read or written).
 struct ExportOptions {
@@ -25,3 +27,5 @@ struct ExportOptions {
 /// ("--format: unknown format 'gif' (png, svg, pdf, csv)").
 QStringList parseNameList(const QString& option, const QString& text, const QStringList& known);
 QSize parseSize(const QString& text);
+
+}  // namespace apfm::plotter

@@ -6,6 +6,8 @@
 
 #include "apfm/error.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 int parseFrame(const QString& text, int frame_count) {
@@ -56,3 +58,5 @@ std::vector<int> paperFrames(int frame_count) {
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
   return frames;
 }
+
+}  // namespace apfm::plotter

@@ -13,6 +13,8 @@
 #include "panels/panel.h"
 #include "panels/panel_table.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 /// The toolbar holds the panel's interactive switches; a figure shows the plot alone.
@@ -103,3 +105,5 @@ void PlotRenderer::writePdf(const QString& name, const QSize& size, const QStrin
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
   });
 }
+
+}  // namespace apfm::plotter

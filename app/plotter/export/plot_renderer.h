@@ -7,11 +7,13 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+class QPainter;
+
+namespace apfm::plotter {
 
 class ForcesPanel;
 class Panel;
 struct FigureStyle;
-class QPainter;
 class RunModel;
 
 /// Draws the plotter's own panels (the exportable rows of panelTable()) off screen for the exporter
@@ -55,3 +57,5 @@ class PlotRenderer {
  private:
   QMap<QString, std::shared_ptr<Panel>> panels_;
 };
+
+}  // namespace apfm::plotter

@@ -8,6 +8,8 @@
 #include "figure_style.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 const QString kDegree = QString(QChar(0x00B0));
@@ -237,3 +239,5 @@ QString comparisonCaption(int figure, int frame, const QStringList& labels) {
       .arg(frame)
       .arg(labels.join(QStringLiteral(", ")));
 }
+
+}  // namespace apfm::plotter

@@ -3,6 +3,8 @@
 #include <QString>
 #include <QStringList>
 
+namespace apfm::plotter {
+
 struct FigureStyle;
 class RunModel;
 
@@ -41,3 +43,5 @@ QString outcomeCaption(int table);
 /// Caption of the overlay of the runs' total fields at frame `frame` (each run's own frame
 /// `frame`, or its last when it is shorter).
 QString comparisonCaption(int figure, int frame, const QStringList& labels);
+
+}  // namespace apfm::plotter

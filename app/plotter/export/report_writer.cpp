@@ -11,12 +11,14 @@
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
-#include "figure_writer.h"
 #include "export/plot_renderer.h"
 #include "export/report_text.h"
+#include "figure_writer.h"
 #include "frame_series.h"
 #include "panels/forces_panel.h"
 #include "run_model.h"
+
+namespace apfm::plotter {
 
 namespace {
 
@@ -299,3 +301,5 @@ QStringList ReportWriter::writeHtml(const QString& path, const std::vector<int>&
   written << path;
   return written;
 }
+
+}  // namespace apfm::plotter

@@ -6,6 +6,8 @@
 
 #include "figure_style.h"
 
+namespace apfm::plotter {
+
 class PlotRenderer;
 class RunModel;
 
@@ -41,3 +43,5 @@ class ReportWriter {
   FigureStyle style_;
   std::vector<const RunModel*> others_;
 };
+
+}  // namespace apfm::plotter

@@ -7,6 +7,8 @@
 
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 ChangedFramesStrip::ChangedFramesStrip(RunModel* model, QWidget* parent)
     : QWidget(parent), model_(model) {
   setMinimumWidth(200);
@@ -57,3 +59,5 @@ void ChangedFramesStrip::mousePressEvent(QMouseEvent* event) {
   }
   model_->setCurrentIndex(static_cast<int>(best));
 }
+
+}  // namespace apfm::plotter

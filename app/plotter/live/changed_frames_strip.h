@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <vector>
 
+namespace apfm::plotter {
+
 class RunModel;
 
 /// A thin strip under the timeline that marks the frames whose safe direction changes when a
@@ -31,3 +33,5 @@ class ChangedFramesStrip : public QWidget {
   RunModel* model_;
   std::vector<std::size_t> changed_;
 };
+
+}  // namespace apfm::plotter

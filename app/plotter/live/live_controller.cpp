@@ -13,8 +13,8 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
-#include <QSettings>
 #include <QPushButton>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QToolBar>
@@ -37,6 +37,8 @@
 #include "run_loader.h"
 #include "run_model.h"
 #include "what_if.h"
+
+namespace apfm::plotter {
 
 LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* loader)
     : QObject(window),
@@ -363,3 +365,5 @@ void LiveController::setModelPaths(const QStringList& folders) {
 void LiveController::showMessage(const QString& text, int timeout_ms) {
   window_->statusBar()->showMessage(text, timeout_ms);
 }
+
+}  // namespace apfm::plotter

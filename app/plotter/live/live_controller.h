@@ -3,12 +3,12 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "apfm/pose2d.h"
 #include "apfm/sim/world_sample.h"
-#include <memory>
 
 namespace apfm::sim {
 class ClaimedJournal;
@@ -17,11 +17,14 @@ class ClaimedJournal;
 class QMainWindow;
 class QMenu;
 class QToolBar;
+class QDockWidget;
+
+namespace apfm::plotter {
+
 class ChangedFramesStrip;
 class LiveControls;
 class WhatIf;
 class ParametersPanel;
-class QDockWidget;
 class RecoveryBar;
 class LiveSession;
 class RunLoader;
@@ -114,3 +117,5 @@ class LiveController : public QObject {
   RecoveryBar* recovery_bar_;
   std::unique_ptr<apfm::sim::ClaimedJournal> claim_;  ///< the journal the bar offers
 };
+
+}  // namespace apfm::plotter

@@ -7,6 +7,8 @@
 
 #include "live_session.h"
 
+namespace apfm::plotter {
+
 LiveControls::LiveControls(LiveSession* session, QWidget* parent)
     : QWidget(parent),
       session_(session),
@@ -71,3 +73,5 @@ void LiveControls::updateState() {
     status_->setText(session_->isRunning() ? tr("running") : tr("ready"));
   }
 }
+
+}  // namespace apfm::plotter

@@ -5,6 +5,9 @@
 class QComboBox;
 class QLabel;
 class QPushButton;
+
+namespace apfm::plotter {
+
 class LiveSession;
 
 /// The buttons of a live session: Step, Run / Pause at a chosen rate, Reset, and how the run
@@ -31,3 +34,5 @@ class LiveControls : public QWidget {
   QComboBox* rate_;
   QLabel* status_;
 };
+
+}  // namespace apfm::plotter

@@ -22,6 +22,8 @@
 #include "apfm/sim/room_loader.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 // A slice of "as fast as it goes" stops after this long, well under a 60 Hz frame, so input and
 // repaints keep flowing between slices.
@@ -236,3 +238,5 @@ void LiveSession::closeJournal(bool remove) {
   recorder_.reset();
   journal_path_.clear();
 }
+
+}  // namespace apfm::plotter

@@ -19,6 +19,9 @@ namespace apfm::sim {
 class Navigator;
 class Recorder;
 }  // namespace apfm::sim
+
+namespace apfm::plotter {
+
 class RunModel;
 
 /// A live simulation in the plotter: owns a Navigator on a room and drives it, appending every
@@ -129,3 +132,5 @@ class LiveSession : public QObject {
   QTimer timer_;
   double rate_ = 10.0;
 };
+
+}  // namespace apfm::plotter

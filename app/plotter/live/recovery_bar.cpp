@@ -5,6 +5,8 @@
 #include <QPushButton>
 #include <QStyle>
 
+namespace apfm::plotter {
+
 RecoveryBar::RecoveryBar(QWidget* parent)
     : QToolBar(tr("Interrupted live run"), parent),
       label_(new QLabel(this)),
@@ -44,3 +46,5 @@ void RecoveryBar::offer(const QString& text) {
   recover_->setEnabled(true);
   show();
 }
+
+}  // namespace apfm::plotter

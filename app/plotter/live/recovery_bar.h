@@ -5,6 +5,8 @@
 class QLabel;
 class QPushButton;
 
+namespace apfm::plotter {
+
 /// The bar across the top of the window that offers a live run a killed plotter left behind:
 /// what it is, Recover, Discard and a close button. It asks nothing before the window is
 /// usable and never blocks: ignoring it, or closing it, keeps the journal for a later start.
@@ -34,3 +36,5 @@ class RecoveryBar : public QToolBar {
   QPushButton* discard_;
   QPushButton* dismiss_;
 };
+
+}  // namespace apfm::plotter

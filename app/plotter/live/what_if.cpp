@@ -10,6 +10,8 @@
 #include "live_session.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 // Long enough to merge the edits of a slider drag, short enough to feel immediate.
 constexpr int kDebounceMs = 150;
@@ -132,3 +134,5 @@ void WhatIf::finishResolve() {
   model_->setWhatIf(*resolved_, runName());
   emit resolvedRun(QString());
 }
+
+}  // namespace apfm::plotter

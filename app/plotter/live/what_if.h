@@ -10,6 +10,8 @@
 #include "apfm/parameters.h"
 #include "apfm/run.h"
 
+namespace apfm::plotter {
+
 class ChangedFramesStrip;
 class RunModel;
 
@@ -63,3 +65,5 @@ class WhatIf : public QObject {
   /// Frames of the preview already re-solved for the current parameters.
   std::set<std::size_t> solved_;
 };
+
+}  // namespace apfm::plotter

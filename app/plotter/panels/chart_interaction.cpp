@@ -9,6 +9,8 @@
 #include <QXYSeries>
 #include <cmath>
 
+namespace apfm::plotter {
+
 namespace {
 
 /// The point of `series` nearest `x`, when one lies within `tolerance` of it.
@@ -35,7 +37,10 @@ QString number(double value) { return QString::number(value, 'g', 4); }
 }  // namespace
 
 ChartInteraction::ChartInteraction(QChartView* view)
-    : QObject(view), view_(view), label_(new QLabel(view->viewport())) {
+    : QObject(view),
+      view_(view),
+      viewport_(view->viewport()),
+      label_(new QLabel(view->viewport())) {
   label_->setAttribute(Qt::WA_TransparentForMouseEvents);
   label_->setStyleSheet(
       QStringLiteral("QLabel { background: rgba(255, 255, 255, 225); color: black; border: 1px "
@@ -47,7 +52,7 @@ ChartInteraction::ChartInteraction(QChartView* view)
 }
 
 QString ChartInteraction::hoverText() const {
-  return label_->isVisible() ? label_->text() : QString();
+  return label_ && label_->isVisible() ? label_->text() : QString();
 }
 
 QValueAxis* ChartInteraction::axis(Qt::Orientation orientation) const {
@@ -121,7 +126,7 @@ void ChartInteraction::showReadOut(const QPoint& pos) {
 }
 
 bool ChartInteraction::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != view_->viewport()) return false;
+  if (watched != viewport_ || !label_) return false;
   switch (event->type()) {
     case QEvent::MouseMove: {
       auto* mouse = static_cast<QMouseEvent*>(event);
@@ -175,3 +180,5 @@ bool ChartInteraction::eventFilter(QObject* watched, QEvent* event) {
       return false;
   }
 }
+
+}  // namespace apfm::plotter

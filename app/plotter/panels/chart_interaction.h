@@ -3,12 +3,16 @@
 #include <QObject>
 #include <QPoint>
 #include <QPointF>
+#include <QPointer>
 #include <QString>
 #include <optional>
 
 class QChartView;
 class QLabel;
 class QValueAxis;
+class QWidget;
+
+namespace apfm::plotter {
 
 /// What the mouse does on one chart view: the values of every shown series at the x under the
 /// mouse in a small label, the wheel zooms (both axes; Shift the x axis only, Ctrl the y axis
@@ -46,10 +50,16 @@ class ChartInteraction : public QObject {
   QValueAxis* axis(Qt::Orientation orientation) const;
 
   QChartView* view_;
-  QLabel* label_;
+  // The viewport as it was when the filter went on: the view deletes its viewport (and the label
+  // in it) before this object, and the viewport's destructor still sends events through the
+  // filter, so neither the view's accessors nor a plain label pointer may be used then.
+  QWidget* viewport_;
+  QPointer<QLabel> label_;
   bool zoomed_ = false;
   bool click_moves_ = false;
   std::optional<QPoint> pan_from_;
   bool moving_cursor_ = false;
   double home_x_min_ = 0.0, home_x_max_ = 0.0, home_y_min_ = 0.0, home_y_max_ = 0.0;
 };
+
+}  // namespace apfm::plotter

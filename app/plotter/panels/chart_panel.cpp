@@ -13,6 +13,8 @@
 #include "panels/marker_images.h"
 #include "panels/nice_ticks.h"
 
+namespace apfm::plotter {
+
 ChartPanel::ChartPanel(RunModel* model, const QString& title, QWidget* parent)
     : Panel(model, title, parent), stack_(new QStackedWidget(this)) {
   contentLayout()->addWidget(stack_);
@@ -201,3 +203,5 @@ void ChartPanel::styleAxis(QAbstractAxis* axis) const {
   axis->setLinePenColor(t.axis);
   axis->setShadesVisible(false);
 }
+
+}  // namespace apfm::plotter

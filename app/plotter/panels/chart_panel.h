@@ -3,13 +3,15 @@
 #include <QList>
 
 #include "panels/panel.h"
-
-class ChartInteraction;
 class QAbstractAxis;
 class QChart;
 class QChartView;
 class QStackedWidget;
 class QValueAxis;
+
+namespace apfm::plotter {
+
+class ChartInteraction;
 
 /// The base of the Qt Charts panels: one or more charts (e.g. cartesian and polar) in a stack,
 /// styled from the theme in one place, with the settings that keep a frame switch cheap (no
@@ -72,3 +74,5 @@ class ChartPanel : public Panel {
   QList<QChartView*> views_;
   QList<ChartInteraction*> interactions_;  ///< parallel to views_; null for polar charts
 };
+
+}  // namespace apfm::plotter

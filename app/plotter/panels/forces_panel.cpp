@@ -15,6 +15,8 @@
 #include "panels/marker_images.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
     : ChartPanel(model, tr("Forces"), parent) {
   auto* chart = new QChart;
@@ -333,3 +335,5 @@ void ForcesPanel::restyle() {
   }
   styleMainRun();
 }
+
+}  // namespace apfm::plotter

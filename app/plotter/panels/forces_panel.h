@@ -10,6 +10,8 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 
+namespace apfm::plotter {
+
 /// The three fields of the current frame (the paper's Fig. 7/9/11), each one line (one path in a
 /// vector figure) in the figure style's colour and dash, with a marker every Nth point when the
 /// style asks (circles, diamonds, triangles), and the safe direction marked with its value.
@@ -79,3 +81,5 @@ class ForcesPanel : public ChartPanel {
   QList<QAction*> series_actions_;
   bool fixed_axis_ = true;
 };
+
+}  // namespace apfm::plotter

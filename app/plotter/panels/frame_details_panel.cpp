@@ -12,6 +12,8 @@
 #include "apfm/parameters_file.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
@@ -200,3 +202,5 @@ void FrameDetailsPanel::showFrame() {
     ++row;
   }
 }
+
+}  // namespace apfm::plotter

@@ -5,6 +5,8 @@
 class QLabel;
 class QTableWidget;
 
+namespace apfm::plotter {
+
 /// The numbers behind the plots: time, pose, safe direction, the obstacles table (centre,
 /// width, distance, sigma, amplitude) and the run's parameters. How the run ended (its status)
 /// is said on every frame, marked on the last. With a comparison, a table puts every run side by
@@ -39,3 +41,5 @@ class FrameDetailsPanel : public Panel {
   QTableWidget* obstacles_ = nullptr;
   QTableWidget* parameters_ = nullptr;
 };
+
+}  // namespace apfm::plotter

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+namespace apfm::plotter {
+
 QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline, int size_px,
                    bool filled) {
   // Exactly the device pixels the marker covers: a light marker that needs scaling goes through
@@ -45,3 +47,5 @@ QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline,
   painter.drawPath(path);
   return image;
 }
+
+}  // namespace apfm::plotter

@@ -3,6 +3,8 @@
 #include <QColor>
 #include <QImage>
 
+namespace apfm::plotter {
+
 /// Images for QXYSeries::setLightMarker. Qt Charts draws light markers straight from the image
 /// instead of one QGraphicsItem per point, which is what keeps a 360-point scatter cheap to
 /// replace on every frame.
@@ -11,3 +13,5 @@ enum class MarkerShape { Circle, Triangle, Diamond };
 /// A marker of `size_px` logical pixels at the screen's device pixel ratio.
 QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline, int size_px,
                    bool filled = true);
+
+}  // namespace apfm::plotter

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <initializer_list>
 
+namespace apfm::plotter {
+
 double niceTickInterval(double span, double count) {
   if (!(span > 0.0) || !(count > 0.0) || !std::isfinite(span)) return 1.0;
   const double rough = span / count;
@@ -14,3 +16,5 @@ double niceTickInterval(double span, double count) {
   }
   return interval;
 }
+
+}  // namespace apfm::plotter

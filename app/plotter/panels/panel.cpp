@@ -5,6 +5,8 @@
 
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 Panel::Panel(RunModel* model, const QString& title, QWidget* parent)
     : QWidget(parent), model_(model), title_(title), layout_(new QVBoxLayout(this)) {
   layout_->setContentsMargins(0, 0, 0, 0);
@@ -52,3 +54,5 @@ QImage Panel::renderImage(const QSize& size) {
   }
   return grab().toImage();
 }
+
+}  // namespace apfm::plotter

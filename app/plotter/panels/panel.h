@@ -9,6 +9,9 @@
 
 class QToolBar;
 class QVBoxLayout;
+
+namespace apfm::plotter {
+
 class RunModel;
 
 /// What every dock of the plotter shares: it observes one RunModel, follows its current frame,
@@ -61,3 +64,5 @@ class Panel : public QWidget {
   QVBoxLayout* layout_;
   QToolBar* toolbar_ = nullptr;
 };
+
+}  // namespace apfm::plotter

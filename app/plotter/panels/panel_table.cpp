@@ -9,6 +9,8 @@
 #include "panels/scan_panel.h"
 #include "panels/series_panel.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 template <typename P>
@@ -43,3 +45,5 @@ QStringList exportablePanelNames() {
   }
   return names;
 }
+
+}  // namespace apfm::plotter

@@ -4,9 +4,11 @@
 #include <QString>
 #include <Qt>
 #include <functional>
+class QWidget;
+
+namespace apfm::plotter {
 
 class Panel;
-class QWidget;
 class RunModel;
 
 /// One kind of panel: everything the window, the View menu, the saved layout and the export's
@@ -24,3 +26,5 @@ struct PanelSpec {
 const QList<PanelSpec>& panelTable();
 /// The names of the exportable panels, in table order.
 QStringList exportablePanelNames();
+
+}  // namespace apfm::plotter

@@ -11,6 +11,8 @@
 
 #include "apfm/kernel.h"
 
+namespace apfm::plotter {
+
 namespace {
 // Slider positions per parameter; fine enough to drag smoothly, coarse enough to stay cheap.
 constexpr int kSliderSteps = 1000;
@@ -127,3 +129,5 @@ void ParametersPanel::showValues() {
   if (index >= 0) method_->setCurrentIndex(index);
   updating_ = false;
 }
+
+}  // namespace apfm::plotter

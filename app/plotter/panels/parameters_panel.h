@@ -9,6 +9,8 @@ class QComboBox;
 class QDoubleSpinBox;
 class QSlider;
 
+namespace apfm::plotter {
+
 /// Edits the parameters of the method, the loop and the simulated LiDAR: threshold, robot width,
 /// range, gamma, goal direction, method and kernel, speed, step time and LiDAR noise. Every edit
 /// (each slider position while dragging) emits parametersChanged at once, so the plots can follow.
@@ -49,3 +51,5 @@ class ParametersPanel : public QWidget {
   QComboBox* method_;
   bool updating_ = false;
 };
+
+}  // namespace apfm::plotter

@@ -9,6 +9,8 @@
 #include "apfm/sim/room.h"
 #include "apfm/sim/room_file.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 QPointF toQt(const Eigen::Vector2d& point) { return QPointF(point.x(), point.y()); }
@@ -73,3 +75,5 @@ RoomDrawing roomDrawingOf(const apfm::sim::Room& room) {
   if (room.goal()) out.goal = toQt(*room.goal());
   return out;
 }
+
+}  // namespace apfm::plotter

@@ -10,6 +10,8 @@
 
 #include "apfm/sim/room.h"
 
+namespace apfm::plotter {
+
 /// A room (formats.md "Room file", as a recording's `meta.room` holds it) in the shapes Qt
 /// draws: world metres, x right, y up.
 struct RoomDrawing {
@@ -32,3 +34,5 @@ RoomDrawing roomDrawingOf(const apfm::sim::Room& room);
 /// Never throws: a recording whose room does not read still replays; nothing is returned then
 /// and the reason goes to `problem` (left alone for a missing room).
 std::optional<apfm::sim::Room> recordedRoom(const nlohmann::json& room, QString* problem);
+
+}  // namespace apfm::plotter

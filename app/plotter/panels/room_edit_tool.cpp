@@ -15,6 +15,8 @@
 #include "panels/room_view.h"
 #include "theme.h"
 
+namespace apfm::plotter {
+
 namespace {
 constexpr double kPickPixels = 8.0;
 constexpr double kHandlePixels = 9.0;
@@ -169,3 +171,5 @@ void RoomEditTool::showContextMenu(const QPoint& viewport_pos) {
   }
   menu.exec(view_->viewport()->mapToGlobal(viewport_pos));
 }
+
+}  // namespace apfm::plotter

@@ -11,6 +11,9 @@ class QAction;
 class QGraphicsPathItem;
 class QGraphicsRectItem;
 class QToolBar;
+
+namespace apfm::plotter {
+
 class RoomView;
 struct Theme;
 
@@ -55,3 +58,5 @@ class RoomEditTool : public QObject {
   QGraphicsPathItem* selection_;
   QGraphicsRectItem* handle_;
 };
+
+}  // namespace apfm::plotter

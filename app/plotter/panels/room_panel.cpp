@@ -18,6 +18,8 @@
 #include "room_editor.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 QPen cosmeticPen(const QColor& color, double width_px, Qt::PenStyle style = Qt::SolidLine) {
@@ -471,3 +473,5 @@ void RoomPanel::restyle() {
   end_text_->setBrush(t.obstacle_points);
   if (edit_tool_) edit_tool_->refresh(t);
 }
+
+}  // namespace apfm::plotter

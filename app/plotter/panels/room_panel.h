@@ -10,6 +10,9 @@ class QGraphicsPathItem;
 class QGraphicsRectItem;
 class QGraphicsScene;
 class QGraphicsSimpleTextItem;
+
+namespace apfm::plotter {
+
 class RoomEditTool;
 class RoomEditor;
 class RoomView;
@@ -97,3 +100,5 @@ class RoomPanel : public Panel {
   RoomEditor* editor_ = nullptr;
   RoomEditTool* edit_tool_ = nullptr;
 };
+
+}  // namespace apfm::plotter

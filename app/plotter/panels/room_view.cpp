@@ -10,6 +10,8 @@
 
 #include "panels/nice_ticks.h"
 
+namespace apfm::plotter {
+
 RoomView::RoomView(QGraphicsScene* scene, QWidget* parent) : QGraphicsView(scene, parent) {
   setRenderHint(QPainter::Antialiasing);
   setDragMode(QGraphicsView::ScrollHandDrag);
@@ -180,3 +182,5 @@ void RoomView::resizeEvent(QResizeEvent* event) {
   QGraphicsView::resizeEvent(event);
   if (!user_zoomed_) fitHome();
 }
+
+}  // namespace apfm::plotter

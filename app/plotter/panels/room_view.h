@@ -5,6 +5,8 @@
 #include <QGraphicsView>
 #include <QRectF>
 
+namespace apfm::plotter {
+
 /// A QGraphicsView of the world frame (y up): the wheel zooms about the cursor, dragging pans,
 /// and a double click fits the room again. With axes on, the world is drawn to scale inside a
 /// frame with ticks and labels in metres along its left and bottom edges and a grid at the ticks.
@@ -50,3 +52,5 @@ class RoomView : public QGraphicsView {
   QRectF home_;
   bool user_zoomed_ = false;
 };
+
+}  // namespace apfm::plotter

@@ -17,6 +17,8 @@
 #include "panels/marker_images.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 /// Where an angle of the robot frame sits on a polar chart, whose angles run clockwise from the
@@ -290,3 +292,5 @@ void ScanPanel::restyle() {
   }
   setChartTitle(polar_chart_, tr("LiDAR scan (polar, ahead up)"));
 }
+
+}  // namespace apfm::plotter

@@ -9,6 +9,8 @@ class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
 
+namespace apfm::plotter {
+
 /// The LiDAR scan of the current frame (the paper's Fig. 6/8/10): range against angle as one
 /// line, the obstacle threshold as a dashed line, every obstacle's beams shaded by one area (one
 /// path however many obstacles) and their readings marked.
@@ -71,3 +73,5 @@ class ScanPanel : public ChartPanel {
   /// Per compared run (RunModel::comparisons order): its cartesian scan, null when by index.
   QList<QLineSeries*> others_;
 };
+
+}  // namespace apfm::plotter

@@ -15,6 +15,8 @@
 #include "panels/chart_interaction.h"
 #include "run_model.h"
 
+namespace apfm::plotter {
+
 namespace {
 
 struct MetricInfo {
@@ -255,3 +257,5 @@ void SeriesPanel::restyle() {
     }
   }
 }
+
+}  // namespace apfm::plotter

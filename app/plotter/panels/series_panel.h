@@ -10,6 +10,8 @@
 class QAction;
 class QLineSeries;
 
+namespace apfm::plotter {
+
 /// A run over time: per frame the safe direction, the nearest range, the number of obstacles,
 /// the peak repulsive value, the clearance (when the run has a room) and how fast the safe
 /// direction turns, each a small chart over the frames that can be shown or hidden. Every run
@@ -59,3 +61,5 @@ class SeriesPanel : public ChartPanel {
   std::array<MetricChart, kMetrics> charts_;
   std::vector<RunFacts> facts_{1};
 };
+
+}  // namespace apfm::plotter
