@@ -13,36 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
+
 namespace {
 
 using testing::HasSubstr;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
+using Result = apfm::test::CliResult;
 
-// Runs the real `apfm` binary, as a user or a script would; `env` is put before the command
-// ("NAME=value ").
 Result apfmWithEnv(const std::string& env, const std::string& args) {
-  const std::string err_file =
-      testing::TempDir() + "/apfm_cli_stderr_" + std::to_string(getpid()) + ".txt";
-  const std::string cmd = env + std::string(APFM_CLI) + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 65536> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
+  return apfm::test::runApfm(args, env);
 }
 
-Result apfm(const std::string& args) { return apfmWithEnv("", args); }
+Result apfm(const std::string& args) { return apfm::test::runApfm(args); }
 
 std::string sample(const std::string& rel) { return std::string(APFM_SAMPLES_DIR) + "/" + rel; }
 

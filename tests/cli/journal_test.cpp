@@ -15,29 +15,19 @@
 #include <string>
 #include <thread>
 
+#include "cli_runner.h"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
+using apfm::test::completeLines;
 using testing::HasSubstr;
 
 std::string contents(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-/// The lines of `path` as far as it was written when asked: a run's journal grows faster than a
-/// reader to its end could follow, so the read stops at the size the file had.
-std::size_t completeLines(const std::string& path) {
-  std::error_code error;
-  const auto size = fs::file_size(path, error);
-  if (error) return 0;
-  std::ifstream in(path, std::ios::binary);
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
 struct Outcome {

@@ -12,15 +12,13 @@
 #include <string>
 #include <thread>
 
+#include "cli_runner.h"
+
 extern char** environ;
 
 namespace {
 
-std::size_t completeLines(const std::string& path) {
-  std::ifstream in(path);
-  std::string text((std::istreambuf_iterator<char>(in)), {});
-  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+using apfm::test::completeLines;
 
 // A real `apfm simulate`, killed with SIGKILL in the middle of its run: the journal beside the
 // output must hold every finished scan, `apfm recover` must turn it into a recording, and the
@@ -30,7 +28,7 @@ TEST(KillMidRun, JournalSurvivesAndIsRecovered) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string params = dir + "/slow.json";
-  // 3600 beams make each step slow enough to be caught in the middle of the run.
+  // 3600 beams: the recovered frames must be whole however wide the scan.
   std::ofstream(params)
       << R"({"lidar_beams": 3600, "lidar_increment_deg": 0.1, "lidar_angle_min_deg": -179.9})";
   const std::string out = dir + "/run.json";
@@ -46,8 +44,10 @@ TEST(KillMidRun, JournalSurvivesAndIsRecovered) {
 
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (completeLines(journal) < 6 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  // Paused first: a step takes a few milliseconds, and the kill must find the run still going.
+  kill(pid, SIGSTOP);
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   int status = 0;
   waitpid(pid, &status, 0);

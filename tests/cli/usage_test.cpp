@@ -12,31 +12,16 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using testing::HasSubstr;
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Result = apfm::test::CliResult;
 
-Result apfm(const std::string& args) {
-  const std::string err_file =
-      testing::TempDir() + "/apfm_usage_stderr_" + std::to_string(getpid()) + ".txt";
-  Result r;
-  FILE* pipe = popen((std::string(APFM_CLI) + " " + args + " 2>" + err_file).c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 65536> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
+Result apfm(const std::string& args) { return apfm::test::runApfm(args); }
 
 /// A folder of this test's files; {D} in a row's argv stands for it.
 const std::string& dir() {

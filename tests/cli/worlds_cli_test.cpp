@@ -14,32 +14,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.h"
+
 namespace {
 
 using testing::HasSubstr;
 
-struct Result {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Result = apfm::test::CliResult;
 
-Result apfm(const std::string& args) {
-  const std::string err_file =
-      testing::TempDir() + "/apfm_worlds_stderr_" + std::to_string(getpid()) + ".txt";
-  const std::string cmd = std::string(APFM_CLI) + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 65536> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
+Result apfm(const std::string& args) { return apfm::test::runApfm(args); }
 
 std::string world(const std::string& name) {
   return std::string(APFM_SAMPLES_DIR) + "/worlds/turtlebot3/worlds/" + name + ".world";

@@ -167,7 +167,8 @@ TEST(GazeboWorld, NestedIncludesComposeTheirPoses) {
                  include("model://inner", "<pose>1 0 0 0 0 0</pose>") + "</model></sdf>");
   const std::string world = dir.write(
       "w.sdf", worldXml(include("model://outer", "<pose>0 2 0 0 0 1.5707963267948966</pose>")));
-  const Box& box = onlyBox(importWorld(world, Parameters{}));
+  const ImportedWorld imported = importWorld(world, Parameters{});  // the box lives in it
+  const Box& box = onlyBox(imported);
   // (1, 0) in the outer model, turned a quarter and moved by (0, 2): (0, 3).
   EXPECT_NEAR(box.center().x(), 0.0, 1e-9);
   EXPECT_NEAR(box.center().y(), 3.0, 1e-9);
