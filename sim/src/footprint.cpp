@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "apfm/sim/polyline.h"
 #include "geometry.h"
 
 namespace apfm::sim {
@@ -47,17 +48,42 @@ struct Piece {
   Eigen::Vector2d b(std::size_t i) const { return corners[(i + 1) % corners.size()]; }
 };
 
-Piece pieceOf(const Shape& shape) {
-  Piece p;
+/// The pieces of a shape. A polyline is not convex, so it is met piece by piece: each straight
+/// piece a segment of its own (two convex polygons first touch where a corner of one reaches a
+/// side of the other, so the polyline's first contact is the first of its pieces'); the solid
+/// region its closed paths bound is reached only across them, except when the footprint starts
+/// inside it, which gapM asks the polyline itself.
+std::vector<Piece> piecesOf(const Shape& shape) {
+  std::vector<Piece> out;
   if (shape.kind() == ShapeKind::kCylinder) {
     const BoundingCircle c = shape.boundingCircle();  // a cylinder's is the cylinder itself
+    Piece p;
     p.circle = true;
     p.center = c.center_m;
     p.radius = c.radius_m;
+    out.push_back(p);
+  } else if (shape.kind() == ShapeKind::kPolyline) {
+    for (const Polyline::Path& path : static_cast<const Polyline&>(shape).paths()) {
+      const std::size_t n = path.points_m.size();
+      const std::size_t count = path.closed ? n : (n > 0 ? n - 1 : 0);
+      for (std::size_t i = 0; i < count; ++i) {
+        Piece p;
+        p.corners = {path.points_m[i], path.points_m[(i + 1) % n]};
+        out.push_back(std::move(p));
+      }
+    }
   } else {
+    Piece p;
     p.corners = shape.outline();
+    out.push_back(std::move(p));
   }
-  return p;
+  return out;
+}
+
+/// True when the footprint, lying wholly in one region of a polyline (no side crossing a piece),
+/// lies in its solid part.
+bool insideSolid(const Shape& shape, const Eigen::Vector2d& point) {
+  return shape.kind() == ShapeKind::kPolyline && static_cast<const Polyline&>(shape).inside(point);
 }
 
 double polygonSegmentDistance(const Points& poly, const Eigen::Vector2d& a,
@@ -67,6 +93,26 @@ double polygonSegmentDistance(const Points& poly, const Eigen::Vector2d& a,
   for (std::size_t i = 0; i < poly.size(); ++i) {
     best = std::min(best,
                     geometry::segmentSegmentDistance(poly[i], poly[(i + 1) % poly.size()], a, b));
+  }
+  return best;
+}
+
+/// The gap between the convex polygon `poly` (world frame) and one piece.
+double pieceGap(const Points& poly, const Piece& piece) {
+  if (piece.circle) {
+    if (geometry::insideConvex(poly, piece.center)) return 0.0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      best = std::min(
+          best, geometry::pointSegmentDistance(piece.center, poly[i], poly[(i + 1) % poly.size()]));
+    }
+    return std::max(0.0, best - piece.radius);
+  }
+  // The footprint inside a box (no side of either crossing) is a contact too.
+  if (piece.corners.size() >= 3 && geometry::insideConvex(piece.corners, poly[0])) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < piece.sides(); ++i) {
+    best = std::min(best, polygonSegmentDistance(poly, piece.a(i), piece.b(i)));
   }
   return best;
 }
@@ -117,21 +163,24 @@ double Footprint::gapM(const Shape& shape, const Pose2D& pose) const {
   const Eigen::Vector2d at(pose.x_m, pose.y_m);
   if (isDisc()) return shape.distanceTo(at) - disc_radius_m_;
   const Points poly = cornersAt(pose);
-  const Piece piece = pieceOf(shape);
-  if (piece.circle) {
-    if (geometry::insideConvex(poly, piece.center)) return 0.0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      best = std::min(
-          best, geometry::pointSegmentDistance(piece.center, poly[i], poly[(i + 1) % poly.size()]));
-    }
-    return std::max(0.0, best - piece.radius);
-  }
-  // The footprint inside a box (no side of either crossing) is a contact too.
-  if (piece.corners.size() >= 3 && geometry::insideConvex(piece.corners, poly[0])) return 0.0;
+  if (insideSolid(shape, poly[0])) return 0.0;
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < piece.sides(); ++i) {
-    best = std::min(best, polygonSegmentDistance(poly, piece.a(i), piece.b(i)));
+  for (const Piece& piece : piecesOf(shape)) {
+    best = std::min(best, pieceGap(poly, piece));
+    if (best <= 0.0) break;
+  }
+  return best;
+}
+
+double Footprint::clearanceM(const Room& room, const Pose2D& pose) const {
+  const Eigen::Vector2d at(pose.x_m, pose.y_m);
+  if (isDisc()) return room.clearance(at) - disc_radius_m_;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& shape : room.shapes()) {
+    // A lower bound from the bounding circles skips the shapes that cannot be the nearest.
+    const BoundingCircle bc = shape->boundingCircle();
+    if ((bc.center_m - at).norm() - bc.radius_m - bounding_radius_m_ >= best) continue;
+    best = std::min(best, gapM(*shape, pose));
   }
   return best;
 }
@@ -141,7 +190,8 @@ double Footprint::sweptGapM(const Shape& shape, const Pose2D& pose,
   const Eigen::Vector2d from(pose.x_m, pose.y_m);
   if (isDisc()) return shape.distanceToSegment(from, to) - disc_radius_m_;
   // The region a convex polygon sweeps is the hull of its two places, whose boundary lies on
-  // their sides and on the corners' paths: the nearest point of the shape is nearest one of them.
+  // their sides and on the corners' paths: a piece outside the hull is nearest one of them, and
+  // a piece that meets it crosses one of them or has a corner inside it.
   Pose2D end = pose;
   end.x_m = to.x();
   end.y_m = to.y();
@@ -149,6 +199,14 @@ double Footprint::sweptGapM(const Shape& shape, const Pose2D& pose,
   const Eigen::Vector2d move = to - from;
   for (const auto& c : cornersAt(pose)) {
     best = std::min(best, shape.distanceToSegment(c, c + move));
+  }
+  if (best <= 0.0 || move.isZero()) return best;
+  const Points poly = cornersAt(pose);
+  for (const Piece& piece : piecesOf(shape)) {
+    // A point is swept over when the footprint's start meets the point's path back along -move.
+    for (const auto& c : piece.corners) {
+      if (polygonSegmentDistance(poly, c - move, c) <= 0.0) return 0.0;
+    }
   }
   return best;
 }
@@ -159,29 +217,32 @@ std::optional<double> Footprint::driveContact(const Shape& shape, const Pose2D& 
   if (isDisc()) return shape.discContact(at, dir, disc_radius_m_);
   if (touches(shape, pose)) return 0.0;
   const Points poly = cornersAt(pose);
-  const Piece piece = pieceOf(shape);
   std::optional<double> best;
   auto keep = [&best](std::optional<double> t) {
     if (t && *t >= 0.0 && (!best || *t < *best)) best = t;
   };
   const std::size_t n = poly.size();
-  if (piece.circle) {
-    // Seen from the robot, the cylinder's centre moves along -dir into the footprint grown by
-    // its radius, whose boundary lies on the sides' capsules.
-    for (std::size_t i = 0; i < n; ++i) {
-      keep(geometry::rayCapsuleEntry(piece.center, -dir, poly[i], poly[(i + 1) % n], piece.radius));
+  for (const Piece& piece : piecesOf(shape)) {
+    if (piece.circle) {
+      // Seen from the robot, the cylinder's centre moves along -dir into the footprint grown by
+      // its radius, whose boundary lies on the sides' capsules.
+      for (std::size_t i = 0; i < n; ++i) {
+        keep(geometry::rayCapsuleEntry(piece.center, -dir, poly[i], poly[(i + 1) % n],
+                                       piece.radius));
+      }
+      continue;
     }
-    return best;
-  }
-  // Two polygons first meet where a corner of one reaches a side of the other.
-  for (const auto& c : poly) {
-    for (std::size_t i = 0; i < piece.sides(); ++i) {
-      keep(geometry::raySegment(c, dir, piece.a(i), piece.b(i)));
+    // Two polygons first meet where a corner of one reaches a side of the other.
+    for (const auto& c : poly) {
+      for (std::size_t i = 0; i < piece.sides(); ++i) {
+        keep(geometry::raySegment(c, dir, piece.a(i), piece.b(i)));
+      }
     }
-  }
-  for (const auto& c : piece.corners) {
-    for (std::size_t i = 0; i < n; ++i)
-      keep(geometry::raySegment(c, -dir, poly[i], poly[(i + 1) % n]));
+    for (const auto& c : piece.corners) {
+      for (std::size_t i = 0; i < n; ++i) {
+        keep(geometry::raySegment(c, -dir, poly[i], poly[(i + 1) % n]));
+      }
+    }
   }
   return best;
 }
@@ -194,7 +255,6 @@ std::optional<double> Footprint::turnContact(const Shape& shape, const Pose2D& p
   if ((bc.center_m - pivot).norm() > bc.radius_m + bounding_radius_m_) return std::nullopt;
   if (touches(shape, pose)) return 0.0;
   const Points poly = cornersAt(pose);
-  const Piece piece = pieceOf(shape);
   const double sign = angle_rad > 0.0 ? 1.0 : -1.0;
   const double max = std::abs(angle_rad);
   std::optional<double> best;
@@ -202,25 +262,33 @@ std::optional<double> Footprint::turnContact(const Shape& shape, const Pose2D& p
     if (t && (!best || *t < *best)) best = t;
   };
   const std::size_t n = poly.size();
-  if (piece.circle) {
-    // Seen from the robot, the cylinder's centre turns the other way, on a circle about the
-    // pivot, into the footprint grown by its radius: sides moved out, and circles at corners.
-    for (std::size_t i = 0; i < n; ++i) {
-      const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
-      const Eigen::Vector2d off = outwardNormal(a, b) * piece.radius;
-      keep(geometry::arcSegmentAngle(piece.center, pivot, -sign, max, a + off, b + off));
-      keep(geometry::arcCircleAngle(piece.center, pivot, -sign, max, a, piece.radius));
+  for (const Piece& piece : piecesOf(shape)) {
+    if (piece.circle) {
+      // Seen from the robot, the cylinder's centre turns the other way, on a circle about the
+      // pivot, into the footprint grown by its radius: sides moved out, and circles at corners.
+      for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % n];
+        const Eigen::Vector2d off = outwardNormal(a, b) * piece.radius;
+        keep(geometry::arcSegmentAngle(piece.center, pivot, -sign, max, a + off, b + off));
+        keep(geometry::arcCircleAngle(piece.center, pivot, -sign, max, a, piece.radius));
+      }
+      continue;
     }
-    return best;
-  }
-  for (const auto& c : poly) {
-    for (std::size_t i = 0; i < piece.sides(); ++i) {
-      keep(geometry::arcSegmentAngle(c, pivot, sign, max, piece.a(i), piece.b(i)));
+    // A polyline's piece farther from the pivot than every corner is out of the turn's reach.
+    if (piece.corners.size() == 2 &&
+        geometry::pointSegmentDistance(pivot, piece.corners[0], piece.corners[1]) >
+            bounding_radius_m_) {
+      continue;
     }
-  }
-  for (const auto& c : piece.corners) {
-    for (std::size_t i = 0; i < n; ++i) {
-      keep(geometry::arcSegmentAngle(c, pivot, -sign, max, poly[i], poly[(i + 1) % n]));
+    for (const auto& c : poly) {
+      for (std::size_t i = 0; i < piece.sides(); ++i) {
+        keep(geometry::arcSegmentAngle(c, pivot, sign, max, piece.a(i), piece.b(i)));
+      }
+    }
+    for (const auto& c : piece.corners) {
+      for (std::size_t i = 0; i < n; ++i) {
+        keep(geometry::arcSegmentAngle(c, pivot, -sign, max, poly[i], poly[(i + 1) % n]));
+      }
     }
   }
   return best;

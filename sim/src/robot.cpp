@@ -97,19 +97,7 @@ Robot::Turn Robot::turn(const Room& room, double angle_rad) {
   return turn;
 }
 
-double Robot::clearanceM(const Room& room) const {
-  if (footprint_.isDisc()) return room.clearance(position()) - footprint_.discRadiusM();
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& shape : room.shapes()) {
-    // A lower bound from the bounding circles skips the shapes that cannot be the nearest.
-    const BoundingCircle bc = shape->boundingCircle();
-    if ((bc.center_m - position()).norm() - bc.radius_m - footprint_.boundingRadiusM() >= best) {
-      continue;
-    }
-    best = std::min(best, footprint_.gapM(*shape, pose_));
-  }
-  return best;
-}
+double Robot::clearanceM(const Room& room) const { return footprint_.clearanceM(room, pose_); }
 
 double Robot::sweptClearanceM(const Room& room, const Eigen::Vector2d& a,
                               const Eigen::Vector2d& b) const {

@@ -167,7 +167,8 @@ class SdfWorldReader {
     std::vector<std::string> skipped;
     for (const IncludeScanner::Missing& m : scanner.missing()) {
       std::string searched;
-      for (const std::string& place : m.searched) searched += (searched.empty() ? "" : ", ") + place;
+      for (const std::string& place : m.searched)
+        searched += (searched.empty() ? "" : ", ") + place;
       if (!harmless(ModelUriResolver::modelName(m.uri))) {
         throw std::runtime_error(path_ + ": model '" + m.uri + "' (included in " + m.file +
                                  ") not found; searched: " + searched);
@@ -183,20 +184,32 @@ class SdfWorldReader {
       const auto it = scanner.resolved().find(uri);
       return it != scanner.resolved().end() ? it->second : resolver_.resolve(uri, world_dir).path;
     });
-    // Includes inside included model files are looked up through the global configuration:
-    // it gets the same callback for this read, and loses it again when the read ends.
-    struct GlobalCallback {
-      explicit GlobalCallback(const sdf::ParserConfig& c) {
-        sdf::ParserConfig::GlobalConfig().SetFindCallback(c.FindFileCallback());
+    // sdf::findFile tries its URI map first, and $SDF_PATH and the working directory before the
+    // callback: the map, holding every folder of our order, makes that order the one that counts
+    // (a folder whose name holds ':' cannot be written in it; the callback still finds it).
+    std::string uri_dirs;
+    for (const std::string& dir : resolver_.modelDirs()) {
+      if (dir.find(':') == std::string::npos) uri_dirs += (uri_dirs.empty() ? "" : ":") + dir;
+    }
+    if (!uri_dirs.empty()) config.AddURIPath("model://", uri_dirs);
+    // Includes inside included model files are looked up through the global configuration: it
+    // is this read's for the read, and what it was before again when the read ends (under the
+    // lock QuietStderr holds, so that reads on other threads do not swap it meanwhile).
+    struct ScopedGlobalConfig {
+      explicit ScopedGlobalConfig(const sdf::ParserConfig& c)
+          : saved(sdf::ParserConfig::GlobalConfig()) {
+        sdf::ParserConfig::GlobalConfig() = c;
       }
-      ~GlobalCallback() {
-        sdf::ParserConfig::GlobalConfig().SetFindCallback([](const std::string&) { return ""; });
-      }
-    } global(config);
+      ~ScopedGlobalConfig() { sdf::ParserConfig::GlobalConfig() = saved; }
+      ScopedGlobalConfig(const ScopedGlobalConfig&) = delete;
+      ScopedGlobalConfig& operator=(const ScopedGlobalConfig&) = delete;
+      sdf::ParserConfig saved;
+    };
     sdf::Root root;
     sdf::Errors errors;
     {
       const QuietStderr quiet;
+      const ScopedGlobalConfig global(config);
       errors = root.Load(path_, config);
     }
     // A harmless model that is not there was warned about above; SDFormat skips its include.
@@ -278,14 +291,16 @@ class SdfWorldReader {
 
   void addMesh(const sdf::Collision& collision, const sdf::Mesh& mesh, const Pose3d& world,
                const Vector3d& scale, const std::string& label) {
-    const std::string where = path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
+    const std::string where =
+        path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
     const std::string base = std::filesystem::path(mesh.FilePath()).parent_path().string();
     const ModelUriResolver::Result file = resolver_.resolve(mesh.Uri(), base.empty() ? "." : base);
     if (file.path.empty()) {
       std::string searched;
-      for (const std::string& place : file.searched) searched += (searched.empty() ? "" : ", ") + place;
-      throw std::runtime_error(where + ": mesh '" + mesh.Uri() + "' not found; searched: " +
-                               searched);
+      for (const std::string& place : file.searched)
+        searched += (searched.empty() ? "" : ", ") + place;
+      throw std::runtime_error(where + ": mesh '" + mesh.Uri() +
+                               "' not found; searched: " + searched);
     }
     const Matrix3d rot(world.Rot());
     const Vector3d s = mesh.Scale() * scale;

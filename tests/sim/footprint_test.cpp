@@ -1,5 +1,6 @@
 // The Jackal's footprint (0.42 x 0.33 m, corners (+-0.21, +-0.165)) against each kind of shape,
-// driving and turning in place, with the contacts worked out by hand.
+// driving and turning in place, with the contacts worked out by hand. Polylines (a mesh's cut)
+// are no convex outline: open chains are thin walls, closed paths bound a solid by even-odd.
 #include "apfm/sim/footprint.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "apfm/robot_model.h"
 #include "apfm/sim/box.h"
 #include "apfm/sim/cylinder.h"
+#include "apfm/sim/polyline.h"
 #include "apfm/sim/robot.h"
 #include "apfm/sim/segment.h"
 
@@ -108,6 +110,82 @@ TEST(JackalFootprint, PaddingMovesTheSidesOut) {
   EXPECT_NEAR(f.cornersM()[2].x(), 0.26, 1e-12);
   EXPECT_NEAR(f.cornersM()[2].y(), 0.215, 1e-12);
   EXPECT_NEAR(*f.driveContact(Cylinder({1.0, 0.0}, 0.075), Pose2D{}, kAhead), 0.665, 1e-12);
+}
+
+/// A rectangle's corners, counter-clockwise.
+std::vector<Eigen::Vector2d> rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+/// A wall around a room: the outer and inner rectangles as two closed paths (even-odd: the
+/// wall between them is solid, the room inside is free).
+Polyline walledRoom(double inner_x, double inner_y, double outer_x, double outer_y) {
+  return Polyline({{rect(-outer_x, -outer_y, outer_x, outer_y), true},
+                   {rect(-inner_x, -inner_y, inner_x, inner_y), true}});
+}
+
+TEST(JackalFootprint, DrivesIntoAnOpenChainOnlyWhereItHasPieces) {
+  // A U open towards the robot, 1 m wide: the robot drives into it until its front side
+  // (x = 0.21) meets the back wall x = 1.5, after 1.29 m. Its points as one convex outline
+  // would close the U at x = 0.6 and stop it after 0.39 m.
+  const Polyline u({{{{0.6, 0.5}, {1.5, 0.5}, {1.5, -0.5}, {0.6, -0.5}}, false}});
+  EXPECT_NEAR(*jackal().driveContact(u, Pose2D{}, kAhead), 1.29, 1e-12);
+  // The nearest of it: the arms' ends (0.6, +-0.5), from the front corners (0.21, +-0.165).
+  EXPECT_NEAR(jackal().gapM(u, Pose2D{}), std::hypot(0.39, 0.335), 1e-12);
+  // Drawn in along +y from below, the robot (turned to face +y, 0.42 m along y) meets the end
+  // (0.6, -0.5) of the lower arm with its front side y = 0.21 when at y = -0.71: 0.29 m from
+  // y = -1.0; at x = 1.05 it is between the arms and meets the lower arm's piece at y = -0.5.
+  const Pose2D below{0.6, -1.0, kPi / 2};
+  EXPECT_NEAR(*jackal().driveContact(u, below, {0.0, 1.0}), 0.29, 1e-12);
+  const Pose2D beside{1.05, -1.0, kPi / 2};
+  EXPECT_NEAR(*jackal().driveContact(u, beside, {0.0, 1.0}), 0.29, 1e-12);
+  // Beside the U's open end (x = 0.3, so its front corners are at x = 0.465 < 0.6) the way up
+  // is free.
+  EXPECT_FALSE(jackal().driveContact(u, Pose2D{0.3, -1.0, kPi / 2}, {0.0, 1.0}));
+}
+
+TEST(JackalFootprint, InsideAWalledRoomTheWallsAreWhereTheRoomEnds) {
+  // Inner room x in [-1, 1], y in [-0.2, 0.2]; wall out to x = +-1.5, y = +-1.
+  const Polyline room = walledRoom(1.0, 0.2, 1.5, 1.0);
+  EXPECT_FALSE(jackal().touches(room, Pose2D{}));
+  EXPECT_NEAR(jackal().gapM(room, Pose2D{}), 0.2 - 0.165, 1e-12);
+  // Ahead: the front side reaches the inner wall x = 1 after 0.79 m; behind, the same.
+  EXPECT_NEAR(*jackal().driveContact(room, Pose2D{}, kAhead), 0.79, 1e-12);
+  EXPECT_NEAR(*jackal().driveContact(room, Pose2D{}, -kAhead), 0.79, 1e-12);
+  // Turning left, the front-left corner (0.267068 m out at atan2(0.165, 0.21)) reaches y = 0.2
+  // at asin(0.2 / 0.267068); the back-right one reaches y = -0.2 at the same angle.
+  const double reach = std::hypot(0.21, 0.165);
+  const double expected = std::asin(0.2 / reach) - std::atan2(0.165, 0.21);
+  EXPECT_NEAR(*jackal().turnContact(room, Pose2D{}, kPi / 2), expected, 1e-12);
+  EXPECT_NEAR(*jackal().turnContact(room, Pose2D{}, -kPi / 2), expected, 1e-12);
+  EXPECT_FALSE(jackal().turnContact(room, Pose2D{}, expected * 0.99));
+  // In a room wider than the corners' reach, every turn is free.
+  EXPECT_FALSE(jackal().turnContact(walledRoom(0.5, 0.5, 1.0, 1.0), Pose2D{}, 2.0 * kPi));
+}
+
+TEST(JackalFootprint, AFootprintInsideTheSolidOfAPolylineTouchesIt) {
+  // At (0, 0.6) the footprint (y in [0.435, 0.765]) lies wholly inside the wall between
+  // y = 0.2 and y = 1, crossing no piece: even-odd makes that solid, so it is a contact.
+  const Polyline room = walledRoom(1.0, 0.2, 1.5, 1.0);
+  const Pose2D in_wall{0.0, 0.6, 0.0};
+  EXPECT_TRUE(jackal().touches(room, in_wall));
+  EXPECT_EQ(jackal().gapM(room, in_wall), 0.0);
+  EXPECT_EQ(*jackal().driveContact(room, in_wall, kAhead), 0.0);
+  EXPECT_EQ(*jackal().turnContact(room, in_wall, 0.1), 0.0);
+  // Outside the wall (x = 2, so its back side is at 1.79) it is 0.29 m clear of the outer loop.
+  EXPECT_NEAR(jackal().gapM(room, Pose2D{2.0, 0.0, 0.0}), 0.29, 1e-12);
+  EXPECT_NEAR(*jackal().driveContact(room, Pose2D{2.0, 0.0, 0.0}, -kAhead), 0.29, 1e-12);
+}
+
+TEST(JackalFootprint, ASweepOverAShortPieceTouchesIt) {
+  // A 0.1 m piece across the way at x = 0.8, between the paths of the corners (y = +-0.165):
+  // driving from 0 to 1.5 the front side sweeps over it, though neither end place touches it
+  // and no corner's path comes nearer than 0.115 m.
+  const Eigen::Vector2d a(0.8, -0.05), b(0.8, 0.05);
+  EXPECT_EQ(jackal().sweptGapM(Segment(a, b), Pose2D{}, {1.5, 0.0}), 0.0);
+  EXPECT_EQ(jackal().sweptGapM(Polyline({{{a, b}, false}}), Pose2D{}, {1.5, 0.0}), 0.0);
+  // Short of it (to 0.5: the front side at 0.71), the gap is 0.09.
+  EXPECT_NEAR(jackal().sweptGapM(Polyline({{{a, b}, false}}), Pose2D{}, {0.5, 0.0}), 0.09, 1e-12);
 }
 
 }  // namespace

@@ -107,7 +107,6 @@ TEST(GazeboWorld, ModelPathsComeFirstThenEachVariableInOrder) {
   const std::string world = dir.write("w.sdf", worldXml(include("model://crate")));
 
   // The environment lists are colon-separated; a folder without the model is passed over.
-  // (SDF_PATH is left out here: SDFormat itself looks there before asking this reader.)
   env.set("GAZEBO_MODEL_PATH", (dir.path() / "none").string() + ":" + b.string());
   EXPECT_NEAR(onlyBox(importWorld(world, Parameters{}, "", {a.string()})).widthM(), 0.1, 1e-12);
   EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12);
@@ -122,6 +121,45 @@ TEST(GazeboWorld, ModelPathsComeFirstThenEachVariableInOrder) {
     only.set("SDF_PATH", c.string());
     EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.3, 1e-12);
   }
+}
+
+// SDFormat itself looks in $SDF_PATH (and the working directory) before it asks a reader's
+// callback: the same model in $SDF_PATH and in a folder that comes before it must not win.
+TEST(GazeboWorld, SdfPathComesAfterTheOtherPlacesAndBeforeTheWorldsFolder) {
+  Env env;
+  TempDir dir;
+  const fs::path a = dir.path() / "a", b = dir.path() / "b", d = dir.path() / "d";
+  writeModel(a / "crate", boxModelSdf("crate", 0.1));
+  writeModel(b / "crate", boxModelSdf("crate", 0.2));
+  writeModel(d / "crate", boxModelSdf("crate", 0.4));
+  fs::create_directories(dir.path() / "worlds");
+  writeModel(dir.path() / "worlds" / "crate", boxModelSdf("crate", 0.5));
+  const std::string world = dir.write("worlds/w.sdf", worldXml(include("model://crate")));
+  env.set("SDF_PATH", d.string());
+  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{}, "", {a.string()})).widthM(), 0.1, 1e-12);
+  for (const char* name :
+       {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"}) {
+    Env only;
+    only.set("SDF_PATH", d.string());
+    only.set(name, b.string());
+    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12) << name;
+  }
+  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.4, 1e-12);
+  {
+    Env none;
+    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.5, 1e-12);
+  }
+  // A model nested in an included model is looked up in the same order.
+  writeModel(a / "shelf",
+             boxModelSdf("shelf", 0.05, "<include><uri>model://crate</uri></include>"));
+  writeModel(d / "shelf",
+             boxModelSdf("shelf", 0.05, "<include><uri>model://crate</uri></include>"));
+  const std::string nested = dir.write("worlds/n.sdf", worldXml(include("model://shelf")));
+  const ImportedWorld w = importWorld(nested, Parameters{}, "", {a.string()});
+  ASSERT_EQ(w.room.obstacles().size(), 2u);
+  double widths = 0.0;
+  for (const auto& o : w.room.obstacles()) widths += dynamic_cast<const Box&>(*o).widthM();
+  EXPECT_NEAR(widths, 0.05 + 0.1, 1e-12);
 }
 
 TEST(GazeboWorld, TheWorldsFolderItsModelsSubfolderAndItsModelsNeighbour) {
@@ -491,15 +529,32 @@ TEST(GazeboWorld, TurtleBot3WorldsAreClosedArenasFromTheirSpawnPoses) {
     EXPECT_GT(w.room.clearance(start), params.robot_width / 2.0) << s.name;
     Lidar lidar(params);
     const Scan scan = lidar.scan(w.room, s.start_world);
-    // The house is no arena: from its spawn pose the LiDAR looks out of an open door on the
-    // -y side (beams -131..-36 degrees), as it does in Gazebo; the rest of it is closed.
+    // The house's spawn pose (-2, -0.5) is not inside the house but in its yard, as the world's
+    // own SDF has it (models/turtlebot3_house/model.sdf, placed at the origin): walled by
+    // Wall_88 on the west (x = -5.15, y down to -4.0), Wall_108 and Wall_92 on the north
+    // (y = -0.175) and Wall_93 on the east (x = 4.9, y down to -5.35), and open to the south
+    // between Wall_88's south-east corner (-5.0765, -3.99625) and Wall_93's south-west corner
+    // (4.825, -5.35). Gazebo's LiDAR sees nothing between those corners' bearings (-131.3 and
+    // -35.4 degrees) either; every other beam returns.
     const bool house = s.name == "TurtleBot3 house";
+    auto bearingDeg = [&](double x, double y) {
+      return std::atan2(y - start.y(), x - start.x()) * 180.0 / 3.141592653589793;
+    };
+    const double open_from_deg = bearingDeg(-5.0765, -3.99625) + 0.1;
+    const double open_to_deg = bearingDeg(4.825, -5.35) - 0.1;
+    int open_beams = 0;
     for (std::size_t k = 0; k < scan.size(); ++k) {
       const double deg = scan.angleRad(k) * 180.0 / 3.141592653589793;
-      if (house && deg > -135.0 && deg < -30.0) continue;
+      if (house && deg > open_from_deg && deg < open_to_deg) {
+        ++open_beams;
+        EXPECT_FALSE(std::isfinite(scan.ranges_m[k]) && scan.ranges_m[k] < 20.0)
+            << s.name << " beam " << k << " (the open side)";
+        continue;
+      }
       EXPECT_TRUE(std::isfinite(scan.ranges_m[k])) << s.name << " beam " << k;
       EXPECT_LT(scan.ranges_m[k], 20.0) << s.name << " beam " << k;
     }
+    if (house) EXPECT_EQ(open_beams, 96) << "beams -131 .. -36 degrees";
   }
 }
 

@@ -6,14 +6,16 @@
 
 #include "apfm/pose2d.h"
 #include "apfm/robot_model.h"
+#include "apfm/sim/room.h"
 #include "apfm/sim/shape.h"
 
 namespace apfm::sim {
 
 /// A robot's footprint with its geometry: a disc centred on the robot, or a convex polygon (the
 /// model's corners grown by its padding, each side moved out parallel to itself). Every contact
-/// is solved in closed form against each kind of shape (cylinder, box, segment), for driving
-/// straight and for turning in place about the robot's origin: exact up to floating point.
+/// is solved in closed form against each kind of shape (cylinder, box, segment, polyline: its
+/// pieces one by one, and the solid region its closed paths bound), for driving straight and for
+/// turning in place about the robot's origin: exact up to floating point.
 /// Contact means the footprint and the shape share a point (a disc: the shape is closer to the
 /// centre than the radius, as before footprints existed).
 class Footprint {
@@ -46,6 +48,9 @@ class Footprint {
   /// The gap between the footprint at `pose_world` and `shape` (m; 0 when they touch, and for a
   /// disc negative when it overlaps, as Robot::clearanceM always was).
   double gapM(const Shape& shape, const Pose2D& pose_world) const;
+  /// The gap between the footprint at `pose_world` and the nearest shape of `room` (m; as gapM,
+  /// infinity for an empty room): the clearance the recordings and the plotter report.
+  double clearanceM(const Room& room, const Pose2D& pose_world) const;
   /// The smallest gap while the footprint drives from `pose_world` to `to_world` (same heading).
   double sweptGapM(const Shape& shape, const Pose2D& pose_world,
                    const Eigen::Vector2d& to_world) const;
