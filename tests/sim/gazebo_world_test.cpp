@@ -340,14 +340,17 @@ std::string cubeStl() {
   return s + "endsolid cube\n";
 }
 
-/// The cube in inches (`<unit meter="0.0254">`, so 1 inch = 0.0254 m) with a node moving it by
-/// (10, 0, 0) inches, and marked Y_UP as SketchUp writes it (Gazebo ignores the mark).
-std::string cubeDae() {
+/// A box 1 x 1 x `height` inches (`<unit meter="0.0254">`, so 1 inch = 0.0254 m) with a node
+/// moving it by (10, 0, 0) inches, and marked Y_UP as SketchUp writes it (Gazebo ignores the
+/// mark: honoured, it would stand the box on its 1-inch side).
+std::string cubeDae(int height_in) {
+  const std::string h = std::to_string(height_in);
   return R"(<?xml version="1.0"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
  <asset><unit name="inch" meter="0.0254"/><up_axis>Y_UP</up_axis></asset>
  <library_geometries><geometry id="g"><mesh>
-  <source id="p"><float_array id="pa" count="24">0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1</float_array>
+  <source id="p"><float_array id="pa" count="24">0 0 0 1 0 0 1 1 0 0 1 0 0 0 )" +
+         h + " 1 0 " + h + " 1 1 " + h + " 0 1 " + h + R"(</float_array>
    <technique_common><accessor source="#pa" count="8" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
   <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
   <triangles count="12"><input semantic="VERTEX" source="#v" offset="0"/>
@@ -384,32 +387,41 @@ const Polyline& onlyPolyline(const ImportedWorld& w) {
   return *p;
 }
 
-// Disabled: in this test process the cube yields no obstacle although `apfm import-world` on the
-// same files yields the expected polyline; not yet understood (see the #14 note).
-TEST(GazeboWorld, DISABLED_MeshesOfEachFormatWithScaleUnitsAndNodes) {
+// The Collada box is 10 inches (0.254 m) tall, so that the LiDAR's plane (0.17 m) cuts it; a
+// 1-inch one lies wholly below the plane and adds nothing, as in Gazebo (were the units
+// ignored, it would be 1 m tall and cut).
+TEST(GazeboWorld, MeshesOfEachFormatWithScaleUnitsAndNodes) {
   Env env;
   TempDir dir;
   dir.write("cube.obj", kCubeObj);
   dir.write("cube.stl", cubeStl());
-  dir.write("cube.dae", cubeDae());
+  dir.write("cube.dae", cubeDae(10));
+  dir.write("flat.dae", cubeDae(1));
   for (const std::string file : {"cube.obj", "cube.stl", "cube.dae"}) {
+    SCOPED_TRACE(file);
     writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../" + file, "2 3 1", "1 0 0 0 0 0"));
     const std::string world = dir.write("w.sdf", worldXml(include("model://m")));
     const ImportedWorld w = importWorld(world, Parameters{});
-    ASSERT_EQ(w.warnings.size(), 1u) << file;  // only: no robot model
-    EXPECT_THAT(w.warnings[0], HasSubstr("no robot model")) << file;
+    ASSERT_EQ(w.warnings.size(), 1u);  // only: no robot model
+    EXPECT_THAT(w.warnings[0], HasSubstr("no robot model"));
+    ASSERT_EQ(w.room.obstacles().size(), 1u);
     const Polyline& p = onlyPolyline(w);
-    ASSERT_EQ(p.paths().size(), 1u) << file;
+    ASSERT_EQ(p.paths().size(), 1u);
     EXPECT_TRUE(p.paths()[0].closed);
-    EXPECT_EQ(p.paths()[0].points_m.size(), 4u) << file;  // collinear cut points are dropped
+    EXPECT_EQ(p.paths()[0].points_m.size(), 4u);  // collinear cut points are dropped
     const double unit = file == "cube.dae" ? 0.0254 : 1.0;
     const double shift = file == "cube.dae" ? 10.0 * unit : 0.0;
     const Extent e = extentOf(p);
-    EXPECT_NEAR(e.x0, 1.0 + 2.0 * shift, 1e-6) << file;
-    EXPECT_NEAR(e.x1, 1.0 + 2.0 * (shift + unit), 1e-6) << file;
-    EXPECT_NEAR(e.y0, 0.0, 1e-6) << file;
-    EXPECT_NEAR(e.y1, 3.0 * unit, 1e-6) << file;
+    // Assimp reads vertices as floats: 1e-6 m.
+    EXPECT_NEAR(e.x0, 1.0 + 2.0 * shift, 1e-6);
+    EXPECT_NEAR(e.x1, 1.0 + 2.0 * (shift + unit), 1e-6);
+    EXPECT_NEAR(e.y0, 0.0, 1e-6);
+    EXPECT_NEAR(e.y1, 3.0 * unit, 1e-6);
   }
+  writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../flat.dae", "2 3 1", "1 0 0 0 0 0"));
+  const ImportedWorld flat =
+      importWorld(dir.write("w.sdf", worldXml(include("model://m"))), Parameters{});
+  EXPECT_TRUE(flat.room.obstacles().empty());
 }
 
 TEST(GazeboWorld, AHollowWallCutsIntoTwoClosedLoopsAndTheRoomInsideIsFree) {
@@ -554,7 +566,9 @@ TEST(GazeboWorld, TurtleBot3WorldsAreClosedArenasFromTheirSpawnPoses) {
       EXPECT_TRUE(std::isfinite(scan.ranges_m[k])) << s.name << " beam " << k;
       EXPECT_LT(scan.ranges_m[k], 20.0) << s.name << " beam " << k;
     }
-    if (house) EXPECT_EQ(open_beams, 96) << "beams -131 .. -36 degrees";
+    if (house) {
+      EXPECT_EQ(open_beams, 96) << "beams -131 .. -36 degrees";
+    }
   }
 }
 
