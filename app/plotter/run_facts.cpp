@@ -5,6 +5,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/json_path.h"
+#include "apfm/sim/footprint.h"
 #include "apfm/sim/room.h"
 #include "apfm/sim/room_file.h"
 #include "frame_series.h"
@@ -46,6 +47,8 @@ void extendRunFacts(RunFacts& out, const apfm::Run& run, const apfm::Parameters&
   out.rate_per_second = !run.frames.empty() && run.frames.front().time_s.has_value();
   if (out.frames.size() > run.frames.size()) out.frames.clear();
   out.frames.reserve(run.frames.size());
+  // The run's own robot: a Jackal's clearance is its rectangle's, not the disc of robot_width.
+  const apfm::sim::Footprint footprint(params.robot, params.robot_width);
   for (std::size_t i = out.frames.size(); i < run.frames.size(); ++i) {
     const apfm::Frame& frame = run.frames[i];
     const FrameSeries series = makeFrameSeries(frame, params);
@@ -62,8 +65,8 @@ void extendRunFacts(RunFacts& out, const apfm::Run& run, const apfm::Parameters&
       const apfm::sim::Room at = room->hasMovingObstacles() && frame.time_s
                                      ? room->at(std::max(0.0, *frame.time_s))
                                      : *room;
-      const double gap = at.clearance({frame.pose_world->x_m, frame.pose_world->y_m});
-      if (std::isfinite(gap)) f.clearance_m = gap - params.robot_width / 2.0;
+      const double gap = footprint.clearanceM(at, *frame.pose_world);
+      if (std::isfinite(gap)) f.clearance_m = gap;
     }
     if (i > 0 && f.safe_angle_deg && out.frames.back().safe_angle_deg) {
       const double turn =

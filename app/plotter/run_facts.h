@@ -16,8 +16,9 @@ struct FrameFacts {
   std::optional<double> min_range_m;     ///< nearest return of the scan (none without a scan)
   int obstacles = 0;
   double repulsive_peak = 0.0;  ///< largest repulsive value of the frame
-  /// Gap between the robot's disc and the nearest shape of the recording's room at the frame's
-  /// pose (and time, for moving obstacles); none without a room or a pose.
+  /// Gap (m) between the robot's footprint (its model's: a disc of robot_width, or a polygon
+  /// such as the Jackal's, at the frame's heading) and the nearest shape of the recording's room
+  /// at the frame's pose (and time, for moving obstacles); none without a room or a pose.
   std::optional<double> clearance_m;
   /// How fast the safe direction turns from the previous frame: degrees per second, or per
   /// frame for runs without times (see RunFacts::rate_per_second); none on frame 0.

@@ -18,7 +18,11 @@
 #include <cmath>
 
 #include "apfm/forces_file.h"
+#include "apfm/robot_model.h"
 #include "apfm/run_resolver.h"
+#include "apfm/sim/box.h"
+#include "apfm/sim/room.h"
+#include "apfm/sim/room_file.h"
 #include "export/export_command.h"
 #include "export/export_options.h"
 #include "frame_matching.h"
@@ -33,6 +37,7 @@
 #include "panels/room_panel.h"
 #include "panels/scan_panel.h"
 #include "panels/series_panel.h"
+#include "run_facts.h"
 #include "run_model.h"
 #include "test_support.h"
 #include "timeline_widget.h"
@@ -101,6 +106,7 @@ class AnalysisTest : public QObject {
   void panelTableDrivesDocksAndMenu();
   void seriesExportWritesTheTable();
   void comparisonExportWritesOneForcesTable();
+  void clearanceIsTheRobotModelsFootprint();
 };
 
 void AnalysisTest::hoverReadsTheValuesUnderTheMouse() {
@@ -467,6 +473,31 @@ void AnalysisTest::comparisonExportWritesOneForcesTable() {
   // The figure overlays the second run: its colour is in the plot.
   const QImage figure(QDir(options.export_dir).filePath(QStringLiteral("frame_0003_forces.png")));
   QVERIFY(hasColour(figure, Theme::runColour(1)));
+}
+
+void AnalysisTest::clearanceIsTheRobotModelsFootprint() {
+  // A wall whose face is x = 1; the robot at the origin, first facing it, then turned to +y.
+  apfm::sim::Room room;
+  room.addObstacle(std::make_shared<apfm::sim::Box>(Eigen::Vector2d(1.05, 0.0), 0.1, 4.0, 0.0));
+  apfm::Run run = apfm::readForcesFile(kPaperRun.toStdString());
+  run.frames.resize(2);
+  run.frames[0].pose_world = apfm::Pose2D{0.0, 0.0, 0.0};
+  run.frames[1].pose_world = apfm::Pose2D{0.0, 0.0, 1.5707963267948966};
+  run.meta->room = apfm::sim::roomToJson(room);
+  apfm::Parameters jackal;
+  jackal.robot = apfm::robotModelByName("jackal");
+  jackal.robot_width = jackal.robot.width_m;  // 0.33, as naming the robot sets it
+  const RunFacts facts = runFacts(run, jackal, true);
+  QVERIFY(facts.has_room);
+  // The Jackal's rectangle (0.42 x 0.33 m about its origin): first its front side, 0.21 m ahead,
+  // faces the wall; turned to +y, its right side, 0.165 m out, does. The disc of robot_width
+  // would say 0.835 both times.
+  QVERIFY(std::abs(*facts.frames[0].clearance_m - (1.0 - 0.21)) < 1e-12);
+  QVERIFY(std::abs(*facts.frames[1].clearance_m - (1.0 - 0.165)) < 1e-12);
+  // The paper's Burger is the disc of robot_width (0.2): 0.9 whichever way it faces.
+  const RunFacts burger = runFacts(run, apfm::Parameters{}, true);
+  QVERIFY(std::abs(*burger.frames[0].clearance_m - 0.9) < 1e-12);
+  QVERIFY(std::abs(*burger.frames[1].clearance_m - 0.9) < 1e-12);
 }
 
 }  // namespace apfm::plotter
