@@ -97,29 +97,39 @@ const Box& onlyBox(const ImportedWorld& w) {
   return *box;
 }
 
+/// A model "crate" (a box of `side` metres) in `folder`.
+void writeCrate(const fs::path& folder, double side) {
+  writeModel(folder / "crate", boxModelSdf("crate", side));
+}
+
+/// The side of the one box `world` holds, read with `model_paths` first.
+double crateWidth(const std::string& world, const std::vector<std::string>& model_paths = {}) {
+  return onlyBox(importWorld(world, Parameters{}, "", model_paths)).widthM();
+}
+
 TEST(GazeboWorld, ModelPathsComeFirstThenEachVariableInOrder) {
   Env env;
   TempDir dir;
   const fs::path a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c";
-  writeModel(a / "crate", boxModelSdf("crate", 0.1));
-  writeModel(b / "crate", boxModelSdf("crate", 0.2));
-  writeModel(c / "crate", boxModelSdf("crate", 0.3));
+  writeCrate(a, 0.1);
+  writeCrate(b, 0.2);
+  writeCrate(c, 0.3);
   const std::string world = dir.write("w.sdf", worldXml(include("model://crate")));
 
   // The environment lists are colon-separated; a folder without the model is passed over.
   env.set("GAZEBO_MODEL_PATH", (dir.path() / "none").string() + ":" + b.string());
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{}, "", {a.string()})).widthM(), 0.1, 1e-12);
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12);
+  EXPECT_NEAR(crateWidth(world, {a.string()}), 0.1, 1e-12);
+  EXPECT_NEAR(crateWidth(world), 0.2, 1e-12);
   for (const char* name : {"GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"}) {
     Env only;
     only.set(name, a.string());
     only.set("GAZEBO_MODEL_PATH", (dir.path() / "none").string());
-    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.1, 1e-12) << name;
+    EXPECT_NEAR(crateWidth(world), 0.1, 1e-12) << name;
   }
   {
     Env only;
     only.set("SDF_PATH", c.string());
-    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.3, 1e-12);
+    EXPECT_NEAR(crateWidth(world), 0.3, 1e-12);
   }
 }
 
@@ -129,25 +139,25 @@ TEST(GazeboWorld, SdfPathComesAfterTheOtherPlacesAndBeforeTheWorldsFolder) {
   Env env;
   TempDir dir;
   const fs::path a = dir.path() / "a", b = dir.path() / "b", d = dir.path() / "d";
-  writeModel(a / "crate", boxModelSdf("crate", 0.1));
-  writeModel(b / "crate", boxModelSdf("crate", 0.2));
-  writeModel(d / "crate", boxModelSdf("crate", 0.4));
+  writeCrate(a, 0.1);
+  writeCrate(b, 0.2);
+  writeCrate(d, 0.4);
   fs::create_directories(dir.path() / "worlds");
-  writeModel(dir.path() / "worlds" / "crate", boxModelSdf("crate", 0.5));
+  writeCrate(dir.path() / "worlds", 0.5);
   const std::string world = dir.write("worlds/w.sdf", worldXml(include("model://crate")));
   env.set("SDF_PATH", d.string());
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{}, "", {a.string()})).widthM(), 0.1, 1e-12);
+  EXPECT_NEAR(crateWidth(world, {a.string()}), 0.1, 1e-12);
   for (const char* name :
        {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"}) {
     Env only;
     only.set("SDF_PATH", d.string());
     only.set(name, b.string());
-    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12) << name;
+    EXPECT_NEAR(crateWidth(world), 0.2, 1e-12) << name;
   }
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.4, 1e-12);
+  EXPECT_NEAR(crateWidth(world), 0.4, 1e-12);
   {
     Env none;
-    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.5, 1e-12);
+    EXPECT_NEAR(crateWidth(world), 0.5, 1e-12);
   }
   // A model nested in an included model is looked up in the same order.
   writeModel(a / "shelf",
@@ -167,18 +177,18 @@ TEST(GazeboWorld, TheWorldsFolderItsModelsSubfolderAndItsModelsNeighbour) {
   TempDir dir;
   fs::create_directories(dir.path() / "worlds");
   const std::string world = dir.write("worlds/w.world", worldXml(include("model://crate")));
-  writeModel(dir.path() / "models" / "crate", boxModelSdf("crate", 0.3));
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.3, 1e-12);
-  writeModel(dir.path() / "worlds" / "models" / "crate", boxModelSdf("crate", 0.2));
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12);
-  writeModel(dir.path() / "worlds" / "crate", boxModelSdf("crate", 0.1));
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.1, 1e-12);
+  writeCrate(dir.path() / "models", 0.3);
+  EXPECT_NEAR(crateWidth(world), 0.3, 1e-12);
+  writeCrate(dir.path() / "worlds" / "models", 0.2);
+  EXPECT_NEAR(crateWidth(world), 0.2, 1e-12);
+  writeCrate(dir.path() / "worlds", 0.1);
+  EXPECT_NEAR(crateWidth(world), 0.1, 1e-12);
 }
 
 TEST(GazeboWorld, FileUrisPathsNameAndPoseOverridesAndStatic) {
   Env env;
   TempDir dir;
-  writeModel(dir.path() / "lib" / "crate", boxModelSdf("crate", 0.2));
+  writeCrate(dir.path() / "lib", 0.2);
   const std::string abs = (dir.path() / "lib" / "crate").string();
   const std::string world = dir.write(
       "w.sdf",
