@@ -97,31 +97,79 @@ const Box& onlyBox(const ImportedWorld& w) {
   return *box;
 }
 
+/// A model "crate" (a box of `side` metres) in `folder`.
+void writeCrate(const fs::path& folder, double side) {
+  writeModel(folder / "crate", boxModelSdf("crate", side));
+}
+
+/// The side of the one box `world` holds, read with `model_paths` first.
+double crateWidth(const std::string& world, const std::vector<std::string>& model_paths = {}) {
+  return onlyBox(importWorld(world, Parameters{}, "", model_paths)).widthM();
+}
+
 TEST(GazeboWorld, ModelPathsComeFirstThenEachVariableInOrder) {
   Env env;
   TempDir dir;
   const fs::path a = dir.path() / "a", b = dir.path() / "b", c = dir.path() / "c";
-  writeModel(a / "crate", boxModelSdf("crate", 0.1));
-  writeModel(b / "crate", boxModelSdf("crate", 0.2));
-  writeModel(c / "crate", boxModelSdf("crate", 0.3));
+  writeCrate(a, 0.1);
+  writeCrate(b, 0.2);
+  writeCrate(c, 0.3);
   const std::string world = dir.write("w.sdf", worldXml(include("model://crate")));
 
   // The environment lists are colon-separated; a folder without the model is passed over.
-  // (SDF_PATH is left out here: SDFormat itself looks there before asking this reader.)
   env.set("GAZEBO_MODEL_PATH", (dir.path() / "none").string() + ":" + b.string());
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{}, "", {a.string()})).widthM(), 0.1, 1e-12);
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12);
+  EXPECT_NEAR(crateWidth(world, {a.string()}), 0.1, 1e-12);
+  EXPECT_NEAR(crateWidth(world), 0.2, 1e-12);
   for (const char* name : {"GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"}) {
     Env only;
     only.set(name, a.string());
     only.set("GAZEBO_MODEL_PATH", (dir.path() / "none").string());
-    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.1, 1e-12) << name;
+    EXPECT_NEAR(crateWidth(world), 0.1, 1e-12) << name;
   }
   {
     Env only;
     only.set("SDF_PATH", c.string());
-    EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.3, 1e-12);
+    EXPECT_NEAR(crateWidth(world), 0.3, 1e-12);
   }
+}
+
+// SDFormat itself looks in $SDF_PATH (and the working directory) before it asks a reader's
+// callback: the same model in $SDF_PATH and in a folder that comes before it must not win.
+TEST(GazeboWorld, SdfPathComesAfterTheOtherPlacesAndBeforeTheWorldsFolder) {
+  Env env;
+  TempDir dir;
+  const fs::path a = dir.path() / "a", b = dir.path() / "b", d = dir.path() / "d";
+  writeCrate(a, 0.1);
+  writeCrate(b, 0.2);
+  writeCrate(d, 0.4);
+  fs::create_directories(dir.path() / "worlds");
+  writeCrate(dir.path() / "worlds", 0.5);
+  const std::string world = dir.write("worlds/w.sdf", worldXml(include("model://crate")));
+  env.set("SDF_PATH", d.string());
+  EXPECT_NEAR(crateWidth(world, {a.string()}), 0.1, 1e-12);
+  for (const char* name :
+       {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH"}) {
+    Env only;
+    only.set("SDF_PATH", d.string());
+    only.set(name, b.string());
+    EXPECT_NEAR(crateWidth(world), 0.2, 1e-12) << name;
+  }
+  EXPECT_NEAR(crateWidth(world), 0.4, 1e-12);
+  {
+    Env none;
+    EXPECT_NEAR(crateWidth(world), 0.5, 1e-12);
+  }
+  // A model nested in an included model is looked up in the same order.
+  writeModel(a / "shelf",
+             boxModelSdf("shelf", 0.05, "<include><uri>model://crate</uri></include>"));
+  writeModel(d / "shelf",
+             boxModelSdf("shelf", 0.05, "<include><uri>model://crate</uri></include>"));
+  const std::string nested = dir.write("worlds/n.sdf", worldXml(include("model://shelf")));
+  const ImportedWorld w = importWorld(nested, Parameters{}, "", {a.string()});
+  ASSERT_EQ(w.room.obstacles().size(), 2u);
+  double widths = 0.0;
+  for (const auto& o : w.room.obstacles()) widths += dynamic_cast<const Box&>(*o).widthM();
+  EXPECT_NEAR(widths, 0.05 + 0.1, 1e-12);
 }
 
 TEST(GazeboWorld, TheWorldsFolderItsModelsSubfolderAndItsModelsNeighbour) {
@@ -129,18 +177,18 @@ TEST(GazeboWorld, TheWorldsFolderItsModelsSubfolderAndItsModelsNeighbour) {
   TempDir dir;
   fs::create_directories(dir.path() / "worlds");
   const std::string world = dir.write("worlds/w.world", worldXml(include("model://crate")));
-  writeModel(dir.path() / "models" / "crate", boxModelSdf("crate", 0.3));
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.3, 1e-12);
-  writeModel(dir.path() / "worlds" / "models" / "crate", boxModelSdf("crate", 0.2));
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.2, 1e-12);
-  writeModel(dir.path() / "worlds" / "crate", boxModelSdf("crate", 0.1));
-  EXPECT_NEAR(onlyBox(importWorld(world, Parameters{})).widthM(), 0.1, 1e-12);
+  writeCrate(dir.path() / "models", 0.3);
+  EXPECT_NEAR(crateWidth(world), 0.3, 1e-12);
+  writeCrate(dir.path() / "worlds" / "models", 0.2);
+  EXPECT_NEAR(crateWidth(world), 0.2, 1e-12);
+  writeCrate(dir.path() / "worlds", 0.1);
+  EXPECT_NEAR(crateWidth(world), 0.1, 1e-12);
 }
 
 TEST(GazeboWorld, FileUrisPathsNameAndPoseOverridesAndStatic) {
   Env env;
   TempDir dir;
-  writeModel(dir.path() / "lib" / "crate", boxModelSdf("crate", 0.2));
+  writeCrate(dir.path() / "lib", 0.2);
   const std::string abs = (dir.path() / "lib" / "crate").string();
   const std::string world = dir.write(
       "w.sdf",
@@ -303,14 +351,17 @@ std::string cubeStl() {
   return s + "endsolid cube\n";
 }
 
-/// The cube in inches (`<unit meter="0.0254">`, so 1 inch = 0.0254 m) with a node moving it by
-/// (10, 0, 0) inches, and marked Y_UP as SketchUp writes it (Gazebo ignores the mark).
-std::string cubeDae() {
+/// A box 1 x 1 x `height` inches (`<unit meter="0.0254">`, so 1 inch = 0.0254 m) with a node
+/// moving it by (10, 0, 0) inches, and marked Y_UP as SketchUp writes it (Gazebo ignores the
+/// mark: honoured, it would stand the box on its 1-inch side).
+std::string cubeDae(int height_in) {
+  const std::string h = std::to_string(height_in);
   return R"(<?xml version="1.0"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
  <asset><unit name="inch" meter="0.0254"/><up_axis>Y_UP</up_axis></asset>
  <library_geometries><geometry id="g"><mesh>
-  <source id="p"><float_array id="pa" count="24">0 0 0 1 0 0 1 1 0 0 1 0 0 0 1 1 0 1 1 1 1 0 1 1</float_array>
+  <source id="p"><float_array id="pa" count="24">0 0 0 1 0 0 1 1 0 0 1 0 0 0 )" +
+         h + " 1 0 " + h + " 1 1 " + h + " 0 1 " + h + R"(</float_array>
    <technique_common><accessor source="#pa" count="8" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
   <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
   <triangles count="12"><input semantic="VERTEX" source="#v" offset="0"/>
@@ -347,32 +398,41 @@ const Polyline& onlyPolyline(const ImportedWorld& w) {
   return *p;
 }
 
-// Disabled: in this test process the cube yields no obstacle although `apfm import-world` on the
-// same files yields the expected polyline; not yet understood (see the #14 note).
-TEST(GazeboWorld, DISABLED_MeshesOfEachFormatWithScaleUnitsAndNodes) {
+// The Collada box is 10 inches (0.254 m) tall, so that the LiDAR's plane (0.17 m) cuts it; a
+// 1-inch one lies wholly below the plane and adds nothing, as in Gazebo (were the units
+// ignored, it would be 1 m tall and cut).
+TEST(GazeboWorld, MeshesOfEachFormatWithScaleUnitsAndNodes) {
   Env env;
   TempDir dir;
   dir.write("cube.obj", kCubeObj);
   dir.write("cube.stl", cubeStl());
-  dir.write("cube.dae", cubeDae());
+  dir.write("cube.dae", cubeDae(10));
+  dir.write("flat.dae", cubeDae(1));
   for (const std::string file : {"cube.obj", "cube.stl", "cube.dae"}) {
+    SCOPED_TRACE(file);
     writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../" + file, "2 3 1", "1 0 0 0 0 0"));
     const std::string world = dir.write("w.sdf", worldXml(include("model://m")));
     const ImportedWorld w = importWorld(world, Parameters{});
-    ASSERT_EQ(w.warnings.size(), 1u) << file;  // only: no robot model
-    EXPECT_THAT(w.warnings[0], HasSubstr("no robot model")) << file;
+    ASSERT_EQ(w.warnings.size(), 1u);  // only: no robot model
+    EXPECT_THAT(w.warnings[0], HasSubstr("no robot model"));
+    ASSERT_EQ(w.room.obstacles().size(), 1u);
     const Polyline& p = onlyPolyline(w);
-    ASSERT_EQ(p.paths().size(), 1u) << file;
+    ASSERT_EQ(p.paths().size(), 1u);
     EXPECT_TRUE(p.paths()[0].closed);
-    EXPECT_EQ(p.paths()[0].points_m.size(), 4u) << file;  // collinear cut points are dropped
+    EXPECT_EQ(p.paths()[0].points_m.size(), 4u);  // collinear cut points are dropped
     const double unit = file == "cube.dae" ? 0.0254 : 1.0;
     const double shift = file == "cube.dae" ? 10.0 * unit : 0.0;
     const Extent e = extentOf(p);
-    EXPECT_NEAR(e.x0, 1.0 + 2.0 * shift, 1e-6) << file;
-    EXPECT_NEAR(e.x1, 1.0 + 2.0 * (shift + unit), 1e-6) << file;
-    EXPECT_NEAR(e.y0, 0.0, 1e-6) << file;
-    EXPECT_NEAR(e.y1, 3.0 * unit, 1e-6) << file;
+    // Assimp reads vertices as floats: 1e-6 m.
+    EXPECT_NEAR(e.x0, 1.0 + 2.0 * shift, 1e-6);
+    EXPECT_NEAR(e.x1, 1.0 + 2.0 * (shift + unit), 1e-6);
+    EXPECT_NEAR(e.y0, 0.0, 1e-6);
+    EXPECT_NEAR(e.y1, 3.0 * unit, 1e-6);
   }
+  writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../flat.dae", "2 3 1", "1 0 0 0 0 0"));
+  const ImportedWorld flat =
+      importWorld(dir.write("w.sdf", worldXml(include("model://m"))), Parameters{});
+  EXPECT_TRUE(flat.room.obstacles().empty());
 }
 
 TEST(GazeboWorld, AHollowWallCutsIntoTwoClosedLoopsAndTheRoomInsideIsFree) {
@@ -492,14 +552,33 @@ TEST(GazeboWorld, TurtleBot3WorldsAreClosedArenasFromTheirSpawnPoses) {
     EXPECT_GT(w.room.clearance(start), params.robot_width / 2.0) << s.name;
     Lidar lidar(params);
     const Scan scan = lidar.scan(w.room, s.start_world);
-    // The house is no arena: from its spawn pose the LiDAR looks out of an open door on the
-    // -y side (beams -131..-36 degrees), as it does in Gazebo; the rest of it is closed.
+    // The house's spawn pose (-2, -0.5) is not inside the house but in its yard, as the world's
+    // own SDF has it (models/turtlebot3_house/model.sdf, placed at the origin): walled by
+    // Wall_88 on the west (x = -5.15, y down to -4.0), Wall_108 and Wall_92 on the north
+    // (y = -0.175) and Wall_93 on the east (x = 4.9, y down to -5.35), and open to the south
+    // between Wall_88's south-east corner (-5.0765, -3.99625) and Wall_93's south-west corner
+    // (4.825, -5.35). Gazebo's LiDAR sees nothing between those corners' bearings (-131.3 and
+    // -35.4 degrees) either; every other beam returns.
     const bool house = s.name == "TurtleBot3 house";
+    auto bearingDeg = [&](double x, double y) {
+      return std::atan2(y - start.y(), x - start.x()) * 180.0 / 3.141592653589793;
+    };
+    const double open_from_deg = bearingDeg(-5.0765, -3.99625) + 0.1;
+    const double open_to_deg = bearingDeg(4.825, -5.35) - 0.1;
+    int open_beams = 0;
     for (std::size_t k = 0; k < scan.size(); ++k) {
       const double deg = scan.angleRad(k) * 180.0 / 3.141592653589793;
-      if (house && deg > -135.0 && deg < -30.0) continue;
+      if (house && deg > open_from_deg && deg < open_to_deg) {
+        ++open_beams;
+        EXPECT_FALSE(std::isfinite(scan.ranges_m[k]) && scan.ranges_m[k] < 20.0)
+            << s.name << " beam " << k << " (the open side)";
+        continue;
+      }
       EXPECT_TRUE(std::isfinite(scan.ranges_m[k])) << s.name << " beam " << k;
       EXPECT_LT(scan.ranges_m[k], 20.0) << s.name << " beam " << k;
+    }
+    if (house) {
+      EXPECT_EQ(open_beams, 96) << "beams -131 .. -36 degrees";
     }
   }
 }
