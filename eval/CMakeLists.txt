@@ -13,6 +13,7 @@ configure_file(src/builtin_benchmarks.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin
 
 add_library(apfm_eval STATIC
   src/benchmark.cpp
+  src/benchmark_replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_benchmarks.cpp
   src/evaluator.cpp
   src/results_csv.cpp

@@ -13,6 +13,7 @@ add_library(apfm_sim STATIC
   src/room.cpp
   src/room_file.cpp
   src/world_importer.cpp
+  src/plain_world_reader.cpp
   src/room_loader.cpp
   src/world_sample.cpp
   src/beam_broad_phase.cpp
@@ -32,6 +33,12 @@ target_include_directories(apfm_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include P
 # Eigen is in the public headers (shapes speak Eigen::Vector2d).
 target_link_libraries(apfm_sim PUBLIC apfm_core Eigen3::Eigen PRIVATE apfm_bag ${CMAKE_DL_LIBS})
 apfm_set_warnings(apfm_sim)
+# The plain world reader (BARN's worlds) parses with expat and composes poses with the same
+# ignition-math operations as the SDFormat module: its headers only (templates), so no library
+# and no static initialiser of SDFormat's comes into the programs.
+target_link_libraries(apfm_sim PRIVATE EXPAT::EXPAT)
+target_include_directories(apfm_sim SYSTEM PRIVATE
+  $<TARGET_PROPERTY:ignition-math6::ignition-math6,INTERFACE_INCLUDE_DIRECTORIES>)
 
 # SDFormat and Assimp live in a module of their own that apfm_sim loads on the first Gazebo world:
 # linked into the programs, libsdformat's static initialisers would cost every start about 35 ms.

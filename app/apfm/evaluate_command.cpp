@@ -7,6 +7,7 @@
 
 #include "apfm/error.h"
 #include "apfm/eval/benchmark.h"
+#include "apfm/eval/benchmark_replay.h"
 #include "apfm/eval/evaluator.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
@@ -206,12 +207,16 @@ void addEvaluateCommand(CLI::App& app) {
     if (is_benchmark) {
       // What the plotter needs to rebuild a run that was not recorded.
       namespace fs = std::filesystem;
-      const nlohmann::json sidecar = {
-          {"benchmark",
-           fs::exists(opt->benchmark) ? fs::absolute(opt->benchmark).string() : opt->benchmark},
-          {"rooms", fs::absolute(opt->rooms).string()},
-          {"params", opt->params.empty() ? std::string() : fs::absolute(opt->params).string()}};
-      writeFileAtomic(opt->out + ".benchmark.json", sidecar.dump(2) + "\n");
+      eval::BenchmarkReplay replay;
+      replay.benchmark =
+          fs::exists(opt->benchmark) ? fs::absolute(opt->benchmark).string() : opt->benchmark;
+      replay.rooms = fs::absolute(opt->rooms).string();
+      replay.params = opt->params.empty() ? std::string() : fs::absolute(opt->params).string();
+      for (const auto& dir : opt->world.model_paths) {
+        replay.model_paths.push_back(fs::absolute(dir).string());
+      }
+      if (!opt->world.goal.empty() && !rooms.empty()) replay.goal_m = rooms.front().room.goal();
+      replay.writeFor(opt->out);
     }
     writeSummary(rows, opt->summary, is_benchmark ? &protocol : nullptr);
     (void)cmd;

@@ -12,6 +12,7 @@
 #include "apfm/sim/cylinder.h"
 #include "apfm/sim/polyline.h"
 #include "apfm/sim/room_file.h"
+#include "plain_world_reader.h"
 #include "sdf_module.h"
 
 namespace apfm::sim {
@@ -36,16 +37,20 @@ ImportedWorld importWorld(const std::string& path, const Parameters& params,
     throw Error(path + ": a world has at most " + std::to_string(kMaxWorldModels) +
                 " models and includes, this one " + std::to_string(models));
   }
-  std::string why;
-  const ReadSdfWorldFn read = SdfModule::reader(why);
-  if (!read) throw Error(path + ": " + why);
   SdfWorldRequest request;
   request.path = path;
   request.lidar_height_m = params.lidar_height;
   request.robot_name = robot_name;
   request.model_paths = model_paths;
   SdfWorld world;
-  read(&request, &world);
+  // A plain world (BARN's) is read here in milliseconds; any other goes to SDFormat, which
+  // takes about 2 s of CPU for one BARN world.
+  if (!PlainWorldReader::read(text, request, world)) {
+    std::string why;
+    const ReadSdfWorldFn read = SdfModule::reader(why);
+    if (!read) throw Error(path + ": " + why);
+    read(&request, &world);
+  }
   if (!world.error.empty()) throw Error(world.error);
 
   ImportedWorld result;

@@ -12,9 +12,13 @@ add_executable(sim_tests
   footprint_test.cpp
   gazebo_world_test.cpp
   polyline_test.cpp
+  plain_world_test.cpp
 )
-target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
-target_link_libraries(sim_tests PRIVATE apfm_sim apfm_core GTest::gtest_main GTest::gmock)
+# sim/src: the plain world reader is checked against the SDFormat module it stands in for.
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core
+                                             ${APFM_SOURCE_DIR}/sim/src)
+target_link_libraries(sim_tests PRIVATE apfm_sim apfm_core apfm_benchkit GTest::gtest_main
+                                        GTest::gmock)
 target_compile_definitions(sim_tests PRIVATE ${APFM_TEST_DEFINES}
   APFM_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 apfm_set_warnings(sim_tests)
