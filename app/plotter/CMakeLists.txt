@@ -35,6 +35,7 @@ add_library(apfm_plotter_lib STATIC
   panels/frame_details_panel.cpp
   results/results_window.cpp
   results/results_charts.cpp
+  results/runs_filter_model.cpp
   export/frame_list.cpp
   export/csv_tables.cpp
   export/export_options.cpp

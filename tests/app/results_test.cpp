@@ -1,11 +1,21 @@
 #include <QChartView>
+#include <QComboBox>
 #include <QDir>
+#include <QHeaderView>
 #include <QImage>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <filesystem>
 #include <functional>
 #include <vector>
 
+#include "apfm/bag/run_reader.h"
+#include "apfm/eval/benchmark.h"
+#include "apfm/eval/benchmark_replay.h"
 #include "apfm/eval/evaluator.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/room_generator.h"
@@ -102,6 +112,122 @@ class ResultsTest : public QObject {
                qPrintable(err_text));
       QVERIFY(!QFileInfo::exists(bad.export_dir));
     }
+  }
+
+  // BARN's results: per world and method, status and score; sorted by a click on a header,
+  // filtered by typing and by the method list; a double click on a run that was not recorded
+  // rebuilds it from its world and the protocol and opens it.
+  void barnResultsSortFilterAndReplay() {
+    namespace fs = std::filesystem;
+    const fs::path barn = fs::path(APFM_SAMPLES_DIR) / "benchmarks" / "barn";
+    const fs::path worlds = fs::path(dir_.filePath("barn_worlds").toStdString());
+    fs::create_directories(worlds);
+    for (const char* name :
+         {"world_0.world", "world_25.world", "world_250.world", "optimal_paths.csv"}) {
+      fs::copy_file(barn / name, worlds / name);
+    }
+    const auto protocol = apfm::eval::Benchmark::load("barn");
+    const std::vector<std::string> methods = {"laplace", "apf"};
+    std::map<std::string, apfm::Parameters> per_method;
+    for (const auto& m : methods) per_method[m] = protocol.parametersFor(m, nlohmann::json(), "");
+    auto rooms = apfm::eval::loadRoomDir(worlds.string(), per_method["laplace"]);
+    for (auto& room : rooms) protocol.prepare(room);
+    apfm::eval::Evaluator evaluator(methods, per_method["laplace"], 2);
+    evaluator.setMethodParameters(per_method);
+    auto rows = evaluator.run(rooms);
+    protocol.score(rows, protocol.readReference(worlds.string(), nullptr), nullptr);
+    const QString csv = dir_.filePath("barn_results/barn.csv");
+    QVERIFY(QDir().mkpath(QFileInfo(csv).path()));
+    apfm::eval::writeResultsCsv(csv.toStdString(), rows);
+    apfm::eval::BenchmarkReplay replay;
+    replay.benchmark = "barn";
+    replay.rooms = worlds.string();
+    replay.writeFor(csv.toStdString());
+
+    ResultsWindow w(csv);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.isBenchmark());
+    auto* view = w.findChild<QTableView*>("runsTable");
+    QVERIFY(view);
+    QCOMPARE(w.shownRuns(), 6);
+    auto columnNamed = [&](const QString& name) {
+      for (int c = 0; c < view->model()->columnCount(); ++c) {
+        if (view->model()->headerData(c, Qt::Horizontal).toString() == name) return c;
+      }
+      return -1;
+    };
+    QVERIFY(columnNamed("score") >= 0);
+    for (int i = 0; i < w.shownRuns(); ++i) {
+      const auto& r = w.rows()[static_cast<std::size_t>(w.rowShownAt(i))];
+      QVERIFY(r.score.has_value());
+      QCOMPARE(view->model()->index(i, 3).data().toString(), QString::fromStdString(r.status));
+    }
+
+    // A click on a header sorts by that column, as numbers; a second click turns the order
+    // round. Steps differ from run to run, so their order says the sort is numeric.
+    QHeaderView* header = view->horizontalHeader();
+    auto clickHeader = [&](int column) {
+      QTest::mouseClick(
+          header->viewport(), Qt::LeftButton, {},
+          QPoint(header->sectionViewportPosition(column) + header->sectionSize(column) / 2,
+                 header->height() / 2));
+    };
+    auto sortedAsShown = [&](const std::function<double(const apfm::eval::RunMetrics&)>& value) {
+      std::vector<double> v;
+      for (int i = 0; i < w.shownRuns(); ++i) {
+        v.push_back(value(w.rows()[static_cast<std::size_t>(w.rowShownAt(i))]));
+      }
+      return header->sortIndicatorOrder() == Qt::AscendingOrder
+                 ? std::is_sorted(v.begin(), v.end())
+                 : std::is_sorted(v.rbegin(), v.rend());
+    };
+    const std::vector<std::pair<QString, std::function<double(const apfm::eval::RunMetrics&)>>>
+        sorts = {{"score", [](const apfm::eval::RunMetrics& r) { return *r.score; }},
+                 {"steps", [](const apfm::eval::RunMetrics& r) { return double(r.steps); }}};
+    for (const auto& [name, value] : sorts) {
+      const int column = columnNamed(name);
+      clickHeader(column);
+      QCOMPARE(header->sortIndicatorSection(), column);
+      QVERIFY2(sortedAsShown(value), qPrintable(name));
+      const Qt::SortOrder first_order = header->sortIndicatorOrder();
+      clickHeader(column);
+      QVERIFY(header->sortIndicatorOrder() != first_order);
+      QVERIFY2(sortedAsShown(value), qPrintable(name));
+    }
+
+    // Typing a world's name and choosing a method narrow the table.
+    auto* room_filter = w.findChild<QLineEdit*>("roomFilter");
+    QVERIFY(room_filter);
+    QTest::keyClicks(room_filter, "world_25");
+    QCOMPARE(w.shownRuns(), 4);  // world_25 and world_250, two methods each
+    QTest::keyClick(room_filter, Qt::Key_0);
+    QCOMPARE(w.shownRuns(), 2);
+    auto* method_filter = w.findChild<QComboBox*>("methodFilter");
+    QVERIFY(method_filter);
+    method_filter->setFocus();
+    QTest::keyClick(method_filter, Qt::Key_Down);  // "all" -> the first method
+    QCOMPARE(w.shownRuns(), 1);
+    const int shown = w.rowShownAt(0);
+    QCOMPARE(w.rows()[static_cast<std::size_t>(shown)].room, std::string("world_250"));
+    QCOMPARE(w.rows()[static_cast<std::size_t>(shown)].method,
+             method_filter->currentText().toStdString());
+
+    // Nothing was recorded: a double click rebuilds the run and opens it.
+    QVERIFY(w.recordingFor(shown).isEmpty());
+    QSignalSpy opened(&w, &ResultsWindow::openRequested);
+    const QPoint cell = view->visualRect(view->model()->index(0, 0)).center();
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, cell);
+    QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, cell);
+    QTRY_COMPARE_WITH_TIMEOUT(opened.count(), 1, 60000);
+    const QString path = opened.first().first().toString();
+    QVERIFY2(QFileInfo::exists(path), qPrintable(path));
+    const apfm::Run run = apfm::bag::loadRun(path.toStdString());
+    const auto& row = w.rows()[static_cast<std::size_t>(shown)];
+    QVERIFY(run.meta.has_value());
+    QCOMPARE(run.meta->status, row.status);
+    QCOMPARE(static_cast<int>(run.frames.size()), row.steps);
+    QVERIFY(w.statusBar()->currentMessage().isEmpty());  // the rebuilt run is the CSV's
   }
 
   void aBadFileIsAnErrorNotAWindow() {
