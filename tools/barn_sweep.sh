@@ -8,7 +8,9 @@
 #   tools/barn_sweep.sh build/app/apfm/apfm ROOMS_DIR [JOBS] [KEYS...]
 #
 # ROOMS_DIR holds world_N.world and optimal_paths.csv (BARN's, or `apfm bench make-barn`'s).
-# KEYS limit the sweep to some of: speed step_time threshold gamma k_rep range_max.
+# KEYS limit the sweep to some of: speed step_time threshold gamma k_rep range_max (a key=v1,v2
+# sweeps those values instead). BENCHMARK=FILE sweeps around another protocol file (a second
+# pass around the first pass's choice) instead of the built-in barn.
 set -eu
 
 apfm=${1:?usage: barn_sweep.sh APFM ROOMS_DIR [JOBS] [KEYS...]}
@@ -21,6 +23,7 @@ methods=laplace,gaussian,sech,logistic,apf
 
 values() {
   case $1 in
+    *=*) echo "${1#*=}" | tr , ' ' ;;
     speed) echo 1.0 1.5 2.0 ;;
     step_time) echo 0.05 0.1 0.2 ;;
     threshold) echo 0.5 1.0 1.5 2.0 ;;
@@ -37,7 +40,7 @@ trap 'rm -rf "$work"' EXIT
 row() {  # $1: label, $2: params file or ""
   params=${2:+--params $2}
   # shellcheck disable=SC2086
-  "$apfm" evaluate --benchmark barn --rooms "$rooms" --kernels $methods --jobs "$jobs" \
+  "$apfm" evaluate --benchmark "${BENCHMARK:-barn}" --rooms "$rooms" --kernels $methods --jobs "$jobs" \
     $params --out "$work/r.csv" --summary "$work/s.json" >/dev/null 2>"$work/err" ||
     { cat "$work/err" >&2; exit 1; }
   jq -r --arg row "$1" '"| " + $row + " | " +
@@ -47,10 +50,10 @@ row() {  # $1: label, $2: params file or ""
 
 echo "| parameters | $(echo $methods | sed 's/,/ | /g') |"
 echo "|---|---|---|---|---|---|"
-row "protocol (barn.json)" ""
+row "protocol (${BENCHMARK:-barn.json})" ""
 for key in $keys; do
   for v in $(values "$key"); do
-    printf '{"%s": %s}\n' "$key" "$v" >"$work/p.json"
-    row "$key $v" "$work/p.json"
+    printf '{"%s": %s}\n' "${key%%=*}" "$v" >"$work/p.json"
+    row "${key%%=*} $v" "$work/p.json"
   done
 done
