@@ -17,10 +17,11 @@
 #include <utility>
 #include <vector>
 
+#include "plane_cut.h"
+
 namespace apfm::sim {
 namespace {
 
-using ignition::math::Matrix3d;
 using ignition::math::Pose3d;
 using ignition::math::Vector3d;
 
@@ -108,10 +109,7 @@ std::optional<Document> parse(const std::string& text, std::string& why) {
   throw NotPlain{"line " + std::to_string(n.line) + ": " + what};
 }
 
-/// X_OQ from X_OP and X_PQ, the same operations as the SDFormat module's.
-Pose3d compose(const Pose3d& parent, const Pose3d& child) {
-  return Pose3d(parent.Pos() + parent.Rot().RotateVector(child.Pos()), parent.Rot() * child.Rot());
-}
+using plane_cut::compose;
 
 bool isDefaultRobot(const std::string& name) {
   return name == "turtlebot3_burger" || name.rfind("turtlebot3_waffle", 0) == 0;
@@ -356,27 +354,16 @@ class Walk {
     if (links == 0) notPlain(model, "a model without links");
   }
 
-  /// True when the vertical extent [z - half, z + half] holds the LiDAR's plane.
-  bool holdsPlane(double z_m, double half_m) const {
-    return z_m - half_m <= request_.lidar_height_m && request_.lidar_height_m <= z_m + half_m;
-  }
-
-  void addCircle(const Pose3d& world, double radius_m) {
-    SdfObstacle o;
-    o.x_m = world.Pos().X();
-    o.y_m = world.Pos().Y();
-    o.radius_m = radius_m;
-    obstacles_.push_back(o);
-  }
-
   void readCollision(const Node& collision, const Pose3d& world, const Vector3d& scale,
                      const std::string& label, bool is_robot) {
     const Node* geometry = only(collision, "geometry");
     if (!geometry) notPlain(collision, "a collision without <geometry>");
     if (geometry->children.size() != 1) notPlain(*geometry, "<geometry> without one shape");
     const Node& shape = node(geometry->children.front());
-    const Matrix3d rot(world.Rot());
-    const double z = world.Pos().Z();
+    const double h = request_.lidar_height_m;
+    const auto add = [&](std::optional<SdfObstacle> o) {
+      if (o && !is_robot) obstacles_.push_back(*o);
+    };
     const auto value = [&](const char* key) -> const Node& {
       const Node* n = only(shape, key);
       if (!n) notPlain(shape, std::string("<") + shape.name + "> without <" + key + ">");
@@ -385,31 +372,13 @@ class Walk {
     if (shape.name == "box") {
       const std::vector<double> s = numbers(value("size"), 3);
       if (!(s[0] > 0.0 && s[1] > 0.0 && s[2] > 0.0)) notPlain(shape, "a box size not above 0");
-      const Vector3d size = Vector3d(s[0], s[1], s[2]) * scale;
-      const double half_z = 0.5 * (std::abs(rot(2, 0)) * size.X() + std::abs(rot(2, 1)) * size.Y() +
-                                   std::abs(rot(2, 2)) * size.Z());
-      if (!is_robot && holdsPlane(z, half_z)) {
-        SdfObstacle o;
-        o.kind = SdfObstacle::Kind::kBox;
-        o.x_m = world.Pos().X();
-        o.y_m = world.Pos().Y();
-        o.yaw_rad = world.Rot().Yaw();
-        o.size_x_m = size.X();
-        o.size_y_m = size.Y();
-        obstacles_.push_back(o);
-      }
+      add(plane_cut::box(world, Vector3d(s[0], s[1], s[2]) * scale, h));
     } else if (shape.name == "cylinder") {
       const double radius = positive(value("radius")) * scale.X();
       const double length = positive(value("length")) * scale.Z();
-      const double axis_z = std::abs(rot(2, 2));
-      const double half_z =
-          0.5 * axis_z * length + std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z)) * radius;
-      if (!is_robot && holdsPlane(z, half_z)) addCircle(world, radius);
+      add(plane_cut::cylinder(world, radius, length, h));
     } else if (shape.name == "sphere") {
-      const double radius = positive(value("radius")) * scale.X();
-      const double dz = request_.lidar_height_m - z;
-      const double at_plane = std::sqrt(std::max(0.0, radius * radius - dz * dz));
-      if (!is_robot && at_plane > 0.0) addCircle(world, at_plane);
+      add(plane_cut::sphere(world, positive(value("radius")) * scale.X(), h));
     } else if (shape.name == "plane") {
       if (!is_robot) {
         warnings_.push_back(request_.path + ": model '" + label + "': plane collision '" +

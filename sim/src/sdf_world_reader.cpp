@@ -35,6 +35,7 @@
 #include "include_scanner.h"
 #include "mesh_slicer.h"
 #include "model_uri_resolver.h"
+#include "plane_cut.h"
 #include "sdf_world.h"
 
 namespace apfm::sim {
@@ -44,11 +45,7 @@ using ignition::math::Matrix3d;
 using ignition::math::Pose3d;
 using ignition::math::Vector3d;
 
-/// X_OQ from X_OP and X_PQ, written out so that no operator convention of the math library
-/// (which changed between versions) is relied on.
-Pose3d compose(const Pose3d& parent, const Pose3d& child) {
-  return Pose3d(parent.Pos() + parent.Rot().RotateVector(child.Pos()), parent.Rot() * child.Rot());
-}
+using plane_cut::compose;
 
 /// What the world's `<state>` says about one model: world poses of the model and its links.
 struct ModelState {
@@ -167,7 +164,8 @@ class SdfWorldReader {
     std::vector<std::string> skipped;
     for (const IncludeScanner::Missing& m : scanner.missing()) {
       std::string searched;
-      for (const std::string& place : m.searched) searched += (searched.empty() ? "" : ", ") + place;
+      for (const std::string& place : m.searched)
+        searched += (searched.empty() ? "" : ", ") + place;
       if (!harmless(ModelUriResolver::modelName(m.uri))) {
         throw std::runtime_error(path_ + ": model '" + m.uri + "' (included in " + m.file +
                                  ") not found; searched: " + searched);
@@ -278,14 +276,16 @@ class SdfWorldReader {
 
   void addMesh(const sdf::Collision& collision, const sdf::Mesh& mesh, const Pose3d& world,
                const Vector3d& scale, const std::string& label) {
-    const std::string where = path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
+    const std::string where =
+        path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
     const std::string base = std::filesystem::path(mesh.FilePath()).parent_path().string();
     const ModelUriResolver::Result file = resolver_.resolve(mesh.Uri(), base.empty() ? "." : base);
     if (file.path.empty()) {
       std::string searched;
-      for (const std::string& place : file.searched) searched += (searched.empty() ? "" : ", ") + place;
-      throw std::runtime_error(where + ": mesh '" + mesh.Uri() + "' not found; searched: " +
-                               searched);
+      for (const std::string& place : file.searched)
+        searched += (searched.empty() ? "" : ", ") + place;
+      throw std::runtime_error(where + ": mesh '" + mesh.Uri() +
+                               "' not found; searched: " + searched);
     }
     const Matrix3d rot(world.Rot());
     const Vector3d s = mesh.Scale() * scale;
@@ -309,55 +309,30 @@ class SdfWorldReader {
     out_.obstacles.push_back(std::move(o));
   }
 
-  /// True when the vertical extent [z - half, z + half] holds the LiDAR's plane.
-  bool holdsPlane(double z_m, double half_m) const {
-    return z_m - half_m <= lidar_height_m_ && lidar_height_m_ <= z_m + half_m;
-  }
-
-  void addCircle(const Pose3d& world, double radius_m) {
-    SdfObstacle o;
-    o.x_m = world.Pos().X();
-    o.y_m = world.Pos().Y();
-    o.radius_m = radius_m;
-    out_.obstacles.push_back(o);
-  }
-
   void addCollision(const sdf::Collision& collision, const Pose3d& world, const Vector3d& scale,
                     const std::string& label) {
     const sdf::Geometry* geom = collision.Geom();
     if (!geom) return;
-    const Matrix3d rot(world.Rot());
-    const double z = world.Pos().Z();
+    auto add = [this](std::optional<SdfObstacle> o) {
+      if (o) out_.obstacles.push_back(*o);
+    };
     switch (geom->Type()) {
       case sdf::GeometryType::BOX: {
         const Vector3d size = geom->BoxShape()->Size() * scale;
-        const double half_z =
-            0.5 * (std::abs(rot(2, 0)) * size.X() + std::abs(rot(2, 1)) * size.Y() +
-                   std::abs(rot(2, 2)) * size.Z());
         if (!(size.X() > 0.0 && size.Y() > 0.0 && size.Z() > 0.0)) {
           skipDegenerate(collision, "box", label);
-        } else if (holdsPlane(z, half_z)) {
-          SdfObstacle o;
-          o.kind = SdfObstacle::Kind::kBox;
-          o.x_m = world.Pos().X();
-          o.y_m = world.Pos().Y();
-          o.yaw_rad = world.Rot().Yaw();
-          o.size_x_m = size.X();
-          o.size_y_m = size.Y();
-          out_.obstacles.push_back(o);
+        } else {
+          add(plane_cut::box(world, size, lidar_height_m_));
         }
         return;
       }
       case sdf::GeometryType::CYLINDER: {
         const double radius = geom->CylinderShape()->Radius() * scale.X();
         const double length = geom->CylinderShape()->Length() * scale.Z();
-        const double axis_z = std::abs(rot(2, 2));
-        const double half_z =
-            0.5 * axis_z * length + std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z)) * radius;
         if (!(radius > 0.0 && length > 0.0)) {
           skipDegenerate(collision, "cylinder", label);
-        } else if (holdsPlane(z, half_z)) {
-          addCircle(world, radius);
+        } else {
+          add(plane_cut::cylinder(world, radius, length, lidar_height_m_));
         }
         return;
       }
@@ -367,9 +342,7 @@ class SdfWorldReader {
           skipDegenerate(collision, "sphere", label);
           return;
         }
-        const double dz = lidar_height_m_ - z;
-        const double at_plane = std::sqrt(std::max(0.0, radius * radius - dz * dz));
-        if (at_plane > 0.0) addCircle(world, at_plane);
+        add(plane_cut::sphere(world, radius, lidar_height_m_));
         return;
       }
       case sdf::GeometryType::MESH:

@@ -1,13 +1,16 @@
 #include "apfm/eval/benchmark.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "apfm/error.h"
+#include "apfm/eval/benchmark_replay.h"
 #include "apfm/eval/evaluator.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
@@ -139,6 +142,59 @@ TEST(BarnProtocol, ShardsMergedEqualOneRun) {
     EXPECT_EQ(a.methods()[i].mean_score, b.methods()[i].mean_score);
   }
   EXPECT_EQ(a.benchmarkTable(), b.benchmarkTable());
+}
+
+}  // namespace
+}  // namespace apfm::eval
+
+namespace apfm::eval {
+namespace {
+
+TEST(BenchmarkReplayFile, RoundTripsAndRebuildsTheEvaluationsRun) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("apfm_replay_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string csv = (dir / "barn.csv").string();
+  EXPECT_FALSE(BenchmarkReplay::forResults(csv));  // nothing beside it: no replay
+
+  BenchmarkReplay replay;
+  replay.benchmark = "barn";
+  replay.rooms = kBarn;
+  replay.writeFor(csv);
+  const auto back = BenchmarkReplay::forResults(csv);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->benchmark, "barn");
+  EXPECT_EQ(back->rooms, kBarn);
+  EXPECT_TRUE(back->params.empty());
+  EXPECT_FALSE(back->goal_m);
+
+  // The run rebuilt from the file is the evaluation's own, row and score.
+  const Benchmark barn = Benchmark::load("barn");
+  const Parameters p = barn.parametersFor("sech", nlohmann::json(), "");
+  GeneratedRoom room{"world_50", "", sim::importWorld(kBarn + "/world_50.world", p).room};
+  barn.prepare(room);
+  Evaluator evaluator({"sech"}, p, 1);
+  evaluator.setMethodParameters({{"sech", p}});
+  std::vector<RunMetrics> rows = {evaluator.runOne(room, "sech")};
+  barn.score(rows, barn.readReference(kBarn, nullptr), nullptr);
+  RunMetrics rebuilt;
+  const std::string path = back->record("world_50", "sech", (dir / "replays").string(), &rebuilt);
+  EXPECT_TRUE(fs::is_regular_file(path)) << path;
+  EXPECT_TRUE(rebuilt.sameOutcome(rows.front())) << rebuilt.status << " " << rows.front().status;
+  ASSERT_TRUE(rebuilt.score);
+
+  // A world that is not there, and a damaged file: one line naming what and where.
+  EXPECT_THROW((void)back->record("world_9999", "sech", dir.string()), Error);
+  std::ofstream(BenchmarkReplay::pathFor(csv)) << "{\"benchmark\": \"barn\", \"roomz\": 1}";
+  try {
+    (void)BenchmarkReplay::forResults(csv);
+    ADD_FAILURE() << "a damaged file was read";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(BenchmarkReplay::pathFor(csv), 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos);
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
