@@ -226,6 +226,33 @@ TEST(ApfmCli, ResolveWritesARecordingAndNamesChangedFrames) {
 
 namespace {
 
+TEST(ApfmCli, BarnBenchmarkWritesWhatAReplayNeedsBesideItsResults) {
+  // Two of BARN's worlds (plain SDF 1.6: read without SDFormat) and their reference rows.
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(testing::TempDir()) / ("apfm_cli_barn_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "worlds");
+  for (const char* name : {"world_0.world", "world_75.world", "optimal_paths.csv"}) {
+    fs::copy_file(sample(std::string("benchmarks/barn/") + name), dir / "worlds" / name);
+  }
+  const std::string csv = (dir / "barn.csv").string();
+  const Result r = apfm("evaluate --benchmark barn --rooms " + (dir / "worlds").string() +
+                        " --kernels laplace,apf --jobs 2 --out " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("mean score"));
+  EXPECT_THAT(r.out, HasSubstr("BARN's published reference"));
+  std::ifstream in(csv + ".benchmark.json");
+  const nlohmann::json sidecar = nlohmann::json::parse(in);
+  EXPECT_EQ(sidecar["benchmark"], "barn");
+  EXPECT_EQ(sidecar["rooms"], fs::absolute(dir / "worlds").string());
+  EXPECT_EQ(sidecar["params"], "");
+  EXPECT_TRUE(sidecar["goal"].is_null());
+  std::ifstream results(csv);
+  const std::string text((std::istreambuf_iterator<char>(results)), {});
+  EXPECT_THAT(text, HasSubstr("world_75,,laplace,"));
+  fs::remove_all(dir);
+}
+
 TEST(ApfmCli, GenerateEvaluateAndMergeShards) {
   const std::string dir = testing::TempDir() + "/apfm_cli_rooms";
   std::filesystem::remove_all(dir);
