@@ -5,6 +5,10 @@ include(GoogleTest)
 set(APFM_TEST_DEFINES
   APFM_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples")
 
+# Bags the reference MCAP writer writes (tests/npm/write_test_bags.js, the ctest fixture
+# bag_npm_bags of tests/bag), read by the bag tests and the plotter's bag test.
+set(APFM_NPM_BAGS_DIR ${CMAKE_CURRENT_BINARY_DIR}/bag/npm_bags)
+
 add_subdirectory(core)
 add_subdirectory(bag)
 add_subdirectory(cli)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "apfm/bag/recording_file.h"
 #include "apfm/bag/run_reader.h"
 #include "apfm/bench/stopwatch.h"
 #include "apfm/error.h"
@@ -83,8 +84,8 @@ void addBenchBagCommands(CLI::App& bench) {
         base.is_object() ? base.value("read_decode_s", baseline_s) : baseline_s;
 
     const double inspect_s = median(opt->repeat, [&] { (void)bag::inspectBag(opt->bag); });
-    const std::string json_out =
-        (std::filesystem::temp_directory_path() / "apfm_bench_bag_resolved.json").string();
+    const std::string mcap_out =
+        (std::filesystem::temp_directory_path() / "apfm_bench_bag_resolved.mcap").string();
     std::size_t frames = 0;
     const double resolve_s = median(opt->repeat, [&] {
       const Run in = bag::loadRun(opt->bag);
@@ -94,9 +95,9 @@ void addBenchBagCommands(CLI::App& bench) {
       }
       const Run solved = resolveRun(in, params, opt->bag);
       frames = solved.frames.size();
-      writeForcesFile(json_out, solved);
+      bag::writeRecording(mcap_out, solved);
     });
-    std::filesystem::remove(json_out);
+    std::filesystem::remove(mcap_out);
     std::printf("bag: %s (%.1f MB, %zu scans)\n", opt->bag.c_str(),
                 static_cast<double>(std::filesystem::file_size(opt->bag)) / 1e6, frames);
     std::printf(
@@ -106,8 +107,7 @@ void addBenchBagCommands(CLI::App& bench) {
     std::printf("apfm inspect (summary only):   %.4f s  ratio %.4fx  (goal <= 0.05x)\n", inspect_s,
                 inspect_s / base_read_s);
     std::printf(
-        "apfm resolve (read, decode, solve, write JSON): %.3f s  ratio %.3fx  (goal <= "
-        "0.5x; the goal's MCAP out is the writer's)\n",
+        "apfm resolve (read, decode, solve, write MCAP): %.3f s  ratio %.3fx  (goal <= 0.5x)\n",
         resolve_s, resolve_s / base_read_s);
   });
 }

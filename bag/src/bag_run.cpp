@@ -101,6 +101,7 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   Run run;
   run.frames.reserve(frames.size());
   const std::int64_t t0 = stamps[order.front()];
+  run.start_time_ns = t0;
   for (std::size_t i : order) {
     Frame& f = frames[i];
     f.time_s = static_cast<double>(stamps[i] - t0) * 1e-9;

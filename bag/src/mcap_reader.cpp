@@ -60,7 +60,7 @@ void McapReader::addDamage(std::uint64_t offset, const std::string& what) {
 void McapReader::addChannel(std::uint16_t id, std::uint16_t schema_id, const std::string& topic) {
   if (channel_topic_.count(id)) return;
   const auto schema = schemas_.find(schema_id);
-  const std::string type = schema == schemas_.end() ? std::string() : schema->second;
+  const std::string type = schema == schemas_.end() ? std::string() : schema->second.name;
   // Channels of one topic (several publishers) share its TopicInfo.
   for (std::size_t i = 0; i < info_.topics.size(); ++i) {
     if (info_.topics[i].name == topic) {
@@ -70,6 +70,13 @@ void McapReader::addChannel(std::uint16_t id, std::uint16_t schema_id, const std
   }
   channel_topic_[id] = info_.topics.size();
   info_.topics.push_back(TopicInfo{topic, type, 0});
+  topic_schema_data_.push_back(schema == schemas_.end() ? std::string() : schema->second.data);
+}
+
+const std::string& McapReader::schemaData(std::size_t topic) const {
+  (void)info();  // a file without a summary knows its channels after the scan
+  static const std::string kNone;
+  return topic < topic_schema_data_.size() ? topic_schema_data_[topic] : kNone;
 }
 
 void McapReader::open() {
@@ -107,6 +114,7 @@ void McapReader::open() {
           info_ = BagInfo{"mcap", {name_}, 0, 0, 0, {}};
           schemas_.clear();
           channel_topic_.clear();
+          topic_schema_data_.clear();
           chunks_.clear();
           metadata_records_.clear();
         }
@@ -147,7 +155,12 @@ bool McapReader::readSummary(std::uint64_t summary_start, std::uint64_t footer_p
       switch (op) {
         case Opcode::kSchema: {
           const std::uint16_t id = r.u16();
-          schemas_[id] = r.string();
+          Schema schema;
+          schema.name = r.string();
+          (void)r.string();  // encoding
+          const auto data = r.bytes32();
+          schema.data.assign(reinterpret_cast<const char*>(data.data()), data.size());
+          schemas_[id] = std::move(schema);
           break;
         }
         case Opcode::kChannel: {
@@ -293,7 +306,12 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
       switch (op) {
         case Opcode::kSchema: {
           const std::uint16_t id = r.u16();
-          schemas_[id] = r.string();
+          Schema schema;
+          schema.name = r.string();
+          (void)r.string();  // encoding
+          const auto data = r.bytes32();
+          schema.data.assign(reinterpret_cast<const char*>(data.data()), data.size());
+          schemas_[id] = std::move(schema);
           break;
         }
         case Opcode::kChannel: {

@@ -7,6 +7,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/bag/bag_run.h"
+#include "apfm/bag/recording_schemas.h"
 #include "apfm/bag/ros_messages.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
@@ -58,9 +59,11 @@ Run readMcapRecording(McapReader& mcap, const std::string& source, const Progres
     Run meta_run = runFromJson(nlohmann::json{{"meta", meta}, {"forces", nlohmann::json::array()}},
                                source + ": metadata apfm");
     run.meta = std::move(meta_run.meta);
+    run.start_time_ns = meta_run.start_time_ns;
     run.warnings = std::move(meta_run.warnings);
   }
   const std::size_t fields_topic = *topicIndex(info, kFieldsTopic);
+  const bool float32_fields = fieldsAreFloat32(mcap.schemaData(fields_topic));
   const auto scan_topic = topicIndex(info, kScanTopic);
   const auto pose_topic = topicIndex(info, kPoseTopic);
   std::vector<bool> wanted(info.topics.size(), false);
@@ -77,7 +80,7 @@ Run readMcapRecording(McapReader& mcap, const std::string& source, const Progres
       [&](const BagMessage& m) {
         try {
           if (m.topic == fields_topic) {
-            const FieldsMessage f = decodeFields(m.data);
+            const FieldsMessage f = decodeFields(m.data, float32_fields);
             Frame frame;
             frame.repulsive = fieldSeries(f.repulsive, f.angle_min_rad, f.angle_increment_rad);
             frame.attractive = fieldSeries(f.attractive, f.angle_min_rad, f.angle_increment_rad);
@@ -111,8 +114,11 @@ Run readMcapRecording(McapReader& mcap, const std::string& source, const Progres
     throw Error(source + ": no frame loaded from " + kFieldsTopic +
                 (all.empty() ? "" : "; " + damageWarning(all)));
   }
+  // The clock the writer stamped from (meta.start_time_ns); files written before it was kept say
+  // it only by their stamps: one past 1970-01-12 is a clock time, not a run time from 0.
   const std::int64_t first = frames.begin()->first;
-  const std::int64_t t0 = first < kEpochFloorNs ? 0 : first;
+  if (!run.start_time_ns && first >= kEpochFloorNs) run.start_time_ns = first;
+  const std::int64_t t0 = run.start_time_ns.value_or(0);
   run.frames.reserve(frames.size());
   for (auto& [stamp, frame] : frames) {
     frame.time_s = static_cast<double>(stamp - t0) * 1e-9;

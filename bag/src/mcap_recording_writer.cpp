@@ -17,10 +17,12 @@ McapWriter::Options withLibrary(McapWriter::Options options) {
 
 }  // namespace
 
-std::string recordingMetaJson(const RecordingMeta& meta) {
+std::string recordingMetaJson(const RecordingMeta& meta,
+                              std::optional<std::int64_t> start_time_ns) {
   // runToJson is the one place that lays out `meta`; the frames it would write are none here.
   Run meta_only;
   meta_only.meta = meta;
+  meta_only.start_time_ns = start_time_ns;
   return runToJson(meta_only).at("meta").dump();
 }
 
@@ -75,11 +77,19 @@ void McapRecordingWriter::addFrame(const Frame& frame) {
 }
 
 void McapRecordingWriter::finish(const std::optional<RecordingMeta>& meta) {
-  if (meta) mcap_.addMetadata("apfm", {{"meta", recordingMetaJson(*meta)}});
+  if (meta) {
+    std::optional<std::int64_t> start;
+    if (start_ns_ != 0) start = static_cast<std::int64_t>(start_ns_);
+    mcap_.addMetadata("apfm", {{"meta", recordingMetaJson(*meta, start)}});
+  }
   mcap_.close();
 }
 
-void writeMcapRecording(const std::string& path, const Run& run, std::uint64_t start_ns) {
+void writeMcapRecording(const std::string& path, const Run& run) {
+  // A clock before the epoch has no MCAP stamp (they are unsigned): such a run starts at 0.
+  const std::uint64_t start_ns = run.start_time_ns && *run.start_time_ns > 0
+                                     ? static_cast<std::uint64_t>(*run.start_time_ns)
+                                     : 0;
   McapRecordingWriter writer(path, run.meta, start_ns);
   for (const Frame& frame : run.frames) writer.addFrame(frame);
   writer.finish(run.meta);

@@ -20,6 +20,15 @@ void header(CdrWriter& w, std::uint64_t stamp_ns, std::string_view frame_id) {
   w.string(frame_id);
 }
 
+// The nearest float32; beyond its range, the infinity of that sign (the conversion itself is
+// only defined inside the range).
+float toFloat32(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (v > kMax) return std::numeric_limits<float>::infinity();
+  if (v < -kMax) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(v);
+}
+
 }  // namespace
 
 FieldGrid fieldGrid(const Frame& frame) {
@@ -86,9 +95,14 @@ void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns) 
   header(w, stamp_ns, "base_scan");
   w.float64(grid.angle_min_rad);
   w.float64(grid.increment_rad);
-  w.float64Sequence(resampleField(frame.repulsive, grid));
-  w.float64Sequence(resampleField(frame.attractive, grid));
-  w.float64Sequence(resampleField(frame.total, grid));
+  // Layout 2: the fields as float32 (recording_schemas.cpp says why).
+  std::vector<float> narrow;
+  for (const FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
+    const std::vector<double> values = resampleField(*field, grid);
+    narrow.resize(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) narrow[i] = toFloat32(values[i]);
+    w.float32Sequence(narrow);
+  }
   w.float64(frame.safe_angle_deg ? degToRad(*frame.safe_angle_deg) : kNaN);
   const std::size_t count = frame.obstacles ? frame.obstacles->size() : 0;
   w.sequenceLength(count);

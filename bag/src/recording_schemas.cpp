@@ -34,23 +34,34 @@ const std::string_view kLaserScanDefinition =
     "float32[] ranges         # m; +inf: no return\n"
     "float32[] intensities\n" APFM_HEADER_DEPENDENCIES;
 
-const std::string_view kFieldsDefinition =
-    "std_msgs/Header header\n"
-    "float64 angle_min          # rad, robot frame, of element 0 of each field array\n"
-    "float64 angle_increment    # rad\n"
-    "float64[] repulsive\n"
-    "float64[] attractive\n"
-    "float64[] total\n"
-    "float64 safe_angle         # rad, robot frame\n"
-    "apfm_msgs/Obstacle[] obstacles\n" APFM_MSG_SEPARATOR
-    "MSG: apfm_msgs/Obstacle\n"
-    "float64 center             # rad\n"
-    "float64 width              # rad\n"
-    "float64 distance           # m\n"
-    "float64 sigma              # rad\n"
-    "float64 amplitude\n"
-    "uint32 first_beam\n"
-    "uint32 count\n" APFM_HEADER_DEPENDENCIES;
+// The Fields layout: the three fields as float32 (layout 2; 7 significant digits, which is what
+// a plot or a table shows, and half the bytes that zstd cannot shrink). Layout 1 (files written
+// before) held them as float64; readers tell the two apart by the schema the file carries.
+#define APFM_FIELDS_DEFINITION(FIELD_TYPE)                                            \
+  "std_msgs/Header header\n"                                                          \
+  "float64 angle_min          # rad, robot frame, of element 0 of each field array\n" \
+  "float64 angle_increment    # rad\n" FIELD_TYPE "[] repulsive\n" FIELD_TYPE         \
+  "[] attractive\n" FIELD_TYPE                                                        \
+  "[] total\n"                                                                        \
+  "float64 safe_angle         # rad, robot frame\n"                                   \
+  "apfm_msgs/Obstacle[] obstacles\n" APFM_MSG_SEPARATOR                               \
+  "MSG: apfm_msgs/Obstacle\n"                                                         \
+  "float64 center             # rad\n"                                                \
+  "float64 width              # rad\n"                                                \
+  "float64 distance           # m\n"                                                  \
+  "float64 sigma              # rad\n"                                                \
+  "float64 amplitude\n"                                                               \
+  "uint32 first_beam\n"                                                               \
+  "uint32 count\n" APFM_HEADER_DEPENDENCIES
+
+const std::string_view kFieldsDefinition = APFM_FIELDS_DEFINITION("float32");
+const std::string_view kFieldsDefinitionFloat64 = APFM_FIELDS_DEFINITION("float64");
+
+#undef APFM_FIELDS_DEFINITION
+
+bool fieldsAreFloat32(std::string_view definition) {
+  return definition.find("\nfloat32[] repulsive\n") != std::string_view::npos;
+}
 
 const std::string_view kPoseStampedDefinition =
     "# A pose in the header's frame.\n"

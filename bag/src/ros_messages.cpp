@@ -144,16 +144,22 @@ PoseStampedMessage decodePoseStamped(std::span<const std::byte> data) {
   });
 }
 
-FieldsMessage decodeFields(std::span<const std::byte> data) {
-  return decode(data, [](CdrReader& r) {
+FieldsMessage decodeFields(std::span<const std::byte> data, bool float32_fields) {
+  return decode(data, [float32_fields](CdrReader& r) {
     FieldsMessage m;
     r.delimiter();
     readHeader(r, m.stamp, m.frame_id);
     m.angle_min_rad = r.f64();
     m.angle_increment_rad = r.f64();
-    r.f64Sequence(m.repulsive);
-    r.f64Sequence(m.attractive);
-    r.f64Sequence(m.total);
+    std::vector<float> narrow;
+    for (std::vector<double>* field : {&m.repulsive, &m.attractive, &m.total}) {
+      if (float32_fields) {
+        r.f32Sequence(narrow);
+        field->assign(narrow.begin(), narrow.end());
+      } else {
+        r.f64Sequence(*field);
+      }
+    }
     m.safe_angle_rad = r.f64();
     r.delimiter();
     // Each obstacle is at least 48 bytes: the count is checked against that.

@@ -187,8 +187,10 @@ class FastReader {
         bool null = false;
         check(field.value().is_null().get(null));
         if (null) continue;
-        run.meta = readMeta(subDocument(field.value(), source_, 1), JsonPath(source_).key("meta"),
-                            meta_warnings);
+        const nlohmann::json meta = subDocument(field.value(), source_, 1);
+        const JsonPath meta_path = JsonPath(source_).key("meta");
+        run.meta = readMeta(meta, meta_path, meta_warnings);
+        run.start_time_ns = readStartTime(meta, meta_path);
       } else {
         throw Decline{};  // the DOM reader ignores it, but only after checking all of it
       }
@@ -283,8 +285,8 @@ class FastReader {
     }
     const JsonPath lp = JsonPath(source_).key("lidar");
     for (std::size_t i = 0; i < lidar.size(); ++i) {
-      Scan scan = scanFromSamples(std::move(lidar[i].angles_deg), std::move(lidar[i].ranges_m), range_max,
-                                  lp.index(i).key("samples"), run.warnings);
+      Scan scan = scanFromSamples(std::move(lidar[i].angles_deg), std::move(lidar[i].ranges_m),
+                                  range_max, lp.index(i).key("samples"), run.warnings);
       if (i < run.frames.size() && !scan.ranges_m.empty()) run.frames[i].scan = std::move(scan);
     }
   }

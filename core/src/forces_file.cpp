@@ -1,6 +1,7 @@
 #include "apfm/forces_file.h"
 
 #include <cmath>
+#include <limits>
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
@@ -153,6 +154,22 @@ RecordingMeta readMeta(const nlohmann::json& value, const JsonPath& where,
   return meta;
 }
 
+std::optional<std::int64_t> readStartTime(const nlohmann::json& meta, const JsonPath& where) {
+  const auto it = meta.find("start_time_ns");
+  if (it == meta.end() || it->is_null()) return std::nullopt;
+  const JsonPath at = where.key("start_time_ns");
+  if (it->is_number_unsigned()) {
+    const auto v = it->get<std::uint64_t>();
+    if (v <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      return static_cast<std::int64_t>(v);
+    }
+  } else if (it->is_number_integer() && it->get<std::int64_t>() >= 0) {
+    return it->get<std::int64_t>();
+  }
+  at.fail("expected a whole number of nanoseconds from 0 to " +
+          std::to_string(std::numeric_limits<std::int64_t>::max()));
+}
+
 namespace {
 
 Frame readFrame(const nlohmann::json& value, const JsonPath& where) {
@@ -186,6 +203,7 @@ Run runFromJson(const nlohmann::json& doc, const std::string& source) {
   Run run;
   if (auto it = doc.find("meta"); it != doc.end() && !it->is_null()) {
     run.meta = readMeta(*it, root.key("meta"), run.warnings);
+    run.start_time_ns = readStartTime(*it, root.key("meta"));
   }
   const JsonPath fp = root.key("forces");
   const nlohmann::json& forces = fp.array(root.required(doc, "forces"));
@@ -301,6 +319,7 @@ nlohmann::json runToJson(const Run& run) {
     if (m.parameters) meta["parameters"] = parametersToJson(*m.parameters);
     if (!m.room.is_null()) meta["room"] = m.room;
     if (m.final_pose) meta["final_pose"] = poseToJson(*m.final_pose);
+    if (run.start_time_ns) meta["start_time_ns"] = *run.start_time_ns;
     doc["meta"] = std::move(meta);
   }
   return doc;

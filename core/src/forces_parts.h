@@ -24,6 +24,9 @@ Pose2D readPose(const nlohmann::json& value, const JsonPath& where);
 std::vector<Obstacle> readObstacles(const nlohmann::json& value, const JsonPath& where);
 RecordingMeta readMeta(const nlohmann::json& value, const JsonPath& where,
                        std::vector<std::string>& warnings);
+/// `meta.start_time_ns` of a meta object (see Run::start_time_ns), read as an exact integer (a
+/// double would round a stamp of ~1.7e18 ns by up to 256 ns); none when it is absent.
+std::optional<std::int64_t> readStartTime(const nlohmann::json& meta, const JsonPath& where);
 
 /// A `lidar` element's samples as a Scan: the spacing from the first and last angles (degrees),
 /// a warning when the angles are not evenly spaced; fails at `samples_path` when all angles are

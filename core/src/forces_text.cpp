@@ -119,6 +119,7 @@ void writeRunText(const Run& run, std::string& out, Spill spill) {
     // The small part goes through the document, as runToJson builds it.
     Run meta_only;
     meta_only.meta = run.meta;
+    meta_only.start_time_ns = run.start_time_ns;
     w.key("meta");
     w.value(runToJson(meta_only).at("meta"));
   }

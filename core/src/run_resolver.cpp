@@ -15,6 +15,7 @@ Run resolveRun(const Run& run, const Parameters& params, const std::string& sour
   Run out;
   out.meta = run.meta.value_or(RecordingMeta{});
   out.meta->parameters = params;
+  out.start_time_ns = run.start_time_ns;  // a bag's clock: the re-solved run keeps its stamps
   out.frames.reserve(run.frames.size());
   std::size_t solved = 0;
   for (const Frame& in : run.frames) {

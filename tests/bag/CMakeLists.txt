@@ -19,22 +19,26 @@ gtest_discover_tests(bag_write_tests DISCOVERY_TIMEOUT 60)
 find_package(SQLite3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The fixture writers (CDR messages, rosbag2 sqlite3 files of every db schema), shared by the bag
+# tests and the plotter's bag test.
+add_library(apfm_bag_test_fixtures STATIC cdr_builder.cpp sqlite_bag_fixture.cpp)
+target_include_directories(apfm_bag_test_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(apfm_bag_test_fixtures PUBLIC SQLite::SQLite3 PkgConfig::ZSTD)
+apfm_set_warnings(apfm_bag_test_fixtures)
+
 add_executable(bag_tests
-  cdr_builder.cpp
-  sqlite_bag_fixture.cpp
   cdr_test.cpp
   sqlite_bags_test.cpp
   rosbag2_samples_test.cpp
 )
-target_link_libraries(bag_tests PRIVATE apfm_bag GTest::gtest_main SQLite::SQLite3
-                      PkgConfig::ZSTD yaml-cpp)
+target_link_libraries(bag_tests PRIVATE apfm_bag apfm_bag_test_fixtures GTest::gtest_main
+                      yaml-cpp)
 target_compile_definitions(bag_tests PRIVATE ${APFM_TEST_DEFINES})
 apfm_set_warnings(bag_tests)
 gtest_discover_tests(bag_tests DISCOVERY_TIMEOUT 60)
 
 # Bags written by the reference MCAP and CDR packages (tests/npm). The fixture fails, and with
 # it these tests, when node or tests/npm/node_modules is missing: they never skip.
-set(APFM_NPM_BAGS_DIR ${CMAKE_CURRENT_BINARY_DIR}/npm_bags)
 add_test(NAME bag_npm_bags
          COMMAND node ${APFM_SOURCE_DIR}/tests/npm/write_test_bags.js ${APFM_NPM_BAGS_DIR})
 set_tests_properties(bag_npm_bags PROPERTIES FIXTURES_SETUP bag_npm_bags)

@@ -7,9 +7,11 @@
 #include <filesystem>
 
 #include "apfm/angles.h"
+#include "apfm/bag/cdr_writer.h"
 #include "apfm/bag/recording_file.h"
 #include "apfm/bag/recording_messages.h"
 #include "apfm/bag/recording_schemas.h"
+#include "apfm/bag/ros_messages.h"
 #include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
@@ -71,20 +73,50 @@ TEST(RecordingMessages, FieldsLayoutWithObstacles) {
   f.obstacles = std::vector<Obstacle>{o};
   std::string out;
   encodeFields(out, f, 0);
-  // header: stamp 4..11, frame_id 12..25; angle_min at 32 (26 aligned to 8 from 4 -> 28 + 4).
+  // header: stamp 4..11, frame_id 12..25; angle_min at 28 (26 aligned to 8 from 4).
   EXPECT_EQ(at<double>(out, 28), 0.0);
   EXPECT_DOUBLE_EQ(at<double>(out, 36), degToRad(90.0));
+  // Layout 2: each field a count and four float32, no padding between them.
   ASSERT_EQ(at<std::uint32_t>(out, 44), 4u);
-  EXPECT_EQ(at<double>(out, 52), 1.0);  // aligned: 48 -> 52 (8 from the header's end)
-  EXPECT_EQ(at<double>(out, 52 + 24), 4.0);
-  const std::size_t after_total = 52 + 3 * 32 + 2 * 8;  // three arrays, two counts between
-  EXPECT_EQ(at<double>(out, after_total - 8), 103.0);
-  EXPECT_DOUBLE_EQ(at<double>(out, after_total), degToRad(90.0));
-  ASSERT_EQ(at<std::uint32_t>(out, after_total + 8), 1u);
-  EXPECT_EQ(at<double>(out, after_total + 16), 0.25);  // 12 -> 16: obstacle fields on 8
-  EXPECT_EQ(at<std::uint32_t>(out, after_total + 16 + 40), 3u);
-  EXPECT_EQ(at<std::uint32_t>(out, after_total + 16 + 44), 2u);
-  EXPECT_EQ(out.size(), after_total + 16 + 48);
+  EXPECT_EQ(at<float>(out, 48), 1.0f);
+  EXPECT_EQ(at<float>(out, 48 + 12), 4.0f);
+  ASSERT_EQ(at<std::uint32_t>(out, 64), 4u);
+  EXPECT_EQ(at<float>(out, 68), 10.0f);
+  ASSERT_EQ(at<std::uint32_t>(out, 84), 4u);
+  EXPECT_EQ(at<float>(out, 88 + 12), 103.0f);
+  const std::size_t safe = 108;  // 104 aligned to 8 from the header's end
+  EXPECT_DOUBLE_EQ(at<double>(out, safe), degToRad(90.0));
+  ASSERT_EQ(at<std::uint32_t>(out, safe + 8), 1u);
+  EXPECT_EQ(at<double>(out, safe + 16), 0.25);  // 120 -> 124: obstacle fields on 8
+  EXPECT_EQ(at<std::uint32_t>(out, safe + 16 + 40), 3u);
+  EXPECT_EQ(at<std::uint32_t>(out, safe + 16 + 44), 2u);
+  EXPECT_EQ(out.size(), safe + 16 + 48);
+  // And it decodes as the layout its schema says.
+  const auto bytes = std::as_bytes(std::span(out.data(), out.size()));
+  ASSERT_TRUE(fieldsAreFloat32(kFieldsDefinition));
+  EXPECT_FALSE(fieldsAreFloat32(kFieldsDefinitionFloat64));
+  const FieldsMessage m = decodeFields(bytes, true);
+  EXPECT_EQ(m.total, (std::vector<double>{100.0, 101.0, 102.0, 103.0}));
+  EXPECT_EQ(m.obstacles.at(0).first_beam, 3u);
+}
+
+// Files of layout 1 (float64 fields, written before layout 2) still load.
+TEST(RecordingMessages, Float64FieldsOfLayout1Decode) {
+  const double values[] = {0.1, 0.2};
+  std::string out;
+  CdrWriter w(out);
+  w.int32(1);
+  w.uint32(0);
+  w.string("base_scan");
+  w.float64(-1.0);
+  w.float64(0.5);
+  for (int i = 0; i < 3; ++i) w.float64Sequence(values);
+  w.float64(0.25);
+  w.sequenceLength(0);
+  const FieldsMessage m = decodeFields(std::as_bytes(std::span(out.data(), out.size())), false);
+  EXPECT_EQ(m.repulsive, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(m.total, (std::vector<double>{0.1, 0.2}));
+  EXPECT_EQ(m.safe_angle_rad, 0.25);
 }
 
 TEST(RecordingMessages, IrregularPaperNodeFieldsLandOnTheirBeams) {
@@ -263,7 +295,8 @@ namespace apfm::bag {
 namespace {
 
 // What we write, our reader reads back as the recording it is (not as a foreign bag): the meta,
-// and frame by frame the fields exactly, the scan to float32, pose, time, safe angle, obstacles.
+// and frame by frame the fields and the scan to float32 (layout 2), pose, time, safe angle,
+// obstacles exactly.
 TEST(McapRecordingWriter, OurReaderLoadsItAsTheRecordingItIs) {
   apfm::test::TempDir dir;
   const apfm::Run run = simulate(APFM_SAMPLES_DIR "/rooms/cluttered.json", 40);
@@ -271,7 +304,10 @@ TEST(McapRecordingWriter, OurReaderLoadsItAsTheRecordingItIs) {
   writeRecording(path, run);
   const apfm::Run back = loadRun(path);
   ASSERT_TRUE(back.meta.has_value());
-  EXPECT_EQ(runToJson(apfm::Run{{}, back.meta, {}}), runToJson(apfm::Run{{}, run.meta, {}}));
+  apfm::Run back_meta, run_meta;
+  back_meta.meta = back.meta;
+  run_meta.meta = run.meta;
+  EXPECT_EQ(runToJson(back_meta), runToJson(run_meta));
   EXPECT_TRUE(back.warnings.empty());
   ASSERT_EQ(back.frames.size(), run.frames.size());
   for (std::size_t i = 0; i < run.frames.size(); ++i) {
@@ -283,7 +319,7 @@ TEST(McapRecordingWriter, OurReaderLoadsItAsTheRecordingItIs) {
           std::pair{&a.total, &b.total}}) {
       ASSERT_EQ(x->size(), y->size());
       for (std::size_t k = 0; k < x->size(); ++k) {
-        EXPECT_EQ((*x)[k].magnitude, (*y)[k].magnitude);
+        EXPECT_EQ(static_cast<double>(static_cast<float>((*x)[k].magnitude)), (*y)[k].magnitude);
         EXPECT_NEAR(wrapAngleDeg((*x)[k].angle_deg - (*y)[k].angle_deg), 0.0, 1e-9);
       }
     }

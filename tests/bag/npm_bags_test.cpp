@@ -87,6 +87,23 @@ TEST(NpmBags, FullCircleFloat32ScansWithoutChunks) {
   EXPECT_NEAR(*run.frames.back().time_s, 2.898, 1e-9);
 }
 
+// Regression: a summary with statistics but no chunk indexes (messages outside chunks) sends the
+// reader to a linear scan, which must count every message once, not on top of the statistics.
+TEST(NpmBags, SummaryWithoutChunksCountsEachMessageOnce) {
+  const std::string path = bagPath("scans_360_unchunked.mcap");
+  const auto info = inspectBag(path);
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->messages, 120u);  // 30 scans over 3 s and odometry at 30 Hz from 5 ms: 90
+  ASSERT_EQ(info->topics.size(), 2u);
+  EXPECT_EQ(info->topics[0].name, "/scan");
+  EXPECT_EQ(info->topics[0].count, 30u);
+  EXPECT_EQ(info->topics[1].name, "/odom");
+  EXPECT_EQ(info->topics[1].count, 90u);
+  McapReader mcap(path);
+  EXPECT_EQ(mcap.info().messages, 120u);
+  EXPECT_TRUE(mcap.damage().empty()) << mcap.damage().front();
+}
+
 TEST(NpmBags, NoOdometryMeansNoPoses) {
   const apfm::Run run = loadRun(bagPath("scans_no_odometry.mcap"));
   ASSERT_EQ(run.frames.size(), 10u);

@@ -5,9 +5,13 @@
 #include <fstream>
 
 #include "apfm/bag/bag_folder.h"
+#include "apfm/bag/mcap_reader.h"
+#include "apfm/bag/recording_file.h"
 #include "apfm/bag/run_reader.h"
 #include "apfm/bag/sqlite_bag_reader.h"
 #include "apfm/error.h"
+#include "apfm/forces_file.h"
+#include "apfm/run_resolver.h"
 #include "cdr_builder.h"
 #include "sqlite_bag_fixture.h"
 
@@ -195,6 +199,68 @@ TEST(SqliteBags, TruncatedDatabaseLoadsWhatIsIntactOrSaysWhy) {
   } catch (const Error& e) {
     // sqlite may refuse the cut file at once; the message then names it.
     EXPECT_NE(std::string(e.what()).find("bag_0.db3"), std::string::npos) << e.what();
+  }
+}
+
+// `apfm resolve BAG` keeps the bag's clock: frame times still count from the first scan (the
+// recording format's `time`), the JSON recording says where that was (`meta.start_time_ns`) and
+// the MCAP recording is stamped on the bag's own clock; both read back to the same run.
+TEST(SqliteBags, ResolvedBagKeepsItsStamps) {
+  const std::string dir = tempDir("stamps");
+  test::writeSqliteBag(dir + "/bag_0.db3", 4, kTopics, turtleMessages());
+  const apfm::Run bag = loadRun(dir + "/bag_0.db3");
+  ASSERT_EQ(bag.start_time_ns, kT0);  // the first scan's header stamp, not its log time
+  const apfm::Run solved = resolveRun(bag, Parameters{}, "bag");
+  EXPECT_EQ(solved.start_time_ns, kT0);
+
+  writeRecording(dir + "/run.json", solved);
+  const apfm::Run json = readForcesFile(dir + "/run.json");
+  EXPECT_EQ(json.start_time_ns, kT0);
+  ASSERT_EQ(json.frames.size(), 10u);
+  EXPECT_EQ(*json.frames[0].time_s, 0.0);
+  EXPECT_NEAR(*json.frames[3].time_s, 0.3, 1e-9);
+  // Read as an exact integer: a double would round 1.7e18 to a multiple of 256.
+  std::ifstream in(dir + "/run.json");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"start_time_ns\":1700000000000000000"), std::string::npos);
+
+  writeRecording(dir + "/run.mcap", solved);
+  McapReader mcap(dir + "/run.mcap");
+  EXPECT_EQ(mcap.info().start_time_ns, kT0);
+  EXPECT_NEAR(mcap.info().durationS(), 0.9, 1e-9);
+  const apfm::Run back = loadRun(dir + "/run.mcap");
+  ASSERT_TRUE(back.meta);  // our recording, not a bag to solve again
+  EXPECT_EQ(back.start_time_ns, kT0);
+  ASSERT_EQ(back.frames.size(), 10u);
+  EXPECT_EQ(*back.frames[0].time_s, 0.0);
+  EXPECT_NEAR(*back.frames[9].time_s, 0.9, 1e-9);
+
+  // A run re-solved from that recording keeps the clock again.
+  const apfm::Run again = resolveRun(back, Parameters{}, "run.mcap");
+  writeRecording(dir + "/again.mcap", again);
+  EXPECT_EQ(McapReader(dir + "/again.mcap").info().start_time_ns, kT0);
+
+  // Simulated runs have no clock: nothing is added to their meta.
+  apfm::Run simulated = solved;
+  simulated.start_time_ns.reset();
+  writeRecording(dir + "/sim.json", simulated);
+  std::ifstream sim(dir + "/sim.json");
+  const std::string sim_text((std::istreambuf_iterator<char>(sim)),
+                             std::istreambuf_iterator<char>());
+  EXPECT_EQ(sim_text.find("start_time_ns"), std::string::npos);
+}
+
+TEST(SqliteBags, BadStartTimeIsNamed) {
+  const std::string dir = tempDir("bad_start");
+  std::ofstream(dir + "/run.json")
+      << R"({"forces": [], "meta": {"format": "apfm-recording", "version": 1, "start_time_ns": 1.5}})";
+  try {
+    readForcesFile(dir + "/run.json");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("meta.start_time_ns: expected a whole number"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -30,7 +30,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const CdrError&) {
   }
   try {
-    (void)decodeFields(bytes);
+    (void)decodeFields(bytes, false);
+  } catch (const CdrError&) {
+  }
+  try {
+    (void)decodeFields(bytes, true);
   } catch (const CdrError&) {
   }
   return 0;

@@ -45,6 +45,17 @@ elseif(CASE STREQUAL "resolve")
     endforeach()
     validate("${WORK}/${name}.mcap" "${WORK}/${name}.json")
   endforeach()
+  # A bag written by the reference writer: the recordings keep its clock (stamps from the first
+  # scan's, meta.start_time_ns), which the validator checks against the JSON twin's times.
+  run("${NODE}" "${NPM_DIR}/write_test_bags.js" "${WORK}/bags")
+  foreach(ext mcap json)
+    run("${APFM}" resolve "${WORK}/bags/scans_zstd.mcap" --out "${WORK}/bag.${ext}")
+  endforeach()
+  file(READ "${WORK}/bag.json" bag_json)
+  if(NOT bag_json MATCHES "\"start_time_ns\":1700000000000000000")
+    message(FATAL_ERROR "bag.json: no meta.start_time_ns of the bag's first scan")
+  endif()
+  validate("${WORK}/bag.mcap" "${WORK}/bag.json" --frames 20)
 elseif(CASE STREQUAL "evaluate")
   foreach(format mcap json)
     run("${APFM}" evaluate --generate 3 --difficulty mixed --seed 7 --kernels laplace,apf

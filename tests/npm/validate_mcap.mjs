@@ -142,10 +142,21 @@ for (const [id, t] of topics) {
 
 // The metadata record: `apfm` with the meta JSON.
 let meta;
+let startNs = 0n; // meta.start_time_ns, read from the text: JSON.parse would round it to a double
 for await (const md of reader.readMetadata({ name: "apfm" })) {
   check(meta === undefined, "two apfm metadata records");
-  meta = JSON.parse(md.metadata.get("meta"));
+  const text = md.metadata.get("meta");
+  meta = JSON.parse(text);
+  const start = /"start_time_ns":(\d+)/.exec(text);
+  if (start) startNs = BigInt(start[1]);
 }
+// Fields layout 2 holds the fields as float32, layout 1 as float64: the file's schema says which.
+const fieldsSchema = fieldsTopic
+  ? new TextDecoder().decode(
+      reader.schemasById.get([...reader.channelsById.values()].find((c) => c.topic === "/apfm/fields").schemaId).data)
+  : "";
+const float32Fields = fieldsSchema.includes("\nfloat32[] repulsive\n");
+const asStored = (x) => (float32Fields ? Math.fround(x) : x);
 check(reader.metadataIndexes.some((i) => i.name === "apfm"), "no metadata index for apfm");
 
 const fields = fieldsTopic?.messages ?? [];
@@ -182,14 +193,15 @@ if (expectPath) {
     const f = fields[i];
     const j = doc.forces[i];
     if (j.time !== undefined) {
-      const ns = BigInt(Math.round(j.time * 1e9));
+      const ns = startNs + BigInt(Math.round(j.time * 1e9));
       const stamp = BigInt(f.header.stamp.sec) * 1000000000n + BigInt(f.header.stamp.nanosec);
       check(stamp === ns, `frame ${i}: stamp ${stamp}, time ${j.time}`);
     }
     for (const key of ["repulsive", "attractive", "total"]) {
       check(f[key].length === j[key].length, `frame ${i}: ${key} has ${f[key].length}, JSON ${j[key].length}`);
       for (let k = 0; k < Math.min(f[key].length, j[key].length); ++k) {
-        check(f[key][k] === j[key][k].magnitude, `frame ${i}: ${key}[${k}] ${f[key][k]} != ${j[key][k].magnitude}`);
+        check(f[key][k] === asStored(j[key][k].magnitude),
+              `frame ${i}: ${key}[${k}] ${f[key][k]} != ${j[key][k].magnitude}`);
         check(sameAngleDeg(deg(f.angle_min + k * f.angle_increment), j[key][k].angle),
               `frame ${i}: ${key}[${k}] angle`);
       }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -25,6 +26,11 @@ struct RecordingMeta {
 struct Run {
   std::vector<Frame> frames;
   std::optional<RecordingMeta> meta;
+  /// The clock time frame 0 was taken at, in ns since the epoch (a ROS stamp), for runs recorded
+  /// on a clock (a bag's first scan stamp). Frame times still count from frame 0; a recording
+  /// keeps it as `meta.start_time_ns` and as its MCAP stamps (`start_time_ns + time * 1e9`).
+  /// None for simulated runs, whose clock starts at 0.
+  std::optional<std::int64_t> start_time_ns;
   std::vector<std::string> warnings;  ///< things a reader accepted but wants the user to know
 };
 

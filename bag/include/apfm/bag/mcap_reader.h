@@ -44,6 +44,9 @@ class McapReader : public MessageSource {
   const std::string& library() const { return library_; }
   /// True when the file was read through its summary.
   bool indexed() const { return indexed_; }
+  /// The schema data (a ros2msg definition text, ...) of topic `topic` (indexes
+  /// info().topics); empty when its channel has no schema.
+  const std::string& schemaData(std::size_t topic) const;
 
  private:
   struct ChunkIndex {
@@ -67,8 +70,13 @@ class McapReader : public MessageSource {
   std::string profile_, library_;
   bool indexed_ = false;
   BagInfo info_;
-  std::unordered_map<std::uint16_t, std::string> schemas_;
+  struct Schema {
+    std::string name;
+    std::string data;
+  };
+  std::unordered_map<std::uint16_t, Schema> schemas_;
   std::unordered_map<std::uint16_t, std::size_t> channel_topic_;
+  std::vector<std::string> topic_schema_data_;  // by topic, as info_.topics
   std::map<std::string, std::map<std::string, std::string>> metadata_;
   std::vector<std::byte> chunk_buffer_;
   bool scanned_ = false;  // a linear scan has filled info_ and metadata_

@@ -13,7 +13,8 @@ namespace apfm::bag {
 /// (sensor_msgs/msg/LaserScan), `/apfm/fields` (apfm_msgs/msg/Fields), `/apfm/pose`
 /// (geometry_msgs/msg/PoseStamped) as CDR, the room on `/apfm/room` as a JSON
 /// foxglove.SceneUpdate, and at the end the metadata record `apfm` whose `meta` is the JSON text
-/// of the recording's meta. Frame time t (seconds) is stamped `start_ns + t * 1e9`; a frame
+/// of the recording's meta (with `start_time_ns` when `start_ns` is not 0, so that the clock
+/// survives a round trip). Frame time t (seconds) is stamped `start_ns + t * 1e9`; a frame
 /// without a time is stamped at its index times the run's step time. Nothing is kept per frame:
 /// a run of any length streams through one chunk.
 class McapRecordingWriter {
@@ -46,10 +47,13 @@ class McapRecordingWriter {
   std::string message_;  ///< the message being encoded (one buffer for all)
 };
 
-/// The JSON text of a recording's meta object, as the JSON recording holds it under `meta`.
-std::string recordingMetaJson(const RecordingMeta& meta);
+/// The JSON text of a recording's meta object, as the JSON recording holds it under `meta`
+/// (`start_time_ns` included when given).
+std::string recordingMetaJson(const RecordingMeta& meta,
+                              std::optional<std::int64_t> start_time_ns = std::nullopt);
 
-/// The whole run as an MCAP recording at `path` (atomically). Throws apfm::Error.
-void writeMcapRecording(const std::string& path, const Run& run, std::uint64_t start_ns = 0);
+/// The whole run as an MCAP recording at `path` (atomically), stamped from the run's
+/// start_time_ns (0 when it has none). Throws apfm::Error.
+void writeMcapRecording(const std::string& path, const Run& run);
 
 }  // namespace apfm::bag

@@ -12,10 +12,17 @@ namespace apfm::bag {
 extern const std::string_view kLaserScanSchemaName;  ///< "sensor_msgs/msg/LaserScan"
 extern const std::string_view kLaserScanDefinition;
 extern const std::string_view kFieldsType;  ///< "apfm_msgs/msg/Fields"
+/// Layout 2, the one written: `float32[] repulsive`, `attractive`, `total`.
 extern const std::string_view kFieldsDefinition;
+/// Layout 1, files written before layout 2: the same with `float64[]` fields; still read.
+extern const std::string_view kFieldsDefinitionFloat64;
 extern const std::string_view kPoseStampedType;  ///< "geometry_msgs/msg/PoseStamped"
 extern const std::string_view kPoseStampedDefinition;
 extern const std::string_view kSceneUpdateType;  ///< "foxglove.SceneUpdate"
+
+/// True when a Fields definition text (a file's schema) holds its fields as float32 (layout 2),
+/// false for layout 1 (float64).
+bool fieldsAreFloat32(std::string_view definition);
 
 /// The JSON Schema (draft 2020-12) of the SceneUpdate messages we write: the parts of Foxglove's
 /// SceneUpdate that draw boxes, cylinders and spheres, every member required as Foxglove reads

@@ -68,7 +68,7 @@ struct PoseStampedMessage {
 
 /// apfm_msgs/msg/Fields, the fields of one frame of our MCAP recordings (MCAP_LAYOUT): one
 /// value per beam from angle_min by angle_increment (radians, robot frame), NaN where a frame
-/// had no value there.
+/// had no value there; the fields widened to double whether the file holds float32 or float64.
 struct FieldsObstacle {
   double center_rad = 0, width_rad = 0, distance_m = 0, sigma_rad = 0, amplitude = 0;
   std::uint32_t first_beam = 0, count = 0;
@@ -93,6 +93,7 @@ OdometryMessage decodeOdometry(std::span<const std::byte> data);
 TwistMessage decodeTwist(std::span<const std::byte> data);
 TfMessage decodeTfMessage(std::span<const std::byte> data);
 PoseStampedMessage decodePoseStamped(std::span<const std::byte> data);
-FieldsMessage decodeFields(std::span<const std::byte> data);
+/// `float32_fields`: the file's schema is Fields layout 2 (fieldsAreFloat32), else layout 1.
+FieldsMessage decodeFields(std::span<const std::byte> data, bool float32_fields);
 
 }  // namespace apfm::bag
