@@ -32,3 +32,9 @@ apfm_add_qt_test(plotter_analysis_test analysis_test.cpp)
 apfm_add_qt_test(plotter_cli_test plotter_cli_test.cpp)
 target_compile_definitions(plotter_cli_test PRIVATE APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>")
 add_dependencies(plotter_cli_test apfm-plotter)
+# ROS 2 bags opened in the window: the fixture writers' sqlite3 bags and the reference writer's
+# MCAP bags (the bag_npm_bags fixture writes them first).
+apfm_add_qt_test(plotter_bag_test bag_test.cpp)
+target_link_libraries(plotter_bag_test PRIVATE apfm_bag_test_fixtures)
+target_compile_definitions(plotter_bag_test PRIVATE APFM_NPM_BAGS_DIR="${APFM_NPM_BAGS_DIR}")
+set_tests_properties(plotter_bag_test PROPERTIES FIXTURES_REQUIRED bag_npm_bags)

@@ -31,14 +31,13 @@ WhatIf::~WhatIf() { watcher_.waitForFinished(); }
 void WhatIf::takeRecorded() {
   clear();
   const auto& frames = model_->run().frames;
-  if (std::none_of(frames.begin(), frames.end(), [](const apfm::Frame& f) { return f.scan; })) {
-    return;
-  }
-  recorded_ = std::make_shared<const apfm::Run>(model_->run());
+  has_recorded_ =
+      std::any_of(frames.begin(), frames.end(), [](const apfm::Frame& f) { return f.scan; });
 }
 
 void WhatIf::clear() {
   debounce_.stop();
+  has_recorded_ = false;
   recorded_.reset();
   params_.reset();
   resolved_.reset();
@@ -49,8 +48,9 @@ void WhatIf::clear() {
 }
 
 void WhatIf::apply(const apfm::Parameters& params) {
-  if (!recorded_) return;
+  if (!has_recorded_) return;
   params.validate();
+  if (!recorded_) recorded_ = std::make_shared<const apfm::Run>(model_->run());
   params_ = params;
   resolved_.reset();
   solved_.clear();

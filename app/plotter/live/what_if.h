@@ -27,11 +27,15 @@ class WhatIf : public QObject {
   WhatIf(RunModel* model, ChangedFramesStrip* strip, QObject* parent = nullptr);
   ~WhatIf() override;
 
-  /// Takes the model's run as the recorded one (nothing to compare when it has no scan).
+  /// Takes the model's run as the recorded one (nothing to compare when it has no scan). The run
+  /// is copied at the first apply(), not here: a copy at every load would double the plotter's
+  /// memory for every file opened (a one-hour bag's scans are 100 MB) for a what-if that most
+  /// openings never ask for. Until then the model's run is the recorded one: a new load takes
+  /// again, a live session clears.
   void takeRecorded();
   /// Drops the comparison (e.g. a live session took the model).
   void clear();
-  bool hasRecorded() const { return recorded_ != nullptr; }
+  bool hasRecorded() const { return has_recorded_; }
   /// Re-solves with `params`: the current frame at once, the whole run shortly after (a burst of
   /// edits while dragging a slider starts one re-solve). Throws apfm::Error on bad parameters.
   void apply(const apfm::Parameters& params);
@@ -56,7 +60,8 @@ class WhatIf : public QObject {
 
   RunModel* model_;
   ChangedFramesStrip* strip_;
-  std::shared_ptr<const apfm::Run> recorded_;
+  bool has_recorded_ = false;
+  std::shared_ptr<const apfm::Run> recorded_;  ///< the copy, from the first apply() on
   std::optional<apfm::Parameters> params_;
   std::optional<apfm::Run> resolved_;
   QTimer debounce_;

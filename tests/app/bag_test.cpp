@@ -1,0 +1,185 @@
+// ROS 2 bags opened in the window the way a user opens them (MainWindow::openFile, the path of
+// File → Open, drag and drop and the command line, through the RunLoader off the GUI thread):
+// every storage a bag comes in, then what the panels show of it.
+#include <QCoreApplication>
+#include <QDir>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "apfm/bag/run_reader.h"
+#include "cdr_builder.h"
+#include "main_window.h"
+#include "panels/scan_panel.h"
+#include "run_model.h"
+#include "sqlite_bag_fixture.h"
+#include "test_support.h"
+
+namespace apfm::plotter {
+namespace {
+
+namespace bagtest = apfm::bag::test;
+
+constexpr std::int64_t kT0 = 1'700'000'000'000'000'000;
+constexpr int kScans = 12;
+constexpr int kBeams = 360;
+
+// Twelve 360-beam scans at 10 Hz with a wall ahead (beams 170-189) that comes 5 cm closer each
+// scan from 0.8 m, odometry at 20 Hz moving x = t, a Twist topic beside them (a bag has more than
+// scans).
+std::vector<bagtest::FixtureMessage> turtleMessages() {
+  std::vector<bagtest::FixtureMessage> m;
+  const float inc = static_cast<float>(2.0 * M_PI / kBeams);
+  for (int k = 0; k < kScans; ++k) {
+    std::vector<float> ranges(kBeams, 3.0f);
+    for (int i = 170; i < 190; ++i) ranges[static_cast<std::size_t>(i)] = 0.8f - 0.05f * k;
+    ranges[10] = std::numeric_limits<float>::infinity();  // no return
+    m.push_back({1, kT0 + k * 100'000'000 + 1000,
+                 bagtest::laserScanCdr(false, false, 1'700'000'000,
+                                       static_cast<std::uint32_t>(k * 100'000'000),
+                                       static_cast<float>(-M_PI) + inc, inc, ranges)});
+  }
+  for (int j = 0; j < 2 * kScans; ++j) {
+    m.push_back({2, kT0 + j * 50'000'000,
+                 bagtest::odometryCdr(false, false, 1'700'000'000,
+                                      static_cast<std::uint32_t>(j * 50'000'000), 0.05 * j, 0, 0)});
+  }
+  m.push_back(
+      {3, kT0,
+       bagtest::CdrBuilder(false, false).f64(0.1).f64(0).f64(0).f64(0).f64(0).f64(0).bytes()});
+  return m;
+}
+
+const std::vector<bagtest::FixtureTopic> kTopics = {{1, "/scan", "sensor_msgs/msg/LaserScan"},
+                                                    {2, "/odom", "nav_msgs/msg/Odometry"},
+                                                    {3, "/cmd_vel", "geometry_msgs/msg/Twist"}};
+
+void writeMetadata(const QString& dir, const QString& file) {
+  std::ofstream y((dir + QStringLiteral("/metadata.yaml")).toStdString());
+  y << "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: sqlite3\n"
+       "  relative_file_paths:\n    - "
+    << file.toStdString()
+    << "\n  duration:\n    nanoseconds: 1100000000\n  starting_time:\n"
+       "    nanoseconds_since_epoch: "
+    << kT0
+    << "\n  message_count: 37\n  topics_with_message_count: []\n"
+       "  compression_format: \"\"\n  compression_mode: \"\"\n";
+}
+
+QString npmBag(const char* name) {
+  return QStringLiteral(APFM_NPM_BAGS_DIR "/") + QLatin1String(name);
+}
+
+}  // namespace
+
+class BagTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QCoreApplication::setOrganizationName(QStringLiteral("APFM-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("apfm-plotter-bag-tests"));
+    QVERIFY(dir_.isValid());
+    const QString folder = dir_.filePath(QStringLiteral("turtle_bag"));
+    QVERIFY(QDir().mkpath(folder));
+    bagtest::writeSqliteBag((folder + QStringLiteral("/turtle_bag_0.db3")).toStdString(), 4,
+                            kTopics, turtleMessages());
+    writeMetadata(folder, QStringLiteral("turtle_bag_0.db3"));
+    const QString v1 = dir_.filePath(QStringLiteral("schema1.db3"));
+    bagtest::writeSqliteBag(v1.toStdString(), 1, kTopics, turtleMessages());
+    bagtest::zstdFile(v1.toStdString(),
+                      dir_.filePath(QStringLiteral("schema1.db3.zstd")).toStdString());
+  }
+
+  void bagOpensWithScanFieldsAndPath_data();
+  void bagOpensWithScanFieldsAndPath();
+  void scrubbingABagSolvesEachFrameShown();
+
+ private:
+  QTemporaryDir dir_;
+};
+
+void BagTest::bagOpensWithScanFieldsAndPath_data() {
+  QTest::addColumn<QString>("path");
+  QTest::addColumn<int>("frames");
+  QTest::addColumn<int>("beams");
+  QTest::addColumn<bool>("poses");
+  const QString folder = dir_.filePath(QStringLiteral("turtle_bag"));
+  QTest::newRow("bag folder (sqlite3)") << folder << kScans << kBeams << true;
+  QTest::newRow("its metadata.yaml")
+      << folder + QStringLiteral("/metadata.yaml") << kScans << kBeams << true;
+  QTest::newRow("a single .db3 (schema 4)")
+      << folder + QStringLiteral("/turtle_bag_0.db3") << kScans << kBeams << true;
+  QTest::newRow(".db3 of schema 1, zstd FILE mode")
+      << dir_.filePath(QStringLiteral("schema1.db3.zstd")) << kScans << kBeams << true;
+  // Written by the reference MCAP writer (tests/npm/write_test_bags.js, the bag_npm_bags fixture).
+  QTest::newRow(".mcap, zstd chunks, 270 deg 1081 beams")
+      << npmBag("scans_zstd.mcap") << 20 << 1081 << true;
+  QTest::newRow(".mcap, lz4 chunks") << npmBag("scans_lz4.mcap") << 20 << 1081 << true;
+  QTest::newRow(".mcap without summary") << npmBag("scans_unindexed.mcap") << 20 << 1081 << true;
+  QTest::newRow(".mcap without chunks, 360 beams")
+      << npmBag("scans_360_unchunked.mcap") << 30 << 360 << true;
+  QTest::newRow(".mcap without odometry") << npmBag("scans_no_odometry.mcap") << 10 << 360 << false;
+}
+
+void BagTest::bagOpensWithScanFieldsAndPath() {
+  QFETCH(QString, path);
+  QFETCH(int, frames);
+  QFETCH(int, beams);
+  QFETCH(bool, poses);
+  MainWindow window;
+  window.resize(1400, 900);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(loadAndWait(window, path));
+  RunModel* model = window.model();
+  QCOMPARE(model->frameCount(), frames);
+  QCOMPARE(model->currentIndex(), 0);
+  QVERIFY(!model->run().meta);  // a bag, not a recording: solved here
+  const apfm::Frame* frame = model->currentFrame();
+  QVERIFY(frame && frame->scan);
+  QCOMPARE(static_cast<int>(frame->scan->size()), beams);
+  // The fields are solved as the frame is shown, one value per beam.
+  const FrameSeries& series = model->currentSeries();
+  QCOMPARE(series.total.size(), beams);
+  QCOMPARE(series.repulsive.size(), beams);
+  QCOMPARE(series.ranges_m.size(), beams);
+  QVERIFY(series.safe_angle_deg.has_value());
+  QVERIFY(series.max_magnitude > 0.0);
+  QCOMPARE(model->extents().has_poses, poses);
+  QVERIFY(model->extents().has_scans);
+  // The scan panel draws the scan.
+  const QImage image = window.scanPanel()->grab().toImage();
+  QVERIFY(!image.isNull());
+  QVERIFY2(inkPixels(image, image.rect(), image.pixelColor(2, 2)) > 500, "no scan drawn");
+}
+
+void BagTest::scrubbingABagSolvesEachFrameShown() {
+  MainWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(loadAndWait(window, dir_.filePath(QStringLiteral("turtle_bag"))));
+  RunModel* model = window.model();
+  // The wall ahead comes 5 cm closer each scan: the nearest obstacle of each frame says so.
+  for (int k : {0, 5, 11}) {
+    model->setCurrentIndex(k);
+    const FrameSeries& s = model->currentSeries();
+    QVERIFY(!s.obstacles.empty());
+    double nearest = 1e9;
+    for (const apfm::Obstacle& o : s.obstacles) nearest = std::min(nearest, o.distance_m);
+    QVERIFY2(std::abs(nearest - (0.8 - 0.05 * k)) < 1e-6, qPrintable(QString::number(nearest)));
+    const apfm::Frame* f = model->currentFrame();
+    QVERIFY(f->time_s && f->pose_world);
+    QVERIFY(std::abs(*f->time_s - 0.1 * k) < 1e-9);
+    QVERIFY(std::abs(f->pose_world->x_m - 0.1 * k) < 1e-9);
+  }
+  QCOMPARE(model->run().start_time_ns.value_or(0), kT0);
+}
+
+}  // namespace apfm::plotter
+
+QTEST_MAIN(apfm::plotter::BagTest)
+#include "bag_test.moc"
