@@ -73,6 +73,16 @@ void McapReader::addChannel(std::uint16_t id, std::uint16_t schema_id, const std
   topic_schema_data_.push_back(schema == schemas_.end() ? std::string() : schema->second.data);
 }
 
+void McapReader::readSchema(ByteCursor& r) {
+  const std::uint16_t id = r.u16();
+  Schema schema;
+  schema.name = r.string();
+  (void)r.string();  // encoding
+  const auto data = r.bytes32();
+  schema.data.assign(reinterpret_cast<const char*>(data.data()), data.size());
+  schemas_[id] = std::move(schema);
+}
+
 const std::string& McapReader::schemaData(std::size_t topic) const {
   (void)info();  // a file without a summary knows its channels after the scan
   static const std::string kNone;
@@ -153,16 +163,9 @@ bool McapReader::readSummary(std::uint64_t summary_start, std::uint64_t footer_p
       const auto op = static_cast<Opcode>(c.u8());
       ByteCursor r(c.bytes64());
       switch (op) {
-        case Opcode::kSchema: {
-          const std::uint16_t id = r.u16();
-          Schema schema;
-          schema.name = r.string();
-          (void)r.string();  // encoding
-          const auto data = r.bytes32();
-          schema.data.assign(reinterpret_cast<const char*>(data.data()), data.size());
-          schemas_[id] = std::move(schema);
+        case Opcode::kSchema:
+          readSchema(r);
           break;
-        }
         case Opcode::kChannel: {
           const std::uint16_t id = r.u16();
           const std::uint16_t schema = r.u16();
@@ -304,16 +307,9 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
     try {
       ByteCursor r(content);
       switch (op) {
-        case Opcode::kSchema: {
-          const std::uint16_t id = r.u16();
-          Schema schema;
-          schema.name = r.string();
-          (void)r.string();  // encoding
-          const auto data = r.bytes32();
-          schema.data.assign(reinterpret_cast<const char*>(data.data()), data.size());
-          schemas_[id] = std::move(schema);
+        case Opcode::kSchema:
+          readSchema(r);
           break;
-        }
         case Opcode::kChannel: {
           const std::uint16_t id = r.u16();
           const std::uint16_t schema = r.u16();

@@ -305,8 +305,13 @@ TEST(ApfmCli, RecordingFormatIsTheOutputsExtension) {
   ASSERT_EQ(from_mcap.exit_code, 0) << from_mcap.err;
   const auto m = nlohmann::json::parse(from_mcap.out), j = nlohmann::json::parse(from_json.out);
   EXPECT_EQ(m["format"], "apfm-recording");
-  for (const char* key : {"frames", "beams", "has_lidar", "total_min", "total_max", "format"}) {
+  for (const char* key : {"frames", "beams", "has_lidar", "format"}) {
     EXPECT_EQ(m[key], j[key]) << key;
+  }
+  // The MCAP holds the fields as float32 (Fields layout 2): the JSON's, rounded to float.
+  for (const char* key : {"total_min", "total_max"}) {
+    EXPECT_EQ(m[key].get<double>(), static_cast<double>(static_cast<float>(j[key].get<double>())))
+        << key;
   }
 }
 

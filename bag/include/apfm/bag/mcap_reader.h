@@ -11,6 +11,7 @@
 
 namespace apfm::bag {
 
+class ByteCursor;
 class FileBytes;
 
 /// Reads an MCAP file (https://mcap.dev/spec) written by hand on the spec: header, footer,
@@ -62,6 +63,8 @@ class McapReader : public MessageSource {
   void linearScan(Walk& walk);
   void walkRecords(std::span<const std::byte> bytes, std::uint64_t base, bool in_chunk, Walk& walk);
   void readChunk(std::span<const std::byte> content, std::uint64_t offset, Walk& walk);
+  /// A schema record's content (after the opcode and length), into schemas_.
+  void readSchema(ByteCursor& r);
   void addChannel(std::uint16_t id, std::uint16_t schema_id, const std::string& topic);
   void addDamage(std::uint64_t offset, const std::string& what);
 
