@@ -25,6 +25,8 @@ add_library(apfm_plotter_lib STATIC
   panels/panel_table.cpp
   panels/series_panel.cpp
   panels/marker_images.cpp
+  panels/marker_path_item.cpp
+  panels/chart_legend.cpp
   panels/nice_ticks.cpp
   panels/scan_panel.cpp
   panels/forces_panel.cpp
@@ -41,6 +43,7 @@ add_library(apfm_plotter_lib STATIC
   figure_writer.cpp
   export/plot_renderer.cpp
   export/report_text.cpp
+  run_outcome.cpp
   export/report_writer.cpp
   export/export_command.cpp
   live/live_session.cpp

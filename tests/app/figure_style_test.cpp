@@ -6,10 +6,17 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "apfm/bag/recording_file.h"
+#include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
 #include "apfm/json_file.h"
+#include "apfm/json_path.h"
+#include "apfm/run_resolver.h"
+#include "apfm/sim/navigator.h"
+#include "apfm/sim/room_file.h"
 #include "export/export_command.h"
 #include "export/export_options.h"
+#include "run_outcome.h"
 
 namespace apfm::plotter {
 
@@ -29,11 +36,35 @@ QString writeStyle(const QTemporaryDir& dir, const QString& name, const char* js
   return path;
 }
 
-/// `--export` of one panel of frame `frame` of the paper run in `style_path`; returns the file.
+/// The paper run re-solved with the Gaussian kernel (what `apfm resolve --kernel gaussian`
+/// writes), as a recording in `dir`.
+QString gaussianResolve(const QTemporaryDir& dir) {
+  const apfm::Run in = apfm::bag::loadRun(kPaperRun.toStdString());
+  apfm::Parameters params = *in.meta->parameters;
+  params.kernel = "gaussian";
+  const QString path = QDir(dir.path()).filePath(QStringLiteral("paper_room_gaussian.json"));
+  apfm::bag::writeRecording(path.toStdString(),
+                            apfm::resolveRun(in, params, kPaperRun.toStdString()));
+  return path;
+}
+
+int runQuietly(const ExportOptions& options) {
+  QString out;
+  QString err;
+  QTextStream out_stream(&out);
+  QTextStream err_stream(&err);
+  const int code = runExport(options, out_stream, err_stream);
+  if (code != 0) qWarning("%s", qPrintable(err));
+  return code;
+}
+
+/// `--export` of one panel of frame `frame` of the paper run (compared with `compare`) in
+/// `style_path`; returns the file.
 QString exportPanel(const QTemporaryDir& dir, const QString& style_path, const QString& panel,
-                    const QString& format, int frame = 0) {
+                    const QString& format, int frame = 0, const QStringList& compare = {}) {
   ExportOptions options;
   options.input = kPaperRun;
+  options.compare = compare;
   options.export_dir = dir.path();
   options.frames = QString::number(frame);
   options.panels = {panel};
@@ -92,6 +123,10 @@ class FigureStyleTest : public QObject {
   void fixedAxisRangeReachesTheSvg();
   void forcesVectorFiguresAreSmall_data();
   void forcesVectorFiguresAreSmall();
+  void vectorMarkersAreOnePathPerSeries();
+  void legendLabelsAreWholeAtPaperWidth();
+  void outcomeMeasuresAsTheNavigator();
+  void comparisonReportTablesAndOverlaysTheRuns();
   void reportHasOnePageLayout();
   void captionsAreTheReportsOwn();
 };
@@ -201,9 +236,9 @@ void FigureStyleTest::fixedAxisRangeReachesTheSvg() {
 void FigureStyleTest::forcesVectorFiguresAreSmall_data() {
   QTest::addColumn<QString>("style");
   QTest::addColumn<QString>("format");
-  // The styles drawn as lines only: the paper's and the defaults (a style file of "{}"). The
-  // screen style's markers are images in a vector file (Qt Charts' light markers).
-  for (const char* style : {"default", "paper"}) {
+  // Every shipped style, and the defaults (a style file of "{}"): the screen and slides styles
+  // draw markers every Nth point, which must be paths in a vector file, not images.
+  for (const char* style : {"default", "screen", "paper", "slides"}) {
     for (const char* format : {"pdf", "svg"}) {
       QTest::newRow(qPrintable(QStringLiteral("%1-%2").arg(style, format))) << style << format;
     }
@@ -221,8 +256,126 @@ void FigureStyleTest::forcesVectorFiguresAreSmall() {
   QVERIFY(!file.isEmpty());
   const qint64 bytes = QFileInfo(file).size();
   qInfo("%s %s: %lld bytes", qPrintable(style), qPrintable(format), bytes);
-  QVERIFY2(bytes < 150 * 1024, qPrintable(QString::number(bytes)));
+  QVERIFY2(bytes <= 150 * 1024, qPrintable(QString::number(bytes)));
   QVERIFY(bytes > 1000);
+  // Nothing of the figure is an embedded image.
+  const QByteArray data = readAll(file);
+  QCOMPARE(data.count("<image"), 0);
+  QCOMPARE(data.count("/Subtype /Image"), 0);
+}
+
+void FigureStyleTest::vectorMarkersAreOnePathPerSeries() {
+  QTemporaryDir dir;
+  const QString marked =
+      writeStyle(dir, QStringLiteral("marked.json"), R"({"markers": {"every": 8, "size_pt": 5}})");
+  const QString plain = writeStyle(dir, QStringLiteral("plain.json"), R"({"markers": "none"})");
+  QTemporaryDir marked_dir;
+  QTemporaryDir plain_dir;
+  const QString with_marks =
+      exportPanel(marked_dir, marked, QStringLiteral("forces"), QStringLiteral("svg"), 15);
+  const QString without =
+      exportPanel(plain_dir, plain, QStringLiteral("forces"), QStringLiteral("svg"), 15);
+  QVERIFY(!with_marks.isEmpty() && !without.isEmpty());
+  const QByteArray a = readAll(with_marks);
+  const QByteArray b = readAll(without);
+  // The three fields' markers (circles, diamonds, triangles every 8th beam): three paths more,
+  // each holding its 45 markers, and no image.
+  QCOMPARE(a.count("<path") - b.count("<path"), 3);
+  QCOMPARE(a.count("<image"), 0);
+  QVERIFY2(a.size() > b.size() + 3 * 45 * 20, qPrintable(QString::number(a.size() - b.size())));
+}
+
+void FigureStyleTest::legendLabelsAreWholeAtPaperWidth() {
+  QTemporaryDir dir;
+  const QString gaussian = gaussianResolve(dir);
+  QTemporaryDir out;
+  const QString file = exportPanel(out, kStyles + QStringLiteral("paper.json"),
+                                   QStringLiteral("forces"), QStringLiteral("svg"), 15, {gaussian});
+  QVERIFY(!file.isEmpty());
+  const QString svg = QString::fromUtf8(readAll(file));
+  // 85 mm wide: the legend of two runs' fields wraps onto rows instead of cutting labels.
+  const QRegularExpressionMatch size =
+      QRegularExpression(QStringLiteral("width=\"([0-9.]+)mm\"")).match(svg);
+  QVERIFY(size.hasMatch() && std::abs(size.captured(1).toDouble() - 85.0) < 0.5);
+  const QStringList texts = svgTexts(svg);
+  for (const char* label : {"repulsive, laplace", "attractive", "total, laplace", "safe direction",
+                            "total, gaussian", "repulsive, gaussian"}) {
+    QVERIFY2(texts.contains(QLatin1String(label)), qPrintable(texts.join(QLatin1Char('|'))));
+  }
+  for (const QString& text : texts) {
+    QVERIFY2(!text.contains(QChar(0x2026)) && !text.contains(QLatin1String("...")),
+             qPrintable(text));
+  }
+}
+
+void FigureStyleTest::outcomeMeasuresAsTheNavigator() {
+  // The paper run measured from its recording is what the navigation loop measured running it.
+  const apfm::Run run = apfm::bag::loadRun(kPaperRun.toStdString());
+  const apfm::Parameters params = *run.meta->parameters;
+  apfm::sim::Navigator nav(
+      apfm::sim::roomFromJson(run.meta->room, apfm::JsonPath("recording", "meta.room")), params);
+  nav.run();
+  const apfm::plotter::RunOutcome outcome = apfm::plotter::runOutcome(run, params);
+  QCOMPARE(outcome.status, std::string("reached"));
+  QCOMPARE(outcome.steps, static_cast<int>(nav.frames().size()));
+  QVERIFY(outcome.path_length_m && outcome.min_clearance_m);
+  QVERIFY(!outcome.to_goal_m);  // the paper's room has a goal direction, no goal point
+  QVERIFY2(std::abs(*outcome.path_length_m - nav.pathLengthM()) < 1e-9,
+           qPrintable(QString::number(*outcome.path_length_m - nav.pathLengthM())));
+  QVERIFY2(std::abs(*outcome.min_clearance_m - nav.minClearanceM()) < 1e-9,
+           qPrintable(
+               QStringLiteral("%1 vs %2").arg(*outcome.min_clearance_m).arg(nav.minClearanceM())));
+  QVERIFY(*outcome.min_clearance_m > 0.0);
+}
+
+void FigureStyleTest::comparisonReportTablesAndOverlaysTheRuns() {
+  QTemporaryDir dir;
+  const QString gaussian = gaussianResolve(dir);
+  ExportOptions options;
+  options.input = kPaperRun;
+  options.compare = {gaussian};
+  options.style_path = kStyles + QStringLiteral("paper.json");
+  options.report_path = QDir(dir.path()).filePath(QStringLiteral("compare.html"));
+  QCOMPARE(runQuietly(options), 0);
+  const QString page = QString::fromUtf8(readAll(options.report_path));
+  // The table of outcomes: its own number, the summary's columns, one row per run.
+  QVERIFY(page.contains(QStringLiteral("<caption>Table 1. Outcomes of the runs compared")));
+  for (const char* header : {"<th>run</th>", "<th>status</th>", "<th>steps</th>",
+                             "<th>path (m)</th>", "<th>min clearance (m)</th>"}) {
+    QVERIFY2(page.contains(QLatin1String(header)), header);
+  }
+  const apfm::Run run = apfm::bag::loadRun(kPaperRun.toStdString());
+  const apfm::plotter::RunOutcome outcome = apfm::plotter::runOutcome(run, *run.meta->parameters);
+  const QString clearance = QString::number(*outcome.min_clearance_m, 'f', 2);
+  for (const char* name : {"laplace", "gaussian"}) {
+    // A re-solve keeps the poses: both rows end as the run did, over the same path.
+    const QString row =
+        QStringLiteral(
+            "<tr><td>%1</td><td>reached</td><td>28</td><td>%2</td>"
+            "<td>%3</td>")
+            .arg(QLatin1String(name), QString::number(*outcome.path_length_m, 'f', 2), clearance);
+    QVERIFY2(page.contains(row), qPrintable(row + QStringLiteral(" in ") + page.left(3000)));
+  }
+  // One row of figures per chosen frame with the runs overlaid, numbered after the trajectory.
+  QVERIFY(page.contains(QStringLiteral("Figure 1. Traversed path")));
+  QVERIFY(page.contains(QStringLiteral("the paths of the runs compared with it (gaussian)")));
+  for (const char* own :
+       {"Figure 2. Frame 0 of 28", "Figure 3. Frame 15 of 28", "Figure 4. Frame 27 of 28"}) {
+    const qsizetype at = page.indexOf(QLatin1String(own));
+    QVERIFY2(at >= 0, own);
+    QVERIFY(page.indexOf(QStringLiteral("the runs compared overlaid"), at) > at);
+  }
+  QVERIFY(!page.contains(QStringLiteral("Figure 5")));
+  QVERIFY(!page.contains(QRegularExpression(QStringLiteral("Fig\\. ?\\d"))));
+  // Each run's safe direction in the caption, the last frame's ignored for both (both reached).
+  QVERIFY(page.contains(QRegularExpression(QStringLiteral("laplace −?[0-9]+\\.[0-9]°; gaussian"))));
+  QCOMPARE(page.count(QStringLiteral("(ignored: the goal is reached)")), 2);
+  // The PDF form: one page layout, the overlaid figures as vector paths.
+  options.report_path = QDir(dir.path()).filePath(QStringLiteral("compare.pdf"));
+  QCOMPARE(runQuietly(options), 0);
+  const QByteArray pdf = readAll(options.report_path);
+  QVERIFY(pageCount(pdf) >= 2);
+  QCOMPARE(pdf.count("/Subtype /Image"), 0);
 }
 
 void FigureStyleTest::reportHasOnePageLayout() {

@@ -13,6 +13,7 @@
 #include "export/csv_tables.h"
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
+#include "export/report_text.h"
 #include "export/report_writer.h"
 #include "figure_style.h"
 #include "figure_writer.h"
@@ -160,7 +161,7 @@ void addExportOptions(QCommandLineParser& parser) {
   parser.addOption({kReport,
                     QStringLiteral("Write the report of FILE (PDF; a name ending in .html gives "
                                    "HTML with PNGs beside it). More FILEs make a comparison: a "
-                                   "table of their outcomes and each frame's totals overlaid."),
+                                   "table of their outcomes and each frame's runs overlaid."),
                     QStringLiteral("REPORT")});
   parser.addOption({kFrames,
                     QStringLiteral("Frames to export: all, N, A-B, comma separated (export "
@@ -222,7 +223,6 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
   std::vector<int> export_frames;
   std::vector<int> report_frames;
   ExportOptions effective = options;
-  std::vector<std::unique_ptr<RunModel>> compared;
   FigureStyle style = FigureStyle::screen();
   try {
     if (!options.style_path.isEmpty()) style = FigureStyle::readFile(options.style_path);
@@ -239,20 +239,19 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
                         ": a results table cannot be compared with a run");
     }
     for (const QString& other : options.compare) {
-      model.addComparison(apfm::bag::loadRun(other.toStdString()), QFileInfo(other).fileName());
+      apfm::Run run = apfm::bag::loadRun(other.toStdString());
+      if (run.frames.empty()) throw apfm::Error(other.toStdString() + ": the file has no frames");
+      model.addComparison(std::move(run), QFileInfo(other).fileName());
     }
+    // Legends and tables name the runs short: by kernel, by file where two share one.
+    const QStringList names = automaticRunNames(model);
+    for (int run = 0; run < model.runCount(); ++run) model.setRunName(run, names.value(run));
     if (!options.export_dir.isEmpty()) {
       export_frames = parseFrameList(
           options.frames.isEmpty() ? QStringLiteral("all") : options.frames, model.frameCount());
     }
     report_frames = options.frames.isEmpty() ? paperFrames(model.frameCount())
                                              : parseFrameList(options.frames, model.frameCount());
-    for (const QString& path : options.compare) {
-      auto other = std::make_unique<RunModel>();
-      other->setRun(apfm::bag::loadRun(path.toStdString()), path);
-      if (other->isEmpty()) throw apfm::Error(path.toStdString() + ": the file has no frames");
-      compared.push_back(std::move(other));
-    }
   } catch (const std::exception& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;
     return 2;
@@ -267,9 +266,6 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
     }
     if (!options.report_path.isEmpty()) {
       ReportWriter report(&model, &renderer, style);
-      std::vector<const RunModel*> others;
-      for (const auto& other : compared) others.push_back(other.get());
-      report.setComparison(std::move(others));
       if (options.report_path.endsWith(QLatin1String(".html"), Qt::CaseInsensitive)) {
         for (const QString& path : report.writeHtml(options.report_path, report_frames)) {
           out << path << Qt::endl;

@@ -67,6 +67,8 @@ QImage PlotRenderer::image(const QString& name, const QSize& size) {
 void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& painter,
                          const QRectF& target) {
   Panel* p = panel(name);
+  // Markers as paths, not as one image per point, for the vector devices this draws on.
+  p->setVectorOutput(true);
   // Charts lay out their legends through posted events after a resize: a raster pass at the
   // size, then the posted events, leave the panel exactly as on screen before the vector pass.
   p->renderImage(size);
@@ -88,6 +90,7 @@ void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& paint
   }
   painter.drawPicture(0, 0, picture);
   painter.restore();
+  p->setVectorOutput(false);
 }
 
 void PlotRenderer::writePng(const QString& name, const QSize& size, const QString& path) {

@@ -7,6 +7,7 @@
 #include "apfm/sim/navigation_status.h"
 #include "figure_style.h"
 #include "run_model.h"
+#include "run_outcome.h"
 
 namespace apfm::plotter {
 
@@ -77,6 +78,10 @@ bool reachedAtLastFrame(const RunModel& model) {
   return meta && meta->status == "reached" && model.currentIndex() == model.frameCount() - 1;
 }
 
+QString runLabel(const apfm::Parameters& p) {
+  return p.method == "apfm" ? QString::fromStdString(p.kernel) : QString::fromStdString(p.method);
+}
+
 }  // namespace
 
 QString reportTitle(const RunModel& model) {
@@ -133,17 +138,34 @@ QString fieldLook(const FigureStyle& style, int which) {
   return look;
 }
 
+namespace {
+
+/// In a comparison, which run the figure's heading vectors and robot belong to and how the other
+/// runs' paths are drawn.
+QString comparedPathsSentence(const RunModel& model) {
+  if (model.comparisons().empty()) return {};
+  QStringList others;
+  for (const ComparedRun& run : model.comparisons()) others << run.name;
+  return QStringLiteral(
+             " The path, heading vectors and robot are those of the %1 run; the paths of the "
+             "runs compared with it (%2) are drawn in their colours, each with its end.")
+      .arg(model.runName(0), others.join(QStringLiteral(", ")));
+}
+
+}  // namespace
+
 QString trajectoryCaption(const RunModel& model, int figure, const FigureStyle& style) {
   return QStringLiteral(
              "Figure %1. Traversed path (%2) over the %3 frames of the run, to scale, with the "
              "room's walls and obstacles, the start and the goal. Heading vectors (%4) mark the "
              "local heading adjustments where the calculated safe direction differs from the "
              "target direction; the robot is drawn at the last frame.")
-      .arg(figure)
-      .arg(dashWord(style.path.dash))
-      .arg(model.frameCount())
-      .arg(
-          dashWord(style.heading.dash).replace(QStringLiteral(" line"), QStringLiteral(" arrows")));
+             .arg(figure)
+             .arg(dashWord(style.path.dash))
+             .arg(model.frameCount())
+             .arg(dashWord(style.heading.dash)
+                      .replace(QStringLiteral(" line"), QStringLiteral(" arrows"))) +
+         comparedPathsSentence(model);
 }
 
 QString safeDirectionSentence(const RunModel& model) {
@@ -178,66 +200,96 @@ QString frameCaption(const RunModel& model, int figure, const FigureStyle& style
       .arg(safeDirectionSentence(model));
 }
 
-QString runLabel(const RunModel& model, bool with_file) {
-  const apfm::Parameters& p = model.parameters();
-  QString label =
-      p.method == "apfm" ? QString::fromStdString(p.kernel) : QString::fromStdString(p.method);
-  if (with_file) label += QStringLiteral(" (%1)").arg(QFileInfo(model.source()).fileName());
-  return label;
+QStringList automaticRunNames(const RunModel& model) {
+  QStringList names{runLabel(model.parameters())};
+  QStringList files{QFileInfo(model.source()).completeBaseName()};
+  for (const ComparedRun& run : model.comparisons()) {
+    names << runLabel(run.params);
+    // The file's stem ("paper_room_gaussian.json" -> "paper_room_gaussian").
+    const QString stem = run.name.section(QLatin1Char('.'), 0, -2);
+    files << (stem.isEmpty() ? run.name : stem);
+  }
+  // Two runs of one kernel are told apart by their files.
+  for (qsizetype i = 0; i < names.size(); ++i) {
+    if (names.count(names[i]) > 1) {
+      const QString shared = names[i];
+      for (qsizetype j = 0; j < names.size(); ++j) {
+        if (names[j] == shared) names[j] = files[j];
+      }
+    }
+  }
+  return names;
 }
 
 QStringList outcomeHeader() {
-  return {QStringLiteral("run"),        QStringLiteral("kernel"), QStringLiteral("method"),
-          QStringLiteral("frames"),     QStringLiteral("status"), QStringLiteral("path (m)"),
+  return {QStringLiteral("run"),
+          QStringLiteral("status"),
+          QStringLiteral("steps"),
+          QStringLiteral("path (m)"),
+          QStringLiteral("min clearance (m)"),
           QStringLiteral("to goal (m)")};
 }
 
-QStringList outcomeRow(const RunModel& model) {
-  const apfm::Parameters& p = model.parameters();
-  double length = 0.0;
-  const apfm::Pose2D* previous = nullptr;
-  for (const apfm::Frame& frame : model.run().frames) {
-    if (!frame.pose_world) continue;
-    if (previous) {
-      length +=
-          std::hypot(frame.pose_world->x_m - previous->x_m, frame.pose_world->y_m - previous->y_m);
-    }
-    previous = &*frame.pose_world;
-  }
-  const auto& meta = model.run().meta;
-  QString to_goal = QStringLiteral("–");
-  if (meta && meta->final_pose && meta->room.is_object() && meta->room.contains("goal")) {
-    const auto& goal = meta->room["goal"];
-    if (goal.is_object() && goal.contains("x") && goal.contains("y") && goal["x"].is_number() &&
-        goal["y"].is_number()) {
-      to_goal = number(std::hypot(goal["x"].get<double>() - meta->final_pose->x_m,
-                                  goal["y"].get<double>() - meta->final_pose->y_m));
-    }
-  }
-  return {
-      QFileInfo(model.source()).fileName(),
-      QString::fromStdString(p.kernel),
-      QString::fromStdString(p.method),
-      QString::number(model.frameCount()),
-      meta && !meta->status.empty() ? QString::fromStdString(meta->status) : QStringLiteral("–"),
-      previous ? number(length) : QStringLiteral("–"),
-      to_goal};
+QStringList outcomeRow(const QString& name, const apfm::Run& run, const apfm::Parameters& params) {
+  const RunOutcome outcome = runOutcome(run, params);
+  const QString none = QStringLiteral("–");
+  const auto metres = [&](const std::optional<double>& value) {
+    return value ? number(*value) : none;
+  };
+  return {name,
+          outcome.status.empty() ? none : RunModel::statusText(outcome.status),
+          QString::number(outcome.steps),
+          metres(outcome.path_length_m),
+          metres(outcome.min_clearance_m),
+          metres(outcome.to_goal_m)};
 }
 
 QString outcomeCaption(int table) {
   return QStringLiteral(
-             "Table %1. Outcomes of the runs compared: how each ended, its frames, the length "
-             "of its path and its final distance to the goal.")
+             "Table %1. Outcomes of the runs compared: how each run ended, its steps (frames), "
+             "the length of its traversed path, its minimum clearance (the smallest gap between "
+             "the robot and any obstacle along the path) and its final distance to the goal.")
       .arg(table);
 }
 
-QString comparisonCaption(int figure, int frame, const QStringList& labels) {
+QString comparisonFrameCaption(const RunModel& model, int figure, const FigureStyle& style) {
+  const double goal = model.parameters().goal_deg;
+  QStringList runs{model.runName(0)};
+  for (const ComparedRun& run : model.comparisons()) runs << run.name;
+  bool other_scans = false;
+  for (const ComparedRun& run : model.comparisons()) other_scans = other_scans || !run.by_index;
+  // Each run's safe direction at this frame, or why it has none.
+  QStringList safe;
+  const auto add = [&](const QString& name, const FrameSeries& series, bool ended) {
+    if (!series.safe_angle_deg) {
+      safe << QStringLiteral("%1 has no frame here").arg(name);
+    } else {
+      safe << QStringLiteral("%1 %2%3%4")
+                  .arg(name, number(*series.safe_angle_deg, 1), kDegree,
+                       ended ? QStringLiteral(" (ignored: the goal is reached)") : QString());
+    }
+  };
+  add(model.runName(0), model.currentSeries(), reachedAtLastFrame(model));
+  for (const ComparedRun& run : model.comparisons()) {
+    const bool last = run.matched == static_cast<int>(run.run.frames.size()) - 1;
+    const bool reached = run.run.meta && apfm::sim::isReachedStatus(run.run.meta->status);
+    add(run.name, run.series, last && reached);
+  }
   return QStringLiteral(
-             "Figure %1. Total fields of the runs compared at frame %2 (a shorter run at its "
-             "last frame): %3. Each run's safe direction is the minimum of its own curve.")
+             "Figure %1. %2, the runs compared overlaid, each in its colour: %3. (a) 1D LiDAR "
+             "scan (%5) of the %4 run with the threshold distance %6 m (%7)%8; %9 (b) Repulsive "
+             "(%10) and "
+             "total (%11) fields of every run and the attractive field (%12). The safe "
+             "direction, the minimum of each run's total field (target direction %13%14): %15.")
       .arg(figure)
-      .arg(frame)
-      .arg(labels.join(QStringLiteral(", ")));
+      .arg(frameAndTime(model), runs.join(QStringLiteral(", ")), model.runName(0),
+           dashWord(style.scan.dash), number(model.thresholdM()), dashWord(style.threshold.dash),
+           other_scans ? QStringLiteral(", the scans of the runs that took other paths overlaid")
+                       : QString(),
+           obstacleSentence(model))
+      .arg(dashWord(style.repulsive.dash), dashWord(style.total.dash),
+           dashWord(style.attractive.dash), number(goal, 1), kDegree,
+           safe.join(QStringLiteral("; ")));
 }
 
 }  // namespace apfm::plotter

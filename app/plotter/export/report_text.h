@@ -3,6 +3,9 @@
 #include <QString>
 #include <QStringList>
 
+#include "apfm/parameters.h"
+#include "apfm/run.h"
+
 namespace apfm::plotter {
 
 struct FigureStyle;
@@ -32,16 +35,18 @@ QString safeDirectionSentence(const RunModel& model);
 /// "solid line with triangles".
 QString fieldLook(const FigureStyle& style, int which);
 
-/// A comparison report's name of a run: its kernel (or method), and its file when two runs share
-/// one.
-QString runLabel(const RunModel& model, bool with_file);
-/// The header and one row of the table of outcomes: file, kernel, method, frames, status, path
-/// length, final distance to the goal.
+/// The names a comparison gives its runs (the main run first), short enough for a legend in a
+/// paper's column: each run's kernel (or its method, apf), and the file's stem instead where two
+/// runs share one.
+QStringList automaticRunNames(const RunModel& model);
+/// The header and one row of the table of outcomes, in the words of `apfm simulate`'s summary:
+/// run, status, steps, path length, minimum clearance, final distance to the goal (RunOutcome).
 QStringList outcomeHeader();
-QStringList outcomeRow(const RunModel& model);
+QStringList outcomeRow(const QString& name, const apfm::Run& run, const apfm::Parameters& params);
 QString outcomeCaption(int table);
-/// Caption of the overlay of the runs' total fields at frame `frame` (each run's own frame
-/// `frame`, or its last when it is shorter).
-QString comparisonCaption(int figure, int frame, const QStringList& labels);
+/// Caption of one frame's row when the model compares runs: (a) the main run's scan, (b) every
+/// run's fields overlaid (the forces panel's comparison), with each run's safe direction, or that
+/// it has no frame there, or that it is ignored because that run has reached its goal.
+QString comparisonFrameCaption(const RunModel& model, int figure, const FigureStyle& style);
 
 }  // namespace apfm::plotter

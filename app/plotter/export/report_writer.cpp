@@ -14,8 +14,6 @@
 #include "export/plot_renderer.h"
 #include "export/report_text.h"
 #include "figure_writer.h"
-#include "frame_series.h"
-#include "panels/forces_panel.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -78,36 +76,20 @@ class PageFlow {
 ReportWriter::ReportWriter(RunModel* model, PlotRenderer* renderer, const FigureStyle& style)
     : model_(model), renderer_(renderer), style_(style) {}
 
-void ReportWriter::setComparison(std::vector<const RunModel*> others) {
-  others_ = std::move(others);
+bool ReportWriter::comparing() const { return !model_->comparisons().empty(); }
+
+QString ReportWriter::rowCaption(int figure) const {
+  return comparing() ? comparisonFrameCaption(*model_, figure, style_)
+                     : frameCaption(*model_, figure, style_);
 }
 
-QStringList ReportWriter::runLabels() const {
-  QStringList labels{runLabel(*model_, false)};
-  for (const RunModel* other : others_) labels << runLabel(*other, false);
-  // Two runs of one kernel are told apart by their files.
-  if (labels.removeDuplicates() != 0) {
-    labels = QStringList{runLabel(*model_, true)};
-    for (const RunModel* other : others_) labels << runLabel(*other, true);
+QList<QStringList> ReportWriter::outcomeRows() const {
+  QList<QStringList> rows{outcomeHeader(),
+                          outcomeRow(model_->runName(0), model_->run(), model_->parameters())};
+  for (const ComparedRun& run : model_->comparisons()) {
+    rows << outcomeRow(run.name, run.run, run.params);
   }
-  return labels;
-}
-
-template <typename Paint>
-void ReportWriter::withOverlay(int frame, const Paint& paint) {
-  const QStringList labels = runLabels();
-  QList<QPair<QString, QList<QPointF>>> totals;
-  for (std::size_t i = 0; i < others_.size(); ++i) {
-    const auto& frames = others_[i]->run().frames;
-    if (frames.empty()) continue;
-    const std::size_t at =
-        std::min<std::size_t>(static_cast<std::size_t>(frame), frames.size() - 1);
-    totals.append({labels.value(static_cast<qsizetype>(i) + 1), fieldPoints(frames[at].total)});
-  }
-  ForcesPanel* forces = renderer_->forcesPanel();
-  forces->setOverlayTotals(labels.value(0), totals);
-  paint(QStringLiteral("forces"));
-  forces->setOverlayTotals(QString(), {});
+  return rows;
 }
 
 void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames) {
@@ -142,11 +124,10 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
 
     int figure = 1;
     const double width = flow.page().width();
-    if (!others_.empty()) {
+    if (comparing()) {
       // The table of outcomes: one row per run, columns at fixed fractions of the width.
-      QList<QStringList> rows{outcomeHeader(), outcomeRow(*model_)};
-      for (const RunModel* other : others_) rows << outcomeRow(*other);
-      const double fractions[] = {0.28, 0.12, 0.1, 0.1, 0.12, 0.13, 0.15};
+      const QList<QStringList> rows = outcomeRows();
+      const double fractions[] = {0.26, 0.2, 0.1, 0.12, 0.18, 0.14};
       const double line = flow.measure(QStringLiteral("Ag"), caption, width) * 1.3;
       flow.need(line * rows.size() + line * 3);
       painter.setFont(caption);
@@ -193,7 +174,7 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
     const double row_height = half * aspect;
     for (const int frame : frames) {
       model_->setCurrentIndex(frame);
-      const QString text = frameCaption(*model_, figure, style_);
+      const QString text = rowCaption(figure);
       const double text_height = flow.measure(text, caption, width);
       flow.need(row_height + gap * 0.4 + text_height);
       const QRectF left(flow.page().left(), flow.top(), half, row_height);
@@ -205,20 +186,6 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       painter.drawText(QRectF(right.left(), right.top(), 3 * gap, 2 * gap), QStringLiteral("(b)"));
       flow.advance(row_height + gap * 0.4);
       flow.paragraph(text, caption, gap * 1.5);
-      ++figure;
-      if (others_.empty()) continue;
-      // The runs overlaid at this frame: one forces figure, half the width, its caption beside.
-      const QString overlay_text = comparisonCaption(figure, frame, runLabels());
-      const double overlay_text_height = flow.measure(overlay_text, caption, half);
-      flow.need(std::max(row_height, overlay_text_height));
-      const QRectF area(flow.page().left(), flow.top(), half, row_height);
-      withOverlay(frame, [&](const QString& panel) {
-        renderer_->paint(panel, area.size().toSize(), painter, area);
-      });
-      painter.setFont(caption);
-      painter.drawText(QRectF(area.right() + gap, area.top(), half, row_height),
-                       Qt::TextWordWrap | Qt::AlignLeft | Qt::AlignVCenter, overlay_text);
-      flow.advance(row_height + gap * 1.5);
       ++figure;
     }
   }
@@ -245,16 +212,15 @@ QStringList ReportWriter::writeHtml(const QString& path, const std::vector<int>&
     body += QStringLiteral("<li>%1</li>\n").arg(html(line));
   }
   body += QStringLiteral("</ul>\n<p>%1</p>\n").arg(html(endStatusLine(*model_)));
-  if (!others_.empty()) {
-    QList<QStringList> rows{outcomeRow(*model_)};
-    for (const RunModel* other : others_) rows << outcomeRow(*other);
-    body += QStringLiteral("<table>\n<caption>%1</caption>\n<tr>").arg(html(outcomeCaption(1)));
-    for (const QString& cell : outcomeHeader())
-      body += QStringLiteral("<th>%1</th>").arg(html(cell));
-    body += QStringLiteral("</tr>\n");
-    for (const QStringList& row : rows) {
+  if (comparing()) {
+    const QList<QStringList> rows = outcomeRows();
+    body += QStringLiteral("<table>\n<caption>%1</caption>\n").arg(html(outcomeCaption(1)));
+    for (qsizetype r = 0; r < rows.size(); ++r) {
+      const QString cell = r == 0 ? QStringLiteral("th") : QStringLiteral("td");
       body += QStringLiteral("<tr>");
-      for (const QString& cell : row) body += QStringLiteral("<td>%1</td>").arg(html(cell));
+      for (const QString& text : rows[r]) {
+        body += QStringLiteral("<%1>%2</%1>").arg(cell, html(text));
+      }
       body += QStringLiteral("</tr>\n");
     }
     body += QStringLiteral("</table>\n");
@@ -277,16 +243,7 @@ QStringList ReportWriter::writeHtml(const QString& path, const std::vector<int>&
                 "<figure><div class=\"pair\"><img src=\"%1\" alt=\"(a) scan\">"
                 "<img src=\"%2\" alt=\"(b) forces\"></div><figcaption>%3</figcaption>"
                 "</figure>\n")
-                .arg(scan, forces, html(frameCaption(*model_, figure++, style_)));
-    if (others_.empty()) continue;
-    QString overlay;
-    withOverlay(frame, [&](const QString& panel) {
-      overlay = image(panel, panel_size, tag + QStringLiteral("_runs"));
-    });
-    body += QStringLiteral(
-                "<figure><img src=\"%1\" alt=\"runs compared\"><figcaption>%2</figcaption>"
-                "</figure>\n")
-                .arg(overlay, html(comparisonCaption(figure++, frame, runLabels())));
+                .arg(scan, forces, html(rowCaption(figure++)));
   }
 
   const QString page =

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QList>
 #include <QString>
 #include <QStringList>
 #include <vector>
@@ -13,17 +14,14 @@ class RunModel;
 
 /// The report of a run a paper can use: parameters and end status, the trajectory to scale,
 /// then each chosen frame as one row (scan and forces side by side over the full width) with one
-/// caption, every figure numbered by the report (Figure 1, 2, ...). Every page has the style's
+/// caption, every figure numbered by the report (Figure 1, 2, ...). When the model compares runs
+/// (several FILEs), a table of the runs' outcomes follows the parameters and each row's forces
+/// figure overlays the runs, as the window and `--export` draw them. Every page has the style's
 /// size and orientation; the figures are the panels the exporter writes alone, drawn by the same
 /// code (PlotRenderer) in the same style.
 class ReportWriter {
  public:
   ReportWriter(RunModel* model, PlotRenderer* renderer, const FigureStyle& style);
-
-  /// Makes it a comparison report of the model's run and `others` (each loaded into its own
-  /// model): a table of the runs' outcomes after the parameters, and after each chosen frame's
-  /// row a figure of the runs' total fields at that frame overlaid.
-  void setComparison(std::vector<const RunModel*> others);
 
   /// A vector PDF, written atomically. Throws apfm::Error naming the file on failure.
   void writePdf(const QString& path, const std::vector<int>& frames);
@@ -32,16 +30,17 @@ class ReportWriter {
   QStringList writeHtml(const QString& path, const std::vector<int>& frames);
 
  private:
+  /// The model compares runs (RunModel::comparisons): the report adds the table of outcomes, and
+  /// each frame's forces figure overlays the runs.
+  bool comparing() const;
+  /// The caption of the current frame's row, for one run or the runs compared.
+  QString rowCaption(int figure) const;
+  /// The table of outcomes: the header, then one row per run (the main run first).
+  QList<QStringList> outcomeRows() const;
+
   RunModel* model_;
   PlotRenderer* renderer_;
-  /// Draws the overlay of the runs' totals at `frame` with the forces panel: paints through
-  /// `paint(panel name)`, then the panel is as before.
-  template <typename Paint>
-  void withOverlay(int frame, const Paint& paint);
-  QStringList runLabels() const;
-
   FigureStyle style_;
-  std::vector<const RunModel*> others_;
 };
 
 }  // namespace apfm::plotter

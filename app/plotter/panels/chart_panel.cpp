@@ -3,6 +3,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QLegend>
+#include <QScatterSeries>
 #include <QStackedWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -10,7 +11,9 @@
 #include <cmath>
 
 #include "panels/chart_interaction.h"
+#include "panels/chart_legend.h"
 #include "panels/marker_images.h"
+#include "panels/marker_path_item.h"
 #include "panels/nice_ticks.h"
 
 namespace apfm::plotter {
@@ -41,6 +44,9 @@ QChartView* ChartPanel::makeChartView(QChart* chart, QWidget* parent) {
     connect(interaction, &ChartInteraction::fitted, this, &ChartPanel::fitAxes);
   }
   interactions_.append(interaction);
+  auto* legend = new ChartLegend(chart, false);
+  legends_.append(legend);
+  connect(chart, &QGraphicsWidget::geometryChanged, this, [legend] { legend->relayout(); });
   return view;
 }
 
@@ -134,9 +140,59 @@ void ChartPanel::setAngleRange(QValueAxis* axis, const FigureStyle::Range& range
   }
 }
 
-QImage ChartPanel::markerFor(int shape, const QColor& color, double size_pt) const {
-  const int size = std::max(2, static_cast<int>(std::lround(px(size_pt))));
-  return markerImage(static_cast<MarkerShape>(shape), color, color, size, false);
+ChartLegend* ChartPanel::legendOf(QChart* chart) const {
+  for (qsizetype i = 0; i < views_.size(); ++i) {
+    if (views_[i]->chart() == chart) return legends_[i];
+  }
+  return nullptr;
+}
+
+void ChartPanel::setMarkers(QScatterSeries* series, MarkerShape shape, const QColor& fill,
+                            const QColor& outline, int size_px, bool filled) {
+  QChart* chart = series->chart();
+  if (!chart) return;
+  MarkerPathItem*& paths = marker_paths_[chart];
+  if (!paths) paths = new MarkerPathItem(chart);
+  paths->setLook(series, {shape, fill, outline, static_cast<double>(size_px), filled});
+  if (ChartLegend* legend = legendOf(chart)) legend->setMarkerShape(series, shape);
+  // Qt's own shape for the legend of a vector figure, where the light marker is off.
+  series->setMarkerShape(shape == MarkerShape::Circle ? QScatterSeries::MarkerShapeCircle
+                         : shape == MarkerShape::Triangle
+                             ? QScatterSeries::MarkerShapeTriangle
+                             : QScatterSeries::MarkerShapeRotatedRectangle);
+  series->setMarkerSize(size_px);
+  const QImage image = markerImage(shape, fill, outline, size_px, filled);
+  light_markers_.insert(series, image);
+  if (!vector_output_) series->setLightMarker(image);
+}
+
+void ChartPanel::dropMarkers(QScatterSeries* series) {
+  if (MarkerPathItem* paths = marker_paths_.value(series->chart())) paths->remove(series);
+  light_markers_.remove(series);
+}
+
+void ChartPanel::setVectorOutput(bool on) {
+  if (on == vector_output_) return;
+  vector_output_ = on;
+  for (MarkerPathItem* paths : std::as_const(marker_paths_)) {
+    for (QScatterSeries* series : paths->series()) {
+      if (on) {
+        paths->setShown(series, series->isVisible());
+        // Not drawn by Qt at all (an item of opacity 0 is skipped), its labels neither: the
+        // path item draws both. The light marker goes too, or the legend embeds it.
+        series->setOpacity(0.0);
+        series->setLightMarker(QImage());
+      } else {
+        series->setOpacity(1.0);
+        series->setLightMarker(light_markers_.value(series));
+      }
+    }
+    paths->setVisible(on);
+  }
+}
+
+void ChartPanel::updateLegends() {
+  for (ChartLegend* legend : std::as_const(legends_)) legend->relayout();
 }
 
 void ChartPanel::setChartTitle(QChart* chart, const QString& title) const {
@@ -165,7 +221,16 @@ void ChartPanel::styleCharts() {
     // A line series' legend entry is a stretch of its own pen, dash included: the fields are told
     // apart by dash in grayscale.
     legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
-    legend->setVisible(style.legend != FigureStyle::LegendPlace::None);
+    // Above or below the plot the legend wraps onto rows (ChartLegend): Qt's one row cuts
+    // labels short in a narrow figure. Beside the plot Qt's column has the room it needs.
+    const bool rows = style.legend == FigureStyle::LegendPlace::Top ||
+                      style.legend == FigureStyle::LegendPlace::Bottom;
+    legend->setVisible(style.legend != FigureStyle::LegendPlace::None && !rows);
+    ChartLegend* wrapped = legends_[views_.indexOf(view)];
+    wrapped->setVisible(rows);
+    wrapped->setTop(style.legend == FigureStyle::LegendPlace::Top);
+    wrapped->setFont(legend_font);
+    wrapped->setTextColor(t.text);
     switch (style.legend) {
       case FigureStyle::LegendPlace::Top:
         legend->setAlignment(Qt::AlignTop);

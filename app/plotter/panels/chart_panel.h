@@ -1,17 +1,23 @@
 #pragma once
 
+#include <QHash>
 #include <QList>
 
+#include "panels/marker_images.h"
 #include "panels/panel.h"
+
 class QAbstractAxis;
 class QChart;
 class QChartView;
+class QScatterSeries;
 class QStackedWidget;
 class QValueAxis;
 
 namespace apfm::plotter {
 
 class ChartInteraction;
+class ChartLegend;
+class MarkerPathItem;
 
 /// The base of the Qt Charts panels: one or more charts (e.g. cartesian and polar) in a stack,
 /// styled from the theme in one place, with the settings that keep a frame switch cheap (no
@@ -32,6 +38,12 @@ class ChartPanel : public Panel {
   bool isZoomed() const;
   /// The mouse handling of `view` (one of this panel's), or null.
   ChartInteraction* interactionOf(QChartView* view) const;
+  /// The wrapping legend of `chart` (one of this panel's): drawn when the style puts the legend
+  /// at the top or the bottom.
+  ChartLegend* legendOf(QChart* chart) const;
+
+  /// Markers as paths and the legend's samples as lines (no light-marker images) while on.
+  void setVectorOutput(bool on) override;
 
  protected:
   /// Takes ownership of `chart` and returns its position in the stack.
@@ -63,8 +75,15 @@ class ChartPanel : public Panel {
   /// The style's range where it fixes one, the ends it leaves open as setNiceRange would
   /// ([0, top rounded up]).
   static void setStyledRange(QValueAxis* axis, const FigureStyle::Range& range, double top);
-  /// A light marker's image of `size_pt` for this panel's screen.
-  QImage markerFor(int shape, const QColor& color, double size_pt) const;
+  /// Draws the points of `series` (a scatter series of one of this panel's charts) as `shape`
+  /// markers `size_px` across: on screen Qt Charts' light markers (one image, cheap to replace at
+  /// every frame), in a vector figure one path per series (MarkerPathItem).
+  void setMarkers(QScatterSeries* series, MarkerShape shape, const QColor& fill,
+                  const QColor& outline, int size_px, bool filled = true);
+  /// Forgets the markers of `series` before it is removed from its chart and deleted.
+  void dropMarkers(QScatterSeries* series);
+  /// The legends' rows again after series were added, renamed, shown or hidden.
+  void updateLegends();
 
  private:
   void styleAxis(QAbstractAxis* axis) const;
@@ -73,6 +92,11 @@ class ChartPanel : public Panel {
   QStackedWidget* stack_;
   QList<QChartView*> views_;
   QList<ChartInteraction*> interactions_;  ///< parallel to views_; null for polar charts
+  QList<ChartLegend*> legends_;            ///< parallel to views_
+  QHash<QChart*, MarkerPathItem*> marker_paths_;
+  /// Each marker series' light marker, put back when a vector figure is done.
+  QHash<QScatterSeries*, QImage> light_markers_;
+  bool vector_output_ = false;
 };
 
 }  // namespace apfm::plotter

@@ -12,7 +12,6 @@
 #include <cmath>
 #include <optional>
 
-#include "panels/marker_images.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -87,7 +86,12 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   if (which < 0 || which > 2) return;
   series[which]->setVisible(visible);
   marks_[which]->setVisible(visible);
+  // Showing a series shows its Qt legend entry again: the markers stay out of it.
+  for (QLegendMarker* marker : currentChart()->legend()->markers(marks_[which])) {
+    marker->setVisible(false);
+  }
   if (series_actions_[which]->isChecked() != visible) series_actions_[which]->setChecked(visible);
+  updateLegends();
 }
 
 void ForcesPanel::addSeries(QAbstractSeries* series) {
@@ -109,6 +113,7 @@ void ForcesPanel::showComparison() {
   const auto count = static_cast<qsizetype>(compared.size());
   while (overlays_.size() > count) {
     const Overlay overlay = overlays_.takeLast();
+    dropMarkers(overlay.safe_point);
     for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(overlay.total),
                                     static_cast<QAbstractSeries*>(overlay.repulsive),
                                     static_cast<QAbstractSeries*>(overlay.safe_line),
@@ -138,7 +143,13 @@ void ForcesPanel::showComparison() {
     overlays_[i].repulsive->setName(tr("repulsive, %1").arg(run.name));
     styleOverlay(overlays_[i], run.colour);
   }
+  // In a comparison the main run's lines are named by the run too.
+  const bool compared_runs = count > 0;
+  repulsive_->setName(compared_runs ? tr("repulsive, %1").arg(model()->runName(0))
+                                    : tr("repulsive"));
+  total_->setName(compared_runs ? tr("total, %1").arg(model()->runName(0)) : tr("total"));
   restyle();
+  updateLegends();
 }
 
 void ForcesPanel::styleMainRun() {
@@ -156,7 +167,7 @@ void ForcesPanel::styleMainRun() {
   safe_line_->setPen(QPen(colour, 1.2, Qt::DotLine));
   safe_point_->setColor(colour);
   safe_point_->setBorderColor(colour);
-  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, colour, colour, 12));
+  setMarkers(safe_point_, MarkerShape::Diamond, colour, colour, safeMarkerSize());
   safe_point_->setPointLabelsColor(colour);
 }
 
@@ -166,7 +177,7 @@ void ForcesPanel::styleOverlay(const Overlay& overlay, const QColor& colour) {
   overlay.safe_line->setPen(QPen(colour, 1.2, Qt::DotLine));
   overlay.safe_point->setColor(colour);
   overlay.safe_point->setBorderColor(colour);
-  overlay.safe_point->setLightMarker(markerImage(MarkerShape::Diamond, colour, colour, 11));
+  setMarkers(overlay.safe_point, MarkerShape::Diamond, colour, colour, safeMarkerSize());
   overlay.safe_point->setPointLabelsColor(colour);
   QFont label_font = overlay.safe_point->pointLabelsFont();
   label_font.setBold(true);
@@ -190,56 +201,11 @@ void ForcesPanel::placeSafeMarker(QLineSeries* line, QScatterSeries* point,
   if (point->pointLabelsFormat() != label) point->setPointLabelsFormat(label);
 }
 
-void ForcesPanel::setOverlayTotals(const QString& own_name,
-                                   const QList<QPair<QString, QList<QPointF>>>& totals) {
-  QChart* chart = currentChart();
-  while (figure_overlays_.size() > totals.size()) {
-    QLineSeries* gone = figure_overlays_.takeLast();
-    chart->removeSeries(gone);
-    delete gone;
-  }
-  while (figure_overlays_.size() < totals.size()) {
-    auto* series = new QLineSeries;
-    chart->addSeries(series);
-    series->attachAxis(angle_axis_);
-    series->attachAxis(magnitude_axis_);
-    figure_overlays_.append(series);
-  }
-  const bool overlaid = !totals.isEmpty();
-  for (int i : {0, 1}) setSeriesVisible(i, !overlaid);
-  safe_line_->setVisible(!overlaid);
-  safe_point_->setVisible(!overlaid);
-  total_->setName(overlaid ? own_name : tr("total"));
-  marks_[2]->setVisible(!overlaid);
-  // The other runs take the palette's other lines: each its colour and its dash.
-  const FigureStyle& style = figureStyle();
-  const Theme& t = theme();
-  const QPair<const FigureStyle::Line*, QColor> looks[] = {
-      {&style.repulsive, t.repulsive}, {&style.attractive, t.attractive},
-      {&style.safe, t.safe},           {&style.heading, t.heading},
-      {&style.scan, t.scan},           {&style.threshold, t.threshold}};
-  double top = model()->extents().max_magnitude;
-  for (qsizetype i = 0; i < totals.size(); ++i) {
-    const auto& look = looks[i % std::size(looks)];
-    FigureStyle::Line line = *look.first;
-    line.width_pt = style.total.width_pt;
-    figure_overlays_[i]->setPen(style.pen(line, look.second, logicalDpiX()));
-    figure_overlays_[i]->setName(totals[i].first);
-    figure_overlays_[i]->replace(totals[i].second);
-    for (const QPointF& p : totals[i].second) {
-      if (std::isfinite(p.y())) top = std::max(top, p.y());
-    }
-  }
-  if (overlaid) setStyledRange(magnitude_axis_, style.forces_magnitude, top * 1.05);
-  // Showing a series again shows its legend entry again: the unnamed ones stay out of it.
-  for (QAbstractSeries* unnamed :
-       {static_cast<QAbstractSeries*>(safe_line_), static_cast<QAbstractSeries*>(marks_[0]),
-        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
-    for (QLegendMarker* marker : chart->legend()->markers(unnamed)) marker->setVisible(false);
-  }
-}
-
 void ForcesPanel::showRun() { updateAxis(); }
+
+int ForcesPanel::safeMarkerSize() const {
+  return std::max(4, static_cast<int>(std::lround(px(figureStyle().marker_pt * 2.0))));
+}
 
 void ForcesPanel::updateAxis() {
   if (isZoomed()) return;
@@ -313,16 +279,14 @@ void ForcesPanel::restyle() {
     const QColor color = style.color(lines[i]->color, theme_colors[i]);
     marks_[i]->setColor(color);
     marks_[i]->setBorderColor(color);
-    marks_[i]->setMarkerSize(px(style.marker_pt));
-    marks_[i]->setLightMarker(markerFor(static_cast<int>(shapes[i]), color, style.marker_pt));
+    const int size = std::max(2, static_cast<int>(std::lround(px(style.marker_pt))));
+    setMarkers(marks_[i], shapes[i], color, color, size, false);
   }
   const QColor safe = style.color(style.safe.color, t.safe);
   safe_line_->setPen(style.pen(style.safe, t.safe, dpi));
   safe_point_->setColor(safe);
   safe_point_->setBorderColor(safe);
-  const int diamond = std::max(4, static_cast<int>(std::lround(px(style.marker_pt * 2.0))));
-  safe_point_->setMarkerSize(diamond);
-  safe_point_->setLightMarker(markerImage(MarkerShape::Diamond, safe, safe, diamond));
+  setMarkers(safe_point_, MarkerShape::Diamond, safe, safe, safeMarkerSize());
   safe_point_->setPointLabelsColor(safe);
   QFont label_font(style.font_family);
   label_font.setPointSizeF(style.legend_pt);

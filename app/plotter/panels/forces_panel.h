@@ -17,7 +17,9 @@ namespace apfm::plotter {
 /// style asks (circles, diamonds, triangles), and the safe direction marked with its value.
 /// Each field can be hidden; the magnitude axis is either fixed over the whole run (still while
 /// scrubbing) or fitted to the frame. Every compared run (and the what-if's re-solve) overlays
-/// its total and repulsive fields as lines in its colour, with its own safe-direction marker.
+/// its total and repulsive fields as lines in its colour, with its own safe-direction marker;
+/// the legend then names each run's lines ("total, gaussian"). This one mechanism draws the
+/// window's comparison, `--export` of several FILEs and the comparison report's figures.
 class ForcesPanel : public ChartPanel {
   Q_OBJECT
 
@@ -37,12 +39,6 @@ class ForcesPanel : public ChartPanel {
   /// The series of compared run `position` (RunModel::comparisons order), null past the end.
   QLineSeries* comparedTotalSeries(int position) const;
   QScatterSeries* comparedSafeMarker(int position) const;
-  /// Totals of other runs at this frame drawn over this one (a report's comparison figure), each
-  /// (name, (angle_deg, magnitude) points), in the palette's order of colours and dashes; the
-  /// run's own repulsive and attractive fields are hidden meanwhile and its total is named
-  /// `own_name`. An empty list draws the panel as usual again.
-  void setOverlayTotals(const QString& own_name,
-                        const QList<QPair<QString, QList<QPointF>>>& totals);
 
  protected:
   void showFrame() override;
@@ -60,6 +56,8 @@ class ForcesPanel : public ChartPanel {
   };
 
   void updateAxis();
+  /// The safe-direction diamonds, twice the style's marker size.
+  int safeMarkerSize() const;
   void addSeries(QAbstractSeries* series);
   void styleOverlay(const Overlay& overlay, const QColor& colour);
   void styleMainRun();
@@ -76,7 +74,6 @@ class ForcesPanel : public ChartPanel {
   QLineSeries* safe_line_ = nullptr;
   QScatterSeries* safe_point_ = nullptr;
   QList<Overlay> overlays_;
-  QList<QLineSeries*> figure_overlays_;  // setOverlayTotals
   QAction* fixed_action_ = nullptr;
   QList<QAction*> series_actions_;
   bool fixed_axis_ = true;

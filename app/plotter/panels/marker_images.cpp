@@ -25,6 +25,11 @@ QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline,
   painter.setPen(QPen(outline, pen_width));
   painter.setBrush(filled ? QBrush(fill) : QBrush(Qt::NoBrush));
   const QRectF box(pen_width / 2, pen_width / 2, side - pen_width, side - pen_width);
+  painter.drawPath(markerPath(shape, box));
+  return image;
+}
+
+QPainterPath markerPath(MarkerShape shape, const QRectF& box) {
   QPainterPath path;
   switch (shape) {
     case MarkerShape::Circle:
@@ -44,8 +49,7 @@ QImage markerImage(MarkerShape shape, const QColor& fill, const QColor& outline,
       path.closeSubpath();
       break;
   }
-  painter.drawPath(path);
-  return image;
+  return path;
 }
 
 }  // namespace apfm::plotter

@@ -39,6 +39,9 @@ class Panel : public QWidget {
   QImage renderImage(const QSize& size);
   /// The small toolbar above the content (created on first use).
   QToolBar* toolBar();
+  /// While on, the panel draws for a vector device (SVG, PDF): everything as paths and text,
+  /// no images (PlotRenderer::paint turns it on around its vector pass).
+  virtual void setVectorOutput(bool /*on*/) {}
 
  protected:
   /// The content goes here, below the toolbar.

@@ -173,6 +173,7 @@ void ScanPanel::showComparison() {
       others_[i]->setName(tr("scan, %1").arg(run.name));
       others_[i]->setPen(QPen(run.colour, 1.4));
     }
+    updateLegends();
     return;
   }
   for (QLineSeries* series : others_) {
@@ -194,6 +195,7 @@ void ScanPanel::showComparison() {
     series->attachAxis(range_axis_);
     others_.append(series);
   }
+  updateLegends();
 }
 
 void ScanPanel::showRun() {
@@ -283,12 +285,10 @@ void ScanPanel::restyle() {
   shade_->setPen(Qt::NoPen);
   const QColor points_color = style.color(style.obstacles, t.obstacle_points);
   const int size = std::max(3, static_cast<int>(std::lround(px(style.marker_pt))));
-  const QImage dot = markerImage(MarkerShape::Circle, points_color, points_color, size);
   for (QScatterSeries* points : {obstacle_points_, polar_points_}) {
     points->setColor(points_color);
     points->setBorderColor(points_color);
-    points->setMarkerSize(size);
-    points->setLightMarker(dot);
+    setMarkers(points, MarkerShape::Circle, points_color, points_color, size);
   }
   setChartTitle(polar_chart_, tr("LiDAR scan (polar, ahead up)"));
 }

@@ -1,0 +1,157 @@
+#include "panels/chart_legend.h"
+
+#include <QAreaSeries>
+#include <QChart>
+#include <QFontMetricsF>
+#include <QLineSeries>
+#include <QPainter>
+#include <QPainterPath>
+#include <QScatterSeries>
+#include <algorithm>
+#include <cmath>
+
+namespace apfm::plotter {
+namespace {
+
+/// The chart's own margin on every side (ChartPanel::makeChartView).
+constexpr int kChartMargin = 6;
+
+}  // namespace
+
+ChartLegend::ChartLegend(QChart* chart, bool top) : QGraphicsItem(chart), chart_(chart), top_(top) {
+  setZValue(1000.0);
+}
+
+void ChartLegend::setTop(bool top) {
+  if (top_ == top) return;
+  top_ = top;
+  relayout();
+}
+
+void ChartLegend::setFont(const QFont& font) {
+  font_ = font;
+  relayout();
+}
+
+void ChartLegend::setTextColor(const QColor& color) {
+  text_color_ = color;
+  update();
+}
+
+void ChartLegend::setMarkerShape(const QAbstractSeries* series, MarkerShape shape) {
+  shapes_.insert(series, shape);
+}
+
+double ChartLegend::sampleWidth() const {
+  // Long enough for a dash pattern to show twice.
+  return QFontMetricsF(font_).height() * 2.2;
+}
+
+double ChartLegend::rowHeight() const { return QFontMetricsF(font_).height() * 1.25; }
+
+QList<QList<ChartLegend::Entry>> ChartLegend::layOut(double width) const {
+  const QFontMetricsF metrics(font_);
+  const double gap = metrics.height() * 0.35;     // between the sample and its label
+  const double spacing = metrics.height() * 0.9;  // between entries
+  QList<QList<Entry>> rows;
+  double x = 0.0;
+  for (QAbstractSeries* series : chart_->series()) {
+    if (!series->isVisible() || series->name().isEmpty()) continue;
+    Entry entry{series, series->name(), 0.0};
+    entry.width = sampleWidth() + gap + metrics.horizontalAdvance(entry.label);
+    if (rows.isEmpty() || (x > 0.0 && x + spacing + entry.width > width)) {
+      rows.append(QList<Entry>{});
+      x = 0.0;
+    } else if (x > 0.0) {
+      x += spacing;
+    }
+    rows.last().append(entry);
+    x += entry.width;
+  }
+  return rows;
+}
+
+void ChartLegend::relayout() {
+  const double width = chart_->size().width() - 2.0 * kChartMargin;
+  rows_ = isVisible() && width > 0.0 ? layOut(width) : QList<QList<Entry>>{};
+  const double height = rows_.isEmpty() ? 0.0 : rowHeight() * rows_.size() + 2.0;
+  if (height != height_) {
+    prepareGeometryChange();
+    height_ = height;
+  }
+  QMargins margins(kChartMargin, kChartMargin, kChartMargin, kChartMargin);
+  const int room = static_cast<int>(std::ceil(height_));
+  if (top_) {
+    margins.setTop(kChartMargin + room);
+  } else {
+    margins.setBottom(kChartMargin + room);
+  }
+  if (chart_->margins() != margins) chart_->setMargins(margins);
+  update();
+}
+
+QList<QStringList> ChartLegend::rows() const {
+  QList<QStringList> out;
+  for (const auto& row : rows_) {
+    QStringList labels;
+    for (const Entry& entry : row) labels << entry.label;
+    out << labels;
+  }
+  return out;
+}
+
+QRectF ChartLegend::boundingRect() const {
+  const QSizeF size = chart_->size();
+  const double y = top_ ? kChartMargin : size.height() - kChartMargin - height_;
+  return QRectF(0.0, y, size.width(), height_);
+}
+
+void ChartLegend::drawSample(QPainter& painter, const QAbstractSeries* series,
+                             const QRectF& box) const {
+  const double mid = box.center().y();
+  if (const auto* scatter = qobject_cast<const QScatterSeries*>(series)) {
+    const double side = std::min(box.height() * 0.7, scatter->markerSize());
+    const QRectF marker(box.center().x() - side / 2.0, mid - side / 2.0, side, side);
+    painter.setPen(QPen(scatter->borderColor(), 1.2));
+    painter.setBrush(scatter->color());
+    painter.drawPath(markerPath(shapes_.value(series, MarkerShape::Circle), marker));
+  } else if (const auto* area = qobject_cast<const QAreaSeries*>(series)) {
+    painter.setPen(area->pen());
+    painter.setBrush(area->brush());
+    painter.drawRect(QRectF(box.left(), mid - box.height() * 0.3, box.width(), box.height() * 0.6));
+  } else if (const auto* line = qobject_cast<const QXYSeries*>(series)) {
+    painter.setPen(line->pen());
+    painter.drawLine(QPointF(box.left(), mid), QPointF(box.right(), mid));
+  }
+}
+
+void ChartLegend::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*option*/,
+                        QWidget* /*widget*/) {
+  if (rows_.isEmpty()) return;
+  const QFontMetricsF metrics(font_);
+  const double gap = metrics.height() * 0.35;
+  const double spacing = metrics.height() * 0.9;
+  const QRectF bounds = boundingRect();
+  painter->save();
+  painter->setRenderHint(QPainter::Antialiasing);
+  painter->setFont(font_);
+  double y = bounds.top() + 1.0;
+  for (const auto& row : rows_) {
+    double row_width = 0.0;
+    for (const Entry& entry : row) row_width += entry.width;
+    row_width += spacing * static_cast<double>(row.size() - 1);
+    // Each row centred, as Qt Charts centres its legend.
+    double x = (bounds.width() - row_width) / 2.0;
+    for (const Entry& entry : row) {
+      drawSample(*painter, entry.series, QRectF(x, y, sampleWidth(), rowHeight()));
+      painter->setPen(text_color_);
+      painter->drawText(QRectF(x + sampleWidth() + gap, y, entry.width, rowHeight()),
+                        Qt::AlignLeft | Qt::AlignVCenter, entry.label);
+      x += entry.width + spacing;
+    }
+    y += rowHeight();
+  }
+  painter->restore();
+}
+
+}  // namespace apfm::plotter

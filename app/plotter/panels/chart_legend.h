@@ -1,0 +1,63 @@
+#pragma once
+
+#include <QColor>
+#include <QFont>
+#include <QGraphicsItem>
+#include <QHash>
+#include <QList>
+
+#include "panels/marker_images.h"
+
+class QAbstractSeries;
+class QChart;
+
+namespace apfm::plotter {
+
+/// A chart's legend above or below the plot that wraps onto as many rows as its entries need, so
+/// that no label is cut: Qt Charts' own legend lays its entries out in one row at the top or
+/// bottom and elides them ("…") when a narrow figure (a paper's column) has too little width.
+/// Its entries are the chart's visible series that have a name, each a stretch of the series'
+/// own pen (dash included, so that grayscale prints tell the fields apart), its marker for a
+/// scatter series, or a swatch of its fill for an area. The chart keeps the room it takes as a
+/// margin (relayout()).
+class ChartLegend : public QGraphicsItem {
+ public:
+  /// A child of `chart`, drawn over it at `top` (else at the bottom).
+  ChartLegend(QChart* chart, bool top);
+
+  void setTop(bool top);
+  void setFont(const QFont& font);
+  void setTextColor(const QColor& color);
+  /// How a scatter series' entry looks (its markers' shape); circles otherwise.
+  void setMarkerShape(const QAbstractSeries* series, MarkerShape shape);
+  /// The chart's margins (the default plus the rows' height on the legend's side) and the rows
+  /// for the chart's width and entries now; call after the entries or the chart's size changed.
+  void relayout();
+  /// The labels drawn, row by row (for tests and tooltips).
+  QList<QStringList> rows() const;
+
+  QRectF boundingRect() const override;
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+ private:
+  struct Entry {
+    QAbstractSeries* series = nullptr;
+    QString label;
+    double width = 0.0;
+  };
+
+  QList<QList<Entry>> layOut(double width) const;
+  double sampleWidth() const;
+  double rowHeight() const;
+  void drawSample(QPainter& painter, const QAbstractSeries* series, const QRectF& box) const;
+
+  QChart* chart_;
+  bool top_;
+  QFont font_;
+  QColor text_color_{Qt::black};
+  QHash<const QAbstractSeries*, MarkerShape> shapes_;
+  QList<QList<Entry>> rows_;
+  double height_ = 0.0;
+};
+
+}  // namespace apfm::plotter
