@@ -152,19 +152,27 @@ void ForcesPanel::showComparison() {
   updateLegends();
 }
 
+QPen ForcesPanel::runPen(const FigureStyle::Line& line, const QColor& colour) const {
+  // The style's width and dash, the run's colour: in a comparison the dash tells the field and
+  // the colour the run, whatever palette the style has.
+  QPen pen = figureStyle().pen(line, colour, logicalDpiX());
+  pen.setColor(colour);
+  return pen;
+}
+
 void ForcesPanel::styleMainRun() {
-  // In a comparison the colour tells the run and the style the field: the main run's repulsive
-  // and total take its run colour, so that no field colour of the theme reads as another run.
+  // In a comparison the main run's repulsive and total take its run colour, so that no field
+  // colour of the style reads as another run.
   if (overlays_.isEmpty()) return;
   const QColor colour = model()->runColour(0);
   const FigureStyle& style = figureStyle();
-  repulsive_->setPen(style.pen(style.repulsive, colour, logicalDpiX()));
-  total_->setPen(style.pen(style.total, colour, logicalDpiX()));
+  repulsive_->setPen(runPen(style.repulsive, colour));
+  total_->setPen(runPen(style.total, colour));
   for (int i : {0, 2}) {
     marks_[i]->setColor(colour);
     marks_[i]->setBorderColor(colour);
   }
-  safe_line_->setPen(QPen(colour, 1.2, Qt::DotLine));
+  safe_line_->setPen(runPen(style.safe, colour));
   safe_point_->setColor(colour);
   safe_point_->setBorderColor(colour);
   setMarkers(safe_point_, MarkerShape::Diamond, colour, colour, safeMarkerSize());
@@ -172,16 +180,16 @@ void ForcesPanel::styleMainRun() {
 }
 
 void ForcesPanel::styleOverlay(const Overlay& overlay, const QColor& colour) {
-  overlay.total->setPen(QPen(colour, 2.0));
-  overlay.repulsive->setPen(QPen(colour, 1.4, Qt::DashLine));
-  overlay.safe_line->setPen(QPen(colour, 1.2, Qt::DotLine));
+  const FigureStyle& style = figureStyle();
+  overlay.total->setPen(runPen(style.total, colour));
+  overlay.repulsive->setPen(runPen(style.repulsive, colour));
+  overlay.safe_line->setPen(runPen(style.safe, colour));
   overlay.safe_point->setColor(colour);
   overlay.safe_point->setBorderColor(colour);
   setMarkers(overlay.safe_point, MarkerShape::Diamond, colour, colour, safeMarkerSize());
   overlay.safe_point->setPointLabelsColor(colour);
-  QFont label_font = overlay.safe_point->pointLabelsFont();
-  label_font.setBold(true);
-  overlay.safe_point->setPointLabelsFont(label_font);
+  // The labels in the main run's font (the style's legend size, bold).
+  overlay.safe_point->setPointLabelsFont(safe_point_->pointLabelsFont());
 }
 
 void ForcesPanel::placeSafeMarker(QLineSeries* line, QScatterSeries* point,
@@ -259,9 +267,15 @@ void ForcesPanel::showFrame() {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
     overlays_[i].total->replace(run.series.total);
     overlays_[i].repulsive->replace(run.series.repulsive);
-    const double height = top * std::max(0.3, 0.9 - 0.08 * static_cast<double>(i + 1));
+    const double height = top * std::max(0.3, 0.9 - 0.12 * static_cast<double>(i + 1));
+    QString run_label = label(run.name, run.series.safe_angle_deg);
+    // Each run's own end: its last frame's direction is not taken once it reached its goal.
+    const bool run_ended =
+        run.matched == static_cast<int>(run.run.frames.size()) - 1 && run.run.meta &&
+        (run.run.meta->status == "reached" || run.run.meta->status == "reached_wall_ahead");
+    if (run_ended && !run_label.isEmpty()) run_label += tr(" (ignored: goal reached)");
     placeSafeMarker(overlays_[i].safe_line, overlays_[i].safe_point, run.series.total,
-                    run.series.safe_angle_deg, height, label(run.name, run.series.safe_angle_deg));
+                    run.series.safe_angle_deg, height, run_label);
   }
 }
 

@@ -61,6 +61,7 @@ class ForcesPanel : public ChartPanel {
   void addSeries(QAbstractSeries* series);
   void styleOverlay(const Overlay& overlay, const QColor& colour);
   void styleMainRun();
+  QPen runPen(const FigureStyle::Line& line, const QColor& colour) const;
   /// The dotted line from the total's value at `safe_deg` up to the labelled marker at `height`.
   void placeSafeMarker(QLineSeries* line, QScatterSeries* point, const QList<QPointF>& total,
                        std::optional<double> safe_deg, double height, const QString& label);
