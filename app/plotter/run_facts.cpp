@@ -4,23 +4,13 @@
 #include <cmath>
 
 #include "apfm/angles.h"
-#include "apfm/json_path.h"
 #include "apfm/sim/room.h"
-#include "apfm/sim/room_file.h"
 #include "frame_series.h"
+#include "run_outcome.h"
 
 namespace apfm::plotter {
 
 namespace {
-
-std::optional<apfm::sim::Room> roomOf(const apfm::Run& run) {
-  if (!run.meta || !run.meta->room.is_object()) return std::nullopt;
-  try {
-    return apfm::sim::roomFromJson(run.meta->room, apfm::JsonPath("recording", "meta.room"));
-  } catch (const std::exception&) {
-    return std::nullopt;  // the room panel says why; the series just go without clearance
-  }
-}
 
 std::optional<double> nearestReturn(const apfm::Frame& frame, double range_max_m) {
   if (!frame.scan) return std::nullopt;
@@ -41,7 +31,7 @@ RunFacts runFacts(const apfm::Run& run, const apfm::Parameters& params, bool par
 
 void extendRunFacts(RunFacts& out, const apfm::Run& run, const apfm::Parameters& params,
                     bool params_from_run) {
-  const std::optional<apfm::sim::Room> room = roomOf(run);
+  const std::optional<apfm::sim::Room> room = recordedRoom(run);
   out.has_room = room.has_value();
   out.rate_per_second = !run.frames.empty() && run.frames.front().time_s.has_value();
   if (out.frames.size() > run.frames.size()) out.frames.clear();

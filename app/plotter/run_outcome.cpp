@@ -14,15 +14,6 @@
 namespace apfm::plotter {
 namespace {
 
-std::optional<apfm::sim::Room> roomOf(const apfm::Run& run) {
-  if (!run.meta || !run.meta->room.is_object()) return std::nullopt;
-  try {
-    return apfm::sim::roomFromJson(run.meta->room, apfm::JsonPath("recording", "meta.room"));
-  } catch (const std::exception&) {
-    return std::nullopt;  // the room panel says why; the table leaves the cell empty
-  }
-}
-
 struct Stop {
   apfm::Pose2D pose;
   std::optional<double> time_s;
@@ -46,6 +37,15 @@ std::vector<Stop> stopsOf(const apfm::Run& run) {
 
 }  // namespace
 
+std::optional<apfm::sim::Room> recordedRoom(const apfm::Run& run) {
+  if (!run.meta || !run.meta->room.is_object()) return std::nullopt;
+  try {
+    return apfm::sim::roomFromJson(run.meta->room, apfm::JsonPath("recording", "meta.room"));
+  } catch (const std::exception&) {
+    return std::nullopt;  // the room panel says why; series and tables go without clearance
+  }
+}
+
 RunOutcome runOutcome(const apfm::Run& run, const apfm::Parameters& params) {
   RunOutcome out;
   out.steps = static_cast<int>(run.frames.size());
@@ -58,7 +58,7 @@ RunOutcome runOutcome(const apfm::Run& run, const apfm::Parameters& params) {
                          stops[i].pose.y_m - stops[i - 1].pose.y_m);
   }
   out.path_length_m = length;
-  const std::optional<apfm::sim::Room> room = roomOf(run);
+  const std::optional<apfm::sim::Room> room = recordedRoom(run);
   if (!room) return out;
   if (room->goal()) {
     const apfm::Pose2D& end = stops.back().pose;

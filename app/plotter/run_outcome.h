@@ -5,6 +5,7 @@
 
 #include "apfm/parameters.h"
 #include "apfm/run.h"
+#include "apfm/sim/room.h"
 
 namespace apfm::plotter {
 
@@ -24,6 +25,10 @@ struct RunOutcome {
   /// Distance from the final pose to the room's goal point; none without one.
   std::optional<double> to_goal_m;
 };
+
+/// The room a recording was made in (meta.room), none when it has none or one that does not
+/// read (the room panel says why).
+std::optional<apfm::sim::Room> recordedRoom(const apfm::Run& run);
 
 /// Measures `run`, recorded with `params` (the run's own, or the defaults).
 RunOutcome runOutcome(const apfm::Run& run, const apfm::Parameters& params);

@@ -127,6 +127,7 @@ class FigureStyleTest : public QObject {
   void legendLabelsAreWholeAtPaperWidth();
   void outcomeMeasuresAsTheNavigator();
   void comparisonReportTablesAndOverlaysTheRuns();
+  void wallAheadEndIgnoresTheLastDirection();
   void reportHasOnePageLayout();
   void captionsAreTheReportsOwn();
 };
@@ -326,6 +327,22 @@ void FigureStyleTest::outcomeMeasuresAsTheNavigator() {
            qPrintable(
                QStringLiteral("%1 vs %2").arg(*outcome.min_clearance_m).arg(nav.minClearanceM())));
   QVERIFY(*outcome.min_clearance_m > 0.0);
+}
+
+void FigureStyleTest::wallAheadEndIgnoresTheLastDirection() {
+  // `apfm simulate` of a room without a goal point ends "reached_wall_ahead": a reached run too.
+  QTemporaryDir dir;
+  apfm::Run run = apfm::bag::loadRun(kPaperRun.toStdString());
+  run.meta->status = "reached_wall_ahead";
+  const QString path = QDir(dir.path()).filePath(QStringLiteral("wall_ahead.json"));
+  apfm::bag::writeRecording(path.toStdString(), run);
+  ExportOptions options;
+  options.input = path;
+  options.report_path = QDir(dir.path()).filePath(QStringLiteral("report.html"));
+  QCOMPARE(runQuietly(options), 0);
+  const QString page = QString::fromUtf8(readAll(options.report_path));
+  QVERIFY(page.contains(QStringLiteral("The goal is reached; the safe direction")));
+  QCOMPARE(page.count(QStringLiteral("is ignored")), 1);
 }
 
 void FigureStyleTest::comparisonReportTablesAndOverlaysTheRuns() {

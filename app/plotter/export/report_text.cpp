@@ -75,7 +75,9 @@ QString dashWord(Qt::PenStyle dash) {
 
 bool reachedAtLastFrame(const RunModel& model) {
   const auto& meta = model.run().meta;
-  return meta && meta->status == "reached" && model.currentIndex() == model.frameCount() - 1;
+  // Either reached word (the goal point, or the wall ahead): formats.md's status table.
+  return meta && apfm::sim::isReachedStatus(meta->status) &&
+         model.currentIndex() == model.frameCount() - 1;
 }
 
 QString runLabel(const apfm::Parameters& p) {

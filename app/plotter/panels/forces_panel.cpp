@@ -12,6 +12,7 @@
 #include <cmath>
 #include <optional>
 
+#include "apfm/sim/navigation_status.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -257,7 +258,7 @@ void ForcesPanel::showFrame() {
   // The paper: once the goal is reached, the direction computed at the last frame is not taken.
   const auto& meta = model()->run().meta;
   const bool ignored = model()->currentIndex() == model()->frameCount() - 1 && meta &&
-                       (meta->status == "reached" || meta->status == "reached_wall_ahead");
+                       apfm::sim::isReachedStatus(meta->status);
   QString main_label =
       label(overlays_.isEmpty() ? tr("safe") : model()->runName(0), s.safe_angle_deg);
   if (ignored && !main_label.isEmpty()) main_label += tr(" (ignored: goal reached)");
@@ -270,9 +271,8 @@ void ForcesPanel::showFrame() {
     const double height = top * std::max(0.3, 0.9 - 0.12 * static_cast<double>(i + 1));
     QString run_label = label(run.name, run.series.safe_angle_deg);
     // Each run's own end: its last frame's direction is not taken once it reached its goal.
-    const bool run_ended =
-        run.matched == static_cast<int>(run.run.frames.size()) - 1 && run.run.meta &&
-        (run.run.meta->status == "reached" || run.run.meta->status == "reached_wall_ahead");
+    const bool run_ended = run.matched == static_cast<int>(run.run.frames.size()) - 1 &&
+                           run.run.meta && apfm::sim::isReachedStatus(run.run.meta->status);
     if (run_ended && !run_label.isEmpty()) run_label += tr(" (ignored: goal reached)");
     placeSafeMarker(overlays_[i].safe_line, overlays_[i].safe_point, run.series.total,
                     run.series.safe_angle_deg, height, run_label);
