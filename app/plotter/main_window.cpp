@@ -38,8 +38,9 @@ static void initPlotterResources() { Q_INIT_RESOURCE(apfm_plotter); }
 namespace apfm::plotter {
 
 namespace {
-// Bump when the set or names of docks change, so an old saved layout is not half-applied.
-constexpr int kLayoutVersion = 2;
+// Bump when the set, names or default places of the docks change, so an old saved layout is
+// neither half-applied nor kept where the default moved on (3: Series a tab beside Forces).
+constexpr int kLayoutVersion = 3;
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -74,6 +75,7 @@ MainWindow::MainWindow(QWidget* parent)
     docks_.append(dock);
   }
   roomPanel()->setEditor(live_->roomEditor());
+  resize(1600, 900);  // before the layout: its proportions are shares of the window's size
   arrangeDefaultLayout();
 
   auto* timeline_bar = new QToolBar(tr("Timeline"), this);
@@ -123,12 +125,18 @@ void MainWindow::arrangeDefaultLayout() {
   // The docks of one area are stacked in table order (side by side at the bottom); the
   // parameters share a tab with the last dock on the right.
   QMap<Qt::DockWidgetArea, QDockWidget*> last;
+  QList<QDockWidget*> in_front;
   for (qsizetype i = 0; i < docks_.size(); ++i) {
     QDockWidget* dock = docks_[i];
-    const Qt::DockWidgetArea area = panelTable()[i].area;
+    const PanelSpec& spec = panelTable()[i];
+    const Qt::DockWidgetArea area = spec.area;
     dock->setFloating(false);
     dock->show();
-    if (QDockWidget* before = last.value(area)) {
+    if (!spec.tab_with.isEmpty()) {
+      QDockWidget* host = findChild<QDockWidget*>(spec.tab_with + QStringLiteral("Dock"));
+      tabifyDockWidget(host, dock);
+      in_front.append(host);
+    } else if (QDockWidget* before = last.value(area)) {
       splitDockWidget(before, dock,
                       area == Qt::BottomDockWidgetArea ? Qt::Horizontal : Qt::Vertical);
     } else {
@@ -138,10 +146,11 @@ void MainWindow::arrangeDefaultLayout() {
   }
   if (QDockWidget* right = last.value(Qt::RightDockWidgetArea)) {
     tabifyDockWidget(right, live_->parametersDock());
-    right->raise();
+    in_front.append(right);
   }
+  for (QDockWidget* dock : in_front) dock->raise();
   resizeDocks({docks_[0], docks_[2]}, {60, 40}, Qt::Horizontal);
-  resizeDocks({docks_[2], docks_[3]}, {58, 42}, Qt::Vertical);
+  resizeDocks({docks_[0], docks_[1], docks_[2], docks_[3]}, {50, 50, 58, 42}, Qt::Vertical);
   if (QDockWidget* bottom = last.value(Qt::BottomDockWidgetArea)) {
     resizeDocks({bottom}, {240}, Qt::Vertical);
   }
@@ -338,9 +347,7 @@ void MainWindow::restoreSettings() {
       // A style saved by another version that no longer reads: the screen style stays.
     }
   }
-  if (!restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray())) {
-    resize(1600, 900);
-  }
+  restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("windowState")).toByteArray(), kLayoutVersion);
   timeline_->setSpeed(settings.value(QStringLiteral("playbackSpeed"), 1.0).toDouble());
   timeline_->setLoops(settings.value(QStringLiteral("loop"), false).toBool());

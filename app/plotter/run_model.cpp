@@ -132,7 +132,10 @@ FrameSeries RunModel::seriesOf(const apfm::Frame& frame) const {
   apfm::Frame solved = apfm::frameFromSolution(*frame.scan, planner_->solve(*frame.scan));
   solved.time_s = frame.time_s;
   solved.pose_world = frame.pose_world;
-  return makeFrameSeries(solved, params_);
+  FrameSeries series = makeFrameSeries(solved, params_);
+  // Solved here from the scan, not read: the details must not say "from the file".
+  series.obstacles_from_file = false;
+  return series;
 }
 
 void RunModel::includeInExtents(const apfm::Frame& frame) {

@@ -182,6 +182,9 @@ void AnalysisTest::dragPans() {
 void AnalysisTest::clickOnTheSeriesMovesTheTimeline() {
   MainWindow window;
   openShown(window);
+  // Its tab beside the forces, chosen as a user would.
+  window.findChild<QDockWidget*>(QStringLiteral("seriesDock"))->raise();
+  QApplication::processEvents();
   SeriesPanel* series = window.seriesPanel();
   QVERIFY(series->isVisible());
   QChartView* view = series->metricView(SeriesPanel::SafeAngle);

@@ -3,6 +3,7 @@
 // every storage a bag comes in, then what the panels show of it.
 #include <QCoreApplication>
 #include <QDir>
+#include <QLabel>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -149,6 +150,14 @@ void BagTest::bagOpensWithScanFieldsAndPath() {
   QCOMPARE(series.ranges_m.size(), beams);
   QVERIFY(series.safe_angle_deg.has_value());
   QVERIFY(series.max_magnitude > 0.0);
+  // Solved, not read: the details say where the obstacles come from.
+  QVERIFY(!series.obstacles_from_file);
+  bool said = false;
+  for (const QLabel* label : window.findChildren<QLabel*>()) {
+    QVERIFY2(!label->text().contains(QStringLiteral("from the file")), qPrintable(label->text()));
+    said = said || label->text().contains(QStringLiteral("detected from the scan"));
+  }
+  QVERIFY(said);
   QCOMPARE(model->extents().has_poses, poses);
   QVERIFY(model->extents().has_scans);
   // The scan panel draws the scan.

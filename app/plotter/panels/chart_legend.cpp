@@ -2,10 +2,12 @@
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QFontInfo>
 #include <QFontMetricsF>
 #include <QLineSeries>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPen>
 #include <QScatterSeries>
 #include <algorithm>
 #include <cmath>
@@ -30,6 +32,11 @@ void ChartLegend::setTop(bool top) {
 
 void ChartLegend::setFont(const QFont& font) {
   font_ = font;
+  // Laid out and drawn in scene pixels: a point size would be resolved again against the DPI of
+  // the device that paints the chart (a PNG or PDF export), and the text would outgrow the
+  // places measured for it, overlapping its neighbours and the axis title.
+  const int pixels = QFontInfo(font).pixelSize();
+  if (pixels > 0) font_.setPixelSize(pixels);
   relayout();
 }
 
@@ -52,7 +59,7 @@ double ChartLegend::rowHeight() const { return QFontMetricsF(font_).height() * 1
 QList<QList<ChartLegend::Entry>> ChartLegend::layOut(double width) const {
   const QFontMetricsF metrics(font_);
   const double gap = metrics.height() * 0.35;     // between the sample and its label
-  const double spacing = metrics.height() * 0.9;  // between entries
+  const double spacing = metrics.height() * 1.6;  // between entries, wider than `gap`
   QList<QList<Entry>> rows;
   double x = 0.0;
   for (QAbstractSeries* series : chart_->series()) {
@@ -120,7 +127,15 @@ void ChartLegend::drawSample(QPainter& painter, const QAbstractSeries* series,
     painter.setBrush(area->brush());
     painter.drawRect(QRectF(box.left(), mid - box.height() * 0.3, box.width(), box.height() * 0.6));
   } else if (const auto* line = qobject_cast<const QXYSeries*>(series)) {
-    painter.setPen(line->pen());
+    QPen pen = line->pen();
+    // The stretch of a solid series is solid: the one long dash that makes a figure's series
+    // one path (FigureStyle::pen) may start, on a short sample, in its gap.
+    const QList<qreal> pattern = pen.dashPattern();
+    if (pen.style() == Qt::CustomDashLine && !pattern.isEmpty() && pattern.front() > 1e3) {
+      pen.setStyle(Qt::SolidLine);
+    }
+    pen.setDashOffset(0.0);
+    painter.setPen(pen);
     painter.drawLine(QPointF(box.left(), mid), QPointF(box.right(), mid));
   }
 }
@@ -130,7 +145,7 @@ void ChartLegend::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*opt
   if (rows_.isEmpty()) return;
   const QFontMetricsF metrics(font_);
   const double gap = metrics.height() * 0.35;
-  const double spacing = metrics.height() * 0.9;
+  const double spacing = metrics.height() * 1.6;
   const QRectF bounds = boundingRect();
   painter->save();
   painter->setRenderHint(QPainter::Antialiasing);

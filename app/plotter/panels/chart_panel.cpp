@@ -3,10 +3,12 @@
 #include <QChart>
 #include <QChartView>
 #include <QLegend>
+#include <QRegularExpression>
 #include <QScatterSeries>
 #include <QStackedWidget>
 #include <QVBoxLayout>
 #include <QValueAxis>
+#include <QVariant>
 #include <algorithm>
 #include <cmath>
 
@@ -101,6 +103,23 @@ void ChartPanel::setTicks(QValueAxis* axis, double min, double max) {
   const double anchor = std::ceil(min / interval - 1e-9) * interval;
   if (axis->tickAnchor() != anchor) axis->setTickAnchor(anchor);
   if (axis->tickInterval() != interval) axis->setTickInterval(interval);
+  // A plain "%.Nf" axis shows as many decimals as its ticks need: the magnitude axis of an
+  // empty or faint frame ticks at 0.2, which "%.0f" wrote as 0, 0, 0, 1, 1, 1.
+  static const QRegularExpression plain(QStringLiteral("^%\\.(\\d)f$"));
+  QVariant base = axis->property("apfmBaseDecimals");
+  if (!base.isValid()) {
+    const QRegularExpressionMatch match = plain.match(axis->labelFormat());
+    if (!match.hasMatch()) return;
+    base = match.captured(1).toInt();
+    axis->setProperty("apfmBaseDecimals", base);
+  }
+  int needed = 0;
+  while (needed < 6 && std::abs(interval * std::pow(10.0, needed) -
+                                std::round(interval * std::pow(10.0, needed))) > 1e-6) {
+    ++needed;
+  }
+  const QString format = QStringLiteral("%.%1f").arg(std::max(base.toInt(), needed));
+  if (axis->labelFormat() != format) axis->setLabelFormat(format);
 }
 
 void ChartPanel::setNiceRange(QValueAxis* axis, double top) {

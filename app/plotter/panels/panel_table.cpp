@@ -32,8 +32,10 @@ const QList<PanelSpec>& panelTable() {
        factory<RoomPanel>(), true},
       {QStringLiteral("details"), tr("Frame details"), Qt::RightDockWidgetArea,
        factory<FrameDetailsPanel>(), false},
-      {QStringLiteral("series"), tr("Series"), Qt::BottomDockWidgetArea, factory<SeriesPanel>(),
-       true},
+      // A tab beside the forces: stacked under them, three charts of a hundred pixels at
+      // 1600 x 900 had no room left for their tick labels.
+      {QStringLiteral("series"), tr("Series"), Qt::LeftDockWidgetArea, factory<SeriesPanel>(), true,
+       QStringLiteral("forces")},
   };
   return table;
 }

@@ -20,6 +20,9 @@ struct PanelSpec {
   Qt::DockWidgetArea area;
   std::function<Panel*(RunModel* model, QWidget* parent)> make;
   bool exportable;  ///< drawn by `--export` (and the report)
+  /// The panel whose dock this one shares as a tab in the default layout, that one in front
+  /// (empty: a dock of its own in `area`).
+  QString tab_with = {};
 };
 
 /// Every panel, in the order of the View menu and of the docks in each area.
