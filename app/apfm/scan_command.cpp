@@ -1,5 +1,7 @@
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <sstream>
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
@@ -11,7 +13,36 @@
 #include "world_options.h"
 
 namespace apfm::cli {
+namespace {
 
+/// Why `point` (world frame, m) is outside `room`, or empty when it is inside. A room without
+/// walls ends where its shapes do: a pose beyond the box around them, with no shape within the
+/// LiDAR's `range_max_m`, would give a scan of no return at all that looks like an open field.
+std::string outsideReason(const sim::Room& room, const Eigen::Vector2d& point, double range_max_m) {
+  std::ostringstream why;
+  if (room.walls()) {
+    if (room.insideWalls(point)) return {};
+    why << room.walls()->width_m << " m x " << room.walls()->height_m
+        << " m, centred on the origin";
+    return why.str();
+  }
+  if (room.shapes().empty()) return {};
+  Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d high = -low;
+  for (const auto& shape : room.shapes()) {
+    for (const Eigen::Vector2d& p : shape->outline()) {
+      low = low.cwiseMin(p);
+      high = high.cwiseMax(p);
+    }
+  }
+  if ((point.array() > low.array()).all() && (point.array() < high.array()).all()) return {};
+  if (room.clearance(point) <= range_max_m) return {};  // beside the room, looking at it
+  why << "no walls; its shapes span x " << low.x() << " to " << high.x() << " m, y " << low.y()
+      << " to " << high.y() << " m, none within range_max " << range_max_m << " m";
+  return why.str();
+}
+
+}  // namespace
 
 void addScanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -33,7 +64,7 @@ void addScanCommand(CLI::App& app) {
   addWorldOptions(*cmd, opt->world, false);
   cmd->add_flag("--pretty", opt->pretty, "Indent the JSON output");
   cmd->add_flag("--allow-outside", opt->allow_outside,
-                "Scan even from a pose outside the room's walls (every beam then sees nothing)");
+                "Scan even from a pose outside the room (its walls, or the box around its shapes)");
   cmd->callback([opt] {
     const Parameters params = opt->params.empty() ? Parameters{} : readParametersFile(opt->params);
     const Pose2D pose = parsePose(opt->pose, "--pose");
@@ -41,11 +72,11 @@ void addScanCommand(CLI::App& app) {
     const sim::Room room =
         sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths);
     // Outside the walls every beam misses: an all-null scan that looks like an open field.
-    if (!opt->allow_outside && !room.insideWalls(Eigen::Vector2d(pose.x_m, pose.y_m))) {
-      std::ostringstream size;
-      size << room.walls()->width_m << " m x " << room.walls()->height_m << " m";
-      throw Error("scan: --pose " + opt->pose + " is outside the room (" + size.str() +
-                  ", centred on the origin): give --allow-outside to scan from there");
+    if (const std::string why =
+            outsideReason(room, Eigen::Vector2d(pose.x_m, pose.y_m), params.range_max);
+        !opt->allow_outside && !why.empty()) {
+      throw Error("scan: --pose " + opt->pose + " is outside the room (" + why +
+                  "): give --allow-outside to scan from there");
     }
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     sim::Lidar lidar(params);

@@ -126,6 +126,12 @@ std::vector<Row> rows() {
        2,
        {"apfm: scan: --pose 100,0,0 is outside the room", "--allow-outside"},
        ""},
+      // A room without walls ends where its shapes do (the paper room: walls as boxes).
+      {"scan --room {S}/rooms/paper_room.json --pose 100,0,0",
+       2,
+       {"apfm: scan: --pose 100,0,0 is outside the room (no walls; its shapes span x",
+        "--allow-outside"},
+       ""},
       {"scan --room {S}/rooms/corridor.json --pose 1,2", 2, {"--pose", "X,Y,YAW_DEG"}, ""},
       {"evaluate merge {D}/a.csv {D}/a.csv --out {D}/m1.csv",
        2,
@@ -153,6 +159,8 @@ std::vector<Row> rows() {
       {"fields --help", 0, {}, ""},
       {"evaluate merge --help", 0, {}, ""},
       {"scan --room {S}/rooms/corridor.json --pose 100,0,0 --allow-outside", 0, {}, ""},
+      {"scan --room {S}/rooms/paper_room.json --pose 0,0,0", 0, {}, ""},
+      {"scan --room {S}/rooms/paper_room.json --pose 100,0,0 --allow-outside", 0, {}, ""},
   };
 }
 
