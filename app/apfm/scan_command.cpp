@@ -71,12 +71,14 @@ void addScanCommand(CLI::App& app) {
     std::vector<std::string> warnings;
     const sim::Room room =
         sim::loadRoom(opt->room, params, opt->robot, &warnings, opt->world.model_paths);
-    // Outside the walls every beam misses: an all-null scan that looks like an open field.
-    if (const std::string why =
-            outsideReason(room, Eigen::Vector2d(pose.x_m, pose.y_m), params.range_max);
-        !opt->allow_outside && !why.empty()) {
-      throw Error("scan: --pose " + opt->pose + " is outside the room (" + why +
-                  "): give --allow-outside to scan from there");
+    // Outside the room every beam misses: an all-null scan that looks like an open field.
+    if (!opt->allow_outside) {
+      const std::string why =
+          outsideReason(room, Eigen::Vector2d(pose.x_m, pose.y_m), params.range_max);
+      if (!why.empty()) {
+        throw Error("scan: --pose " + opt->pose + " is outside the room (" + why +
+                    "): give --allow-outside to scan from there");
+      }
     }
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     sim::Lidar lidar(params);
