@@ -10,6 +10,8 @@
 #include <tuple>
 #include <vector>
 
+#include "cli_runner.h"
+
 namespace {
 
 using testing::HasSubstr;
@@ -20,13 +22,8 @@ struct Outcome {
 };
 
 Outcome run(const std::string& args) {
-  const std::string err_file =
-      testing::TempDir() + "/apfm_bad_input_err_" + std::to_string(getpid()) + ".txt";
-  const int status =
-      std::system((std::string(APFM_CLI) + " " + args + " > /dev/null 2> " + err_file).c_str());
-  std::ifstream in(err_file);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-          std::string((std::istreambuf_iterator<char>(in)), {})};
+  const apfm::test::CliResult r = apfm::test::runApfm(args);
+  return {r.exit_code, r.err};
 }
 
 std::string lastLine(const std::string& text) {

@@ -35,11 +35,9 @@ struct Outcome {
   std::string err;
 };
 
-Outcome run(const std::string& args, const std::string& dir) {
-  const std::string err = dir + "/stderr.txt";
-  const int status =
-      std::system((std::string(APFM_CLI) + " " + args + " >/dev/null 2>" + err).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, contents(err)};
+Outcome run(const std::string& args) {
+  const apfm::test::CliResult r = apfm::test::runApfm(args);
+  return {r.exit_code, r.err};
 }
 
 // A run is caught in the middle by SIGSTOP as soon as its journal holds a few steps: a step takes
@@ -113,13 +111,13 @@ class SharedOutput : public testing::Test {
 
 TEST_F(SharedOutput, ASecondRunLeavesTheLiveJournalAlone) {
   startLongRun(3);
-  const Outcome second = run(simulateArgs(), dir_);
+  const Outcome second = run(simulateArgs());
   EXPECT_EQ(second.exit_code, 2);
   EXPECT_THAT(second.err, HasSubstr(journal_));
   EXPECT_THAT(second.err, HasSubstr("another run (pid " + std::to_string(pid_) + ")"));
   EXPECT_EQ(std::count(second.err.begin(), second.err.end(), '\n'), 1) << second.err;
   // Recover does not call it interrupted either.
-  const Outcome recover = run("recover " + journal_ + " --out " + dir_ + "/r.json", dir_);
+  const Outcome recover = run("recover " + journal_ + " --out " + dir_ + "/r.json");
   EXPECT_EQ(recover.exit_code, 2);
   EXPECT_THAT(recover.err, HasSubstr("is still writing this journal"));
   EXPECT_FALSE(fs::exists(dir_ + "/r.json"));
@@ -141,14 +139,14 @@ TEST_F(SharedOutput, ARerunAfterAKillKeepsTheOldJournal) {
   const std::string old = contents(journal_);
   // A short re-run to the same output.
   std::ofstream(params_) << R"({"max_steps": 3})";
-  const Outcome rerun = run(simulateArgs(), dir_);
+  const Outcome rerun = run(simulateArgs());
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
   const std::string aside = dir_ + "/run.json.interrupted-1.journal";
   EXPECT_THAT(rerun.err, HasSubstr("kept as " + aside));
   EXPECT_EQ(contents(aside).substr(0, old.size()), old) << "never truncated";
   EXPECT_TRUE(fs::exists(out_));
   EXPECT_FALSE(fs::exists(journal_)) << "the re-run's own journal goes with its recording";
-  const Outcome recovered = run("recover " + aside + " --out " + dir_ + "/r.json", dir_);
+  const Outcome recovered = run("recover " + aside + " --out " + dir_ + "/r.json");
   EXPECT_EQ(recovered.exit_code, 0) << recovered.err;
 }
 
@@ -161,7 +159,7 @@ TEST_F(SharedOutput, SigtermStopsARunWithItsJournalWhole) {
   const std::string text = contents(journal_);
   ASSERT_FALSE(text.empty());
   EXPECT_EQ(text.back(), '\n') << "no line cut short";
-  const Outcome recovered = run("recover " + journal_ + " --out " + dir_ + "/r.json", dir_);
+  const Outcome recovered = run("recover " + journal_ + " --out " + dir_ + "/r.json");
   EXPECT_EQ(recovered.exit_code, 0) << recovered.err;
   EXPECT_TRUE(recovered.err.empty()) << "no cut line to drop: " << recovered.err;
 }
@@ -171,7 +169,7 @@ TEST_F(SharedOutput, APlantedSymlinkIsRefusedAndItsTargetKept) {
   std::ofstream(victim) << "precious\n";
   fs::create_symlink(victim, journal_);
   std::ofstream(params_) << R"({"max_steps": 3})";
-  const Outcome r = run(simulateArgs(), dir_);
+  const Outcome r = run(simulateArgs());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("symbolic link"));
   EXPECT_EQ(contents(victim), "precious\n");
