@@ -26,6 +26,9 @@ add_library(apfm_plotter_lib STATIC
   panels/series_panel.cpp
   panels/marker_images.cpp
   panels/marker_path_item.cpp
+  panels/off_thread_painter.cpp
+  panels/off_thread_path_item.cpp
+  panels/off_thread_series_item.cpp
   panels/chart_legend.cpp
   panels/nice_ticks.cpp
   panels/scan_panel.cpp

@@ -9,6 +9,8 @@
 #include <QXYSeries>
 #include <cmath>
 
+#include "panels/off_thread_series_item.h"
+
 namespace apfm::plotter {
 
 namespace {
@@ -104,7 +106,7 @@ void ChartInteraction::showReadOut(const QPoint& pos) {
   const double x = chart->mapToValue(scene).x();
   const double span_tolerance = 0.015 * (x_axis->max() - x_axis->min());
   QStringList lines{QStringLiteral("%1: %2").arg(x_axis->titleText(), number(x))};
-  for (QAbstractSeries* abstract : chart->series()) {
+  for (QAbstractSeries* abstract : OffThreadSeriesItem::listedSeries(chart)) {
     auto* series = qobject_cast<QXYSeries*>(abstract);
     if (!series || !series->isVisible() || series->name().isEmpty()) continue;
     const auto p = nearestPoint(*series, x, std::max(span_tolerance, halfSpacing(*series)));

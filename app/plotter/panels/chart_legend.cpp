@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "panels/off_thread_series_item.h"
+
 namespace apfm::plotter {
 namespace {
 
@@ -62,7 +64,7 @@ QList<QList<ChartLegend::Entry>> ChartLegend::layOut(double width) const {
   const double spacing = metrics.height() * 1.6;  // between entries, wider than `gap`
   QList<QList<Entry>> rows;
   double x = 0.0;
-  for (QAbstractSeries* series : chart_->series()) {
+  for (QAbstractSeries* series : OffThreadSeriesItem::listedSeries(chart_)) {
     if (!series->isVisible() || series->name().isEmpty()) continue;
     Entry entry{series, series->name(), 0.0};
     entry.width = sampleWidth() + gap + metrics.horizontalAdvance(entry.label);

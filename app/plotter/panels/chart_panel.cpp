@@ -17,6 +17,7 @@
 #include "panels/marker_images.h"
 #include "panels/marker_path_item.h"
 #include "panels/nice_ticks.h"
+#include "panels/off_thread_series_item.h"
 
 namespace apfm::plotter {
 
@@ -183,6 +184,13 @@ void ChartPanel::setMarkers(QScatterSeries* series, MarkerShape shape, const QCo
   const QImage image = markerImage(shape, fill, outline, size_px, filled);
   light_markers_.insert(series, image);
   if (!vector_output_) series->setLightMarker(image);
+}
+
+void ChartPanel::drawOffThread(QChart* chart, QAbstractSeries* series, QValueAxis* x_axis,
+                               QValueAxis* y_axis) {
+  OffThreadSeriesItem*& item = off_thread_items_[chart];
+  if (!item) item = new OffThreadSeriesItem(chart);
+  item->add(series, x_axis, y_axis);
 }
 
 void ChartPanel::dropMarkers(QScatterSeries* series) {

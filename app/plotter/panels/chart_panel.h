@@ -7,6 +7,7 @@
 #include "panels/panel.h"
 
 class QAbstractAxis;
+class QAbstractSeries;
 class QChart;
 class QChartView;
 class QScatterSeries;
@@ -18,6 +19,7 @@ namespace apfm::plotter {
 class ChartInteraction;
 class ChartLegend;
 class MarkerPathItem;
+class OffThreadSeriesItem;
 
 /// The base of the Qt Charts panels: one or more charts (e.g. cartesian and polar) in a stack,
 /// styled from the theme in one place, with the settings that keep a frame switch cheap (no
@@ -80,6 +82,13 @@ class ChartPanel : public Panel {
   /// every frame), in a vector figure one path per series (MarkerPathItem).
   void setMarkers(QScatterSeries* series, MarkerShape shape, const QColor& fill,
                   const QColor& outline, int size_px, bool filled = true);
+  /// Draws `series` (a line or area series, not added to any chart) on `chart` (one of this
+  /// panel's) against its value axes `x_axis` and `y_axis`, in Qt Charts' place
+  /// (OffThreadSeriesItem): for series that a noisy or dense scan makes heavy. The series stays
+  /// out of the chart (its chart() is null) and is listed in the chart's legend and read-out;
+  /// series added later are drawn above earlier ones.
+  void drawOffThread(QChart* chart, QAbstractSeries* series, QValueAxis* x_axis,
+                     QValueAxis* y_axis);
   /// Forgets the markers of `series` before it is removed from its chart and deleted.
   void dropMarkers(QScatterSeries* series);
   /// The legends' rows again after series were added, renamed, shown or hidden.
@@ -94,6 +103,7 @@ class ChartPanel : public Panel {
   QList<ChartInteraction*> interactions_;  ///< parallel to views_; null for polar charts
   QList<ChartLegend*> legends_;            ///< parallel to views_
   QHash<QChart*, MarkerPathItem*> marker_paths_;
+  QHash<QChart*, OffThreadSeriesItem*> off_thread_items_;
   /// Each marker series' light marker, put back when a vector figure is done.
   QHash<QScatterSeries*, QImage> light_markers_;
   bool vector_output_ = false;

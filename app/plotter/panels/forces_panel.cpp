@@ -42,10 +42,9 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
   safe_point_->setPointLabelsVisible(true);
   safe_point_->setPointLabelsClipping(false);
   for (QAbstractSeries* series :
-       {static_cast<QAbstractSeries*>(attractive_), static_cast<QAbstractSeries*>(repulsive_),
-        static_cast<QAbstractSeries*>(total_), static_cast<QAbstractSeries*>(safe_line_),
-        static_cast<QAbstractSeries*>(safe_point_), static_cast<QAbstractSeries*>(marks_[0]),
-        static_cast<QAbstractSeries*>(marks_[1]), static_cast<QAbstractSeries*>(marks_[2])}) {
+       {static_cast<QAbstractSeries*>(safe_line_), static_cast<QAbstractSeries*>(safe_point_),
+        static_cast<QAbstractSeries*>(marks_[0]), static_cast<QAbstractSeries*>(marks_[1]),
+        static_cast<QAbstractSeries*>(marks_[2])}) {
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(magnitude_axis_);
@@ -56,6 +55,11 @@ ForcesPanel::ForcesPanel(RunModel* model, QWidget* parent)
     chart->legend()->markers(unnamed).value(0)->setVisible(false);
   }
   addChart(chart);
+  // Three lines of up to thousands of points each, at every frame switch: drawn off the GUI
+  // thread (the safe direction and the markers stay Qt's, above them).
+  for (QLineSeries* field : {attractive_, repulsive_, total_}) {
+    drawOffThread(chart, field, angle_axis_, magnitude_axis_);
+  }
 
   const QStringList names{tr("Repulsive"), tr("Attractive"), tr("Total")};
   for (int i = 0; i < names.size(); ++i) {

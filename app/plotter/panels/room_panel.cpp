@@ -13,6 +13,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/sim/room.h"
+#include "panels/off_thread_path_item.h"
 #include "panels/room_edit_tool.h"
 #include "panels/room_view.h"
 #include "room_editor.h"
@@ -21,6 +22,25 @@
 namespace apfm::plotter {
 
 namespace {
+
+/// A path item of the per-frame drawing, rasterized off the GUI thread (OffThreadPathItem).
+QGraphicsPathItem* addOffThreadPath(QGraphicsScene* scene) {
+  auto* item = new OffThreadPathItem;
+  scene->addItem(item);
+  return item;
+}
+
+/// A dot of radius `r` as an octagon: at the few pixels a hit is drawn it reads as a circle, and
+/// it is a polygon, while an ellipse is four curves to flatten (thousands a frame for a dense
+/// scan).
+void addDot(QPainterPath& path, const QPointF& centre, double r) {
+  const double s = r * 0.41421356;  // tan(22.5 deg): the octagon's half side
+  path.addPolygon(
+      QPolygonF({centre + QPointF(r, -s), centre + QPointF(r, s), centre + QPointF(s, r),
+                 centre + QPointF(-s, r), centre + QPointF(-r, s), centre + QPointF(-r, -s),
+                 centre + QPointF(-s, -r), centre + QPointF(s, -r)}));
+  path.closeSubpath();
+}
 
 QPen cosmeticPen(const QColor& color, double width_px, Qt::PenStyle style = Qt::SolidLine) {
   QPen pen(color, width_px, style);
@@ -88,11 +108,12 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
 
   floor_ = scene_->addRect(QRectF());
   markers_ = scene_->addPath(QPainterPath());
-  full_path_ = scene_->addPath(QPainterPath());
-  rays_ = scene_->addPath(QPainterPath());
-  path_ = scene_->addPath(QPainterPath());
-  headings_ = scene_->addPath(QPainterPath());
-  hits_ = scene_->addPath(QPainterPath());
+  full_path_ = addOffThreadPath(scene_);
+  rays_ = addOffThreadPath(scene_);
+  static_cast<OffThreadPathItem*>(rays_)->setAntialiasing(false);
+  path_ = addOffThreadPath(scene_);
+  headings_ = addOffThreadPath(scene_);
+  hits_ = addOffThreadPath(scene_);
   robot_ = new QGraphicsItemGroup;
   robot_body_ = new QGraphicsEllipseItem;
   robot_nose_ = new QGraphicsLineItem;
@@ -410,7 +431,7 @@ void RoomPanel::showFrame() {
       const double a = pose.yaw_rad + scan.angleRad(i);
       const QPointF end = origin + QPointF(std::cos(a), std::sin(a)) * drawn;
       fan.append(end);
-      if (hit && r < threshold) hits.addEllipse(end, dot, dot);
+      if (hit && r < threshold) addDot(hits, end, dot);
     }
     if (!scan.coversFullCircle()) fan.append(origin);
     rays.addPolygon(fan);

@@ -89,15 +89,18 @@ void ScanPanel::buildCartesian() {
   obstacle_points_ = new QScatterSeries;
   obstacle_points_->setName(tr("obstacle beams"));
   obstacle_points_->setMarkerSize(6.0);
-  for (QAbstractSeries* series :
-       {static_cast<QAbstractSeries*>(shade_), static_cast<QAbstractSeries*>(range_),
-        static_cast<QAbstractSeries*>(threshold_),
-        static_cast<QAbstractSeries*>(obstacle_points_)}) {
+  for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(threshold_),
+                                  static_cast<QAbstractSeries*>(obstacle_points_)}) {
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(range_axis_);
   }
   cartesian_position_ = addChart(chart);
+  // A noisy scan is hundreds of full-height spikes over wide obstacle spans: drawn off the GUI
+  // thread. The threshold and the obstacle points stay Qt's, above them.
+  cartesian_chart_ = chart;
+  drawOffThread(chart, shade_, angle_axis_, range_axis_);
+  drawOffThread(chart, range_, angle_axis_, range_axis_);
 }
 
 void ScanPanel::buildPolar() {
@@ -159,7 +162,7 @@ void ScanPanel::showAppended() { updateRangeAxis(); }
 QLineSeries* ScanPanel::comparedScanSeries(int position) const { return others_.value(position); }
 
 void ScanPanel::showComparison() {
-  QChart* chart = range_->chart();
+  QChart* chart = cartesian_chart_;
   const auto& compared = model()->comparisons();
   bool same = others_.size() == static_cast<qsizetype>(compared.size());
   for (qsizetype i = 0; same && i < others_.size(); ++i) {

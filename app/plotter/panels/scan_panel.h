@@ -5,6 +5,7 @@
 class QAction;
 class QAreaSeries;
 class QCategoryAxis;
+class QChart;
 class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
@@ -57,6 +58,7 @@ class ScanPanel : public ChartPanel {
 
   QValueAxis* angle_axis_ = nullptr;
   QValueAxis* range_axis_ = nullptr;
+  QChart* cartesian_chart_ = nullptr;
   QLineSeries* range_ = nullptr;
   QLineSeries* threshold_ = nullptr;
   QLineSeries* shade_upper_ = nullptr;

@@ -1,0 +1,67 @@
+#include "panels/off_thread_painter.h"
+
+#include <QPaintDevice>
+#include <QPaintEngine>
+#include <QPainter>
+#include <QSemaphore>
+#include <QThread>
+#include <QThreadPool>
+#include <cmath>
+
+namespace apfm::plotter {
+
+bool OffThreadPainter::isRaster(const QPainter* painter) {
+  const QPaintEngine* engine = painter->paintEngine();
+  return engine && engine->type() == QPaintEngine::Raster;
+}
+
+void OffThreadPainter::paint(QPainter* painter, const QRectF& bounds, double pad_px,
+                             const std::function<void(QPainter&)>& draw) {
+  QThreadPool* pool = QThreadPool::globalInstance();
+  if (!isRaster(painter) || pool->contains(QThread::currentThread())) {
+    draw(*painter);
+    return;
+  }
+  // Everything below is in the device's logical pixels (the painter with no world transform).
+  const QTransform world = painter->worldTransform();
+  QPaintDevice* device = painter->device();
+  QRectF visible = world.mapRect(bounds).adjusted(-pad_px, -pad_px, pad_px, pad_px);
+  visible &= QRectF(0.0, 0.0, device->width(), device->height());
+  if (painter->hasClipping()) visible &= world.mapRect(painter->clipBoundingRect());
+  const QRect target = visible.toAlignedRect();
+  if (target.isEmpty()) return;
+
+  const qreal ratio = device->devicePixelRatioF();
+  const QSize pixels(static_cast<int>(std::ceil(target.width() * ratio)),
+                     static_cast<int>(std::ceil(target.height() * ratio)));
+  if (buffer_.width() < pixels.width() || buffer_.height() < pixels.height()) {
+    buffer_ = QImage(pixels.expandedTo(buffer_.size()), QImage::Format_ARGB32_Premultiplied);
+  }
+  const QPainter::RenderHints hints = painter->renderHints();
+  const auto render = [&] {
+    buffer_.setDevicePixelRatio(ratio);
+    QPainter image_painter(&buffer_);
+    image_painter.setCompositionMode(QPainter::CompositionMode_Source);
+    image_painter.fillRect(QRectF(QPointF(0.0, 0.0), QSizeF(pixels) / ratio), Qt::transparent);
+    image_painter.setCompositionMode(QPainter::CompositionMode_SourceOver);
+    image_painter.setClipRect(QRectF(QPointF(0.0, 0.0), QSizeF(target.size())));
+    image_painter.setRenderHints(hints);
+    image_painter.setWorldTransform(world * QTransform::fromTranslate(-target.x(), -target.y()));
+    draw(image_painter);
+  };
+  QSemaphore done;
+  if (pool->tryStart([&] {
+        render();
+        done.release();
+      })) {
+    done.acquire();
+  } else {
+    render();
+  }
+  painter->save();
+  painter->setWorldTransform(QTransform());
+  painter->drawImage(QPointF(target.topLeft()), buffer_, QRectF(QPointF(0.0, 0.0), QSizeF(pixels)));
+  painter->restore();
+}
+
+}  // namespace apfm::plotter

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <QGraphicsPathItem>
+
+#include "panels/off_thread_painter.h"
+
+namespace apfm::plotter {
+
+/// A path item whose path is rasterized off the GUI thread when it paints on screen
+/// (OffThreadPainter): for the room's per-frame drawing (the LiDAR fan, its hits, the path and
+/// the headings), which a noisy or long run makes heavy. Drawn as QGraphicsPathItem draws it
+/// (its pen and brush); vector figures get the path itself.
+class OffThreadPathItem : public QGraphicsPathItem {
+ public:
+  using QGraphicsPathItem::QGraphicsPathItem;
+
+  /// Whether edges are antialiased (the view's hint, by default). A LiDAR fan of a noisy scan
+  /// is a star of hundreds of spikes: Qt's antialiasing rasterizer keeps a sorted list of the
+  /// cells each row crosses, so its cost grows with the square of the spikes, while the plain
+  /// scanline fill's does not; a light translucent fill shows no jagged edge.
+  void setAntialiasing(bool on) { antialiasing_ = on; }
+
+  /// The path's control points, widened by half a pen that scales with the scene. Qt's own
+  /// strokes the whole path with the pen (QPainterPathStroker) to find it, at every setPath:
+  /// for the path of a long run that was most of a frame switch.
+  QRectF boundingRect() const override;
+  /// The path itself: these items are drawn, never picked, so no stroke is needed.
+  QPainterPath shape() const override;
+
+  void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+ private:
+  OffThreadPainter painter_;
+  bool antialiasing_ = true;
+};
+
+}  // namespace apfm::plotter
