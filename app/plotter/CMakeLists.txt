@@ -19,6 +19,7 @@ add_library(apfm_plotter_lib STATIC
   scrub_bench.cpp
   plotter_command_line.cpp
   signal_quitter.cpp
+  background_pool.cpp
   panels/panel.cpp
   panels/chart_panel.cpp
   panels/chart_interaction.cpp

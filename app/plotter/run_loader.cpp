@@ -8,6 +8,7 @@
 
 #include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
+#include "background_pool.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -46,7 +47,7 @@ bool RunLoader::load(const QString& path, Mode mode) {
   auto cancel = cancel_;
   auto permille = permille_;
   const std::string file = path.toStdString();
-  watcher_.setFuture(QtConcurrent::run([file, cancel, permille]() {
+  watcher_.setFuture(QtConcurrent::run(backgroundPool(), [file, cancel, permille]() {
     Result result;
     try {
       result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(

@@ -6,6 +6,7 @@
 
 #include "apfm/error.h"
 #include "apfm/run_resolver.h"
+#include "background_pool.h"
 #include "changed_frames_strip.h"
 #include "live_session.h"
 #include "run_model.h"
@@ -104,7 +105,7 @@ void WhatIf::startResolve() {
   std::shared_ptr<const apfm::Run> recorded = recorded_;
   const apfm::Parameters params = *params_;
   const std::string source = model_->source().toStdString();
-  watcher_.setFuture(QtConcurrent::run([recorded, params, source] {
+  watcher_.setFuture(QtConcurrent::run(backgroundPool(), [recorded, params, source] {
     Result result;
     try {
       result.run = apfm::resolveRun(*recorded, params, source);

@@ -24,7 +24,7 @@ namespace apfm::plotter {
 namespace {
 
 /// A path item of the per-frame drawing, rasterized off the GUI thread (OffThreadPathItem).
-QGraphicsPathItem* addOffThreadPath(QGraphicsScene* scene) {
+OffThreadPathItem* addOffThreadPath(QGraphicsScene* scene) {
   auto* item = new OffThreadPathItem;
   scene->addItem(item);
   return item;
@@ -110,7 +110,7 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   markers_ = scene_->addPath(QPainterPath());
   full_path_ = addOffThreadPath(scene_);
   rays_ = addOffThreadPath(scene_);
-  static_cast<OffThreadPathItem*>(rays_)->setAntialiasing(false);
+  rays_->setAntialiasing(false);
   path_ = addOffThreadPath(scene_);
   headings_ = addOffThreadPath(scene_);
   hits_ = addOffThreadPath(scene_);

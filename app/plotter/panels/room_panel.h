@@ -13,6 +13,7 @@ class QGraphicsSimpleTextItem;
 
 namespace apfm::plotter {
 
+class OffThreadPathItem;
 class RoomEditTool;
 class RoomEditor;
 class RoomView;
@@ -79,11 +80,11 @@ class RoomPanel : public Panel {
   QGraphicsRectItem* floor_ = nullptr;
   QList<QGraphicsPathItem*> shapes_;
   QGraphicsPathItem* markers_ = nullptr;
-  QGraphicsPathItem* full_path_ = nullptr;
-  QGraphicsPathItem* path_ = nullptr;
-  QGraphicsPathItem* headings_ = nullptr;
-  QGraphicsPathItem* rays_ = nullptr;
-  QGraphicsPathItem* hits_ = nullptr;
+  OffThreadPathItem* full_path_ = nullptr;
+  OffThreadPathItem* path_ = nullptr;
+  OffThreadPathItem* headings_ = nullptr;
+  OffThreadPathItem* rays_ = nullptr;
+  OffThreadPathItem* hits_ = nullptr;
   QGraphicsItemGroup* robot_ = nullptr;
   QGraphicsEllipseItem* robot_body_ = nullptr;
   QGraphicsLineItem* robot_nose_ = nullptr;

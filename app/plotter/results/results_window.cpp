@@ -28,6 +28,7 @@
 #include "apfm/error.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
+#include "background_pool.h"
 #include "figure_writer.h"
 #include "results/results_charts.h"
 #include "results/runs_filter_model.h"
@@ -314,15 +315,16 @@ void ResultsWindow::replay(int row) {
   connect(replay_progress_, &QProgressDialog::canceled, this, [this] { replay_row_ = -1; });
   const eval::BenchmarkReplay source = *replay_source_;
   const std::string dir = replay_dir_->path().toStdString();
-  replay_watcher_.setFuture(QtConcurrent::run([source, room = r.room, method = r.method, dir] {
-    Replay out;
-    try {
-      out.path = source.record(room, method, dir, &out.metrics);
-    } catch (const std::exception& e) {
-      out.error = e.what();
-    }
-    return out;
-  }));
+  replay_watcher_.setFuture(
+      QtConcurrent::run(backgroundPool(), [source, room = r.room, method = r.method, dir] {
+        Replay out;
+        try {
+          out.path = source.record(room, method, dir, &out.metrics);
+        } catch (const std::exception& e) {
+          out.error = e.what();
+        }
+        return out;
+      }));
 }
 
 void ResultsWindow::replayFinished() {
