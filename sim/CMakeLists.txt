@@ -14,6 +14,8 @@ add_library(apfm_sim STATIC
   src/room_file.cpp
   src/world_importer.cpp
   src/plain_world_reader.cpp
+  src/model_uri_resolver.cpp
+  src/include_scanner.cpp
   src/room_loader.cpp
   src/world_sample.cpp
   src/beam_broad_phase.cpp
@@ -40,6 +42,8 @@ target_link_libraries(apfm_sim PRIVATE EXPAT::EXPAT)
 target_include_directories(apfm_sim SYSTEM PRIVATE
   $<TARGET_PROPERTY:ignition-math6::ignition-math6,INTERFACE_INCLUDE_DIRECTORIES>)
 
+# The plain reader resolves and scans includes as the module does: the same two sources (std and
+# expat only) are compiled into both, as neither links the other.
 # SDFormat and Assimp live in a module of their own that apfm_sim loads on the first Gazebo world:
 # linked into the programs, libsdformat's static initialisers would cost every start about 35 ms.
 add_library(apfm_sdf_world MODULE src/sdf_world_reader.cpp src/model_uri_resolver.cpp

@@ -3,6 +3,7 @@
 #include <expat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -112,6 +113,29 @@ std::pair<int, int> versionOf(const std::string& v) {
 }
 
 }  // namespace
+
+bool IncludeScanner::harmless(const std::string& model_name) {
+  std::string key;
+  for (const unsigned char c : model_name) {
+    if (std::isalnum(c)) key += static_cast<char>(std::tolower(c));
+  }
+  return key == "groundplane" || key == "sun";
+}
+
+std::string IncludeScanner::reportMissing(const std::string& world_path,
+                                          std::vector<std::string>& warnings,
+                                          std::vector<std::string>* skipped) const {
+  for (const Missing& m : missing_) {
+    if (!harmless(ModelUriResolver::modelName(m.uri))) {
+      return world_path + ": model '" + m.uri + "' (included in " + m.file +
+             ") not found; searched: " + ModelUriResolver::listed(m.searched);
+    }
+    warnings.push_back(world_path + ": model '" + m.uri +
+                       "' not found, skipped (it has nothing at the LiDAR's plane)");
+    if (skipped) skipped->push_back(m.uri);
+  }
+  return "";
+}
 
 std::string IncludeScanner::modelFile(const std::string& model_dir) {
   const fs::path config = fs::path(model_dir) / "model.config";

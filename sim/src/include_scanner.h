@@ -12,7 +12,8 @@ namespace apfm::sim {
 /// itself (directly or through others) or a tree too large to read is refused with one line
 /// instead of recursing until the stack ends, and so that every URI is resolved once with the
 /// search order of ModelUriResolver. Each file is parsed once (expat), with entity declarations
-/// refused: SDFormat's parser expands none, so none is needed. Part of the world module only.
+/// refused: SDFormat's parser expands none, so none is needed. Used by the world module and by
+/// the plain world reader (expat only), so that both report the same models the same way.
 class IncludeScanner {
  public:
   /// Bounds of one world's include tree.
@@ -35,6 +36,17 @@ class IncludeScanner {
   const std::map<std::string, std::string>& resolved() const { return resolved_; }
   /// The URIs that resolved to nothing, in the order they were met, each once.
   const std::vector<Missing>& missing() const { return missing_; }
+
+  /// The lines the world readers give for missing models, after scan(): a harmless one (a
+  /// ground plane, a sun) is a warning appended to `warnings` (its URI to `skipped`, when
+  /// given: SDFormat skips its include); the first other one is the error returned ("" when
+  /// there is none), "<world>: model 'URI' (included in FILE) not found; searched: ...".
+  std::string reportMissing(const std::string& world_path, std::vector<std::string>& warnings,
+                            std::vector<std::string>* skipped = nullptr) const;
+
+  /// Ground planes and suns: models that, when not there, are skipped, as nothing of them is
+  /// at the LiDAR's plane (a plane at z = 0 is below it, a light has no collision).
+  static bool harmless(const std::string& model_name);
 
   /// The SDF file of a model folder, as SDFormat picks it from `model.config` (the `<sdf>` of
   /// the highest version it reads, 1.9 at most), or "" when there is none.

@@ -108,6 +108,12 @@ ModelUriResolver::ModelUriResolver(const std::string& world_path,
   }
 }
 
+std::string ModelUriResolver::listed(const std::vector<std::string>& places) {
+  std::string list;
+  for (const std::string& place : places) list += (list.empty() ? "" : ", ") + place;
+  return list;
+}
+
 std::string ModelUriResolver::modelName(const std::string& uri) {
   const std::size_t scheme = uri.find("://");
   if (scheme == std::string::npos) return "";
@@ -141,7 +147,8 @@ ModelUriResolver::Result ModelUriResolver::resolve(const std::string& uri,
   if (kind == "file") return resolve(rest, base_dir);
   if (kind == "http" || kind == "https") {
     const std::size_t slash = rest.find('/');
-    if (slash != std::string::npos) return resolveFuel(rest.substr(0, slash), rest.substr(slash + 1));
+    if (slash != std::string::npos)
+      return resolveFuel(rest.substr(0, slash), rest.substr(slash + 1));
   }
   Result r;
   r.searched.push_back("(nowhere: a '" + kind + "://' URI has no place on this machine)");
@@ -170,8 +177,8 @@ ModelUriResolver::Result ModelUriResolver::resolveFuel(const std::string& host,
     return r;
   }
   for (const std::string& cache : fuel_caches_) {
-    for (const auto& [owner, name] : {std::pair{lower(p.owner), lower(p.name)},
-                                      std::pair{p.owner, p.name}}) {
+    for (const auto& [owner, name] :
+         {std::pair{lower(p.owner), lower(p.name)}, std::pair{p.owner, p.name}}) {
       const fs::path model = fs::path(cache) / lower(host) / owner / "models" / name;
       std::string version = p.version;
       if (version.empty() || version == "tip") {
@@ -194,7 +201,8 @@ ModelUriResolver::Result ModelUriResolver::resolveFuel(const std::string& host,
       }
     }
   }
-  if (fuel_caches_.empty()) r.searched.push_back("(no Fuel cache: $HOME and $GZ_FUEL_CACHE_PATH unset)");
+  if (fuel_caches_.empty())
+    r.searched.push_back("(no Fuel cache: $HOME and $GZ_FUEL_CACHE_PATH unset)");
   return r;
 }
 

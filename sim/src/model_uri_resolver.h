@@ -16,7 +16,7 @@ namespace apfm::sim {
 ///   `CACHE/HOST/OWNER/models/NAME/VERSION` (the newest version when none or `tip` is given;
 ///   the owner and name as written or in lower case, as the Fuel tools store them);
 /// - `file://PATH` or a plain path: as it is when absolute, else from `base_dir`.
-/// Part of the world module only.
+/// Used by the world module and by the plain world reader: std::filesystem only.
 class ModelUriResolver {
  public:
   ModelUriResolver(const std::string& world_path, const std::vector<std::string>& model_paths);
@@ -29,6 +29,9 @@ class ModelUriResolver {
   Result resolve(const std::string& uri, const std::string& base_dir) const;
   /// The model-name search folders, in order (for messages and tests).
   const std::vector<std::string>& modelDirs() const { return model_dirs_; }
+
+  /// Places searched as the readers' messages list them: "A, B, C".
+  static std::string listed(const std::vector<std::string>& places);
 
   /// "NAME" of `model://NAME/...` or of a Fuel URI's model, else "".
   static std::string modelName(const std::string& uri);

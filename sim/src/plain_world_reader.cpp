@@ -3,21 +3,30 @@
 #include <expat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <ignition/math/Matrix3.hh>
 #include <ignition/math/Pose3.hh>
 #include <ignition/math/Vector3.hh>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "apfm/error.h"
+#include "apfm/json_file.h"
+#include "apfm/sim/world_importer.h"
+#include "include_scanner.h"
+#include "model_uri_resolver.h"
 #include "plane_cut.h"
+#include "sdf_module.h"
 
 namespace apfm::sim {
 namespace {
@@ -32,7 +41,8 @@ struct Node {
   std::vector<std::pair<std::string, std::string>> attributes;
   std::string text;
   int line = 0;
-  std::vector<std::size_t> children;
+  std::vector<std::size_t> children;  ///< while parsing: indices into the document's nodes
+  std::vector<const Node*> kids;      ///< once parsed: the children themselves
 };
 
 /// Why a file is left to SDFormat: the reason and the line it was met on.
@@ -40,7 +50,15 @@ struct NotPlain {
   std::string why;
 };
 
+/// Moved, never copied: its nodes point at each other.
 struct Document {
+  Document() = default;
+  Document(const Document&) = delete;
+  Document& operator=(const Document&) = delete;
+  Document(Document&&) = default;
+  Document& operator=(Document&&) = default;
+  ~Document() = default;
+
   XML_Parser parser = nullptr;
   std::vector<Node> nodes;
   std::vector<std::size_t> open;
@@ -102,6 +120,10 @@ std::optional<Document> parse(const std::string& text, std::string& why) {
     if (ok) why = "no element";
     return std::nullopt;
   }
+  for (Node& n : d.nodes) {
+    for (const std::size_t c : n.children) n.kids.push_back(&d.nodes[c]);
+    n.children.clear();
+  }
   return d;
 }
 
@@ -115,6 +137,18 @@ bool isDefaultRobot(const std::string& name) {
   return name == "turtlebot3_burger" || name.rfind("turtlebot3_waffle", 0) == 0;
 }
 
+/// A `model://` or Fuel URI: where it leads does not hang on the folder of the file it is in.
+bool isModelOrFuelUri(const std::string& uri) {
+  const std::size_t scheme = uri.find("://");
+  if (scheme == std::string::npos) return false;
+  std::string kind = uri.substr(0, scheme);
+  std::transform(kind.begin(), kind.end(), kind.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return kind == "model" || kind == "http" || kind == "https";
+}
+
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
 /// Walks the tree of a world and decides, element by element, whether SDFormat would read it
 /// as this reader does.
 class Walk {
@@ -122,25 +156,47 @@ class Walk {
   Walk(const Document& doc, const SdfWorldRequest& request, SdfWorld& out)
       : doc_(doc), request_(request), out_(out) {}
 
-  /// What was read, moved into the result once the whole file was found plain.
-  void finish() {
-    out_.obstacles = std::move(obstacles_);
-    out_.warnings = std::move(warnings_);
+  /// What was read, moved into the result once the whole file was found plain. `meshes`: the
+  /// module's results for meshJobs(), in order (up to the first error, which is the world's).
+  void finish(const std::vector<SdfMeshResult>& meshes) {
+    std::vector<SdfObstacle> obstacles;
+    std::vector<std::string> warnings;
+    std::size_t o = 0, w = 0;
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      const PendingMesh& p = pending_[i];
+      while (o < p.obstacle_at) obstacles.push_back(std::move(obstacles_[o++]));
+      while (w < p.warning_at) warnings.push_back(std::move(warnings_[w++]));
+      const std::string error =
+          i < meshes.size() ? meshes[i].error : request_.path + ": the mesh reader stopped";
+      if (!error.empty()) {
+        out_ = SdfWorld{};
+        out_.error = error;
+        return;
+      }
+      if (!meshes[i].warning.empty()) warnings.push_back(meshes[i].warning);
+      if (meshes[i].has_obstacle) obstacles.push_back(meshes[i].obstacle);
+    }
+    while (o < obstacles_.size()) obstacles.push_back(std::move(obstacles_[o++]));
+    while (w < warnings_.size()) warnings.push_back(std::move(warnings_[w++]));
+    out_.obstacles = std::move(obstacles);
+    out_.warnings = std::move(warnings);
   }
+
+  /// The mesh collisions met, in the order the SDFormat path cuts them.
+  const std::vector<SdfMeshJob>& meshJobs() const { return jobs_; }
 
   void read() {
     const Node& sdf = doc_.nodes.front();
-    if (sdf.name != "sdf") notPlain(sdf, "the root is <" + sdf.name + ">, not <sdf>");
-    allowAttributes(sdf, {"version"});
-    static const std::set<std::string> versions = {"1.6", "1.7", "1.8", "1.9"};
-    if (!versions.count(attribute(sdf, "version"))) notPlain(sdf, "SDF version not 1.6-1.9");
+    checkRoot(sdf);
     std::vector<const Node*> worlds;
-    for (const std::size_t c : sdf.children) {
-      const Node& n = doc_.nodes[c];
-      if (n.name != "world") notPlain(n, "<" + n.name + "> beside the world");
-      worlds.push_back(&n);
+    for (const Node* n : sdf.kids) {
+      if (n->name != "world") notPlain(*n, "<" + n->name + "> beside the world");
+      worlds.push_back(n);
     }
     if (worlds.size() != 1) notPlain(sdf, "not exactly one <world>");
+    const bool includes = std::any_of(doc_.nodes.begin(), doc_.nodes.end(),
+                                      [](const Node& n) { return n.name == "include"; });
+    if (includes) scanIncludes();
     readWorld(*worlds.front());
   }
 
@@ -151,7 +207,37 @@ class Walk {
     std::map<std::string, Pose3d> link_poses;
   };
 
-  const Node& node(std::size_t i) const { return doc_.nodes[i]; }
+  /// A model as its parent holds it: written in place, or included with its overrides.
+  struct Entry {
+    const Node* model = nullptr;
+    std::string name;
+    std::optional<Pose3d> pose;  ///< the include's `<pose>`, in place of the model's own
+    std::string dir;             ///< the folder of the file the model is written in
+  };
+
+  /// Where a mesh's result goes among the obstacles and warnings met so far.
+  struct PendingMesh {
+    std::size_t obstacle_at = 0;
+    std::size_t warning_at = 0;
+  };
+
+  static void checkRoot(const Node& sdf) {
+    if (sdf.name != "sdf") notPlain(sdf, "the root is <" + sdf.name + ">, not <sdf>");
+    allowAttributes(sdf, {"version"});
+    static const std::set<std::string> versions = {"1.6", "1.7", "1.8", "1.9"};
+    if (!versions.count(attribute(sdf, "version"))) notPlain(sdf, "SDF version not 1.6-1.9");
+  }
+
+  /// The include tree walked as the module walks it first: its bounds, its self-includes and
+  /// its missing models are the module's to report, but for the harmless ones it skips.
+  void scanIncludes() {
+    resolver_ = std::make_unique<ModelUriResolver>(request_.path, request_.model_paths);
+    scanner_ = std::make_unique<IncludeScanner>(*resolver_);
+    if (!scanner_->scan(request_.path).empty()) notPlain(doc_.nodes.front(), "an include error");
+    if (!scanner_->reportMissing(request_.path, warnings_).empty()) {
+      notPlain(doc_.nodes.front(), "a model not found");
+    }
+  }
 
   static std::string attribute(const Node& n, const std::string& key) {
     for (const auto& [k, v] : n.attributes) {
@@ -167,6 +253,13 @@ class Walk {
   }
 
   /// A name SDFormat takes as it is: given, not reserved, no scope separator.
+  static void checkName(const Node& n, bool given, const std::string& name) {
+    if (!given || name.empty() || name == "world" || name.rfind("__", 0) == 0 ||
+        name.find("::") != std::string::npos) {
+      notPlain(n, "<" + n.name + "> without a plain name");
+    }
+  }
+
   static std::string nameOf(const Node& n) {
     bool given = false;
     std::string name;
@@ -176,22 +269,35 @@ class Walk {
         name = v;
       }
     }
-    if (!given || name.empty() || name == "world" || name.rfind("__", 0) == 0 ||
-        name.find("::") != std::string::npos) {
-      notPlain(n, "<" + n.name + "> without a plain name");
-    }
+    checkName(n, given, name);
     return name;
   }
 
+  /// The text of an element that holds a word (a URI, a name): no element inside it and no
+  /// space around it, so that SDFormat's reading of it, trimmed or not, is this one.
+  static const std::string& word(const Node& n) {
+    const std::string& t = n.text;
+    if (!n.kids.empty() || t.empty() || isSpace(t.front()) || isSpace(t.back())) {
+      notPlain(n, "<" + n.name + "> not one plain word");
+    }
+    return t;
+  }
+
   /// The child named `name`, or null; two of them are not plain.
-  const Node* only(const Node& parent, const std::string& name) const {
+  static const Node* only(const Node& parent, const std::string& name) {
     const Node* found = nullptr;
-    for (const std::size_t c : parent.children) {
-      if (node(c).name != name) continue;
-      if (found) notPlain(node(c), "a second <" + name + ">");
-      found = &node(c);
+    for (const Node* c : parent.kids) {
+      if (c->name != name) continue;
+      if (found) notPlain(*c, "a second <" + name + ">");
+      found = c;
     }
     return found;
+  }
+
+  static void allowChildren(const Node& n, const std::set<std::string>& allowed) {
+    for (const Node* c : n.kids) {
+      if (!allowed.count(c->name)) notPlain(*c, "<" + c->name + "> in <" + n.name + ">");
+    }
   }
 
   /// The numbers of a value as SDFormat's stream reads them; anything else is not plain.
@@ -200,15 +306,10 @@ class Walk {
     const std::string& s = n.text;
     std::size_t at = 0;
     while (true) {
-      while (at < s.size() && (s[at] == ' ' || s[at] == '\t' || s[at] == '\n' || s[at] == '\r')) {
-        ++at;
-      }
+      while (at < s.size() && isSpace(s[at])) ++at;
       if (at == s.size()) break;
       std::size_t end = at;
-      while (end < s.size() && s[end] != ' ' && s[end] != '\t' && s[end] != '\n' &&
-             s[end] != '\r') {
-        ++end;
-      }
+      while (end < s.size() && !isSpace(s[end])) ++end;
       std::string_view token(s.data() + at, end - at);
       // The stream SDFormat reads with takes one leading '+'; from_chars takes none.
       if (token.size() > 1 && token.front() == '+' && token[1] != '+' && token[1] != '-') {
@@ -249,68 +350,148 @@ class Walk {
     return Pose3d(v[0], v[1], v[2], v[3], v[4], v[5]);
   }
 
+  static Vector3d scaleOf(const Node& scale) {
+    const std::vector<double> s = numbers(scale, 3);
+    return Vector3d(s[0], s[1], s[2]);
+  }
+
   std::map<std::string, ModelState> readState(const Node& state) const {
     std::map<std::string, ModelState> states;
-    for (const std::size_t c : state.children) {
-      const Node& m = node(c);
-      if (m.name != "model") continue;
-      allowAttributes(m, {"name"});
+    for (const Node* m : state.kids) {
+      if (m->name != "model") continue;
+      allowAttributes(*m, {"name"});
       ModelState ms;
-      if (const Node* pose = only(m, "pose")) ms.pose = poseOf(pose);
-      if (const Node* scale = only(m, "scale")) {
-        const std::vector<double> s = numbers(*scale, 3);
-        if (!(s[0] > 0.0 && s[1] > 0.0 && s[2] > 0.0)) notPlain(*scale, "a scale not above 0");
-        ms.scale = Vector3d(s[0], s[1], s[2]);
+      if (const Node* pose = only(*m, "pose")) ms.pose = poseOf(pose);
+      if (const Node* scale = only(*m, "scale")) {
+        ms.scale = scaleOf(*scale);
+        if (!(ms.scale.X() > 0.0 && ms.scale.Y() > 0.0 && ms.scale.Z() > 0.0)) {
+          notPlain(*scale, "a scale not above 0");
+        }
       }
-      for (const std::size_t l : m.children) {
-        const Node& link = node(l);
-        if (link.name != "link") continue;
-        if (const Node* pose = only(link, "pose")) ms.link_poses[nameOf(link)] = poseOf(pose);
+      for (const Node* link : m->kids) {
+        if (link->name != "link") continue;
+        if (const Node* pose = only(*link, "pose")) ms.link_poses[nameOf(*link)] = poseOf(pose);
       }
       // The module keeps the first state of a name, as its map's emplace does.
-      states.emplace(nameOf(m), std::move(ms));
+      states.emplace(nameOf(*m), std::move(ms));
     }
     return states;
   }
 
+  /// The model an `<include>` brings, with its overrides; nullopt for a harmless model that is
+  /// not there (warned about by scanIncludes(); SDFormat skips its include).
+  std::optional<Entry> included(const Node& include) {
+    allowAttributes(include, {});
+    allowChildren(include, {"uri", "name", "pose", "static", "plugin"});
+    const Node* uri_node = only(include, "uri");
+    if (!uri_node) notPlain(include, "an <include> without <uri>");
+    const std::string& uri = word(*uri_node);
+    if (!isModelOrFuelUri(uri)) notPlain(*uri_node, "an include URI not model:// or Fuel's");
+    if (!scanner_) notPlain(include, "an include the scan did not meet");
+    const auto& missing = scanner_->missing();
+    if (std::any_of(missing.begin(), missing.end(),
+                    [&uri](const IncludeScanner::Missing& m) { return m.uri == uri; })) {
+      return std::nullopt;
+    }
+    const auto found = scanner_->resolved().find(uri);
+    if (found == scanner_->resolved().end()) notPlain(*uri_node, "an include not resolved");
+    std::error_code ec;
+    const std::string file = std::filesystem::is_directory(found->second, ec)
+                                 ? IncludeScanner::modelFile(found->second)
+                                 : found->second;
+    if (file.empty()) notPlain(*uri_node, "a model folder without its SDF file");
+    const Node& sdf = load(file, *uri_node).nodes.front();
+    checkRoot(sdf);
+    if (sdf.kids.size() != 1 || sdf.kids.front()->name != "model") {
+      notPlain(*uri_node, "an included file that is not one <model>");
+    }
+    Entry e;
+    e.model = sdf.kids.front();
+    e.name = nameOf(*e.model);
+    e.dir = std::filesystem::path(file).parent_path().string();
+    if (const Node* name = only(include, "name")) {
+      e.name = word(*name);
+      checkName(*name, true, e.name);
+    }
+    if (const Node* pose = only(include, "pose")) e.pose = poseOf(pose);
+    if (const Node* is_static = only(include, "static")) {
+      static const std::set<std::string> bools = {"0", "1", "true", "false"};
+      if (!bools.count(word(*is_static))) notPlain(*is_static, "<static> not a plain bool");
+    }
+    for (const Node* plugin : include.kids) {
+      if (plugin->name != "plugin") continue;
+      allowAttributes(*plugin, {"name", "filename"});
+      if (attribute(*plugin, "name").empty() || attribute(*plugin, "filename").empty()) {
+        notPlain(*plugin, "a <plugin> without its name and filename");
+      }
+    }
+    return e;
+  }
+
+  /// An included file, parsed once; anything expat does not read whole is not plain.
+  const Document& load(const std::string& file, const Node& at) {
+    if (const auto it = included_.find(file); it != included_.end()) return it->second;
+    std::string text, why;
+    try {
+      text = readTextFile(file, kMaxWorldFileBytes);
+    } catch (const Error&) {
+      notPlain(at, "an included file not read");
+    }
+    std::optional<Document> doc = parse(text, why);
+    if (!doc) notPlain(at, "an included file: " + why);
+    return included_.emplace(file, std::move(*doc)).first->second;
+  }
+
+  /// The models of a world or of a model, in their order, each name once.
+  std::vector<Entry> entries(const Node& parent, const std::string& dir,
+                             std::set<std::string>& names) {
+    std::vector<Entry> out;
+    for (const Node* n : parent.kids) {
+      std::optional<Entry> e;
+      if (n->name == "model") {
+        e = Entry{n, nameOf(*n), std::nullopt, dir};
+      } else if (n->name == "include") {
+        e = included(*n);
+      }
+      if (!e) continue;
+      if (!names.insert(e->name).second) notPlain(*n, "a second model of one name");
+      out.push_back(std::move(*e));
+    }
+    return out;
+  }
+
   void readWorld(const Node& world) {
     if (attribute(world, "name").empty()) notPlain(world, "a <world> without a name");
-    static const std::set<std::string> structural = {"include", "frame", "population", "joint"};
-    std::vector<const Node*> models;
-    std::set<std::string> names;
+    static const std::set<std::string> structural = {"frame", "population", "joint"};
     const Node* state = nullptr;
-    for (const std::size_t c : world.children) {
-      const Node& n = node(c);
-      if (structural.count(n.name)) notPlain(n, "<" + n.name + ">");
-      if (n.name == "state" && !state) state = &n;
-      if (n.name != "model") continue;
-      if (!names.insert(nameOf(n)).second) notPlain(n, "a second model of one name");
-      models.push_back(&n);
+    for (const Node* n : world.kids) {
+      if (structural.count(n->name)) notPlain(*n, "<" + n->name + ">");
+      if (n->name == "state" && !state) state = n;
     }
+    std::set<std::string> names;
+    const std::string dir = std::filesystem::path(request_.path).parent_path().string();
+    const std::vector<Entry> models = entries(world, dir, names);
     const auto states = state ? readState(*state) : std::map<std::string, ModelState>{};
 
-    const Node* robot = nullptr;
-    for (const Node* m : models) {
-      const std::string name = nameOf(*m);
-      if (request_.robot_name.empty() ? isDefaultRobot(name) : name == request_.robot_name) {
-        robot = m;
+    const Entry* robot = nullptr;
+    for (const Entry& m : models) {
+      if (request_.robot_name.empty() ? isDefaultRobot(m.name) : m.name == request_.robot_name) {
+        robot = &m;
         break;
       }
     }
-    for (const Node* m : models) {
-      const std::string name = nameOf(*m);
-      allowAttributes(*m, {"name"});
-      const auto it = states.find(name);
+    for (const Entry& m : models) {
+      const auto it = states.find(m.name);
       const ModelState* ms = it != states.end() ? &it->second : nullptr;
-      const Pose3d model_world = ms && ms->pose ? *ms->pose : poseOf(only(*m, "pose"));
-      if (m == robot) {
+      const Pose3d model_world = ms && ms->pose ? *ms->pose : poseIn(m);
+      if (&m == robot) {
         out_.has_robot = true;
         out_.start_x_m = model_world.Pos().X();
         out_.start_y_m = model_world.Pos().Y();
         out_.start_yaw_rad = model_world.Rot().Yaw();
       }
       // The robot's links give no obstacle, but SDFormat would still have to accept them.
-      readModel(*m, model_world, ms, name, m == robot);
+      readModel(m, model_world, ms, m.name, &m == robot);
     }
     // After the walk, as the module reports SDFormat's errors before this one.
     if (!request_.robot_name.empty() && !robot) {
@@ -319,47 +500,60 @@ class Walk {
     }
   }
 
-  void readModel(const Node& model, const Pose3d& model_world, const ModelState* state,
+  /// A model's pose in its parent's frame: an include's, else its own.
+  static Pose3d poseIn(const Entry& m) { return m.pose ? *m.pose : poseOf(only(*m.model, "pose")); }
+
+  /// A model's links, then its nested models (in their order), as the module walks them.
+  void readModel(const Entry& entry, const Pose3d& model_world, const ModelState* state,
                  const std::string& label, bool is_robot) {
-    static const std::set<std::string> structural = {"include", "model", "frame", "joint"};
-    std::set<std::string> link_names;
+    const Node& model = *entry.model;
+    allowAttributes(model, {"name"});
+    static const std::set<std::string> structural = {"frame", "joint"};
+    // Links and nested models share one namespace in SDFormat's frame graph.
+    std::set<std::string> names;
     std::size_t links = 0;
-    for (const std::size_t c : model.children) {
-      const Node& link = node(c);
-      if (structural.count(link.name)) notPlain(link, "<" + link.name + "> in a model");
-      if (link.name != "link") continue;
+    for (const Node* link : model.kids) {
+      if (structural.count(link->name)) notPlain(*link, "<" + link->name + "> in a model");
+      if (link->name != "link") continue;
       ++links;
-      allowAttributes(link, {"name"});
-      const std::string link_name = nameOf(link);
-      if (!link_names.insert(link_name).second) notPlain(link, "a second link of one name");
-      Pose3d link_world = compose(model_world, poseOf(only(link, "pose")));
+      allowAttributes(*link, {"name"});
+      const std::string link_name = nameOf(*link);
+      if (!names.insert(link_name).second) notPlain(*link, "a second link of one name");
+      const Pose3d link_pose = poseOf(only(*link, "pose"));
+      Pose3d link_world = compose(model_world, link_pose);
+      // SDFormat resolves a collision's pose through its link's frame graph, as
+      // (L^-1 * L) * X with its own operators: not exactly X when the link is turned.
+      const Pose3d through_link = link_pose.Inverse() * link_pose;
       if (state) {
         const auto it = state->link_poses.find(link_name);
         if (it != state->link_poses.end()) link_world = it->second;
       }
       const Vector3d scale = state ? state->scale : Vector3d(1.0, 1.0, 1.0);
       std::set<std::string> collision_names;
-      for (const std::size_t k : link.children) {
-        const Node& collision = node(k);
-        if (collision.name == "frame") notPlain(collision, "<frame> in a link");
-        if (collision.name != "collision") continue;
-        allowAttributes(collision, {"name"});
-        if (!collision_names.insert(nameOf(collision)).second) {
-          notPlain(collision, "a second collision of one name");
+      for (const Node* collision : link->kids) {
+        if (collision->name == "frame") notPlain(*collision, "<frame> in a link");
+        if (collision->name != "collision") continue;
+        allowAttributes(*collision, {"name"});
+        if (!collision_names.insert(nameOf(*collision)).second) {
+          notPlain(*collision, "a second collision of one name");
         }
-        const Pose3d world = compose(link_world, poseOf(only(collision, "pose")));
-        readCollision(collision, world, scale, label, is_robot);
+        const Pose3d world = compose(link_world, through_link * poseOf(only(*collision, "pose")));
+        readCollision(*collision, world, scale, label, is_robot, entry.dir);
       }
     }
-    if (links == 0) notPlain(model, "a model without links");
+    const std::vector<Entry> nested = entries(model, entry.dir, names);
+    if (links == 0 && nested.empty()) notPlain(model, "a model without links");
+    for (const Entry& n : nested) {
+      readModel(n, compose(model_world, poseIn(n)), nullptr, label + "::" + n.name, is_robot);
+    }
   }
 
   void readCollision(const Node& collision, const Pose3d& world, const Vector3d& scale,
-                     const std::string& label, bool is_robot) {
+                     const std::string& label, bool is_robot, const std::string& dir) {
     const Node* geometry = only(collision, "geometry");
     if (!geometry) notPlain(collision, "a collision without <geometry>");
-    if (geometry->children.size() != 1) notPlain(*geometry, "<geometry> without one shape");
-    const Node& shape = node(geometry->children.front());
+    if (geometry->kids.size() != 1) notPlain(*geometry, "<geometry> without one shape");
+    const Node& shape = *geometry->kids.front();
     const double h = request_.lidar_height_m;
     const auto add = [&](std::optional<SdfObstacle> o) {
       if (o && !is_robot) obstacles_.push_back(*o);
@@ -384,16 +578,44 @@ class Walk {
         warnings_.push_back(request_.path + ": model '" + label + "': plane collision '" +
                             nameOf(collision) + "' skipped");
       }
+    } else if (shape.name == "mesh") {
+      readMesh(collision, shape, world, scale, label, is_robot, dir);
     } else if (shape.name != "empty") {
       notPlain(shape, "a <" + shape.name + "> collision");
     }
   }
 
+  /// A mesh is cut by the module (Assimp is there), after the walk: here it is only queued,
+  /// with the place its result takes among the obstacles and warnings.
+  void readMesh(const Node& collision, const Node& mesh, const Pose3d& world, const Vector3d& scale,
+                const std::string& label, bool is_robot, const std::string& dir) {
+    allowChildren(mesh, {"uri", "scale"});
+    const Node* uri = only(mesh, "uri");
+    if (!uri) notPlain(mesh, "a <mesh> without <uri>");
+    if (!isModelOrFuelUri(word(*uri))) notPlain(*uri, "a mesh URI not model:// or Fuel's");
+    const Node* mesh_scale = only(mesh, "scale");
+    const Vector3d s = mesh_scale ? scaleOf(*mesh_scale) : Vector3d(1.0, 1.0, 1.0);
+    // The module never cuts the robot's meshes: nothing of them is looked for.
+    if (is_robot) return;
+    SdfMeshJob job;
+    job.where = request_.path + ": model '" + label + "', collision '" + nameOf(collision) + "'";
+    job.uri = uri->text;
+    job.base_dir = dir;
+    job.to_world = plane_cut::meshAffine(world, s * scale);
+    jobs_.push_back(std::move(job));
+    pending_.push_back({obstacles_.size(), warnings_.size()});
+  }
+
   const Document& doc_;
   const SdfWorldRequest& request_;
   SdfWorld& out_;
+  std::unique_ptr<ModelUriResolver> resolver_;
+  std::unique_ptr<IncludeScanner> scanner_;
+  std::map<std::string, Document> included_;  ///< by file; a map keeps each Node where it is
   std::vector<SdfObstacle> obstacles_;
   std::vector<std::string> warnings_;
+  std::vector<SdfMeshJob> jobs_;
+  std::vector<PendingMesh> pending_;
 };
 
 }  // namespace
@@ -410,7 +632,20 @@ bool PlainWorldReader::read(const std::string& text, const SdfWorldRequest& requ
   try {
     Walk walk(*doc, request, world);
     walk.read();
-    if (world.error.empty()) walk.finish();
+    if (world.error.empty()) {
+      std::vector<SdfMeshResult> meshes;
+      if (!walk.meshJobs().empty()) {
+        // Loaded only now: a world without meshes never loads SDFormat or Assimp.
+        std::string module_why;
+        const CutSdfMeshesFn cut = SdfModule::meshCutter(module_why);
+        if (!cut) {
+          if (why) *why = module_why;
+          return false;
+        }
+        cut(&request, &walk.meshJobs(), &meshes);
+      }
+      walk.finish(meshes);
+    }
   } catch (const NotPlain& e) {
     if (why) *why = e.why;
     return false;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <ignition/math/Matrix3.hh>
 #include <ignition/math/Pose3.hh>
@@ -23,6 +24,19 @@ inline ignition::math::Pose3d compose(const ignition::math::Pose3d& parent,
                                       const ignition::math::Pose3d& child) {
   return ignition::math::Pose3d(parent.Pos() + parent.Rot().RotateVector(child.Pos()),
                                 parent.Rot() * child.Rot());
+}
+
+/// The row-major 3x4 affine map of a mesh placed at `world` with `scale` (its `<mesh><scale>`
+/// times its model's): from the mesh file's frame to the world.
+inline std::array<double, 12> meshAffine(const ignition::math::Pose3d& world,
+                                         const ignition::math::Vector3d& scale) {
+  const ignition::math::Matrix3d rot(world.Rot());
+  std::array<double, 12> m{};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m[static_cast<std::size_t>(4 * r + c)] = rot(r, c) * scale[c];
+    m[static_cast<std::size_t>(4 * r + 3)] = world.Pos()[r];
+  }
+  return m;
 }
 
 /// True when the vertical extent [z - half, z + half] holds the plane.

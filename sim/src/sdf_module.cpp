@@ -31,6 +31,7 @@ std::vector<std::string> candidates() {
 
 struct Loaded {
   ReadSdfWorldFn reader = nullptr;
+  CutSdfMeshesFn mesh_cutter = nullptr;
   std::string why;
 };
 
@@ -53,23 +54,35 @@ Loaded load() {
       continue;
     }
     // Never closed: SDFormat keeps static state that must outlive every call.
-    if (void* entry = dlsym(handle, kSdfWorldEntry)) {
+    void* entry = dlsym(handle, kSdfWorldEntry);
+    void* mesh_entry = dlsym(handle, kSdfMeshEntry);
+    if (entry && mesh_entry) {
       loaded.reader = reinterpret_cast<ReadSdfWorldFn>(entry);
+      loaded.mesh_cutter = reinterpret_cast<CutSdfMeshesFn>(mesh_entry);
       return loaded;
     }
-    note(path + " has no " + kSdfWorldEntry);
+    note(path + " has no " + (entry ? kSdfMeshEntry : kSdfWorldEntry));
   }
   loaded.why = std::string("reading Gazebo worlds needs ") + kModuleFile + ", not found (" +
                (tried.empty() ? "no candidate" : tried) + "); set APFM_SDF_MODULE to its path";
   return loaded;
 }
 
+const Loaded& loadedOnce() {
+  static const Loaded loaded = load();
+  return loaded;
+}
+
 }  // namespace
 
 ReadSdfWorldFn SdfModule::reader(std::string& why) {
-  static const Loaded loaded = load();
-  why = loaded.why;
-  return loaded.reader;
+  why = loadedOnce().why;
+  return loadedOnce().reader;
+}
+
+CutSdfMeshesFn SdfModule::meshCutter(std::string& why) {
+  why = loadedOnce().why;
+  return loadedOnce().mesh_cutter;
 }
 
 }  // namespace apfm::sim

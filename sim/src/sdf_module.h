@@ -14,6 +14,8 @@ class SdfModule {
  public:
   /// The module's reader, or nullptr with `why` saying what was tried. Thread-safe.
   static ReadSdfWorldFn reader(std::string& why);
+  /// The module's mesh cutter (the same module, the same search), or nullptr with `why`.
+  static CutSdfMeshesFn meshCutter(std::string& why);
 };
 
 }  // namespace apfm::sim

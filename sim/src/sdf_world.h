@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,35 @@ struct SdfWorld {
   std::vector<std::string> warnings;
 };
 
-/// The module's one entry point, exported unmangled as kSdfWorldEntry. Never throws.
+/// The module's entry point for a whole world, exported unmangled as kSdfWorldEntry. Never
+/// throws.
 using ReadSdfWorldFn = void (*)(const SdfWorldRequest* request, SdfWorld* out);
 inline constexpr const char* kSdfWorldEntry = "apfmReadSdfWorld2";
+
+/// One mesh collision to cut by the LiDAR's plane, as the plain world reader meets it.
+struct SdfMeshJob {
+  std::string where;     ///< "<file>: model 'M', collision 'C'", the start of its messages
+  std::string uri;       ///< the `<mesh><uri>` as written
+  std::string base_dir;  ///< the folder of the file the `<mesh>` is written in
+  /// Row-major 3x4 affine map from the mesh file's frame to the world (metres): the collision's
+  /// world pose times the `<mesh><scale>` and the model's `<state>` scale.
+  std::array<double, 12> to_world{};
+};
+
+/// What one job gives: an error line (the world's error), or at most one obstacle (a polyline)
+/// and at most one warning.
+struct SdfMeshResult {
+  std::string error;
+  bool has_obstacle = false;
+  SdfObstacle obstacle;
+  std::string warning;
+};
+
+/// The module's entry point for mesh cuts alone (Assimp, without SDFormat reading anything),
+/// exported unmangled as kSdfMeshEntry: `results` gets one result per job, in order, up to and
+/// including the first error. Each file is read once per call. Never throws.
+using CutSdfMeshesFn = void (*)(const SdfWorldRequest* request, const std::vector<SdfMeshJob>* jobs,
+                                std::vector<SdfMeshResult>* results);
+inline constexpr const char* kSdfMeshEntry = "apfmCutSdfMeshes1";
 
 }  // namespace apfm::sim

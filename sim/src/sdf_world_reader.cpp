@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,7 +40,6 @@
 namespace apfm::sim {
 namespace {
 
-using ignition::math::Matrix3d;
 using ignition::math::Pose3d;
 using ignition::math::Vector3d;
 
@@ -115,6 +113,32 @@ std::string geometryName(sdf::GeometryType type) {
   }
 }
 
+/// One mesh collision resolved and cut: the one path both world readers' meshes take, so that
+/// the plain reader's mesh obstacles and lines are the SDFormat path's.
+SdfMeshResult cutMesh(const ModelUriResolver& resolver, MeshSlicer& slicer, const SdfMeshJob& job,
+                      double lidar_height_m) {
+  SdfMeshResult result;
+  const ModelUriResolver::Result file =
+      resolver.resolve(job.uri, job.base_dir.empty() ? "." : job.base_dir);
+  if (file.path.empty()) {
+    result.error = job.where + ": mesh '" + job.uri +
+                   "' not found; searched: " + ModelUriResolver::listed(file.searched);
+    return result;
+  }
+  MeshSlicer::Cut cut = slicer.cut(file.path, job.to_world, lidar_height_m);
+  if (!cut.error.empty()) {
+    result.error = job.where + ": " + cut.error;
+  } else if (!cut.paths.empty()) {
+    result.has_obstacle = true;
+    result.obstacle.kind = SdfObstacle::Kind::kPolyline;
+    result.obstacle.paths = std::move(cut.paths);
+  } else if (cut.spans_plane) {
+    result.warning = job.where + ": mesh " + file.path +
+                     " reaches the LiDAR's plane but its cut is empty; skipped";
+  }
+  return result;
+}
+
 /// While alive, the process's stderr goes to /dev/null: libsdformat's URDF parser (urdfdom)
 /// prints its own lines through console_bridge, which SetQuiet does not reach. The reader's
 /// errors come back through sdf::Errors instead. Loads hold a lock, so no other load's
@@ -162,17 +186,8 @@ class SdfWorldReader {
     IncludeScanner scanner(resolver_);
     if (std::string error = scanner.scan(path_); !error.empty()) throw std::runtime_error(error);
     std::vector<std::string> skipped;
-    for (const IncludeScanner::Missing& m : scanner.missing()) {
-      std::string searched;
-      for (const std::string& place : m.searched)
-        searched += (searched.empty() ? "" : ", ") + place;
-      if (!harmless(ModelUriResolver::modelName(m.uri))) {
-        throw std::runtime_error(path_ + ": model '" + m.uri + "' (included in " + m.file +
-                                 ") not found; searched: " + searched);
-      }
-      out_.warnings.push_back(path_ + ": model '" + m.uri +
-                              "' not found, skipped (it has nothing at the LiDAR's plane)");
-      skipped.push_back(m.uri);
+    if (std::string error = scanner.reportMissing(path_, out_.warnings, &skipped); !error.empty()) {
+      throw std::runtime_error(error);
     }
 
     sdf::ParserConfig config;
@@ -276,49 +291,17 @@ class SdfWorldReader {
     }
   }
 
-  /// Ground planes and suns: models that are not there are skipped, as nothing of them is at
-  /// the LiDAR's plane (a plane at z = 0 is below it, a light has no collision).
-  static bool harmless(std::string name) {
-    std::string key;
-    for (const unsigned char c : name) {
-      if (std::isalnum(c)) key += static_cast<char>(std::tolower(c));
-    }
-    return key == "groundplane" || key == "sun";
-  }
-
   void addMesh(const sdf::Collision& collision, const sdf::Mesh& mesh, const Pose3d& world,
                const Vector3d& scale, const std::string& label) {
-    const std::string where =
-        path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
-    const std::string base = std::filesystem::path(mesh.FilePath()).parent_path().string();
-    const ModelUriResolver::Result file = resolver_.resolve(mesh.Uri(), base.empty() ? "." : base);
-    if (file.path.empty()) {
-      std::string searched;
-      for (const std::string& place : file.searched)
-        searched += (searched.empty() ? "" : ", ") + place;
-      throw std::runtime_error(where + ": mesh '" + mesh.Uri() +
-                               "' not found; searched: " + searched);
-    }
-    const Matrix3d rot(world.Rot());
-    const Vector3d s = mesh.Scale() * scale;
-    MeshSlicer::Affine m{};
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) m[static_cast<std::size_t>(4 * r + c)] = rot(r, c) * s[c];
-      m[static_cast<std::size_t>(4 * r + 3)] = world.Pos()[r];
-    }
-    MeshSlicer::Cut cut = slicer_.cut(file.path, m, lidar_height_m_);
-    if (!cut.error.empty()) throw std::runtime_error(where + ": " + cut.error);
-    if (cut.paths.empty()) {
-      if (cut.spans_plane) {
-        out_.warnings.push_back(where + ": mesh " + file.path +
-                                " reaches the LiDAR's plane but its cut is empty; skipped");
-      }
-      return;
-    }
-    SdfObstacle o;
-    o.kind = SdfObstacle::Kind::kPolyline;
-    o.paths = std::move(cut.paths);
-    out_.obstacles.push_back(std::move(o));
+    SdfMeshJob job;
+    job.where = path_ + ": model '" + label + "', collision '" + collision.Name() + "'";
+    job.uri = mesh.Uri();
+    job.base_dir = std::filesystem::path(mesh.FilePath()).parent_path().string();
+    job.to_world = plane_cut::meshAffine(world, mesh.Scale() * scale);
+    SdfMeshResult result = cutMesh(resolver_, slicer_, job, lidar_height_m_);
+    if (!result.error.empty()) throw std::runtime_error(result.error);
+    if (!result.warning.empty()) out_.warnings.push_back(std::move(result.warning));
+    if (result.has_obstacle) out_.obstacles.push_back(std::move(result.obstacle));
   }
 
   void addCollision(const sdf::Collision& collision, const Pose3d& world, const Vector3d& scale,
@@ -383,6 +366,25 @@ class SdfWorldReader {
 
 }  // namespace
 }  // namespace apfm::sim
+
+extern "C" __attribute__((visibility("default"))) void apfmCutSdfMeshes1(
+    const apfm::sim::SdfWorldRequest* request, const std::vector<apfm::sim::SdfMeshJob>* jobs,
+    std::vector<apfm::sim::SdfMeshResult>* results) {
+  static_assert(std::is_same_v<decltype(&apfmCutSdfMeshes1), apfm::sim::CutSdfMeshesFn>);
+  results->clear();
+  try {
+    const apfm::sim::ModelUriResolver resolver(request->path, request->model_paths);
+    apfm::sim::MeshSlicer slicer;
+    for (const apfm::sim::SdfMeshJob& job : *jobs) {
+      results->push_back(apfm::sim::cutMesh(resolver, slicer, job, request->lidar_height_m));
+      if (!results->back().error.empty()) return;
+    }
+  } catch (const std::exception& e) {
+    results->emplace_back().error = request->path + ": " + e.what();
+  } catch (...) {
+    results->emplace_back().error = request->path + ": the mesh reader failed";
+  }
+}
 
 extern "C" __attribute__((visibility("default"))) void apfmReadSdfWorld2(
     const apfm::sim::SdfWorldRequest* request, apfm::sim::SdfWorld* out) {

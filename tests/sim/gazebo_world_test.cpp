@@ -18,42 +18,17 @@
 #include "apfm/sim/room_file.h"
 #include "apfm/sim/world_importer.h"
 #include "apfm/sim/world_sample.h"
+#include "scoped_env.h"
 #include "temp_files.h"
 
 namespace apfm::sim {
 namespace {
 
 namespace fs = std::filesystem;
+using test::Env;
 using test::errorOf;
 using test::TempDir;
 using testing::HasSubstr;
-
-/// Sets (or unsets, for nullopt) environment variables for one test and puts them back after.
-class Env {
- public:
-  Env() {
-    for (const char* name :
-         {"GAZEBO_MODEL_PATH", "GZ_SIM_RESOURCE_PATH", "IGN_GAZEBO_RESOURCE_PATH", "SDF_PATH",
-          "GZ_FUEL_CACHE_PATH", "HOME"}) {
-      const char* v = std::getenv(name);
-      saved_[name] = v ? std::optional<std::string>(v) : std::nullopt;
-      unsetenv(name);
-    }
-  }
-  ~Env() {
-    for (const auto& [name, value] : saved_) {
-      if (value) {
-        setenv(name.c_str(), value->c_str(), 1);
-      } else {
-        unsetenv(name.c_str());
-      }
-    }
-  }
-  void set(const char* name, const std::string& value) { setenv(name, value.c_str(), 1); }
-
- private:
-  std::map<std::string, std::optional<std::string>> saved_;
-};
 
 std::string worldXml(const std::string& body) {
   return "<?xml version=\"1.0\"?>\n<sdf version=\"1.7\">\n<world name=\"w\">\n" + body +

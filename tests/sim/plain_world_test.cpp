@@ -1,11 +1,13 @@
 // The plain world reader (BARN's worlds without SDFormat) against the SDFormat module itself:
 // the same obstacles bit for bit, the same robot, start and warnings, on every BARN sample, on
 // worlds `apfm bench make-barn` writes, and on hand-made plain worlds that turn, scale and
-// nest poses. What it does not know goes to SDFormat, and bad input ends in one line.
+// nest poses; on the TurtleBot3 worlds and hand-made ones with includes, nested models and
+// meshes. What it does not know goes to SDFormat, and bad input ends in one line, the same.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,7 +17,9 @@
 #include "apfm/json_file.h"
 #include "apfm/sim/world_importer.h"
 #include "plain_world_reader.h"
+#include "scoped_env.h"
 #include "sdf_module.h"
+#include "temp_files.h"
 
 namespace apfm::sim {
 namespace {
@@ -42,6 +46,34 @@ SdfWorld viaSdformat(const SdfWorldRequest& request) {
   return world;
 }
 
+/// Every field of two readings, compared exactly: the same decimal text through the same
+/// operations.
+void expectSameWorld(const SdfWorld& plain, const SdfWorld& sdf) {
+  EXPECT_EQ(plain.error, sdf.error);
+  ASSERT_EQ(plain.obstacles.size(), sdf.obstacles.size());
+  for (std::size_t i = 0; i < sdf.obstacles.size(); ++i) {
+    const SdfObstacle& a = plain.obstacles[i];
+    const SdfObstacle& b = sdf.obstacles[i];
+    EXPECT_EQ(a.kind, b.kind) << i;
+    EXPECT_EQ(a.x_m, b.x_m) << i;
+    EXPECT_EQ(a.y_m, b.y_m) << i;
+    EXPECT_EQ(a.yaw_rad, b.yaw_rad) << i;
+    EXPECT_EQ(a.size_x_m, b.size_x_m) << i;
+    EXPECT_EQ(a.size_y_m, b.size_y_m) << i;
+    EXPECT_EQ(a.radius_m, b.radius_m) << i;
+    ASSERT_EQ(a.paths.size(), b.paths.size()) << i;
+    for (std::size_t k = 0; k < a.paths.size(); ++k) {
+      EXPECT_EQ(a.paths[k].closed, b.paths[k].closed) << i << " " << k;
+      EXPECT_EQ(a.paths[k].xy_m, b.paths[k].xy_m) << i << " " << k;
+    }
+  }
+  EXPECT_EQ(plain.has_robot, sdf.has_robot);
+  EXPECT_EQ(plain.start_x_m, sdf.start_x_m);
+  EXPECT_EQ(plain.start_y_m, sdf.start_y_m);
+  EXPECT_EQ(plain.start_yaw_rad, sdf.start_yaw_rad);
+  EXPECT_EQ(plain.warnings, sdf.warnings);
+}
+
 /// Both readers on one file: the plain one must accept it and agree exactly.
 void expectSameAsSdformat(const std::string& path, const std::string& robot = "") {
   SCOPED_TRACE(path);
@@ -49,26 +81,15 @@ void expectSameAsSdformat(const std::string& path, const std::string& robot = ""
   SdfWorld plain;
   std::string why;
   ASSERT_TRUE(PlainWorldReader::read(readTextFile(path), request, plain, &why)) << why;
-  const SdfWorld sdf = viaSdformat(request);
-  EXPECT_EQ(plain.error, sdf.error);
-  ASSERT_EQ(plain.obstacles.size(), sdf.obstacles.size());
-  for (std::size_t i = 0; i < sdf.obstacles.size(); ++i) {
-    const SdfObstacle& a = plain.obstacles[i];
-    const SdfObstacle& b = sdf.obstacles[i];
-    EXPECT_EQ(a.kind, b.kind) << i;
-    // Exact: the same decimal text through the same operations.
-    EXPECT_EQ(a.x_m, b.x_m) << i;
-    EXPECT_EQ(a.y_m, b.y_m) << i;
-    EXPECT_EQ(a.yaw_rad, b.yaw_rad) << i;
-    EXPECT_EQ(a.size_x_m, b.size_x_m) << i;
-    EXPECT_EQ(a.size_y_m, b.size_y_m) << i;
-    EXPECT_EQ(a.radius_m, b.radius_m) << i;
-  }
-  EXPECT_EQ(plain.has_robot, sdf.has_robot);
-  EXPECT_EQ(plain.start_x_m, sdf.start_x_m);
-  EXPECT_EQ(plain.start_y_m, sdf.start_y_m);
-  EXPECT_EQ(plain.start_yaw_rad, sdf.start_yaw_rad);
-  EXPECT_EQ(plain.warnings, sdf.warnings);
+  expectSameWorld(plain, viaSdformat(request));
+}
+
+/// The importer's way: the plain reader when it takes the file, else the module. `plain` says
+/// which it was.
+SdfWorld viaImporter(const SdfWorldRequest& request, bool& plain, std::string& why) {
+  SdfWorld world;
+  plain = PlainWorldReader::read(readTextFile(request.path), request, world, &why);
+  return plain ? world : viaSdformat(request);
 }
 
 fs::path scratch(const std::string& name) {
@@ -188,7 +209,8 @@ TEST(PlainWorld, WhatItDoesNotKnowGoesToSdformat) {
                    "<model name='m'><link name='l'><collision name='c'><geometry><mesh><uri>x.dae"
                    "</uri></mesh></geometry></collision></link></model>" +
                    tail},
-      {"nested", head + "<model name='o'>" + box + "<link name='l'/></model>" + tail},
+      {"nested frame", head + "<model name='o'>" + box + "<frame name='f'/></model>" + tail},
+      {"file include", head + "<include><uri>file:///nowhere/m</uri></include>" + box + tail},
       {"relative_to", head +
                           "<model name='m'><pose relative_to='x'>0 0 0 0 0 0</pose><link "
                           "name='l'/></model>" +
@@ -219,7 +241,7 @@ TEST(PlainWorld, WhatItDoesNotKnowGoesToSdformat) {
     EXPECT_FALSE(why.empty()) << what;
     EXPECT_EQ(out.warnings, std::vector<std::string>{"untouched"}) << what;
   }
-  // Through the importer, such a world still ends in a room or in SDFormat's one line.
+  // Through the importer, a world of nested models (now plain) still ends in its room.
   const std::string nested = writeScratch(
       "nested.sdf", head + "<model name='o'>" + box + "<link name='l'/></model>" + tail);
   EXPECT_EQ(importWorld(nested, Parameters{}).room.obstacles().size(), 1u);
@@ -241,6 +263,227 @@ TEST(PlainWorld, DamagedBarnWorldsEndInOneLineNamingTheFile) {
       const std::string message = e.what();
       EXPECT_EQ(message.rfind(path, 0), 0u) << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+  }
+}
+
+const std::string kTurtleBot3 = std::string(APFM_SAMPLES_DIR) + "/worlds/turtlebot3/worlds";
+
+TEST(PlainWorld, TurtleBot3WorldsAndThePaperWorldAsSdformatReadsThem) {
+  // No Fuel cache: the ground plane and sun are the warnings they are for a user without one.
+  test::Env env;
+  test::TempDir home;
+  env.set("HOME", home.file("home"));
+  std::vector<std::string> worlds = {std::string(APFM_SAMPLES_DIR) +
+                                     "/worlds/obstacle_avoidance.sdf"};
+  for (const auto& entry : fs::directory_iterator(kTurtleBot3)) worlds.push_back(entry.path());
+  std::sort(worlds.begin(), worlds.end());
+  ASSERT_EQ(worlds.size(), 8u);
+  for (const std::string& path : worlds) {
+    SCOPED_TRACE(path);
+    bool plain = false;
+    std::string why;
+    const SdfWorld world = viaImporter(requestFor(path), plain, why);
+    expectSameWorld(world, viaSdformat(requestFor(path)));
+    EXPECT_TRUE(world.error.empty()) << world.error;
+    // The house is the world the plain reader's includes and meshes are for.
+    if (path.find("turtlebot3_house") != std::string::npos) {
+      EXPECT_TRUE(plain) << why;
+      EXPECT_EQ(world.obstacles.size(), 60u);
+    }
+  }
+}
+
+/// A model folder: model.config naming model.sdf (of `version`).
+void writeModel(const fs::path& dir, const std::string& sdf, const std::string& version = "1.7") {
+  fs::create_directories(dir);
+  std::ofstream(dir / "model.config")
+      << "<?xml version=\"1.0\"?><model><name>m</name><sdf version=\"" + version +
+             "\">model.sdf</sdf></model>";
+  std::ofstream(dir / "model.sdf") << sdf;
+}
+
+std::string modelSdf(const std::string& version, const std::string& name, const std::string& body) {
+  return "<?xml version='1.0'?>\n<sdf version='" + version + "'><model name='" + name + "'>" +
+         body + "</model></sdf>\n";
+}
+
+std::string linkSdf(const std::string& name, const std::string& pose, const std::string& geometry,
+                    const std::string& collision_pose = "0 0 0 0 0 0") {
+  return "<link name='" + name + "'><pose>" + pose + "</pose><collision name='c_" + name +
+         "'><pose>" + collision_pose + "</pose><geometry>" + geometry +
+         "</geometry></collision></link>";
+}
+
+std::string meshSdf(const std::string& uri, const std::string& scale = "") {
+  return "<mesh><uri>" + uri + "</uri>" + (scale.empty() ? "" : "<scale>" + scale + "</scale>") +
+         "</mesh>";
+}
+
+const std::string kBox = "<box><size>0.4 0.3 0.5</size></box>";
+const std::string kDrum = "<cylinder><radius>0.2</radius><length>0.6</length></cylinder>";
+
+/// Model folders the hand-made worlds include: "props" (SDF 1.6: two Collada meshes of the
+/// TurtleBot3 house, one scaled and turned, a nested model turned about every axis holding a
+/// nested include renamed and moved), "crate" (a box, SDF 1.9) and a Fuel model "drum".
+void writeProps(const fs::path& dir) {
+  const std::string house =
+      std::string(APFM_SAMPLES_DIR) + "/worlds/turtlebot3/models/turtlebot3_house";
+  fs::create_directories(dir / "props" / "meshes");
+  fs::copy_file(house + "/cafe_table/meshes/cafe_table.dae", dir / "props/meshes/table.dae");
+  fs::copy_file(house + "/mailbox/meshes/mailbox.dae", dir / "props/meshes/mailbox.dae");
+  writeModel(dir / "crate", modelSdf("1.9", "crate", linkSdf("l", "0 0 0.25 0 0 0.3", kBox)),
+             "1.9");
+  writeModel(dir / "props",
+             modelSdf("1.6", "props",
+                      "<pose frame=''>0.5 -0.5 0 0 0 0.2</pose>" +
+                          linkSdf("table", "1 0 0 0 0 0.7",
+                                  meshSdf("model://props/meshes/table.dae", "0.5 0.8 0.7"),
+                                  "0.1 0.2 0 0 0 -0.4") +
+                          linkSdf("mailbox", "-1 0.5 0 0 0 2.1",
+                                  meshSdf("model://props/meshes/mailbox.dae")) +
+                          "<model name='shelf'><pose>0 2 0.1 0.02 -0.03 1.1</pose>" +
+                          linkSdf("board", "0.3 0 0 0 0 0.4", kBox, "0 0.1 0.05 0 0 0") +
+                          "<include><uri>model://crate</uri><name>boxed</name>"
+                          "<pose>0.5 0.5 0 0 0 -0.6</pose></include>"
+                          "<model name='inner'><pose>-0.4 0.2 0 0 0 2.5</pose>" +
+                          linkSdf("pole", "0.1 0 0 0 0 0", kDrum) + "</model></model>"),
+             "1.6");
+  writeModel(dir / "cache/fuel.gazebosim.org/openrobotics/models/drum/2",
+             modelSdf("1.8", "drum", linkSdf("l", "0 0 0.3 0 0 0", kDrum)), "1.8");
+}
+
+/// writeProps() in a folder of the test's own, with no Fuel cache but the folder's.
+struct PropsFolder {
+  PropsFolder() {
+    writeProps(dir.path());
+    env.set("HOME", dir.file("home"));
+    env.set("GZ_FUEL_CACHE_PATH", dir.file("cache"));
+  }
+  test::Env env;
+  test::TempDir dir;
+};
+
+std::string worldSdf(const std::string& version, const std::string& body) {
+  return "<?xml version='1.0'?>\n<sdf version='" + version + "'><world name='w'>" + body +
+         "</world></sdf>\n";
+}
+
+TEST(PlainWorld, IncludesNestedModelsAndMeshesAsSdformatReadsThem) {
+  const PropsFolder props;
+  const test::TempDir& dir = props.dir;
+  const std::string body =
+      "<include><uri>https://fuel.gazebosim.org/1.0/OpenRobotics/models/Ground Plane</uri>"
+      "</include>"
+      "<include><uri>model://props</uri><name>props_a</name><pose>2 1 0 0 0 0.9</pose>"
+      "<static>true</static></include>"
+      "<include><uri>model://props</uri><name>props_b</name><pose>-3 -2 0 0 0 -2.2</pose>"
+      "</include>"
+      "<include><uri>model://props</uri></include>"
+      "<include><uri>https://fuel.gazebosim.org/1.0/OpenRobotics/models/Drum</uri>"
+      "<pose>4 -4 0 0 0 0</pose><plugin name='p' filename='libp.so'/></include>"
+      "<model name='holder'><pose>1 -3 0 0 0 1.3</pose>" +
+      linkSdf("base", "0 0 0 0 0 0", kBox) +
+      "<include><uri>model://crate</uri><name>inner</name><pose>0.6 0 0 0 0 0.5</pose></include>"
+      "<model name='deep'><pose>0 1 0 0.1 0 0.4</pose><include><uri>https://fuel.gazebosim.org/"
+      "1.0/openrobotics/models/drum/2</uri></include></model></model>"
+      "<model name='turtlebot3_burger'><pose>-1 -1 0 0 0 0.3</pose>" +
+      linkSdf("base", "0 0 0 0 0 0", meshSdf("model://props/meshes/nothing_needed.dae")) +
+      "</model>"
+      "<state world_name='w'><model name='props_b'><pose>-3 -2.5 0 0 0 -2</pose>"
+      "<scale>1.5 0.7 1</scale></model></state>";
+  for (const std::string version : {"1.6", "1.8"}) {
+    const std::string path = dir.write("w" + version + ".sdf", worldSdf(version, body));
+    SCOPED_TRACE(path);
+    SdfWorld plain;
+    std::string why;
+    ASSERT_TRUE(PlainWorldReader::read(readTextFile(path), requestFor(path), plain, &why)) << why;
+    const SdfWorld sdf = viaSdformat(requestFor(path));
+    expectSameWorld(plain, sdf);
+    EXPECT_TRUE(sdf.error.empty()) << sdf.error;
+    std::size_t meshes = 0;
+    for (const SdfObstacle& o : sdf.obstacles) meshes += o.kind == SdfObstacle::Kind::kPolyline;
+    EXPECT_EQ(meshes, 6u);               // two meshes in each of three props
+    EXPECT_EQ(sdf.warnings.size(), 1u);  // the ground plane
+    EXPECT_TRUE(sdf.has_robot);
+  }
+}
+
+TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
+  const PropsFolder props;
+  const test::TempDir& dir = props.dir;
+  writeModel(dir.path() / "nomesh",
+             modelSdf("1.8", "nomesh",
+                      linkSdf("l", "0 0 0 0 0 0", meshSdf("model://props/meshes/gone.dae"))));
+  writeModel(
+      dir.path() / "elsewhere",
+      modelSdf("1.8", "elsewhere", linkSdf("l", "0 0 0 0 0 0", meshSdf("model://nowhere/m.dae"))));
+  fs::create_directories(dir.path() / "junk/meshes");
+  std::ofstream(dir.path() / "junk/meshes/junk.dae") << "<COLLADA>not a mesh";
+  writeModel(dir.path() / "junk",
+             modelSdf("1.8", "junk",
+                      linkSdf("l", "0 0 0 0 0 0", meshSdf("model://junk/meshes/junk.dae"))));
+  writeModel(dir.path() / "above",
+             modelSdf("1.8", "above",
+                      linkSdf("l", "0 0 0 0 0 0", meshSdf("model://above/statue_above.obj"))));
+  fs::copy_file(kData + "/statue_above.obj", dir.path() / "above/statue_above.obj");
+  writeModel(dir.path() / "bomb",
+             "<?xml version='1.0'?>\n<!DOCTYPE sdf [<!ENTITY a 'aaaa'>]>\n<sdf version='1.8'>"
+             "<model name='&a;'>" +
+                 linkSdf("l", "0 0 0 0 0 0", kBox) + "</model></sdf>");
+  fs::create_directories(dir.path() / "noconfig");
+  std::ofstream(dir.path() / "noconfig/model.sdf")
+      << modelSdf("1.8", "noconfig", linkSdf("l", "0 0 0 0 0 0", kBox));
+  writeModel(dir.path() / "light",
+             "<?xml version='1.0'?><sdf version='1.8'><light name='lamp' type='point'/></sdf>");
+  writeModel(dir.path() / "loop",
+             modelSdf("1.8", "loop", "<include><uri>model://loop</uri></include>"));
+
+  const auto inc = [](const std::string& uri, const std::string& more = "") {
+    return "<include><uri>" + uri + "</uri>" + more + "</include>";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"a mesh file not there", inc("model://nomesh")},
+      {"a mesh's model not there", inc("model://elsewhere")},
+      {"a mesh Assimp does not read", inc("model://junk")},
+      {"a mesh cut before a bad one", inc("model://props") + inc("model://junk")},
+      {"a mesh above the plane", inc("model://above")},
+      {"a model not there", inc("model://props") + inc("model://nowhere")},
+      {"an entity in an included file", inc("model://bomb")},
+      {"a model folder without model.config", inc("model://noconfig")},
+      {"an included light", inc("model://light")},
+      {"a model including itself", inc("model://loop")},
+      {"two includes of one name", inc("model://crate") + inc("model://crate")},
+      {"a name override clashing",
+       inc("model://props", "<name>crate</name>") + inc("model://crate")},
+      {"an include merged", "<include merge='true'><uri>model://crate</uri></include>"},
+      {"a nested model and a link of one name",
+       "<model name='m'>" + linkSdf("x", "0 0 0 0 0 0", kBox) + "<model name='x'>" +
+           linkSdf("y", "0 0 0 0 0 0", kBox) + "</model></model>"},
+      {"an include pose relative to a frame",
+       inc("model://crate", "<pose relative_to='world'>1 0 0 0 0 0</pose>")},
+      {"a mesh with a submesh",
+       "<model name='m'>" +
+           linkSdf("l", "0 0 0 0 0 0",
+                   "<mesh><uri>model://props/meshes/table.dae</uri><submesh>"
+                   "<name>a</name></submesh></mesh>") +
+           "</model>"},
+  };
+  for (const auto& [what, body] : cases) {
+    for (const std::string robot : {"", "turtlebot3_burger"}) {
+      SCOPED_TRACE(what + (robot.empty() ? "" : ", robot named but absent"));
+      const std::string path = dir.write("bad.sdf", worldSdf("1.8", body));
+      bool plain = false;
+      std::string why;
+      const SdfWorld world = viaImporter(requestFor(path, robot), plain, why);
+      expectSameWorld(world, viaSdformat(requestFor(path, robot)));
+      // The mesh faults are the plain reader's own now (the cut is the module's).
+      EXPECT_EQ(plain, what.rfind("a mesh", 0) == 0 && what != "a mesh with a submesh") << why;
+      if (!world.error.empty()) {
+        // The world, or the included file the fault is in.
+        EXPECT_EQ(world.error.rfind(dir.path().string(), 0), 0u) << world.error;
+        EXPECT_EQ(world.error.find('\n'), std::string::npos) << world.error;
+      }
     }
   }
 }
