@@ -187,7 +187,7 @@ class Walk {
 
   void read() {
     const Node& sdf = doc_.nodes.front();
-    checkRoot(sdf);
+    checkRoot(sdf, false);
     std::vector<const Node*> worlds;
     for (const Node* n : sdf.kids) {
       if (n->name != "world") notPlain(*n, "<" + n->name + "> beside the world");
@@ -221,11 +221,16 @@ class Walk {
     std::size_t warning_at = 0;
   };
 
-  static void checkRoot(const Node& sdf) {
+  /// `included`: a model file, which may be SDF 1.5 too (the TurtleBot3 world's is): SDFormat's
+  /// conversion from 1.5 to 1.6 moves a world's gravity and rewrites IMU noise, nothing here.
+  static void checkRoot(const Node& sdf, bool included) {
     if (sdf.name != "sdf") notPlain(sdf, "the root is <" + sdf.name + ">, not <sdf>");
     allowAttributes(sdf, {"version"});
     static const std::set<std::string> versions = {"1.6", "1.7", "1.8", "1.9"};
-    if (!versions.count(attribute(sdf, "version"))) notPlain(sdf, "SDF version not 1.6-1.9");
+    const std::string version = attribute(sdf, "version");
+    if (!versions.count(version) && !(included && version == "1.5")) {
+      notPlain(sdf, "SDF version not 1.6-1.9");
+    }
   }
 
   /// The include tree walked as the module walks it first: its bounds, its self-includes and
@@ -401,7 +406,7 @@ class Walk {
                                  : found->second;
     if (file.empty()) notPlain(*uri_node, "a model folder without its SDF file");
     const Node& sdf = load(file, *uri_node).nodes.front();
-    checkRoot(sdf);
+    checkRoot(sdf, true);
     if (sdf.kids.size() != 1 || sdf.kids.front()->name != "model") {
       notPlain(*uri_node, "an included file that is not one <model>");
     }

@@ -286,9 +286,10 @@ TEST(PlainWorld, TurtleBot3WorldsAndThePaperWorldAsSdformatReadsThem) {
     const SdfWorld world = viaImporter(requestFor(path), plain, why);
     expectSameWorld(world, viaSdformat(requestFor(path)));
     EXPECT_TRUE(world.error.empty()) << world.error;
-    // The house is the world the plain reader's includes and meshes are for.
+    // The house is the world the plain reader's includes and meshes are for; the TurtleBot3
+    // world's model is SDF 1.5; the paper world's robot has joints (SDFormat's).
+    EXPECT_EQ(plain, path.find("obstacle_avoidance") == std::string::npos) << why;
     if (path.find("turtlebot3_house") != std::string::npos) {
-      EXPECT_TRUE(plain) << why;
       EXPECT_EQ(world.obstacles.size(), 60u);
     }
   }
@@ -325,7 +326,8 @@ const std::string kDrum = "<cylinder><radius>0.2</radius><length>0.6</length></c
 
 /// Model folders the hand-made worlds include: "props" (SDF 1.6: two Collada meshes of the
 /// TurtleBot3 house, one scaled and turned, a nested model turned about every axis holding a
-/// nested include renamed and moved), "crate" (a box, SDF 1.9) and a Fuel model "drum".
+/// nested include renamed and moved), "crate" (a box, SDF 1.9) and a Fuel model "drum" (SDF
+/// 1.5).
 void writeProps(const fs::path& dir) {
   const std::string house =
       std::string(APFM_SAMPLES_DIR) + "/worlds/turtlebot3/models/turtlebot3_house";
@@ -350,7 +352,7 @@ void writeProps(const fs::path& dir) {
                           linkSdf("pole", "0.1 0 0 0 0 0", kDrum) + "</model></model>"),
              "1.6");
   writeModel(dir / "cache/fuel.gazebosim.org/openrobotics/models/drum/2",
-             modelSdf("1.8", "drum", linkSdf("l", "0 0 0.3 0 0 0", kDrum)), "1.8");
+             modelSdf("1.5", "drum", linkSdf("l", "0 0 0.3 0 0 0", kDrum)), "1.5");
 }
 
 /// writeProps() in a folder of the test's own, with no Fuel cache but the folder's.
