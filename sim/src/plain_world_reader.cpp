@@ -405,8 +405,15 @@ class Walk {
                                  ? IncludeScanner::modelFile(found->second)
                                  : found->second;
     if (file.empty()) notPlain(*uri_node, "a model folder without its SDF file");
-    const Node& sdf = load(file, *uri_node).nodes.front();
+    const Document& doc = load(file, *uri_node);
+    const Node& sdf = doc.nodes.front();
     checkRoot(sdf, true);
+    // Nested models are held to SDFormat's answers for SDF 1.6 and later only.
+    const auto nesting = [](const Node& n) { return n.name == "model" || n.name == "include"; };
+    if (attribute(sdf, "version") == "1.5" &&
+        std::count_if(doc.nodes.begin(), doc.nodes.end(), nesting) > 1) {
+      notPlain(*uri_node, "nested models in an SDF 1.5 file");
+    }
     if (sdf.kids.size() != 1 || sdf.kids.front()->name != "model") {
       notPlain(*uri_node, "an included file that is not one <model>");
     }

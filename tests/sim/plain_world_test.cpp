@@ -438,6 +438,12 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       << modelSdf("1.8", "noconfig", linkSdf("l", "0 0 0 0 0 0", kBox));
   writeModel(dir.path() / "light",
              "<?xml version='1.0'?><sdf version='1.8'><light name='lamp' type='point'/></sdf>");
+  writeModel(
+      dir.path() / "old",
+      modelSdf("1.5", "old",
+               linkSdf("l", "0 0 0 0 0 0", kBox) + "<model name='n'><pose>1 0 0 0 0 0.5</pose>" +
+                   linkSdf("l", "0 0 0 0 0 0", kBox) + "</model>"),
+      "1.5");
   writeModel(dir.path() / "loop",
              modelSdf("1.8", "loop", "<include><uri>model://loop</uri></include>"));
 
@@ -455,6 +461,7 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       {"a model folder without model.config", inc("model://noconfig")},
       {"an included light", inc("model://light")},
       {"a model including itself", inc("model://loop")},
+      {"a nested model in an SDF 1.5 file", inc("model://old")},
       {"two includes of one name", inc("model://crate") + inc("model://crate")},
       {"a name override clashing",
        inc("model://props", "<name>crate</name>") + inc("model://crate")},
