@@ -238,6 +238,12 @@ class Walk {
   void scanIncludes() {
     resolver_ = std::make_unique<ModelUriResolver>(request_.path, request_.model_paths);
     scanner_ = std::make_unique<IncludeScanner>(*resolver_);
+    // SDFormat's own model:// search skips a folder whose name holds ':' (its URI map cannot
+    // hold it) and may find the model further on; the module's scan would not.
+    for (const std::string& dir : resolver_->modelDirs()) {
+      if (dir.find(':') != std::string::npos)
+        notPlain(doc_.nodes.front(), "a model folder with ':'");
+    }
     if (!scanner_->scan(request_.path).empty()) notPlain(doc_.nodes.front(), "an include error");
     if (!scanner_->reportMissing(request_.path, warnings_).empty()) {
       notPlain(doc_.nodes.front(), "a model not found");
@@ -503,7 +509,7 @@ class Walk {
         out_.start_yaw_rad = model_world.Rot().Yaw();
       }
       // The robot's links give no obstacle, but SDFormat would still have to accept them.
-      readModel(m, model_world, ms, m.name, &m == robot);
+      readModel(m, model_world, ms, m.name, &m == robot, 0);
     }
     // After the walk, as the module reports SDFormat's errors before this one.
     if (!request_.robot_name.empty() && !robot) {
@@ -516,9 +522,12 @@ class Walk {
   static Pose3d poseIn(const Entry& m) { return m.pose ? *m.pose : poseOf(only(*m.model, "pose")); }
 
   /// A model's links, then its nested models (in their order), as the module walks them.
+  /// `depth`: the models above it; deeper than the include bound is SDFormat's to judge (and
+  /// this walk's recursion stays short).
   void readModel(const Entry& entry, const Pose3d& model_world, const ModelState* state,
-                 const std::string& label, bool is_robot) {
+                 const std::string& label, bool is_robot, int depth) {
     const Node& model = *entry.model;
+    if (depth > IncludeScanner::kMaxIncludeDepth) notPlain(model, "models nested too deep");
     allowAttributes(model, {"name"});
     static const std::set<std::string> structural = {"frame", "joint"};
     // Links and nested models share one namespace in SDFormat's frame graph.
@@ -556,7 +565,8 @@ class Walk {
     const std::vector<Entry> nested = entries(model, entry.dir, names);
     if (links == 0 && nested.empty()) notPlain(model, "a model without links");
     for (const Entry& n : nested) {
-      readModel(n, compose(model_world, poseIn(n)), nullptr, label + "::" + n.name, is_robot);
+      readModel(n, compose(model_world, poseIn(n)), nullptr, label + "::" + n.name, is_robot,
+                depth + 1);
     }
   }
 

@@ -444,6 +444,13 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
                linkSdf("l", "0 0 0 0 0 0", kBox) + "<model name='n'><pose>1 0 0 0 0 0.5</pose>" +
                    linkSdf("l", "0 0 0 0 0 0", kBox) + "</model>"),
       "1.5");
+  // Nested far deeper than a world author would: left to SDFormat, never the walk's stack.
+  std::string deep = linkSdf("l", "0 0 0 0 0 0", kBox);
+  for (int i = 0; i < 200; ++i) {
+    deep = "<model name='d" + std::to_string(i) + "'><pose>0.01 0 0 0 0 0.01</pose>" + deep +
+           "</model>";
+  }
+  writeModel(dir.path() / "deep", modelSdf("1.8", "deep", deep));
   writeModel(dir.path() / "loop",
              modelSdf("1.8", "loop", "<include><uri>model://loop</uri></include>"));
 
@@ -462,6 +469,7 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       {"an included light", inc("model://light")},
       {"a model including itself", inc("model://loop")},
       {"a nested model in an SDF 1.5 file", inc("model://old")},
+      {"models nested 200 deep", inc("model://deep")},
       {"two includes of one name", inc("model://crate") + inc("model://crate")},
       {"a name override clashing",
        inc("model://props", "<name>crate</name>") + inc("model://crate")},
@@ -495,6 +503,23 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       }
     }
   }
+}
+
+TEST(PlainWorld, AModelFolderNamedWithAColonIsLeftToSdformat) {
+  // SDFormat's own search cannot hold such a folder and may find the model further on.
+  const PropsFolder props;
+  const test::TempDir& dir = props.dir;
+  writeModel(dir.path() / "odd:folder" / "crate",
+             modelSdf("1.8", "crate", linkSdf("l", "0 0 0.25 0 0 0", kDrum)));
+  const std::string path =
+      dir.write("w.sdf", worldSdf("1.8", "<include><uri>model://crate</uri></include>"));
+  SdfWorldRequest request = requestFor(path);
+  SdfWorld plain;
+  std::string why;
+  EXPECT_TRUE(PlainWorldReader::read(readTextFile(path), request, plain, &why)) << why;
+  request.model_paths = {(dir.path() / "odd:folder").string()};
+  EXPECT_FALSE(PlainWorldReader::read(readTextFile(path), request, plain, &why));
+  EXPECT_THAT(why, testing::HasSubstr("':'"));
 }
 
 }  // namespace
