@@ -529,17 +529,19 @@ class Walk {
     const Node& model = *entry.model;
     if (depth > IncludeScanner::kMaxIncludeDepth) notPlain(model, "models nested too deep");
     allowAttributes(model, {"name"});
-    static const std::set<std::string> structural = {"frame", "joint"};
-    // Links and nested models share one namespace in SDFormat's frame graph.
-    std::set<std::string> names;
+    // Links, joints and nested models share one namespace in SDFormat's frame graph.
+    std::set<std::string> names, link_names;
+    std::vector<const Node*> joints;
     std::size_t links = 0;
     for (const Node* link : model.kids) {
-      if (structural.count(link->name)) notPlain(*link, "<" + link->name + "> in a model");
+      if (link->name == "frame") notPlain(*link, "<frame> in a model");
+      if (link->name == "joint") joints.push_back(link);
       if (link->name != "link") continue;
       ++links;
       allowAttributes(*link, {"name"});
       const std::string link_name = nameOf(*link);
       if (!names.insert(link_name).second) notPlain(*link, "a second link of one name");
+      link_names.insert(link_name);
       const Pose3d link_pose = poseOf(only(*link, "pose"));
       Pose3d link_world = compose(model_world, link_pose);
       // SDFormat resolves a collision's pose through its link's frame graph, as
@@ -564,9 +566,48 @@ class Walk {
     }
     const std::vector<Entry> nested = entries(model, entry.dir, names);
     if (links == 0 && nested.empty()) notPlain(model, "a model without links");
+    for (const Node* joint : joints) {
+      if (!names.insert(nameOf(*joint)).second) notPlain(*joint, "a joint's name taken");
+      checkJoint(*joint, link_names);
+    }
     for (const Entry& n : nested) {
       readModel(n, compose(model_world, poseIn(n)), nullptr, label + "::" + n.name, is_robot,
                 depth + 1);
+    }
+  }
+
+  /// A joint moves nothing here (every model stands where its pose puts it), but SDFormat must
+  /// accept it: a common type, between two links of its model, with plain numbers.
+  static void checkJoint(const Node& joint, const std::set<std::string>& link_names) {
+    allowAttributes(joint, {"name", "type"});
+    static const std::set<std::string> axial = {"revolute", "continuous", "prismatic"};
+    const std::string type = attribute(joint, "type");
+    if (!axial.count(type) && type != "fixed" && type != "ball") {
+      notPlain(joint, "a joint of type '" + type + "'");
+    }
+    allowChildren(joint, {"parent", "child", "pose", "axis"});
+    const Node* parent = only(joint, "parent");
+    const Node* child = only(joint, "child");
+    if (!parent || !child || !link_names.count(word(*parent)) || !link_names.count(word(*child)) ||
+        parent->text == child->text) {
+      notPlain(joint, "a joint not between two links of its model");
+    }
+    poseOf(only(joint, "pose"));
+    if (const Node* axis = only(joint, "axis")) {
+      allowChildren(*axis, {"xyz", "limit", "dynamics"});
+      if (const Node* xyz = only(*axis, "xyz")) {
+        allowAttributes(*xyz, {});
+        if (!(scaleOf(*xyz).Length() > 0.0)) notPlain(*xyz, "an axis of length 0");
+      }
+      static const std::map<std::string, std::set<std::string>> values = {
+          {"limit", {"lower", "upper", "effort", "velocity", "stiffness", "dissipation"}},
+          {"dynamics", {"damping", "friction", "spring_reference", "spring_stiffness"}}};
+      for (const auto& [group, keys] : values) {
+        const Node* g = only(*axis, group);
+        if (!g) continue;
+        allowChildren(*g, keys);
+        for (const Node* v : g->kids) numbers(*v, 1);
+      }
     }
   }
 

@@ -228,10 +228,10 @@ TEST(PlainWorld, WhatItDoesNotKnowGoesToSdformat) {
       {"urdf", "<robot name='r'><link name='l'/></robot>"},
       {"broken", head + box},
       {"doctype", "<!DOCTYPE sdf [<!ENTITY a 'b'>]>" + head + box + tail},
-      {"joint", head +
-                    "<model name='m'><link name='a'/><link name='b'/><joint name='j' "
-                    "type='fixed'><parent>a</parent><child>b</child></joint></model>" +
-                    tail},
+      {"gearbox joint", head +
+                            "<model name='m'><link name='a'/><link name='b'/><joint name='j' "
+                            "type='gearbox'><parent>a</parent><child>b</child></joint></model>" +
+                            tail},
   };
   for (const auto& [what, text] : cases) {
     SdfWorld out;
@@ -287,8 +287,8 @@ TEST(PlainWorld, TurtleBot3WorldsAndThePaperWorldAsSdformatReadsThem) {
     expectSameWorld(world, viaSdformat(requestFor(path)));
     EXPECT_TRUE(world.error.empty()) << world.error;
     // The house is the world the plain reader's includes and meshes are for; the TurtleBot3
-    // world's model is SDF 1.5; the paper world's robot has joints (SDFormat's).
-    EXPECT_EQ(plain, path.find("obstacle_avoidance") == std::string::npos) << why;
+    // world's model is SDF 1.5; the paper world's robot has joints.
+    EXPECT_TRUE(plain) << why;
     if (path.find("turtlebot3_house") != std::string::npos) {
       EXPECT_EQ(world.obstacles.size(), 60u);
     }
@@ -411,6 +411,31 @@ TEST(PlainWorld, IncludesNestedModelsAndMeshesAsSdformatReadsThem) {
   }
 }
 
+/// A joint of `type` from link `parent` to `child`, with `axis` (its content) when given.
+std::string joint(const std::string& type, const std::string& parent, const std::string& child,
+                  const std::string& axis = "") {
+  return "<joint name='" + type + "_" + parent + "_" + child + "' type='" + type + "'><parent>" +
+         parent + "</parent><child>" + child + "</child><pose>0 0.1 0.02 -1.57 0 0</pose>" +
+         (axis.empty() ? "" : "<axis>" + axis + "</axis>") + "</joint>";
+}
+
+/// A model "m" of two turned links, a and b, and `joints`.
+std::string twoLinks(const std::string& joints) {
+  return "<model name='m'><pose>1 1 0 0 0 0.4</pose>" + linkSdf("a", "0.2 0 0 0 0 0.3", kBox) +
+         linkSdf("b", "0 0.5 0 0 0 -1", kDrum) + joints + "</model>";
+}
+
+/// Joints as the paper world's robot has them: fixed, revolute with an axis and its limits and
+/// dynamics, continuous, prismatic, ball, and a fixed one with an axis.
+const std::string kJoints =
+    joint("revolute", "a", "b",
+          "<xyz>0 0 1</xyz><limit><lower>-1e+16</lower><upper>1e+16</upper></limit>"
+          "<dynamics><spring_reference>0</spring_reference><damping>0.1</damping></dynamics>") +
+    joint("fixed", "b", "a", "<xyz>0 0 1</xyz>") + joint("continuous", "a", "b") +
+    joint("ball", "b", "a") +
+    "<joint name='p' type='prismatic'><parent>a</parent><child>b</child>"
+    "<axis><xyz>1 0 0</xyz></axis></joint>";
+
 TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
   const PropsFolder props;
   const test::TempDir& dir = props.dir;
@@ -485,6 +510,20 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
                    "<mesh><uri>model://props/meshes/table.dae</uri><submesh>"
                    "<name>a</name></submesh></mesh>") +
            "</model>"},
+      {"joints SDFormat takes", twoLinks(kJoints)},
+      {"joints SDFormat takes, in a nested model",
+       "<model name='o'>" + linkSdf("l", "0 0 0 0 0 0", kBox) + twoLinks(kJoints) + "</model>"},
+      {"a joint to a link not there", twoLinks(joint("fixed", "a", "c"))},
+      {"a joint to the world", twoLinks(joint("fixed", "world", "b"))},
+      {"a joint from a link to itself", twoLinks(joint("revolute", "a", "a"))},
+      {"a joint named as a link", twoLinks("<joint name='a' type='fixed'><parent>a</parent>"
+                                           "<child>b</child></joint>")},
+      {"a screw joint", twoLinks(joint("screw", "a", "b"))},
+      {"an axis of length 0", twoLinks(joint("revolute", "a", "b", "<xyz>0 0 0</xyz>"))},
+      {"an axis in another frame",
+       twoLinks(joint("revolute", "a", "b", "<xyz expressed_in='b'>0 0 1</xyz>"))},
+      {"a limit that is no number",
+       twoLinks(joint("revolute", "a", "b", "<limit><lower>low</lower></limit>"))},
   };
   for (const auto& [what, body] : cases) {
     for (const std::string robot : {"", "turtlebot3_burger"}) {
@@ -495,7 +534,9 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       const SdfWorld world = viaImporter(requestFor(path, robot), plain, why);
       expectSameWorld(world, viaSdformat(requestFor(path, robot)));
       // The mesh faults are the plain reader's own now (the cut is the module's).
-      EXPECT_EQ(plain, what.rfind("a mesh", 0) == 0 && what != "a mesh with a submesh") << why;
+      const bool own = (what.rfind("a mesh", 0) == 0 && what != "a mesh with a submesh") ||
+                       what.rfind("joints SDFormat takes", 0) == 0;
+      EXPECT_EQ(plain, own) << why;
       if (!world.error.empty()) {
         // The world, or the included file the fault is in.
         EXPECT_EQ(world.error.rfind(dir.path().string(), 0), 0u) << world.error;
