@@ -43,8 +43,8 @@ ImportedWorld importWorld(const std::string& path, const Parameters& params,
   request.robot_name = robot_name;
   request.model_paths = model_paths;
   SdfWorld world;
-  // A plain world (BARN's) is read here in milliseconds; any other goes to SDFormat, which
-  // takes about 2 s of CPU for one BARN world.
+  // A plain world (BARN's, the TurtleBot3 ones) is read here in milliseconds; any other goes
+  // to SDFormat, which takes about 2 s of CPU for one BARN world.
   if (!PlainWorldReader::read(text, request, world)) {
     std::string why;
     const ReadSdfWorldFn read = SdfModule::reader(why);
