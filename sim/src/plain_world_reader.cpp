@@ -390,8 +390,9 @@ class Walk {
   }
 
   /// The model an `<include>` brings, with its overrides; nullopt for a harmless model that is
-  /// not there (warned about by scanIncludes(); SDFormat skips its include).
-  std::optional<Entry> included(const Node& include) {
+  /// not there (warned about by scanIncludes(); SDFormat skips its include) and for a light
+  /// included in the world as it is (Fuel's Sun: no collision).
+  std::optional<Entry> included(const Node& include, bool in_world) {
     allowAttributes(include, {});
     allowChildren(include, {"uri", "name", "pose", "static", "plugin"});
     const Node* uri_node = only(include, "uri");
@@ -420,6 +421,11 @@ class Walk {
         std::count_if(doc.nodes.begin(), doc.nodes.end(), nesting) > 1) {
       notPlain(*uri_node, "nested models in an SDF 1.5 file");
     }
+    if (in_world && include.kids.size() == 1 && sdf.kids.size() == 1 &&
+        sdf.kids.front()->name == "light") {
+      checkLight(*sdf.kids.front());
+      return std::nullopt;
+    }
     if (sdf.kids.size() != 1 || sdf.kids.front()->name != "model") {
       notPlain(*uri_node, "an included file that is not one <model>");
     }
@@ -446,6 +452,38 @@ class Walk {
     return e;
   }
 
+  /// A light gives no obstacle, but SDFormat must accept it: its common values, plainly written.
+  static void checkLight(const Node& light) {
+    allowAttributes(light, {"name", "type"});
+    nameOf(light);
+    static const std::set<std::string> types = {"directional", "point", "spot"};
+    if (!types.count(attribute(light, "type"))) notPlain(light, "a light of another type");
+    static const std::map<std::string, std::size_t> values = {
+        {"diffuse", 4}, {"specular", 4}, {"direction", 3}, {"intensity", 1}};
+    static const std::map<std::string, std::set<std::string>> groups = {
+        {"attenuation", {"range", "constant", "linear", "quadratic"}},
+        {"spot", {"inner_angle", "outer_angle", "falloff"}}};
+    for (const Node* c : light.kids) {
+      only(light, c->name);  // each once
+      if (c->name == "pose") {
+        poseOf(c);
+      } else if (c->name == "cast_shadows") {
+        static const std::set<std::string> bools = {"0", "1", "true", "false"};
+        if (!bools.count(word(*c))) notPlain(*c, "<cast_shadows> not a plain bool");
+      } else if (const auto v = values.find(c->name); v != values.end()) {
+        numbers(*c, v->second);
+      } else if (const auto g = groups.find(c->name); g != groups.end()) {
+        allowChildren(*c, g->second);
+        for (const Node* n : c->kids) {
+          only(*c, n->name);
+          numbers(*n, 1);
+        }
+      } else {
+        notPlain(*c, "<" + c->name + "> in a light");
+      }
+    }
+  }
+
   /// An included file, parsed once; anything expat does not read whole is not plain.
   const Document& load(const std::string& file, const Node& at) {
     if (const auto it = included_.find(file); it != included_.end()) return it->second;
@@ -462,14 +500,14 @@ class Walk {
 
   /// The models of a world or of a model, in their order, each name once.
   std::vector<Entry> entries(const Node& parent, const std::string& dir,
-                             std::set<std::string>& names) {
+                             std::set<std::string>& names, bool in_world) {
     std::vector<Entry> out;
     for (const Node* n : parent.kids) {
       std::optional<Entry> e;
       if (n->name == "model") {
         e = Entry{n, nameOf(*n), std::nullopt, dir};
       } else if (n->name == "include") {
-        e = included(*n);
+        e = included(*n, in_world);
       }
       if (!e) continue;
       if (!names.insert(e->name).second) notPlain(*n, "a second model of one name");
@@ -488,7 +526,7 @@ class Walk {
     }
     std::set<std::string> names;
     const std::string dir = std::filesystem::path(request_.path).parent_path().string();
-    const std::vector<Entry> models = entries(world, dir, names);
+    const std::vector<Entry> models = entries(world, dir, names, true);
     const auto states = state ? readState(*state) : std::map<std::string, ModelState>{};
 
     const Entry* robot = nullptr;
@@ -564,7 +602,7 @@ class Walk {
         readCollision(*collision, world, scale, label, is_robot, entry.dir);
       }
     }
-    const std::vector<Entry> nested = entries(model, entry.dir, names);
+    const std::vector<Entry> nested = entries(model, entry.dir, names, false);
     if (links == 0 && nested.empty()) notPlain(model, "a model without links");
     for (const Node* joint : joints) {
       if (!names.insert(nameOf(*joint)).second) notPlain(*joint, "a joint's name taken");

@@ -269,11 +269,9 @@ TEST(PlainWorld, DamagedBarnWorldsEndInOneLineNamingTheFile) {
 
 const std::string kTurtleBot3 = std::string(APFM_SAMPLES_DIR) + "/worlds/turtlebot3/worlds";
 
-TEST(PlainWorld, TurtleBot3WorldsAndThePaperWorldAsSdformatReadsThem) {
-  // No Fuel cache: the ground plane and sun are the warnings they are for a user without one.
-  test::Env env;
-  test::TempDir home;
-  env.set("HOME", home.file("home"));
+/// The seven TurtleBot3 worlds and the paper's, through both readers: the same, and plain.
+/// `house_warnings`: how many the house gives in this test's environment.
+void expectSamplesAsSdformatReadsThem(std::size_t house_warnings) {
   std::vector<std::string> worlds = {std::string(APFM_SAMPLES_DIR) +
                                      "/worlds/obstacle_avoidance.sdf"};
   for (const auto& entry : fs::directory_iterator(kTurtleBot3)) worlds.push_back(entry.path());
@@ -291,8 +289,17 @@ TEST(PlainWorld, TurtleBot3WorldsAndThePaperWorldAsSdformatReadsThem) {
     EXPECT_TRUE(plain) << why;
     if (path.find("turtlebot3_house") != std::string::npos) {
       EXPECT_EQ(world.obstacles.size(), 60u);
+      EXPECT_EQ(world.warnings.size(), house_warnings);
     }
   }
+}
+
+TEST(PlainWorld, TurtleBot3WorldsAndThePaperWorldAsSdformatReadsThem) {
+  // No Fuel cache: the ground plane and sun are the warnings they are for a user without one.
+  test::Env env;
+  test::TempDir home;
+  env.set("HOME", home.file("home"));
+  expectSamplesAsSdformatReadsThem(2);
 }
 
 /// A model folder: model.config naming model.sdf (of `version`).
@@ -302,6 +309,28 @@ void writeModel(const fs::path& dir, const std::string& sdf, const std::string& 
       << "<?xml version=\"1.0\"?><model><name>m</name><sdf version=\"" + version +
              "\">model.sdf</sdf></model>";
   std::ofstream(dir / "model.sdf") << sdf;
+}
+
+TEST(PlainWorld, TurtleBot3WorldsWithAFuelCacheAsSdformatReadsThem) {
+  // Fuel's Ground Plane (a model with a plane) and Sun (a light) in the cache, as a Gazebo
+  // user has them.
+  test::Env env;
+  test::TempDir dir;
+  env.set("HOME", dir.path().string());
+  const fs::path models = dir.path() / ".gz/fuel/fuel.gazebosim.org/openrobotics/models";
+  writeModel(models / "ground plane" / "1",
+             "<?xml version='1.0'?>\n<sdf version='1.6'><model name='ground_plane'><static>true"
+             "</static><link name='link'><collision name='collision'><geometry><plane><normal>0 0 "
+             "1</normal><size>100 100</size></plane></geometry></collision></link></model></sdf>",
+             "1.6");
+  writeModel(models / "sun" / "1",
+             "<?xml version='1.0'?>\n<sdf version='1.6'><light type='directional' name='sun'>"
+             "<cast_shadows>true</cast_shadows><pose>0 0 10 0 0 0</pose><diffuse>0.8 0.8 0.8 1"
+             "</diffuse><specular>0.2 0.2 0.2 1</specular><attenuation><range>1000</range>"
+             "<constant>0.9</constant><linear>0.01</linear><quadratic>0.001</quadratic>"
+             "</attenuation><direction>-0.5 0.1 -0.9</direction></light></sdf>",
+             "1.6");
+  expectSamplesAsSdformatReadsThem(1);  // the ground plane's plane
 }
 
 std::string modelSdf(const std::string& version, const std::string& name, const std::string& body) {
@@ -476,6 +505,9 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
            "</model>";
   }
   writeModel(dir.path() / "deep", modelSdf("1.8", "deep", deep));
+  writeModel(dir.path() / "oddlight",
+             "<?xml version='1.0'?><sdf version='1.8'><light name='lamp' type='point'>"
+             "<glow>1</glow></light></sdf>");
   writeModel(dir.path() / "loop",
              modelSdf("1.8", "loop", "<include><uri>model://loop</uri></include>"));
 
@@ -491,7 +523,11 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       {"a model not there", inc("model://props") + inc("model://nowhere")},
       {"an entity in an included file", inc("model://bomb")},
       {"a model folder without model.config", inc("model://noconfig")},
-      {"an included light", inc("model://light")},
+      {"an included light SDFormat takes", inc("model://light")},
+      {"an included light renamed", inc("model://light", "<name>lamp2</name>")},
+      {"an included light of an unknown kind", inc("model://oddlight")},
+      {"a light included in a model",
+       "<model name='m'>" + linkSdf("l", "0 0 0 0 0 0", kBox) + inc("model://light") + "</model>"},
       {"a model including itself", inc("model://loop")},
       {"a nested model in an SDF 1.5 file", inc("model://old")},
       {"models nested 200 deep", inc("model://deep")},
@@ -535,7 +571,8 @@ TEST(PlainWorld, BadIncludesAndMeshesEndAsTheModuleEndsThem) {
       expectSameWorld(world, viaSdformat(requestFor(path, robot)));
       // The mesh faults are the plain reader's own now (the cut is the module's).
       const bool own = (what.rfind("a mesh", 0) == 0 && what != "a mesh with a submesh") ||
-                       what.rfind("joints SDFormat takes", 0) == 0;
+                       what.rfind("joints SDFormat takes", 0) == 0 ||
+                       what == "an included light SDFormat takes";
       EXPECT_EQ(plain, own) << why;
       if (!world.error.empty()) {
         // The world, or the included file the fault is in.
