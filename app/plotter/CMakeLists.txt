@@ -39,6 +39,7 @@ add_library(apfm_plotter_lib STATIC
   panels/room_edit_tool.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp
+  panels/obstacle_table_model.cpp
   results/results_window.cpp
   results/results_charts.cpp
   results/runs_filter_model.cpp

@@ -30,6 +30,7 @@ apfm_add_qt_test(plotter_room_edit_test room_edit_test.cpp)
 apfm_add_qt_test(plotter_analysis_test analysis_test.cpp)
 # The panels' drawing off the GUI thread (scrubbing heavy scans, issue 16).
 apfm_add_qt_test(plotter_off_thread_test off_thread_test.cpp)
+apfm_add_qt_test(plotter_obstacle_table_test obstacle_table_test.cpp)
 # The plotter's command line as a table of rows run on the program itself.
 apfm_add_qt_test(plotter_cli_test plotter_cli_test.cpp)
 target_compile_definitions(plotter_cli_test PRIVATE APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>")

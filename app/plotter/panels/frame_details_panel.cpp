@@ -10,28 +10,28 @@
 
 #include "apfm/angles.h"
 #include "apfm/parameters_file.h"
+#include "panels/obstacle_table_model.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
 
 namespace {
 
-QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
-  auto* table = new QTableWidget(0, static_cast<int>(headers.size()), parent);
-  table->setHorizontalHeaderLabels(headers);
+/// The look every table of the panel shares.
+void styleTable(QTableView* table) {
   table->verticalHeader()->setVisible(false);
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table->setSelectionBehavior(QAbstractItemView::SelectRows);
   table->setAlternatingRowColors(true);
   table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   table->verticalHeader()->setDefaultSectionSize(22);
-  return table;
 }
 
-QTableWidgetItem* numberItem(double value, int decimals) {
-  auto* item = new QTableWidgetItem(QString::number(value, 'f', decimals));
-  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  return item;
+QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
+  auto* table = new QTableWidget(0, static_cast<int>(headers.size()), parent);
+  table->setHorizontalHeaderLabels(headers);
+  styleTable(table);
+  return table;
 }
 
 /// A fixed-point number without "-0.000" for values that round to zero.
@@ -86,9 +86,10 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   middle_layout->setContentsMargins(4, 0, 4, 0);
   obstacle_note_ = new QLabel(middle);
   middle_layout->addWidget(obstacle_note_);
-  obstacles_ = makeTable(
-      {tr("centre (°)"), tr("width (°)"), tr("distance (m)"), tr("sigma (°)"), tr("amplitude")},
-      middle);
+  obstacle_model_ = new ObstacleTableModel(this);
+  obstacles_ = new QTableView(middle);
+  obstacles_->setModel(obstacle_model_);
+  styleTable(obstacles_);
   obstacles_->setToolTip(tr("Obstacles of this frame: runs of beams closer than the threshold"));
   middle_layout->addWidget(obstacles_);
 
@@ -162,7 +163,7 @@ void FrameDetailsPanel::showFrame() {
       label->setText(QStringLiteral("–"));
     }
     obstacle_note_->setText(tr("Obstacles"));
-    obstacles_->setRowCount(0);
+    obstacle_model_->setObstacles({});
     runs_->setRowCount(0);
     return;
   }
@@ -191,16 +192,7 @@ void FrameDetailsPanel::showFrame() {
   obstacle_note_->setText(
       s.obstacles_from_file ? tr("Obstacles (%1, from the file)").arg(s.obstacles.size())
                             : tr("Obstacles (%1, detected from the scan)").arg(s.obstacles.size()));
-  obstacles_->setRowCount(static_cast<int>(s.obstacles.size()));
-  int row = 0;
-  for (const apfm::Obstacle& o : s.obstacles) {
-    obstacles_->setItem(row, 0, numberItem(apfm::radToDeg(o.center_rad), 1));
-    obstacles_->setItem(row, 1, numberItem(apfm::radToDeg(o.width_rad), 1));
-    obstacles_->setItem(row, 2, numberItem(o.distance_m, 3));
-    obstacles_->setItem(row, 3, numberItem(apfm::radToDeg(o.sigma_rad), 2));
-    obstacles_->setItem(row, 4, numberItem(o.amplitude, 3));
-    ++row;
-  }
+  obstacle_model_->setObstacles(s.obstacles);
 }
 
 }  // namespace apfm::plotter

@@ -3,9 +3,12 @@
 #include "panels/panel.h"
 
 class QLabel;
+class QTableView;
 class QTableWidget;
 
 namespace apfm::plotter {
+
+class ObstacleTableModel;
 
 /// The numbers behind the plots: time, pose, safe direction, the obstacles table (centre,
 /// width, distance, sigma, amplitude) and the run's parameters. How the run ended (its status)
@@ -17,7 +20,7 @@ class FrameDetailsPanel : public Panel {
  public:
   explicit FrameDetailsPanel(RunModel* model, QWidget* parent = nullptr);
 
-  QTableWidget* obstaclesTable() const { return obstacles_; }
+  QTableView* obstaclesTable() const { return obstacles_; }
   QTableWidget* parametersTable() const { return parameters_; }
   QTableWidget* runsTable() const { return runs_; }
   QLabel* statusLabel() const { return status_; }
@@ -38,7 +41,8 @@ class FrameDetailsPanel : public Panel {
   QLabel* status_ = nullptr;
   QTableWidget* runs_ = nullptr;
   QLabel* obstacle_note_ = nullptr;
-  QTableWidget* obstacles_ = nullptr;
+  ObstacleTableModel* obstacle_model_ = nullptr;
+  QTableView* obstacles_ = nullptr;
   QTableWidget* parameters_ = nullptr;
 };
 
