@@ -131,8 +131,13 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   switchTo(0);
   cpu_ms.clear();
   std::vector<double> times_ms;
-  for (int i = 1; i < model->frameCount(); ++i) times_ms.push_back(switchTo(i));
-  for (int i = model->frameCount() - 2; i >= 0; --i) times_ms.push_back(switchTo(i));
+  // Every frame and back for files of up to 300 frames; a longer run (a bag, 20,000 steps) is
+  // sampled evenly over its whole length with the same number of switches, late frames (the
+  // longest paths so far) included.
+  const int last = model->frameCount() - 1;
+  const int stride = std::max(1, (last + 299) / 300);
+  for (int i = stride; i <= last; i += stride) times_ms.push_back(switchTo(i));
+  for (int i = last - stride; i >= 0; i -= stride) times_ms.push_back(switchTo(i));
 
   out << "file " << path << '\n';
   out << "window " << window.width() << 'x' << window.height() << " panels 4\n";

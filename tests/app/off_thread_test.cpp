@@ -98,6 +98,8 @@ class OffThreadTest : public QObject {
   void clipsToTheBoundsAndThePainter();
   void backgroundJobsHaveTheirOwnPool();
   void pathItemBoundsNeedNoStroke();
+  void thinnedTrackLooksTheSame();
+  void aPathItemRedrawsOnlyWhatChanged();
   void seriesItemDrawsWhereQtChartsWould();
   void seriesItemDrawsAreasAsBands();
   void seriesItemFollowsTheAxesAndVisibility();
@@ -239,6 +241,86 @@ void OffThreadTest::pathItemBoundsNeedNoStroke() {
   item.setPen(QPen(Qt::black, 2.0));
   QCOMPARE(item.boundingRect(), QRectF(-1, -1, 12, 7));
   QCOMPARE(item.shape(), path);
+}
+
+void OffThreadTest::aPathItemRedrawsOnlyWhatChanged() {
+  OffThreadPathItem item;
+  QPainterPath left;
+  left.addRect(10, 10, 20, 20);
+  QPainterPath right;
+  right.addRect(60, 10, 20, 20);
+  item.setPen(Qt::NoPen);
+  item.setBrush(Qt::black);
+  const auto paintOnce = [&item] {
+    QImage image = blank(100, 50);
+    QPainter p(&image);
+    item.paint(&p, nullptr, nullptr);
+    return image;
+  };
+  item.setPath(left);
+  QImage image = paintOnce();
+  QCOMPARE(image.pixelColor(20, 20), QColor(Qt::black));
+  // Painted again unchanged (the cached image), then with a new path, a new brush, a new place.
+  image = paintOnce();
+  QCOMPARE(image.pixelColor(20, 20), QColor(Qt::black));
+  item.setPath(right);
+  image = paintOnce();
+  QCOMPARE(image.pixelColor(20, 20), QColor(Qt::white));
+  QCOMPARE(image.pixelColor(70, 20), QColor(Qt::black));
+  item.setBrush(Qt::blue);
+  QCOMPARE(paintOnce().pixelColor(70, 20), QColor(Qt::blue));
+  QImage moved = blank(100, 50);
+  {
+    QPainter p(&moved);
+    p.translate(-50, 0);
+    item.paint(&p, nullptr, nullptr);
+  }
+  QCOMPARE(moved.pixelColor(20, 20), QColor(Qt::blue));
+  QCOMPARE(moved.pixelColor(70, 20), QColor(Qt::white));
+}
+
+void OffThreadTest::thinnedTrackLooksTheSame() {
+  // A spiral of 20,000 points, many to a pixel: a long run's track.
+  QPainterPath track;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = i * 0.002;
+    const QPointF p(150.0 + (10.0 + 3.0 * t) * std::cos(t), 150.0 + (10.0 + 3.0 * t) * std::sin(t));
+    if (i == 0) {
+      track.moveTo(p);
+    } else {
+      track.lineTo(p);
+    }
+  }
+  QPen pen(QColor(200, 40, 40), 2.0);
+  pen.setCosmetic(true);
+  QImage direct = blank(300, 300);
+  {
+    QPainter p(&direct);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(pen);
+    p.drawPath(track);
+  }
+  OffThreadPathItem item;
+  item.setPath(track);
+  item.setPen(pen);
+  item.setThinnedOnScreen(true);
+  QImage thinned = blank(300, 300);
+  {
+    QPainter p(&thinned);
+    p.setRenderHint(QPainter::Antialiasing);
+    item.paint(&p, nullptr, nullptr);
+  }
+  const int ink = inkPixels(direct, direct.rect(), Qt::white);
+  QVERIFY(ink > 3000);
+  int differing = 0;
+  for (int y = 0; y < 300; ++y) {
+    for (int x = 0; x < 300; ++x) {
+      const QColor a = direct.pixelColor(x, y);
+      const QColor b = thinned.pixelColor(x, y);
+      if (std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) > 80) ++differing;
+    }
+  }
+  QVERIFY2(differing * 100 < ink, qPrintable(QStringLiteral("%1 of %2").arg(differing).arg(ink)));
 }
 
 namespace {

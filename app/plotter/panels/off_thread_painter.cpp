@@ -16,9 +16,10 @@ bool OffThreadPainter::isRaster(const QPainter* painter) {
 }
 
 void OffThreadPainter::paint(QPainter* painter, const QRectF& bounds, double pad_px,
-                             const std::function<void(QPainter&)>& draw) {
+                             const std::function<void(QPainter&)>& draw, bool unchanged) {
   QThreadPool* pool = QThreadPool::globalInstance();
   if (!isRaster(painter) || pool->contains(QThread::currentThread())) {
+    drawn_ = false;
     draw(*painter);
     return;
   }
@@ -32,9 +33,11 @@ void OffThreadPainter::paint(QPainter* painter, const QRectF& bounds, double pad
   if (target.isEmpty()) return;
 
   const qreal ratio = device->devicePixelRatioF();
+  const bool reuse = unchanged && drawn_ && drawn_world_ == world && drawn_target_ == target &&
+                     drawn_ratio_ == ratio;
   const QSize pixels(static_cast<int>(std::ceil(target.width() * ratio)),
                      static_cast<int>(std::ceil(target.height() * ratio)));
-  if (buffer_.width() < pixels.width() || buffer_.height() < pixels.height()) {
+  if (!reuse && (buffer_.width() < pixels.width() || buffer_.height() < pixels.height())) {
     buffer_ = QImage(pixels.expandedTo(buffer_.size()), QImage::Format_ARGB32_Premultiplied);
   }
   const QPainter::RenderHints hints = painter->renderHints();
@@ -49,14 +52,20 @@ void OffThreadPainter::paint(QPainter* painter, const QRectF& bounds, double pad
     image_painter.setWorldTransform(world * QTransform::fromTranslate(-target.x(), -target.y()));
     draw(image_painter);
   };
-  QSemaphore done;
-  if (pool->tryStart([&] {
-        render();
-        done.release();
-      })) {
-    done.acquire();
-  } else {
-    render();
+  if (!reuse) {
+    QSemaphore done;
+    if (pool->tryStart([&] {
+          render();
+          done.release();
+        })) {
+      done.acquire();
+    } else {
+      render();
+    }
+    drawn_ = true;
+    drawn_world_ = world;
+    drawn_target_ = target;
+    drawn_ratio_ = ratio;
   }
   painter->save();
   painter->setWorldTransform(QTransform());

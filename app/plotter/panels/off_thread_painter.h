@@ -30,14 +30,21 @@ class OffThreadPainter {
   /// cosmetic pens, whose width is in pixels), and to the painter's device and clip.
   /// `draw` runs on another thread: it must use only the data it captured (copies of paths,
   /// pens, points), never a QObject or a QPixmap.
+  /// With `unchanged` (the caller's drawing is what it was at the last paint), an image of the
+  /// same place and transform is blitted again without drawing (a run's whole path, a room).
   void paint(QPainter* painter, const QRectF& bounds, double pad_px,
-             const std::function<void(QPainter&)>& draw);
+             const std::function<void(QPainter&)>& draw, bool unchanged = false);
 
   /// Whether `painter` paints on a raster device, where the off-thread path is taken.
   static bool isRaster(const QPainter* painter);
 
  private:
   QImage buffer_;  // reused between paints: first touching fresh pages costs more than drawing
+  // What the buffer holds now: drawn with this transform into this part of the device.
+  bool drawn_ = false;
+  QTransform drawn_world_;
+  QRect drawn_target_;
+  qreal drawn_ratio_ = 0.0;
 };
 
 }  // namespace apfm::plotter

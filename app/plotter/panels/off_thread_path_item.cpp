@@ -1,9 +1,34 @@
 #include "panels/off_thread_path_item.h"
 
+#include <QList>
 #include <QPainter>
+#include <QPolygonF>
 #include <algorithm>
 
 namespace apfm::plotter {
+
+namespace {
+
+/// The subpaths of `path` (lines only) in device pixels, each point at least half a pixel from
+/// the one kept before it (a subpath's last point is always kept).
+QList<QPolygonF> thinnedTrack(const QPainterPath& path, const QTransform& world) {
+  QList<QPolygonF> out;
+  for (int i = 0; i < path.elementCount(); ++i) {
+    const QPainterPath::Element e = path.elementAt(i);
+    const QPointF p = world.map(QPointF(e.x, e.y));
+    if (e.isMoveTo() || out.isEmpty()) {
+      out.append(QPolygonF{p});
+      continue;
+    }
+    QPolygonF& line = out.back();
+    const bool last = i + 1 == path.elementCount() || path.elementAt(i + 1).isMoveTo();
+    const QPointF d = p - line.back();
+    if (last || d.x() * d.x() + d.y() * d.y() >= 0.25) line.append(p);
+  }
+  return out;
+}
+
+}  // namespace
 
 QRectF OffThreadPathItem::boundingRect() const {
   const QPen& pen = this->pen();
@@ -25,14 +50,30 @@ void OffThreadPathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*
   const QPen pen = this->pen();
   const QBrush brush = this->brush();
   const bool antialiasing = antialiasing_;
+  const bool unchanged = path == drawn_path_ && pen == drawn_pen_ && brush == drawn_brush_ &&
+                         antialiasing == drawn_antialiasing_;
+  drawn_path_ = path;
+  drawn_pen_ = pen;
+  drawn_brush_ = brush;
+  drawn_antialiasing_ = antialiasing;
   // A cosmetic pen reaches its width (and a round cap's) beyond the path's points on screen.
   const double pad_px = pen.style() == Qt::NoPen ? 1.0 : std::max(1.0, pen.widthF()) + 2.0;
-  painter_.paint(painter, boundingRect(), pad_px, [path, pen, brush, antialiasing](QPainter& p) {
-    if (!antialiasing) p.setRenderHint(QPainter::Antialiasing, false);
-    p.setPen(pen);
-    p.setBrush(brush);
-    p.drawPath(path);
-  });
+  painter_.paint(
+      painter, boundingRect(), pad_px,
+      [path, pen, brush, antialiasing, thinned = thinned_ && pen.isCosmetic()](QPainter& p) {
+        if (!antialiasing) p.setRenderHint(QPainter::Antialiasing, false);
+        p.setPen(pen);
+        p.setBrush(brush);
+        if (!thinned) {
+          p.drawPath(path);
+          return;
+        }
+        const QList<QPolygonF> lines = thinnedTrack(path, p.worldTransform());
+        p.setWorldTransform(QTransform());
+        p.setBrush(Qt::NoBrush);
+        for (const QPolygonF& line : lines) p.drawPolyline(line);
+      },
+      unchanged);
 }
 
 }  // namespace apfm::plotter

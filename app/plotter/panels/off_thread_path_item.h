@@ -1,6 +1,9 @@
 #pragma once
 
+#include <QBrush>
 #include <QGraphicsPathItem>
+#include <QPainterPath>
+#include <QPen>
 
 #include "panels/off_thread_painter.h"
 
@@ -20,6 +23,12 @@ class OffThreadPathItem : public QGraphicsPathItem {
   /// scanline fill's does not; a light translucent fill shows no jagged edge.
   void setAntialiasing(bool on) { antialiasing_ = on; }
 
+  /// Whether the path is a track (open polylines drawn with a cosmetic pen, no fill) that may be
+  /// thinned on screen: points closer than half a pixel to the last one kept are left out. A
+  /// bag's track is 36,000 points, a few per pixel at the usual zoom, and the raster engine's
+  /// stroker pays per point for a pen wider than a pixel; vector figures get every point.
+  void setThinnedOnScreen(bool on) { thinned_ = on; }
+
   /// The path's control points, widened by half a pen that scales with the scene. Qt's own
   /// strokes the whole path with the pen (QPainterPathStroker) to find it, at every setPath:
   /// for the path of a long run that was most of a frame switch.
@@ -32,6 +41,13 @@ class OffThreadPathItem : public QGraphicsPathItem {
  private:
   OffThreadPainter painter_;
   bool antialiasing_ = true;
+  bool thinned_ = false;
+  // What the last paint drew (a copy of a path shares its data: comparing it with the current
+  // one is immediate while it has not been replaced).
+  QPainterPath drawn_path_;
+  QPen drawn_pen_;
+  QBrush drawn_brush_;
+  bool drawn_antialiasing_ = true;
 };
 
 }  // namespace apfm::plotter

@@ -114,6 +114,8 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   path_ = addOffThreadPath(scene_);
   headings_ = addOffThreadPath(scene_);
   hits_ = addOffThreadPath(scene_);
+  full_path_->setThinnedOnScreen(true);
+  path_->setThinnedOnScreen(true);
   robot_ = new QGraphicsItemGroup;
   robot_body_ = new QGraphicsEllipseItem;
   robot_nose_ = new QGraphicsLineItem;
@@ -455,12 +457,17 @@ void RoomPanel::restyle() {
   full_path_->setPen(cosmeticPen(t.path.lighter(t.isDark() ? 60 : 160), 1.0, Qt::DashLine));
   const FigureStyle& style = figureStyle();
   const double dpi = logicalDpiX();
-  QPen path_pen = style.pen(style.path, t.path, dpi);
-  path_pen.setCosmetic(true);
-  path_->setPen(path_pen);
-  QPen heading_pen = style.pen(style.heading, t.heading, dpi);
-  heading_pen.setCosmetic(true);
-  headings_->setPen(heading_pen);
+  // A solid line of the style is a one-dash pattern for Qt Charts' sake (one SVG path per
+  // series); a graphics item strokes a solid pen as one path anyway, while a dashed one costs the
+  // raster engine's dash stroker over the whole path (a bag's track is 36,000 points).
+  const auto itemPen = [&](const FigureStyle::Line& line, const QColor& colour) {
+    QPen pen = style.pen(line, colour, dpi);
+    pen.setCosmetic(true);
+    if (line.dash == Qt::SolidLine) pen.setStyle(Qt::SolidLine);
+    return pen;
+  };
+  path_->setPen(itemPen(style.path, t.path));
+  headings_->setPen(itemPen(style.heading, t.heading));
   QFont label_font(style.font_family);
   label_font.setPointSizeF(style.legend_pt);
   for (QGraphicsSimpleTextItem* label : {start_label_, goal_label_}) {
