@@ -41,7 +41,9 @@ PlotterCommandLine::PlotterCommandLine()
       version_({QStringLiteral("v"), QStringLiteral("version")},
                QStringLiteral("Displays version information.")),
       bench_(QStringLiteral("bench-scrub"),
-             QStringLiteral("Time frame switches with repaint over FILE."), QStringLiteral("FILE")),
+             QStringLiteral("Time frame switches with repaint over FILE (every frame and back; "
+                            "300 frames spread over a longer run)."),
+             QStringLiteral("FILE")),
       frame_(QStringLiteral("frame"),
              QStringLiteral("Show frame N of FILE first (frames count from 0)."),
              QStringLiteral("N"), QStringLiteral("0")),
