@@ -1,6 +1,8 @@
 add_library(apfm_core STATIC
   src/angles.cpp
   src/scan.cpp
+  src/scan_store.cpp
+  src/run.cpp
   src/parameters.cpp
   src/robot_model.cpp
   src/kernel.cpp

@@ -24,6 +24,7 @@ add_library(apfm_plotter_lib STATIC
   panels/chart_interaction.cpp
   panels/panel_table.cpp
   panels/series_panel.cpp
+  panels/line_envelope.cpp
   panels/marker_images.cpp
   panels/marker_path_item.cpp
   panels/chart_legend.cpp

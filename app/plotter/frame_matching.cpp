@@ -17,9 +17,10 @@ bool sameReadings(const std::vector<double>& a, const std::vector<double>& b) {
 
 bool sharesScans(const apfm::Run& a, const apfm::Run& b) {
   if (a.frames.size() != b.frames.size()) return false;
+  apfm::Frame scratch_a, scratch_b;
   for (std::size_t i = 0; i < a.frames.size(); ++i) {
-    const auto& x = a.frames[i].scan;
-    const auto& y = b.frames[i].scan;
+    const auto& x = a.frameAt(i, scratch_a).scan;
+    const auto& y = b.frameAt(i, scratch_b).scan;
     if (x.has_value() != y.has_value()) return false;
     if (x && (!sameReadings(x->ranges_m, y->ranges_m) || x->angle_min_rad != y->angle_min_rad))
       return false;

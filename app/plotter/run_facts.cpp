@@ -39,8 +39,9 @@ void extendRunFacts(RunFacts& out, const apfm::Run& run, const apfm::Parameters&
   out.frames.reserve(run.frames.size());
   // The run's own robot: a Jackal's clearance is its rectangle's, not the disc of robot_width.
   const apfm::sim::Footprint footprint(params.robot, params.robot_width);
+  apfm::Frame scratch;
   for (std::size_t i = out.frames.size(); i < run.frames.size(); ++i) {
-    const apfm::Frame& frame = run.frames[i];
+    const apfm::Frame& frame = run.frameAt(i, scratch);
     const FrameSeries series = makeFrameSeries(frame, params);
     FrameFacts f;
     f.frame = static_cast<int>(i);

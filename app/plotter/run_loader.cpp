@@ -46,11 +46,15 @@ bool RunLoader::load(const QString& path, Mode mode) {
   auto cancel = cancel_;
   auto permille = permille_;
   const std::string file = path.toStdString();
-  watcher_.setFuture(QtConcurrent::run([file, cancel, permille]() {
+  apfm::bag::LoadOptions options;
+  // The open run's scans stay float32 (the model expands a frame's when it is shown); compared
+  // runs keep doubles, as the panels read their matched frames directly.
+  options.compact_scans = mode == Mode::Open;
+  watcher_.setFuture(QtConcurrent::run([file, options, cancel, permille]() {
     Result result;
     try {
       result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(
-          file, {},
+          file, options,
           [permille](double fraction) { permille->store(static_cast<int>(fraction * 1000)); },
           cancel.get()));
     } catch (const std::exception& error) {

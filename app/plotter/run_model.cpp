@@ -40,16 +40,17 @@ void RunModel::setRun(apfm::Run run, const QString& source) {
   params_from_run_ = run_.meta && run_.meta->parameters;
   params_ = params_from_run_ ? *run_.meta->parameters : apfm::Parameters{};
   // A bag brings no parameters: its frames are solved with the defaults at the sensor's range.
-  if (!params_from_run_ && !run_.frames.empty() && needsSolving(run_.frames.front()) &&
-      run_.frames.front().scan->range_max_m) {
-    params_.range_max = *run_.frames.front().scan->range_max_m;
+  apfm::Frame scratch;
+  if (const apfm::Frame* first = run_.frames.empty() ? nullptr : &run_.frameAt(0, scratch);
+      !params_from_run_ && first && needsSolving(*first) && first->scan->range_max_m) {
+    params_.range_max = *first->scan->range_max_m;
   }
   makePlanner();
   extents_ = RunExtents{};
-  for (const apfm::Frame& frame : run_.frames) includeInExtents(frame);
+  for (std::size_t i = 0; i < run_.frames.size(); ++i) includeInExtents(run_.frameAt(i, scratch));
   computeMedianStep();
   index_ = run_.frames.empty() ? -1 : 0;
-  series_ = index_ < 0 ? FrameSeries{} : seriesOf(run_.frames.front());
+  convertCurrent();
   name_ = QFileInfo(source).fileName();
   compared_.clear();
   emit runChanged();
@@ -81,7 +82,14 @@ void RunModel::setParameters(const apfm::Parameters& params) {
 void RunModel::clear() { setRun(apfm::Run{}, QString()); }
 
 const apfm::Frame* RunModel::currentFrame() const {
-  return index_ < 0 ? nullptr : &run_.frames[static_cast<std::size_t>(index_)];
+  if (index_ < 0) return nullptr;
+  const auto at = static_cast<std::size_t>(index_);
+  return run_.isStored(at) ? &expanded_ : &run_.frames[at];
+}
+
+void RunModel::convertCurrent() {
+  series_ = index_ < 0 ? FrameSeries{}
+                       : seriesOf(run_.frameAt(static_cast<std::size_t>(index_), expanded_));
 }
 
 double RunModel::rangeMaxM() const {
@@ -107,14 +115,14 @@ void RunModel::setCurrentIndex(int index) {
   const int clamped = std::clamp(index, 0, frameCount() - 1);
   if (clamped == index_) return;
   index_ = clamped;
-  series_ = seriesOf(run_.frames[static_cast<std::size_t>(index_)]);
+  convertCurrent();
   matchComparisons();
   emit frameChanged(index_);
 }
 
 void RunModel::refreshCurrent() {
   if (index_ < 0) return;
-  series_ = seriesOf(run_.frames[static_cast<std::size_t>(index_)]);
+  convertCurrent();
   matchComparisons();
   emit frameChanged(index_);
 }
@@ -268,10 +276,12 @@ void RunModel::matchComparisons() {
     compared.colour = Theme::runColour(static_cast<int>(i) + 1);
     const int matched = matchFrame(run_, index_, compared.run, compared.by_index);
     compared.matched = matched;
-    compared.series = matched < 0
-                          ? FrameSeries{}
-                          : makeFrameSeries(compared.run.frames[static_cast<std::size_t>(matched)],
-                                            compared.params);
+    apfm::Frame scratch;
+    compared.series =
+        matched < 0
+            ? FrameSeries{}
+            : makeFrameSeries(compared.run.frameAt(static_cast<std::size_t>(matched), scratch),
+                              compared.params);
   }
 }
 

@@ -51,13 +51,16 @@ class RunModel : public QObject {
   /// the frames stay as they are.
   void setParameters(const apfm::Parameters& params);
 
+  /// The run; a bag's scans may be held in run().scans, so read a frame's through
+  /// Run::frameAt.
   const apfm::Run& run() const { return run_; }
   const QString& source() const { return source_; }
   bool isEmpty() const { return run_.frames.empty(); }
   int frameCount() const { return static_cast<int>(run_.frames.size()); }
   /// -1 when the model is empty.
   int currentIndex() const { return index_; }
-  /// Null when the model is empty.
+  /// Null when the model is empty. Always has its scan, where the run holds it compactly
+  /// (Run::scans): the model keeps the current frame expanded.
   const apfm::Frame* currentFrame() const;
   /// The current frame as the panels draw it (empty series when the model is empty).
   const FrameSeries& currentSeries() const { return series_; }
@@ -121,10 +124,13 @@ class RunModel : public QObject {
   /// The planner of params_ for frames without fields (null when the parameters are invalid).
   void makePlanner();
   FrameSeries seriesOf(const apfm::Frame& frame) const;
+  /// Expands the current frame where its scan is stored and converts it into series_.
+  void convertCurrent();
   void matchComparisons();
   void emitComparisonChanged();
 
   apfm::Run run_;
+  apfm::Frame expanded_;  // the current frame with its scan, when run_ stores it compactly
   QString source_;
   apfm::Parameters params_;
   bool params_from_run_ = false;

@@ -91,21 +91,29 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
                      err << message << Qt::endl;
                      wait.quit();
                    });
-  window.loader()->load(path);
-  wait.exec();
-  if (!ok) return 1;
-  RunModel* model = window.model();
-  if (model->frameCount() < 2) {
-    err << path << ": the bench needs at least two frames" << Qt::endl;
-    return 1;
-  }
-
   PaintWatcher watcher;
   watcher.watch(QStringLiteral("scan"), {window.scanPanel()->currentView()->viewport()});
   watcher.watch(QStringLiteral("forces"), {window.forcesPanel()->currentView()->viewport()});
   watcher.watch(QStringLiteral("room"), {window.roomPanel()->view()->viewport()});
   watcher.watch(QStringLiteral("details"), window.detailsPanel()->findChildren<QWidget*>());
   QApplication::processEvents();
+
+  // From the open to frame 0 painted in every panel: what the user waits for.
+  QElapsedTimer opening;
+  opening.start();
+  window.loader()->load(path);
+  wait.exec();
+  if (!ok) return 1;
+  watcher.reset();
+  while (!watcher.allPainted() && opening.elapsed() < 60'000) {
+    QApplication::processEvents(QEventLoop::AllEvents);
+  }
+  const double first_frame_ms = static_cast<double>(opening.nsecsElapsed()) / 1e6;
+  RunModel* model = window.model();
+  if (model->frameCount() < 2) {
+    err << path << ": the bench needs at least two frames" << Qt::endl;
+    return 1;
+  }
 
   std::vector<double> cpu_ms;
   const auto switchTo = [&](int index) {
@@ -137,6 +145,7 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   out << "file " << path << '\n';
   out << "window " << window.width() << 'x' << window.height() << " panels 4\n";
   out << "frames " << model->frameCount() << " switches " << times_ms.size() << '\n';
+  out << "first_frame_ms " << QString::number(first_frame_ms, 'f', 1) << '\n';
   out << "median_ms " << QString::number(percentile(times_ms, 0.5), 'f', 2) << '\n';
   out << "p95_ms " << QString::number(percentile(times_ms, 0.95), 'f', 2) << '\n';
   out << "max_ms " << QString::number(percentile(times_ms, 1.0), 'f', 2) << '\n';

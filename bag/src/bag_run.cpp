@@ -7,24 +7,51 @@
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
+#include "apfm/scan_store.h"
 
 namespace apfm::bag {
 
-Scan scanFromMessage(const LaserScanMessage& m) {
+namespace {
+
+void checkIncrement(const LaserScanMessage& m) {
   if (!m.ranges_m.empty() && !(m.angle_increment_rad != 0.0f)) {
     throw CdrError{"angle_increment is 0 (or NaN) with " + std::to_string(m.ranges_m.size()) +
                    " beams"};
   }
+}
+
+std::optional<double> sensorRangeM(const LaserScanMessage& m) {
+  if (std::isfinite(m.range_max_m) && m.range_max_m > 0.0f) return m.range_max_m;
+  return std::nullopt;
+}
+
+/// REP 117: a reading that is not finite or lies outside [range_min, range_max] is no return.
+bool isReturn(float r, const LaserScanMessage& m) {
+  return std::isfinite(r) && r >= m.range_min_m && r <= m.range_max_m;
+}
+
+/// The scan of `m` into `store`, REP 117 applied to m's ranges in place (float32 all the way,
+/// so that no double copy of a long bag's scans is ever made).
+void appendScan(LaserScanMessage& m, ScanStore& store) {
+  checkIncrement(m);
+  for (float& r : m.ranges_m) {
+    if (!isReturn(r, m)) r = std::numeric_limits<float>::quiet_NaN();
+  }
+  store.append(m.angle_min_rad, m.angle_increment_rad, sensorRangeM(m), m.ranges_m);
+}
+
+}  // namespace
+
+Scan scanFromMessage(const LaserScanMessage& m) {
+  checkIncrement(m);
   Scan scan;
   scan.angle_min_rad = m.angle_min_rad;
   scan.increment_rad = m.angle_increment_rad;
-  if (std::isfinite(m.range_max_m) && m.range_max_m > 0.0f) scan.range_max_m = m.range_max_m;
+  scan.range_max_m = sensorRangeM(m);
   scan.ranges_m.resize(m.ranges_m.size());
-  const double lo = m.range_min_m, hi = m.range_max_m;
   for (std::size_t i = 0; i < m.ranges_m.size(); ++i) {
-    const double r = m.ranges_m[i];
-    scan.ranges_m[i] =
-        std::isfinite(r) && r >= lo && r <= hi ? r : std::numeric_limits<double>::quiet_NaN();
+    const float r = m.ranges_m[i];
+    scan.ranges_m[i] = isReturn(r, m) ? r : std::numeric_limits<double>::quiet_NaN();
   }
   return scan;
 }
@@ -45,7 +72,7 @@ std::optional<Pose2D> poseAt(const std::vector<TimedPose>& poses, std::int64_t t
 }
 
 Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string& source,
-               const ProgressFn& progress, const std::atomic<bool>* cancel) {
+               const ProgressFn& progress, const std::atomic<bool>* cancel, bool compact_scans) {
   const BagInfo& info = bag.info();
   const ChosenTopics topics = chooseTopics(info, choice, source);
   const std::string& scan_topic = info.topics[topics.scan].name;
@@ -53,22 +80,35 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   wanted[topics.scan] = true;
   if (topics.odom) wanted[*topics.odom] = true;
 
-  std::vector<Frame> frames;
+  // The scans as read (in one of the two), their stamps; frames are made once, in time order,
+  // so that the run's frame list is the only one.
+  Run run;
+  std::vector<Scan> scans;
   std::vector<std::int64_t> stamps;
   std::vector<TimedPose> poses;
   std::vector<std::string> damage;
-  frames.reserve(static_cast<std::size_t>(
-      std::min<std::uint64_t>(info.topics[topics.scan].count, 10'000'000)));
+  const auto expected =
+      static_cast<std::size_t>(std::min<std::uint64_t>(info.topics[topics.scan].count, 10'000'000));
+  stamps.reserve(expected);
+  if (!compact_scans) scans.reserve(expected);
   bag.readMessages(
       wanted,
       [&](const BagMessage& m) {
         try {
           if (m.topic == topics.scan) {
-            const LaserScanMessage msg = decodeLaserScan(m.data);
-            Frame f;
-            f.scan = scanFromMessage(msg);
+            LaserScanMessage msg = decodeLaserScan(m.data);
+            if (!compact_scans) {
+              scans.push_back(scanFromMessage(msg));
+            } else {
+              // Room for every scan at the first one's size: no growth copies at the peak.
+              // Capped, as a damaged index may claim any count; unused room is never paged in.
+              if (run.scans.empty()) {
+                run.scans.reserve(expected, std::min<std::size_t>(expected * msg.ranges_m.size(),
+                                                                  std::size_t{1} << 26));
+              }
+              appendScan(msg, run.scans);
+            }
             stamps.push_back(msg.stamp.isZero() ? m.log_time_ns : msg.stamp.ns());
-            frames.push_back(std::move(f));
           } else {
             const OdometryMessage msg = decodeOdometry(m.data);
             poses.push_back(
@@ -84,7 +124,7 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
 
   std::vector<std::string> all = bag.damage();
   all.insert(all.end(), damage.begin(), damage.end());
-  if (frames.empty()) {
+  if (stamps.empty()) {
     std::string why = info.topics[topics.scan].count == 0 ? "it has no messages" : "none decoded";
     const std::string warning = damageWarning(all);
     throw Error(source + ": no scan loaded from " + scan_topic + " (" + why + ")" +
@@ -92,21 +132,22 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   }
 
   // Frames in time order, times from the first scan.
-  std::vector<std::size_t> order(frames.size());
+  std::vector<std::size_t> order(stamps.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return stamps[a] < stamps[b]; });
   std::stable_sort(poses.begin(), poses.end(),
                    [](const TimedPose& a, const TimedPose& b) { return a.t_ns < b.t_ns; });
-  Run run;
-  run.frames.reserve(frames.size());
+  if (compact_scans) run.scans.reorder(order);
+  run.frames.resize(stamps.size());
   const std::int64_t t0 = stamps[order.front()];
   run.start_time_ns = t0;
-  for (std::size_t i : order) {
-    Frame& f = frames[i];
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t i = order[k];
+    Frame& f = run.frames[k];
+    if (!compact_scans) f.scan = std::move(scans[i]);
     f.time_s = static_cast<double>(stamps[i] - t0) * 1e-9;
     if (topics.odom) f.pose_world = poseAt(poses, stamps[i]);
-    run.frames.push_back(std::move(f));
   }
   if (std::string w = damageWarning(all); !w.empty()) run.warnings.push_back(std::move(w));
   return run;

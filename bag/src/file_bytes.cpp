@@ -5,7 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <utility>
@@ -38,6 +40,21 @@ FileBytes FileBytes::map(const std::string& path) {
   }
   ::close(fd);
   return f;
+}
+
+void FileBytes::release(std::span<const std::byte> part) const {
+  if (!mapped_ || part.empty()) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto base = reinterpret_cast<std::uintptr_t>(data_);
+  const auto first = reinterpret_cast<std::uintptr_t>(part.data());
+  const auto last = first + part.size();
+  if (first < base || last > base + size_) return;
+  // Whole pages around the part: a page it shares with a neighbour is clean and comes back from
+  // the file when read again, so dropping it is safe.
+  const std::uintptr_t from = first / page * page;
+  const std::uintptr_t to =
+      std::min((last + page - 1) / page * page, (base + size_ + page - 1) / page * page);
+  (void)::madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
 }
 
 FileBytes FileBytes::own(std::vector<std::byte> bytes) {

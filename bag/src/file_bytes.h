@@ -23,6 +23,11 @@ class FileBytes {
   ~FileBytes();
 
   std::span<const std::byte> bytes() const { return {data_, size_}; }
+  /// Tells the kernel the mapped pages under `part` (a span of bytes()) are not needed for now:
+  /// they leave the process's resident memory and are read from the file again if touched.
+  /// A bag read chunk by chunk would otherwise end with the whole file resident. Does nothing
+  /// for bytes held in memory.
+  void release(std::span<const std::byte> part) const;
 
  private:
   const std::byte* data_ = nullptr;

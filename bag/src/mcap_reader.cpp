@@ -342,7 +342,10 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
           break;
         }
         case Opcode::kChunk:
-          if (!in_chunk) readChunk(content, at, walk);
+          if (!in_chunk) {
+            readChunk(content, at, walk);
+            file_->release(content);
+          }
           break;
         case Opcode::kMetadata:
           if (walk.count) {
@@ -357,6 +360,7 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
                 mcap::crc32(file_->bytes().subspan(0, static_cast<std::size_t>(at))) != crc) {
               addDamage(at, "the data section's CRC does not match");
             }
+            file_->release(file_->bytes().subspan(0, static_cast<std::size_t>(at)));
             return;  // the summary follows: nothing more of the data section
           }
           break;
@@ -477,6 +481,7 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
         ByteCursor c(bytes.subspan(ci.offset, ci.length));
         if (c.u8() != static_cast<std::uint8_t>(Opcode::kChunk)) throw ByteCursor::End{};
         readChunk(c.bytes64(), ci.offset, walk);
+        file_->release(bytes.subspan(ci.offset, ci.length));
       } catch (const ByteCursor::End&) {
         addDamage(ci.offset, "the chunk index points at no chunk; skipped");
       }

@@ -41,7 +41,7 @@ bool anyFile(const std::string&) { return true; }
 Run readBag(const std::string& path, const LoadOptions& options, const ProgressFn& progress,
             const std::atomic<bool>* cancel) {
   const auto bag = openBag(path);
-  return readBagRun(*bag, options.topics, path, progress, cancel);
+  return readBagRun(*bag, options.topics, path, progress, cancel, options.compact_scans);
 }
 
 Run readRecording(const std::string& path, const LoadOptions&, const ProgressFn& progress,

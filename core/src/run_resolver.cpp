@@ -18,7 +18,9 @@ Run resolveRun(const Run& run, const Parameters& params, const std::string& sour
   out.start_time_ns = run.start_time_ns;  // a bag's clock: the re-solved run keeps its stamps
   out.frames.reserve(run.frames.size());
   std::size_t solved = 0;
-  for (const Frame& in : run.frames) {
+  Frame scratch;
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    const Frame& in = run.frameAt(i, scratch);
     if (!in.scan) {
       out.frames.push_back(in);
       continue;

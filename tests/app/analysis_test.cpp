@@ -33,6 +33,7 @@
 #include "panels/chart_interaction.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
+#include "panels/line_envelope.h"
 #include "panels/panel_table.h"
 #include "panels/room_panel.h"
 #include "panels/scan_panel.h"
@@ -96,6 +97,8 @@ class AnalysisTest : public QObject {
   void dragPans();
   void clickOnTheSeriesMovesTheTimeline();
   void seriesPanelHasALinePerRun();
+  void lineEnvelopeKeepsWhatAPixelShows();
+  void seriesOfALongRunIsItsEnvelopeUntilZoomed();
   void comparisonMatchesByIndexWhenScansAreShared();
   void comparisonMatchesByTimeOtherwise();
   void runsAreRenamedInTheDetails();
@@ -234,6 +237,73 @@ void AnalysisTest::seriesPanelHasALinePerRun() {
   QCOMPARE(other->count(), window.model()->frameCount());
   QCOMPARE(other->name(), QStringLiteral("gaussian"));
   QCOMPARE(other->pen().color(), Theme::runColour(1));
+}
+
+void AnalysisTest::lineEnvelopeKeepsWhatAPixelShows() {
+  QList<QPointF> line;
+  for (int i = 0; i < 10; ++i) line.append(QPointF(i, i % 3));
+  QCOMPARE(lineEnvelope(line, 0, 9, 5), line);  // short enough: unchanged
+  line.clear();
+  for (int i = 0; i < 1000; ++i) line.append(QPointF(i, std::sin(i * 0.37) + (i == 613 ? 5 : 0)));
+  const QList<QPointF> all = lineEnvelope(line, 0, 999, 50);
+  QVERIFY(all.size() <= 104);
+  QCOMPARE(all.front(), line.front());
+  QCOMPARE(all.back(), line.back());
+  QVERIFY(all.contains(QPointF(613, line[613].y())));  // the spike stays
+  QVERIFY(std::is_sorted(all.begin(), all.end(),
+                         [](const QPointF& a, const QPointF& b) { return a.x() < b.x(); }));
+  // Each bucket of 20 keeps its own lowest and highest point.
+  for (int b = 0; b < 50; ++b) {
+    const auto first = line.begin() + 20 * b;
+    const auto [low, high] = std::minmax_element(
+        first, first + 20, [](const QPointF& p, const QPointF& q) { return p.y() < q.y(); });
+    QVERIFY(all.contains(*low) && all.contains(*high));
+  }
+  // A view of 100..199: the points in it, and the one just beyond each side.
+  const QList<QPointF> view = lineEnvelope(line, 100, 199, 50);
+  QCOMPARE(view.size(), 102);
+  QCOMPARE(view.front(), line[99]);
+  QCOMPARE(view.back(), line[200]);
+}
+
+void AnalysisTest::seriesOfALongRunIsItsEnvelopeUntilZoomed() {
+  MainWindow window;
+  window.resize(1600, 1000);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  apfm::Run run;
+  constexpr int kFrames = 6000;
+  for (int i = 0; i < kFrames; ++i) {
+    apfm::Frame f;
+    f.time_s = 0.1 * i;
+    f.safe_angle_deg = std::fmod(7.0 * i, 170.0) - 85.0;
+    run.frames.push_back(f);
+  }
+  window.model()->setRun(run, QStringLiteral("long"));
+  QApplication::processEvents();
+  SeriesPanel* series = window.seriesPanel();
+  QLineSeries* safe = series->runSeries(SeriesPanel::SafeAngle, 0);
+  QVERIFY(safe->count() < kFrames);
+  QVERIFY(safe->count() >= 2048);
+  double low = 1e9, high = -1e9;
+  for (const QPointF& p : safe->points()) {
+    low = std::min(low, p.y());
+    high = std::max(high, p.y());
+  }
+  QCOMPARE(low, -85.0);
+  QCOMPARE(high, 84.0);
+  // Zoomed in to fewer frames than the envelope's points: every frame in view is drawn.
+  QChartView* view = series->metricView(SeriesPanel::SafeAngle);
+  QValueAxis* x = axisOf(view, Qt::Horizontal);
+  const QPoint centre = view->viewport()->rect().center();
+  for (int turn = 0; turn < 8 && x->max() - x->min() > 2000; ++turn) {
+    wheel(view, centre, 1, Qt::ShiftModifier);
+  }
+  QVERIFY(x->max() - x->min() <= 2000);
+  int in_view = 0;
+  for (const QPointF& p : safe->points()) in_view += p.x() >= x->min() && p.x() <= x->max();
+  const int frames_in_view = static_cast<int>(std::floor(x->max()) - std::ceil(x->min())) + 1;
+  QCOMPARE(in_view, frames_in_view);
 }
 
 void AnalysisTest::comparisonMatchesByIndexWhenScansAreShared() {

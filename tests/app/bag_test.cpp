@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QLabel>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -12,9 +13,14 @@
 #include <string>
 
 #include "apfm/bag/run_reader.h"
+#include "apfm/run_resolver.h"
 #include "cdr_builder.h"
+#include "frame_matching.h"
+#include "live/live_controller.h"
+#include "live/what_if.h"
 #include "main_window.h"
 #include "panels/scan_panel.h"
+#include "run_facts.h"
 #include "run_model.h"
 #include "sqlite_bag_fixture.h"
 #include "test_support.h"
@@ -74,6 +80,13 @@ QString npmBag(const char* name) {
   return QStringLiteral(APFM_NPM_BAGS_DIR "/") + QLatin1String(name);
 }
 
+bool sameReadings(const apfm::Scan& a, const apfm::Scan& b) {
+  return a.angle_min_rad == b.angle_min_rad && a.increment_rad == b.increment_rad &&
+         a.range_max_m == b.range_max_m &&
+         std::equal(a.ranges_m.begin(), a.ranges_m.end(), b.ranges_m.begin(), b.ranges_m.end(),
+                    [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); });
+}
+
 }  // namespace
 
 class BagTest : public QObject {
@@ -98,6 +111,8 @@ class BagTest : public QObject {
   void bagOpensWithScanFieldsAndPath_data();
   void bagOpensWithScanFieldsAndPath();
   void scrubbingABagSolvesEachFrameShown();
+  void compactScansShowWhatDoublesShow_data();
+  void compactScansShowWhatDoublesShow();
 
  private:
   QTemporaryDir dir_;
@@ -186,6 +201,80 @@ void BagTest::scrubbingABagSolvesEachFrameShown() {
     QVERIFY(std::abs(f->pose_world->x_m - 0.1 * k) < 1e-9);
   }
   QCOMPARE(model->run().start_time_ns.value_or(0), kT0);
+}
+
+void BagTest::compactScansShowWhatDoublesShow_data() {
+  QTest::addColumn<QString>("path");
+  QTest::newRow("bag folder (sqlite3)") << dir_.filePath(QStringLiteral("turtle_bag"));
+  QTest::newRow(".mcap, 270 deg 1081 beams") << npmBag("scans_zstd.mcap");
+  QTest::newRow(".mcap, 360 beams") << npmBag("scans_360_unchunked.mcap");
+}
+
+// The window keeps an opened bag's scans as float32 (Run::scans) and expands a frame's when it is
+// used: every consumer must see what the bag's scans as doubles give.
+void BagTest::compactScansShowWhatDoublesShow() {
+  QFETCH(QString, path);
+  MainWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(loadAndWait(window, path));
+  RunModel* model = window.model();
+  const apfm::Run plain = apfm::bag::loadRun(path.toStdString());
+  QCOMPARE(model->frameCount(), static_cast<int>(plain.frames.size()));
+  QCOMPARE(model->run().scans.size(), plain.frames.size());
+  QVERIFY(!model->run().frames.front().scan);  // not held as doubles
+  RunModel reference;
+  reference.setRun(plain, path);
+  QCOMPARE(model->parameters(), reference.parameters());
+  QCOMPARE(model->extents().max_magnitude, reference.extents().max_magnitude);
+  QCOMPARE(model->extents().max_range_m, reference.extents().max_range_m);
+  for (int k = 0; k < model->frameCount(); ++k) {
+    model->setCurrentIndex(k);
+    reference.setCurrentIndex(k);
+    QVERIFY(model->currentFrame()->scan);
+    QVERIFY2(sameReadings(*model->currentFrame()->scan, *reference.currentFrame()->scan),
+             qPrintable(QString::number(k)));
+    QCOMPARE(model->rangeMaxM(), reference.rangeMaxM());
+    const FrameSeries& a = model->currentSeries();
+    const FrameSeries& b = reference.currentSeries();
+    QCOMPARE(a.total, b.total);
+    QCOMPARE(a.repulsive, b.repulsive);
+    QCOMPARE(a.safe_angle_deg, b.safe_angle_deg);
+    QCOMPARE(a.obstacles.size(), b.obstacles.size());
+    QCOMPARE(a.ranges_m.size(), b.ranges_m.size());
+  }
+  // The series panel's facts, frame matching against the doubles.
+  const RunFacts fa = runFacts(model->run(), model->parameters(), model->hasRunParameters());
+  const RunFacts fb = runFacts(plain, reference.parameters(), reference.hasRunParameters());
+  QCOMPARE(fa.frames.size(), fb.frames.size());
+  for (std::size_t i = 0; i < fa.frames.size(); ++i) {
+    QCOMPARE(fa.frames[i].min_range_m, fb.frames[i].min_range_m);
+    QCOMPARE(fa.frames[i].obstacles, fb.frames[i].obstacles);
+    QVERIFY(fa.frames[i].min_range_m.has_value());
+  }
+  QVERIFY(sharesScans(model->run(), plain));
+  QVERIFY(sharesScans(plain, model->run()));
+  apfm::Run moved = plain;
+  moved.frames[1].scan->ranges_m[0] += 0.5;
+  QVERIFY(!sharesScans(model->run(), moved));
+
+  // The what-if re-solves the stored scans as the doubles would be.
+  LiveController* live = window.live();
+  QVERIFY(live->whatIf()->hasRecorded());
+  QSignalSpy done(live->whatIf(), &WhatIf::resolvedRun);
+  live->applyParameters();
+  QVERIFY(done.wait(60000));
+  QCOMPARE(done.takeFirst().at(0).toString(), QString());
+  const std::optional<apfm::Run>& resolved = live->whatIf()->resolved();
+  QVERIFY(resolved && resolved->meta && resolved->meta->parameters);
+  const apfm::Run expected = apfm::resolveRun(plain, *resolved->meta->parameters, "test");
+  QCOMPARE(resolved->frames.size(), expected.frames.size());
+  for (std::size_t i = 0; i < expected.frames.size(); ++i) {
+    QVERIFY(resolved->frames[i].total == expected.frames[i].total);
+    QVERIFY(sameReadings(*resolved->frames[i].scan, *expected.frames[i].scan));
+  }
+  QVERIFY(model->whatIf());
+  QCOMPARE(model->whatIf()->series.total, model->currentSeries().total);
 }
 
 }  // namespace apfm::plotter

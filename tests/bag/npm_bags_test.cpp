@@ -53,6 +53,56 @@ void expectLidar270Run(const Run& run) {
   }
 }
 
+/// Loads `path` both ways and expects the compact run to expand to the plain one exactly: the
+/// same readings (no return where it has one), geometry, times, poses and warnings.
+void expectCompactExpandsToPlain(const std::string& path) {
+  const apfm::Run plain = loadRun(path);
+  LoadOptions options;
+  options.compact_scans = true;
+  const apfm::Run compact = loadRun(path, options);
+  ASSERT_EQ(compact.frames.size(), plain.frames.size());
+  ASSERT_EQ(compact.scans.size(), plain.frames.size());
+  EXPECT_TRUE(plain.scans.empty());
+  EXPECT_EQ(compact.warnings, plain.warnings);
+  EXPECT_EQ(compact.start_time_ns, plain.start_time_ns);
+  Frame scratch;
+  for (std::size_t k = 0; k < plain.frames.size(); ++k) {
+    EXPECT_FALSE(compact.frames[k].scan) << k;  // held in the store, not as doubles
+    const Frame& c = compact.frameAt(k, scratch);
+    const Frame& p = plain.frames[k];
+    ASSERT_TRUE(c.scan && p.scan) << k;
+    EXPECT_EQ(c.scan->angle_min_rad, p.scan->angle_min_rad);
+    EXPECT_EQ(c.scan->increment_rad, p.scan->increment_rad);
+    EXPECT_EQ(c.scan->range_max_m, p.scan->range_max_m);
+    ASSERT_EQ(c.scan->size(), p.scan->size());
+    for (std::size_t i = 0; i < p.scan->size(); ++i) {
+      const double a = c.scan->ranges_m[i], b = p.scan->ranges_m[i];
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << k << " beam " << i;
+    }
+    EXPECT_EQ(c.time_s, p.time_s);
+    EXPECT_EQ(c.pose_world.has_value(), p.pose_world.has_value());
+    if (c.pose_world && p.pose_world) {
+      EXPECT_EQ(c.pose_world->x_m, p.pose_world->x_m);
+      EXPECT_EQ(c.pose_world->yaw_rad, p.pose_world->yaw_rad);
+    }
+  }
+}
+
+TEST(NpmBags, CompactScansExpandToTheSameRun) {
+  for (const char* name :
+       {"scans_zstd.mcap", "scans_lz4.mcap", "scans_small_chunks.mcap", "scans_unindexed.mcap",
+        "scans_360_unchunked.mcap", "scans_no_odometry.mcap"}) {
+    SCOPED_TRACE(name);
+    expectCompactExpandsToPlain(bagPath(name));
+  }
+  // The 270 deg 1081-beam scans, no returns included, as the plain reader gives them.
+  LoadOptions options;
+  options.compact_scans = true;
+  apfm::Run compact = loadRun(bagPath("scans_zstd.mcap"), options);
+  compact.expandScans();
+  expectLidar270Run(compact);
+}
+
 TEST(NpmBags, ZstdChunks) { expectLidar270Run(loadRun(bagPath("scans_zstd.mcap"))); }
 TEST(NpmBags, Lz4Chunks) { expectLidar270Run(loadRun(bagPath("scans_lz4.mcap"))); }
 TEST(NpmBags, SmallChunks) { expectLidar270Run(loadRun(bagPath("scans_small_chunks.mcap"))); }
@@ -152,6 +202,13 @@ TEST(NpmBags, OurRecordingLoadsAsTheRecordingItIs) {
   ASSERT_TRUE(f.pose_world);
   EXPECT_DOUBLE_EQ(f.pose_world->y_m, 4.0);
   EXPECT_NEAR(f.pose_world->yaw_rad, 0.5, 1e-12);
+  // A recording's scans are doubles in its frames whatever the caller asks.
+  LoadOptions compact;
+  compact.compact_scans = true;
+  const apfm::Run same = loadRun(path, compact);
+  EXPECT_TRUE(same.scans.empty());
+  ASSERT_TRUE(same.frames[2].scan);
+  EXPECT_EQ(same.frames[2].scan->size(), f.scan->size());
 }
 
 // Damage: the zstd bag's bytes with one thing broken at a time.
@@ -169,7 +226,9 @@ std::string writeBytes(const std::string& name, const std::vector<char>& bytes) 
 TEST(NpmBagsDamage, TruncatedFileLoadsItsIntactChunksWithOneWarning) {
   auto bytes = bytesOf(bagPath("scans_small_chunks.mcap"));
   bytes.resize(bytes.size() / 2);
-  const apfm::Run run = loadRun(writeBytes("truncated.mcap", bytes));
+  const std::string path = writeBytes("truncated.mcap", bytes);
+  expectCompactExpandsToPlain(path);
+  const apfm::Run run = loadRun(path);
   EXPECT_GT(run.frames.size(), 3u);
   EXPECT_LT(run.frames.size(), 20u);
   ASSERT_EQ(run.warnings.size(), 1u);
@@ -190,7 +249,9 @@ TEST(NpmBagsDamage, ChunkWithABadCrcIsSkipped) {
     pos += 9 + len;
   }
   ASSERT_EQ(chunks, 5u);
-  const apfm::Run run = loadRun(writeBytes("bad_chunk.mcap", bytes));
+  const std::string path = writeBytes("bad_chunk.mcap", bytes);
+  expectCompactExpandsToPlain(path);
+  const apfm::Run run = loadRun(path);
   EXPECT_GT(run.frames.size(), 10u);
   ASSERT_EQ(run.warnings.size(), 1u);
   EXPECT_NE(run.warnings[0].find("byte "), std::string::npos) << run.warnings[0];

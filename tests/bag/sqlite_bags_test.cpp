@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -177,6 +178,43 @@ TEST(SqliteBags, DamagedMessageIsSkippedWithOneWarning) {
   EXPECT_EQ(run.frames.size(), 9u);
   ASSERT_EQ(run.warnings.size(), 1u);
   EXPECT_NE(run.warnings[0].find("/scan message 5"), std::string::npos) << run.warnings[0];
+}
+
+// The plotter's reading: scans kept as float32 in Run::scans, frame i's at i, in time order even
+// where the storage holds them out of order, damage skipped as in the plain reading.
+TEST(SqliteBags, CompactScansAreTheScansInTimeOrder) {
+  const std::string dir = tempDir("compact");
+  auto messages = turtleMessages();
+  std::reverse(messages.begin(), messages.begin() + 10);  // scans stored last first
+  messages[6].data.resize(30);                            // scan 3 (stored 7th) cut short
+  test::writeSqliteBag(dir + "/bag_0.db3", 4, kTopics, messages);
+  LoadOptions options;
+  options.compact_scans = true;
+  apfm::Run run = loadRun(dir + "/bag_0.db3", options);
+  ASSERT_EQ(run.frames.size(), 9u);
+  ASSERT_EQ(run.scans.size(), 9u);
+  ASSERT_EQ(run.warnings.size(), 1u);
+  EXPECT_NE(run.warnings[0].find("/scan message 7"), std::string::npos) << run.warnings[0];
+  const apfm::Run plain = loadRun(dir + "/bag_0.db3");
+  ASSERT_EQ(plain.frames.size(), 9u);
+  Frame scratch;
+  for (std::size_t k = 0; k < 9; ++k) {
+    EXPECT_FALSE(run.frames[k].scan);
+    const Frame& f = run.frameAt(k, scratch);
+    EXPECT_EQ(f.time_s, plain.frames[k].time_s) << k;
+    const double want_t = 0.1 * static_cast<double>(k < 3 ? k : k + 1);
+    EXPECT_NEAR(*f.time_s, want_t, 1e-9) << k;
+    ASSERT_TRUE(f.scan);
+    EXPECT_EQ(f.scan->angle_min_rad, -1.0);
+    EXPECT_EQ(f.scan->increment_rad, 0.5);
+    EXPECT_EQ(f.scan->range_max_m, 10.0);
+    ASSERT_EQ(f.scan->size(), 4u);
+    EXPECT_EQ(f.scan->ranges_m[0], 1.0);
+    EXPECT_EQ(f.scan->ranges_m[1], 2.0);
+    EXPECT_TRUE(std::isnan(f.scan->ranges_m[2]));  // above range_max
+    EXPECT_TRUE(std::isnan(f.scan->ranges_m[3]));  // below range_min
+    EXPECT_EQ(f.pose_world->x_m, plain.frames[k].pose_world->x_m);
+  }
 }
 
 TEST(SqliteBags, TruncatedDatabaseLoadsWhatIsIntactOrSaysWhy) {

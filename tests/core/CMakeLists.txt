@@ -1,6 +1,7 @@
 add_executable(core_tests
   angles_test.cpp
   scan_test.cpp
+  scan_store_test.cpp
   obstacle_detector_test.cpp
   planner_test.cpp
   json_file_test.cpp

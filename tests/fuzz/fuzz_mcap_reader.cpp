@@ -19,6 +19,12 @@ int readMcap(const std::string& path) {
   } else {
     apfm::bag::McapReader again(path);
     (void)apfm::bag::readBagRun(again, {}, path);
+    // The plotter's reading: the same messages into the compact scan store.
+    apfm::bag::McapReader compact(path);
+    const apfm::Run run = apfm::bag::readBagRun(compact, {}, path, {}, nullptr, true);
+    apfm::Frame scratch;
+    for (std::size_t i = 0; i < run.frames.size(); ++i)
+      bytes += run.frameAt(i, scratch).scan->size();
   }
   return static_cast<int>(bytes & 1);
 }

@@ -95,7 +95,7 @@ void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& o
   int reported_tenth = 0;
   for (const int index : frames) {
     model.setCurrentIndex(index);
-    const apfm::Frame& frame = model.run().frames[static_cast<std::size_t>(index)];
+    const apfm::Frame& frame = *model.currentFrame();
     for (const QString& panel : per_frame) {
       for (const QString& format : options.formats) {
         const QString path = dir.filePath(fileName(index, panel, format));
@@ -231,7 +231,9 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
     }
     if (options.formats_from_style) effective.formats = style.formats;
     renderer.setFigureStyle(style);
-    model.setRun(apfm::bag::loadRun(options.input.toStdString()), options.input);
+    apfm::bag::LoadOptions compact;
+    compact.compact_scans = true;  // the model reads scans through frameAt
+    model.setRun(apfm::bag::loadRun(options.input.toStdString(), compact), options.input);
     if (model.isEmpty())
       throw apfm::Error(options.input.toStdString() + ": the file has no frames");
     if (!options.compare.isEmpty() && isResultsTable(options.compare.front())) {

@@ -30,9 +30,9 @@ WhatIf::~WhatIf() { watcher_.waitForFinished(); }
 
 void WhatIf::takeRecorded() {
   clear();
-  const auto& frames = model_->run().frames;
-  has_recorded_ =
-      std::any_of(frames.begin(), frames.end(), [](const apfm::Frame& f) { return f.scan; });
+  const apfm::Run& run = model_->run();
+  has_recorded_ = !run.scans.empty() || std::any_of(run.frames.begin(), run.frames.end(),
+                                                    [](const apfm::Frame& f) { return f.scan; });
 }
 
 void WhatIf::clear() {
@@ -57,6 +57,8 @@ void WhatIf::apply(const apfm::Parameters& params) {
   // Until the whole run is re-solved the compared run is the recording with each frame
   // re-solved as it is shown.
   apfm::Run preview = *recorded_;
+  // The panels read a compared run's frames directly: its scans as doubles in the frames.
+  preview.expandScans();
   // As resolveRun makes its result: the recording's meta with the new parameters.
   if (!preview.meta) preview.meta = apfm::RecordingMeta{};
   preview.meta->parameters = params;
@@ -84,7 +86,8 @@ void WhatIf::showCurrent() {
   if (index < 0 || index >= static_cast<int>(recorded_->frames.size())) return;
   const auto at = static_cast<std::size_t>(index);
   if (resolved_) return;  // the model has the whole re-solved run
-  const apfm::Frame& frame = recorded_->frames[at];
+  apfm::Frame scratch;
+  const apfm::Frame& frame = recorded_->frameAt(at, scratch);
   const ComparedRun* shown = model_->whatIf();
   if (!frame.scan || !shown || at >= shown->run.frames.size() || solved_.count(at)) return;
   try {

@@ -97,12 +97,18 @@ QValueAxis* ChartPanel::makeAngleAxis(const QString& title) {
 }
 
 void ChartPanel::setTicks(QValueAxis* axis, double min, double max) {
-  if (axis->max() != max || axis->min() != min) axis->setRange(min, max);
-  axis->setTickType(QValueAxis::TicksDynamic);
   const double interval = niceTickInterval(max - min);
   const double anchor = std::ceil(min / interval - 1e-9) * interval;
+  // The axis lays out its labels at every change: a range 1000 times wider set before its
+  // coarser interval made a label per old tick (1,250 for an hour-long bag, tens of MB at the
+  // peak of the load). Coarser ticks first, the wider range last.
+  const bool coarser =
+      axis->tickType() == QValueAxis::TicksDynamic && axis->tickInterval() < interval;
+  if (!coarser && (axis->max() != max || axis->min() != min)) axis->setRange(min, max);
+  axis->setTickType(QValueAxis::TicksDynamic);
   if (axis->tickAnchor() != anchor) axis->setTickAnchor(anchor);
   if (axis->tickInterval() != interval) axis->setTickInterval(interval);
+  if (coarser && (axis->max() != max || axis->min() != min)) axis->setRange(min, max);
   // A plain "%.Nf" axis shows as many decimals as its ticks need: the magnitude axis of an
   // empty or faint frame ticks at 0.2, which "%.0f" wrote as 0, 0, 0, 1, 1, 1.
   static const QRegularExpression plain(QStringLiteral("^%\\.(\\d)f$"));

@@ -13,11 +13,15 @@
 
 #include "frame_matching.h"
 #include "panels/chart_interaction.h"
+#include "panels/line_envelope.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
 
 namespace {
+
+// More buckets than a chart's pixels: at any window width a line looks as with every frame.
+constexpr int kLineBuckets = 2048;
 
 struct MetricInfo {
   const char* button;
@@ -102,6 +106,10 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     interaction->setClickMoves(true);
     connect(interaction, &ChartInteraction::clickedAt, this,
             [this](double x) { this->model()->setCurrentIndex(static_cast<int>(std::lround(x))); });
+    // Zoomed into a run longer than the line's envelope: the frames in view in more detail.
+    connect(c.x_axis, &QValueAxis::rangeChanged, this, [this, m, interaction] {
+      if (interaction->isZoomed() && this->model()->frameCount() > 2 * kLineBuckets) fillChart(m);
+    });
     layout->addWidget(c.view);
 
     c.toggle = toolBar()->addAction(tr(kInfo[m].button));
@@ -151,73 +159,80 @@ void SeriesPanel::computeFacts(bool appended) {
     extendRunFacts(facts_.front(), m.run(), m.parameters(), m.hasRunParameters());
     return;
   }
-  facts_.assign(1, runFacts(m.run(), m.parameters(), m.hasRunParameters()));
+  // Moved in, not copied (assign copies): a long run's facts are megabytes.
+  facts_.clear();
+  facts_.push_back(runFacts(m.run(), m.parameters(), m.hasRunParameters()));
   for (const ComparedRun& compared : m.comparisons()) {
     facts_.push_back(runFacts(compared.run, compared.params, compared.params_from_run));
   }
 }
 
 void SeriesPanel::fillLines() {
+  for (int metric = 0; metric < kMetrics; ++metric) fillChart(metric);
+}
+
+void SeriesPanel::fillChart(int metric) {
   const RunModel& m = *model();
   const int count = m.frameCount();
   bool any_room = false;
   for (const RunFacts& f : facts_) any_room = any_room || f.has_room;
-  for (int metric = 0; metric < kMetrics; ++metric) {
-    MetricChart& c = charts_[static_cast<std::size_t>(metric)];
-    QChart* chart = c.view->chart();
-    const auto runs = static_cast<qsizetype>(facts_.size());
-    while (c.runs.size() > runs) {
-      QLineSeries* line = c.runs.takeLast();
-      chart->removeSeries(line);
-      delete line;
-    }
-    while (c.runs.size() < runs) {
-      auto* line = new QLineSeries;
-      chart->addSeries(line);
-      line->attachAxis(c.x_axis);
-      line->attachAxis(c.y_axis);
-      c.runs.append(line);
-    }
-    double low = INFINITY;
-    double high = -INFINITY;
-    for (qsizetype r = 0; r < runs; ++r) {
-      const RunFacts& facts = facts_[static_cast<std::size_t>(r)];
-      const apfm::Run* other =
-          r == 0 ? nullptr : &m.comparisons()[static_cast<std::size_t>(r - 1)].run;
-      const bool by_index = r == 0 || m.comparisons()[static_cast<std::size_t>(r - 1)].by_index;
-      QList<QPointF> points;
-      points.reserve(count);
-      for (int i = 0; i < count; ++i) {
-        const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
-        if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
-        const auto value = valueOf(facts.frames[static_cast<std::size_t>(at)], metric);
-        if (!value || !std::isfinite(*value)) continue;
-        points.append(QPointF(i, *value));
-        low = std::min(low, *value);
-        high = std::max(high, *value);
-      }
-      c.runs[r]->setName(m.runName(static_cast<int>(r)));
-      c.runs[r]->setPen(QPen(m.runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
-      c.runs[r]->replace(points);
-    }
-    if (metric == SafeRate) {
-      c.y_axis->setTitleText(facts_.front().rate_per_second ? tr("turn (deg/s)")
-                                                            : tr("turn (deg/frame)"));
-    }
-    if (!interactionOf(c.view)->isZoomed()) {
-      const auto [y_min, y_max] = paddedRange(low, high);
-      c.y_axis->setRange(y_min, y_max);
-      c.x_axis->setRange(0.0, std::max(1, count - 1));
-    }
-    if (metric == Clearance && !any_room) {
-      const QString title = tr("clearance (no room)");
-      if (c.y_axis->titleText() != title) c.y_axis->setTitleText(title);
-    } else if (metric == Clearance) {
-      c.y_axis->setTitleText(tr(kInfo[metric].axis));
-    }
-    // Setting even the same title lays the chart out again.
-    if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
+  MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+  QChart* chart = c.view->chart();
+  const bool zoomed = interactionOf(c.view)->isZoomed();
+  const auto runs = static_cast<qsizetype>(facts_.size());
+  while (c.runs.size() > runs) {
+    QLineSeries* line = c.runs.takeLast();
+    chart->removeSeries(line);
+    delete line;
   }
+  while (c.runs.size() < runs) {
+    auto* line = new QLineSeries;
+    chart->addSeries(line);
+    line->attachAxis(c.x_axis);
+    line->attachAxis(c.y_axis);
+    c.runs.append(line);
+  }
+  double low = INFINITY;
+  double high = -INFINITY;
+  for (qsizetype r = 0; r < runs; ++r) {
+    const RunFacts& facts = facts_[static_cast<std::size_t>(r)];
+    const apfm::Run* other =
+        r == 0 ? nullptr : &m.comparisons()[static_cast<std::size_t>(r - 1)].run;
+    const bool by_index = r == 0 || m.comparisons()[static_cast<std::size_t>(r - 1)].by_index;
+    QList<QPointF> points;
+    points.reserve(count);
+    for (int i = 0; i < count; ++i) {
+      const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
+      if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
+      const auto value = valueOf(facts.frames[static_cast<std::size_t>(at)], metric);
+      if (!value || !std::isfinite(*value)) continue;
+      points.append(QPointF(i, *value));
+      low = std::min(low, *value);
+      high = std::max(high, *value);
+    }
+    c.runs[r]->setName(m.runName(static_cast<int>(r)));
+    c.runs[r]->setPen(QPen(m.runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
+    // What the plot's width can show of a long run, over the frames in view when zoomed.
+    c.runs[r]->replace(zoomed ? lineEnvelope(points, c.x_axis->min(), c.x_axis->max(), kLineBuckets)
+                              : lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
+  }
+  if (metric == SafeRate) {
+    c.y_axis->setTitleText(facts_.front().rate_per_second ? tr("turn (deg/s)")
+                                                          : tr("turn (deg/frame)"));
+  }
+  if (!zoomed) {
+    const auto [y_min, y_max] = paddedRange(low, high);
+    c.y_axis->setRange(y_min, y_max);
+    c.x_axis->setRange(0.0, std::max(1, count - 1));
+  }
+  if (metric == Clearance && !any_room) {
+    const QString title = tr("clearance (no room)");
+    if (c.y_axis->titleText() != title) c.y_axis->setTitleText(title);
+  } else if (metric == Clearance) {
+    c.y_axis->setTitleText(tr(kInfo[metric].axis));
+  }
+  // Setting even the same title lays the chart out again.
+  if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
 }
 
 void SeriesPanel::showRun() {

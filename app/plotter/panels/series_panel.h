@@ -56,6 +56,8 @@ class SeriesPanel : public ChartPanel {
   void computeFacts(bool appended);
   /// The lines of every chart from facts_ and their axes.
   void fillLines();
+  /// The lines of chart `metric` and its axes.
+  void fillChart(int metric);
   void fitAxes() override;
 
   std::array<MetricChart, kMetrics> charts_;

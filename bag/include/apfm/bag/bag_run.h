@@ -24,9 +24,11 @@ namespace apfm::bag {
 /// odometry's at its time (interpolated between the two messages around it; the last one's
 /// after the end; none before the first). Messages that do not decode are skipped and, with the
 /// storage's damage, make up one warning line in Run::warnings. Throws apfm::Error naming
-/// `source` and the topic when no scan loads.
+/// `source` and the topic when no scan loads. With `compact_scans` the scans go to Run::scans
+/// (float32, frame i's scan at i) and the frames have none; the readings are the same.
 Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string& source,
-               const ProgressFn& progress = {}, const std::atomic<bool>* cancel = nullptr);
+               const ProgressFn& progress = {}, const std::atomic<bool>* cancel = nullptr,
+               bool compact_scans = false);
 
 /// A LaserScan as a Scan, REP 117 applied as readBagRun describes. Throws CdrError on a scan
 /// with beams but no angle increment.

@@ -15,6 +15,10 @@ namespace apfm::bag {
 /// What a caller may say about how to read a file (bags only; other files ignore it).
 struct LoadOptions {
   TopicChoice topics;
+  /// Keep a bag's scans in Run::scans as float32, as the LaserScans hold them, instead of in the
+  /// frames as doubles: half the memory, for a caller that reads scans through Run::frameAt (the
+  /// plotter). Recordings and forces files ignore it (their scans are doubles).
+  bool compact_scans = false;
 };
 
 /// One kind of file the project reads as a run. `accepts` looks at the path (its first bytes,
