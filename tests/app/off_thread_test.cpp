@@ -393,8 +393,9 @@ void OffThreadTest::seriesItemDrawsWhereQtChartsWould() {
 
 void OffThreadTest::seriesItemDrawsAreasAsBands() {
   ItemChart c;
-  auto* upper = new QLineSeries;
-  auto* lower = new QLineSeries;
+  // An area series does not own its edges: the item (which owns the area) does here.
+  auto* upper = new QLineSeries(c.item);
+  auto* lower = new QLineSeries(c.item);
   // Two bands, [1, 3] and [6, 7], full height: the shape of the scan panel's obstacle spans.
   upper->replace({QPointF(0, 0), QPointF(1, 0), QPointF(1, 10), QPointF(3, 10), QPointF(3, 0),
                   QPointF(6, 0), QPointF(6, 10), QPointF(7, 10), QPointF(7, 0), QPointF(10, 0)});
