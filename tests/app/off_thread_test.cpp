@@ -56,6 +56,19 @@ int maxChannelDifference(const QImage& a, const QImage& b) {
   return worst;
 }
 
+/// Paints a black 5 px square at (10, 10) on `image` through an OffThreadPainter; returns the
+/// thread the drawing ran on.
+QThread* paintSquare(QImage& image) {
+  QPainter p(&image);
+  QThread* drew_on = nullptr;
+  OffThreadPainter painter;
+  painter.paint(&p, QRectF(0, 0, 50, 50), 0.0, [&](QPainter& q) {
+    drew_on = QThread::currentThread();
+    q.fillRect(QRectF(10, 10, 5, 5), Qt::black);
+  });
+  return drew_on;
+}
+
 /// Holds every thread of Qt's global pool until released.
 class PoolBlocker {
  public:
@@ -159,14 +172,7 @@ void OffThreadTest::samePixelsAsDrawingDirectly() {
 void OffThreadTest::drawsOnAPoolThreadWhenOneIsFree() {
   QThreadPool::globalInstance()->waitForDone();
   QImage image = blank(50, 50);
-  QPainter p(&image);
-  QThread* drew_on = nullptr;
-  OffThreadPainter painter;
-  painter.paint(&p, QRectF(0, 0, 50, 50), 0.0, [&](QPainter& q) {
-    drew_on = QThread::currentThread();
-    q.fillRect(QRectF(10, 10, 5, 5), Qt::black);
-  });
-  p.end();
+  QThread* drew_on = paintSquare(image);
   QVERIFY(drew_on != nullptr);
   QVERIFY(drew_on != QThread::currentThread());
   QVERIFY(QThreadPool::globalInstance()->contains(drew_on));
@@ -177,15 +183,7 @@ void OffThreadTest::drawsOnAPoolThreadWhenOneIsFree() {
 void OffThreadTest::drawsOnTheCallerWhenThePoolIsBusy() {
   const PoolBlocker busy;
   QImage image = blank(50, 50);
-  QPainter p(&image);
-  QThread* drew_on = nullptr;
-  OffThreadPainter painter;
-  painter.paint(&p, QRectF(0, 0, 50, 50), 0.0, [&](QPainter& q) {
-    drew_on = QThread::currentThread();
-    q.fillRect(QRectF(10, 10, 5, 5), Qt::black);
-  });
-  p.end();
-  QCOMPARE(drew_on, QThread::currentThread());
+  QCOMPARE(paintSquare(image), QThread::currentThread());
   QCOMPARE(image.pixelColor(12, 12), QColor(Qt::black));
 }
 

@@ -63,6 +63,19 @@ QList<QPolygonF> polylines(const QList<QPointF>& points, const AffineMap& map) {
   return out;
 }
 
+/// Draws `points` as lines with the painter's pen (no fill).
+void drawPolylines(QPainter& painter, const QList<QPointF>& points, const AffineMap& map) {
+  painter.setBrush(Qt::NoBrush);
+  for (const QPolygonF& line : polylines(points, map)) {
+    if (line.size() > 1) painter.drawPolyline(line);
+  }
+}
+
+/// The value at `x` of the segment from `a` to `b` (a.x() < x < b.x()).
+double interpolate(const QPointF& a, const QPointF& b, double x) {
+  return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+}
+
 /// The value of the polyline `points` (x ascending, a jump as two points with the same x) just
 /// right of `x` (the last point at x), clamped to its ends.
 double valueRightOf(const QList<QPointF>& points, double x) {
@@ -72,8 +85,7 @@ double valueRightOf(const QList<QPointF>& points, double x) {
   if (after == points.cbegin()) return points.front().y();
   const QPointF& a = *(after - 1);
   if (a.x() == x || after == points.cend()) return a.y();
-  const QPointF& b = *after;
-  return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+  return interpolate(a, *after, x);
 }
 
 /// The same just left of `x` (the first point at x).
@@ -83,9 +95,7 @@ double valueLeftOf(const QList<QPointF>& points, double x) {
                                    [](const QPointF& p, double v) { return p.x() < v; });
   if (at == points.cend()) return points.back().y();
   if (at->x() == x || at == points.cbegin()) return at->y();
-  const QPointF& a = *(at - 1);
-  const QPointF& b = *at;
-  return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
+  return interpolate(*(at - 1), *at, x);
 }
 
 /// An area between two polylines drawn as one quadrilateral per stretch where neither edge
@@ -121,8 +131,8 @@ void drawArea(QPainter& painter, const Layer& layer) {
     const double x1 = xs[i + 1];
     const double top0 = valueRightOf(layer.upper, x0);
     const double top1 = valueLeftOf(layer.upper, x1);
-    const double low0 = layer.lower.isEmpty() ? 0.0 : valueRightOf(layer.lower, x0);
-    const double low1 = layer.lower.isEmpty() ? 0.0 : valueLeftOf(layer.lower, x1);
+    const double low0 = valueRightOf(layer.lower, x0);  // 0 without a lower edge
+    const double low1 = valueLeftOf(layer.lower, x1);
     if (top0 == low0 && top1 == low1) continue;
     const QPointF a = layer.map({x0, top0});
     const QPointF b = layer.map({x1, top1});
@@ -137,12 +147,8 @@ void drawArea(QPainter& painter, const Layer& layer) {
   painter.restore();
   if (layer.pen.style() == Qt::NoPen) return;
   painter.setPen(layer.pen);
-  painter.setBrush(Qt::NoBrush);
-  for (const QList<QPointF>* edge : {&layer.upper, &layer.lower}) {
-    for (const QPolygonF& line : polylines(*edge, layer.map)) {
-      if (line.size() > 1) painter.drawPolyline(line);
-    }
-  }
+  drawPolylines(painter, layer.upper, layer.map);
+  drawPolylines(painter, layer.lower, layer.map);
 }
 
 void drawLayer(QPainter& painter, const Layer& layer) {
@@ -151,10 +157,7 @@ void drawLayer(QPainter& painter, const Layer& layer) {
     return;
   }
   painter.setPen(layer.pen);
-  painter.setBrush(Qt::NoBrush);
-  for (const QPolygonF& line : polylines(layer.upper, layer.map)) {
-    if (line.size() > 1) painter.drawPolyline(line);
-  }
+  drawPolylines(painter, layer.upper, layer.map);
 }
 
 }  // namespace
