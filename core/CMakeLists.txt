@@ -38,7 +38,9 @@ add_library(apfm::core ALIAS apfm_core)
 target_include_directories(apfm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE src)
 # simdjson reads bulk forces files (On-Demand); nlohmann-json does everything else.
 find_package(simdjson REQUIRED)
-target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen
+# resolveFrames solves a long run's frames on a thread per core.
+find_package(Threads REQUIRED)
+target_link_libraries(apfm_core PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen Threads::Threads
                       PRIVATE simdjson::simdjson)
 apfm_set_warnings(apfm_core)
 # The AVX2 builds of the hot loops (src/hot_loop.h) must round as the portable build does: GCC

@@ -88,14 +88,17 @@ void addBenchBagCommands(CLI::App& bench) {
         (std::filesystem::temp_directory_path() / "apfm_bench_bag_resolved.mcap").string();
     std::size_t frames = 0;
     const double resolve_s = median(opt->repeat, [&] {
-      const Run in = bag::loadRun(opt->bag);
+      // What `apfm resolve BAG --out OUT.mcap` does.
+      bag::LoadOptions load;
+      load.compact_scans = true;
+      const Run in = bag::loadRun(opt->bag, load);
       Parameters params;
-      if (!in.frames.empty() && in.frames.front().scan && in.frames.front().scan->range_max_m) {
-        params.range_max = *in.frames.front().scan->range_max_m;
+      Frame scratch;
+      if (!in.frames.empty() && in.frameAt(0, scratch).scan &&
+          in.frameAt(0, scratch).scan->range_max_m) {
+        params.range_max = *in.frameAt(0, scratch).scan->range_max_m;
       }
-      const Run solved = resolveRun(in, params, opt->bag);
-      frames = solved.frames.size();
-      bag::writeRecording(mcap_out, solved);
+      frames = bag::writeResolvedRecording(mcap_out, in, params, opt->bag).frames;
     });
     std::filesystem::remove(mcap_out);
     std::printf("bag: %s (%.1f MB, %zu scans)\n", opt->bag.c_str(),

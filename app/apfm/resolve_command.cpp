@@ -2,8 +2,6 @@
 
 #include "apfm/bag/recording_file.h"
 #include "apfm/bag/run_reader.h"
-#include "apfm/forces_file.h"
-#include "apfm/run_resolver.h"
 #include "command.h"
 #include "method_options.h"
 
@@ -31,21 +29,23 @@ void addResolveCommand(CLI::App& app) {
   addMethodOptions(*cmd, opt->method);
   cmd->callback([opt] {
     bag::recordingFormatFor(opt->out);
+    // float32 scans, as the bag holds them: half the memory of doubles, the same readings.
+    opt->load.compact_scans = true;
     const Run in = bag::loadRun(opt->in, opt->load);
     // A recording's own parameters are the base the what-if changes; a paper-node file or a bag
     // has none, so the defaults (the paper's Table 2) are, with a bag's sensor range.
     const Parameters base = in.meta && in.meta->parameters ? *in.meta->parameters : Parameters{};
     std::optional<double> sensor_range;
-    if (!in.meta && !in.frames.empty() && in.frames.front().scan) {
-      sensor_range = in.frames.front().scan->range_max_m;
+    Frame scratch;
+    if (!in.meta && !in.frames.empty() && in.frameAt(0, scratch).scan) {
+      sensor_range = in.frameAt(0, scratch).scan->range_max_m;
     }
     const Parameters params = resolveParameters(opt->method, sensor_range, base);
-    const Run out = resolveRun(in, params, opt->in);
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
+    const bag::ResolvedRecording out = bag::writeResolvedRecording(opt->out, in, params, opt->in);
     for (const auto& w : out.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    bag::writeRecording(opt->out, out);
-    std::cout << nlohmann::json{{"frames", out.frames.size()},
-                                {"changed_safe_direction", changedSafeDirections(in, out)},
+    std::cout << nlohmann::json{{"frames", out.frames},
+                                {"changed_safe_direction", out.changed_safe_direction},
                                 {"out", opt->out}}
                      .dump()
               << '\n';

@@ -11,6 +11,7 @@ add_library(apfm_plotter_lib STATIC
   frame_series.cpp
   frame_matching.cpp
   run_facts.cpp
+  run_summary.cpp
   timeline_widget.cpp
   theme.cpp
   figure_style.cpp

@@ -1,21 +1,27 @@
 #pragma once
 
+#include <atomic>
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include "apfm/parameters.h"
+#include "apfm/planner.h"
 #include "apfm/run.h"
 
 namespace apfm::plotter {
 
-/// What the Series panel and series.csv show of one frame.
+/// What the Series panel and series.csv show of one frame, and what the run's extents are made of.
 struct FrameFacts {
   int frame = 0;
   std::optional<double> time_s;
   std::optional<double> safe_angle_deg;  ///< robot frame, RunModel's one definition
   std::optional<double> min_range_m;     ///< nearest return of the scan (none without a scan)
+  /// Farthest finite return of the scan, capped at the range (metres); none without a scan.
+  std::optional<double> far_range_m;
   int obstacles = 0;
   double repulsive_peak = 0.0;  ///< largest repulsive value of the frame
+  double field_peak = 0.0;      ///< largest finite value of any of its three fields
   /// Gap (m) between the robot's footprint (its model's: a disc of robot_width, or a polygon
   /// such as the Jackal's, at the frame's heading) and the nearest shape of the recording's room
   /// at the frame's pose (and time, for moving obstacles); none without a room or a pose.
@@ -23,6 +29,7 @@ struct FrameFacts {
   /// How fast the safe direction turns from the previous frame: degrees per second, or per
   /// frame for runs without times (see RunFacts::rate_per_second); none on frame 0.
   std::optional<double> safe_rate;
+  bool has_pose = false;
 };
 
 /// A whole run's facts, frame by frame.
@@ -32,11 +39,29 @@ struct RunFacts {
   bool rate_per_second = false;  ///< the run has times; else safe_rate is per frame
 };
 
+/// How the facts of a run are measured. Frames with a scan but no fields (a ROS 2 bag's) are
+/// solved with `planner`, as RunModel shows them; without one they have no fields, no safe
+/// direction and no peaks. The planner is only read (Planner::solveInto is const), so several
+/// threads may share it.
+struct FactsOptions {
+  const apfm::Planner* planner = nullptr;
+  /// Called now and then with the fraction done (0 to 1), on the measuring thread.
+  std::function<void(double)> progress;
+  /// Stops the measuring early when it becomes true (the facts are then incomplete).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
 /// Computes the facts of `run` made with `params` (the run's, or the defaults when
 /// `params_from_run` is false) with the same conversion the panels use (makeFrameSeries).
-RunFacts runFacts(const apfm::Run& run, const apfm::Parameters& params, bool params_from_run);
+RunFacts runFacts(const apfm::Run& run, const apfm::Parameters& params, bool params_from_run,
+                  const FactsOptions& options = {});
 /// Adds the facts of the frames of `run` past the ones `facts` has (a live run that grew).
 void extendRunFacts(RunFacts& facts, const apfm::Run& run, const apfm::Parameters& params,
-                    bool params_from_run);
+                    bool params_from_run, const FactsOptions& options = {});
+/// Measures frame `index` again (it was replaced, e.g. re-solved), and the turn rate of the
+/// frame after it.
+void refreshFrameFacts(RunFacts& facts, const apfm::Run& run, std::size_t index,
+                       const apfm::Parameters& params, bool params_from_run,
+                       const FactsOptions& options = {});
 
 }  // namespace apfm::plotter

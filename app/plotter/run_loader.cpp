@@ -51,20 +51,36 @@ bool RunLoader::load(const QString& path, Mode mode) {
   // The open run's scans stay float32 (the model expands a frame's when it is shown); compared
   // runs keep doubles, as the panels read their matched frames directly.
   options.compact_scans = mode == Mode::Open;
-  watcher_.setFuture(QtConcurrent::run(backgroundPool(), [file, options, cancel, permille]() {
-    Result result;
-    try {
-      result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(
-          file, options,
-          [permille](double fraction) { permille->store(static_cast<int>(fraction * 1000)); },
-          cancel.get()));
-    } catch (const std::exception& error) {
-      // apfm::Error already names the file; anything else (bad_alloc...) gets it added.
-      result.error =
-          dynamic_cast<const apfm::Error*>(&error) ? error.what() : file + ": " + error.what();
-    }
-    return result;
-  }));
+  const bool measure = mode == Mode::Open;
+  watcher_.setFuture(
+      QtConcurrent::run(backgroundPool(), [file, options, measure, cancel, permille]() {
+        Result result;
+        // Reading is most of the bar; measuring (solving a bag's every scan) the rest.
+        const double reading_share = measure ? 0.8 : 1.0;
+        try {
+          result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(
+              file, options,
+              [permille, reading_share](double fraction) {
+                permille->store(static_cast<int>(fraction * reading_share * 1000));
+              },
+              cancel.get()));
+          // The window's first frame waits for this: measured here, not on the GUI thread.
+          if (measure && !cancel->load()) {
+            result.summary = std::make_shared<RunSummary>(summarizeRun(
+                *result.run,
+                [permille, reading_share](double fraction) {
+                  permille->store(
+                      static_cast<int>((reading_share + fraction * (1 - reading_share)) * 1000));
+                },
+                cancel.get()));
+          }
+        } catch (const std::exception& error) {
+          // apfm::Error already names the file; anything else (bad_alloc...) gets it added.
+          result.error =
+              dynamic_cast<const apfm::Error*>(&error) ? error.what() : file + ": " + error.what();
+        }
+        return result;
+      }));
 
   if (dialog_parent_) {
     dialog_ = new QProgressDialog(tr("Loading %1…").arg(QFileInfo(path).fileName()), tr("Cancel"),
@@ -102,8 +118,8 @@ void RunLoader::finish() {
   if (result.run && !was_cancelled && mode_ == Mode::Compare) {
     model_->addComparison(std::move(*result.run), QFileInfo(path).fileName());
     emit compared(path);
-  } else if (result.run && !was_cancelled) {
-    model_->setRun(std::move(*result.run), path);
+  } else if (result.run && result.summary && !was_cancelled) {
+    model_->setRun(std::move(*result.run), path, std::move(*result.summary));
     emit loaded(path);
   } else if (was_cancelled) {
     queue_.clear();

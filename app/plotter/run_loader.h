@@ -11,6 +11,7 @@
 #include <string>
 
 #include "apfm/run.h"
+#include "run_summary.h"
 
 class QProgressDialog;
 class QWidget;
@@ -54,6 +55,7 @@ class RunLoader : public QObject {
  private:
   struct Result {
     std::shared_ptr<apfm::Run> run;
+    std::shared_ptr<RunSummary> summary;  ///< measured beside the reading (Mode::Open)
     std::string error;
   };
 

@@ -35,20 +35,18 @@ double largestField(const apfm::Run& run) {
 RunModel::RunModel(QObject* parent) : QObject(parent) {}
 
 void RunModel::setRun(apfm::Run run, const QString& source) {
+  RunSummary summary = summarizeRun(run);
+  setRun(std::move(run), source, std::move(summary));
+}
+
+void RunModel::setRun(apfm::Run run, const QString& source, RunSummary summary) {
   run_ = std::move(run);
   source_ = source;
-  params_from_run_ = run_.meta && run_.meta->parameters;
-  params_ = params_from_run_ ? *run_.meta->parameters : apfm::Parameters{};
-  // A bag brings no parameters: its frames are solved with the defaults at the sensor's range.
-  apfm::Frame scratch;
-  if (const apfm::Frame* first = run_.frames.empty() ? nullptr : &run_.frameAt(0, scratch);
-      !params_from_run_ && first && needsSolving(*first) && first->scan->range_max_m) {
-    params_.range_max = *first->scan->range_max_m;
-  }
+  params_ = summary.params;
+  params_from_run_ = summary.params_from_run;
   makePlanner();
-  extents_ = RunExtents{};
-  for (std::size_t i = 0; i < run_.frames.size(); ++i) includeInExtents(run_.frameAt(i, scratch));
-  computeMedianStep();
+  extents_ = summary.extents;
+  facts_ = std::move(summary.facts);
   index_ = run_.frames.empty() ? -1 : 0;
   convertCurrent();
   name_ = QFileInfo(source).fileName();
@@ -58,17 +56,21 @@ void RunModel::setRun(apfm::Run run, const QString& source) {
 }
 
 void RunModel::appendFrame(apfm::Frame frame) {
-  includeInExtents(frame);
   run_.frames.push_back(std::move(frame));
-  if (run_.frames.size() <= 64) computeMedianStep();
+  extendRunFacts(facts_, run_, params_, params_from_run_, factsOptions());
+  extents_.include(facts_.frames.back());
+  if (run_.frames.size() <= 64) extents_.median_step_s = medianStepS(run_);
   emit framesAppended(frameCount());
   if (index_ < 0) setCurrentIndex(0);
 }
 
 void RunModel::replaceFrame(int index, apfm::Frame frame) {
   if (index < 0 || index >= frameCount()) return;
-  includeInExtents(frame);
-  run_.frames[static_cast<std::size_t>(index)] = std::move(frame);
+  const auto at = static_cast<std::size_t>(index);
+  run_.frames[at] = std::move(frame);
+  refreshFrameFacts(facts_, run_, at, params_, params_from_run_, factsOptions());
+  // The axes only grow: they stay still while the user re-solves frame after frame.
+  extents_.include(facts_.frames[at]);
   if (index == index_) refreshCurrent();
 }
 
@@ -146,47 +148,10 @@ FrameSeries RunModel::seriesOf(const apfm::Frame& frame) const {
   return series;
 }
 
-void RunModel::includeInExtents(const apfm::Frame& frame) {
-  if (needsSolving(frame) && planner_) {
-    planner_->solveInto(*frame.scan, scratch_);
-    for (const auto* field : {&scratch_.repulsive, &scratch_.attractive, &scratch_.total}) {
-      for (double v : *field) {
-        if (std::isfinite(v)) extents_.max_magnitude = std::max(extents_.max_magnitude, v);
-      }
-    }
-  }
-  for (const apfm::FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
-    for (const apfm::FieldSample& sample : *field) {
-      if (std::isfinite(sample.magnitude)) {
-        extents_.max_magnitude = std::max(extents_.max_magnitude, sample.magnitude);
-      }
-    }
-  }
-  if (frame.scan) {
-    extents_.has_scans = true;
-    const double cap = effectiveRangeMax(frame, params_, params_from_run_);
-    for (double range : frame.scan->ranges_m) {
-      if (std::isfinite(range) && range > 0.0) {
-        extents_.max_range_m = std::max(extents_.max_range_m, std::min(range, cap));
-      }
-    }
-  }
-  if (frame.pose_world) extents_.has_poses = true;
-}
-
-void RunModel::computeMedianStep() {
-  std::vector<double> steps;
-  for (std::size_t i = 1; i < run_.frames.size() && i <= 64; ++i) {
-    const auto& a = run_.frames[i - 1].time_s;
-    const auto& b = run_.frames[i].time_s;
-    if (a && b && *b > *a) steps.push_back(*b - *a);
-  }
-  if (steps.empty()) {
-    extents_.median_step_s = 0.0;
-    return;
-  }
-  std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
-  extents_.median_step_s = steps[steps.size() / 2];
+FactsOptions RunModel::factsOptions() const {
+  FactsOptions options;
+  options.planner = planner_.get();
+  return options;
 }
 
 void RunModel::addComparison(apfm::Run run, const QString& name) {

@@ -12,17 +12,10 @@
 #include "apfm/solution.h"
 #include "compared_run.h"
 #include "frame_series.h"
+#include "run_facts.h"
+#include "run_summary.h"
 
 namespace apfm::plotter {
-
-/// Figures over the whole run, for axes that stay still while the user scrubs.
-struct RunExtents {
-  double max_magnitude = 0.0;  ///< largest field value of any frame
-  double max_range_m = 0.0;    ///< largest finite scan reading, capped at the range
-  double median_step_s = 0.0;  ///< typical time between scans (0 when the run has no times)
-  bool has_scans = false;
-  bool has_poses = false;
-};
 
 /// The one place the plotter keeps a run: the frames, the current frame, and that frame converted
 /// to Qt types. Frames that have a scan but no fields (a ROS 2 bag's) are solved with the
@@ -40,8 +33,11 @@ class RunModel : public QObject {
   explicit RunModel(QObject* parent = nullptr);
 
   /// Replaces the run (moved in); the current frame becomes frame 0. `source` is the file path
-  /// or a name for a live run.
+  /// or a name for a live run. Measures the run (summarizeRun) on this thread.
   void setRun(apfm::Run run, const QString& source);
+  /// The same with the run already measured, off the GUI thread (RunLoader): `summary` must be
+  /// summarizeRun(run)'s.
+  void setRun(apfm::Run run, const QString& source, RunSummary summary);
   /// Adds one frame at the end (a live session's newest step) without moving the current frame.
   void appendFrame(apfm::Frame frame);
   void clear();
@@ -65,6 +61,8 @@ class RunModel : public QObject {
   /// The current frame as the panels draw it (empty series when the model is empty).
   const FrameSeries& currentSeries() const { return series_; }
   const RunExtents& extents() const { return extents_; }
+  /// Every frame's facts (the Series panel, series.csv), kept as frames are appended or replaced.
+  const RunFacts& facts() const { return facts_; }
 
   /// Adds `run` to the comparison under `name`; it matches by index when it has the main run's
   /// scans, by time otherwise. Does nothing on an empty model (there is no timeline to share).
@@ -119,8 +117,7 @@ class RunModel : public QObject {
   void comparisonChanged();
 
  private:
-  void includeInExtents(const apfm::Frame& frame);
-  void computeMedianStep();
+  FactsOptions factsOptions() const;
   /// The planner of params_ for frames without fields (null when the parameters are invalid).
   void makePlanner();
   FrameSeries seriesOf(const apfm::Frame& frame) const;
@@ -137,8 +134,8 @@ class RunModel : public QObject {
   int index_ = -1;
   FrameSeries series_;
   RunExtents extents_;
+  RunFacts facts_;
   std::unique_ptr<apfm::Planner> planner_;
-  apfm::Solution scratch_;  // reused while the extents of unsolved frames are measured
   QString name_;
   std::vector<ComparedRun> compared_;
 };

@@ -7,6 +7,7 @@
 #include "apfm/bag/mcap_recording_writer.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/run_resolver.h"
 
 namespace apfm::bag {
 
@@ -28,6 +29,42 @@ void writeRecording(const std::string& path, const Run& run) {
       writeMcapRecording(path, run);
       return;
   }
+}
+
+ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run,
+                                         const Parameters& params, const std::string& source) {
+  ResolvedRecording out;
+  if (recordingFormatFor(path) == RecordingFormat::kJson) {
+    const Run solved = resolveRun(run, params, source);
+    writeRecording(path, solved);
+    out.frames = solved.frames.size();
+    out.changed_safe_direction = changedSafeDirections(run, solved);
+    out.warnings = solved.warnings;
+    return out;
+  }
+  bool any_scan = false;
+  for (std::size_t i = 0; i < run.frames.size() && !any_scan; ++i) any_scan = run.hasScan(i);
+  // resolveRun's check, before anything is solved or written.
+  if (!any_scan) throw Error(source + ": has no scans to re-solve (no `lidar` in the file)");
+  RecordingMeta meta = run.meta.value_or(RecordingMeta{});
+  meta.parameters = params;
+  // A clock before the epoch has no MCAP stamp (writeMcapRecording): such a run starts at 0.
+  const std::uint64_t start_ns = run.start_time_ns && *run.start_time_ns > 0
+                                     ? static_cast<std::uint64_t>(*run.start_time_ns)
+                                     : 0;
+  McapRecordingWriter writer(path, meta, start_ns);
+  const std::size_t solved =
+      resolveFrames(run, params, [&](std::size_t i, Frame&& frame) {
+        if (safeDirectionChanged(run.frames[i], frame)) out.changed_safe_direction.push_back(i);
+        writer.addFrame(frame);
+      });
+  writer.finish(meta);
+  out.frames = run.frames.size();
+  if (solved < run.frames.size()) {
+    out.warnings.push_back(source + ": " + std::to_string(run.frames.size() - solved) +
+                           " frames have no scan and keep their recorded fields");
+  }
+  return out;
 }
 
 }  // namespace apfm::bag

@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QLabel>
+#include <QLineSeries>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,8 +21,10 @@
 #include "live/what_if.h"
 #include "main_window.h"
 #include "panels/scan_panel.h"
+#include "panels/series_panel.h"
 #include "run_facts.h"
 #include "run_model.h"
+#include "run_summary.h"
 #include "sqlite_bag_fixture.h"
 #include "test_support.h"
 
@@ -80,6 +83,39 @@ QString npmBag(const char* name) {
   return QStringLiteral(APFM_NPM_BAGS_DIR "/") + QLatin1String(name);
 }
 
+// `frames` 360-beam scans at 10 Hz without fields (as a bag's): a wall ahead that comes and goes,
+// a post to the left that moves round, the robot driving along x.
+apfm::Run unsolvedRun(int frames) {
+  apfm::Run run;
+  for (int k = 0; k < frames; ++k) {
+    apfm::Scan scan;
+    scan.angle_min_rad = -M_PI + 2.0 * M_PI / kBeams;
+    scan.increment_rad = 2.0 * M_PI / kBeams;
+    scan.range_max_m = 3.5;
+    scan.ranges_m.assign(kBeams, 3.0 + 0.001 * (k % 7));
+    for (int i = 170; i < 190; ++i) {
+      scan.ranges_m[static_cast<std::size_t>(i)] = 0.4 + 0.3 * std::abs(std::sin(0.01 * k));
+    }
+    const int post = 200 + (k * 3) % 120;
+    for (int i = post; i < post + 8; ++i) scan.ranges_m[static_cast<std::size_t>(i)] = 0.9;
+    scan.ranges_m[static_cast<std::size_t>(k % kBeams)] = INFINITY;
+    apfm::Frame frame;
+    frame.scan = std::move(scan);
+    frame.time_s = 0.1 * k;
+    frame.pose_world = apfm::Pose2D{0.01 * k, 0.0, 0.0};
+    run.frames.push_back(std::move(frame));
+  }
+  return run;
+}
+
+bool sameFacts(const FrameFacts& a, const FrameFacts& b) {
+  return a.frame == b.frame && a.time_s == b.time_s && a.safe_angle_deg == b.safe_angle_deg &&
+         a.min_range_m == b.min_range_m && a.far_range_m == b.far_range_m &&
+         a.obstacles == b.obstacles && a.repulsive_peak == b.repulsive_peak &&
+         a.field_peak == b.field_peak && a.clearance_m == b.clearance_m &&
+         a.safe_rate == b.safe_rate && a.has_pose == b.has_pose;
+}
+
 bool sameReadings(const apfm::Scan& a, const apfm::Scan& b) {
   return a.angle_min_rad == b.angle_min_rad && a.increment_rad == b.increment_rad &&
          a.range_max_m == b.range_max_m &&
@@ -113,6 +149,9 @@ class BagTest : public QObject {
   void scrubbingABagSolvesEachFrameShown();
   void compactScansShowWhatDoublesShow_data();
   void compactScansShowWhatDoublesShow();
+  void bagSeriesAreTheSolvedFrames();
+  void longRunMeasuredOnThreadsAsFrameByFrame();
+  void cancelledMeasuringStops();
 
  private:
   QTemporaryDir dir_;
@@ -275,6 +314,94 @@ void BagTest::compactScansShowWhatDoublesShow() {
   }
   QVERIFY(model->whatIf());
   QCOMPARE(model->whatIf()->series.total, model->currentSeries().total);
+}
+
+// A bag's frames have no fields: the series over time are of the frames as the window solves and
+// shows them, and the fixed axes cover every one of them.
+void BagTest::bagSeriesAreTheSolvedFrames() {
+  MainWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  const QString path = dir_.filePath(QStringLiteral("turtle_bag"));
+  QVERIFY(loadAndWait(window, path));
+  RunModel* model = window.model();
+  const RunFacts& facts = model->facts();
+  QCOMPARE(static_cast<int>(facts.frames.size()), kScans);
+  double top = 0.0;
+  for (int k = 0; k < kScans; ++k) {
+    model->setCurrentIndex(k);
+    const FrameSeries& s = model->currentSeries();
+    const FrameFacts& f = facts.frames[static_cast<std::size_t>(k)];
+    QVERIFY(f.safe_angle_deg.has_value());
+    QCOMPARE(f.safe_angle_deg, s.safe_angle_deg);
+    QCOMPARE(f.obstacles, static_cast<int>(s.obstacles.size()));
+    double repulsive = 0.0;
+    for (const QPointF& p : s.repulsive) repulsive = std::max(repulsive, p.y());
+    QVERIFY(repulsive > 0.0);
+    QCOMPARE(f.repulsive_peak, repulsive);
+    QCOMPARE(f.field_peak, s.max_magnitude);
+    top = std::max(top, s.max_magnitude);
+    QVERIFY(k == 0 || f.safe_rate.has_value());
+  }
+  QCOMPARE(model->extents().max_magnitude, top);
+  // Every frame has a point on the safe direction's and the peak's lines.
+  SeriesPanel* series = window.seriesPanel();
+  QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 0)->count(), kScans);
+  QCOMPARE(series->runSeries(SeriesPanel::RepulsivePeak, 0)->count(), kScans);
+  // Measured on the loader's thread as the model measures a run handed to it directly.
+  RunModel reference;
+  reference.setRun(apfm::bag::loadRun(path.toStdString()), path);
+  QCOMPARE(reference.facts().frames.size(), facts.frames.size());
+  for (std::size_t i = 0; i < facts.frames.size(); ++i) {
+    QVERIFY2(sameFacts(reference.facts().frames[i], facts.frames[i]),
+             qPrintable(QString::number(i)));
+  }
+  QCOMPARE(reference.extents().max_magnitude, model->extents().max_magnitude);
+  QCOMPARE(reference.extents().max_range_m, model->extents().max_range_m);
+  QCOMPARE(reference.extents().median_step_s, model->extents().median_step_s);
+}
+
+// A long run is measured on several threads: each frame's facts (and the turn rates across the
+// threads' seams) are what measuring it alone gives.
+void BagTest::longRunMeasuredOnThreadsAsFrameByFrame() {
+  const apfm::Run run = unsolvedRun(9001);
+  std::vector<double> seen;
+  const RunSummary summary = summarizeRun(run, [&seen](double f) { seen.push_back(f); });
+  QCOMPARE(summary.facts.frames.size(), run.frames.size());
+  QVERIFY(!summary.params_from_run);
+  QCOMPARE(summary.params.range_max, 3.5);
+  QVERIFY(!seen.empty());
+  QVERIFY(std::is_sorted(seen.begin(), seen.end()));
+  QCOMPARE(seen.back(), 1.0);
+
+  const std::unique_ptr<apfm::Planner> planner = apfm::makePlanner(summary.params);
+  FactsOptions options;
+  options.planner = planner.get();
+  RunFacts alone;
+  alone.rate_per_second = true;
+  alone.frames.resize(run.frames.size());
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    refreshFrameFacts(alone, run, i, summary.params, false, options);
+  }
+  RunExtents extents;
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    QVERIFY2(sameFacts(alone.frames[i], summary.facts.frames[i]), qPrintable(QString::number(i)));
+    QVERIFY(summary.facts.frames[i].safe_angle_deg.has_value());
+    extents.include(alone.frames[i]);
+  }
+  QVERIFY(extents.max_magnitude > 0.0);
+  QCOMPARE(summary.extents.max_magnitude, extents.max_magnitude);
+  QCOMPARE(summary.extents.max_range_m, 3.006);  // the farthest finite reading
+  QVERIFY(summary.extents.has_poses && summary.extents.has_scans);
+  QVERIFY(std::abs(summary.extents.median_step_s - 0.1) < 1e-9);
+}
+
+void BagTest::cancelledMeasuringStops() {
+  const apfm::Run run = unsolvedRun(5000);
+  std::atomic<bool> cancel{true};
+  const RunSummary summary = summarizeRun(run, {}, &cancel);
+  // Nothing was solved: the loader throws such a summary away.
+  for (const FrameFacts& f : summary.facts.frames) QVERIFY(!f.safe_angle_deg);
 }
 
 }  // namespace apfm::plotter

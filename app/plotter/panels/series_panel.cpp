@@ -152,19 +152,16 @@ QLineSeries* SeriesPanel::cursorSeries(int metric) const {
                                           : nullptr;
 }
 
-void SeriesPanel::computeFacts(bool appended) {
-  const RunModel& m = *model();
-  if (appended) {
-    // A live run grows at the end: only its new frames are measured.
-    extendRunFacts(facts_.front(), m.run(), m.parameters(), m.hasRunParameters());
-    return;
+void SeriesPanel::computeFacts() {
+  // The main run's facts are the model's, measured as the run opened.
+  compared_facts_.clear();
+  for (const ComparedRun& compared : model()->comparisons()) {
+    compared_facts_.push_back(runFacts(compared.run, compared.params, compared.params_from_run));
   }
-  // Moved in, not copied (assign copies): a long run's facts are megabytes.
-  facts_.clear();
-  facts_.push_back(runFacts(m.run(), m.parameters(), m.hasRunParameters()));
-  for (const ComparedRun& compared : m.comparisons()) {
-    facts_.push_back(runFacts(compared.run, compared.params, compared.params_from_run));
-  }
+}
+
+const RunFacts& SeriesPanel::factsOf(std::size_t run) const {
+  return run == 0 ? model()->facts() : compared_facts_[run - 1];
 }
 
 void SeriesPanel::fillLines() {
@@ -174,12 +171,13 @@ void SeriesPanel::fillLines() {
 void SeriesPanel::fillChart(int metric) {
   const RunModel& m = *model();
   const int count = m.frameCount();
+  const std::size_t run_count = 1 + compared_facts_.size();
   bool any_room = false;
-  for (const RunFacts& f : facts_) any_room = any_room || f.has_room;
+  for (std::size_t r = 0; r < run_count; ++r) any_room = any_room || factsOf(r).has_room;
   MetricChart& c = charts_[static_cast<std::size_t>(metric)];
   QChart* chart = c.view->chart();
   const bool zoomed = interactionOf(c.view)->isZoomed();
-  const auto runs = static_cast<qsizetype>(facts_.size());
+  const auto runs = static_cast<qsizetype>(run_count);
   while (c.runs.size() > runs) {
     QLineSeries* line = c.runs.takeLast();
     chart->removeSeries(line);
@@ -195,7 +193,7 @@ void SeriesPanel::fillChart(int metric) {
   double low = INFINITY;
   double high = -INFINITY;
   for (qsizetype r = 0; r < runs; ++r) {
-    const RunFacts& facts = facts_[static_cast<std::size_t>(r)];
+    const RunFacts& facts = factsOf(static_cast<std::size_t>(r));
     const apfm::Run* other =
         r == 0 ? nullptr : &m.comparisons()[static_cast<std::size_t>(r - 1)].run;
     const bool by_index = r == 0 || m.comparisons()[static_cast<std::size_t>(r - 1)].by_index;
@@ -217,8 +215,8 @@ void SeriesPanel::fillChart(int metric) {
                               : lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
   }
   if (metric == SafeRate) {
-    c.y_axis->setTitleText(facts_.front().rate_per_second ? tr("turn (deg/s)")
-                                                          : tr("turn (deg/frame)"));
+    c.y_axis->setTitleText(model()->facts().rate_per_second ? tr("turn (deg/s)")
+                                                            : tr("turn (deg/frame)"));
   }
   if (!zoomed) {
     const auto [y_min, y_max] = paddedRange(low, high);
@@ -236,17 +234,15 @@ void SeriesPanel::fillChart(int metric) {
 }
 
 void SeriesPanel::showRun() {
-  computeFacts(false);
+  computeFacts();
   fillLines();
 }
 
-void SeriesPanel::showAppended() {
-  computeFacts(true);
-  fillLines();
-}
+// The model has measured the new frames already.
+void SeriesPanel::showAppended() { fillLines(); }
 
 void SeriesPanel::showComparison() {
-  computeFacts(false);
+  computeFacts();
   fillLines();
 }
 

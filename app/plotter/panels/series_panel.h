@@ -33,7 +33,7 @@ class SeriesPanel : public ChartPanel {
   QLineSeries* runSeries(int metric, int run) const;
   QLineSeries* cursorSeries(int metric) const;
   /// The main run's facts, as series.csv writes them.
-  const RunFacts& facts() const { return facts_.front(); }
+  const RunFacts& facts() const { return factsOf(0); }
 
  protected:
   void showFrame() override;
@@ -52,8 +52,10 @@ class SeriesPanel : public ChartPanel {
     QAction* toggle = nullptr;
   };
 
-  /// Facts of every run again (a new run or comparison); only the new frames for `appended`.
-  void computeFacts(bool appended);
+  /// Facts of every compared run again (a new run or comparison).
+  void computeFacts();
+  /// Run `run`'s facts (0 the main run, the model's).
+  const RunFacts& factsOf(std::size_t run) const;
   /// The lines of every chart from facts_ and their axes.
   void fillLines();
   /// The lines of chart `metric` and its axes.
@@ -61,7 +63,7 @@ class SeriesPanel : public ChartPanel {
   void fitAxes() override;
 
   std::array<MetricChart, kMetrics> charts_;
-  std::vector<RunFacts> facts_{1};
+  std::vector<RunFacts> compared_facts_;
 };
 
 }  // namespace apfm::plotter

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "apfm/parameters.h"
@@ -14,6 +17,17 @@ namespace apfm {
 /// no frame has a scan.
 Run resolveRun(const Run& run, const Parameters& params, const std::string& source);
 
+/// What resolveRun does, frame by frame, without holding the result: each frame of `run`,
+/// re-solved as resolveRun makes it, goes to `sink(index, frame)` in frame order on the calling
+/// thread, so a long bag streams into its recording. The frames are solved ahead on `threads`
+/// threads (0: one per core; a short run gets fewer), at most a few hundred frames ahead of
+/// `sink`. Returns how many frames had a scan and were solved. An exception from the planner or
+/// from `sink` stops every thread and reaches the caller. Throws apfm::Error for invalid
+/// parameters before any frame is solved.
+std::size_t resolveFrames(const Run& run, const Parameters& params,
+                          const std::function<void(std::size_t, Frame&&)>& sink,
+                          unsigned threads = 0);
+
 /// The one definition of a frame's safe direction (degrees, robot frame, wrapped into
 /// (-180, 180]): its `safe_angle_deg`, or for a file of the paper's node (which has none) the
 /// angle of the smallest `total` chosen by the spec's tie rule (selectSafeBeam: near-equal totals
@@ -23,5 +37,8 @@ std::optional<double> recordedSafeAngleDeg(const Frame& frame, double goal_deg =
 /// Indices of the frames whose safe direction differs (by more than 1e-6 deg) between two runs
 /// of the same scans; ties in files without a recorded direction break towards `goal_deg`.
 std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg = 0.0);
+/// Whether one frame's safe direction differs between `a` and `b`, as changedSafeDirections
+/// counts it.
+bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg = 0.0);
 
 }  // namespace apfm

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
+#include "apfm/parameters.h"
 #include "apfm/run.h"
 
 namespace apfm::bag {
@@ -17,5 +20,20 @@ RecordingFormat recordingFormatFor(const std::string& path);
 /// (compact, formats.md "Recording") or the MCAP recording (mcap_recording_writer.h). Throws
 /// apfm::Error.
 void writeRecording(const std::string& path, const Run& run);
+
+/// What writeResolvedRecording did.
+struct ResolvedRecording {
+  std::size_t frames = 0;
+  std::vector<std::size_t> changed_safe_direction;  ///< as changedSafeDirections counts them
+  std::vector<std::string> warnings;                ///< resolveRun's
+};
+
+/// Writes resolveRun(run, params, source) to `path` as writeRecording would, and compares it
+/// with `run` (changedSafeDirections). An MCAP recording is streamed: each frame is solved
+/// (on every core, resolveFrames) and written as it comes, so a one-hour bag is never held
+/// solved (its three fields are ten times its scans); a JSON recording is written whole. Throws
+/// apfm::Error as resolveRun and writeRecording do; nothing is written then.
+ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run,
+                                         const Parameters& params, const std::string& source);
 
 }  // namespace apfm::bag
