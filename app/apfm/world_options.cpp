@@ -54,8 +54,8 @@ sim::Room placed(sim::Room room, const WorldOptions& opt) {
     const std::vector<double> v = numbers(opt.goal, 2, "--goal", "X,Y");
     room.setGoal(Eigen::Vector2d(v[0], v[1]));
   }
-  sim::validateRoom(room, JsonPath(opt.start.empty() && opt.goal.empty() ? "the room"
-                                                                          : "--start/--goal"));
+  sim::validateRoom(
+      room, JsonPath(opt.start.empty() && opt.goal.empty() ? "the room" : "--start/--goal"));
   return room;
 }
 

@@ -26,7 +26,7 @@ CdrWriter::CdrWriter(std::string& out) : out_(out) {
 void CdrWriter::align(std::size_t size) {
   const std::size_t pos = out_.size() - kHeaderBytes;
   const std::size_t pad = (size - pos % size) % size;
-  out_.append(pad, '\0');
+  if (pad != 0) out_.append(pad, '\0');
 }
 
 template <typename T>

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "apfm/error.h"
 #include "mcap_format.h"
@@ -97,6 +98,8 @@ std::uint16_t McapWriter::addSchema(std::string_view name, std::string_view enco
   putString(content, name);
   putString(content, encoding);
   putString(content, data);
+  // After the chunk before it, as if chunks were written when full.
+  writePendingChunk();
   writeRecord(static_cast<std::uint8_t>(Opcode::kSchema), content);
   appendRecord(schemas_, Opcode::kSchema, content);
   return id;
@@ -115,6 +118,8 @@ std::uint16_t McapWriter::addChannel(std::string_view topic, std::string_view me
   putString(content, topic);
   putString(content, message_encoding);
   putStringMap(content, metadata);
+  // After the chunk before it, as if chunks were written when full.
+  writePendingChunk();
   writeRecord(static_cast<std::uint8_t>(Opcode::kChannel), content);
   appendRecord(channels_, Opcode::kChannel, content);
   channel_counts_[id] = 0;
@@ -149,36 +154,61 @@ void McapWriter::addMessage(std::uint16_t channel_id, std::uint64_t log_time_ns,
 
 void McapWriter::flushChunk() {
   if (chunk_.empty()) return;
-  const std::size_t bound = ZSTD_compressBound(chunk_.size());
-  compressed_.resize(bound);
-  const std::size_t n =
-      ZSTD_compress(compressed_.data(), bound, chunk_.data(), chunk_.size(), options_.zstd_level);
-  if (ZSTD_isError(n)) {
-    throw Error(path_ + ": zstd compression failed: " + ZSTD_getErrorName(n));
-  }
-  compressed_.resize(n);
+  writePendingChunk();
+  PendingChunk pending;
+  pending.start_time = chunk_start_time_;
+  pending.end_time = chunk_end_time_;
+  pending.uncompressed_size = chunk_.size();
+  pending.index = std::move(chunk_index_);
+  pending.compressed =
+      std::async(std::launch::async, [records = std::move(chunk_), level = options_.zstd_level] {
+        Compressed out;
+        out.crc = crcOf(records);
+        out.bytes.resize(ZSTD_compressBound(records.size()));
+        const std::size_t n = ZSTD_compress(out.bytes.data(), out.bytes.size(), records.data(),
+                                            records.size(), level);
+        if (ZSTD_isError(n)) throw std::runtime_error(ZSTD_getErrorName(n));
+        out.bytes.resize(n);
+        return out;
+      });
+  pending_ = std::move(pending);
+  chunk_ = std::string();
+  chunk_.reserve(options_.chunk_bytes + options_.chunk_bytes / 8);
+  chunk_index_.clear();
+}
 
+void McapWriter::writePendingChunk() {
+  if (!pending_) return;
+  PendingChunk pending = std::move(*pending_);
+  pending_.reset();
+  Compressed compressed;
+  try {
+    compressed = pending.compressed.get();
+  } catch (const std::exception& e) {
+    throw Error(path_ + ": zstd compression failed: " + e.what());
+  }
+  const std::uint64_t n = compressed.bytes.size();
   ChunkIndex index;
-  index.start_time = chunk_start_time_;
-  index.end_time = chunk_end_time_;
+  index.start_time = pending.start_time;
+  index.end_time = pending.end_time;
   index.offset = offset_;
   index.compressed_size = n;
-  index.uncompressed_size = chunk_.size();
+  index.uncompressed_size = pending.uncompressed_size;
 
   std::string content;
   content.reserve(n + 64);
-  putU64(content, chunk_start_time_);
-  putU64(content, chunk_end_time_);
-  putU64(content, chunk_.size());
-  putU32(content, crcOf(chunk_));
+  putU64(content, pending.start_time);
+  putU64(content, pending.end_time);
+  putU64(content, pending.uncompressed_size);
+  putU32(content, compressed.crc);
   putString(content, "zstd");
   putU64(content, n);
-  content += compressed_;
+  content += compressed.bytes;
   writeRecord(static_cast<std::uint8_t>(Opcode::kChunk), content);
   index.length = offset_ - index.offset;
 
   const std::uint64_t indexes_start = offset_;
-  for (const auto& [channel, entries] : chunk_index_) {
+  for (const auto& [channel, entries] : pending.index) {
     index.index_offsets[channel] = offset_;
     std::string body;
     putU16(body, channel);
@@ -191,8 +221,6 @@ void McapWriter::flushChunk() {
   }
   index.index_length = offset_ - indexes_start;
   chunks_.push_back(std::move(index));
-  chunk_.clear();
-  chunk_index_.clear();
 }
 
 void McapWriter::addMetadata(std::string_view name,
@@ -200,6 +228,7 @@ void McapWriter::addMetadata(std::string_view name,
   // A metadata record is a record of the data section, not of a chunk: the open chunk goes
   // first so that the file's records stay in time order.
   flushChunk();
+  writePendingChunk();
   std::string content;
   putString(content, name);
   putStringMap(content, entries);
@@ -269,6 +298,7 @@ std::string McapWriter::summary(std::vector<std::pair<std::uint8_t, std::string>
 void McapWriter::close() {
   if (closed_) throw Error(path_ + ": the MCAP file is already closed");
   flushChunk();
+  writePendingChunk();
   std::string data_end;
   putU32(data_end, data_crc_);
   writeRecord(static_cast<std::uint8_t>(Opcode::kDataEnd), data_end);

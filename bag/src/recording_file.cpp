@@ -53,11 +53,10 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
                                      ? static_cast<std::uint64_t>(*run.start_time_ns)
                                      : 0;
   McapRecordingWriter writer(path, meta, start_ns);
-  const std::size_t solved =
-      resolveFrames(run, params, [&](std::size_t i, Frame&& frame) {
-        if (safeDirectionChanged(run.frames[i], frame)) out.changed_safe_direction.push_back(i);
-        writer.addFrame(frame);
-      });
+  const std::size_t solved = resolveFrames(run, params, [&](std::size_t i, Frame&& frame) {
+    if (safeDirectionChanged(run.frames[i], frame)) out.changed_safe_direction.push_back(i);
+    writer.addFrame(frame);
+  });
   writer.finish(meta);
   out.frames = run.frames.size();
   if (solved < run.frames.size()) {

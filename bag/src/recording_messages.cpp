@@ -54,8 +54,14 @@ std::vector<double> resampleField(const FieldSeries& series, const FieldGrid& gr
   if (grid.count == 0 || grid.increment_rad == 0.0) return out;
   const double min_deg = radToDeg(grid.angle_min_rad);
   const double step_deg = radToDeg(grid.increment_rad);
-  for (const FieldSample& s : series) {
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const FieldSample& s = series[i];
     const double d = s.angle_deg - min_deg;
+    // A solved frame's sample i is at beam i: no search round the circle.
+    if (i < grid.count && std::abs(static_cast<double>(i) * step_deg - d) <= 1e-6) {
+      out[i] = s.magnitude;
+      continue;
+    }
     for (const double turn : {0.0, 360.0, -360.0}) {
       const double k = std::round((d + turn) / step_deg);
       if (k < 0.0 || k >= static_cast<double>(grid.count)) continue;

@@ -18,9 +18,12 @@ namespace apfm {
 
 namespace {
 
-// Frames solved ahead of the sink, at most: enough to keep the solving threads busy while the
+// Frames are handed from the solving threads to the sink a block at a time: a hand-off between
+// threads (a futex wake) costs more than solving a frame on a virtual machine's cores.
+constexpr std::size_t kBlockFrames = 64;
+// Blocks solved ahead of the sink, at most: enough to keep the solving threads busy while the
 // sink writes, few enough that a long run is never held.
-constexpr std::size_t kFramesAhead = 256;
+constexpr std::size_t kBlocksAhead = 8;
 // Below this many frames per thread, starting a thread costs more than it saves.
 constexpr std::size_t kFramesPerThread = 512;
 
@@ -37,39 +40,42 @@ Frame resolveOne(const Run& run, std::size_t i, const Planner& planner, Frame& s
   return f;
 }
 
-// The solving threads and the ring of frames they hand to the sink in order.
+// The solving threads and the ring of blocks of frames they hand to the sink in order.
 class FramePipeline {
  public:
   FramePipeline(const Run& run, const Planner& planner, std::size_t threads)
-      : run_(run), planner_(planner), threads_(threads), ring_(kFramesAhead) {}
+      : run_(run),
+        planner_(planner),
+        threads_(threads),
+        blocks_((run.frames.size() + kBlockFrames - 1) / kBlockFrames),
+        ring_(kBlocksAhead) {}
 
   std::size_t run(const std::function<void(std::size_t, Frame&&)>& sink) {
     std::vector<std::thread> workers;
     workers.reserve(threads_);
     for (std::size_t t = 0; t < threads_; ++t) workers.emplace_back([this, t] { solve(t); });
     std::size_t solved = 0;
-    const std::size_t n = run_.frames.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      Slot& slot = ring_[i % ring_.size()];
-      Frame frame;
-      bool did = false;
+    Block block;
+    for (std::size_t b = 0; b < blocks_; ++b) {
+      Block& slot = ring_[b % ring_.size()];
       {
         std::unique_lock lock(mutex_);
         produced_.wait(lock, [&] { return stop_ || slot.ready; });
         if (stop_) break;
-        frame = std::move(slot.frame);
-        did = slot.solved;
+        std::swap(block, slot);
         slot.ready = false;
         ++consumed_;
       }
       consumed_cv_.notify_all();
       try {
-        sink(i, std::move(frame));
+        for (std::size_t k = 0; k < block.frames.size(); ++k) {
+          sink(b * kBlockFrames + k, std::move(block.frames[k]));
+        }
       } catch (...) {
         fail(std::current_exception());
         break;
       }
-      if (did) ++solved;
+      solved += block.solved;
     }
     for (std::thread& worker : workers) worker.join();
     if (failure_) std::rethrow_exception(failure_);
@@ -77,37 +83,38 @@ class FramePipeline {
   }
 
  private:
-  struct Slot {
-    Frame frame;
+  struct Block {
+    std::vector<Frame> frames;
+    std::size_t solved = 0;
     bool ready = false;
-    bool solved = false;
   };
 
-  // Thread t solves frames t, t + threads, t + 2 threads, ...
+  // Thread t solves blocks t, t + threads, t + 2 threads, ...
   void solve(std::size_t t) {
     Frame scratch;
     Solution solution;
     const std::size_t n = run_.frames.size();
-    for (std::size_t i = t; i < n; i += threads_) {
+    for (std::size_t b = t; b < blocks_; b += threads_) {
       {
         std::unique_lock lock(mutex_);
-        consumed_cv_.wait(lock, [&] { return stop_ || i < consumed_ + ring_.size(); });
+        consumed_cv_.wait(lock, [&] { return stop_ || b < consumed_ + ring_.size(); });
         if (stop_) return;
       }
-      bool did = false;
-      Frame frame;
+      Block block;
       try {
-        frame = resolveOne(run_, i, planner_, scratch, solution, did);
+        for (std::size_t i = b * kBlockFrames; i < std::min(n, (b + 1) * kBlockFrames); ++i) {
+          bool did = false;
+          block.frames.push_back(resolveOne(run_, i, planner_, scratch, solution, did));
+          if (did) ++block.solved;
+        }
       } catch (...) {
         fail(std::current_exception());
         return;
       }
       {
         std::lock_guard lock(mutex_);
-        Slot& slot = ring_[i % ring_.size()];
-        slot.frame = std::move(frame);
-        slot.solved = did;
-        slot.ready = true;
+        block.ready = true;
+        ring_[b % ring_.size()] = std::move(block);
       }
       produced_.notify_all();
     }
@@ -126,11 +133,12 @@ class FramePipeline {
   const Run& run_;
   const Planner& planner_;
   const std::size_t threads_;
-  std::vector<Slot> ring_;
+  const std::size_t blocks_;
+  std::vector<Block> ring_;
   std::mutex mutex_;
   std::condition_variable produced_;
   std::condition_variable consumed_cv_;
-  std::size_t consumed_ = 0;
+  std::size_t consumed_ = 0;  ///< blocks taken by the sink
   bool stop_ = false;
   std::exception_ptr failure_;
 };
@@ -138,8 +146,7 @@ class FramePipeline {
 }  // namespace
 
 std::size_t resolveFrames(const Run& run, const Parameters& params,
-                          const std::function<void(std::size_t, Frame&&)>& sink,
-                          unsigned threads) {
+                          const std::function<void(std::size_t, Frame&&)>& sink, unsigned threads) {
   const auto planner = makePlanner(params);
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t useful = std::max<std::size_t>(1, run.frames.size() / kFramesPerThread);

@@ -3,12 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/kernel.h"
 #include "apfm/obstacle_detector.h"
+#include "apfm/planner.h"
 
 namespace apfm {
 namespace {
@@ -59,6 +61,100 @@ TEST(RunResolver, ObstacleAmplitudeIsTheSpecsOneRule) {
   const Kernel& laplace = kernelByName("laplace");
   EXPECT_NEAR(obstacleAmplitude(1.0, 0.5, laplace), 0.5 * std::exp(std::sqrt(2.0)), 1e-12);
   EXPECT_NEAR(obstacleAmplitude(1.0, 0.25, kernelByName("gaussian")), 0.75 * std::exp(0.5), 1e-12);
+}
+
+// `frames` frames of 90 beams without fields, a wall that comes and goes, every seventh frame
+// without a scan; the odd frames' scans are held compactly, as a bag's in the plotter.
+apfm::Run longRun(std::size_t frames) {
+  apfm::Run run;
+  run.frames.resize(frames);
+  for (std::size_t k = 0; k < frames; ++k) {
+    Frame& f = run.frames[k];
+    f.time_s = 0.1 * static_cast<double>(k);
+    f.pose_world = Pose2D{0.01 * static_cast<double>(k), 0.0, 0.0};
+    if (k % 7 == 3) continue;
+    Scan scan;
+    scan.angle_min_rad = -M_PI + 2.0 * M_PI / 90;
+    scan.increment_rad = 2.0 * M_PI / 90;
+    scan.ranges_m.assign(90, 2.5);
+    for (std::size_t i = 40; i < 50; ++i) {
+      scan.ranges_m[i] = 0.5 + 0.4 * std::abs(std::sin(0.05 * static_cast<double>(k)));
+    }
+    scan.ranges_m[(k * 11) % 90] = 0.75;
+    f.scan = std::move(scan);
+  }
+  return run;
+}
+
+bool sameFields(const FieldSeries& a, const FieldSeries& b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](const FieldSample& x, const FieldSample& y) {
+           return x.angle_deg == y.angle_deg && x.magnitude == y.magnitude;
+         });
+}
+
+TEST(RunResolver, FramesSolvedOnThreadsComeInOrderAsAloneSolved) {
+  const apfm::Run in = longRun(3001);
+  const auto planner = makePlanner(Parameters{});
+  for (unsigned threads : {1u, 2u, 4u}) {
+    std::size_t next = 0;
+    bool in_order = true;
+    bool same = true;
+    const std::size_t solved = resolveFrames(
+        in, Parameters{},
+        [&](std::size_t i, Frame&& f) {
+          in_order = in_order && i == next++;
+          const Frame& original = in.frames[i];
+          if (!original.scan) {
+            same = same && f.total.empty() && !f.scan && f.time_s == original.time_s;
+            return;
+          }
+          const Frame alone = frameFromSolution(*original.scan, planner->solve(*original.scan));
+          same = same && sameFields(f.total, alone.total) &&
+                 sameFields(f.repulsive, alone.repulsive) &&
+                 f.safe_angle_deg == alone.safe_angle_deg &&
+                 f.obstacles->size() == alone.obstacles->size() && f.time_s == original.time_s &&
+                 f.pose_world == original.pose_world;
+        },
+        threads);
+    EXPECT_TRUE(in_order) << threads;
+    EXPECT_TRUE(same) << threads;
+    EXPECT_EQ(next, in.frames.size()) << threads;
+    EXPECT_EQ(solved, in.frames.size() - (in.frames.size() + 3) / 7) << threads;
+  }
+  // resolveRun is the same frames, held.
+  const apfm::Run held = resolveRun(in, Parameters{}, "long");
+  ASSERT_EQ(held.frames.size(), in.frames.size());
+  EXPECT_EQ(held.warnings.size(), 1u);
+  EXPECT_TRUE(
+      sameFields(held.frames[1].total,
+                 frameFromSolution(*in.frames[1].scan, planner->solve(*in.frames[1].scan)).total));
+}
+
+TEST(RunResolver, AFailingSinkStopsEveryThread) {
+  const apfm::Run in = longRun(5000);
+  std::size_t calls = 0;
+  EXPECT_THROW(resolveFrames(
+                   in, Parameters{},
+                   [&](std::size_t i, Frame&&) {
+                     ++calls;
+                     if (i == 1200) throw Error("disk full");
+                   },
+                   2),
+               Error);
+  EXPECT_EQ(calls, 1201u);
+  // A scan the planner refuses stops the run the same way (the error reaches the caller).
+  apfm::Run bad = longRun(3000);
+  bad.frames[2500].scan->increment_rad = 0.0;
+  bad.frames[2500].scan->ranges_m.clear();
+  std::size_t seen = 0;
+  EXPECT_THROW(resolveFrames(
+                   bad, Parameters{}, [&](std::size_t, Frame&&) { ++seen; }, 2),
+               Error);
+  EXPECT_LE(seen, 2500u);
+  Parameters invalid;
+  invalid.range_max = -1.0;
+  EXPECT_THROW(resolveFrames(in, invalid, [](std::size_t, Frame&&) {}), Error);
 }
 
 TEST(RunResolver, ARunWithoutScansIsAnError) {

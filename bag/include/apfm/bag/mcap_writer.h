@@ -1,8 +1,10 @@
 #pragma once
 
 #include <cstdint>
+#include <future>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -17,8 +19,10 @@ namespace apfm::bag {
 /// about `chunk_bytes` each (every chunk followed by its message indexes), metadata records; and
 /// at close() the data end record with the data section's CRC, the summary (schemas, channels,
 /// statistics, metadata index, chunk indexes), the summary offsets, the footer with the summary's
-/// CRC and the closing magic. Memory holds one chunk and the summary, never the whole file. A
-/// writer destroyed before close() leaves no file (and an existing one as it was).
+/// CRC and the closing magic. Memory holds two chunks and the summary, never the whole file: a
+/// full chunk is compressed (and its CRC taken) on a thread of its own while the next one fills,
+/// and written when that one is full (or a record outside chunks comes, or close()). A writer
+/// destroyed before close() leaves no file (and an existing one as it was).
 class McapWriter {
  public:
   struct Options {
@@ -59,9 +63,24 @@ class McapWriter {
     std::uint64_t index_length = 0, compressed_size = 0, uncompressed_size = 0;
   };
 
+  /// A chunk as its thread makes it: the zstd frame and the CRC of the uncompressed records.
+  struct Compressed {
+    std::string bytes;
+    std::uint32_t crc = 0;
+  };
+  /// A full chunk waiting for its thread, with what its records in the file need.
+  struct PendingChunk {
+    std::future<Compressed> compressed;
+    std::uint64_t start_time = 0, end_time = 0, uncompressed_size = 0;
+    std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> index;
+  };
+
   void write(std::string_view bytes);
   void writeRecord(std::uint8_t opcode, std::string_view content);
+  /// Hands the open chunk to its compressing thread (after writing the one before).
   void flushChunk();
+  /// Writes the pending chunk and its message indexes, once compressed.
+  void writePendingChunk();
   std::string summary(std::vector<std::pair<std::uint8_t, std::string>>& groups) const;
 
   std::string path_;
@@ -79,7 +98,7 @@ class McapWriter {
   std::string chunk_;
   std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
   std::uint64_t chunk_start_time_ = 0, chunk_end_time_ = 0;
-  std::string compressed_;
+  std::optional<PendingChunk> pending_;
 
   std::vector<ChunkIndex> chunks_;
   std::string metadata_index_;  ///< the metadata index records
