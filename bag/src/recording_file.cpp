@@ -52,7 +52,11 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
   const std::uint64_t start_ns = run.start_time_ns && *run.start_time_ns > 0
                                      ? static_cast<std::uint64_t>(*run.start_time_ns)
                                      : 0;
-  McapRecordingWriter writer(path, meta, start_ns);
+  // A solved bag is hundreds of MB of messages at once: zstd's level 18 takes 45 s more than
+  // level 1 on the one-hour bag, for 2 % (189.2 MB against 193.4 MB).
+  McapWriter::Options options;
+  options.zstd_level = 1;
+  McapRecordingWriter writer(path, meta, start_ns, options);
   const std::size_t solved = resolveFrames(run, params, [&](std::size_t i, Frame&& frame) {
     if (safeDirectionChanged(run.frames[i], frame)) out.changed_safe_direction.push_back(i);
     writer.addFrame(frame);

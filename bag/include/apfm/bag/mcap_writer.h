@@ -29,10 +29,11 @@ class McapWriter {
     std::string profile = "ros2";
     std::string library = "apfm-plotter";
     std::size_t chunk_bytes = 1 << 20;  ///< uncompressed size at which a chunk is written
-    /// zstd's fastest level: a solved one-hour bag (36,000 frames, 295 MB of messages) is
-    /// 193 MB at level 1, 189 MB at level 3 (0.6 s more) and at level 18 (45 s more); the paper
-    /// room's run is 174 KB at level 1, 165 KB at 18.
-    int zstd_level = 1;
+    /// zstd's level 18 (its optimal parser) finds what float32 fields and ranges share (their
+    /// sign and exponent bytes): 9 % smaller than level 3, where levels 4 to 17 gain under 2 %;
+    /// it costs about 0.2 s of CPU a MB of messages, which a recording kept for good is worth
+    /// (a solved bag, hundreds of MB at once, is written at level 1: writeResolvedRecording).
+    int zstd_level = 18;
   };
 
   /// Opens the temporary file beside `path` and writes the magic and the header. Throws
