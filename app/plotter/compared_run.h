@@ -2,10 +2,13 @@
 
 #include <QColor>
 #include <QString>
+#include <memory>
 
 #include "apfm/parameters.h"
+#include "apfm/planner.h"
 #include "apfm/run.h"
 #include "frame_series.h"
+#include "run_facts.h"
 
 namespace apfm::plotter {
 
@@ -27,6 +30,11 @@ struct ComparedRun {
   int matched = -1;
   FrameSeries series;          ///< frame `matched` as the panels draw it (empty when none)
   double max_magnitude = 0.0;  ///< largest field value of any frame (for axes fixed over runs)
+  /// Every frame's facts (the Series panel's lines), measured as the run was added.
+  RunFacts facts;
+  /// Solves the frames that have a scan but no fields (a compared bag's) as they are matched;
+  /// null when `params` are invalid. Shared, so that a ComparedRun can be copied.
+  std::shared_ptr<const apfm::Planner> planner;
 };
 
 }  // namespace apfm::plotter

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "apfm/angles.h"
+#include "apfm/forces_file.h"
 #include "apfm/kernel.h"
 #include "apfm/obstacle_detector.h"
 #include "apfm/run_resolver.h"
@@ -112,6 +113,18 @@ FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& pa
   out.safe_angle_deg = apfm::recordedSafeAngleDeg(frame, params.goal_deg);
   out.safe_angle_from_file = frame.safe_angle_deg.has_value();
   return out;
+}
+
+FrameSeries shownFrameSeries(const apfm::Frame& frame, const apfm::Parameters& params,
+                             const apfm::Planner* planner) {
+  if (!frame.scan || !frame.total.empty() || !planner) return makeFrameSeries(frame, params);
+  apfm::Frame solved = apfm::frameFromSolution(*frame.scan, planner->solve(*frame.scan));
+  solved.time_s = frame.time_s;
+  solved.pose_world = frame.pose_world;
+  FrameSeries series = makeFrameSeries(solved, params);
+  // Solved here from the scan, not read: the details must not say "from the file".
+  series.obstacles_from_file = false;
+  return series;
 }
 
 }  // namespace apfm::plotter

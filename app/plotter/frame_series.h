@@ -8,6 +8,7 @@
 #include "apfm/frame.h"
 #include "apfm/obstacle.h"
 #include "apfm/parameters.h"
+#include "apfm/planner.h"
 
 namespace apfm::plotter {
 
@@ -32,6 +33,12 @@ struct FrameSeries {
 
 /// Converts frame `frame` of a run made with `params` (parameters of the run, or the defaults).
 FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& params);
+
+/// The frame as the panels show it: makeFrameSeries of the frame, or, for a frame with a scan
+/// but no fields (a ROS 2 bag's), of the frame solved from its scan with `planner` (when not
+/// null), its time and pose kept and its obstacles marked as detected, not read.
+FrameSeries shownFrameSeries(const apfm::Frame& frame, const apfm::Parameters& params,
+                             const apfm::Planner* planner);
 
 /// A field as points, wrapped and sorted as FrameSeries describes.
 QList<QPointF> fieldPoints(const apfm::FieldSeries& field);

@@ -13,6 +13,11 @@
 
 namespace apfm::plotter {
 
+namespace {
+// Reading is most of the progress bar; measuring the run (solving a bag's every scan) the rest.
+constexpr double kReadingShare = 0.8;
+}  // namespace
+
 RunLoader::RunLoader(RunModel* model, QWidget* dialog_parent, QObject* parent)
     : QObject(parent), model_(model), dialog_parent_(dialog_parent) {
   connect(&watcher_, &QFutureWatcher<Result>::finished, this, &RunLoader::finish);
@@ -51,36 +56,33 @@ bool RunLoader::load(const QString& path, Mode mode) {
   // The open run's scans stay float32 (the model expands a frame's when it is shown); compared
   // runs keep doubles, as the panels read their matched frames directly.
   options.compact_scans = mode == Mode::Open;
-  const bool measure = mode == Mode::Open;
-  watcher_.setFuture(
-      QtConcurrent::run(backgroundPool(), [file, options, measure, cancel, permille]() {
-        Result result;
-        // Reading is most of the bar; measuring (solving a bag's every scan) the rest.
-        const double reading_share = measure ? 0.8 : 1.0;
-        try {
-          result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(
-              file, options,
-              [permille, reading_share](double fraction) {
-                permille->store(static_cast<int>(fraction * reading_share * 1000));
-              },
-              cancel.get()));
-          // The window's first frame waits for this: measured here, not on the GUI thread.
-          if (measure && !cancel->load()) {
-            result.summary = std::make_shared<RunSummary>(summarizeRun(
-                *result.run,
-                [permille, reading_share](double fraction) {
-                  permille->store(
-                      static_cast<int>((reading_share + fraction * (1 - reading_share)) * 1000));
-                },
-                cancel.get()));
-          }
-        } catch (const std::exception& error) {
-          // apfm::Error already names the file; anything else (bad_alloc...) gets it added.
-          result.error =
-              dynamic_cast<const apfm::Error*>(&error) ? error.what() : file + ": " + error.what();
-        }
-        return result;
-      }));
+  watcher_.setFuture(QtConcurrent::run(backgroundPool(), [file, options, cancel, permille]() {
+    Result result;
+    try {
+      result.run = std::make_shared<apfm::Run>(apfm::bag::loadRun(
+          file, options,
+          [permille](double fraction) {
+            permille->store(static_cast<int>(fraction * kReadingShare * 1000));
+          },
+          cancel.get()));
+      // The window's first frame waits for this: measured here, not on the GUI thread
+      // (opened and compared runs alike: a compared bag's frames are solved for its series).
+      if (!cancel->load()) {
+        result.summary = std::make_shared<RunSummary>(summarizeRun(
+            *result.run,
+            [permille](double fraction) {
+              permille->store(
+                  static_cast<int>((kReadingShare + fraction * (1 - kReadingShare)) * 1000));
+            },
+            cancel.get()));
+      }
+    } catch (const std::exception& error) {
+      // apfm::Error already names the file; anything else (bad_alloc...) gets it added.
+      result.error =
+          dynamic_cast<const apfm::Error*>(&error) ? error.what() : file + ": " + error.what();
+    }
+    return result;
+  }));
 
   if (dialog_parent_) {
     dialog_ = new QProgressDialog(tr("Loading %1…").arg(QFileInfo(path).fileName()), tr("Cancel"),
@@ -115,8 +117,9 @@ void RunLoader::finish() {
   const bool was_cancelled = cancel_->load();
   busy_ = false;
   const QString path = path_;
-  if (result.run && !was_cancelled && mode_ == Mode::Compare) {
-    model_->addComparison(std::move(*result.run), QFileInfo(path).fileName());
+  if (result.run && result.summary && !was_cancelled && mode_ == Mode::Compare) {
+    model_->addComparison(std::move(*result.run), QFileInfo(path).fileName(),
+                          std::move(*result.summary));
     emit compared(path);
   } else if (result.run && result.summary && !was_cancelled) {
     model_->setRun(std::move(*result.run), path, std::move(*result.summary));

@@ -13,8 +13,6 @@
 namespace apfm::plotter {
 
 namespace {
-bool needsSolving(const apfm::Frame& frame) { return frame.scan && frame.total.empty(); }
-
 double largestField(const apfm::Frame& frame, double top) {
   for (const apfm::FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
     for (const apfm::FieldSample& sample : *field) {
@@ -91,7 +89,8 @@ const apfm::Frame* RunModel::currentFrame() const {
 
 void RunModel::convertCurrent() {
   series_ = index_ < 0 ? FrameSeries{}
-                       : seriesOf(run_.frameAt(static_cast<std::size_t>(index_), expanded_));
+                       : shownFrameSeries(run_.frameAt(static_cast<std::size_t>(index_), expanded_),
+                                          params_, planner_.get());
 }
 
 double RunModel::rangeMaxM() const {
@@ -137,17 +136,6 @@ void RunModel::makePlanner() {
   }
 }
 
-FrameSeries RunModel::seriesOf(const apfm::Frame& frame) const {
-  if (!needsSolving(frame) || !planner_) return makeFrameSeries(frame, params_);
-  apfm::Frame solved = apfm::frameFromSolution(*frame.scan, planner_->solve(*frame.scan));
-  solved.time_s = frame.time_s;
-  solved.pose_world = frame.pose_world;
-  FrameSeries series = makeFrameSeries(solved, params_);
-  // Solved here from the scan, not read: the details must not say "from the file".
-  series.obstacles_from_file = false;
-  return series;
-}
-
 FactsOptions RunModel::factsOptions() const {
   FactsOptions options;
   options.planner = planner_.get();
@@ -156,13 +144,25 @@ FactsOptions RunModel::factsOptions() const {
 
 void RunModel::addComparison(apfm::Run run, const QString& name) {
   if (isEmpty()) return;
+  RunSummary summary = summarizeRun(run);
+  addComparison(std::move(run), name, std::move(summary));
+}
+
+void RunModel::addComparison(apfm::Run run, const QString& name, RunSummary summary) {
+  if (isEmpty()) return;
   ComparedRun compared;
   compared.by_index = sharesScans(run_, run);
-  compared.params_from_run = run.meta && run.meta->parameters;
-  compared.params = compared.params_from_run ? *run.meta->parameters : apfm::Parameters{};
+  compared.params_from_run = summary.params_from_run;
+  compared.params = summary.params;
   compared.run = std::move(run);
   compared.name = name;
-  compared.max_magnitude = largestField(compared.run);
+  compared.max_magnitude = summary.extents.max_magnitude;
+  compared.facts = std::move(summary.facts);
+  try {
+    compared.planner = apfm::makePlanner(compared.params);
+  } catch (const apfm::Error&) {
+    // Invalid parameters (a hand-edited recording): its frames show what they hold.
+  }
   compared_.push_back(std::move(compared));
   emitComparisonChanged();
 }
@@ -184,6 +184,7 @@ void RunModel::setWhatIf(std::optional<apfm::Run> run, const QString& name) {
   compared.run = std::move(*run);
   compared.name = name;
   compared.max_magnitude = largestField(compared.run);
+  compared.facts = runFacts(compared.run, compared.params, compared.params_from_run);
   if (old == compared_.end()) {
     compared_.push_back(std::move(compared));
   } else {
@@ -198,7 +199,9 @@ void RunModel::replaceWhatIfFrame(int index, apfm::Frame frame) {
       continue;
     }
     compared.max_magnitude = largestField(frame, compared.max_magnitude);
-    compared.run.frames[static_cast<std::size_t>(index)] = std::move(frame);
+    const auto at = static_cast<std::size_t>(index);
+    compared.run.frames[at] = std::move(frame);
+    refreshFrameFacts(compared.facts, compared.run, at, compared.params, compared.params_from_run);
     emitComparisonChanged();
     return;
   }
@@ -245,8 +248,8 @@ void RunModel::matchComparisons() {
     compared.series =
         matched < 0
             ? FrameSeries{}
-            : makeFrameSeries(compared.run.frameAt(static_cast<std::size_t>(matched), scratch),
-                              compared.params);
+            : shownFrameSeries(compared.run.frameAt(static_cast<std::size_t>(matched), scratch),
+                               compared.params, compared.planner.get());
   }
 }
 

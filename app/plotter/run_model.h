@@ -65,8 +65,12 @@ class RunModel : public QObject {
   const RunFacts& facts() const { return facts_; }
 
   /// Adds `run` to the comparison under `name`; it matches by index when it has the main run's
-  /// scans, by time otherwise. Does nothing on an empty model (there is no timeline to share).
+  /// scans, by time otherwise. A compared bag's frames are solved as the main run's are. Does
+  /// nothing on an empty model (there is no timeline to share). Measures the run
+  /// (summarizeRun) on this thread.
   void addComparison(apfm::Run run, const QString& name);
+  /// The same with the run already measured off the GUI thread (RunLoader).
+  void addComparison(apfm::Run run, const QString& name, RunSummary summary);
   /// The what-if's re-solved run (replaces the previous one; nothing removes it). It has the
   /// main run's scans, so it matches by index.
   void setWhatIf(std::optional<apfm::Run> run, const QString& name);
@@ -120,7 +124,6 @@ class RunModel : public QObject {
   FactsOptions factsOptions() const;
   /// The planner of params_ for frames without fields (null when the parameters are invalid).
   void makePlanner();
-  FrameSeries seriesOf(const apfm::Frame& frame) const;
   /// Expands the current frame where its scan is stored and converts it into series_.
   void convertCurrent();
   void matchComparisons();

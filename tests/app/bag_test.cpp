@@ -23,6 +23,7 @@
 #include "panels/scan_panel.h"
 #include "panels/series_panel.h"
 #include "run_facts.h"
+#include "run_loader.h"
 #include "run_model.h"
 #include "run_summary.h"
 #include "sqlite_bag_fixture.h"
@@ -152,6 +153,7 @@ class BagTest : public QObject {
   void bagSeriesAreTheSolvedFrames();
   void longRunMeasuredOnThreadsAsFrameByFrame();
   void cancelledMeasuringStops();
+  void comparedBagIsSolvedToo();
 
  private:
   QTemporaryDir dir_;
@@ -402,6 +404,39 @@ void BagTest::cancelledMeasuringStops() {
   const RunSummary summary = summarizeRun(run, {}, &cancel);
   // Nothing was solved: the loader throws such a summary away.
   for (const FrameFacts& f : summary.facts.frames) QVERIFY(!f.safe_angle_deg);
+}
+
+// A bag compared with the open one (File → Compare) is solved frame by frame as the open one
+// is: its fields in the panels, its series over time, its share of the fixed axis.
+void BagTest::comparedBagIsSolvedToo() {
+  MainWindow window;
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(loadAndWait(window, dir_.filePath(QStringLiteral("turtle_bag"))));
+  QSignalSpy compared(window.loader(), &RunLoader::compared);
+  QVERIFY(window.loader()->load(dir_.filePath(QStringLiteral("schema1.db3.zstd")),
+                                RunLoader::Mode::Compare));
+  QVERIFY(compared.wait(60000));
+  RunModel* model = window.model();
+  QCOMPARE(model->comparisons().size(), std::size_t{1});
+  const ComparedRun& other = model->comparisons().front();
+  QVERIFY(other.by_index);  // the same scans
+  QCOMPARE(static_cast<int>(other.facts.frames.size()), kScans);
+  QVERIFY(other.max_magnitude > 0.0);
+  QCOMPARE(other.max_magnitude, model->extents().max_magnitude);
+  for (int k : {0, 7}) {
+    model->setCurrentIndex(k);
+    const ComparedRun& c = model->comparisons().front();
+    QCOMPARE(c.matched, k);
+    QCOMPARE(c.series.total.size(), kBeams);
+    QCOMPARE(c.series.total, model->currentSeries().total);
+    QCOMPARE(c.series.safe_angle_deg, model->currentSeries().safe_angle_deg);
+    QVERIFY(!c.series.obstacles_from_file);
+    QCOMPARE(c.facts.frames[static_cast<std::size_t>(k)].safe_angle_deg,
+             model->facts().frames[static_cast<std::size_t>(k)].safe_angle_deg);
+  }
+  SeriesPanel* series = window.seriesPanel();
+  QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 1)->count(), kScans);
 }
 
 }  // namespace apfm::plotter

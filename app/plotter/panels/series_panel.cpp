@@ -152,16 +152,9 @@ QLineSeries* SeriesPanel::cursorSeries(int metric) const {
                                           : nullptr;
 }
 
-void SeriesPanel::computeFacts() {
-  // The main run's facts are the model's, measured as the run opened.
-  compared_facts_.clear();
-  for (const ComparedRun& compared : model()->comparisons()) {
-    compared_facts_.push_back(runFacts(compared.run, compared.params, compared.params_from_run));
-  }
-}
-
 const RunFacts& SeriesPanel::factsOf(std::size_t run) const {
-  return run == 0 ? model()->facts() : compared_facts_[run - 1];
+  // The model measured every run as it came (the main run's facts, each compared run's).
+  return run == 0 ? model()->facts() : model()->comparisons()[run - 1].facts;
 }
 
 void SeriesPanel::fillLines() {
@@ -171,7 +164,7 @@ void SeriesPanel::fillLines() {
 void SeriesPanel::fillChart(int metric) {
   const RunModel& m = *model();
   const int count = m.frameCount();
-  const std::size_t run_count = 1 + compared_facts_.size();
+  const auto run_count = static_cast<std::size_t>(m.runCount());
   bool any_room = false;
   for (std::size_t r = 0; r < run_count; ++r) any_room = any_room || factsOf(r).has_room;
   MetricChart& c = charts_[static_cast<std::size_t>(metric)];
@@ -233,18 +226,12 @@ void SeriesPanel::fillChart(int metric) {
   if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
 }
 
-void SeriesPanel::showRun() {
-  computeFacts();
-  fillLines();
-}
+void SeriesPanel::showRun() { fillLines(); }
 
 // The model has measured the new frames already.
 void SeriesPanel::showAppended() { fillLines(); }
 
-void SeriesPanel::showComparison() {
-  computeFacts();
-  fillLines();
-}
+void SeriesPanel::showComparison() { fillLines(); }
 
 void SeriesPanel::fitAxes() { fillLines(); }
 

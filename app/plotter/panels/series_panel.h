@@ -52,8 +52,6 @@ class SeriesPanel : public ChartPanel {
     QAction* toggle = nullptr;
   };
 
-  /// Facts of every compared run again (a new run or comparison).
-  void computeFacts();
   /// Run `run`'s facts (0 the main run, the model's).
   const RunFacts& factsOf(std::size_t run) const;
   /// The lines of every chart from facts_ and their axes.
@@ -63,7 +61,6 @@ class SeriesPanel : public ChartPanel {
   void fitAxes() override;
 
   std::array<MetricChart, kMetrics> charts_;
-  std::vector<RunFacts> compared_facts_;
 };
 
 }  // namespace apfm::plotter
