@@ -4,10 +4,10 @@
 #include <cmath>
 
 #include "apfm/angles.h"
-#include "apfm/forces_file.h"
 #include "apfm/kernel.h"
 #include "apfm/obstacle_detector.h"
 #include "apfm/run_resolver.h"
+#include "apfm/solution.h"
 
 namespace apfm::plotter {
 
@@ -118,10 +118,8 @@ FrameSeries makeFrameSeries(const apfm::Frame& frame, const apfm::Parameters& pa
 FrameSeries shownFrameSeries(const apfm::Frame& frame, const apfm::Parameters& params,
                              const apfm::Planner* planner) {
   if (!frame.scan || !frame.total.empty() || !planner) return makeFrameSeries(frame, params);
-  apfm::Frame solved = apfm::frameFromSolution(*frame.scan, planner->solve(*frame.scan));
-  solved.time_s = frame.time_s;
-  solved.pose_world = frame.pose_world;
-  FrameSeries series = makeFrameSeries(solved, params);
+  apfm::Solution solution;
+  FrameSeries series = makeFrameSeries(apfm::resolveFrame(frame, *planner, solution), params);
   // Solved here from the scan, not read: the details must not say "from the file".
   series.obstacles_from_file = false;
   return series;

@@ -33,11 +33,7 @@ Frame resolveOne(const Run& run, std::size_t i, const Planner& planner, Frame& s
   const Frame& in = run.frameAt(i, scratch);
   solved = in.scan.has_value();
   if (!solved) return in;
-  planner.solveInto(*in.scan, solution);
-  Frame f = frameFromSolution(*in.scan, solution);
-  f.time_s = in.time_s;
-  f.pose_world = in.pose_world;
-  return f;
+  return resolveFrame(in, planner, solution);
 }
 
 // The solving threads and the ring of blocks of frames they hand to the sink in order.
@@ -144,6 +140,14 @@ class FramePipeline {
 };
 
 }  // namespace
+
+Frame resolveFrame(const Frame& frame, const Planner& planner, Solution& solution) {
+  planner.solveInto(*frame.scan, solution);
+  Frame f = frameFromSolution(*frame.scan, solution);
+  f.time_s = frame.time_s;
+  f.pose_world = frame.pose_world;
+  return f;
+}
 
 std::size_t resolveFrames(const Run& run, const Parameters& params,
                           const std::function<void(std::size_t, Frame&&)>& sink, unsigned threads) {

@@ -12,14 +12,15 @@
 #include <utility>
 
 #include "apfm/error.h"
-#include "apfm/forces_file.h"
 #include "apfm/json_path.h"
 #include "apfm/planner.h"
 #include "apfm/run.h"
+#include "apfm/run_resolver.h"
 #include "apfm/sim/navigator.h"
 #include "apfm/sim/recorder.h"
 #include "apfm/sim/room_file.h"
 #include "apfm/sim/room_loader.h"
+#include "apfm/solution.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -111,11 +112,8 @@ void LiveSession::setParameters(const apfm::Parameters& params) {
 apfm::Frame LiveSession::resolveFrame(const apfm::Frame& frame, const apfm::Parameters& params) {
   if (!frame.scan) throw apfm::Error("frame: no scan to re-solve");
   params.validate();
-  apfm::Frame solved =
-      apfm::frameFromSolution(*frame.scan, apfm::makePlanner(params)->solve(*frame.scan));
-  solved.time_s = frame.time_s;
-  solved.pose_world = frame.pose_world;
-  return solved;
+  apfm::Solution solution;
+  return apfm::resolveFrame(frame, *apfm::makePlanner(params), solution);
 }
 
 void LiveSession::saveRecording(const QString& path) {

@@ -11,6 +11,14 @@
 
 namespace apfm {
 
+class Planner;
+struct Solution;
+
+/// `frame` solved again from its scan (which it must have) by `planner`: fields, obstacles and
+/// safe direction from the solution, time and pose kept. `solution` is the planner's buffer,
+/// which a caller solving frame after frame reuses.
+Frame resolveFrame(const Frame& frame, const Planner& planner, Solution& solution);
+
 /// Re-solves every frame of a run that has its scan with `params` (what-if on recorded scans):
 /// fields, obstacles and safe direction are recomputed; time and pose are kept. Frames without a
 /// scan keep what was recorded. The result carries `params` in its meta. Throws apfm::Error when
