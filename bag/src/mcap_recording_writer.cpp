@@ -85,12 +85,14 @@ void McapRecordingWriter::finish(const std::optional<RecordingMeta>& meta) {
   mcap_.close();
 }
 
+std::uint64_t mcapStartNs(const Run& run) {
+  return run.start_time_ns && *run.start_time_ns > 0
+             ? static_cast<std::uint64_t>(*run.start_time_ns)
+             : 0;
+}
+
 void writeMcapRecording(const std::string& path, const Run& run) {
-  // A clock before the epoch has no MCAP stamp (they are unsigned): such a run starts at 0.
-  const std::uint64_t start_ns = run.start_time_ns && *run.start_time_ns > 0
-                                     ? static_cast<std::uint64_t>(*run.start_time_ns)
-                                     : 0;
-  McapRecordingWriter writer(path, run.meta, start_ns);
+  McapRecordingWriter writer(path, run.meta, mcapStartNs(run));
   for (const Frame& frame : run.frames) writer.addFrame(frame);
   writer.finish(run.meta);
 }

@@ -42,31 +42,21 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
     out.warnings = solved.warnings;
     return out;
   }
-  bool any_scan = false;
-  for (std::size_t i = 0; i < run.frames.size() && !any_scan; ++i) any_scan = run.hasScan(i);
-  // resolveRun's check, before anything is solved or written.
-  if (!any_scan) throw Error(source + ": has no scans to re-solve (no `lidar` in the file)");
   RecordingMeta meta = run.meta.value_or(RecordingMeta{});
   meta.parameters = params;
-  // A clock before the epoch has no MCAP stamp (writeMcapRecording): such a run starts at 0.
-  const std::uint64_t start_ns = run.start_time_ns && *run.start_time_ns > 0
-                                     ? static_cast<std::uint64_t>(*run.start_time_ns)
-                                     : 0;
   // A solved bag is hundreds of MB of messages at once: zstd's level 18 takes 45 s more than
   // level 1 on the one-hour bag, for 2 % (189.2 MB against 193.4 MB).
   McapWriter::Options options;
   options.zstd_level = 1;
-  McapRecordingWriter writer(path, meta, start_ns, options);
-  const std::size_t solved = resolveFrames(run, params, [&](std::size_t i, Frame&& frame) {
-    if (safeDirectionChanged(run.frames[i], frame)) out.changed_safe_direction.push_back(i);
-    writer.addFrame(frame);
-  });
+  McapRecordingWriter writer(path, meta, mcapStartNs(run), options);
+  out.warnings = resolveFrames(run, params, source, [&](std::size_t i, Frame&& frame) {
+                   if (safeDirectionChanged(run.frames[i], frame)) {
+                     out.changed_safe_direction.push_back(i);
+                   }
+                   writer.addFrame(frame);
+                 }).warnings;
   writer.finish(meta);
   out.frames = run.frames.size();
-  if (solved < run.frames.size()) {
-    out.warnings.push_back(source + ": " + std::to_string(run.frames.size() - solved) +
-                           " frames have no scan and keep their recorded fields");
-  }
   return out;
 }
 

@@ -149,13 +149,23 @@ Frame resolveFrame(const Frame& frame, const Planner& planner, Solution& solutio
   return f;
 }
 
-std::size_t resolveFrames(const Run& run, const Parameters& params,
-                          const std::function<void(std::size_t, Frame&&)>& sink, unsigned threads) {
+ResolvedFrames resolveFrames(const Run& run, const Parameters& params, const std::string& source,
+                             const std::function<void(std::size_t, Frame&&)>& sink,
+                             unsigned threads) {
   const auto planner = makePlanner(params);
+  bool any_scan = false;
+  for (std::size_t i = 0; i < run.frames.size() && !any_scan; ++i) any_scan = run.hasScan(i);
+  if (!any_scan) throw Error(source + ": has no scans to re-solve (no `lidar` in the file)");
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t useful = std::max<std::size_t>(1, run.frames.size() / kFramesPerThread);
   FramePipeline pipeline(run, *planner, std::min<std::size_t>(threads, useful));
-  return pipeline.run(sink);
+  ResolvedFrames out;
+  out.solved = pipeline.run(sink);
+  if (out.solved < run.frames.size()) {
+    out.warnings.push_back(source + ": " + std::to_string(run.frames.size() - out.solved) +
+                           " frames have no scan and keep their recorded fields");
+  }
+  return out;
 }
 
 Run resolveRun(const Run& run, const Parameters& params, const std::string& source) {
@@ -164,15 +174,9 @@ Run resolveRun(const Run& run, const Parameters& params, const std::string& sour
   out.meta->parameters = params;
   out.start_time_ns = run.start_time_ns;  // a bag's clock: the re-solved run keeps its stamps
   out.frames.reserve(run.frames.size());
-  const std::size_t solved = resolveFrames(
-      run, params, [&out](std::size_t, Frame&& frame) { out.frames.push_back(std::move(frame)); });
-  if (solved == 0) {
-    throw Error(source + ": has no scans to re-solve (no `lidar` in the file)");
-  }
-  if (solved < run.frames.size()) {
-    out.warnings.push_back(source + ": " + std::to_string(run.frames.size() - solved) +
-                           " frames have no scan and keep their recorded fields");
-  }
+  out.warnings = resolveFrames(run, params, source, [&out](std::size_t, Frame&& frame) {
+                   out.frames.push_back(std::move(frame));
+                 }).warnings;
   return out;
 }
 

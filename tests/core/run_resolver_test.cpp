@@ -100,23 +100,25 @@ TEST(RunResolver, FramesSolvedOnThreadsComeInOrderAsAloneSolved) {
     std::size_t next = 0;
     bool in_order = true;
     bool same = true;
-    const std::size_t solved = resolveFrames(
-        in, Parameters{},
-        [&](std::size_t i, Frame&& f) {
-          in_order = in_order && i == next++;
-          const Frame& original = in.frames[i];
-          if (!original.scan) {
-            same = same && f.total.empty() && !f.scan && f.time_s == original.time_s;
-            return;
-          }
-          const Frame alone = frameFromSolution(*original.scan, planner->solve(*original.scan));
-          same = same && sameFields(f.total, alone.total) &&
-                 sameFields(f.repulsive, alone.repulsive) &&
-                 f.safe_angle_deg == alone.safe_angle_deg &&
-                 f.obstacles->size() == alone.obstacles->size() && f.time_s == original.time_s &&
-                 f.pose_world == original.pose_world;
-        },
-        threads);
+    const std::size_t solved =
+        resolveFrames(
+            in, Parameters{}, "long",
+            [&](std::size_t i, Frame&& f) {
+              in_order = in_order && i == next++;
+              const Frame& original = in.frames[i];
+              if (!original.scan) {
+                same = same && f.total.empty() && !f.scan && f.time_s == original.time_s;
+                return;
+              }
+              const Frame alone = frameFromSolution(*original.scan, planner->solve(*original.scan));
+              same = same && sameFields(f.total, alone.total) &&
+                     sameFields(f.repulsive, alone.repulsive) &&
+                     f.safe_angle_deg == alone.safe_angle_deg &&
+                     f.obstacles->size() == alone.obstacles->size() &&
+                     f.time_s == original.time_s && f.pose_world == original.pose_world;
+            },
+            threads)
+            .solved;
     EXPECT_TRUE(in_order) << threads;
     EXPECT_TRUE(same) << threads;
     EXPECT_EQ(next, in.frames.size()) << threads;
@@ -135,7 +137,7 @@ TEST(RunResolver, AFailingSinkStopsEveryThread) {
   const apfm::Run in = longRun(5000);
   std::size_t calls = 0;
   EXPECT_THROW(resolveFrames(
-                   in, Parameters{},
+                   in, Parameters{}, "long",
                    [&](std::size_t i, Frame&&) {
                      ++calls;
                      if (i == 1200) throw Error("disk full");
@@ -149,12 +151,12 @@ TEST(RunResolver, AFailingSinkStopsEveryThread) {
   bad.frames[2500].scan->ranges_m.clear();
   std::size_t seen = 0;
   EXPECT_THROW(resolveFrames(
-                   bad, Parameters{}, [&](std::size_t, Frame&&) { ++seen; }, 2),
+                   bad, Parameters{}, "bad", [&](std::size_t, Frame&&) { ++seen; }, 2),
                Error);
   EXPECT_LE(seen, 2500u);
   Parameters invalid;
   invalid.range_max = -1.0;
-  EXPECT_THROW(resolveFrames(in, invalid, [](std::size_t, Frame&&) {}), Error);
+  EXPECT_THROW(resolveFrames(in, invalid, "long", [](std::size_t, Frame&&) {}), Error);
 }
 
 TEST(RunResolver, ARunWithoutScansIsAnError) {

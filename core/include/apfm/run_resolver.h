@@ -25,16 +25,23 @@ Frame resolveFrame(const Frame& frame, const Planner& planner, Solution& solutio
 /// no frame has a scan.
 Run resolveRun(const Run& run, const Parameters& params, const std::string& source);
 
+/// What resolveFrames did.
+struct ResolvedFrames {
+  std::size_t solved = 0;  ///< frames that had a scan and were solved
+  /// resolveRun's warnings ("<source>: N frames have no scan and keep their recorded fields").
+  std::vector<std::string> warnings;
+};
+
 /// What resolveRun does, frame by frame, without holding the result: each frame of `run`,
 /// re-solved as resolveRun makes it, goes to `sink(index, frame)` in frame order on the calling
 /// thread, so a long bag streams into its recording. The frames are solved ahead on `threads`
 /// threads (0: one per core; a short run gets fewer), at most a few hundred frames ahead of
-/// `sink`. Returns how many frames had a scan and were solved. An exception from the planner or
-/// from `sink` stops every thread and reaches the caller. Throws apfm::Error for invalid
-/// parameters before any frame is solved.
-std::size_t resolveFrames(const Run& run, const Parameters& params,
-                          const std::function<void(std::size_t, Frame&&)>& sink,
-                          unsigned threads = 0);
+/// `sink`. An exception from the planner or from `sink` stops every thread and reaches the
+/// caller. Throws apfm::Error, before any frame is solved, for invalid parameters and for a run
+/// without scans ("<source>: has no scans to re-solve ...").
+ResolvedFrames resolveFrames(const Run& run, const Parameters& params, const std::string& source,
+                             const std::function<void(std::size_t, Frame&&)>& sink,
+                             unsigned threads = 0);
 
 /// The one definition of a frame's safe direction (degrees, robot frame, wrapped into
 /// (-180, 180]): its `safe_angle_deg`, or for a file of the paper's node (which has none) the

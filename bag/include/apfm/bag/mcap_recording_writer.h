@@ -52,6 +52,11 @@ class McapRecordingWriter {
 std::string recordingMetaJson(const RecordingMeta& meta,
                               std::optional<std::int64_t> start_time_ns = std::nullopt);
 
+/// The MCAP stamp of a run's frame 0 (McapRecordingWriter's `start_ns`): the run's
+/// start_time_ns, or 0 for a run without a clock or one before the epoch (MCAP stamps are
+/// unsigned).
+std::uint64_t mcapStartNs(const Run& run);
+
 /// The whole run as an MCAP recording at `path` (atomically), stamped from the run's
 /// start_time_ns (0 when it has none). Throws apfm::Error.
 void writeMcapRecording(const std::string& path, const Run& run);
