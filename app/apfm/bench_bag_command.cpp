@@ -94,9 +94,9 @@ void addBenchBagCommands(CLI::App& bench) {
       const Run in = bag::loadRun(opt->bag, load);
       Parameters params;
       Frame scratch;
-      if (!in.frames.empty() && in.frameAt(0, scratch).scan &&
-          in.frameAt(0, scratch).scan->range_max_m) {
-        params.range_max = *in.frameAt(0, scratch).scan->range_max_m;
+      if (const Frame* first = in.frames.empty() ? nullptr : &in.frameAt(0, scratch);
+          first && first->scan && first->scan->range_max_m) {
+        params.range_max = *first->scan->range_max_m;
       }
       frames = bag::writeResolvedRecording(mcap_out, in, params, opt->bag).frames;
     });

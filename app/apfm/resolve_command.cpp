@@ -37,8 +37,9 @@ void addResolveCommand(CLI::App& app) {
     const Parameters base = in.meta && in.meta->parameters ? *in.meta->parameters : Parameters{};
     std::optional<double> sensor_range;
     Frame scratch;
-    if (!in.meta && !in.frames.empty() && in.frameAt(0, scratch).scan) {
-      sensor_range = in.frameAt(0, scratch).scan->range_max_m;
+    if (const Frame* first = in.frames.empty() ? nullptr : &in.frameAt(0, scratch);
+        !in.meta && first && first->scan) {
+      sensor_range = first->scan->range_max_m;
     }
     const Parameters params = resolveParameters(opt->method, sensor_range, base);
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';

@@ -55,7 +55,7 @@ class FrameMeter {
     f.time_s = frame.time_s;
     f.has_pose = frame.pose_world.has_value();
     if (frame.scan && frame.total.empty() && planner_) {
-      // As RunModel shows such a frame: solved from its scan (RunModel::seriesOf).
+      // As RunModel shows such a frame: solved from its scan (shownFrameSeries).
       planner_->solveInto(*frame.scan, solution_);
       f.safe_angle_deg =
           apfm::wrapAngleDeg(apfm::tidyDeg(apfm::radToDeg(solution_.safe_angle_rad)));

@@ -55,7 +55,7 @@ class RunLoader : public QObject {
  private:
   struct Result {
     std::shared_ptr<apfm::Run> run;
-    std::shared_ptr<RunSummary> summary;  ///< measured beside the reading (Mode::Open)
+    std::shared_ptr<RunSummary> summary;  ///< measured beside the reading
     std::string error;
   };
 

@@ -12,24 +12,6 @@
 
 namespace apfm::plotter {
 
-namespace {
-double largestField(const apfm::Frame& frame, double top) {
-  for (const apfm::FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
-    for (const apfm::FieldSample& sample : *field) {
-      if (std::isfinite(sample.magnitude)) top = std::max(top, sample.magnitude);
-    }
-  }
-  return top;
-}
-
-double largestField(const apfm::Run& run) {
-  double top = 0.0;
-  for (const apfm::Frame& frame : run.frames) top = largestField(frame, top);
-  return top;
-}
-
-}  // namespace
-
 RunModel::RunModel(QObject* parent) : QObject(parent) {}
 
 void RunModel::setRun(apfm::Run run, const QString& source) {
@@ -183,8 +165,11 @@ void RunModel::setWhatIf(std::optional<apfm::Run> run, const QString& name) {
   compared.params = compared.params_from_run ? *run->meta->parameters : params_;
   compared.run = std::move(*run);
   compared.name = name;
-  compared.max_magnitude = largestField(compared.run);
+  // Its frames hold their fields: each one's largest value is in its facts.
   compared.facts = runFacts(compared.run, compared.params, compared.params_from_run);
+  for (const FrameFacts& f : compared.facts.frames) {
+    compared.max_magnitude = std::max(compared.max_magnitude, f.field_peak);
+  }
   if (old == compared_.end()) {
     compared_.push_back(std::move(compared));
   } else {
@@ -198,10 +183,10 @@ void RunModel::replaceWhatIfFrame(int index, apfm::Frame frame) {
     if (!compared.what_if || index < 0 || index >= static_cast<int>(compared.run.frames.size())) {
       continue;
     }
-    compared.max_magnitude = largestField(frame, compared.max_magnitude);
     const auto at = static_cast<std::size_t>(index);
     compared.run.frames[at] = std::move(frame);
     refreshFrameFacts(compared.facts, compared.run, at, compared.params, compared.params_from_run);
+    compared.max_magnitude = std::max(compared.max_magnitude, compared.facts.frames[at].field_peak);
     emitComparisonChanged();
     return;
   }
