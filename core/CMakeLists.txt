@@ -2,6 +2,7 @@ add_library(apfm_core STATIC
   src/angles.cpp
   src/scan.cpp
   src/scan_store.cpp
+  src/large_page_allocator.cpp
   src/run.cpp
   src/parameters.cpp
   src/robot_model.cpp

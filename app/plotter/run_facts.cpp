@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "apfm/angles.h"
+#include "apfm/forces_file.h"
 #include "apfm/sim/footprint.h"
 #include "apfm/sim/room.h"
 #include "apfm/solution.h"
@@ -57,8 +58,7 @@ class FrameMeter {
     if (frame.scan && frame.total.empty() && planner_) {
       // As RunModel shows such a frame: solved from its scan (shownFrameSeries).
       planner_->solveInto(*frame.scan, solution_);
-      f.safe_angle_deg =
-          apfm::wrapAngleDeg(apfm::tidyDeg(apfm::radToDeg(solution_.safe_angle_rad)));
+      f.safe_angle_deg = apfm::wrapAngleDeg(apfm::safeAngleDeg(solution_));
       f.obstacles = static_cast<int>(solution_.obstacles.size());
       f.repulsive_peak = finiteMax(solution_.repulsive, 0.0);
       f.field_peak = finiteMax(solution_.total, finiteMax(solution_.attractive, f.repulsive_peak));

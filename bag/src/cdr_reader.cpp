@@ -124,6 +124,13 @@ void CdrReader::delimiter() {
   if (delimited_) (void)u32();
 }
 
+void CdrReader::skipF64s(std::size_t n) {
+  if (n == 0) return;
+  // The first value is aligned; the rest follow it without padding.
+  align(sizeof(double));
+  skip(n * sizeof(double));
+}
+
 void CdrReader::skip(std::size_t n) {
   need(n);
   pos_ += n;

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <string_view>
 
 /// The MCAP container's fixed parts, shared by the reader and the writer
 /// (https://mcap.dev/spec: magic, record opcodes, CRC-32).
@@ -32,5 +34,22 @@ enum class Opcode : std::uint8_t {
 
 /// CRC-32 (the zlib / ISO-HDLC polynomial MCAP uses), continued from `crc` (0 to start).
 std::uint32_t crc32(std::span<const std::byte> bytes, std::uint32_t crc = 0);
+/// The same over the bytes of a string.
+std::uint32_t crc32(std::string_view bytes, std::uint32_t crc = 0);
+/// The CRC-32 of A followed by B from the CRCs of each and B's length (zlib's crc32_combine):
+/// chunks CRC'd on their own threads continue the file's CRC without being read again.
+std::uint32_t crc32Combine(std::uint32_t crc_a, std::uint32_t crc_b, std::uint64_t length_b);
+
+// Writing MCAP's little-endian fields, strings and records onto a byte string.
+void putU8(std::string& out, std::uint8_t v);
+void putU16(std::string& out, std::uint16_t v);
+void putU32(std::string& out, std::uint32_t v);
+void putU64(std::string& out, std::uint64_t v);
+/// `n` as a uint32 length; throws apfm::Error "<what> is longer than MCAP allows" past it.
+std::uint32_t length32(std::size_t n, std::string_view what);
+/// A uint32 length, then the bytes.
+void putString(std::string& out, std::string_view s);
+/// A record: opcode, uint64 length, content.
+void appendRecord(std::string& out, Opcode opcode, std::string_view content);
 
 }  // namespace apfm::bag::mcap

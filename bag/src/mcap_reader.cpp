@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <future>
 #include <limits>
 
 #include "apfm/error.h"
@@ -379,7 +380,9 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
   }
 }
 
-void McapReader::readChunk(std::span<const std::byte> content, std::uint64_t offset, Walk& walk) {
+std::string McapReader::unpackChunk(std::span<const std::byte> content,
+                                    std::vector<std::byte>& buffer,
+                                    std::span<const std::byte>& plain) {
   std::uint64_t uncompressed_size = 0;
   std::uint32_t crc = 0;
   std::string compression;
@@ -393,42 +396,36 @@ void McapReader::readChunk(std::span<const std::byte> content, std::uint64_t off
     compression = r.string();
     records = r.bytes64();
   } catch (const ByteCursor::End&) {
-    addDamage(offset, "a chunk is shorter than its fields; skipped");
-    return;
+    return "a chunk is shorter than its fields; skipped";
   }
-  // A walk that only counts needs no messages of a chunk the index already counted.
-  std::span<const std::byte> plain = records;
+  plain = records;
   if (!compression.empty()) {
     if (uncompressed_size > kMaxChunkBytes ||
         uncompressed_size > records.size() * kMaxChunkRatio + (1u << 20)) {
-      addDamage(offset, "a chunk claims " + std::to_string(uncompressed_size) +
-                            " bytes uncompressed, more than is believable; skipped");
-      return;
+      return "a chunk claims " + std::to_string(uncompressed_size) +
+             " bytes uncompressed, more than is believable; skipped";
     }
-    chunk_buffer_.resize(static_cast<std::size_t>(uncompressed_size));
+    buffer.resize(static_cast<std::size_t>(uncompressed_size));
     if (compression == "zstd") {
-      const std::size_t got = ZSTD_decompress(chunk_buffer_.data(), chunk_buffer_.size(),
-                                              records.data(), records.size());
+      const std::size_t got =
+          ZSTD_decompress(buffer.data(), buffer.size(), records.data(), records.size());
       if (ZSTD_isError(got) || got != uncompressed_size) {
-        addDamage(offset,
-                  "a zstd chunk does not decompress (" +
-                      std::string(ZSTD_isError(got) ? ZSTD_getErrorName(got) : "wrong size") +
-                      "); skipped");
-        return;
+        return "a zstd chunk does not decompress (" +
+               std::string(ZSTD_isError(got) ? ZSTD_getErrorName(got) : "wrong size") +
+               "); skipped";
       }
     } else if (compression == "lz4") {
       LZ4F_dctx* ctx = nullptr;
       if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) {
-        addDamage(offset, "no lz4 decompression context; chunk skipped");
-        return;
+        return "no lz4 decompression context; chunk skipped";
       }
       std::size_t out_done = 0, in_done = 0;
       std::size_t status = 1;
-      while (status != 0 && in_done < records.size() && out_done < chunk_buffer_.size()) {
-        std::size_t out_n = chunk_buffer_.size() - out_done;
+      while (status != 0 && in_done < records.size() && out_done < buffer.size()) {
+        std::size_t out_n = buffer.size() - out_done;
         std::size_t in_n = records.size() - in_done;
-        status = LZ4F_decompress(ctx, chunk_buffer_.data() + out_done, &out_n,
-                                 records.data() + in_done, &in_n, nullptr);
+        status = LZ4F_decompress(ctx, buffer.data() + out_done, &out_n, records.data() + in_done,
+                                 &in_n, nullptr);
         if (LZ4F_isError(status)) break;
         out_done += out_n;
         in_done += in_n;
@@ -436,20 +433,23 @@ void McapReader::readChunk(std::span<const std::byte> content, std::uint64_t off
       }
       LZ4F_freeDecompressionContext(ctx);
       if (LZ4F_isError(status) || out_done != uncompressed_size) {
-        addDamage(offset, "an lz4 chunk does not decompress; skipped");
-        return;
+        return "an lz4 chunk does not decompress; skipped";
       }
     } else {
-      addDamage(offset, "a chunk compressed with \"" + compression + "\", unknown; skipped");
-      return;
+      return "a chunk compressed with \"" + compression + "\", unknown; skipped";
     }
-    plain = std::span<const std::byte>(chunk_buffer_.data(), chunk_buffer_.size());
+    plain = std::span<const std::byte>(buffer.data(), buffer.size());
   } else if (uncompressed_size != records.size()) {
-    addDamage(offset, "an uncompressed chunk's size does not match its records; skipped");
-    return;
+    return "an uncompressed chunk's size does not match its records; skipped";
   }
-  if (crc != 0 && mcap::crc32(plain) != crc) {
-    addDamage(offset, "a chunk's CRC does not match; skipped");
+  if (crc != 0 && mcap::crc32(plain) != crc) return "a chunk's CRC does not match; skipped";
+  return {};
+}
+
+void McapReader::readChunk(std::span<const std::byte> content, std::uint64_t offset, Walk& walk) {
+  std::span<const std::byte> plain;
+  if (std::string damage = unpackChunk(content, chunk_buffer_, plain); !damage.empty()) {
+    addDamage(offset, damage);
     return;
   }
   walkRecords(plain, offset, true, walk);
@@ -468,6 +468,14 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
     return;
   }
   const auto bytes = file_->bytes();
+  // The chunks holding a wanted topic, each with its content (empty: the index points at no
+  // chunk).
+  struct Wanted {
+    std::size_t index;
+    std::span<const std::byte> content;
+    bool found = false;
+  };
+  std::vector<Wanted> todo;
   for (std::size_t i = 0; i < chunks_.size(); ++i) {
     const ChunkIndex& ci = chunks_[i];
     const bool any = ci.channels.empty() ||
@@ -475,19 +483,53 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
                        auto it = channel_topic_.find(ch);
                        return it != channel_topic_.end() && wanted[it->second];
                      });
-    if (any) {
-      if (cancel && cancel->load()) throw Error(name_ + ": cancelled");
-      try {
-        ByteCursor c(bytes.subspan(ci.offset, ci.length));
-        if (c.u8() != static_cast<std::uint8_t>(Opcode::kChunk)) throw ByteCursor::End{};
-        readChunk(c.bytes64(), ci.offset, walk);
-        file_->release(bytes.subspan(ci.offset, ci.length));
-      } catch (const ByteCursor::End&) {
-        addDamage(ci.offset, "the chunk index points at no chunk; skipped");
-      }
+    if (!any) continue;
+    Wanted w{i, {}};
+    try {
+      ByteCursor c(bytes.subspan(ci.offset, ci.length));
+      if (c.u8() != static_cast<std::uint8_t>(Opcode::kChunk)) throw ByteCursor::End{};
+      w.content = c.bytes64();
+      w.found = true;
+    } catch (const ByteCursor::End&) {
     }
-    if (progress) progress(static_cast<double>(i + 1) / static_cast<double>(chunks_.size()));
+    todo.push_back(w);
   }
+  // Chunk k + 1 is decompressed (and its CRC checked) on a thread of its own while chunk k's
+  // messages are handed out: the two take about as long.
+  struct Unpacked {
+    std::string damage;
+    std::span<const std::byte> plain;
+  };
+  const auto unpack = [](const Wanted& w, std::vector<std::byte>& buffer) {
+    Unpacked u;
+    if (!w.found) {
+      u.damage = "the chunk index points at no chunk; skipped";
+    } else {
+      u.damage = unpackChunk(w.content, buffer, u.plain);
+    }
+    return u;
+  };
+  std::future<Unpacked> next;
+  for (std::size_t k = 0; k < todo.size(); ++k) {
+    if (cancel && cancel->load()) throw Error(name_ + ": cancelled");
+    Unpacked u = k == 0 ? unpack(todo[k], chunk_buffer_) : next.get();
+    if (k > 0) std::swap(chunk_buffer_, next_chunk_buffer_);
+    if (k + 1 < todo.size()) {
+      next = std::async(std::launch::async, unpack, std::cref(todo[k + 1]),
+                        std::ref(next_chunk_buffer_));
+    }
+    const ChunkIndex& ci = chunks_[todo[k].index];
+    if (!u.damage.empty()) {
+      addDamage(ci.offset, u.damage);
+    } else {
+      walkRecords(u.plain, ci.offset, true, walk);
+    }
+    file_->release(bytes.subspan(ci.offset, ci.length));
+    if (progress) {
+      progress(static_cast<double>(todo[k].index + 1) / static_cast<double>(chunks_.size()));
+    }
+  }
+  if (progress && !chunks_.empty()) progress(1.0);
 }
 
 }  // namespace apfm::bag

@@ -4,6 +4,7 @@
 
 #include "apfm/bag/recording_messages.h"
 #include "apfm/bag/recording_schemas.h"
+#include "apfm/error.h"
 #include "apfm/forces_file.h"
 
 namespace apfm::bag {
@@ -44,36 +45,82 @@ McapRecordingWriter::McapRecordingWriter(const std::string& path,
   }
 }
 
-std::uint64_t McapRecordingWriter::stampNs(const Frame& frame) const {
-  const double t_s = frame.time_s.value_or(static_cast<double>(frames_) * step_time_s_);
+std::uint64_t McapRecordingWriter::stampNs(const Frame& frame, std::size_t index) const {
+  const double t_s = frame.time_s.value_or(static_cast<double>(index) * step_time_s_);
   const double ns = std::round(t_s * 1e9);
   // Times before the start (or not numbers) have no stamp of their own: the start.
   if (!(ns > 0.0)) return start_ns_;
   return start_ns_ + static_cast<std::uint64_t>(ns);
 }
 
-void McapRecordingWriter::addFrame(const Frame& frame) {
-  const std::uint64_t stamp = stampNs(frame);
+template <typename Emit>
+void McapRecordingWriter::encodeMessages(std::size_t index, const Frame& frame,
+                                         const Solution* solution, std::string& message,
+                                         Emit emit) const {
+  const std::uint64_t stamp = stampNs(frame, index);
   if (frame.scan) {
-    if (!scan_channel_) {
-      scan_channel_ = mcap_.addChannel(
-          "/scan", "cdr", mcap_.addSchema(kLaserScanSchemaName, "ros2msg", kLaserScanDefinition));
-    }
-    encodeLaserScan(message_, *frame.scan, stamp, frame.scan->range_max_m.value_or(range_max_m_));
-    mcap_.addMessage(*scan_channel_, stamp, stamp, message_);
+    encodeLaserScan(message, *frame.scan, stamp, frame.scan->range_max_m.value_or(range_max_m_));
+    emit(Topic::kScan, stamp);
   }
-  encodeFields(message_, frame, stamp);
-  mcap_.addMessage(fields_channel_, stamp, stamp, message_);
+  if (solution && frame.scan) {
+    encodeFields(message, *frame.scan, *solution, stamp);
+  } else {
+    encodeFields(message, frame, stamp);
+  }
+  emit(Topic::kFields, stamp);
   if (frame.pose_world) {
-    if (!pose_channel_) {
-      pose_channel_ =
-          mcap_.addChannel("/apfm/pose", "cdr",
-                           mcap_.addSchema(kPoseStampedType, "ros2msg", kPoseStampedDefinition));
-    }
-    encodePoseStamped(message_, *frame.pose_world, stamp);
-    mcap_.addMessage(*pose_channel_, stamp, stamp, message_);
+    encodePoseStamped(message, *frame.pose_world, stamp);
+    emit(Topic::kPose, stamp);
   }
+}
+
+void McapRecordingWriter::openChannels(bool scans, bool poses) {
+  if (scans && !scan_channel_) {
+    scan_channel_ = mcap_.addChannel(
+        "/scan", "cdr", mcap_.addSchema(kLaserScanSchemaName, "ros2msg", kLaserScanDefinition));
+  }
+  if (poses && !pose_channel_) {
+    pose_channel_ = mcap_.addChannel(
+        "/apfm/pose", "cdr", mcap_.addSchema(kPoseStampedType, "ros2msg", kPoseStampedDefinition));
+  }
+}
+
+void McapRecordingWriter::addFrame(const Frame& frame) {
+  openChannels(frame.scan.has_value(), frame.pose_world.has_value());
+  encodeMessages(frames_, frame, nullptr, message_, [&](Topic topic, std::uint64_t stamp) {
+    const std::uint16_t channel = topic == Topic::kScan   ? *scan_channel_
+                                  : topic == Topic::kPose ? *pose_channel_
+                                                          : fields_channel_;
+    mcap_.addMessage(channel, stamp, stamp, message_);
+  });
   ++frames_;
+}
+
+void McapRecordingWriter::encodeFrame(McapChunk& chunk, Sequences& sequences, std::size_t index,
+                                      const Frame& frame, const Solution* solution,
+                                      std::string& message) const {
+  if ((frame.scan && !scan_channel_) || (frame.pose_world && !pose_channel_)) {
+    throw Error("MCAP recording: frame " + std::to_string(index) +
+                " needs a channel that is not open (openChannels)");
+  }
+  encodeMessages(index, frame, solution, message, [&](Topic topic, std::uint64_t stamp) {
+    switch (topic) {
+      case Topic::kScan:
+        chunk.addMessage(*scan_channel_, sequences.scan++, stamp, stamp, message);
+        break;
+      case Topic::kFields:
+        chunk.addMessage(fields_channel_, sequences.fields++, stamp, stamp, message);
+        break;
+      case Topic::kPose:
+        chunk.addMessage(*pose_channel_, sequences.pose++, stamp, stamp, message);
+        break;
+    }
+  });
+}
+
+void McapRecordingWriter::addChunk(const McapChunk::Sealed& chunk, std::size_t frames) {
+  mcap_.addChunk(chunk);
+  frames_ += frames;
 }
 
 void McapRecordingWriter::finish(const std::optional<RecordingMeta>& meta) {

@@ -1,11 +1,8 @@
 #include "apfm/bag/mcap_writer.h"
 
-#include <zstd.h>
-
 #include <algorithm>
 #include <cstring>
 #include <limits>
-#include <stdexcept>
 
 #include "apfm/error.h"
 #include "mcap_format.h"
@@ -13,33 +10,8 @@
 namespace apfm::bag {
 namespace {
 
-using mcap::Opcode;
-
-template <typename T>
-void putLe(std::string& out, T value) {
-  char bytes[sizeof(T)];
-  for (std::size_t i = 0; i < sizeof(T); ++i) {
-    bytes[i] = static_cast<char>((static_cast<std::uint64_t>(value) >> (8 * i)) & 0xFF);
-  }
-  out.append(bytes, sizeof(T));
-}
-
-void putU8(std::string& out, std::uint8_t v) { out.push_back(static_cast<char>(v)); }
-void putU16(std::string& out, std::uint16_t v) { putLe(out, v); }
-void putU32(std::string& out, std::uint32_t v) { putLe(out, v); }
-void putU64(std::string& out, std::uint64_t v) { putLe(out, v); }
-
-std::uint32_t length32(std::size_t n, std::string_view what) {
-  if (n > std::numeric_limits<std::uint32_t>::max()) {
-    throw Error(std::string(what) + " is longer than MCAP allows");
-  }
-  return static_cast<std::uint32_t>(n);
-}
-
-void putString(std::string& out, std::string_view s) {
-  putU32(out, length32(s.size(), "a string"));
-  out.append(s);
-}
+// The opcodes and record helpers of mcap_format.h.
+using namespace mcap;
 
 // A Map<string, string>: its byte length, then the pairs (keys in order: std::map keeps them).
 void putStringMap(std::string& out, const std::map<std::string, std::string>& entries) {
@@ -52,20 +24,14 @@ void putStringMap(std::string& out, const std::map<std::string, std::string>& en
   out += body;
 }
 
-void appendRecord(std::string& out, Opcode opcode, std::string_view content) {
-  putU8(out, static_cast<std::uint8_t>(opcode));
-  putU64(out, content.size());
-  out.append(content);
-}
-
-std::uint32_t crcOf(std::string_view bytes, std::uint32_t crc = 0) {
-  return mcap::crc32(std::as_bytes(std::span(bytes.data(), bytes.size())), crc);
-}
-
 }  // namespace
 
 McapWriter::McapWriter(std::string path, Options options)
-    : path_(std::move(path)), options_(std::move(options)), file_(path_) {
+    : path_(std::move(path)),
+      options_(std::move(options)),
+      file_(path_),
+      chunk_(options_.zstd_level),
+      sealing_(options_.zstd_level) {
   write(std::string_view(reinterpret_cast<const char*>(mcap::kMagic), sizeof(mcap::kMagic)));
   std::string header;
   putString(header, options_.profile);
@@ -77,7 +43,7 @@ McapWriter::~McapWriter() = default;
 
 void McapWriter::write(std::string_view bytes) {
   file_.append(bytes);
-  data_crc_ = crcOf(bytes, data_crc_);
+  data_crc_ = mcap::crc32(bytes, data_crc_);
   offset_ += bytes.size();
 }
 
@@ -129,98 +95,64 @@ std::uint16_t McapWriter::addChannel(std::string_view topic, std::string_view me
 void McapWriter::addMessage(std::uint16_t channel_id, std::uint64_t log_time_ns,
                             std::uint64_t publish_time_ns, std::string_view data) {
   if (channel_id >= channel_count_) throw Error(path_ + ": a message on an unknown channel");
-  if (chunk_.empty()) {
-    chunk_start_time_ = log_time_ns;
-    chunk_end_time_ = log_time_ns;
-  }
-  chunk_start_time_ = std::min(chunk_start_time_, log_time_ns);
-  chunk_end_time_ = std::max(chunk_end_time_, log_time_ns);
-  if (message_count_ == 0) start_time_ = end_time_ = log_time_ns;
-  start_time_ = std::min(start_time_, log_time_ns);
-  end_time_ = std::max(end_time_, log_time_ns);
-  ++message_count_;
-  ++channel_counts_[channel_id];
-
-  chunk_index_[channel_id].emplace_back(log_time_ns, chunk_.size());
-  putU8(chunk_, static_cast<std::uint8_t>(Opcode::kMessage));
-  putU64(chunk_, 2 + 4 + 8 + 8 + data.size());
-  putU16(chunk_, channel_id);
-  putU32(chunk_, sequences_[channel_id]++);
-  putU64(chunk_, log_time_ns);
-  putU64(chunk_, publish_time_ns);
-  chunk_.append(data);
+  chunk_.addMessage(channel_id, sequences_[channel_id]++, log_time_ns, publish_time_ns, data);
   if (chunk_.size() >= options_.chunk_bytes) flushChunk();
+}
+
+void McapWriter::addChunk(const McapChunk::Sealed& chunk) {
+  for (const auto& [channel, count] : chunk.counts) {
+    if (channel >= channel_count_) throw Error(path_ + ": a chunk with an unknown channel");
+  }
+  flushChunk();
+  writePendingChunk();
+  writeChunk(chunk);
 }
 
 void McapWriter::flushChunk() {
   if (chunk_.empty()) return;
   writePendingChunk();
-  PendingChunk pending;
-  pending.start_time = chunk_start_time_;
-  pending.end_time = chunk_end_time_;
-  pending.uncompressed_size = chunk_.size();
-  pending.index = std::move(chunk_index_);
-  pending.compressed =
-      std::async(std::launch::async, [records = std::move(chunk_), level = options_.zstd_level] {
-        Compressed out;
-        out.crc = crcOf(records);
-        out.bytes.resize(ZSTD_compressBound(records.size()));
-        const std::size_t n = ZSTD_compress(out.bytes.data(), out.bytes.size(), records.data(),
-                                            records.size(), level);
-        if (ZSTD_isError(n)) throw std::runtime_error(ZSTD_getErrorName(n));
-        out.bytes.resize(n);
-        return out;
-      });
-  pending_ = std::move(pending);
-  chunk_ = std::string();
-  chunk_.reserve(options_.chunk_bytes + options_.chunk_bytes / 8);
-  chunk_index_.clear();
+  std::swap(chunk_, sealing_);
+  pending_ = std::async(std::launch::async, [this] { sealing_.seal(sealed_); });
 }
 
 void McapWriter::writePendingChunk() {
   if (!pending_) return;
-  PendingChunk pending = std::move(*pending_);
+  std::future<void> pending = std::move(*pending_);
   pending_.reset();
-  Compressed compressed;
   try {
-    compressed = pending.compressed.get();
+    pending.get();
   } catch (const std::exception& e) {
-    throw Error(path_ + ": zstd compression failed: " + e.what());
+    throw Error(path_ + ": " + e.what());
   }
-  const std::uint64_t n = compressed.bytes.size();
+  writeChunk(sealed_);
+}
+
+void McapWriter::writeChunk(const McapChunk::Sealed& chunk) {
   ChunkIndex index;
-  index.start_time = pending.start_time;
-  index.end_time = pending.end_time;
+  index.start_time = chunk.start_time;
+  index.end_time = chunk.end_time;
   index.offset = offset_;
-  index.compressed_size = n;
-  index.uncompressed_size = pending.uncompressed_size;
-
-  std::string content;
-  content.reserve(n + 64);
-  putU64(content, pending.start_time);
-  putU64(content, pending.end_time);
-  putU64(content, pending.uncompressed_size);
-  putU32(content, compressed.crc);
-  putString(content, "zstd");
-  putU64(content, n);
-  content += compressed.bytes;
-  writeRecord(static_cast<std::uint8_t>(Opcode::kChunk), content);
-  index.length = offset_ - index.offset;
-
-  const std::uint64_t indexes_start = offset_;
-  for (const auto& [channel, entries] : pending.index) {
-    index.index_offsets[channel] = offset_;
-    std::string body;
-    putU16(body, channel);
-    putU32(body, length32(entries.size() * 16, "a message index"));
-    for (const auto& [time, at] : entries) {
-      putU64(body, time);
-      putU64(body, at);
-    }
-    writeRecord(static_cast<std::uint8_t>(Opcode::kMessageIndex), body);
+  index.length = chunk.record_length;
+  for (const auto& [channel, at] : chunk.index_offsets) {
+    index.index_offsets.emplace_back(channel, offset_ + at);
   }
-  index.index_length = offset_ - indexes_start;
+  index.index_length = chunk.bytes.size() - chunk.record_length;
+  index.compressed_size = chunk.compressed_size;
+  index.uncompressed_size = chunk.uncompressed_size;
+  file_.append(chunk.bytes);
+  data_crc_ = mcap::crc32Combine(data_crc_, chunk.crc, chunk.bytes.size());
+  offset_ += chunk.bytes.size();
   chunks_.push_back(std::move(index));
+
+  std::uint64_t messages = 0;
+  for (const auto& [channel, count] : chunk.counts) {
+    channel_counts_[channel] += count;
+    messages += count;
+  }
+  if (messages == 0) return;
+  start_time_ = message_count_ == 0 ? chunk.start_time : std::min(start_time_, chunk.start_time);
+  end_time_ = message_count_ == 0 ? chunk.end_time : std::max(end_time_, chunk.end_time);
+  message_count_ += messages;
 }
 
 void McapWriter::addMetadata(std::string_view name,
@@ -323,7 +255,7 @@ void McapWriter::close() {
   putU64(tail, 8 + 8 + 4);
   putU64(tail, summary_start);
   putU64(tail, summary_offset_start);
-  putU32(tail, crcOf(tail));
+  putU32(tail, mcap::crc32(tail));
   tail.append(reinterpret_cast<const char*>(mcap::kMagic), sizeof(mcap::kMagic));
   file_.append(tail);
   file_.commit();

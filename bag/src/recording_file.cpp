@@ -5,11 +5,111 @@
 #include <filesystem>
 
 #include "apfm/bag/mcap_recording_writer.h"
+#include "apfm/block_pipeline.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/planner.h"
 #include "apfm/run_resolver.h"
 
 namespace apfm::bag {
+namespace {
+
+// A solved bag is hundreds of MB of messages at once, mostly noisy float32 that zstd barely
+// shrinks: on the one-hour bag (299 MB of messages) level 18 makes 189 MB in 45 s more than
+// level 1, level 1 193 MB in 0.43 s of CPU, level -1 (the fastest of the literal-coding levels'
+// neighbours) 212 MB in 0.22 s, the largest single cost of the whole resolve halved for 10 %.
+constexpr int kSolvedZstdLevel = -1;
+
+// Frames a chunk of a solved recording holds: about McapWriter's chunk size of messages, from
+// the first scan's beams (a float32 reading and three float32 fields a beam, and a few hundred
+// bytes of headers, obstacles and pose).
+std::size_t framesPerChunk(const Run& run) {
+  std::size_t beams = 0;
+  for (std::size_t i = 0; i < run.frames.size() && beams == 0; ++i) {
+    Frame scratch;
+    if (run.hasScan(i)) beams = run.frameAt(i, scratch).scan->size();
+  }
+  const std::size_t frame_bytes = 16 * beams + 512;
+  return std::max<std::size_t>(1, McapWriter::Options{}.chunk_bytes / frame_bytes);
+}
+
+// One chunk of solved frames, as its thread hands it to the file.
+struct SolvedChunk {
+  McapChunk::Sealed sealed;
+  std::vector<std::size_t> changed;  ///< frames whose safe direction changed
+  std::size_t solved = 0;
+};
+
+// What one thread keeps from chunk to chunk.
+struct ChunkMaker {
+  Frame scratch;
+  Solution solution;
+  McapChunk chunk{kSolvedZstdLevel};
+  std::string message;
+};
+
+// The run solved (as resolveFrames solves it) into `writer`, a chunk at a time: each chunk's
+// frames are solved, encoded from their solutions (no Frame is made), compressed and CRC'd on
+// one thread of many, and only written in order on this one.
+ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
+                                    const Parameters& params, const std::string& source) {
+  const auto planner = makePlanner(params);
+  requireScans(run, source);
+  const std::size_t n = run.frames.size();
+  const std::size_t per_chunk = framesPerChunk(run);
+  const std::size_t chunks = (n + per_chunk - 1) / per_chunk;
+  // Every frame's sequence numbers are known before any is solved: a solved frame has its
+  // scan, one without keeps its fields, and every frame has fields.
+  std::vector<McapRecordingWriter::Sequences> starts(chunks);
+  McapRecordingWriter::Sequences next;
+  bool poses = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % per_chunk == 0) starts[i / per_chunk] = next;
+    if (run.hasScan(i)) ++next.scan;
+    ++next.fields;
+    if (run.frames[i].pose_world) ++next.pose;
+    poses = poses || run.frames[i].pose_world.has_value();
+  }
+  writer.openChannels(true, poses);
+
+  const std::size_t threads = resolveThreads(n);
+  std::vector<ChunkMaker> makers(threads);
+  ResolvedRecording out;
+  std::size_t solved = 0;
+  BlockPipeline<SolvedChunk>::run(
+      chunks, threads, 2 * threads + 2,
+      [&](std::size_t c, std::size_t t) {
+        ChunkMaker& m = makers[t];
+        SolvedChunk done;
+        McapRecordingWriter::Sequences sequences = starts[c];
+        for (std::size_t i = c * per_chunk; i < std::min(n, (c + 1) * per_chunk); ++i) {
+          const Frame& in = run.frameAt(i, m.scratch);
+          const Solution* solution = nullptr;
+          if (in.scan) {
+            planner->solveInto(*in.scan, m.solution);
+            solution = &m.solution;
+            ++done.solved;
+          }
+          const std::optional<double> safe_deg =
+              solution ? std::optional<double>(safeAngleDeg(*solution)) : recordedSafeAngleDeg(in);
+          if (safeDirectionChanged(run.frames[i], safe_deg)) done.changed.push_back(i);
+          writer.encodeFrame(m.chunk, sequences, i, in, solution, m.message);
+        }
+        m.chunk.seal(done.sealed);
+        return done;
+      },
+      [&](std::size_t c, SolvedChunk&& done) {
+        writer.addChunk(done.sealed, std::min(n, (c + 1) * per_chunk) - c * per_chunk);
+        out.changed_safe_direction.insert(out.changed_safe_direction.end(), done.changed.begin(),
+                                          done.changed.end());
+        solved += done.solved;
+      });
+  out.frames = n;
+  out.warnings = resolveWarnings(run, solved, source);
+  return out;
+}
+
+}  // namespace
 
 RecordingFormat recordingFormatFor(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -44,19 +144,11 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
   }
   RecordingMeta meta = run.meta.value_or(RecordingMeta{});
   meta.parameters = params;
-  // A solved bag is hundreds of MB of messages at once: zstd's level 18 takes 45 s more than
-  // level 1 on the one-hour bag, for 2 % (189.2 MB against 193.4 MB).
   McapWriter::Options options;
-  options.zstd_level = 1;
+  options.zstd_level = kSolvedZstdLevel;
   McapRecordingWriter writer(path, meta, mcapStartNs(run), options);
-  out.warnings = resolveFrames(run, params, source, [&](std::size_t i, Frame&& frame) {
-                   if (safeDirectionChanged(run.frames[i], frame)) {
-                     out.changed_safe_direction.push_back(i);
-                   }
-                   writer.addFrame(frame);
-                 }).warnings;
+  out = writeSolvedChunks(writer, run, params, source);
   writer.finish(meta);
-  out.frames = run.frames.size();
   return out;
 }
 

@@ -6,6 +6,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/bag/cdr_writer.h"
+#include "apfm/forces_file.h"
 
 namespace apfm::bag {
 namespace {
@@ -95,25 +96,22 @@ void encodeLaserScan(std::string& out, const Scan& scan, std::uint64_t stamp_ns,
   w.float32Sequence({});
 }
 
-void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns) {
-  const FieldGrid grid = fieldGrid(frame);
+void encodeFields(std::string& out, const FieldsView& fields, std::uint64_t stamp_ns) {
   CdrWriter w(out);
   header(w, stamp_ns, "base_scan");
-  w.float64(grid.angle_min_rad);
-  w.float64(grid.increment_rad);
-  // Layout 2: the fields as float32 (recording_schemas.cpp says why).
-  std::vector<float> narrow;
-  for (const FieldSeries* field : {&frame.repulsive, &frame.attractive, &frame.total}) {
-    const std::vector<double> values = resampleField(*field, grid);
+  w.float64(fields.grid.angle_min_rad);
+  w.float64(fields.grid.increment_rad);
+  // Layout 2: the fields as float32 (recording_schemas.cpp says why). One buffer a thread:
+  // a solved bag encodes a hundred thousand fields.
+  thread_local std::vector<float> narrow;
+  for (const std::span<const double> values : {fields.repulsive, fields.attractive, fields.total}) {
     narrow.resize(values.size());
     for (std::size_t i = 0; i < values.size(); ++i) narrow[i] = toFloat32(values[i]);
     w.float32Sequence(narrow);
   }
-  w.float64(frame.safe_angle_deg ? degToRad(*frame.safe_angle_deg) : kNaN);
-  const std::size_t count = frame.obstacles ? frame.obstacles->size() : 0;
-  w.sequenceLength(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const Obstacle& o = (*frame.obstacles)[i];
+  w.float64(fields.safe_angle_rad.value_or(kNaN));
+  w.sequenceLength(fields.obstacles.size());
+  for (const Obstacle& o : fields.obstacles) {
     w.float64(o.center_rad);
     w.float64(o.width_rad);
     w.float64(o.distance_m);
@@ -122,6 +120,28 @@ void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns) 
     w.uint32(static_cast<std::uint32_t>(std::min<std::size_t>(o.first_beam, UINT32_MAX)));
     w.uint32(static_cast<std::uint32_t>(std::min<std::size_t>(o.count, UINT32_MAX)));
   }
+}
+
+void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns) {
+  const FieldGrid grid = fieldGrid(frame);
+  const std::vector<double> repulsive = resampleField(frame.repulsive, grid);
+  const std::vector<double> attractive = resampleField(frame.attractive, grid);
+  const std::vector<double> total = resampleField(frame.total, grid);
+  std::optional<double> safe;
+  if (frame.safe_angle_deg) safe = degToRad(*frame.safe_angle_deg);
+  std::span<const Obstacle> obstacles;
+  if (frame.obstacles) obstacles = *frame.obstacles;
+  encodeFields(out, FieldsView{grid, repulsive, attractive, total, safe, obstacles}, stamp_ns);
+}
+
+void encodeFields(std::string& out, const Scan& scan, const Solution& solution,
+                  std::uint64_t stamp_ns) {
+  // frameFromSolution's frame has the scan (its grid), a sample a beam and a safe angle.
+  const FieldGrid grid{scan.angle_min_rad, scan.increment_rad, scan.size()};
+  encodeFields(out,
+               FieldsView{grid, solution.repulsive, solution.attractive, solution.total,
+                          degToRad(safeAngleDeg(solution)), solution.obstacles},
+               stamp_ns);
 }
 
 void encodePoseStamped(std::string& out, const Pose2D& pose_world, std::uint64_t stamp_ns) {

@@ -90,12 +90,12 @@ OdometryMessage decodeOdometry(std::span<const std::byte> data) {
     r.delimiter();  // Pose
     m.position_m = readVector3(r);
     m.orientation = readQuaternion(r);
-    for (int i = 0; i < 36; ++i) (void)r.f64();  // covariance
-    r.delimiter();                               // TwistWithCovariance
-    r.delimiter();                               // Twist
+    r.skipF64s(36);  // covariance
+    r.delimiter();   // TwistWithCovariance
+    r.delimiter();   // Twist
     m.linear_mps = readVector3(r);
     m.angular_radps = readVector3(r);
-    for (int i = 0; i < 36; ++i) (void)r.f64();
+    r.skipF64s(36);  // covariance
     return m;
   });
 }

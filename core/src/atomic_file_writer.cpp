@@ -105,6 +105,16 @@ void AtomicFileWriter::append(std::string_view bytes) {
       fail("write");
     }
     bytes.remove_prefix(static_cast<std::size_t>(n));
+    written_ += static_cast<std::size_t>(n);
+  }
+  // Writeback of what is written starts now rather than at commit()'s fsync, which would then
+  // wait for the whole file. Only started, never waited for;
+  // a file system that cannot is no worse off, so the result is not checked.
+  constexpr std::size_t kWritebackBytes = std::size_t{8} << 20;
+  if (written_ - flushed_to_ >= kWritebackBytes) {
+    (void)::sync_file_range(fd_, static_cast<off_t>(flushed_to_),
+                            static_cast<off_t>(written_ - flushed_to_), SYNC_FILE_RANGE_WRITE);
+    flushed_to_ = written_;
   }
 }
 

@@ -338,9 +338,11 @@ Frame frameFromSolution(const Scan& scan, const Solution& solution) {
     f.total[i] = {deg, solution.total[i]};
   }
   f.scan = scan;
-  f.safe_angle_deg = tidyDeg(radToDeg(solution.safe_angle_rad));
+  f.safe_angle_deg = safeAngleDeg(solution);
   f.obstacles = solution.obstacles;
   return f;
 }
+
+double safeAngleDeg(const Solution& solution) { return tidyDeg(radToDeg(solution.safe_angle_rad)); }
 
 }  // namespace apfm

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <thread>
 
 #include "apfm/angles.h"
+#include "apfm/block_pipeline.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/obstacle_detector.h"
@@ -36,107 +34,16 @@ Frame resolveOne(const Run& run, std::size_t i, const Planner& planner, Frame& s
   return resolveFrame(in, planner, solution);
 }
 
-// The solving threads and the ring of blocks of frames they hand to the sink in order.
-class FramePipeline {
- public:
-  FramePipeline(const Run& run, const Planner& planner, std::size_t threads)
-      : run_(run),
-        planner_(planner),
-        threads_(threads),
-        blocks_((run.frames.size() + kBlockFrames - 1) / kBlockFrames),
-        ring_(kBlocksAhead) {}
+// One block of frames as its thread hands it to the sink.
+struct FrameBlock {
+  std::vector<Frame> frames;
+  std::size_t solved = 0;
+};
 
-  std::size_t run(const std::function<void(std::size_t, Frame&&)>& sink) {
-    std::vector<std::thread> workers;
-    workers.reserve(threads_);
-    for (std::size_t t = 0; t < threads_; ++t) workers.emplace_back([this, t] { solve(t); });
-    std::size_t solved = 0;
-    Block block;
-    for (std::size_t b = 0; b < blocks_; ++b) {
-      Block& slot = ring_[b % ring_.size()];
-      {
-        std::unique_lock lock(mutex_);
-        produced_.wait(lock, [&] { return stop_ || slot.ready; });
-        if (stop_) break;
-        std::swap(block, slot);
-        slot.ready = false;
-        ++consumed_;
-      }
-      consumed_cv_.notify_all();
-      try {
-        for (std::size_t k = 0; k < block.frames.size(); ++k) {
-          sink(b * kBlockFrames + k, std::move(block.frames[k]));
-        }
-      } catch (...) {
-        fail(std::current_exception());
-        break;
-      }
-      solved += block.solved;
-    }
-    for (std::thread& worker : workers) worker.join();
-    if (failure_) std::rethrow_exception(failure_);
-    return solved;
-  }
-
- private:
-  struct Block {
-    std::vector<Frame> frames;
-    std::size_t solved = 0;
-    bool ready = false;
-  };
-
-  // Thread t solves blocks t, t + threads, t + 2 threads, ...
-  void solve(std::size_t t) {
-    Frame scratch;
-    Solution solution;
-    const std::size_t n = run_.frames.size();
-    for (std::size_t b = t; b < blocks_; b += threads_) {
-      {
-        std::unique_lock lock(mutex_);
-        consumed_cv_.wait(lock, [&] { return stop_ || b < consumed_ + ring_.size(); });
-        if (stop_) return;
-      }
-      Block block;
-      try {
-        for (std::size_t i = b * kBlockFrames; i < std::min(n, (b + 1) * kBlockFrames); ++i) {
-          bool did = false;
-          block.frames.push_back(resolveOne(run_, i, planner_, scratch, solution, did));
-          if (did) ++block.solved;
-        }
-      } catch (...) {
-        fail(std::current_exception());
-        return;
-      }
-      {
-        std::lock_guard lock(mutex_);
-        block.ready = true;
-        ring_[b % ring_.size()] = std::move(block);
-      }
-      produced_.notify_all();
-    }
-  }
-
-  void fail(std::exception_ptr failure) {
-    {
-      std::lock_guard lock(mutex_);
-      if (!failure_) failure_ = std::move(failure);
-      stop_ = true;
-    }
-    produced_.notify_all();
-    consumed_cv_.notify_all();
-  }
-
-  const Run& run_;
-  const Planner& planner_;
-  const std::size_t threads_;
-  const std::size_t blocks_;
-  std::vector<Block> ring_;
-  std::mutex mutex_;
-  std::condition_variable produced_;
-  std::condition_variable consumed_cv_;
-  std::size_t consumed_ = 0;  ///< blocks taken by the sink
-  bool stop_ = false;
-  std::exception_ptr failure_;
+// What one solving thread keeps from block to block.
+struct SolverState {
+  Frame scratch;
+  Solution solution;
 };
 
 }  // namespace
@@ -153,19 +60,50 @@ ResolvedFrames resolveFrames(const Run& run, const Parameters& params, const std
                              const std::function<void(std::size_t, Frame&&)>& sink,
                              unsigned threads) {
   const auto planner = makePlanner(params);
-  bool any_scan = false;
-  for (std::size_t i = 0; i < run.frames.size() && !any_scan; ++i) any_scan = run.hasScan(i);
-  if (!any_scan) throw Error(source + ": has no scans to re-solve (no `lidar` in the file)");
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t useful = std::max<std::size_t>(1, run.frames.size() / kFramesPerThread);
-  FramePipeline pipeline(run, *planner, std::min<std::size_t>(threads, useful));
+  requireScans(run, source);
+  threads = static_cast<unsigned>(resolveThreads(run.frames.size(), threads));
+  const std::size_t n = run.frames.size();
+  std::vector<SolverState> states(threads);
   ResolvedFrames out;
-  out.solved = pipeline.run(sink);
-  if (out.solved < run.frames.size()) {
-    out.warnings.push_back(source + ": " + std::to_string(run.frames.size() - out.solved) +
-                           " frames have no scan and keep their recorded fields");
-  }
+  BlockPipeline<FrameBlock>::run(
+      (n + kBlockFrames - 1) / kBlockFrames, threads, kBlocksAhead,
+      [&](std::size_t b, std::size_t t) {
+        FrameBlock block;
+        SolverState& s = states[t];
+        for (std::size_t i = b * kBlockFrames; i < std::min(n, (b + 1) * kBlockFrames); ++i) {
+          bool did = false;
+          block.frames.push_back(resolveOne(run, i, *planner, s.scratch, s.solution, did));
+          if (did) ++block.solved;
+        }
+        return block;
+      },
+      [&](std::size_t b, FrameBlock&& block) {
+        for (std::size_t k = 0; k < block.frames.size(); ++k) {
+          sink(b * kBlockFrames + k, std::move(block.frames[k]));
+        }
+        out.solved += block.solved;
+      });
+  out.warnings = resolveWarnings(run, out.solved, source);
   return out;
+}
+
+void requireScans(const Run& run, const std::string& source) {
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    if (run.hasScan(i)) return;
+  }
+  throw Error(source + ": has no scans to re-solve (no `lidar` in the file)");
+}
+
+std::vector<std::string> resolveWarnings(const Run& run, std::size_t solved,
+                                         const std::string& source) {
+  if (solved >= run.frames.size()) return {};
+  return {source + ": " + std::to_string(run.frames.size() - solved) +
+          " frames have no scan and keep their recorded fields"};
+}
+
+std::size_t resolveThreads(std::size_t frames, unsigned threads) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  return std::min<std::size_t>(threads, std::max<std::size_t>(1, frames / kFramesPerThread));
 }
 
 Run resolveRun(const Run& run, const Parameters& params, const std::string& source) {
@@ -205,9 +143,13 @@ std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, doubl
 }
 
 bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg) {
+  return safeDirectionChanged(a, recordedSafeAngleDeg(b, goal_deg), goal_deg);
+}
+
+bool safeDirectionChanged(const Frame& a, std::optional<double> b_deg, double goal_deg) {
   const auto x = recordedSafeAngleDeg(a, goal_deg);
-  const auto y = recordedSafeAngleDeg(b, goal_deg);
-  return x.has_value() != y.has_value() || (x && std::abs(wrapAngleDeg(*x - *y)) > 1e-6);
+  return x.has_value() != b_deg.has_value() ||
+         (x && std::abs(wrapAngleDeg(*x - wrapAngleDeg(*b_deg))) > 1e-6);
 }
 
 }  // namespace apfm

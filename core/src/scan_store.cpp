@@ -9,7 +9,7 @@ namespace apfm {
 
 void ScanStore::reserve(std::size_t scans, std::size_t readings) {
   entries_.reserve(scans);
-  if (!readings_) readings_ = std::make_shared<std::vector<float>>();
+  if (!readings_) readings_ = std::make_shared<Readings>();
   readings_->reserve(readings);
 }
 
@@ -19,10 +19,10 @@ void ScanStore::append(double angle_min_rad, double increment_rad,
     throw Error("scan: more than 2^32 readings");
   }
   if (!readings_) {
-    readings_ = std::make_shared<std::vector<float>>();
+    readings_ = std::make_shared<Readings>();
   } else if (readings_.use_count() > 1) {
     // A copy still reads the shared buffer: it must not see this scan's growth move it.
-    readings_ = std::make_shared<std::vector<float>>(*readings_);
+    readings_ = std::make_shared<Readings>(*readings_);
   }
   Entry e;
   e.offset = readings_->size();

@@ -6,6 +6,7 @@ add_executable(bag_write_tests
   cdr_writer_test.cpp
   mcap_writer_test.cpp
   mcap_recording_writer_test.cpp
+  resolved_recording_test.cpp
 )
 target_include_directories(bag_write_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_link_libraries(bag_write_tests PRIVATE apfm_bag apfm_sim apfm_core ZLIB::ZLIB

@@ -72,6 +72,31 @@ INSTANTIATE_TEST_SUITE_P(AllEncodings, CdrEncodings,
                          ::testing::Values(Encoding{false, false}, Encoding{true, false},
                                            Encoding{false, true}, Encoding{true, true}));
 
+// A covariance skipped at once lands where 36 reads of f64 would: aligned to 8 in XCDR1, to 4 in
+// XCDR2, whatever came before; a short one is Short.
+TEST_P(CdrEncodings, SkippedFloat64ArrayEndsWhereItsReadsWould) {
+  const Encoding e = GetParam();
+  for (const int lead : {0, 1, 2, 3}) {
+    CdrBuilder b(e.big_endian, e.xcdr2);
+    for (int i = 0; i < lead; ++i) b.u32(7);
+    for (int i = 0; i < 5; ++i) b.f64(0.25 * i);
+    b.u32(0xC0FFEE);
+    CdrReader skipped(b.bytes());
+    CdrReader read(b.bytes());
+    for (int i = 0; i < lead; ++i) {
+      (void)skipped.u32();
+      (void)read.u32();
+    }
+    skipped.skipF64s(5);
+    for (int i = 0; i < 5; ++i) (void)read.f64();
+    EXPECT_EQ(skipped.offset(), read.offset()) << lead;
+    EXPECT_EQ(skipped.u32(), 0xC0FFEEu);
+    CdrReader whole(b.bytes());
+    for (int i = 0; i < lead; ++i) (void)whole.u32();
+    EXPECT_THROW(whole.skipF64s(6), CdrReader::Short);
+  }
+}
+
 TEST(Cdr, EveryShortenedLaserScanIsAnErrorNotACrash) {
   const auto data = test::laserScanCdr(false, false, 1, 0, 0, 0.1f, {1, 2, 3, 4});
   for (std::size_t n = 0; n < data.size(); ++n) {

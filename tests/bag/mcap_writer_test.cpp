@@ -5,6 +5,7 @@
 #include <zstd.h>
 
 #include <filesystem>
+#include <future>
 
 #include "apfm/error.h"
 #include "mcap_file.h"
@@ -184,6 +185,72 @@ TEST(McapWriter, NothingIsThereUntilCloseAndAnAbandonedWriterLeavesNothing) {
   }
   EXPECT_FALSE(std::filesystem::exists(path));
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+}
+
+// The same messages, once through the writer's own chunks and once through chunks filled and
+// sealed on other threads: the files are the same bytes (records, indexes, statistics, CRCs).
+TEST(McapWriter, ChunksSealedOnOtherThreadsAreTheWritersOwn) {
+  apfm::test::TempDir dir;
+  constexpr std::size_t kPerChunk = 4;
+  const auto payload = [](std::size_t i) { return "message " + std::to_string(100 + i); };
+  // Every message record is the same size, so the writer's chunks hold kPerChunk each.
+  const std::size_t record = 1 + 8 + 2 + 4 + 8 + 8 + payload(0).size();
+  McapWriter::Options options;
+  options.chunk_bytes = kPerChunk * record;
+  const auto open = [&](McapWriter& w) {
+    const auto schema = w.addSchema("pkg/msg/T", "ros2msg", "string a\n");
+    w.addChannel("/a", "cdr", schema);
+    w.addChannel("/b", "cdr", schema);
+  };
+  constexpr std::size_t kMessages = 22;  // 5 full chunks and a short one
+  {
+    McapWriter w(dir.file("own.mcap"), options);
+    open(w);
+    for (std::size_t i = 0; i < kMessages; ++i) {
+      w.addMessage(static_cast<std::uint16_t>(i % 3 == 0), 1000 + 10 * i, 1000 + 10 * i,
+                   payload(i));
+    }
+    w.addMetadata("apfm", {{"meta", "{}"}});
+    w.close();
+  }
+  {
+    McapWriter w(dir.file("sealed.mcap"), options);
+    open(w);
+    std::vector<std::future<McapChunk::Sealed>> sealed;
+    std::uint32_t sequences[2] = {0, 0};
+    for (std::size_t first = 0; first < kMessages; first += kPerChunk) {
+      McapChunk chunk(options.zstd_level);
+      for (std::size_t i = first; i < std::min(kMessages, first + kPerChunk); ++i) {
+        const auto channel = static_cast<std::uint16_t>(i % 3 == 0);
+        chunk.addMessage(channel, sequences[channel]++, 1000 + 10 * i, 1000 + 10 * i, payload(i));
+      }
+      sealed.push_back(std::async(std::launch::async, [c = std::move(chunk)]() mutable {
+        McapChunk::Sealed out;
+        c.seal(out);
+        return out;
+      }));
+    }
+    for (auto& s : sealed) w.addChunk(s.get());
+    w.addMetadata("apfm", {{"meta", "{}"}});
+    w.close();
+  }
+  const std::string own = test::readBytes(dir.file("own.mcap"));
+  EXPECT_EQ(own, test::readBytes(dir.file("sealed.mcap")));
+  int chunks = 0;
+  for (const auto& r : test::records(own)) chunks += r.opcode == 0x06;
+  EXPECT_EQ(chunks, 6);
+}
+
+TEST(McapWriter, AChunkOnAnUnknownChannelIsAnError) {
+  apfm::test::TempDir dir;
+  McapWriter w(dir.file("a.mcap"), {});
+  w.addChannel("/t", "json", 0);
+  McapChunk chunk(1);
+  chunk.addMessage(1, 0, 5, 5, "x");
+  McapChunk::Sealed sealed;
+  chunk.seal(sealed);
+  EXPECT_TRUE(chunk.empty());
+  EXPECT_THROW(w.addChunk(sealed), apfm::Error);
 }
 
 TEST(McapWriter, AMessageOnAnUnknownChannelIsAnError) {

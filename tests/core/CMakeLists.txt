@@ -9,6 +9,7 @@ add_executable(core_tests
   forces_file_test.cpp
   forces_text_test.cpp
   run_resolver_test.cpp
+  block_pipeline_test.cpp
   fast_planner_test.cpp
   fast_forces_reader_test.cpp
   nearest_name_test.cpp

@@ -114,5 +114,25 @@ TEST(AtomicFileWriter, AbandonedWriteLeavesTheOldFile) {
   EXPECT_THROW(file.append("more"), Error);
 }
 
+// A long file (its writeback started every few MB as it is written) is whole after commit().
+TEST(AtomicFileWriter, ALongFileIsWholeAfterCommit) {
+  test::TempDir dir;
+  const auto f = dir.file("long.bin");
+  std::string piece(1 << 20, '\0');
+  {
+    AtomicFileWriter file(f);
+    for (int i = 0; i < 21; ++i) {
+      for (std::size_t k = 0; k < piece.size(); k += 4096) piece[k] = static_cast<char>('a' + i);
+      file.append(piece);
+    }
+    file.commit();
+  }
+  const std::string back = readTextFile(f);
+  ASSERT_EQ(back.size(), 21u << 20);
+  for (int i = 0; i < 21; ++i) {
+    EXPECT_EQ(back[static_cast<std::size_t>(i) << 20], static_cast<char>('a' + i)) << i;
+  }
+}
+
 }  // namespace
 }  // namespace apfm

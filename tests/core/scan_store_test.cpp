@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -162,6 +163,30 @@ TEST(RunScans, ExpandScansMakesAPlainRun) {
   // A plain run's frames are themselves.
   Frame scratch;
   EXPECT_EQ(&run.frameAt(2, scratch), &run.frames[2]);
+}
+
+// A long bag's store (here 9 MB of readings, past the large-page allocator's 4 MB) holds every
+// scan as a short one does; the block is aligned for huge pages.
+TEST(ScanStore, AStoreOfManyMegabytesKeepsEveryScan) {
+  ScanStore store;
+  constexpr std::size_t kScans = 2200;
+  store.reserve(kScans, kScans * 1081);
+  for (std::size_t i = 0; i < kScans; ++i) {
+    store.append(kMin270, kInc270, 30.0, hokuyoRanges(static_cast<float>(i)));
+  }
+  ASSERT_EQ(store.size(), kScans);
+  EXPECT_GE(store.bytes(), kScans * 1081 * sizeof(float));
+  for (const std::size_t i : {std::size_t{0}, std::size_t{1234}, kScans - 1}) {
+    expectSameReadings(store.scan(i), hokuyoRanges(static_cast<float>(i)));
+  }
+  std::vector<float, LargePageAllocator<float>> big(3 << 20, 1.5f);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.data()) % LargePageAllocator<float>::kHugePage,
+            0u);
+  big.resize(6 << 20, 2.5f);  // grows into a new large block: the old one freed as large
+  EXPECT_EQ(big[(3 << 20) - 1], 1.5f);
+  EXPECT_EQ(big.back(), 2.5f);
+  std::vector<float, LargePageAllocator<float>> small(10, 1.0f);  // plain operator new
+  EXPECT_EQ(small[9], 1.0f);
 }
 
 }  // namespace

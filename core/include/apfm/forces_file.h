@@ -42,5 +42,8 @@ void appendLidarJson(std::string& out, const Scan& scan, double range_max_m);
 nlohmann::json obstaclesToJson(const std::vector<Obstacle>& obstacles);
 /// The frame a solution of `scan` gives: fields, obstacles, safe angle, the scan itself.
 Frame frameFromSolution(const Scan& scan, const Solution& solution);
+/// The safe direction of a solution as frameFromSolution gives it its `safe_angle_deg`
+/// (degrees, robot frame, tidied: tidyDeg).
+double safeAngleDeg(const Solution& solution);
 
 }  // namespace apfm

@@ -43,6 +43,18 @@ ResolvedFrames resolveFrames(const Run& run, const Parameters& params, const std
                              const std::function<void(std::size_t, Frame&&)>& sink,
                              unsigned threads = 0);
 
+/// What resolveFrames checks and says around its pass, for passes of their own that solve a
+/// run's frames as it does (bag::writeResolvedRecording): throws apfm::Error "<source>: has no
+/// scans to re-solve ..." for a run without a scan ...
+void requireScans(const Run& run, const std::string& source);
+/// ... and the warnings of a pass that solved `solved` of the run's frames (the others keep
+/// their recorded fields).
+std::vector<std::string> resolveWarnings(const Run& run, std::size_t solved,
+                                         const std::string& source);
+/// The threads resolveFrames solves `frames` frames on, given `threads` (0: one per core): a
+/// short run gets fewer, as a thread costs more than a few hundred frames save.
+std::size_t resolveThreads(std::size_t frames, unsigned threads = 0);
+
 /// The one definition of a frame's safe direction (degrees, robot frame, wrapped into
 /// (-180, 180]): its `safe_angle_deg`, or for a file of the paper's node (which has none) the
 /// angle of the smallest `total` chosen by the spec's tie rule (selectSafeBeam: near-equal totals
@@ -55,5 +67,8 @@ std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, doubl
 /// Whether one frame's safe direction differs between `a` and `b`, as changedSafeDirections
 /// counts it.
 bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg = 0.0);
+/// The same against a direction already known (degrees, robot frame; none: no direction), such
+/// as safeAngleDeg of a frame's solution: a frame need not be built to be compared.
+bool safeDirectionChanged(const Frame& a, std::optional<double> b_deg, double goal_deg = 0.0);
 
 }  // namespace apfm

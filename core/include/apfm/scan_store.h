@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "apfm/large_page_allocator.h"
 #include "apfm/scan.h"
 
 namespace apfm {
@@ -50,7 +51,8 @@ class ScanStore {
     double range_max_m = 0.0;  ///< NaN when the source gives none
   };
   std::vector<Entry> entries_;
-  std::shared_ptr<std::vector<float>> readings_;
+  using Readings = std::vector<float, LargePageAllocator<float>>;
+  std::shared_ptr<Readings> readings_;
 };
 
 }  // namespace apfm

@@ -48,6 +48,9 @@ class CdrReader {
   void delimiter();
   /// Skips `n` bytes.
   void skip(std::size_t n);
+  /// Skips an array of `n` float64 values (a covariance), aligned as f64() aligns: what `n`
+  /// calls of f64() would consume, at once.
+  void skipF64s(std::size_t n);
 
  private:
   void align(std::size_t size);

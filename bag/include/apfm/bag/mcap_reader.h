@@ -63,6 +63,12 @@ class McapReader : public MessageSource {
   void linearScan(Walk& walk);
   void walkRecords(std::span<const std::byte> bytes, std::uint64_t base, bool in_chunk, Walk& walk);
   void readChunk(std::span<const std::byte> content, std::uint64_t offset, Walk& walk);
+  /// A chunk record's content made its records: decompressed into `buffer` (or, uncompressed,
+  /// pointed at in place) and its CRC checked. Returns the damage (empty: `plain` holds the
+  /// records). Touches no member, so the next chunk is unpacked on a thread of its own while
+  /// this one is walked.
+  static std::string unpackChunk(std::span<const std::byte> content, std::vector<std::byte>& buffer,
+                                 std::span<const std::byte>& plain);
   /// A schema record's content (after the opcode and length), into schemas_.
   void readSchema(ByteCursor& r);
   void addChannel(std::uint16_t id, std::uint16_t schema_id, const std::string& topic);
@@ -82,7 +88,8 @@ class McapReader : public MessageSource {
   std::vector<std::string> topic_schema_data_;  // by topic, as info_.topics
   std::map<std::string, std::map<std::string, std::string>> metadata_;
   std::vector<std::byte> chunk_buffer_;
-  bool scanned_ = false;  // a linear scan has filled info_ and metadata_
+  std::vector<std::byte> next_chunk_buffer_;  ///< the chunk unpacked while one is walked
+  bool scanned_ = false;                      // a linear scan has filled info_ and metadata_
   std::vector<ChunkIndex> chunks_;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> metadata_records_;  // offset, length
 };

@@ -4,8 +4,10 @@
 #include <optional>
 #include <string>
 
+#include "apfm/bag/mcap_chunk.h"
 #include "apfm/bag/mcap_writer.h"
 #include "apfm/run.h"
+#include "apfm/solution.h"
 
 namespace apfm::bag {
 
@@ -27,6 +29,26 @@ class McapRecordingWriter {
 
   /// Writes the frame's scan, fields and pose (those it has).
   void addFrame(const Frame& frame);
+
+  // Frames encoded on other threads: openChannels, then encodeFrame into chunks (on any
+  // thread), sealed there and written in frame order with addChunk.
+
+  /// Per channel, the messages before a frame: the sequence numbers its messages take.
+  struct Sequences {
+    std::uint32_t scan = 0, fields = 0, pose = 0;
+  };
+  /// Opens the scan and pose channels (those asked for, unless open) now rather than at the
+  /// first frame that has one.
+  void openChannels(bool scans, bool poses);
+  /// What addFrame writes for frame `index` of the run, into `chunk` (`sequences` advances;
+  /// `message` is a buffer). With `solution` (of frame.scan), the frame written is the one
+  /// frameFromSolution makes, its time and pose kept: resolveFrame's frame, encoded from the
+  /// solution without being made. Const and thread-safe once the channels its frames need are
+  /// open; throws apfm::Error when one is not.
+  void encodeFrame(McapChunk& chunk, Sequences& sequences, std::size_t index, const Frame& frame,
+                   const Solution* solution, std::string& message) const;
+  /// Writes a chunk of `frames` frames that encodeFrame filled and was sealed.
+  void addChunk(const McapChunk::Sealed& chunk, std::size_t frames);
   /// Writes the metadata record of `meta` (none when it has no value), closes the file and gives
   /// it its path.
   void finish(const std::optional<RecordingMeta>& meta);
@@ -34,7 +56,11 @@ class McapRecordingWriter {
   std::size_t frameCount() const { return frames_; }
 
  private:
-  std::uint64_t stampNs(const Frame& frame) const;
+  std::uint64_t stampNs(const Frame& frame, std::size_t index) const;
+  /// The frame's messages, each encoded into `message` and handed to `emit(channel, stamp)`.
+  template <typename Emit>
+  void encodeMessages(std::size_t index, const Frame& frame, const Solution* solution,
+                      std::string& message, Emit emit) const;
 
   McapWriter mcap_;
   std::uint64_t start_ns_;
@@ -43,6 +69,8 @@ class McapRecordingWriter {
   std::uint16_t fields_channel_ = 0;
   // The scan and pose channels appear with their first message: a run without poses has none.
   std::optional<std::uint16_t> scan_channel_, pose_channel_;
+  // The frames' channels: which one each message goes on (encodeMessages).
+  enum class Topic { kScan, kFields, kPose };
   std::size_t frames_ = 0;
   std::string message_;  ///< the message being encoded (one buffer for all)
 };

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apfm/atomic_file_writer.h"
+#include "apfm/bag/mcap_chunk.h"
 
 namespace apfm::bag {
 
@@ -21,7 +22,8 @@ namespace apfm::bag {
 /// statistics, metadata index, chunk indexes), the summary offsets, the footer with the summary's
 /// CRC and the closing magic. Memory holds two chunks and the summary, never the whole file: a
 /// full chunk is compressed (and its CRC taken) on a thread of its own while the next one fills,
-/// and written when that one is full (or a record outside chunks comes, or close()). A writer
+/// and written when that one is full (or a record outside chunks comes, or close()). Chunks
+/// filled and sealed elsewhere (on many threads: McapChunk) are written with addChunk. A writer
 /// destroyed before close() leaves no file (and an existing one as it was).
 class McapWriter {
  public:
@@ -32,7 +34,7 @@ class McapWriter {
     /// zstd's level 18 (its optimal parser) finds what float32 fields and ranges share (their
     /// sign and exponent bytes): 9 % smaller than level 3, where levels 4 to 17 gain under 2 %;
     /// it costs about 0.2 s of CPU a MB of messages, which a recording kept for good is worth
-    /// (a solved bag, hundreds of MB at once, is written at level 1: writeResolvedRecording).
+    /// (a solved bag, hundreds of MB at once, is written at level -1: writeResolvedRecording).
     int zstd_level = 18;
   };
 
@@ -52,6 +54,10 @@ class McapWriter {
   /// One message (into the current chunk). Times are nanoseconds.
   void addMessage(std::uint16_t channel_id, std::uint64_t log_time_ns,
                   std::uint64_t publish_time_ns, std::string_view data);
+  /// A chunk sealed elsewhere, written now (after the messages added so far) and indexed in the
+  /// summary like the writer's own; its messages count in the statistics. Their sequence
+  /// numbers are the caller's. Throws apfm::Error for a channel not added here.
+  void addChunk(const McapChunk::Sealed& chunk);
   /// A metadata record, indexed in the summary.
   void addMetadata(std::string_view name, const std::map<std::string, std::string>& entries);
   /// Writes the open chunk, the summary and the footer, and gives the file its path.
@@ -60,28 +66,17 @@ class McapWriter {
  private:
   struct ChunkIndex {
     std::uint64_t start_time = 0, end_time = 0, offset = 0, length = 0;
-    std::map<std::uint16_t, std::uint64_t> index_offsets;
+    std::vector<std::pair<std::uint16_t, std::uint64_t>> index_offsets;
     std::uint64_t index_length = 0, compressed_size = 0, uncompressed_size = 0;
-  };
-
-  /// A chunk as its thread makes it: the zstd frame and the CRC of the uncompressed records.
-  struct Compressed {
-    std::string bytes;
-    std::uint32_t crc = 0;
-  };
-  /// A full chunk waiting for its thread, with what its records in the file need.
-  struct PendingChunk {
-    std::future<Compressed> compressed;
-    std::uint64_t start_time = 0, end_time = 0, uncompressed_size = 0;
-    std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> index;
   };
 
   void write(std::string_view bytes);
   void writeRecord(std::uint8_t opcode, std::string_view content);
-  /// Hands the open chunk to its compressing thread (after writing the one before).
+  /// Hands the open chunk to its sealing thread (after writing the one before).
   void flushChunk();
-  /// Writes the pending chunk and its message indexes, once compressed.
+  /// Writes the chunk being sealed, once sealed.
   void writePendingChunk();
+  void writeChunk(const McapChunk::Sealed& chunk);
   std::string summary(std::vector<std::pair<std::uint8_t, std::string>>& groups) const;
 
   std::string path_;
@@ -95,11 +90,9 @@ class McapWriter {
   std::uint16_t channel_count_ = 0;
   std::string record_;  ///< the record being built (one buffer for all)
 
-  // The open chunk: its records, and per channel the (log time, offset in the chunk) pairs.
-  std::string chunk_;
-  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunk_index_;
-  std::uint64_t chunk_start_time_ = 0, chunk_end_time_ = 0;
-  std::optional<PendingChunk> pending_;
+  McapChunk chunk_;           ///< the open chunk
+  McapChunk sealing_;         ///< the full chunk its thread is sealing, while pending_
+  McapChunk::Sealed sealed_;  ///< what that thread makes of it
 
   std::vector<ChunkIndex> chunks_;
   std::string metadata_index_;  ///< the metadata index records
@@ -109,6 +102,8 @@ class McapWriter {
   std::map<std::uint16_t, std::uint64_t> channel_counts_;
   std::map<std::uint16_t, std::uint32_t> sequences_;
   bool closed_ = false;
+  /// The sealing thread (last: destroying it waits for the thread, which uses the two above).
+  std::optional<std::future<void>> pending_;
 };
 
 }  // namespace apfm::bag

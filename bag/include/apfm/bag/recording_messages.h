@@ -2,11 +2,15 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
 #include <string>
 
 #include "apfm/frame.h"
+#include "apfm/obstacle.h"
 #include "apfm/pose2d.h"
 #include "apfm/scan.h"
+#include "apfm/solution.h"
 
 namespace apfm::bag {
 
@@ -30,9 +34,23 @@ std::vector<double> resampleField(const FieldSeries& series, const FieldGrid& gr
 /// beyond `range_max_m`) as +inf, range_min 0, no intensities. Into `out` (replaced).
 void encodeLaserScan(std::string& out, const Scan& scan, std::uint64_t stamp_ns,
                      double range_max_m);
-/// CDR of `apfm_msgs/msg/Fields` for `frame` (frame_id `base_scan`): the three fields on
-/// fieldGrid(frame), the safe angle (NaN when the frame has none) and the obstacles.
+/// What a Fields message holds of a frame: three fields of `grid.count` values on `grid`
+/// (NaN where there is none), the safe angle (radians, robot frame; none: NaN on the wire) and
+/// the obstacles.
+struct FieldsView {
+  FieldGrid grid;
+  std::span<const double> repulsive, attractive, total;
+  std::optional<double> safe_angle_rad;
+  std::span<const Obstacle> obstacles;
+};
+/// CDR of `apfm_msgs/msg/Fields` for `fields` (frame_id `base_scan`; the fields as float32).
+void encodeFields(std::string& out, const FieldsView& fields, std::uint64_t stamp_ns);
+/// The same for `frame`: its fields resampled on fieldGrid(frame), its safe angle and obstacles.
 void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns);
+/// The same for the frame frameFromSolution(scan, solution) makes, without making it (one
+/// value a beam, straight from the solution): byte for byte what encodeFields of that frame is.
+void encodeFields(std::string& out, const Scan& scan, const Solution& solution,
+                  std::uint64_t stamp_ns);
 /// CDR of `geometry_msgs/msg/PoseStamped` for `pose_world` (frame_id `world`, z = 0, the yaw as
 /// a rotation about z).
 void encodePoseStamped(std::string& out, const Pose2D& pose_world, std::uint64_t stamp_ns);
