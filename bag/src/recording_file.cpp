@@ -15,10 +15,10 @@ namespace apfm::bag {
 namespace {
 
 // A solved bag is hundreds of MB of messages at once, mostly noisy float32 that zstd barely
-// shrinks: on the one-hour bag (299 MB of messages) level 18 makes 189 MB in 45 s more than
-// level 1, level 1 193 MB in 0.43 s of CPU, level -1 (the fastest of the literal-coding levels'
-// neighbours) 212 MB in 0.22 s, the largest single cost of the whole resolve halved for 10 %.
-constexpr int kSolvedZstdLevel = -1;
+// shrinks. On the one-hour bag's 299 MB of messages: level 18 makes 189 MB, 45 s of CPU more
+// than level 1; level 1 193 MB in 0.43 s; level -3 211 MB in 0.18 s (-1: 209 MB, 0.22 s;
+// -7: 216 MB, 0.14 s). Compression was the largest single cost of the whole resolve.
+constexpr int kSolvedZstdLevel = -3;
 
 // Frames a chunk of a solved recording holds: about McapWriter's chunk size of messages, from
 // the first scan's beams (a float32 reading and three float32 fields a beam, and a few hundred

@@ -86,7 +86,8 @@ void encodeLaserScan(std::string& out, const Scan& scan, std::uint64_t stamp_ns,
   w.float32(0.0f);  // scan_time
   w.float32(0.0f);  // range_min
   w.float32(static_cast<float>(range_max_m));
-  std::vector<float> ranges(n);
+  thread_local std::vector<float> ranges;  // one buffer a thread, as encodeFields' fields
+  ranges.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double r = scan.ranges_m[i];
     const bool ret = std::isfinite(r) && r > 0.0 && r <= range_max_m;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <bit>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <string_view>
@@ -17,11 +19,12 @@ class CdrWriter {
   /// Starts a message in `out` (cleared; its capacity is kept, so one buffer serves many).
   explicit CdrWriter(std::string& out);
 
-  void uint8(std::uint8_t value);
-  void int32(std::int32_t value);
-  void uint32(std::uint32_t value);
-  void float32(float value);
-  void float64(double value);
+  // Inline: a solved bag writes hundreds of millions of fields.
+  void uint8(std::uint8_t value) { put(value); }
+  void int32(std::int32_t value) { put(value); }
+  void uint32(std::uint32_t value) { put(value); }
+  void float32(float value) { put(value); }
+  void float64(double value) { put(value); }
   void string(std::string_view value);
   /// A sequence's element count (the elements follow, written one by one).
   void sequenceLength(std::size_t count);
@@ -29,9 +32,24 @@ class CdrWriter {
   void float64Sequence(std::span<const double> values);
 
  private:
-  void align(std::size_t size);
+  /// Bytes of the encapsulation header: alignment counts from its end.
+  static constexpr std::size_t kHeaderBytes = 4;
+
+  /// Zero bytes up to the next multiple of `size` (a power of two) after the header.
+  void align(std::size_t size) {
+    // (-position) mod size, the position counted from the header's end.
+    const std::size_t pad = (kHeaderBytes - out_.size()) & (size - 1);
+    if (pad != 0) out_.append(pad, '\0');
+  }
   template <typename T>
-  void put(T value);
+  void put(T value) {
+    static_assert(std::endian::native == std::endian::little,
+                  "the CDR writer copies values as they lie in memory, little endian");
+    align(sizeof(T));
+    char bytes[sizeof(T)];
+    std::memcpy(bytes, &value, sizeof(T));
+    out_.append(bytes, sizeof(T));
+  }
 
   std::string& out_;
 };

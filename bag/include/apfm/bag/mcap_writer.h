@@ -34,7 +34,7 @@ class McapWriter {
     /// zstd's level 18 (its optimal parser) finds what float32 fields and ranges share (their
     /// sign and exponent bytes): 9 % smaller than level 3, where levels 4 to 17 gain under 2 %;
     /// it costs about 0.2 s of CPU a MB of messages, which a recording kept for good is worth
-    /// (a solved bag, hundreds of MB at once, is written at level -1: writeResolvedRecording).
+    /// (a solved bag, hundreds of MB at once, is written at level -3: writeResolvedRecording).
     int zstd_level = 18;
   };
 
