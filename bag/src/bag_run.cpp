@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <thread>
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
@@ -80,48 +81,84 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   wanted[topics.scan] = true;
   if (topics.odom) wanted[*topics.odom] = true;
 
-  // The scans as read (in one of the two), their stamps; frames are made once, in time order,
-  // so that the run's frame list is the only one.
+  // What each part of the storage (read on threads of their own: readMessagesInParts) gave:
+  // the scans as read (in one of the two), their stamps, the poses, the messages that did not
+  // decode. Frames are made once, in time order, so that the run's frame list is the only one.
+  struct Undecoded {
+    std::uint64_t number;  ///< in its part
+    std::size_t topic;
+    std::string what;
+  };
+  struct Part {
+    ScanStore store;
+    std::vector<Scan> scans;
+    std::vector<std::int64_t> stamps;
+    std::vector<TimedPose> poses;
+    std::vector<Undecoded> undecoded;
+  };
+  const auto expected =
+      static_cast<std::size_t>(std::min<std::uint64_t>(info.topics[topics.scan].count, 10'000'000));
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
+  std::vector<Part> parts(threads);
+  const std::vector<std::uint64_t> counts = bag.readMessagesInParts(
+      wanted,
+      [&](std::size_t p, const BagMessage& m) {
+        Part& part = parts[p];
+        try {
+          if (m.topic == topics.scan) {
+            LaserScanMessage msg = decodeLaserScan(m.data);
+            if (!compact_scans) {
+              part.scans.push_back(scanFromMessage(msg));
+            } else {
+              // Room for every scan at the first one's size: no growth copies at the peak.
+              // Capped, as a damaged index may claim any count; unused room is never paged in.
+              if (part.store.empty()) {
+                part.store.reserve(expected, std::min<std::size_t>(expected * msg.ranges_m.size(),
+                                                                   std::size_t{1} << 26));
+                part.stamps.reserve(expected);
+              }
+              appendScan(msg, part.store);
+            }
+            part.stamps.push_back(msg.stamp.isZero() ? m.log_time_ns : msg.stamp.ns());
+          } else {
+            const OdometryMessage msg = decodeOdometry(m.data);
+            part.poses.push_back(
+                TimedPose{msg.stamp.isZero() ? m.log_time_ns : msg.stamp.ns(),
+                          Pose2D{msg.position_m.x, msg.position_m.y, msg.orientation.yawRad()}});
+          }
+        } catch (const CdrError& e) {
+          part.undecoded.push_back(Undecoded{m.number, m.topic, e.what});
+        }
+      },
+      threads, progress, cancel);
+  // The parts joined in storage order; message numbers count across them.
   Run run;
   std::vector<Scan> scans;
   std::vector<std::int64_t> stamps;
   std::vector<TimedPose> poses;
   std::vector<std::string> damage;
-  const auto expected =
-      static_cast<std::size_t>(std::min<std::uint64_t>(info.topics[topics.scan].count, 10'000'000));
-  stamps.reserve(expected);
-  if (!compact_scans) scans.reserve(expected);
-  bag.readMessages(
-      wanted,
-      [&](const BagMessage& m) {
-        try {
-          if (m.topic == topics.scan) {
-            LaserScanMessage msg = decodeLaserScan(m.data);
-            if (!compact_scans) {
-              scans.push_back(scanFromMessage(msg));
-            } else {
-              // Room for every scan at the first one's size: no growth copies at the peak.
-              // Capped, as a damaged index may claim any count; unused room is never paged in.
-              if (run.scans.empty()) {
-                run.scans.reserve(expected, std::min<std::size_t>(expected * msg.ranges_m.size(),
-                                                                  std::size_t{1} << 26));
-              }
-              appendScan(msg, run.scans);
-            }
-            stamps.push_back(msg.stamp.isZero() ? m.log_time_ns : msg.stamp.ns());
-          } else {
-            const OdometryMessage msg = decodeOdometry(m.data);
-            poses.push_back(
-                TimedPose{msg.stamp.isZero() ? m.log_time_ns : msg.stamp.ns(),
-                          Pose2D{msg.position_m.x, msg.position_m.y, msg.orientation.yawRad()}});
-          }
-        } catch (const CdrError& e) {
-          damage.push_back(source + ": " + info.topics[m.topic].name + " message " +
-                           std::to_string(m.number) + ": " + e.what + "; skipped");
-        }
-      },
-      progress, cancel);
-
+  std::uint64_t before = 0;
+  for (std::size_t p = 0; p < parts.size(); ++p) {
+    Part& part = parts[p];
+    if (p == 0) {
+      run.scans = std::move(part.store);
+      scans = std::move(part.scans);
+      stamps = std::move(part.stamps);
+      poses = std::move(part.poses);
+    } else {
+      run.scans.append(part.store);
+      scans.insert(scans.end(), std::make_move_iterator(part.scans.begin()),
+                   std::make_move_iterator(part.scans.end()));
+      stamps.insert(stamps.end(), part.stamps.begin(), part.stamps.end());
+      poses.insert(poses.end(), part.poses.begin(), part.poses.end());
+    }
+    for (const Undecoded& u : part.undecoded) {
+      damage.push_back(source + ": " + info.topics[u.topic].name + " message " +
+                       std::to_string(before + u.number) + ": " + u.what + "; skipped");
+    }
+    if (p < counts.size()) before += counts[p];
+    part = Part{};
+  }
   std::vector<std::string> all = bag.damage();
   all.insert(all.end(), damage.begin(), damage.end());
   if (stamps.empty()) {

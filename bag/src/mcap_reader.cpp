@@ -7,6 +7,7 @@
 #include <cstring>
 #include <future>
 #include <limits>
+#include <thread>
 
 #include "apfm/error.h"
 #include "byte_cursor.h"
@@ -40,6 +41,9 @@ struct McapReader::Walk {
   const std::atomic<bool>* cancel = nullptr;
   const ProgressFn* progress = nullptr;
   std::uint64_t total_bytes = 1;
+  /// A part read beside others: its damage goes here (merged in order after), and schema and
+  /// channel records are taken under records_mutex_.
+  std::vector<std::string>* damage = nullptr;
 };
 
 McapReader::McapReader(const std::string& path)
@@ -56,6 +60,11 @@ McapReader::~McapReader() = default;
 
 void McapReader::addDamage(std::uint64_t offset, const std::string& what) {
   damage_.push_back(name_ + ": " + offsetText(offset) + ": " + what);
+}
+
+void McapReader::addDamage(Walk& walk, std::uint64_t offset, const std::string& what) {
+  if (!walk.damage) return addDamage(offset, what);
+  walk.damage->push_back(name_ + ": " + offsetText(offset) + ": " + what);
 }
 
 void McapReader::addChannel(std::uint16_t id, std::uint16_t schema_id, const std::string& topic) {
@@ -287,8 +296,9 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
   while (pos < n) {
     const std::uint64_t at = base + pos;
     if (n - pos < kRecordHead) {
-      addDamage(at, in_chunk ? "a record in the chunk is cut short; the rest skipped"
-                             : "the file is truncated inside a record; the rest skipped");
+      addDamage(walk, at,
+                in_chunk ? "a record in the chunk is cut short; the rest skipped"
+                         : "the file is truncated inside a record; the rest skipped");
       return;
     }
     const auto op = static_cast<Opcode>(std::to_integer<std::uint8_t>(bytes[pos]));
@@ -298,9 +308,10 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
             std::to_integer<std::uint64_t>(bytes[pos + 1 + static_cast<std::uint64_t>(i)]);
     }
     if (len > n - pos - kRecordHead) {
-      addDamage(at, in_chunk ? "a record runs past the end of its chunk; the rest skipped"
-                             : "a record runs past the end of the file (truncated); the rest "
-                               "skipped");
+      addDamage(walk, at,
+                in_chunk ? "a record runs past the end of its chunk; the rest skipped"
+                         : "a record runs past the end of the file (truncated); the rest "
+                           "skipped");
       return;
     }
     const auto content = bytes.subspan(pos + kRecordHead, len);
@@ -308,12 +319,17 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
     try {
       ByteCursor r(content);
       switch (op) {
-        case Opcode::kSchema:
+        case Opcode::kSchema: {
+          std::unique_lock lock(records_mutex_, std::defer_lock);
+          if (walk.damage) lock.lock();
           readSchema(r);
           break;
+        }
         case Opcode::kChannel: {
           const std::uint16_t id = r.u16();
           const std::uint16_t schema = r.u16();
+          std::unique_lock lock(records_mutex_, std::defer_lock);
+          if (walk.damage) lock.lock();
           addChannel(id, schema, r.string());
           break;
         }
@@ -325,8 +341,9 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
           ++walk.number;
           const auto topic = channel_topic_.find(channel);
           if (topic == channel_topic_.end()) {
-            addDamage(at, "a message on channel " + std::to_string(channel) +
-                              ", which no channel record defines; skipped");
+            addDamage(walk, at,
+                      "a message on channel " + std::to_string(channel) +
+                          ", which no channel record defines; skipped");
             break;
           }
           if (walk.count) {
@@ -359,7 +376,7 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
             const std::uint32_t crc = r.u32();
             if (walk.check_data_crc && crc != 0 &&
                 mcap::crc32(file_->bytes().subspan(0, static_cast<std::size_t>(at))) != crc) {
-              addDamage(at, "the data section's CRC does not match");
+              addDamage(walk, at, "the data section's CRC does not match");
             }
             file_->release(file_->bytes().subspan(0, static_cast<std::size_t>(at)));
             return;  // the summary follows: nothing more of the data section
@@ -371,7 +388,7 @@ void McapReader::walkRecords(std::span<const std::byte> bytes, std::uint64_t bas
           break;  // attachments, indexes, private and unknown opcodes: skipped
       }
     } catch (const ByteCursor::End&) {
-      addDamage(at, "a record is shorter than its fields; skipped");
+      addDamage(walk, at, "a record is shorter than its fields; skipped");
     }
     pos += kRecordHead + len;
     if (!in_chunk && walk.progress && *walk.progress) {
@@ -449,11 +466,47 @@ std::string McapReader::unpackChunk(std::span<const std::byte> content,
 void McapReader::readChunk(std::span<const std::byte> content, std::uint64_t offset, Walk& walk) {
   std::span<const std::byte> plain;
   if (std::string damage = unpackChunk(content, chunk_buffer_, plain); !damage.empty()) {
-    addDamage(offset, damage);
+    addDamage(walk, offset, damage);
     return;
   }
   walkRecords(plain, offset, true, walk);
 }
+
+std::vector<McapReader::WantedChunk> McapReader::wantedChunks(
+    const std::vector<bool>& wanted) const {
+  const auto bytes = file_->bytes();
+  std::vector<WantedChunk> todo;
+  for (std::size_t i = 0; i < chunks_.size(); ++i) {
+    const ChunkIndex& ci = chunks_[i];
+    const bool any = ci.channels.empty() ||
+                     std::any_of(ci.channels.begin(), ci.channels.end(), [&](std::uint16_t ch) {
+                       auto it = channel_topic_.find(ch);
+                       return it != channel_topic_.end() && wanted[it->second];
+                     });
+    if (!any) continue;
+    WantedChunk w;
+    w.index = i;
+    try {
+      ByteCursor c(bytes.subspan(ci.offset, ci.length));
+      if (c.u8() != static_cast<std::uint8_t>(Opcode::kChunk)) throw ByteCursor::End{};
+      w.content = c.bytes64();
+      w.found = true;
+    } catch (const ByteCursor::End&) {
+    }
+    todo.push_back(w);
+  }
+  return todo;
+}
+
+namespace {
+
+// A wanted chunk made its records (or the damage that stops it), on any thread.
+struct Unpacked {
+  std::string damage;
+  std::span<const std::byte> plain;
+};
+
+}  // namespace
 
 void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& fn,
                               const ProgressFn& progress, const std::atomic<bool>* cancel) {
@@ -468,39 +521,8 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
     return;
   }
   const auto bytes = file_->bytes();
-  // The chunks holding a wanted topic, each with its content (empty: the index points at no
-  // chunk).
-  struct Wanted {
-    std::size_t index;
-    std::span<const std::byte> content;
-    bool found = false;
-  };
-  std::vector<Wanted> todo;
-  for (std::size_t i = 0; i < chunks_.size(); ++i) {
-    const ChunkIndex& ci = chunks_[i];
-    const bool any = ci.channels.empty() ||
-                     std::any_of(ci.channels.begin(), ci.channels.end(), [&](std::uint16_t ch) {
-                       auto it = channel_topic_.find(ch);
-                       return it != channel_topic_.end() && wanted[it->second];
-                     });
-    if (!any) continue;
-    Wanted w{i, {}};
-    try {
-      ByteCursor c(bytes.subspan(ci.offset, ci.length));
-      if (c.u8() != static_cast<std::uint8_t>(Opcode::kChunk)) throw ByteCursor::End{};
-      w.content = c.bytes64();
-      w.found = true;
-    } catch (const ByteCursor::End&) {
-    }
-    todo.push_back(w);
-  }
-  // Chunk k + 1 is decompressed (and its CRC checked) on a thread of its own while chunk k's
-  // messages are handed out: the two take about as long.
-  struct Unpacked {
-    std::string damage;
-    std::span<const std::byte> plain;
-  };
-  const auto unpack = [](const Wanted& w, std::vector<std::byte>& buffer) {
+  const std::vector<WantedChunk> todo = wantedChunks(wanted);
+  const auto unpack = [](const WantedChunk& w, std::vector<std::byte>& buffer) {
     Unpacked u;
     if (!w.found) {
       u.damage = "the chunk index points at no chunk; skipped";
@@ -509,6 +531,8 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
     }
     return u;
   };
+  // Chunk k + 1 is decompressed (and its CRC checked) on a thread of its own while chunk k's
+  // messages are handed out: the two take about as long.
   std::future<Unpacked> next;
   for (std::size_t k = 0; k < todo.size(); ++k) {
     if (cancel && cancel->load()) throw Error(name_ + ": cancelled");
@@ -530,6 +554,98 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
     }
   }
   if (progress && !chunks_.empty()) progress(1.0);
+}
+
+std::vector<std::uint64_t> McapReader::readMessagesInParts(const std::vector<bool>& wanted,
+                                                           const PartMessageFn& fn,
+                                                           std::size_t parts,
+                                                           const ProgressFn& progress,
+                                                           const std::atomic<bool>* cancel) {
+  (void)info();
+  // Fewer than two chunks a part are not worth a thread.
+  const std::vector<WantedChunk> todo =
+      indexed_ ? wantedChunks(wanted) : std::vector<WantedChunk>{};
+  parts = std::min(parts, todo.size() / 2);
+  // Parts read at once share the channel table: only when the summary defined every channel a
+  // chunk holds does no record inside a chunk add to it.
+  const bool all_known = std::all_of(todo.begin(), todo.end(), [&](const WantedChunk& w) {
+    const auto& channels = chunks_[w.index].channels;
+    return !channels.empty() &&
+           std::all_of(channels.begin(), channels.end(),
+                       [&](std::uint16_t ch) { return channel_topic_.count(ch) > 0; });
+  });
+  if (parts <= 1 || !all_known) {
+    return MessageSource::readMessagesInParts(wanted, fn, 1, progress, cancel);
+  }
+
+  // Runs of chunks of about equal bytes (a chunk's bytes are about its work).
+  std::uint64_t total = 0;
+  for (const WantedChunk& w : todo) total += chunks_[w.index].length;
+  std::vector<std::size_t> first(parts + 1, todo.size());
+  first[0] = 0;
+  std::uint64_t seen = 0;
+  std::size_t p = 1;
+  for (std::size_t k = 0; k < todo.size() && p < parts; ++k) {
+    seen += chunks_[todo[k].index].length;
+    if (seen * parts >= total * p) first[p++] = k + 1;
+  }
+
+  struct Part {
+    Walk walk;
+    MessageFn fn;
+    std::vector<std::string> damage;
+    std::vector<std::byte> buffer;
+    std::exception_ptr failure;
+  };
+  std::vector<Part> state(parts);
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> stop{false};
+  const auto bytes = file_->bytes();
+  const auto readPart = [&](std::size_t part) {
+    Part& s = state[part];
+    s.fn = [&fn, part](const BagMessage& m) { fn(part, m); };
+    s.walk.wanted = &wanted;
+    s.walk.fn = &s.fn;
+    s.walk.cancel = cancel;
+    s.walk.damage = &s.damage;
+    try {
+      for (std::size_t k = first[part]; k < first[part + 1] && !stop.load(); ++k) {
+        if (cancel && cancel->load()) throw Error(name_ + ": cancelled");
+        const ChunkIndex& ci = chunks_[todo[k].index];
+        std::span<const std::byte> plain;
+        const std::string damage = todo[k].found
+                                       ? unpackChunk(todo[k].content, s.buffer, plain)
+                                       : std::string("the chunk index points at no chunk; skipped");
+        if (!damage.empty()) {
+          addDamage(s.walk, ci.offset, damage);
+        } else {
+          walkRecords(plain, ci.offset, true, s.walk);
+        }
+        file_->release(bytes.subspan(ci.offset, ci.length));
+        ++done;
+        if (part == 0 && progress) {
+          progress(static_cast<double>(done.load()) / static_cast<double>(todo.size()));
+        }
+      }
+    } catch (...) {
+      s.failure = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t q = 1; q < parts; ++q) threads.emplace_back(readPart, q);
+  readPart(0);
+  for (std::thread& t : threads) t.join();
+  for (Part& s : state) {
+    if (s.failure) std::rethrow_exception(s.failure);
+  }
+  std::vector<std::uint64_t> counts;
+  for (Part& s : state) {
+    damage_.insert(damage_.end(), s.damage.begin(), s.damage.end());
+    counts.push_back(s.walk.number);
+  }
+  if (progress) progress(1.0);
+  return counts;
 }
 
 }  // namespace apfm::bag

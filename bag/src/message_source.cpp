@@ -4,6 +4,23 @@
 
 namespace apfm::bag {
 
+std::vector<std::uint64_t> MessageSource::readMessagesInParts(const std::vector<bool>& wanted,
+                                                              const PartMessageFn& fn,
+                                                              std::size_t /*parts*/,
+                                                              const ProgressFn& progress,
+                                                              const std::atomic<bool>* cancel) {
+  // One part: its numbers are the storage's, so its count is never needed to renumber.
+  std::uint64_t last = 0;
+  readMessages(
+      wanted,
+      [&](const BagMessage& m) {
+        last = m.number;
+        fn(0, m);
+      },
+      progress, cancel);
+  return {last};
+}
+
 std::string damageWarning(const std::vector<std::string>& damage) {
   std::vector<std::string> unique;
   for (const std::string& d : damage) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <mutex>
 
 #include "apfm/bag/mcap_recording_writer.h"
 #include "apfm/block_pipeline.h"
@@ -74,6 +75,10 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
 
   const std::size_t threads = resolveThreads(n);
   std::vector<ChunkMaker> makers(threads);
+  // Sealed chunks' buffers go back to the threads once written: a fresh MB a chunk would be
+  // fresh pages, which the kernel zeroes (a quarter of a GB for the one-hour bag).
+  std::mutex spare_mutex;
+  std::vector<McapChunk::Sealed> spare;
   ResolvedRecording out;
   std::size_t solved = 0;
   BlockPipeline<SolvedChunk>::run(
@@ -81,6 +86,13 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
       [&](std::size_t c, std::size_t t) {
         ChunkMaker& m = makers[t];
         SolvedChunk done;
+        {
+          std::lock_guard lock(spare_mutex);
+          if (!spare.empty()) {
+            done.sealed = std::move(spare.back());
+            spare.pop_back();
+          }
+        }
         McapRecordingWriter::Sequences sequences = starts[c];
         for (std::size_t i = c * per_chunk; i < std::min(n, (c + 1) * per_chunk); ++i) {
           const Frame& in = run.frameAt(i, m.scratch);
@@ -100,6 +112,10 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
       },
       [&](std::size_t c, SolvedChunk&& done) {
         writer.addChunk(done.sealed, std::min(n, (c + 1) * per_chunk) - c * per_chunk);
+        {
+          std::lock_guard lock(spare_mutex);
+          spare.push_back(std::move(done.sealed));
+        }
         out.changed_safe_direction.insert(out.changed_safe_direction.end(), done.changed.begin(),
                                           done.changed.end());
         solved += done.solved;

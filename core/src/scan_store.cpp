@@ -34,6 +34,25 @@ void ScanStore::append(double angle_min_rad, double increment_rad,
   entries_.push_back(e);
 }
 
+void ScanStore::append(const ScanStore& other) {
+  if (other.empty()) return;
+  if (!readings_) {
+    readings_ = std::make_shared<Readings>();
+  } else if (readings_.use_count() > 1) {
+    readings_ = std::make_shared<Readings>(*readings_);
+  }
+  // Only the readings other's entries use: a reordered store may hold them anywhere.
+  readings_->reserve(readings_->size() + other.readings_->size());
+  entries_.reserve(entries_.size() + other.entries_.size());
+  for (const Entry& e : other.entries_) {
+    Entry moved = e;
+    moved.offset = readings_->size();
+    const float* from = other.readings_->data() + e.offset;
+    readings_->insert(readings_->end(), from, from + e.count);
+    entries_.push_back(moved);
+  }
+}
+
 void ScanStore::reorder(const std::vector<std::size_t>& order) {
   std::vector<Entry> moved;
   moved.reserve(order.size());

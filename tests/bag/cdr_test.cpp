@@ -4,7 +4,11 @@
 #include <numbers>
 
 #include "apfm/bag/cdr_reader.h"
+#include "apfm/bag/mcap_writer.h"
+#include "apfm/bag/recording_schemas.h"
 #include "apfm/bag/ros_messages.h"
+#include "apfm/bag/run_reader.h"
+#include "apfm/run.h"
 #include "cdr_builder.h"
 
 namespace apfm::bag {
@@ -105,6 +109,32 @@ TEST(Cdr, EveryShortenedLaserScanIsAnErrorNotACrash) {
     EXPECT_THROW(decodeLaserScan(cut), CdrError) << n << " bytes";
   }
   EXPECT_NO_THROW(decodeLaserScan(data));
+}
+
+// A bag read in parts at once (loadRun reads one part a core) numbers an undecodable message
+// across the whole file, as a bag read whole does: here the 31st of 40, in a late chunk.
+TEST(Cdr, AMessageThatDoesNotDecodeIsNamedByItsNumberInTheFile) {
+  const std::string path = ::testing::TempDir() + "/apfm_short_scan.mcap";
+  {
+    McapWriter::Options options;
+    options.chunk_bytes = 300;  // two scans a chunk: twenty chunks
+    McapWriter w(path, options);
+    const auto channel = w.addChannel(
+        "/scan", "cdr", w.addSchema(kLaserScanSchemaName, "ros2msg", kLaserScanDefinition));
+    for (int i = 1; i <= 40; ++i) {
+      std::vector<std::byte> cdr =
+          test::laserScanCdr(false, false, 100 + i, 0, -1.5f, 0.1f, std::vector<float>(30, 1.0f));
+      if (i == 31) cdr.resize(cdr.size() - 60);  // its ranges cut short
+      const auto t = static_cast<std::uint64_t>(100 + i) * 1'000'000'000ULL;
+      w.addMessage(channel, t, t,
+                   std::string_view(reinterpret_cast<const char*>(cdr.data()), cdr.size()));
+    }
+    w.close();
+  }
+  const apfm::Run run = loadRun(path);
+  EXPECT_EQ(run.frames.size(), 39u);
+  ASSERT_EQ(run.warnings.size(), 1u);
+  EXPECT_NE(run.warnings[0].find("/scan message 31:"), std::string::npos) << run.warnings[0];
 }
 
 TEST(Cdr, HugeSequenceLengthIsRefusedBeforeAnyAllocation) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <tuple>
 
 #include "apfm/bag/mcap_reader.h"
 #include "apfm/bag/mcap_recording.h"
@@ -223,6 +224,22 @@ std::string writeBytes(const std::string& name, const std::vector<char>& bytes) 
   return p;
 }
 
+// Walks the records from the magic to chunk `n` (from 1) and flips a byte of its compressed
+// data; false when the file has fewer chunks.
+bool damageChunk(std::vector<char>& bytes, std::size_t n) {
+  std::size_t pos = 8, chunks = 0;
+  while (pos + 9 <= bytes.size()) {
+    std::uint64_t len = 0;
+    for (int i = 7; i >= 0; --i) len = (len << 8) | static_cast<unsigned char>(bytes[pos + 1 + i]);
+    if (bytes[pos] == 0x06 && ++chunks == n) {
+      bytes[pos + 9 + len - 4] = static_cast<char>(bytes[pos + 9 + len - 4] ^ 0x5A);
+      return true;
+    }
+    pos += 9 + len;
+  }
+  return false;
+}
+
 TEST(NpmBagsDamage, TruncatedFileLoadsItsIntactChunksWithOneWarning) {
   auto bytes = bytesOf(bagPath("scans_small_chunks.mcap"));
   bytes.resize(bytes.size() / 2);
@@ -237,24 +254,65 @@ TEST(NpmBagsDamage, TruncatedFileLoadsItsIntactChunksWithOneWarning) {
 
 TEST(NpmBagsDamage, ChunkWithABadCrcIsSkipped) {
   auto bytes = bytesOf(bagPath("scans_small_chunks.mcap"));
-  // Walk the records from the magic to the fifth chunk and flip a byte of its compressed data.
-  std::size_t pos = 8, chunks = 0;
-  while (pos + 9 <= bytes.size()) {
-    std::uint64_t len = 0;
-    for (int i = 7; i >= 0; --i) len = (len << 8) | static_cast<unsigned char>(bytes[pos + 1 + i]);
-    if (bytes[pos] == 0x06 && ++chunks == 5) {
-      bytes[pos + 9 + len - 4] = static_cast<char>(bytes[pos + 9 + len - 4] ^ 0x5A);
-      break;
-    }
-    pos += 9 + len;
-  }
-  ASSERT_EQ(chunks, 5u);
+  ASSERT_TRUE(damageChunk(bytes, 5));
   const std::string path = writeBytes("bad_chunk.mcap", bytes);
   expectCompactExpandsToPlain(path);
   const apfm::Run run = loadRun(path);
   EXPECT_GT(run.frames.size(), 10u);
   ASSERT_EQ(run.warnings.size(), 1u);
   EXPECT_NE(run.warnings[0].find("byte "), std::string::npos) << run.warnings[0];
+}
+
+// One message as a test compares it: topic, log time, number across the file, bytes.
+using Seen = std::tuple<std::size_t, std::int64_t, std::uint64_t, std::string>;
+
+Seen seen(const BagMessage& m, std::uint64_t before) {
+  return {m.topic, m.log_time_ns, before + m.number,
+          std::string(reinterpret_cast<const char*>(m.data.data()), m.data.size())};
+}
+
+// A bag of many small chunks read in parts at once is the bag read whole: the same messages
+// in the same order once the parts are joined and numbered across, the same damage.
+void expectPartsAreTheWhole(const std::string& path, bool damaged) {
+  McapReader whole(path);
+  const std::vector<bool> all(whole.info().topics.size(), true);
+  std::vector<Seen> want;
+  whole.readMessages(
+      all, [&](const BagMessage& m) { want.push_back(seen(m, 0)); }, nullptr, nullptr);
+  ASSERT_GT(want.size(), 20u);
+  EXPECT_EQ(whole.damage().empty(), !damaged);
+  for (const std::size_t parts : {2, 3, 8}) {
+    McapReader split(path);
+    std::vector<std::vector<Seen>> got(parts);
+    double last_progress = -1.0;
+    const std::vector<std::uint64_t> counts = split.readMessagesInParts(
+        all, [&](std::size_t p, const BagMessage& m) { got.at(p).push_back(seen(m, 0)); }, parts,
+        [&](double f) { last_progress = f; }, nullptr);
+    ASSERT_GE(counts.size(), 2u) << "read as one part";
+    ASSERT_LE(counts.size(), parts);
+    std::vector<Seen> joined;
+    std::uint64_t before = 0;
+    for (std::size_t p = 0; p < counts.size(); ++p) {
+      for (Seen s : got[p]) {
+        std::get<2>(s) += before;
+        joined.push_back(s);
+      }
+      before += counts[p];
+    }
+    EXPECT_EQ(joined, want) << parts << " parts";
+    EXPECT_EQ(split.damage(), whole.damage()) << parts << " parts";
+    EXPECT_EQ(last_progress, 1.0);
+  }
+}
+
+TEST(NpmBags, PartsReadAtOnceAreTheWholeRead) {
+  expectPartsAreTheWhole(bagPath("scans_small_chunks.mcap"), false);
+}
+
+TEST(NpmBagsDamage, PartsReadAtOnceSkipTheDamageTheWholeReadSkips) {
+  auto bytes = bytesOf(bagPath("scans_small_chunks.mcap"));
+  ASSERT_TRUE(damageChunk(bytes, 9));
+  expectPartsAreTheWhole(writeBytes("bad_late_chunk.mcap", bytes), true);
 }
 
 TEST(NpmBagsDamage, EmptyAndForeignFilesAreOneLine) {

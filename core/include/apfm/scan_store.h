@@ -29,6 +29,9 @@ class ScanStore {
   /// reading is no return; `range_max_m` is the sensor's range, when the source gives one.
   void append(double angle_min_rad, double increment_rad, std::optional<double> range_max_m,
               std::span<const float> ranges_m);
+  /// Adds every scan of `other` at the end, in its order (its readings copied): stores filled
+  /// on several threads become one.
+  void append(const ScanStore& other);
   /// Scan i becomes the one that was at `order[i]`; `order` must be a permutation of
   /// 0 .. size() - 1.
   void reorder(const std::vector<std::size_t>& order);

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -37,6 +39,12 @@ class McapReader : public MessageSource {
   const BagInfo& info() const override;
   void readMessages(const std::vector<bool>& wanted, const MessageFn& fn,
                     const ProgressFn& progress, const std::atomic<bool>* cancel) override;
+  /// An indexed file's wanted chunks cut into `parts` runs of about equal bytes, each read on a
+  /// thread of its own; an unindexed file (or one of a few chunks) reads as one part.
+  std::vector<std::uint64_t> readMessagesInParts(const std::vector<bool>& wanted,
+                                                 const PartMessageFn& fn, std::size_t parts,
+                                                 const ProgressFn& progress,
+                                                 const std::atomic<bool>* cancel) override;
 
   /// The metadata records: name -> key -> value.
   const std::map<std::string, std::map<std::string, std::string>>& metadata() const;
@@ -57,6 +65,14 @@ class McapReader : public MessageSource {
     std::vector<std::uint16_t> channels;
   };
   struct Walk;
+  /// A chunk that holds a wanted channel, with its record's content (found: the index points at
+  /// a chunk record).
+  struct WantedChunk {
+    std::size_t index = 0;
+    std::span<const std::byte> content;
+    bool found = false;
+  };
+  std::vector<WantedChunk> wantedChunks(const std::vector<bool>& wanted) const;
 
   void open();
   bool readSummary(std::uint64_t summary_start, std::uint64_t footer_pos);
@@ -73,6 +89,8 @@ class McapReader : public MessageSource {
   void readSchema(ByteCursor& r);
   void addChannel(std::uint16_t id, std::uint16_t schema_id, const std::string& topic);
   void addDamage(std::uint64_t offset, const std::string& what);
+  /// The same into the walk's own list, where it has one (a part read on its thread).
+  void addDamage(Walk& walk, std::uint64_t offset, const std::string& what);
 
   std::string name_;
   std::unique_ptr<FileBytes> file_;
@@ -89,7 +107,8 @@ class McapReader : public MessageSource {
   std::map<std::string, std::map<std::string, std::string>> metadata_;
   std::vector<std::byte> chunk_buffer_;
   std::vector<std::byte> next_chunk_buffer_;  ///< the chunk unpacked while one is walked
-  bool scanned_ = false;                      // a linear scan has filled info_ and metadata_
+  std::mutex records_mutex_;  ///< schema and channel records met by parts read at once
+  bool scanned_ = false;      // a linear scan has filled info_ and metadata_
   std::vector<ChunkIndex> chunks_;
   std::vector<std::pair<std::uint64_t, std::uint64_t>> metadata_records_;  // offset, length
 };

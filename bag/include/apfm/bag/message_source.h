@@ -22,6 +22,8 @@ struct BagMessage {
   std::span<const std::byte> data;
 };
 using MessageFn = std::function<void(const BagMessage&)>;
+/// A message of one part of a storage read in parts (readMessagesInParts), with its part.
+using PartMessageFn = std::function<void(std::size_t part, const BagMessage&)>;
 
 /// A storage that holds the messages of a bag: one MCAP, one sqlite3 file, or a bag folder of
 /// them. Damage a storage can read past (a bad chunk, a truncated tail, an unreadable row) is
@@ -36,6 +38,18 @@ class MessageSource {
   /// `cancel` becomes true.
   virtual void readMessages(const std::vector<bool>& wanted, const MessageFn& fn,
                             const ProgressFn& progress, const std::atomic<bool>* cancel) = 0;
+  /// readMessages with the storage cut into at most `parts` parts read at once, part 0 on the
+  /// calling thread and each other on a thread of its own: `fn(part, message)` is called on the
+  /// part's thread with its messages in storage order, and every message of part p comes before
+  /// those of part p + 1 in storage order. A message's `number` counts from its part's start;
+  /// the result holds each part's count of messages (of every topic), by which a caller numbers
+  /// them across parts. Progress is reported on the calling thread; the first failure (or
+  /// cancel) stops every part and is rethrown here; damage() lists what every part skipped, in
+  /// storage order. The default, for storages that cannot be cut, is one part: readMessages.
+  virtual std::vector<std::uint64_t> readMessagesInParts(const std::vector<bool>& wanted,
+                                                         const PartMessageFn& fn, std::size_t parts,
+                                                         const ProgressFn& progress,
+                                                         const std::atomic<bool>* cancel);
   /// The places skipped as damaged, each "<file>: <where>: <what>" (byte offset or message
   /// number), in the order met.
   const std::vector<std::string>& damage() const { return damage_; }
