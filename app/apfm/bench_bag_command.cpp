@@ -34,16 +34,23 @@ void runNode(const std::string& script, const std::string& args) {
   }
 }
 
-template <typename Fn>
-double median(int repeat, Fn fn) {
+// The median of `repeat` timings of fn(), each after prepare() (not timed).
+template <typename Fn, typename Prepare>
+double median(int repeat, Fn fn, Prepare prepare) {
   std::vector<double> t;
   for (int i = 0; i < repeat; ++i) {
+    prepare();
     bench::Stopwatch w;
     fn();
     t.push_back(w.seconds());
   }
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
+}
+
+template <typename Fn>
+double median(int repeat, Fn fn) {
+  return median(repeat, fn, [] {});
 }
 
 }  // namespace
@@ -87,7 +94,7 @@ void addBenchBagCommands(CLI::App& bench) {
     const std::string mcap_out =
         (std::filesystem::temp_directory_path() / "apfm_bench_bag_resolved.mcap").string();
     std::size_t frames = 0;
-    const double resolve_s = median(opt->repeat, [&] {
+    const auto resolve = [&] {
       // What `apfm resolve BAG --out OUT.mcap` does.
       bag::LoadOptions load;
       load.compact_scans = true;
@@ -99,7 +106,12 @@ void addBenchBagCommands(CLI::App& bench) {
         params.range_max = *first->scan->range_max_m;
       }
       frames = bag::writeResolvedRecording(mcap_out, in, params, opt->bag).frames;
-    });
+    };
+    // Into a new file, as a first resolve writes; and over the file of the run before, where
+    // the kernel frees the old file's 200 MB as the new one takes its name (about 50 ms).
+    const double resolve_s =
+        median(opt->repeat, resolve, [&] { std::filesystem::remove(mcap_out); });
+    const double overwrite_s = median(opt->repeat, resolve);
     std::filesystem::remove(mcap_out);
     std::printf("bag: %s (%.1f MB, %zu scans)\n", opt->bag.c_str(),
                 static_cast<double>(std::filesystem::file_size(opt->bag)) / 1e6, frames);
@@ -110,8 +122,11 @@ void addBenchBagCommands(CLI::App& bench) {
     std::printf("apfm inspect (summary only):   %.4f s  ratio %.4fx  (goal <= 0.05x)\n", inspect_s,
                 inspect_s / base_read_s);
     std::printf(
-        "apfm resolve (read, decode, solve, write MCAP): %.3f s  ratio %.3fx  (goal <= 0.5x)\n",
+        "apfm resolve into a new file (read, decode, solve, write MCAP): %.3f s  ratio %.3fx  "
+        "(goal <= 0.5x)\n",
         resolve_s, resolve_s / base_read_s);
+    std::printf("apfm resolve over the file it wrote before: %.3f s  ratio %.3fx\n", overwrite_s,
+                overwrite_s / base_read_s);
   });
 }
 

@@ -100,6 +100,15 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
       static_cast<std::size_t>(std::min<std::uint64_t>(info.topics[topics.scan].count, 10'000'000));
   const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4);
   std::vector<Part> parts(threads);
+  // Each part's room for about its share, made here: the parts' threads then rarely allocate
+  // (memory a thread allocates stays with its arena after the load).
+  const std::size_t odometry = topics.odom ? static_cast<std::size_t>(std::min<std::uint64_t>(
+                                                 info.topics[*topics.odom].count, 30'000'000))
+                                           : 0;
+  for (Part& part : parts) {
+    part.stamps.reserve(expected / threads + expected / 8 + 16);
+    part.poses.reserve(odometry / threads + odometry / 8 + 16);
+  }
   const std::vector<std::uint64_t> counts = bag.readMessagesInParts(
       wanted,
       [&](std::size_t p, const BagMessage& m) {
@@ -115,7 +124,6 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
               if (part.store.empty()) {
                 part.store.reserve(expected, std::min<std::size_t>(expected * msg.ranges_m.size(),
                                                                    std::size_t{1} << 26));
-                part.stamps.reserve(expected);
               }
               appendScan(msg, part.store);
             }
@@ -137,21 +145,26 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   std::vector<std::int64_t> stamps;
   std::vector<TimedPose> poses;
   std::vector<std::string> damage;
+  std::size_t scan_count = 0, pose_count = 0;
+  for (const Part& part : parts) {
+    scan_count += part.stamps.size();
+    pose_count += part.poses.size();
+  }
+  if (!compact_scans) scans.reserve(scan_count);
+  stamps.reserve(scan_count);
+  poses.reserve(pose_count);
   std::uint64_t before = 0;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     Part& part = parts[p];
     if (p == 0) {
       run.scans = std::move(part.store);
-      scans = std::move(part.scans);
-      stamps = std::move(part.stamps);
-      poses = std::move(part.poses);
     } else {
       run.scans.append(part.store);
-      scans.insert(scans.end(), std::make_move_iterator(part.scans.begin()),
-                   std::make_move_iterator(part.scans.end()));
-      stamps.insert(stamps.end(), part.stamps.begin(), part.stamps.end());
-      poses.insert(poses.end(), part.poses.begin(), part.poses.end());
     }
+    scans.insert(scans.end(), std::make_move_iterator(part.scans.begin()),
+                 std::make_move_iterator(part.scans.end()));
+    stamps.insert(stamps.end(), part.stamps.begin(), part.stamps.end());
+    poses.insert(poses.end(), part.poses.begin(), part.poses.end());
     for (const Undecoded& u : part.undecoded) {
       damage.push_back(source + ": " + info.topics[u.topic].name + " message " +
                        std::to_string(before + u.number) + ": " + u.what + "; skipped");
@@ -175,7 +188,10 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
                    [&](std::size_t a, std::size_t b) { return stamps[a] < stamps[b]; });
   std::stable_sort(poses.begin(), poses.end(),
                    [](const TimedPose& a, const TimedPose& b) { return a.t_ns < b.t_ns; });
-  if (compact_scans) run.scans.reorder(order);
+  if (compact_scans) {
+    run.scans.releaseSpare();
+    run.scans.reorder(order);
+  }
   run.frames.resize(stamps.size());
   const std::int64_t t0 = stamps[order.front()];
   run.start_time_ns = t0;

@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 
+#include <cstdint>
 #include <cstdlib>
 
 namespace apfm {
@@ -16,5 +17,12 @@ void* allocateLargePages(std::size_t bytes) {
 }
 
 void freeLargePages(void* p) noexcept { std::free(p); }
+
+void releasePages(void* p, std::size_t bytes) noexcept {
+  constexpr std::uintptr_t kPage = 4096;
+  const auto from = (reinterpret_cast<std::uintptr_t>(p) + kPage - 1) / kPage * kPage;
+  const auto to = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kPage * kPage;
+  if (to > from) (void)::madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED);
+}
 
 }  // namespace apfm

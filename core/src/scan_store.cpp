@@ -7,10 +7,19 @@
 
 namespace apfm {
 
+ScanStore::Readings& ScanStore::ownBuffer() {
+  // A copy of the store (or a store appended to another) still reads a shared buffer: it must
+  // not see this store's growth move it, so this store writes a buffer of its own.
+  if (buffers_.empty() || buffers_.back().use_count() > 1) {
+    buffers_.push_back(std::make_shared<Readings>());
+  }
+  return *buffers_.back();
+}
+
 void ScanStore::reserve(std::size_t scans, std::size_t readings) {
   entries_.reserve(scans);
-  if (!readings_) readings_ = std::make_shared<Readings>();
-  readings_->reserve(readings);
+  Readings& own = ownBuffer();
+  own.reserve(own.size() + readings);
 }
 
 void ScanStore::append(double angle_min_rad, double increment_rad,
@@ -18,38 +27,33 @@ void ScanStore::append(double angle_min_rad, double increment_rad,
   if (ranges_m.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw Error("scan: more than 2^32 readings");
   }
-  if (!readings_) {
-    readings_ = std::make_shared<Readings>();
-  } else if (readings_.use_count() > 1) {
-    // A copy still reads the shared buffer: it must not see this scan's growth move it.
-    readings_ = std::make_shared<Readings>(*readings_);
-  }
+  Readings& own = ownBuffer();
   Entry e;
-  e.offset = readings_->size();
+  e.offset = own.size();
   e.count = static_cast<std::uint32_t>(ranges_m.size());
+  e.buffer = static_cast<std::uint32_t>(buffers_.size() - 1);
   e.angle_min_rad = angle_min_rad;
   e.increment_rad = increment_rad;
   e.range_max_m = range_max_m.value_or(std::numeric_limits<double>::quiet_NaN());
-  readings_->insert(readings_->end(), ranges_m.begin(), ranges_m.end());
+  own.insert(own.end(), ranges_m.begin(), ranges_m.end());
   entries_.push_back(e);
 }
 
 void ScanStore::append(const ScanStore& other) {
   if (other.empty()) return;
-  if (!readings_) {
-    readings_ = std::make_shared<Readings>();
-  } else if (readings_.use_count() > 1) {
-    readings_ = std::make_shared<Readings>(*readings_);
-  }
-  // Only the readings other's entries use: a reordered store may hold them anywhere.
-  readings_->reserve(readings_->size() + other.readings_->size());
+  const auto first = static_cast<std::uint32_t>(buffers_.size());
+  buffers_.insert(buffers_.end(), other.buffers_.begin(), other.buffers_.end());
   entries_.reserve(entries_.size() + other.entries_.size());
-  for (const Entry& e : other.entries_) {
-    Entry moved = e;
-    moved.offset = readings_->size();
-    const float* from = other.readings_->data() + e.offset;
-    readings_->insert(readings_->end(), from, from + e.count);
-    entries_.push_back(moved);
+  for (Entry e : other.entries_) {
+    e.buffer += first;
+    entries_.push_back(e);
+  }
+}
+
+void ScanStore::releaseSpare() {
+  for (const auto& b : buffers_) {
+    if (b->capacity() * sizeof(float) < LargePageAllocator<float>::kLargeBytes) continue;
+    releasePages(b->data() + b->size(), (b->capacity() - b->size()) * sizeof(float));
   }
 }
 
@@ -72,12 +76,14 @@ void ScanStore::scanInto(std::size_t i, Scan& out) const {
   out.increment_rad = e.increment_rad;
   out.range_max_m = std::isnan(e.range_max_m) ? std::nullopt : std::optional<double>(e.range_max_m);
   out.ranges_m.resize(e.count);
-  const float* from = readings_ ? readings_->data() + e.offset : nullptr;
+  const float* from = e.count ? buffers_[e.buffer]->data() + e.offset : nullptr;
   for (std::size_t k = 0; k < e.count; ++k) out.ranges_m[k] = from[k];
 }
 
 std::size_t ScanStore::bytes() const {
-  return entries_.size() * sizeof(Entry) + (readings_ ? readings_->size() * sizeof(float) : 0);
+  std::size_t readings = 0;
+  for (const auto& b : buffers_) readings += b->size();
+  return entries_.size() * sizeof(Entry) + readings * sizeof(float);
 }
 
 }  // namespace apfm

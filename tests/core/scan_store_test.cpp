@@ -179,6 +179,29 @@ TEST(ScanStore, AStoreOfManyMegabytesKeepsEveryScan) {
   for (const std::size_t i : {std::size_t{0}, std::size_t{1234}, kScans - 1}) {
     expectSameReadings(store.scan(i), hokuyoRanges(static_cast<float>(i)));
   }
+  // Room reserved and never filled goes back to the system; the scans, and scans appended
+  // into that room after, read as they were written.
+  ScanStore spare;
+  spare.reserve(kScans, kScans * 1081);
+  for (std::size_t i = 0; i < 100; ++i) {
+    spare.append(kMin270, kInc270, 30.0, hokuyoRanges(static_cast<float>(i)));
+  }
+  spare.releaseSpare();
+  spare.append(kMin270, kInc270, 30.0, hokuyoRanges(100.0f));
+  for (const std::size_t i : {std::size_t{0}, std::size_t{99}, std::size_t{100}}) {
+    expectSameReadings(spare.scan(i), hokuyoRanges(static_cast<float>(i)));
+  }
+  // Stores joined share their readings: each reads as it did, and the joined one has both.
+  ScanStore joined = spare;
+  joined.append(store);
+  ASSERT_EQ(joined.size(), 101 + kScans);
+  expectSameReadings(joined.scan(100), hokuyoRanges(100.0f));
+  expectSameReadings(joined.scan(101 + 1234), hokuyoRanges(1234.0f));
+  joined.append(kMin270, kInc270, 30.0, hokuyoRanges(7.0f));  // into a buffer of its own
+  expectSameReadings(joined.scan(101 + kScans), hokuyoRanges(7.0f));
+  EXPECT_EQ(spare.size(), 101u);
+  expectSameReadings(store.scan(kScans - 1), hokuyoRanges(static_cast<float>(kScans - 1)));
+
   std::vector<float, LargePageAllocator<float>> big(3 << 20, 1.5f);
   EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.data()) % LargePageAllocator<float>::kHugePage,
             0u);

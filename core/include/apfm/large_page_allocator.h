@@ -9,6 +9,9 @@ namespace apfm {
 /// std::bad_alloc. Freed with freeLargePages.
 void* allocateLargePages(std::size_t bytes);
 void freeLargePages(void* p) noexcept;
+/// Gives the system back the whole pages of [p, p + bytes) (room a buffer reserved and never
+/// filled; a huge page half used is split): they read as zeros if touched again.
+void releasePages(void* p, std::size_t bytes) noexcept;
 
 /// A std::allocator for buffers of tens of MB filled once (a long bag's scans): blocks of
 /// `kLargeBytes` or more are aligned to 2 MB and offered to the kernel as transparent huge pages

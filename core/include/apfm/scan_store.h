@@ -12,15 +12,16 @@
 
 namespace apfm {
 
-/// Many scans held compactly: every scan's readings as float32 in one shared buffer, and per
+/// Many scans held compactly: every scan's readings as float32 in a few shared buffers, and per
 /// scan its geometry (angle_min, increment, the sensor's range). For scans whose source is
 /// float32 (a ROS 2 LaserScan's ranges), so that holding them as floats loses nothing while it
 /// halves the memory of a long bag; `scan(i)` widens them back to the doubles a Scan holds,
-/// exactly. Copies share the readings (a copy costs the geometry, 40 bytes a scan); appending to
-/// a store whose readings are shared copies them first.
+/// exactly. Copies share the readings (a copy costs the geometry, 40 bytes a scan); a buffer
+/// that is shared is never written again: appending to it starts a buffer of the store's own.
 ///
-/// Invariant: scan i's readings are readings_[offset, offset + count) for its entry, and entries
-/// may be in any order over the buffer (reorder permutes them without moving a reading).
+/// Invariant: scan i's readings are buffers_[buffer][offset, offset + count) for its entry, and
+/// entries may be in any order over the buffers (reorder permutes them without moving a
+/// reading; append(other) shares other's buffers without copying one).
 class ScanStore {
  public:
   /// Makes room for `scans` scans of `readings` readings in all (a hint; never required).
@@ -29,9 +30,12 @@ class ScanStore {
   /// reading is no return; `range_max_m` is the sensor's range, when the source gives one.
   void append(double angle_min_rad, double increment_rad, std::optional<double> range_max_m,
               std::span<const float> ranges_m);
-  /// Adds every scan of `other` at the end, in its order (its readings copied): stores filled
-  /// on several threads become one.
+  /// Adds every scan of `other` at the end, in its order, sharing its readings (nothing is
+  /// copied): stores filled on several threads become one.
   void append(const ScanStore& other);
+  /// Gives the system back the room reserve() made that no scan filled (a long bag's store is
+  /// reserved for every scan at the first one's size, a part of it for each thread that reads).
+  void releaseSpare();
   /// Scan i becomes the one that was at `order[i]`; `order` must be a permutation of
   /// 0 .. size() - 1.
   void reorder(const std::vector<std::size_t>& order);
@@ -49,13 +53,16 @@ class ScanStore {
   struct Entry {
     std::size_t offset = 0;
     std::uint32_t count = 0;
+    std::uint32_t buffer = 0;  ///< index into buffers_
     double angle_min_rad = 0.0;
     double increment_rad = 0.0;
     double range_max_m = 0.0;  ///< NaN when the source gives none
   };
   std::vector<Entry> entries_;
   using Readings = std::vector<float, LargePageAllocator<float>>;
-  std::shared_ptr<Readings> readings_;
+  /// The buffer appends go to: the last, unless it is shared (then a new one).
+  Readings& ownBuffer();
+  std::vector<std::shared_ptr<Readings>> buffers_;
 };
 
 }  // namespace apfm
