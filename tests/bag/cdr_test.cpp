@@ -124,7 +124,7 @@ TEST(Cdr, AMessageThatDoesNotDecodeIsNamedByItsNumberInTheFile) {
     for (int i = 1; i <= 40; ++i) {
       std::vector<std::byte> cdr =
           test::laserScanCdr(false, false, 100 + i, 0, -1.5f, 0.1f, std::vector<float>(30, 1.0f));
-      if (i == 31) cdr.resize(cdr.size() - 60);  // its ranges cut short
+      if (i == 31) cdr.erase(cdr.end() - 60, cdr.end());  // its ranges cut short
       const auto t = static_cast<std::uint64_t>(100 + i) * 1'000'000'000ULL;
       w.addMessage(channel, t, t,
                    std::string_view(reinterpret_cast<const char*>(cdr.data()), cdr.size()));
