@@ -498,6 +498,12 @@ std::vector<McapReader::WantedChunk> McapReader::wantedChunks(
   return todo;
 }
 
+std::string McapReader::unpackWanted(const WantedChunk& chunk, std::vector<std::byte>& buffer,
+                                     std::span<const std::byte>& plain) {
+  if (!chunk.found) return "the chunk index points at no chunk; skipped";
+  return unpackChunk(chunk.content, buffer, plain);
+}
+
 namespace {
 
 // A wanted chunk made its records (or the damage that stops it), on any thread.
@@ -524,11 +530,7 @@ void McapReader::readMessages(const std::vector<bool>& wanted, const MessageFn& 
   const std::vector<WantedChunk> todo = wantedChunks(wanted);
   const auto unpack = [](const WantedChunk& w, std::vector<std::byte>& buffer) {
     Unpacked u;
-    if (!w.found) {
-      u.damage = "the chunk index points at no chunk; skipped";
-    } else {
-      u.damage = unpackChunk(w.content, buffer, u.plain);
-    }
+    u.damage = unpackWanted(w, buffer, u.plain);
     return u;
   };
   // Chunk k + 1 is decompressed (and its CRC checked) on a thread of its own while chunk k's
@@ -613,9 +615,7 @@ std::vector<std::uint64_t> McapReader::readMessagesInParts(const std::vector<boo
         if (cancel && cancel->load()) throw Error(name_ + ": cancelled");
         const ChunkIndex& ci = chunks_[todo[k].index];
         std::span<const std::byte> plain;
-        const std::string damage = todo[k].found
-                                       ? unpackChunk(todo[k].content, s.buffer, plain)
-                                       : std::string("the chunk index points at no chunk; skipped");
+        const std::string damage = unpackWanted(todo[k], s.buffer, plain);
         if (!damage.empty()) {
           addDamage(s.walk, ci.offset, damage);
         } else {

@@ -73,6 +73,10 @@ class McapReader : public MessageSource {
     bool found = false;
   };
   std::vector<WantedChunk> wantedChunks(const std::vector<bool>& wanted) const;
+  /// unpackChunk of a wanted chunk, or the damage of an index that points at none: the one
+  /// step both ways of reading chunks take (any thread).
+  static std::string unpackWanted(const WantedChunk& chunk, std::vector<std::byte>& buffer,
+                                  std::span<const std::byte>& plain);
 
   void open();
   bool readSummary(std::uint64_t summary_start, std::uint64_t footer_pos);
