@@ -20,6 +20,7 @@ add_library(apfm_core STATIC
   src/planner.cpp
   src/json_file.cpp
   src/atomic_file_writer.cpp
+  src/background_flusher.cpp
   src/input_files.cpp
   src/quoted.cpp
   src/json_path.cpp

@@ -8,6 +8,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
+#include "apfm/large_page_allocator.h"
 #include "apfm/scan_store.h"
 
 namespace apfm::bag {
@@ -105,9 +106,12 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   const std::size_t odometry = topics.odom ? static_cast<std::size_t>(std::min<std::uint64_t>(
                                                  info.topics[*topics.odom].count, 30'000'000))
                                            : 0;
+  // The first part's room is for the whole run, as the others are joined to it (room never
+  // filled is never paged in).
   for (Part& part : parts) {
-    part.stamps.reserve(expected / threads + expected / 8 + 16);
-    part.poses.reserve(odometry / threads + odometry / 8 + 16);
+    const bool first = &part == &parts.front();
+    part.stamps.reserve((first ? expected : expected / threads + expected / 8) + 16);
+    part.poses.reserve((first ? odometry : odometry / threads + odometry / 8) + 16);
   }
   const std::vector<std::uint64_t> counts = bag.readMessagesInParts(
       wanted,
@@ -151,20 +155,23 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
     pose_count += part.poses.size();
   }
   if (!compact_scans) scans.reserve(scan_count);
-  stamps.reserve(scan_count);
-  poses.reserve(pose_count);
   std::uint64_t before = 0;
   for (std::size_t p = 0; p < parts.size(); ++p) {
     Part& part = parts[p];
     if (p == 0) {
       run.scans = std::move(part.store);
+      // The others are joined to the first part's lists: its entries are not copied.
+      stamps = std::move(part.stamps);
+      poses = std::move(part.poses);
+      stamps.reserve(scan_count);
+      poses.reserve(pose_count);
     } else {
       run.scans.append(part.store);
+      stamps.insert(stamps.end(), part.stamps.begin(), part.stamps.end());
+      poses.insert(poses.end(), part.poses.begin(), part.poses.end());
     }
     scans.insert(scans.end(), std::make_move_iterator(part.scans.begin()),
                  std::make_move_iterator(part.scans.end()));
-    stamps.insert(stamps.end(), part.stamps.begin(), part.stamps.end());
-    poses.insert(poses.end(), part.poses.begin(), part.poses.end());
     for (const Undecoded& u : part.undecoded) {
       damage.push_back(source + ": " + info.topics[u.topic].name + " message " +
                        std::to_string(before + u.number) + ": " + u.what + "; skipped");
@@ -184,14 +191,22 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   // Frames in time order, times from the first scan.
   std::vector<std::size_t> order(stamps.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return stamps[a] < stamps[b]; });
-  std::stable_sort(poses.begin(), poses.end(),
-                   [](const TimedPose& a, const TimedPose& b) { return a.t_ns < b.t_ns; });
+  // Sorted only when out of order: a recording almost always is in order, and the sort's buffer
+  // would be megabytes of fresh pages.
+  if (!std::is_sorted(stamps.begin(), stamps.end())) {
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return stamps[a] < stamps[b]; });
+  }
+  const auto earlier = [](const TimedPose& a, const TimedPose& b) { return a.t_ns < b.t_ns; };
+  if (!std::is_sorted(poses.begin(), poses.end(), earlier)) {
+    std::stable_sort(poses.begin(), poses.end(), earlier);
+  }
   if (compact_scans) {
     run.scans.releaseSpare();
     run.scans.reorder(order);
   }
+  run.frames.reserve(stamps.size());
+  adviseHugePages(run.frames.data(), stamps.size() * sizeof(Frame));
   run.frames.resize(stamps.size());
   const std::int64_t t0 = stamps[order.front()];
   run.start_time_ns = t0;

@@ -76,13 +76,15 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
   const std::size_t threads = resolveThreads(n);
   std::vector<ChunkMaker> makers(threads);
   // Sealed chunks' buffers go back to the threads once written: a fresh MB a chunk would be
-  // fresh pages, which the kernel zeroes (a quarter of a GB for the one-hour bag).
+  // fresh pages, which the kernel zeroes (a quarter of a GB for the one-hour bag). For the same
+  // reason only one chunk more than there are threads may wait to be written: writing one takes
+  // a tenth of the time making one does, and each chunk waiting is another 1.4 MB paged in.
   std::mutex spare_mutex;
   std::vector<McapChunk::Sealed> spare;
   ResolvedRecording out;
   std::size_t solved = 0;
   BlockPipeline<SolvedChunk>::run(
-      chunks, threads, 2 * threads + 2,
+      chunks, threads, threads + 1,
       [&](std::size_t c, std::size_t t) {
         ChunkMaker& m = makers[t];
         SolvedChunk done;

@@ -13,6 +13,7 @@
 #include <set>
 #include <vector>
 
+#include "apfm/background_flusher.h"
 #include "apfm/error.h"
 #include "apfm/input_files.h"
 
@@ -78,6 +79,7 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
+  flusher_.reset();  // its thread may be flushing fd_
   if (fd_ >= 0) {
     ::close(fd_);
     ::unlink(tmp_path_.c_str());
@@ -86,6 +88,7 @@ AtomicFileWriter::~AtomicFileWriter() {
 
 void AtomicFileWriter::fail(const char* step) {
   const std::string why = std::strerror(errno);
+  flusher_.reset();
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
   ::unlink(tmp_path_.c_str());
@@ -107,19 +110,26 @@ void AtomicFileWriter::append(std::string_view bytes) {
     bytes.remove_prefix(static_cast<std::size_t>(n));
     written_ += static_cast<std::size_t>(n);
   }
-  // Writeback of what is written starts now rather than at commit()'s fsync, which would then
-  // wait for the whole file. Only started, never waited for;
-  // a file system that cannot is no worse off, so the result is not checked.
-  constexpr std::size_t kWritebackBytes = std::size_t{8} << 20;
-  if (written_ - flushed_to_ >= kWritebackBytes) {
-    (void)::sync_file_range(fd_, static_cast<off_t>(flushed_to_),
-                            static_cast<off_t>(written_ - flushed_to_), SYNC_FILE_RANGE_WRITE);
+  // The flush of what is written starts now rather than at commit()'s fsync, which would then
+  // wait for the whole file: on a disk with a write cache that wait is the flush itself.
+  constexpr std::size_t kFlushBytes = std::size_t{8} << 20;
+  if (written_ - flushed_to_ >= kFlushBytes) {
+    if (!flusher_) flusher_ = std::make_unique<BackgroundFlusher>(fd_);
+    flusher_->request();
     flushed_to_ = written_;
   }
 }
 
 void AtomicFileWriter::commit() {
   if (fd_ < 0) throw Error(path_ + ": write failed: the file is already closed");
+  if (flusher_) {
+    const int flush_error = flusher_->finish();
+    flusher_.reset();
+    if (flush_error != 0) {
+      errno = flush_error;
+      fail("fsync");
+    }
+  }
   if (::fchmod(fd_, 0644) != 0) fail("chmod");
   if (::fsync(fd_) != 0) fail("fsync");
   const int fd = fd_;

@@ -18,6 +18,13 @@ void* allocateLargePages(std::size_t bytes) {
 
 void freeLargePages(void* p) noexcept { std::free(p); }
 
+void adviseHugePages(void* p, std::size_t bytes) noexcept {
+  constexpr std::uintptr_t kHugePage = LargePageAllocator<char>::kHugePage;
+  const auto from = (reinterpret_cast<std::uintptr_t>(p) + kHugePage - 1) / kHugePage * kHugePage;
+  const auto to = (reinterpret_cast<std::uintptr_t>(p) + bytes) / kHugePage * kHugePage;
+  if (to > from) (void)::madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
+}
+
 void releasePages(void* p, std::size_t bytes) noexcept {
   constexpr std::uintptr_t kPage = 4096;
   const auto from = (reinterpret_cast<std::uintptr_t>(p) + kPage - 1) / kPage * kPage;

@@ -58,6 +58,10 @@ void ScanStore::releaseSpare() {
 }
 
 void ScanStore::reorder(const std::vector<std::size_t>& order) {
+  // In order already (a recording almost always is): no copy of every entry.
+  bool identity = order.size() == entries_.size();
+  for (std::size_t k = 0; identity && k < order.size(); ++k) identity = order[k] == k;
+  if (identity) return;
   std::vector<Entry> moved;
   moved.reserve(order.size());
   for (std::size_t i : order) moved.push_back(entries_.at(i));

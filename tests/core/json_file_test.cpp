@@ -1,10 +1,15 @@
 #include "apfm/json_file.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <filesystem>
+#include <string>
 
 #include "apfm/atomic_file_writer.h"
+#include "apfm/background_flusher.h"
 #include "apfm/error.h"
 #include "temp_files.h"
 
@@ -114,7 +119,8 @@ TEST(AtomicFileWriter, AbandonedWriteLeavesTheOldFile) {
   EXPECT_THROW(file.append("more"), Error);
 }
 
-// A long file (its writeback started every few MB as it is written) is whole after commit().
+// A long file (flushed every few MB, on the flusher's thread, as it is written) is whole after
+// commit().
 TEST(AtomicFileWriter, ALongFileIsWholeAfterCommit) {
   test::TempDir dir;
   const auto f = dir.file("long.bin");
@@ -132,6 +138,44 @@ TEST(AtomicFileWriter, ALongFileIsWholeAfterCommit) {
   for (int i = 0; i < 21; ++i) {
     EXPECT_EQ(back[static_cast<std::size_t>(i) << 20], static_cast<char>('a' + i)) << i;
   }
+}
+
+// A flush that fails on the flusher's thread is reported by finish(), which the writer checks
+// before its own fsync (Linux reports a writeback error to each open file once). A pipe cannot
+// be flushed: fdatasync says EINVAL.
+TEST(BackgroundFlusher, AFailedFlushIsReportedByFinish) {
+  int ends[2];
+  ASSERT_EQ(::pipe(ends), 0);
+  {
+    BackgroundFlusher flusher(ends[1]);
+    flusher.request();
+    flusher.request();  // coalesces with the first, or flushes again: either way no hang
+    EXPECT_EQ(flusher.finish(), EINVAL);
+    EXPECT_EQ(flusher.finish(), EINVAL);  // finishing twice is harmless
+    flusher.request();                    // ignored once finished
+  }
+  ::close(ends[0]);
+  ::close(ends[1]);
+}
+
+TEST(BackgroundFlusher, FlushesOfAFileSucceed) {
+  test::TempDir dir;
+  const auto f = dir.file("flushed.bin");
+  const int fd = ::open(f.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  {
+    BackgroundFlusher never_asked(fd);
+    EXPECT_EQ(never_asked.finish(), 0);
+  }
+  BackgroundFlusher flusher(fd);
+  const std::string piece(1 << 16, 'x');
+  for (int i = 0; i < 64; ++i) {
+    ASSERT_EQ(::write(fd, piece.data(), piece.size()), static_cast<ssize_t>(piece.size()));
+    flusher.request();
+  }
+  EXPECT_EQ(flusher.finish(), 0);
+  ::close(fd);
+  EXPECT_EQ(std::filesystem::file_size(f), 64u << 16);
 }
 
 }  // namespace

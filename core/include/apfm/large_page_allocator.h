@@ -13,6 +13,11 @@ void freeLargePages(void* p) noexcept;
 /// filled; a huge page half used is split): they read as zeros if touched again.
 void releasePages(void* p, std::size_t bytes) noexcept;
 
+/// Offers the whole 2 MB pages of [p, p + bytes) to the kernel as transparent huge pages (a hint;
+/// memory already touched keeps its pages): for a big buffer of another allocator, reserved and
+/// not yet filled, such as a vector of a run's frames.
+void adviseHugePages(void* p, std::size_t bytes) noexcept;
+
 /// A std::allocator for buffers of tens of MB filled once (a long bag's scans): blocks of
 /// `kLargeBytes` or more are aligned to 2 MB and offered to the kernel as transparent huge pages
 /// (madvise; a hint, where the kernel has them), so that filling 50 MB takes 25 page faults
