@@ -75,6 +75,8 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
 
   const std::size_t threads = resolveThreads(n);
   std::vector<ChunkMaker> makers(threads);
+  // A chunk's frames are a little over the writer's chunk size (a noisy scan's obstacles).
+  for (ChunkMaker& m : makers) m.chunk.reserve(2 * McapWriter::Options{}.chunk_bytes);
   // Sealed chunks' buffers go back to the threads once written: a fresh MB a chunk would be
   // fresh pages, which the kernel zeroes (a quarter of a GB for the one-hour bag). For the same
   // reason only one chunk more than there are threads may wait to be written: writing one takes

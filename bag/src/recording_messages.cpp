@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "apfm/angles.h"
 #include "apfm/bag/cdr_writer.h"
@@ -112,15 +113,23 @@ void encodeFields(std::string& out, const FieldsView& fields, std::uint64_t stam
   }
   w.float64(fields.safe_angle_rad.value_or(kNaN));
   w.sequenceLength(fields.obstacles.size());
+  if (fields.obstacles.empty()) return;
+  // An obstacle is five float64 then two uint32: 48 bytes, so once the first is on 8 bytes every
+  // field of every one lies where CDR puts it, and the ~40 of a noisy scan go in one copy.
+  struct ObstacleRecord {
+    double center_rad, width_rad, distance_m, sigma_rad, amplitude;
+    std::uint32_t first_beam, count;
+  };
+  static_assert(sizeof(ObstacleRecord) == 48 && std::is_trivially_copyable_v<ObstacleRecord>);
+  thread_local std::vector<ObstacleRecord> records;
+  records.clear();
   for (const Obstacle& o : fields.obstacles) {
-    w.float64(o.center_rad);
-    w.float64(o.width_rad);
-    w.float64(o.distance_m);
-    w.float64(o.sigma_rad);
-    w.float64(o.amplitude);
-    w.uint32(static_cast<std::uint32_t>(std::min<std::size_t>(o.first_beam, UINT32_MAX)));
-    w.uint32(static_cast<std::uint32_t>(std::min<std::size_t>(o.count, UINT32_MAX)));
+    records.push_back({o.center_rad, o.width_rad, o.distance_m, o.sigma_rad, o.amplitude,
+                       static_cast<std::uint32_t>(std::min<std::size_t>(o.first_beam, UINT32_MAX)),
+                       static_cast<std::uint32_t>(std::min<std::size_t>(o.count, UINT32_MAX))});
   }
+  w.alignedBytes(alignof(double), std::string_view(reinterpret_cast<const char*>(records.data()),
+                                                   records.size() * sizeof(ObstacleRecord)));
 }
 
 void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns) {

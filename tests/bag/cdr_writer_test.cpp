@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace apfm::bag {
@@ -35,6 +38,30 @@ TEST(CdrWriter, AlignsEachValueOnItsSizeAfterTheHeader) {
       0x03, 0x00, 0x00, 0x00, 'a',  'b',  0x00,        // string: length counts the NUL
   };
   EXPECT_EQ(bytesOf(out), want);
+}
+
+// A block laid out as CDR would lay it out (structs whose size is a multiple of their widest
+// field) is aligned once and copied as it is: the same bytes as writing it field by field.
+TEST(CdrWriter, AlignedBytesAreTheSameAsFieldByField) {
+  struct Record {
+    double a;
+    std::uint32_t b, c;
+  };
+  const Record records[] = {{1.25, 7, 8}, {-3.0, 9, 10}};
+  std::string block, by_field;
+  CdrWriter w_block(block);
+  w_block.uint8(1);
+  w_block.alignedBytes(alignof(double),
+                       std::string_view(reinterpret_cast<const char*>(records), sizeof records));
+  CdrWriter w_field(by_field);
+  w_field.uint8(1);
+  for (const Record& r : records) {
+    w_field.float64(r.a);
+    w_field.uint32(r.b);
+    w_field.uint32(r.c);
+  }
+  EXPECT_EQ(bytesOf(block), bytesOf(by_field));
+  EXPECT_EQ(block.size(), 4u + 8 + 2 * 16);  // uint8 at 4, padded to 12 (8 after the header)
 }
 
 TEST(CdrWriter, SequencesAreACountThenTheAlignedElements) {

@@ -30,6 +30,13 @@ class CdrWriter {
   void sequenceLength(std::size_t count);
   void float32Sequence(std::span<const float> values);
   void float64Sequence(std::span<const double> values);
+  /// Bytes laid out as CDR lays them out from a multiple of `alignment` (a power of two), such as
+  /// a run of structs whose size is a multiple of their largest field: aligned once, then copied
+  /// in one piece instead of field by field.
+  void alignedBytes(std::size_t alignment, std::string_view bytes) {
+    align(alignment);
+    out_.append(bytes);
+  }
 
  private:
   /// Bytes of the encapsulation header: alignment counts from its end.

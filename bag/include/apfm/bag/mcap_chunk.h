@@ -42,6 +42,9 @@ class McapChunk {
   /// A message record (times in ns; `sequence` as the channel counts it).
   void addMessage(std::uint16_t channel_id, std::uint32_t sequence, std::uint64_t log_time_ns,
                   std::uint64_t publish_time_ns, std::string_view data);
+  /// Room for `bytes` of message records, paged in only as they are filled: a chunk that
+  /// grows by doubling would page in its earlier, smaller buffers too.
+  void reserve(std::size_t bytes) { records_.reserve(bytes); }
   bool empty() const { return records_.empty(); }
   /// Bytes of message records so far (the uncompressed size).
   std::size_t size() const { return records_.size(); }
