@@ -38,7 +38,8 @@ std::size_t framesPerChunk(const Run& run) {
 struct SolvedChunk {
   McapChunk::Sealed sealed;
   std::vector<std::size_t> changed;  ///< frames whose safe direction changed
-  std::size_t solved = 0;
+  std::size_t frames = 0;            ///< frames in the chunk
+  std::size_t solved = 0;            ///< of which solved (they had a scan)
 };
 
 // What one thread keeps from chunk to chunk.
@@ -63,15 +64,13 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
   // scan, one without keeps its fields, and every frame has fields.
   std::vector<McapRecordingWriter::Sequences> starts(chunks);
   McapRecordingWriter::Sequences next;
-  bool poses = false;
   for (std::size_t i = 0; i < n; ++i) {
     if (i % per_chunk == 0) starts[i / per_chunk] = next;
     if (run.hasScan(i)) ++next.scan;
     ++next.fields;
     if (run.frames[i].pose_world) ++next.pose;
-    poses = poses || run.frames[i].pose_world.has_value();
   }
-  writer.openChannels(true, poses);
+  writer.openChannels(true, next.pose > 0);
 
   const std::size_t threads = resolveThreads(n);
   std::vector<ChunkMaker> makers(threads);
@@ -98,7 +97,9 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
           }
         }
         McapRecordingWriter::Sequences sequences = starts[c];
-        for (std::size_t i = c * per_chunk; i < std::min(n, (c + 1) * per_chunk); ++i) {
+        const std::size_t first = c * per_chunk;
+        done.frames = std::min(n, first + per_chunk) - first;
+        for (std::size_t i = first; i < first + done.frames; ++i) {
           const Frame& in = run.frameAt(i, m.scratch);
           const Solution* solution = nullptr;
           if (in.scan) {
@@ -114,8 +115,8 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
         m.chunk.seal(done.sealed);
         return done;
       },
-      [&](std::size_t c, SolvedChunk&& done) {
-        writer.addChunk(done.sealed, std::min(n, (c + 1) * per_chunk) - c * per_chunk);
+      [&](std::size_t, SolvedChunk&& done) {
+        writer.addChunk(done.sealed, done.frames);
         {
           std::lock_guard lock(spare_mutex);
           spare.push_back(std::move(done.sealed));
