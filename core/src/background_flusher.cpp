@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <system_error>
 
 namespace apfm {
 
@@ -12,10 +13,17 @@ void BackgroundFlusher::request() {
     if (stopping_) return;
     requested_ = true;
   }
-  if (!thread_.joinable()) {
-    thread_ = std::thread(&BackgroundFlusher::loop, this);
-  } else {
+  if (thread_.joinable()) {
     wake_.notify_one();
+    return;
+  }
+  try {
+    thread_ = std::thread(&BackgroundFlusher::loop, this);
+  } catch (const std::system_error&) {
+    // No thread to be had (a process at its limit): the writer's own fsync() flushes it all,
+    // only later. Not asked again.
+    const std::lock_guard lock(mutex_);
+    stopping_ = true;
   }
 }
 

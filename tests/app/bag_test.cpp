@@ -3,6 +3,7 @@
 // every storage a bag comes in, then what the panels show of it.
 #include <QCoreApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineSeries>
 #include <QSignalSpy>
@@ -17,9 +18,11 @@
 #include "apfm/run_resolver.h"
 #include "cdr_builder.h"
 #include "frame_matching.h"
+#include "live/changed_frames_strip.h"
 #include "live/live_controller.h"
 #include "live/what_if.h"
 #include "main_window.h"
+#include "panels/parameters_panel.h"
 #include "panels/scan_panel.h"
 #include "panels/series_panel.h"
 #include "run_facts.h"
@@ -316,6 +319,19 @@ void BagTest::compactScansShowWhatDoublesShow() {
   }
   QVERIFY(model->whatIf());
   QCOMPARE(model->whatIf()->series.total, model->currentSeries().total);
+  // The same parameters: no frame turns elsewhere, though a bag records no safe direction.
+  QCOMPARE(live->changedFramesStrip()->changedFrames().size(), std::size_t{0});
+  // Other parameters: the frames marked are those whose direction differs from the one shown,
+  // the bag solved with the window's parameters.
+  const apfm::Parameters shown = *resolved->meta->parameters;
+  live->parametersPanel()->spinBox(QStringLiteral("threshold"))->setValue(shown.threshold / 2);
+  QVERIFY(done.wait(60000));
+  apfm::Parameters other = shown;
+  other.threshold = shown.threshold / 2;
+  const auto changed = apfm::changedSafeDirections(apfm::resolveRun(plain, shown, "test"),
+                                                   apfm::resolveRun(plain, other, "test"));
+  QVERIFY(changed.size() < plain.frames.size());
+  QCOMPARE(live->changedFramesStrip()->changedFrames(), changed);
 }
 
 // A bag's frames have no fields: the series over time are of the frames as the window solves and

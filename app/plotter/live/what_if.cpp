@@ -9,6 +9,7 @@
 #include "background_pool.h"
 #include "changed_frames_strip.h"
 #include "live_session.h"
+#include "run_facts.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -68,6 +69,22 @@ void WhatIf::apply(const apfm::Parameters& params) {
   model_->setWhatIf(std::move(preview), runName());
   showCurrent();
   debounce_.start();
+}
+
+std::vector<std::size_t> WhatIf::changedFrames(const apfm::Run& resolved) const {
+  // A frame that records no safe direction (a bag's: the window solves it as it is shown) is
+  // compared with the direction the window shows for it, the main run's facts: against the
+  // recording alone every such frame would count as changed, even with the same parameters.
+  const double goal_deg = params_ ? params_->goal_deg : 0.0;
+  const std::vector<FrameFacts>& shown = model_->facts().frames;
+  std::vector<std::size_t> changed;
+  const std::size_t n = std::min(recorded_->frames.size(), resolved.frames.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    std::optional<double> before = apfm::recordedSafeAngleDeg(recorded_->frames[i], goal_deg);
+    if (!before && i < shown.size()) before = shown[i].safe_angle_deg;
+    if (apfm::safeDirectionChanged(resolved.frames[i], before, goal_deg)) changed.push_back(i);
+  }
+  return changed;
 }
 
 QString WhatIf::runName() const {
@@ -131,8 +148,7 @@ void WhatIf::finishResolve() {
     emit resolvedRun(QString::fromStdString(result.error));
     return;
   }
-  strip_->setChangedFrames(
-      apfm::changedSafeDirections(*recorded_, *result.run, params_ ? params_->goal_deg : 0.0));
+  strip_->setChangedFrames(changedFrames(*result.run));
   resolved_ = std::move(result.run);
   resolved_->meta->status.clear();
   model_->setWhatIf(*resolved_, runName());

@@ -57,6 +57,8 @@ class WhatIf : public QObject {
   void finishResolve();
   /// The compared run's name: what differs from the recording ("what-if: sech").
   QString runName() const;
+  /// The frames whose safe direction the re-solved run changes (ChangedFramesStrip's).
+  std::vector<std::size_t> changedFrames(const apfm::Run& resolved) const;
 
   RunModel* model_;
   ChangedFramesStrip* strip_;
