@@ -42,8 +42,12 @@ void addResolveCommand(CLI::App& app) {
       sensor_range = first->scan->range_max_m;
     }
     const Parameters params = resolveParameters(opt->method, sensor_range, base);
+    // What the plotter shows for a frame that records no safe direction (a bag's): its scan
+    // solved with the base, which is what `changed_safe_direction` compares such a frame with.
+    const Parameters shown = resolveParameters(MethodOptions{}, sensor_range, base);
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
-    const bag::ResolvedRecording out = bag::writeResolvedRecording(opt->out, in, params, opt->in);
+    const bag::ResolvedRecording out =
+        bag::writeResolvedRecording(opt->out, in, params, opt->in, &shown);
     for (const auto& w : out.warnings) std::cerr << "apfm: warning: " << w << '\n';
     std::cout << nlohmann::json{{"frames", out.frames},
                                 {"changed_safe_direction", out.changed_safe_direction},

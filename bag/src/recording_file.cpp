@@ -46,6 +46,7 @@ struct SolvedChunk {
 struct ChunkMaker {
   Frame scratch;
   Solution solution;
+  Solution shown_solution;
   McapChunk chunk{kSolvedZstdLevel};
   std::string message;
 };
@@ -54,8 +55,12 @@ struct ChunkMaker {
 // frames are solved, encoded from their solutions (no Frame is made), compressed and CRC'd on
 // one thread of many, and only written in order on this one.
 ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
-                                    const Parameters& params, const std::string& source) {
+                                    const Parameters& params, const std::string& source,
+                                    const Parameters* shown) {
   const auto planner = makePlanner(params);
+  // A frame that records no direction is compared with its scan solved by `shown`: the same
+  // solution as this one when the parameters are the same, so it is solved again only when not.
+  const auto shown_planner = shown && !(*shown == params) ? makePlanner(*shown) : nullptr;
   requireScans(run, source);
   const std::size_t n = run.frames.size();
   const std::size_t per_chunk = framesPerChunk(run);
@@ -109,7 +114,16 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
           }
           const std::optional<double> safe_deg =
               solution ? std::optional<double>(safeAngleDeg(*solution)) : recordedSafeAngleDeg(in);
-          if (safeDirectionChanged(run.frames[i], safe_deg)) done.changed.push_back(i);
+          std::optional<double> before = recordedSafeAngleDeg(run.frames[i]);
+          if (!before && solution && shown) {
+            if (shown_planner) {
+              shown_planner->solveInto(*in.scan, m.shown_solution);
+              before = safeAngleDeg(m.shown_solution);
+            } else {
+              before = safe_deg;
+            }
+          }
+          if (safeDirectionsDiffer(before, safe_deg)) done.changed.push_back(i);
           writer.encodeFrame(m.chunk, sequences, i, in, solution, m.message);
         }
         m.chunk.seal(done.sealed);
@@ -153,13 +167,14 @@ void writeRecording(const std::string& path, const Run& run) {
 }
 
 ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run,
-                                         const Parameters& params, const std::string& source) {
+                                         const Parameters& params, const std::string& source,
+                                         const Parameters* shown) {
   ResolvedRecording out;
   if (recordingFormatFor(path) == RecordingFormat::kJson) {
     const Run solved = resolveRun(run, params, source);
     writeRecording(path, solved);
     out.frames = solved.frames.size();
-    out.changed_safe_direction = changedSafeDirections(run, solved);
+    out.changed_safe_direction = changedSafeDirections(run, solved, 0.0, shown);
     out.warnings = solved.warnings;
     return out;
   }
@@ -168,7 +183,7 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
   McapWriter::Options options;
   options.zstd_level = kSolvedZstdLevel;
   McapRecordingWriter writer(path, meta, mcapStartNs(run), options);
-  out = writeSolvedChunks(writer, run, params, source);
+  out = writeSolvedChunks(writer, run, params, source, shown);
   writer.finish(meta);
   return out;
 }

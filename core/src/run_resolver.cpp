@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <thread>
 
 #include "apfm/angles.h"
@@ -134,12 +135,33 @@ std::optional<double> recordedSafeAngleDeg(const Frame& frame, double goal_deg) 
 }
 
 std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg) {
+  return changedSafeDirections(a, b, goal_deg, nullptr);
+}
+
+std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg,
+                                               const Parameters* shown) {
+  std::unique_ptr<Planner> planner;
+  Frame scratch;
+  Solution solution;
   std::vector<std::size_t> changed;
   const std::size_t n = std::min(a.frames.size(), b.frames.size());
   for (std::size_t i = 0; i < n; ++i) {
-    if (safeDirectionChanged(a.frames[i], b.frames[i], goal_deg)) changed.push_back(i);
+    std::optional<double> before = recordedSafeAngleDeg(a.frames[i], goal_deg);
+    if (!before && shown && a.hasScan(i)) {
+      if (!planner) planner = makePlanner(*shown);
+      planner->solveInto(*a.frameAt(i, scratch).scan, solution);
+      before = safeAngleDeg(solution);
+    }
+    if (safeDirectionsDiffer(before, recordedSafeAngleDeg(b.frames[i], goal_deg))) {
+      changed.push_back(i);
+    }
   }
   return changed;
+}
+
+bool safeDirectionsDiffer(std::optional<double> a_deg, std::optional<double> b_deg) {
+  return a_deg.has_value() != b_deg.has_value() ||
+         (a_deg && std::abs(wrapAngleDeg(wrapAngleDeg(*a_deg) - wrapAngleDeg(*b_deg))) > 1e-6);
 }
 
 bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg) {
@@ -147,9 +169,7 @@ bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg) {
 }
 
 bool safeDirectionChanged(const Frame& a, std::optional<double> b_deg, double goal_deg) {
-  const auto x = recordedSafeAngleDeg(a, goal_deg);
-  return x.has_value() != b_deg.has_value() ||
-         (x && std::abs(wrapAngleDeg(*x - wrapAngleDeg(*b_deg))) > 1e-6);
+  return safeDirectionsDiffer(recordedSafeAngleDeg(a, goal_deg), b_deg);
 }
 
 }  // namespace apfm

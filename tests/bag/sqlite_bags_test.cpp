@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "apfm/bag/bag_folder.h"
 #include "apfm/bag/mcap_reader.h"
@@ -286,6 +287,35 @@ TEST(SqliteBags, ResolvedBagKeepsItsStamps) {
   const std::string sim_text((std::istreambuf_iterator<char>(sim)),
                              std::istreambuf_iterator<char>());
   EXPECT_EQ(sim_text.find("start_time_ns"), std::string::npos);
+}
+
+// A bag records no safe direction: `apfm resolve` compares each frame with its scan solved as
+// the plotter shows it (`shown`, the base parameters). The same parameters change nothing,
+// other ones change the frames whose direction moves; without `shown` every solved frame
+// counts as changed (it gained a direction). MCAP (solved in chunks) and JSON agree.
+TEST(SqliteBags, ResolvedBagIsComparedWithTheDirectionsShown) {
+  const std::string dir = tempDir("shown");
+  test::writeSqliteBag(dir + "/bag_0.db3", 4, kTopics, turtleMessages());
+  LoadOptions compact;
+  compact.compact_scans = true;
+  const apfm::Run bag = loadRun(dir + "/bag_0.db3", compact);
+  const Parameters shown;
+  Parameters other;
+  other.goal_deg = 20.0;  // the fixture's scans are alike: every frame turns, or none does
+  const auto expected =
+      changedSafeDirections(resolveRun(bag, shown, "bag"), resolveRun(bag, other, "bag"));
+  ASSERT_FALSE(expected.empty());
+  for (const std::string& out : {dir + "/run.mcap", dir + "/run.json"}) {
+    EXPECT_TRUE(
+        writeResolvedRecording(out, bag, shown, "bag", &shown).changed_safe_direction.empty())
+        << out;
+    EXPECT_EQ(writeResolvedRecording(out, bag, other, "bag", &shown).changed_safe_direction,
+              expected)
+        << out;
+    EXPECT_EQ(writeResolvedRecording(out, bag, shown, "bag").changed_safe_direction.size(),
+              bag.frames.size())
+        << out;
+  }
 }
 
 TEST(SqliteBags, BadStartTimeIsNamed) {

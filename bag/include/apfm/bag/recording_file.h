@@ -29,14 +29,16 @@ struct ResolvedRecording {
 };
 
 /// Writes resolveRun(run, params, source) to `path` as writeRecording would, and compares it
-/// with `run` (changedSafeDirections). An MCAP recording is streamed a chunk at a time: each
-/// thread (one a core) solves a chunk's frames, encodes them from the planner's solutions,
-/// compresses the chunk (zstd level -3) and takes its CRCs, and this thread writes the chunks
-/// in order, so a one-hour bag is never held solved (its three fields are ten times its
-/// scans); its messages are those of writeMcapRecording(resolveRun(...)). A JSON recording is
-/// written whole. Throws apfm::Error as resolveRun and writeRecording do; nothing is written
-/// then.
+/// with `run` (changedSafeDirections, with `shown` for the frames that record no safe
+/// direction: a bag's are compared with what `shown` solves them to). An MCAP recording is streamed
+/// a chunk at a time: each thread (one a core) solves a chunk's frames, encodes them from the
+/// planner's solutions, compresses the chunk (zstd level -3) and takes its CRCs, and this thread
+/// writes the chunks in order, so a one-hour bag is never held solved (its three fields are ten
+/// times its scans); its messages are those of writeMcapRecording(resolveRun(...)). A JSON
+/// recording is written whole. Throws apfm::Error as resolveRun and writeRecording do; nothing is
+/// written then.
 ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run,
-                                         const Parameters& params, const std::string& source);
+                                         const Parameters& params, const std::string& source,
+                                         const Parameters* shown = nullptr);
 
 }  // namespace apfm::bag
