@@ -309,7 +309,7 @@ void BagTest::compactScansShowWhatDoublesShow() {
   live->applyParameters();
   QVERIFY(done.wait(60000));
   QCOMPARE(done.takeFirst().at(0).toString(), QString());
-  const std::optional<apfm::Run>& resolved = live->whatIf()->resolved();
+  const apfm::Run* resolved = live->whatIf()->resolved();
   QVERIFY(resolved && resolved->meta && resolved->meta->parameters);
   const apfm::Run expected = apfm::resolveRun(plain, *resolved->meta->parameters, "test");
   QCOMPARE(resolved->frames.size(), expected.frames.size());

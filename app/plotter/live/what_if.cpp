@@ -42,7 +42,7 @@ void WhatIf::clear() {
   has_recorded_ = false;
   recorded_.reset();
   params_.reset();
-  resolved_.reset();
+  resolved_ = false;
   solved_.clear();
   again_ = false;
   model_->setWhatIf(std::nullopt, QString());
@@ -54,7 +54,7 @@ void WhatIf::apply(const apfm::Parameters& params) {
   params.validate();
   if (!recorded_) recorded_ = std::make_shared<const apfm::Run>(model_->run());
   params_ = params;
-  resolved_.reset();
+  resolved_ = false;
   solved_.clear();
   // Until the whole run is re-solved the compared run is the recording with each frame
   // re-solved as it is shown.
@@ -85,6 +85,11 @@ std::vector<std::size_t> WhatIf::changedFrames(const apfm::Run& resolved) const 
     if (apfm::safeDirectionChanged(resolved.frames[i], before, goal_deg)) changed.push_back(i);
   }
   return changed;
+}
+
+const apfm::Run* WhatIf::resolved() const {
+  const ComparedRun* shown = resolved_ ? model_->whatIf() : nullptr;
+  return shown ? &shown->run : nullptr;
 }
 
 QString WhatIf::runName() const {
@@ -128,7 +133,7 @@ void WhatIf::startResolve() {
   watcher_.setFuture(QtConcurrent::run(backgroundPool(), [recorded, params, source] {
     Result result;
     try {
-      result.run = apfm::resolveRun(*recorded, params, source);
+      result.run = std::make_shared<apfm::Run>(apfm::resolveRun(*recorded, params, source));
     } catch (const apfm::Error& error) {
       result.error = error.what();
     }
@@ -149,9 +154,10 @@ void WhatIf::finishResolve() {
     return;
   }
   strip_->setChangedFrames(changedFrames(*result.run));
-  resolved_ = std::move(result.run);
-  resolved_->meta->status.clear();
-  model_->setWhatIf(*resolved_, runName());
+  result.run->meta->status.clear();
+  resolved_ = true;
+  // Moved into the model: the only copy kept (the future's result is left empty).
+  model_->setWhatIf(std::move(*result.run), runName());
   emit resolvedRun(QString());
 }
 

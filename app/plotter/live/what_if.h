@@ -39,8 +39,9 @@ class WhatIf : public QObject {
   /// Re-solves with `params`: the current frame at once, the whole run shortly after (a burst of
   /// edits while dragging a slider starts one re-solve). Throws apfm::Error on bad parameters.
   void apply(const apfm::Parameters& params);
-  /// The last whole-run re-solve, if one finished for the current parameters.
-  const std::optional<apfm::Run>& resolved() const { return resolved_; }
+  /// The last whole-run re-solve, if one finished for the current parameters: the model's
+  /// what-if run (held once: for a one-hour bag a re-solved run is most of a GB); null before.
+  const apfm::Run* resolved() const;
 
  signals:
   /// A whole-run re-solve finished (or failed: `error` is its one line).
@@ -48,7 +49,9 @@ class WhatIf : public QObject {
 
  private:
   struct Result {
-    std::optional<apfm::Run> run;
+    /// Shared, so that handing the result over copies a pointer, not the run (for a one-hour
+    /// bag most of a GB).
+    std::shared_ptr<apfm::Run> run;
     std::string error;
   };
 
@@ -65,7 +68,7 @@ class WhatIf : public QObject {
   bool has_recorded_ = false;
   std::shared_ptr<const apfm::Run> recorded_;  ///< the copy, from the first apply() on
   std::optional<apfm::Parameters> params_;
-  std::optional<apfm::Run> resolved_;
+  bool resolved_ = false;  ///< the model's what-if run is the whole re-solved run
   QTimer debounce_;
   QFutureWatcher<Result> watcher_;
   bool again_ = false;
