@@ -135,23 +135,17 @@ std::optional<double> recordedSafeAngleDeg(const Frame& frame, double goal_deg) 
 }
 
 std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg) {
-  return changedSafeDirections(a, b, goal_deg, nullptr);
+  return changedSafeDirections(a, b, goal_deg, std::function<std::optional<double>(std::size_t)>());
 }
 
-std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg,
-                                               const Parameters* shown) {
-  std::unique_ptr<Planner> planner;
-  Frame scratch;
-  Solution solution;
+std::vector<std::size_t> changedSafeDirections(
+    const Run& a, const Run& b, double goal_deg,
+    const std::function<std::optional<double>(std::size_t)>& unrecorded) {
   std::vector<std::size_t> changed;
   const std::size_t n = std::min(a.frames.size(), b.frames.size());
   for (std::size_t i = 0; i < n; ++i) {
     std::optional<double> before = recordedSafeAngleDeg(a.frames[i], goal_deg);
-    if (!before && shown && a.hasScan(i)) {
-      if (!planner) planner = makePlanner(*shown);
-      planner->solveInto(*a.frameAt(i, scratch).scan, solution);
-      before = safeAngleDeg(solution);
-    }
+    if (!before && unrecorded) before = unrecorded(i);
     if (safeDirectionsDiffer(before, recordedSafeAngleDeg(b.frames[i], goal_deg))) {
       changed.push_back(i);
     }
@@ -159,17 +153,25 @@ std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, doubl
   return changed;
 }
 
+std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg,
+                                               const Parameters* shown) {
+  if (!shown) return changedSafeDirections(a, b, goal_deg);
+  const bool b_is_shown = b.meta && b.meta->parameters && *b.meta->parameters == *shown;
+  std::unique_ptr<Planner> planner;
+  Frame scratch;
+  Solution solution;
+  return changedSafeDirections(a, b, goal_deg, [&](std::size_t i) -> std::optional<double> {
+    if (!a.hasScan(i)) return std::nullopt;
+    if (b_is_shown) return recordedSafeAngleDeg(b.frames[i], goal_deg);
+    if (!planner) planner = makePlanner(*shown);
+    planner->solveInto(*a.frameAt(i, scratch).scan, solution);
+    return safeAngleDeg(solution);
+  });
+}
+
 bool safeDirectionsDiffer(std::optional<double> a_deg, std::optional<double> b_deg) {
   return a_deg.has_value() != b_deg.has_value() ||
-         (a_deg && std::abs(wrapAngleDeg(wrapAngleDeg(*a_deg) - wrapAngleDeg(*b_deg))) > 1e-6);
-}
-
-bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg) {
-  return safeDirectionChanged(a, recordedSafeAngleDeg(b, goal_deg), goal_deg);
-}
-
-bool safeDirectionChanged(const Frame& a, std::optional<double> b_deg, double goal_deg) {
-  return safeDirectionsDiffer(recordedSafeAngleDeg(a, goal_deg), b_deg);
+         (a_deg && std::abs(wrapAngleDeg(*a_deg - wrapAngleDeg(*b_deg))) > 1e-6);
 }
 
 }  // namespace apfm

@@ -75,16 +75,10 @@ std::vector<std::size_t> WhatIf::changedFrames(const apfm::Run& resolved) const 
   // A frame that records no safe direction (a bag's: the window solves it as it is shown) is
   // compared with the direction the window shows for it, the main run's facts: against the
   // recording alone every such frame would count as changed, even with the same parameters.
-  const double goal_deg = params_ ? params_->goal_deg : 0.0;
   const std::vector<FrameFacts>& shown = model_->facts().frames;
-  std::vector<std::size_t> changed;
-  const std::size_t n = std::min(recorded_->frames.size(), resolved.frames.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    std::optional<double> before = apfm::recordedSafeAngleDeg(recorded_->frames[i], goal_deg);
-    if (!before && i < shown.size()) before = shown[i].safe_angle_deg;
-    if (apfm::safeDirectionChanged(resolved.frames[i], before, goal_deg)) changed.push_back(i);
-  }
-  return changed;
+  return apfm::changedSafeDirections(
+      *recorded_, resolved, params_ ? params_->goal_deg : 0.0,
+      [&](std::size_t i) { return i < shown.size() ? shown[i].safe_angle_deg : std::nullopt; });
 }
 
 const apfm::Run* WhatIf::resolved() const {

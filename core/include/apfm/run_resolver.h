@@ -64,19 +64,19 @@ std::optional<double> recordedSafeAngleDeg(const Frame& frame, double goal_deg =
 /// Indices of the frames whose safe direction differs (by more than 1e-6 deg) between two runs
 /// of the same scans; ties in files without a recorded direction break towards `goal_deg`.
 std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg = 0.0);
-/// The same, where a frame of `a` that records no direction but has a scan (a bag's) is compared
-/// with the direction `shown` solves its scan to: what the plotter shows for it, and what `b`
-/// would have with the same parameters. Without `shown` such a frame counts as changed.
+/// The same, where frame i of `a`, when it records no direction (a bag's), is compared with
+/// `unrecorded(i)` instead (none: no direction, so it counts as changed where `b` has one).
+std::vector<std::size_t> changedSafeDirections(
+    const Run& a, const Run& b, double goal_deg,
+    const std::function<std::optional<double>(std::size_t)>& unrecorded);
+/// The same with the direction `shown` solves such a frame's scan to: what the plotter shows for
+/// it, and what `b` would have with the same parameters (when `b` carries `shown` in its meta,
+/// its own directions are those, and nothing is solved again). Without `shown` such a frame
+/// counts as changed.
 std::vector<std::size_t> changedSafeDirections(const Run& a, const Run& b, double goal_deg,
                                                const Parameters* shown);
 /// Whether two safe directions (degrees; none: no direction) differ, as changedSafeDirections
 /// counts it.
 bool safeDirectionsDiffer(std::optional<double> a_deg, std::optional<double> b_deg);
-/// Whether one frame's safe direction differs between `a` and `b`, as changedSafeDirections
-/// counts it.
-bool safeDirectionChanged(const Frame& a, const Frame& b, double goal_deg = 0.0);
-/// The same against a direction already known (degrees, robot frame; none: no direction), such
-/// as safeAngleDeg of a frame's solution: a frame need not be built to be compared.
-bool safeDirectionChanged(const Frame& a, std::optional<double> b_deg, double goal_deg = 0.0);
 
 }  // namespace apfm
