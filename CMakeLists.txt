@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(apfm_plotter VERSION 0.1.0 DESCRIPTION "Laplace APFM plotter and simulator" LANGUAGES CXX)
+project(apfm_plotter VERSION 0.3.0 DESCRIPTION "Laplace APFM plotter and simulator" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,3 +52,22 @@ if(APFM_BUILD_TESTS)
 endif()
 
 install(DIRECTORY samples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/apfm-plotter/samples)
+install(FILES resources/apfm-plotter-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+        RENAME apfm-plotter.xml)
+install(FILES resources/debian/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/apfm-plotter)
+
+# Manual pages from the programs' own --help (tools/make_man.sh), for the package and
+# `cmake --install`; not in instrumented builds, whose programs are not installed.
+if(APFM_BUILD_PLOTTER AND NOT APFM_SANITIZE AND NOT APFM_FUZZ)
+  set(APFM_MAN_DIR ${CMAKE_CURRENT_BINARY_DIR}/man)
+  add_custom_command(OUTPUT ${APFM_MAN_DIR}/apfm.1.gz
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/make_man.sh ${APFM_MAN_DIR} $<TARGET_FILE:apfm>
+            $<TARGET_FILE:apfm-plotter> ${PROJECT_VERSION}
+    DEPENDS apfm apfm-plotter tools/make_man.sh
+    COMMENT "Manual pages from --help")
+  add_custom_target(apfm_man ALL DEPENDS ${APFM_MAN_DIR}/apfm.1.gz)
+  install(DIRECTORY ${APFM_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1
+          FILES_MATCHING PATTERN "*.1.gz")
+endif()
+
+include(cmake/ApfmPackage.cmake)

@@ -14,7 +14,7 @@ echo "== The paper's run: apfm simulate in samples/rooms/paper_room.json (step_t
 echo "   recording: out/paper_run.json"
 echo "== first scan (the paper's Fig. 6-7: safe direction -14 deg)"
 "$apfm" scan --room samples/rooms/paper_room.json --pose 0,0,0 > out/paper_t1_scan.json
-"$apfm" fields --scan out/paper_t1_scan.json | python3 -c '
+"$apfm" fields --scan out/paper_t1_scan.json | /usr/bin/python3 -c '
 import json, sys
 d = json.load(sys.stdin)
 print("   safe direction:", d["safe_angle_deg"], "deg")

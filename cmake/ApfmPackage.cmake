@@ -1,0 +1,34 @@
+# The Debian package: `cmake --build BUILD --target package` writes
+# BUILD/apfm-plotter_<version>_<arch>.deb with everything `cmake --install` puts under /usr.
+# Its Depends come from the binaries' linked libraries (dpkg-shlibdeps, as PlotJuggler's .deb
+# does); only what no binary links (fonts for the labels, the Python module's interpreter and
+# NumPy) is named by hand, in APFM_DEB_EXTRA_DEPENDS.
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME apfm-plotter)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_VENDOR "APFM Plotter")
+set(CPACK_PACKAGE_CONTACT "APFM Plotter maintainers <apfm-plotter@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Laplace APFM obstacle avoidance: plotter, simulator and command line")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "Laplace APFM obstacle avoidance: plotter, simulator and command line\n\
+ See, scan by scan, why a mobile robot turned where it did under the Laplace\n\
+ Artificial Potential Field Method: replay LiDAR runs, ROS 2 bags and MCAP\n\
+ files, re-solve them with other parameters and kernels, simulate rooms and\n\
+ Gazebo worlds in a 2D simulator, evaluate methods over BARN, and export the\n\
+ paper's figures. Ships apfm (command line), apfm-plotter (Qt 6) and samples.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(APFM_DEB_EXTRA_DEPENDS "fonts-dejavu-core" CACHE STRING
+    "Runtime packages that no binary links (dpkg-shlibdeps cannot see them)")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "${APFM_DEB_EXTRA_DEPENDS}")
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${APFM_SOURCE_DIR}/resources/debian/prerm)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+# Every component goes into the one package.
+set(CPACK_DEB_COMPONENT_INSTALL OFF)
+set(CPACK_STRIP_FILES ON)
+include(CPack)
