@@ -37,9 +37,10 @@ cd "$work"
 apfm --version
 apfm simulate --room $share/samples/rooms/paper_room.json --out "$work/run.json"
 apfm inspect "$work/run.json" >/dev/null
-apfm import-world $share/samples/worlds/turtlebot3/worlds/turtlebot3_world.world --out "$work/world.json"
+apfm import-world $share/samples/worlds/turtlebot3/worlds/turtlebot3_world.world --start -2.0,-0.5,0 \
+  --out "$work/world.json" 2>"$work/import.log" || { cat "$work/import.log"; fail "import-world"; }
 apfm simulate --room "$work/world.json" --out "$work/world_run.json" >/dev/null
-apfm evaluate --benchmark barn --rooms $share/samples/benchmarks/barn --out "$work/barn.csv" >/dev/null
+apfm evaluate --benchmark barn --rooms $share/samples/benchmarks/barn --out "$work/barn.csv" >/dev/null 2>"$work/evaluate.log"
 [ "$(tail -n +2 "$work/barn.csv" | wc -l)" -ge 12 ] || fail "evaluate over the installed BARN worlds"
 unset DISPLAY WAYLAND_DISPLAY QT_QPA_PLATFORM
 apfm-plotter --export "$work/figures" --frames 0,27 --format png,svg "$work/run.json" >"$work/figures.txt"

@@ -10,13 +10,13 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "APFM Plotter")
 set(CPACK_PACKAGE_CONTACT "APFM Plotter maintainers <apfm-plotter@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Laplace APFM obstacle avoidance: plotter, simulator and command line")
+# CPack puts the summary above this as the synopsis line and indents each line.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-    "Laplace APFM obstacle avoidance: plotter, simulator and command line\n\
- See, scan by scan, why a mobile robot turned where it did under the Laplace\n\
- Artificial Potential Field Method: replay LiDAR runs, ROS 2 bags and MCAP\n\
- files, re-solve them with other parameters and kernels, simulate rooms and\n\
- Gazebo worlds in a 2D simulator, evaluate methods over BARN, and export the\n\
- paper's figures. Ships apfm (command line), apfm-plotter (Qt 6) and samples.")
+    "See, scan by scan, why a mobile robot turned where it did under the Laplace
+Artificial Potential Field Method: replay LiDAR runs, ROS 2 bags and MCAP
+files, re-solve them with other parameters and kernels, simulate rooms and
+Gazebo worlds in a 2D simulator, evaluate methods over BARN, and export the
+paper's figures. Ships apfm (command line), apfm-plotter (Qt 6) and samples.")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)

@@ -19,19 +19,20 @@ roff_page() {
   printf '.fi\n'
   if [ "$name" = apfm ]; then
     printf '.SH SEE ALSO\n'
-    printf '%s\n' "$commands" | sed 's/.*/.BR apfm-& (1),/' | sed '$ s/,$//'
+    printf '%s\n' "$commands" | sed 's/.*/.BR apfm-& (1),/'
     printf '.BR apfm-plotter (1)\n'
   fi
   printf '.SH FILES\n/usr/share/apfm-plotter/samples: rooms, worlds, BARN, styles and runs.\n'
 }
 
-help=$("$apfm" --help)
-commands=$(printf '%s\n' "$help" | awk '/^SUBCOMMANDS:/ { on = 1; next } on && /^  [a-z]/ { print $1 }')
+# The programs print the path they were started by; a manual page names them.
+help=$("$apfm" --help | sed "s|$apfm|apfm|g")
+commands=$(printf '%s\n' "$help" | awk 'tolower($0) ~ /^subcommands:/ { on = 1; next } on && /^  [a-z]/ { print $1 }')
 printf '%s\n' "$help" | roff_page apfm "the Laplace artificial potential field method on LiDAR scans, rooms and bags" \
   | gzip -n9 >"$out/apfm.1.gz"
 for c in $commands; do
-  summary=$(printf '%s\n' "$help" | awk -v c="$c" '$1 == c { $1 = ""; sub(/^ +/, ""); print; exit }')
-  "$apfm" "$c" --help | roff_page "apfm-$c" "${summary:-apfm $c}" | gzip -n9 >"$out/apfm-$c.1.gz"
+  summary=$(printf '%s\n' "$help" | awk -v c="$c" '$1 == c { $1 = ""; sub(/^ +/, ""); sub(/[:;(].*/, ""); print; exit }')
+  "$apfm" "$c" --help | sed "s|$apfm|apfm|g" | roff_page "apfm-$c" "${summary:-apfm $c}" | gzip -n9 >"$out/apfm-$c.1.gz"
 done
-"$plotter" --help | roff_page apfm-plotter "replay, compare and export Laplace APFM runs, bags and simulations" \
+"$plotter" --help | sed "s|$plotter|apfm-plotter|g" | roff_page apfm-plotter "replay, compare and export Laplace APFM runs, bags and simulations" \
   | gzip -n9 >"$out/apfm-plotter.1.gz"
