@@ -47,7 +47,7 @@ target_include_directories(apfm_sim SYSTEM PRIVATE
 # SDFormat and Assimp live in a module of their own that apfm_sim loads on the first Gazebo world:
 # linked into the programs, libsdformat's static initialisers would cost every start about 35 ms.
 add_library(apfm_sdf_world MODULE src/sdf_world_reader.cpp src/model_uri_resolver.cpp
-            src/include_scanner.cpp src/mesh_slicer.cpp)
+            src/include_scanner.cpp src/mesh_slicer.cpp src/bounded_mesh_files.cpp)
 target_include_directories(apfm_sdf_world PRIVATE src)
 target_link_libraries(apfm_sdf_world PRIVATE sdformat12::sdformat12 assimp::assimp EXPAT::EXPAT)
 set_target_properties(apfm_sdf_world PROPERTIES CXX_VISIBILITY_PRESET hidden

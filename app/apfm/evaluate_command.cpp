@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include "apfm/error.h"
 #include "apfm/eval/benchmark.h"
@@ -13,6 +14,7 @@
 #include "apfm/eval/summary.h"
 #include "apfm/json_file.h"
 #include "apfm/parameters_file.h"
+#include "apfm/sim/room_loader.h"
 #include "command.h"
 #include "world_options.h"
 
@@ -65,6 +67,15 @@ void printWarnings(const std::vector<std::string>& warnings) {
   for (const auto& w : warnings) std::cerr << "evaluate: warning: " << w << "\n";
 }
 
+/// The first item of `items` that is there twice, or "".
+std::string repeatedItem(const std::vector<std::string>& items) {
+  std::set<std::string> seen;
+  for (const std::string& item : items) {
+    if (!seen.insert(item).second) return item;
+  }
+  return {};
+}
+
 }  // namespace
 
 void addEvaluateCommand(CLI::App& app) {
@@ -82,6 +93,38 @@ void addEvaluateCommand(CLI::App& app) {
     std::string merge_out;
     std::string record_format = "mcap", record_only = "all";
     std::string benchmark;
+  };
+  // Outputs that would overwrite each other or land where the next evaluate reads its rooms.
+  const auto checkOutputPaths = [](const Options& o) {
+    namespace fs = std::filesystem;
+    const auto same = [](const std::string& a, const std::string& b) {
+      std::error_code ec;
+      return !a.empty() && !b.empty() &&
+             fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec) && !ec;
+    };
+    if (same(o.out, o.summary)) {
+      throw Error("evaluate: --out and --summary are the same file (" + o.out + ")");
+    }
+    if (same(o.record, o.rooms)) {
+      throw Error("evaluate: --record " + o.record +
+                  " is the --rooms folder: its recordings' rooms would be read as rooms next time");
+    }
+    const std::pair<const char*, const std::string*> outputs[] = {{"--out", &o.out},
+                                                                  {"--summary", &o.summary}};
+    for (const auto& [name, path] : outputs) {
+      if (path->empty()) continue;
+      const fs::path parent = fs::path(*path).parent_path();
+      if (same(parent.empty() ? "." : parent.string(), o.record)) {
+        throw Error(std::string("evaluate: ") + name + " " + *path +
+                    " is in the --record folder, where the runs are written");
+      }
+      const std::string ext = fs::path(*path).extension().string();
+      if ((ext == ".json" || sim::isWorldFile(*path)) &&
+          same(parent.empty() ? "." : parent.string(), o.rooms)) {
+        throw Error(std::string("evaluate: ") + name + " " + *path +
+                    " is in the --rooms folder: the next evaluate would read it as a room");
+      }
+    }
   };
   auto opt = std::make_shared<Options>();
   auto* rooms_opt =
@@ -121,7 +164,11 @@ void addEvaluateCommand(CLI::App& app) {
   merge->add_option("--out", opt->merge_out, "merged results.csv to write");
   merge->add_option("--benchmark", opt->benchmark,
                     "The shards' benchmark: print its table and context line");
-  merge->callback([opt] {
+  merge->callback([opt, checkOutputPaths] {
+    Options outputs;
+    outputs.out = opt->merge_out;
+    outputs.summary = opt->summary;
+    checkOutputPaths(outputs);
     std::vector<eval::RunMetrics> rows;
     // A shard given twice, or two shards holding the same run, would count runs twice.
     std::map<std::string, std::string> shard_of_file;
@@ -152,7 +199,7 @@ void addEvaluateCommand(CLI::App& app) {
     }
   });
 
-  cmd->callback([cmd, merge, opt] {
+  cmd->callback([cmd, merge, opt, checkOutputPaths] {
     if (merge->parsed()) return;
     if (opt->out.empty()) throw Error("evaluate: --out results.csv is required");
     const bool is_benchmark = !opt->benchmark.empty();
@@ -166,24 +213,26 @@ void addEvaluateCommand(CLI::App& app) {
     const nlohmann::json user = opt->params.empty() ? nlohmann::json() : readJsonFile(opt->params);
     const std::vector<std::string> methods = splitList(opt->kernels);
     if (methods.empty()) throw Error("evaluate: --kernels names no method");
+    if (const std::string twice = repeatedItem(methods); !twice.empty()) {
+      throw Error("evaluate: --kernels names " + twice + " twice");
+    }
+    checkOutputPaths(*opt);
     std::map<std::string, Parameters> per_method;
     for (const auto& m : methods) per_method[m] = protocol.parametersFor(m, user, opt->params);
     const Parameters params = per_method.begin()->second;
     std::vector<eval::GeneratedRoom> rooms;
+    std::vector<std::string> skipped;
     if (opt->generate > 0) {
       rooms = eval::RoomGenerator(opt->difficulty, opt->seed, params).generate(0, opt->generate);
     } else if (!opt->rooms.empty()) {
-      rooms = eval::loadRoomDir(opt->rooms, params, opt->world.model_paths);
+      rooms = eval::loadRoomDir(opt->rooms, params, opt->world.model_paths, &skipped);
       for (auto& room : rooms) room.room = placed(std::move(room.room), opt->world);
     } else {
       throw Error("evaluate: give --rooms DIR or --generate N");
     }
-    if (!opt->shard.empty()) {
-      int index = -1, count = 0;
-      char extra = 0;
-      if (std::sscanf(opt->shard.c_str(), "%d/%d%c", &index, &count, &extra) != 2) {
-        throw Error("--shard '" + opt->shard + "': want I/N, such as 0/4");
-      }
+    printWarnings(skipped);
+    if (cmd->count("--shard") > 0) {
+      const auto [index, count] = eval::parseShard(opt->shard);
       rooms = eval::shard(std::move(rooms), index, count);
     }
     for (auto& room : rooms) protocol.prepare(room);

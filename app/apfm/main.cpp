@@ -2,9 +2,12 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
+#include <string>
 
 #include "apfm/error.h"
 #include "apfm/input_files.h"
+#include "apfm/quoted.h"
 #include "command.h"
 #include "usage_error.h"
 
@@ -34,10 +37,19 @@ int main(int argc, char** argv) {
               << '\n';
     return apfm::cli::kUsageExitCode;
   } catch (const apfm::Error& e) {
-    std::cerr << "apfm: " << e.what() << '\n';
+    std::cerr << "apfm: " << apfm::cutLine(e.what()) << '\n';
+    return apfm::cli::kUsageExitCode;
+  } catch (const std::bad_alloc&) {
+    // Out of memory names no file by itself: the command line does.
+    std::string command;
+    for (int i = 1; i < argc; ++i) command += std::string(i > 1 ? " " : "") + argv[i];
+    std::cerr << "apfm: "
+              << apfm::cutLine("out of memory (an input larger than this machine can hold?): " +
+                               command)
+              << '\n';
     return apfm::cli::kUsageExitCode;
   } catch (const std::exception& e) {
-    std::cerr << "apfm: " << e.what() << '\n';
+    std::cerr << "apfm: " << apfm::cutLine(e.what()) << '\n';
     return apfm::cli::kUsageExitCode;
   }
   return 0;

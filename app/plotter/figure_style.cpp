@@ -1,11 +1,13 @@
 #include "figure_style.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
 #include "apfm/json_file.h"
 #include "apfm/json_path.h"
+#include "axis_span.h"
 
 namespace apfm::plotter {
 
@@ -72,9 +74,19 @@ FigureStyle::Range rangeOf(const apfm::JsonPath& where, const json& value) {
   FigureStyle::Range range;
   if (value.is_string() && value.get<std::string>() == "auto") return range;
   if (!value.is_array() || value.size() != 2) where.fail("must be \"auto\" or [min, max]");
-  if (!value[0].is_null()) range.min = where.index(0).number(value[0]);
-  if (!value[1].is_null()) range.max = where.index(1).number(value[1]);
+  const auto end = [&](std::size_t i) {
+    const double number = where.index(i).number(value[i]);
+    if (!std::isfinite(number) || std::abs(number) > kMaxAxisValue) {
+      where.index(i).fail("must be finite and within +-1e12");
+    }
+    return number;
+  };
+  if (!value[0].is_null()) range.min = end(0);
+  if (!value[1].is_null()) range.max = end(1);
   if (range.min && range.max && !(*range.min < *range.max)) where.fail("min must be below max");
+  if (range.min && range.max && !usableSpan(*range.min, *range.max)) {
+    where.fail("the span must be at least 1e-9 of the values' magnitude");
+  }
   return range;
 }
 

@@ -4,9 +4,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "apfm/bag/storage.h"
 #include "apfm/error.h"
+#include "apfm/json_file.h"
+#include "apfm/quoted.h"
+#include "apfm/reached_file.h"
 
 namespace apfm::bag {
 namespace fs = std::filesystem;
@@ -21,12 +26,37 @@ struct Listing {
   int version = 0;
 };
 
+/// A file metadata.yaml lists, which must lie in the bag's folder: no absolute path, and nothing
+/// that leaves the folder through `..` or a symbolic link.
+std::string listedFile(const std::string& folder, const std::string& yaml_path,
+                       const std::string& name) {
+  const fs::path relative = fs::path(name).lexically_normal();
+  const auto refuse = [&](const std::string& why) {
+    throw Error(yaml_path + ": lists " + quotedExcerpt(name) + ", " + why +
+                " (a bag's files are in its folder)");
+  };
+  if (name.empty()) refuse("an empty name");
+  if (relative.is_absolute()) refuse("an absolute path");
+  if (!relative.empty() && *relative.begin() == "..") refuse("a path out of the folder");
+  const fs::path file = fs::path(folder) / relative;
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(file, ec);
+  const fs::path home = fs::weakly_canonical(folder, ec);
+  if (!ec) {
+    const auto end = std::mismatch(home.begin(), home.end(), real.begin(), real.end()).first;
+    if (end != home.end()) refuse("a link out of the folder");
+  }
+  return file.string();
+}
+
 Listing readMetadata(const std::string& folder, const std::string& yaml_path,
                      std::vector<std::string>& notes) {
   Listing out;
   YAML::Node root;
+  // Read by us (only a regular file, bounded, without blocking), parsed from memory.
+  const std::string text = readRegularFile(yaml_path, kMaxSmallFileBytes);
   try {
-    root = YAML::LoadFile(yaml_path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(yaml_path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
@@ -55,9 +85,13 @@ Listing readMetadata(const std::string& folder, const std::string& yaml_path,
     if (!paths || !paths.IsSequence()) {
       throw Error(yaml_path + ": no `relative_file_paths` list");
     }
+    std::unordered_set<std::string> listed;
     for (const YAML::Node& p : paths) {
-      const std::string file = (fs::path(folder) / p.as<std::string>()).string();
-      out.files.push_back(file);
+      const std::string name = p.as<std::string>();
+      out.files.push_back(listedFile(folder, yaml_path, name));
+      if (!listed.insert(out.files.back()).second) {
+        throw Error(yaml_path + ": lists " + quotedExcerpt(name) + " twice");
+      }
     }
   } catch (const YAML::Exception& e) {
     throw Error(yaml_path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
@@ -97,19 +131,17 @@ BagFolder::BagFolder(const std::string& folder) {
   for (const std::string& f : listing.files) {
     files_.push_back(openStorageFile(f, listing.zstd_messages));
   }
-  // One topic list over the files, in order of first appearance.
+  // One topic list over the files, in order of first appearance (found by hash: files may
+  // hold tens of thousands of topics).
+  std::unordered_map<std::string, std::size_t> topic_by_name;
   for (const auto& file : files_) {
     const BagInfo& fi = file->info();
     std::vector<std::size_t> map;
     for (const TopicInfo& t : fi.topics) {
-      auto it = std::find_if(info_.topics.begin(), info_.topics.end(),
-                             [&](const TopicInfo& x) { return x.name == t.name; });
-      if (it == info_.topics.end()) {
-        info_.topics.push_back(TopicInfo{t.name, t.type, 0});
-        it = info_.topics.end() - 1;
-      }
-      it->count += t.count;
-      map.push_back(static_cast<std::size_t>(it - info_.topics.begin()));
+      const auto [it, added] = topic_by_name.try_emplace(t.name, info_.topics.size());
+      if (added) info_.topics.push_back(TopicInfo{t.name, t.type, 0});
+      info_.topics[it->second].count += t.count;
+      map.push_back(it->second);
     }
     topic_map_.push_back(std::move(map));
     if (fi.messages > 0) {
@@ -133,6 +165,8 @@ BagFolder::~BagFolder() = default;
 void BagFolder::readMessages(const std::vector<bool>& wanted, const MessageFn& fn,
                              const ProgressFn& progress, const std::atomic<bool>* cancel) {
   std::uint64_t number_base = 0;
+  // What damage_ holds, by hash: each file may add millions of places.
+  std::unordered_set<std::string> known(damage_.begin(), damage_.end());
   for (std::size_t i = 0; i < files_.size(); ++i) {
     const auto& map = topic_map_[i];
     std::vector<bool> file_wanted(map.size());
@@ -149,7 +183,7 @@ void BagFolder::readMessages(const std::vector<bool>& wanted, const MessageFn& f
         part, cancel);
     number_base += files_[i]->info().messages;
     for (const std::string& d : files_[i]->damage()) {
-      if (std::find(damage_.begin(), damage_.end(), d) == damage_.end()) damage_.push_back(d);
+      if (known.insert(d).second) damage_.push_back(d);
     }
   }
 }

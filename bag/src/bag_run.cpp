@@ -9,16 +9,21 @@
 #include "apfm/angles.h"
 #include "apfm/error.h"
 #include "apfm/large_page_allocator.h"
+#include "apfm/scan.h"
 #include "apfm/scan_store.h"
 
 namespace apfm::bag {
 
 namespace {
 
+/// A scan the planner would refuse is damage of its message (skipped with a warning), not of the
+/// bag: the same bounds as every scan reader's, and at least one beam.
 void checkIncrement(const LaserScanMessage& m) {
-  if (!m.ranges_m.empty() && !(m.angle_increment_rad != 0.0f)) {
-    throw CdrError{"angle_increment is 0 (or NaN) with " + std::to_string(m.ranges_m.size()) +
-                   " beams"};
+  if (m.ranges_m.empty()) throw CdrError{"the scan has no beams"};
+  if (const std::string problem = scanBoundsProblem(
+          radToDeg(m.angle_min_rad), radToDeg(m.angle_increment_rad), m.ranges_m.size());
+      !problem.empty()) {
+    throw CdrError{problem};
   }
 }
 
@@ -40,6 +45,12 @@ void appendScan(LaserScanMessage& m, ScanStore& store) {
     if (!isReturn(r, m)) r = std::numeric_limits<float>::quiet_NaN();
   }
   store.append(m.angle_min_rad, m.angle_increment_rad, sensorRangeM(m), m.ranges_m);
+}
+
+double nsBetween(std::int64_t from, std::int64_t to) {
+  // In unsigned arithmetic, where the difference of any two int64 stamps (up to 2^64 - 1) is
+  // exact: a signed subtraction overflows for stamps logged near +-2^63.
+  return static_cast<double>(static_cast<std::uint64_t>(to) - static_cast<std::uint64_t>(from));
 }
 
 }  // namespace
@@ -65,7 +76,7 @@ std::optional<Pose2D> poseAt(const std::vector<TimedPose>& poses, std::int64_t t
   const TimedPose& a = *(after - 1);
   if (after == poses.end() || a.t_ns == t_ns) return a.pose;
   const TimedPose& b = *after;
-  const double f = static_cast<double>(t_ns - a.t_ns) / static_cast<double>(b.t_ns - a.t_ns);
+  const double f = nsBetween(a.t_ns, t_ns) / nsBetween(a.t_ns, b.t_ns);
   Pose2D p;
   p.x_m = a.pose.x_m + f * (b.pose.x_m - a.pose.x_m);
   p.y_m = a.pose.y_m + f * (b.pose.y_m - a.pose.y_m);
@@ -209,12 +220,19 @@ Run readBagRun(MessageSource& bag, const TopicChoice& choice, const std::string&
   adviseHugePages(run.frames.data(), stamps.size() * sizeof(Frame));
   run.frames.resize(stamps.size());
   const std::int64_t t0 = stamps[order.front()];
-  run.start_time_ns = t0;
+  // A recording's clock starts at or after 1970 (what its readers accept): an earlier first
+  // stamp keeps the times from the first scan and says so.
+  if (t0 >= 0) {
+    run.start_time_ns = t0;
+  } else {
+    run.warnings.push_back(source + ": the first scan is stamped " + std::to_string(t0) +
+                           " ns, before 1970; times count from it, the clock is not kept");
+  }
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t i = order[k];
     Frame& f = run.frames[k];
     if (!compact_scans) f.scan = std::move(scans[i]);
-    f.time_s = static_cast<double>(stamps[i] - t0) * 1e-9;
+    f.time_s = nsBetween(t0, stamps[i]) * 1e-9;
     if (topics.odom) f.pose_world = poseAt(poses, stamps[i]);
   }
   if (std::string w = damageWarning(all); !w.empty()) run.warnings.push_back(std::move(w));

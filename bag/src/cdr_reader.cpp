@@ -103,8 +103,13 @@ std::uint32_t CdrReader::sequenceLength(std::size_t element_size) {
   return n;
 }
 
-void CdrReader::f32Sequence(std::vector<float>& out) {
+void CdrReader::f32Sequence(std::vector<float>& out, std::size_t max_count) {
   const std::uint32_t n = sequenceLength(4);
+  // Refused from the length alone: nothing is allocated for a count past the bound.
+  if (n > max_count) {
+    throw std::invalid_argument("a sequence of " + std::to_string(n) + " floats, more than the " +
+                                std::to_string(max_count) + " allowed");
+  }
   out.resize(n);
   for (std::uint32_t i = 0; i < n; ++i) out[i] = f32();
 }

@@ -9,7 +9,6 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <utility>
 
 #include "apfm/error.h"
@@ -18,7 +17,8 @@
 namespace apfm::bag {
 
 FileBytes FileBytes::map(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // Without blocking: a FIFO where a bag file was expected is refused, not waited on.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) throw Error(path + ": cannot open: " + std::strerror(errno));
   InputFiles::note(path);  // no output may replace it (the one output guard)
   struct stat st {};
@@ -83,11 +83,22 @@ FileBytes::~FileBytes() {
 }
 
 std::vector<std::byte> readFileHead(const std::string& path, std::size_t n) {
-  std::vector<std::byte> head(n);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
-  in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(n));
-  head.resize(static_cast<std::size_t>(in.gcount()));
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return {};
+  struct stat st {};
+  std::vector<std::byte> head;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    head.resize(n);
+    std::size_t got = 0;
+    while (got < n) {
+      const ssize_t r = ::read(fd, head.data() + got, n - got);
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) break;
+      got += static_cast<std::size_t>(r);
+    }
+    head.resize(got);
+  }
+  ::close(fd);
   return head;
 }
 

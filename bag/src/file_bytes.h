@@ -36,7 +36,8 @@ class FileBytes {
   std::vector<std::byte> owned_;
 };
 
-/// The first `n` bytes of a file (fewer when it is shorter); empty when it cannot be read.
+/// The first `n` bytes of a regular file (fewer when it is shorter); empty when it cannot be
+/// read or is no regular file (opened without blocking: a FIFO is not waited on).
 std::vector<std::byte> readFileHead(const std::string& path, std::size_t n);
 
 }  // namespace apfm::bag

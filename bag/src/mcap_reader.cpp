@@ -21,10 +21,6 @@ using mcap::Opcode;
 
 constexpr std::uint64_t kRecordHead = 9;     // opcode + uint64 length
 constexpr std::uint64_t kFooterRecord = 29;  // head + summary_start, summary_offset_start, crc
-// A chunk's uncompressed size comes from the file: it is believed only up to these bounds before
-// anything is allocated for it (real chunks are a few MB and compress far less than 4096:1).
-constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{1} << 31;
-constexpr std::uint64_t kMaxChunkRatio = 4096;
 
 std::string offsetText(std::uint64_t offset) { return "byte " + std::to_string(offset); }
 
@@ -71,14 +67,11 @@ void McapReader::addChannel(std::uint16_t id, std::uint16_t schema_id, const std
   if (channel_topic_.count(id)) return;
   const auto schema = schemas_.find(schema_id);
   const std::string type = schema == schemas_.end() ? std::string() : schema->second.name;
-  // Channels of one topic (several publishers) share its TopicInfo.
-  for (std::size_t i = 0; i < info_.topics.size(); ++i) {
-    if (info_.topics[i].name == topic) {
-      channel_topic_[id] = i;
-      return;
-    }
-  }
-  channel_topic_[id] = info_.topics.size();
+  // Channels of one topic (several publishers) share its TopicInfo; found by hash, as a file
+  // may define tens of thousands of channels.
+  const auto [known, added] = topic_by_name_.try_emplace(topic, info_.topics.size());
+  channel_topic_[id] = known->second;
+  if (!added) return;
   info_.topics.push_back(TopicInfo{topic, type, 0});
   topic_schema_data_.push_back(schema == schemas_.end() ? std::string() : schema->second.data);
 }
@@ -134,6 +127,7 @@ void McapReader::open() {
           info_ = BagInfo{"mcap", {name_}, 0, 0, 0, {}};
           schemas_.clear();
           channel_topic_.clear();
+          topic_by_name_.clear();
           topic_schema_data_.clear();
           chunks_.clear();
           metadata_records_.clear();
@@ -241,10 +235,44 @@ bool McapReader::readSummary(std::uint64_t summary_start, std::uint64_t footer_p
   // Channels of the summary that the statistics name with no messages still count as topics;
   // a summary without chunk indexes but with messages holds them outside chunks: scan.
   if (chunks_.empty() && info_.messages > 0) return false;
+  dropRepeatedChunks();
   std::stable_sort(chunks_.begin(), chunks_.end(), [](const ChunkIndex& a, const ChunkIndex& b) {
     return a.start_time != b.start_time ? a.start_time < b.start_time : a.offset < b.offset;
   });
   return true;
+}
+
+void McapReader::dropRepeatedChunks() {
+  // Each chunk is read once: an index repeated (the same chunk indexed many times) is merged,
+  // one that overlaps a chunk already indexed is refused; the count of each is one line.
+  std::stable_sort(chunks_.begin(), chunks_.end(),
+                   [](const ChunkIndex& a, const ChunkIndex& b) { return a.offset < b.offset; });
+  std::vector<ChunkIndex> kept;
+  kept.reserve(chunks_.size());
+  std::uint64_t repeated = 0, overlapping = 0, first_overlap = 0;
+  for (ChunkIndex& ci : chunks_) {
+    if (!kept.empty()) {
+      const ChunkIndex& last = kept.back();
+      if (ci.offset == last.offset && ci.length == last.length) {
+        ++repeated;
+        continue;
+      }
+      if (ci.offset < last.offset + last.length) {
+        if (overlapping++ == 0) first_overlap = ci.offset;
+        continue;
+      }
+    }
+    kept.push_back(std::move(ci));
+  }
+  chunks_ = std::move(kept);
+  if (repeated > 0) {
+    addDamage(chunks_.front().offset,
+              std::to_string(repeated) + " chunk indexes repeat another; each chunk read once");
+  }
+  if (overlapping > 0) {
+    addDamage(first_overlap,
+              std::to_string(overlapping) + " chunk indexes overlap another chunk; skipped");
+  }
 }
 
 const BagInfo& McapReader::info() const {
@@ -417,18 +445,44 @@ std::string McapReader::unpackChunk(std::span<const std::byte> content,
   }
   plain = records;
   if (!compression.empty()) {
-    if (uncompressed_size > kMaxChunkBytes ||
-        uncompressed_size > records.size() * kMaxChunkRatio + (1u << 20)) {
+    // The size comes from the file: believed only within the bounds before anything is
+    // allocated for it (real chunks are a few MB and compress far less than 4096:1).
+    if (!believableSize(uncompressed_size, records.size())) {
       return "a chunk claims " + std::to_string(uncompressed_size) +
-             " bytes uncompressed, more than is believable; skipped";
+             " bytes uncompressed, more than is believable (at most " +
+             std::to_string(kMaxDecompressedBytes >> 20) + " MiB, and " +
+             std::to_string(kMaxCompressionRatio) + " times its compressed size); skipped";
     }
-    buffer.resize(static_cast<std::size_t>(uncompressed_size));
+    // The buffer grows with what decompresses, never past the claimed size: bytes that only
+    // claim a large size cost no more than they give.
+    const auto claimed = static_cast<std::size_t>(uncompressed_size);
+    const auto grow = [&](std::size_t done) {
+      if (done < buffer.size() || buffer.size() >= claimed) return;
+      buffer.resize(std::min(claimed, std::max<std::size_t>(buffer.size() * 2, 1u << 20)));
+    };
+    buffer.resize(std::min<std::size_t>(claimed, 1u << 20));
+    std::size_t out_done = 0;
     if (compression == "zstd") {
-      const std::size_t got =
-          ZSTD_decompress(buffer.data(), buffer.size(), records.data(), records.size());
-      if (ZSTD_isError(got) || got != uncompressed_size) {
+      ZSTD_DCtx* ctx = ZSTD_createDCtx();
+      if (!ctx) return "no zstd decompression context; chunk skipped";
+      ZSTD_inBuffer input{records.data(), records.size(), 0};
+      std::size_t status = 1;
+      for (;;) {
+        grow(out_done);
+        const std::size_t in_before = input.pos;
+        ZSTD_outBuffer output{buffer.data(), buffer.size(), out_done};
+        status = ZSTD_decompressStream(ctx, &output, &input);
+        const bool progressed = output.pos != out_done || input.pos != in_before;
+        out_done = output.pos;
+        // A frame that ends with input left is followed by another (concatenated frames).
+        if (ZSTD_isError(status) || !progressed || (status == 0 && input.pos == input.size)) {
+          break;
+        }
+      }
+      ZSTD_freeDCtx(ctx);
+      if (ZSTD_isError(status) || status != 0 || out_done != claimed || input.pos != input.size) {
         return "a zstd chunk does not decompress (" +
-               std::string(ZSTD_isError(got) ? ZSTD_getErrorName(got) : "wrong size") +
+               std::string(ZSTD_isError(status) ? ZSTD_getErrorName(status) : "wrong size") +
                "); skipped";
       }
     } else if (compression == "lz4") {
@@ -436,9 +490,11 @@ std::string McapReader::unpackChunk(std::span<const std::byte> content,
       if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) {
         return "no lz4 decompression context; chunk skipped";
       }
-      std::size_t out_done = 0, in_done = 0;
+      std::size_t in_done = 0;
       std::size_t status = 1;
-      while (status != 0 && in_done < records.size() && out_done < buffer.size()) {
+      while (status != 0 && in_done < records.size()) {
+        grow(out_done);
+        if (out_done >= buffer.size()) break;
         std::size_t out_n = buffer.size() - out_done;
         std::size_t in_n = records.size() - in_done;
         status = LZ4F_decompress(ctx, buffer.data() + out_done, &out_n, records.data() + in_done,
@@ -449,13 +505,13 @@ std::string McapReader::unpackChunk(std::span<const std::byte> content,
         if (out_n == 0 && in_n == 0) break;
       }
       LZ4F_freeDecompressionContext(ctx);
-      if (LZ4F_isError(status) || out_done != uncompressed_size) {
+      if (LZ4F_isError(status) || out_done != claimed) {
         return "an lz4 chunk does not decompress; skipped";
       }
     } else {
       return "a chunk compressed with \"" + compression + "\", unknown; skipped";
     }
-    plain = std::span<const std::byte>(buffer.data(), buffer.size());
+    plain = std::span<const std::byte>(buffer.data(), claimed);
   } else if (uncompressed_size != records.size()) {
     return "an uncompressed chunk's size does not match its records; skipped";
   }

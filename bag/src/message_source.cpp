@@ -1,6 +1,8 @@
 #include "apfm/bag/message_source.h"
 
 #include <algorithm>
+#include <string_view>
+#include <unordered_set>
 
 namespace apfm::bag {
 
@@ -22,16 +24,21 @@ std::vector<std::uint64_t> MessageSource::readMessagesInParts(const std::vector<
 }
 
 std::string damageWarning(const std::vector<std::string>& damage) {
-  std::vector<std::string> unique;
+  // By hash: a bag of millions of undecodable messages has millions of places.
+  std::vector<std::string_view> unique;
+  std::unordered_set<std::string_view> seen;
   for (const std::string& d : damage) {
-    if (std::find(unique.begin(), unique.end(), d) == unique.end()) unique.push_back(d);
+    if (seen.insert(d).second) unique.push_back(d);
   }
   if (unique.empty()) return {};
-  if (unique.size() == 1) return "skipped damaged part: " + unique.front();
+  if (unique.size() == 1) return "skipped damaged part: " + std::string(unique.front());
   // One line however much is damaged: the count, and the first few places.
   std::string line = "skipped " + std::to_string(unique.size()) + " damaged parts: ";
   const std::size_t shown = std::min<std::size_t>(unique.size(), 3);
-  for (std::size_t i = 0; i < shown; ++i) line += (i ? "; " : "") + unique[i];
+  for (std::size_t i = 0; i < shown; ++i) {
+    line += i ? "; " : "";
+    line += unique[i];
+  }
   if (shown < unique.size()) line += "; ...";
   return line;
 }

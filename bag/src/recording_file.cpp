@@ -10,6 +10,7 @@
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/planner.h"
+#include "apfm/recording_bounds.h"
 #include "apfm/run_resolver.h"
 
 namespace apfm::bag {
@@ -171,6 +172,15 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
                                          const Parameters* shown) {
   ResolvedRecording out;
   if (recordingFormatFor(path) == RecordingFormat::kJson) {
+    // Refused before solving when even its fewest bytes are more than the readers read.
+    std::size_t beams = run.scans.bytes() / sizeof(float);  // a little over the readings
+    for (const Frame& f : run.frames) beams += f.scan ? f.scan->size() : 0;
+    if (beams > kMaxForcesFileBytes / kMinJsonBytesPerBeam) {
+      throw Error(path + ": " + std::to_string(run.frames.size()) + " frames of " +
+                  std::to_string(beams) + " beams make a JSON recording of more than " +
+                  std::to_string(kMaxForcesFileBytes >> 20) +
+                  " MiB, more than inspect and the plotter read: write it as .mcap");
+    }
     const Run solved = resolveRun(run, params, source);
     writeRecording(path, solved);
     out.frames = solved.frames.size();

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "apfm/bag/cdr_reader.h"
+#include "apfm/scan.h"
 
 namespace apfm::bag {
 namespace {
@@ -74,8 +75,8 @@ LaserScanMessage decodeLaserScan(std::span<const std::byte> data) {
     m.scan_time_s = r.f32();
     m.range_min_m = r.f32();
     m.range_max_m = r.f32();
-    r.f32Sequence(m.ranges_m);
-    r.f32Sequence(m.intensities);
+    r.f32Sequence(m.ranges_m, kMaxScanBeams);
+    r.f32Sequence(m.intensities, kMaxScanBeams);
     return m;
   });
 }

@@ -11,9 +11,6 @@
 namespace apfm::bag {
 namespace {
 
-// Decompressed messages are believed up to this size (a LaserScan is a few kB, an image MBs).
-constexpr unsigned long long kMaxMessageBytes = 1ull << 30;
-
 // A prepared statement that finalizes itself.
 class Statement {
  public:
@@ -68,6 +65,9 @@ SqliteBagReader::SqliteBagReader(const std::string& path, const std::string& nam
     db_ = nullptr;
     throw Error(name_ + ": cannot open the sqlite3 database: " + why);
   }
+  // No value sqlite makes (a stored blob, or one a view or generated column computes, such as
+  // zeroblob(999000000)) may be longer than a message is believed to be.
+  sqlite3_limit(db_, SQLITE_LIMIT_LENGTH, static_cast<int>(kMaxDecompressedBytes));
   try {
     readInfo();
   } catch (...) {
@@ -177,9 +177,17 @@ void SqliteBagReader::readMessages(const std::vector<bool>& wanted, const Messag
     std::span<const std::byte> data(blob, blob ? size : 0);
     if (zstd_messages_) {
       const unsigned long long n = ZSTD_getFrameContentSize(data.data(), data.size());
-      if (n == ZSTD_CONTENTSIZE_ERROR || n == ZSTD_CONTENTSIZE_UNKNOWN || n > kMaxMessageBytes) {
+      if (n == ZSTD_CONTENTSIZE_ERROR || n == ZSTD_CONTENTSIZE_UNKNOWN) {
         damage_.push_back(name_ + ": message " + std::to_string(last_id) +
                           ": not a zstd frame of known size; skipped");
+        continue;
+      }
+      // A LaserScan is a few kB, an image MBs: a frame that claims more is a bomb.
+      if (!believableSize(n, data.size())) {
+        damage_.push_back(name_ + ": message " + std::to_string(last_id) + ": claims " +
+                          std::to_string(n) + " bytes decompressed, more than is believable (" +
+                          std::to_string(kMaxDecompressedBytes >> 20) + " MiB at most, " +
+                          std::to_string(kMaxCompressionRatio) + " times its size); skipped");
         continue;
       }
       buffer_.resize(static_cast<std::size_t>(n));

@@ -1,7 +1,9 @@
 #include "apfm/bag/storage.h"
 
+#include <unistd.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -20,15 +22,23 @@ namespace {
 constexpr unsigned char kSqliteMagic[16] = {'S', 'Q', 'L', 'i', 't', 'e', ' ', 'f',
                                             'o', 'r', 'm', 'a', 't', ' ', '3', 0};
 constexpr unsigned char kZstdMagic[4] = {0x28, 0xB5, 0x2F, 0xFD};
-// A whole bag file decompressed into memory or /tmp is believed up to this size.
-constexpr unsigned long long kMaxDecompressedBytes = 16ull << 30;
+// A whole bag file decompressed is believed up to kMaxCompressionRatio times its size, and up to
+// these sizes: an MCAP is held in memory, a database goes to /tmp.
+constexpr unsigned long long kMaxMcapInMemoryBytes = 512ull << 20;
+constexpr unsigned long long kMaxDatabaseBytes = 16ull << 30;
 
 // Decompresses a FILE-mode `.zstd` into memory (an MCAP is read there) or a temporary file
 // (sqlite needs a file), frame by frame with bounded buffers.
-void decompressFile(const std::string& path,
+// `out` gets the bytes and the total so far; it throws to stop.
+void decompressFile(const std::string& path, unsigned long long max_bytes,
                     const std::function<void(const void*, std::size_t)>& out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open");
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (!ec)
+    max_bytes =
+        std::min<unsigned long long>(max_bytes, file_size * kMaxCompressionRatio + (1u << 20));
   ZSTD_DCtx* ctx = ZSTD_createDCtx();
   std::vector<char> ibuf(ZSTD_DStreamInSize()), obuf(ZSTD_DStreamOutSize());
   unsigned long long total = 0;
@@ -46,7 +56,11 @@ void decompressFile(const std::string& path,
           throw Error(path + ": does not decompress (zstd: " + ZSTD_getErrorName(last) + ")");
         }
         total += output.pos;
-        if (total > kMaxDecompressedBytes) throw Error(path + ": decompresses to more than 16 GB");
+        if (total > max_bytes) {
+          throw Error(path + ": decompresses to more than " + std::to_string(max_bytes >> 20) +
+                      " MiB (at most " + std::to_string(kMaxCompressionRatio) +
+                      " times its size, an MCAP 512 MiB, a database 16 GiB)");
+        }
         out(obuf.data(), output.pos);
       }
     }
@@ -77,29 +91,76 @@ class TempSqliteBag : public MessageSource {
 };
 
 std::unique_ptr<MessageSource> openCompressedFile(const std::string& path, bool zstd_messages) {
-  // Peek at the first decompressed bytes to tell MCAP from sqlite.
+  // The first decompressed bytes tell MCAP (kept in memory) from sqlite (streamed to a
+  // temporary file as it decompresses): no whole database is ever held in memory.
   std::vector<std::byte> bytes;
-  decompressFile(path, [&](const void* p, std::size_t n) {
-    const auto* b = static_cast<const std::byte*>(p);
-    bytes.insert(bytes.end(), b, b + n);
-  });
-  if (bytes.size() >= 8 && std::memcmp(bytes.data(), mcap::kMagic, 8) == 0) {
-    return std::make_unique<McapReader>(path, FileBytes::own(std::move(bytes)));
+  std::string tmp;
+  FILE* f = nullptr;
+  enum class Kind { kUnknown, kMcap, kSqlite } kind = Kind::kUnknown;
+  const auto fail = [&](const std::string& why) {
+    if (f) std::fclose(f);
+    f = nullptr;
+    if (!tmp.empty()) std::remove(tmp.c_str());
+    throw Error(why);
+  };
+  try {
+    decompressFile(path, kMaxDatabaseBytes, [&](const void* p, std::size_t n) {
+      const auto* b = static_cast<const std::byte*>(p);
+      if (kind == Kind::kSqlite) {
+        if (std::fwrite(b, 1, n, f) != n) fail(path + ": cannot write the decompressed database");
+        return;
+      }
+      bytes.insert(bytes.end(), b, b + n);
+      if (kind == Kind::kMcap) {
+        if (bytes.size() > kMaxMcapInMemoryBytes) {
+          fail(path +
+               ": decompresses to an MCAP of more than 512 MiB (it is held in memory): "
+               "decompress it with zstd -d and open that");
+        }
+        return;
+      }
+      if (bytes.size() < 16) return;
+      if (std::memcmp(bytes.data(), mcap::kMagic, 8) == 0) {
+        kind = Kind::kMcap;
+      } else if (std::memcmp(bytes.data(), kSqliteMagic, 16) == 0) {
+        kind = Kind::kSqlite;
+        tmp = (std::filesystem::temp_directory_path() / "apfm_bag_XXXXXX").string();
+        const int fd = ::mkstemp(tmp.data());
+        if (fd < 0) {
+          tmp.clear();
+          fail(path + ": cannot create a temporary file to decompress into");
+        }
+        f = ::fdopen(fd, "wb");
+        if (!f) {
+          ::close(fd);
+          fail(path + ": cannot write the decompressed database to " + tmp);
+        }
+        if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size()) {
+          fail(path + ": cannot write the decompressed database to " + tmp);
+        }
+        bytes = {};
+      } else {
+        fail(path + ": decompresses to neither an MCAP file nor a sqlite3 database");
+      }
+    });
+  } catch (...) {
+    if (f) std::fclose(f);
+    f = nullptr;
+    if (!tmp.empty()) std::remove(tmp.c_str());
+    throw;
   }
-  if (bytes.size() < 16 || std::memcmp(bytes.data(), kSqliteMagic, 16) != 0) {
+  if (kind == Kind::kUnknown && bytes.size() >= 8 &&
+      std::memcmp(bytes.data(), mcap::kMagic, 8) == 0) {
+    kind = Kind::kMcap;
+  }
+  if (kind == Kind::kMcap)
+    return std::make_unique<McapReader>(path, FileBytes::own(std::move(bytes)));
+  if (kind == Kind::kUnknown) {
     throw Error(path + ": decompresses to neither an MCAP file nor a sqlite3 database");
   }
-  std::string tmp = (std::filesystem::temp_directory_path() / "apfm_bag_XXXXXX").string();
-  const int fd = ::mkstemp(tmp.data());
-  if (fd < 0) throw Error(path + ": cannot create a temporary file to decompress into");
-  FILE* f = ::fdopen(fd, "wb");
-  const bool ok = f && std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  if (f) std::fclose(f);
-  bytes = {};
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write the decompressed database to " + tmp);
-  }
+  const bool closed = std::fclose(f) == 0;
+  f = nullptr;
+  if (!closed) fail(path + ": cannot write the decompressed database to " + tmp);
   try {
     return std::make_unique<TempSqliteBag>(tmp, path, zstd_messages);
   } catch (...) {
@@ -121,6 +182,14 @@ Storage detectStorage(const std::string& path) {
 }
 
 std::unique_ptr<MessageSource> openStorageFile(const std::string& path, bool zstd_messages) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+      !std::filesystem::is_directory(status)) {
+    throw Error(path +
+                ": not a regular file (a FIFO, device or socket): a bag's storage file "
+                "must be one");
+  }
   switch (detectStorage(path)) {
     case Storage::kMcap:
       return std::make_unique<McapReader>(path);
@@ -133,7 +202,6 @@ std::unique_ptr<MessageSource> openStorageFile(const std::string& path, bool zst
     case Storage::kUnknown:
       break;
   }
-  std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(path + ": no such file");
   if (std::filesystem::file_size(path, ec) == 0) throw Error(path + ": the file is empty");
   throw Error(path + ": not a bag (neither MCAP nor sqlite3 nor zstd by its first bytes)");

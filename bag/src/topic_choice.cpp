@@ -3,22 +3,22 @@
 #include <vector>
 
 #include "apfm/error.h"
+#include "apfm/quoted.h"
 
 namespace apfm::bag {
 namespace {
 
+// Lists cut to a few names: a bag of 100,000 topics is still a one-line error.
 std::string listTopics(const BagInfo& info, const std::vector<std::size_t>& which) {
-  std::string out;
-  for (std::size_t i : which) out += (out.empty() ? "" : ", ") + info.topics[i].name;
-  return out;
+  std::vector<std::string> names;
+  for (std::size_t i : which) names.push_back(info.topics[i].name);
+  return joinedList(names);
 }
 
 std::string allTopics(const BagInfo& info) {
-  std::string out;
-  for (const TopicInfo& t : info.topics) {
-    out += (out.empty() ? "" : ", ") + t.name + " (" + t.type + ")";
-  }
-  return out.empty() ? "none" : out;
+  std::vector<std::string> names;
+  for (const TopicInfo& t : info.topics) names.push_back(t.name + " (" + t.type + ")");
+  return names.empty() ? "none" : joinedList(names);
 }
 
 // The chosen topic (checked), the only one of its type, or `fallback` among several.

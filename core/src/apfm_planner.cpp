@@ -164,9 +164,15 @@ void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
                                    std::vector<double>& repulsive) const {
   if (o.amplitude == 0.0) return;
   const std::size_t n = repulsive.size();
-  const double step = std::abs(scan.increment_rad);
+  // The field depends on beam angles only modulo a turn: an increment of 359.99 degrees lays the
+  // beams where -0.01 degrees does, so the runs below serve it too (the literal formula would
+  // cost every beam for every obstacle, quadratic in the beams).
+  const double increment = std::abs(scan.increment_rad) <= kPi / 8.0
+                               ? scan.increment_rad
+                               : wrapAngle(scan.increment_rad);
+  const double step = std::abs(increment);
   const double dx = step / o.sigma_rad;
-  if (!(o.sigma_rad > 0.0) || !(step <= kPi / 8.0) || !std::isfinite(dx)) {
+  if (!(o.sigma_rad > 0.0) || !(step <= kPi / 8.0) || !(step > 0.0) || !std::isfinite(dx)) {
     // Too few beams per turn for runs to pay off, or a degenerate sigma: the literal formula.
     for (std::size_t i = 0; i < n; ++i) {
       repulsive[i] += obstacleFieldAt(o, kernel_, scan.angleRad(i));
@@ -178,8 +184,8 @@ void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
   // of 2 pi: lobe m owns (2 pi m - pi, 2 pi m + pi], and inside it the distance is
   // |i - q| * step, q the lobe centre's fractional beam index. So each lobe is two evenly spaced
   // runs, one approaching the centre and one leaving it.
-  const double b = scan.increment_rad > 0.0 ? scan.angle_min_rad - o.center_rad
-                                            : o.center_rad - scan.angle_min_rad;
+  const double b =
+      increment > 0.0 ? scan.angle_min_rad - o.center_rad : o.center_rad - scan.angle_min_rad;
   const double reach = negligible_x_ * o.sigma_rad;
   const bool whole_lobes = !(reach < kPi);
   auto boundary = [](double m) { return kTwoPi * m + kPi; };  // one expression: lobes tile exactly

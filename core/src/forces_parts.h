@@ -8,13 +8,11 @@
 #include "apfm/json_path.h"
 #include "apfm/obstacle.h"
 #include "apfm/pose2d.h"
+#include "apfm/recording_bounds.h"
 #include "apfm/run.h"
 #include "apfm/scan.h"
 
 namespace apfm {
-
-/// Forces files are refused above this size (both readers), as readTextFile refuses larger ones.
-inline constexpr std::size_t kMaxForcesFileBytes = std::size_t{1} << 30;
 
 // The pieces of the forces file reader that both readers share (forces_file.cpp holds them): the
 // DOM reader uses them on the whole document, the fast reader on the small parts it hands to

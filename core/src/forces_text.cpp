@@ -5,9 +5,11 @@
 
 #include "apfm/angles.h"
 #include "apfm/atomic_file_writer.h"
+#include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
 #include "apfm/parameters_file.h"
+#include "apfm/recording_bounds.h"
 #include "json_text_writer.h"
 
 namespace apfm {
@@ -149,12 +151,23 @@ void writeForcesFile(const std::string& path, const Run& run) {
   AtomicFileWriter file(path);
   std::string out;
   out.reserve(2 * kChunkBytes);
+  std::size_t written = 0;
+  // Nothing the readers would refuse is made: past their bound the temporary file is dropped.
+  const auto bounded = [&](const std::string& text) {
+    written += text.size();
+    if (written > kMaxForcesFileBytes) {
+      throw Error(path + ": a JSON recording of more than " +
+                  std::to_string(kMaxForcesFileBytes >> 20) +
+                  " MiB, more than inspect and the plotter read: write it as .mcap");
+    }
+    file.append(text);
+  };
   writeRunText(run, out, [&](std::string& text) {
     if (text.size() < kChunkBytes) return;
-    file.append(text);
+    bounded(text);
     text.clear();
   });
-  file.append(out);
+  bounded(out);
   file.commit();
 }
 

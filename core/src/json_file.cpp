@@ -16,6 +16,7 @@
 #include "apfm/error.h"
 #include "apfm/input_files.h"
 #include "apfm/quoted.h"
+#include "apfm/reached_file.h"
 #include "json_depth.h"
 #include "text_position.h"
 
@@ -92,16 +93,24 @@ std::string nonJsonNumber(const std::string& text, std::size_t at) {
 
 }  // namespace
 
-std::string readTextFile(const std::string& path, std::size_t max_bytes) {
+namespace {
+
+std::string readFileBounded(const std::string& path, std::size_t max_bytes, bool regular_only) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw Error(path + ": no such file");
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
   const std::string limit = std::to_string(max_bytes >> 20) + " MiB";
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // A file the program reached on its own (listed, included) is opened without blocking: a FIFO
+  // there is refused, not waited on for ever.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (regular_only ? O_NONBLOCK : 0));
   if (fd < 0) throw Error(path + ": cannot be read: " + std::strerror(errno));
   InputFiles::note(path);
   struct stat st {};
+  if (regular_only && (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))) {
+    ::close(fd);
+    throw Error(path + ": not a regular file (a FIFO, device or socket)");
+  }
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
       static_cast<std::uint64_t>(st.st_size) > max_bytes) {
     ::close(fd);
@@ -131,6 +140,16 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   }
   ::close(fd);
   return text;
+}
+
+}  // namespace
+
+std::string readTextFile(const std::string& path, std::size_t max_bytes) {
+  return readFileBounded(path, max_bytes, false);
+}
+
+std::string readRegularFile(const std::string& path, std::size_t max_bytes) {
+  return readFileBounded(path, max_bytes, true);
 }
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& source) {

@@ -1,6 +1,8 @@
 #include "apfm/quoted.h"
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace apfm {
 
@@ -32,6 +34,26 @@ std::string escapedExcerpt(std::string_view text, std::size_t max_bytes) {
 
 std::string quotedExcerpt(std::string_view text, std::size_t max_bytes) {
   return "'" + escapedExcerpt(text, max_bytes) + "'";
+}
+
+std::string joinedList(const std::vector<std::string>& items, std::size_t max_bytes) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0 && out.size() + items[i].size() > max_bytes) {
+      return out + ", ... and " + std::to_string(items.size() - i) + " more";
+    }
+    out += (i ? ", " : "") + items[i];
+  }
+  return out;
+}
+
+std::string cutLine(std::string_view line, std::size_t max_bytes) {
+  if (line.size() <= max_bytes) return std::string(line);
+  // Not inside a UTF-8 sequence: back to the start of the character.
+  std::size_t end = max_bytes;
+  while (end > 0 && (static_cast<unsigned char>(line[end]) & 0xC0) == 0x80) --end;
+  return std::string(line.substr(0, end)) + "... (" + std::to_string(line.size() - end) +
+         " more characters)";
 }
 
 }  // namespace apfm

@@ -12,6 +12,7 @@
 #include "apfm/json_path.h"
 #include "apfm/kernel.h"
 #include "apfm/parameters_file.h"
+#include "apfm/reached_file.h"
 #include "builtin_benchmarks.h"
 
 namespace apfm::eval {
@@ -201,7 +202,11 @@ std::map<std::string, double> Benchmark::readReference(const std::string& dir,
     if (warnings) warnings->push_back(path + ": not found: no run is scored");
     return out;
   }
-  std::istringstream in(readTextFile(path));
+  const std::string text = readRegularFile(path, kMaxSmallFileBytes);
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    throw Error(path + ": byte " + std::to_string(nul) + ": a NUL byte (not a CSV file)");
+  }
+  std::istringstream in(text);
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -221,6 +226,7 @@ std::map<std::string, double> Benchmark::readReference(const std::string& dir,
     }
     out[reference_prefix_ + room] = length;
   }
+  if (out.empty() && warnings) warnings->push_back(path + ": holds no lengths: no run is scored");
   return out;
 }
 

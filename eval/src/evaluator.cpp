@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <string_view>
 #include <thread>
 
 #include "apfm/angles.h"
@@ -13,6 +15,7 @@
 #include "apfm/json_file.h"
 #include "apfm/kernel.h"
 #include "apfm/planner.h"
+#include "apfm/quoted.h"
 #include "apfm/sim/navigation_status.h"
 #include "apfm/sim/navigator.h"
 #include "apfm/sim/recorder.h"
@@ -157,15 +160,22 @@ std::vector<RunMetrics> Evaluator::run(const std::vector<GeneratedRoom>& rooms) 
 }
 
 std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params,
-                                       const std::vector<std::string>& model_paths) {
+                                       const std::vector<std::string>& model_paths,
+                                       std::vector<std::string>* warnings) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw Error(dir + ": not a folder of rooms");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string ext = e.path().extension().string();
-    if (e.is_regular_file() && (ext == ".json" || sim::isWorldFile(e.path().string()))) {
+    if (ext != ".json" && !sim::isWorldFile(e.path().string())) continue;
+    std::error_code type_error;
+    if (e.is_regular_file(type_error)) {
       files.push_back(e.path());
+    } else if (warnings && !e.is_directory(type_error)) {
+      // A room file's name on something else is said, not silently left out.
+      warnings->push_back(e.path().string() +
+                          ": skipped: not a regular file (a dangling link, FIFO or device)");
     }
   }
   std::sort(files.begin(), files.end());
@@ -184,17 +194,38 @@ std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters&
   return rooms;
 }
 
-std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, int index, int count) {
-  if (count < 1 || index < 0 || index >= count) {
+std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, std::uint64_t index,
+                                 std::uint64_t count) {
+  if (count < 1 || index >= count) {
     throw Error("--shard " + std::to_string(index) + "/" + std::to_string(count) +
                 ": want I/N with 0 <= I < N");
   }
   std::vector<GeneratedRoom> out;
-  for (std::size_t i = static_cast<std::size_t>(index); i < rooms.size();
-       i += static_cast<std::size_t>(count)) {
-    out.push_back(std::move(rooms[i]));
+  // Counted in 64 bits: a step of 2^32 + 1 must not wrap to 1.
+  for (std::uint64_t i = index; i < rooms.size(); i += count) {
+    out.push_back(std::move(rooms[static_cast<std::size_t>(i)]));
+    if (count > rooms.size()) break;
   }
   return out;
+}
+
+std::pair<std::uint64_t, std::uint64_t> parseShard(const std::string& text) {
+  const auto fail = [&](const std::string& why) -> std::pair<std::uint64_t, std::uint64_t> {
+    throw Error("--shard " + quotedExcerpt(text) + ": " + why);
+  };
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) return fail("want I/N, such as 0/4");
+  const auto number = [&](std::string_view part, std::uint64_t& value) {
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    return !part.empty() && ec == std::errc() && end == part.data() + part.size();
+  };
+  std::uint64_t index = 0, count = 0;
+  const std::string_view all(text);
+  if (!number(all.substr(0, slash), index) || !number(all.substr(slash + 1), count)) {
+    return fail("want I/N of whole numbers below 2^64, such as 0/4");
+  }
+  if (count < 1 || index >= count) return fail("want I/N with 0 <= I < N");
+  return {index, count};
 }
 
 }  // namespace apfm::eval

@@ -9,10 +9,15 @@
 #include <sstream>
 #include <system_error>
 
+#include "regular_file.h"
+
 namespace apfm::sim {
 namespace {
 
 namespace fs = std::filesystem;
+
+// An included file is read whole before SDFormat reads it: the bound of a world file.
+constexpr std::uintmax_t kMaxIncludedFileBytes = std::uintmax_t{64} << 20;
 
 /// The elements of one XML file this scanner wants, collected by expat's callbacks.
 struct XmlWalk {
@@ -80,11 +85,10 @@ void XMLCALL onEntity(void* data, const XML_Char*, int, const XML_Char*, int, co
 /// Parses `path`; "" or the error. A file that is not well-formed XML is no error here: SDFormat
 /// reads it next and says where it breaks, in its own words.
 std::string walkXml(const std::string& path, XmlWalk& w) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return path + ": cannot open the file";
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  // Only a regular file, without blocking (an include that names a FIFO), within the world's
+  // bound: read by us before SDFormat opens it.
+  std::string text, why;
+  if (!readRegularFile(path, kMaxIncludedFileBytes, text, why)) return path + ": " + why;
   XML_Parser parser = XML_ParserCreate(nullptr);
   if (!parser) return path + ": out of memory";
   w.parser = parser;
@@ -137,7 +141,7 @@ std::string IncludeScanner::reportMissing(const std::string& world_path,
   return "";
 }
 
-std::string IncludeScanner::modelFile(const std::string& model_dir) {
+std::string IncludeScanner::modelFile(const std::string& model_dir, std::string* refused) {
   const fs::path config = fs::path(model_dir) / "model.config";
   std::error_code ec;
   if (!fs::is_regular_file(config, ec)) return "";
@@ -152,6 +156,15 @@ std::string IncludeScanner::modelFile(const std::string& model_dir) {
     file = name;
   }
   if (file.empty()) return "";
+  // The model's SDF file is in its folder: `<sdf>../../x</sdf>` or an absolute path is not read.
+  const fs::path relative = fs::path(file).lexically_normal();
+  if (relative.is_absolute() || (!relative.empty() && *relative.begin() == "..")) {
+    if (refused) {
+      *refused = config.string() + ": names the model's file '" + file +
+                 "' outside the model's folder (not read)";
+    }
+    return "";
+  }
   return (fs::path(model_dir) / file).lexically_normal().string();
 }
 
@@ -185,7 +198,9 @@ std::string IncludeScanner::visit(const std::string& file, std::vector<std::stri
     }
     resolved_[uri] = r.path;
     std::error_code ec;
-    const std::string model = fs::is_directory(r.path, ec) ? modelFile(r.path) : r.path;
+    std::string refused;
+    const std::string model = fs::is_directory(r.path, ec) ? modelFile(r.path, &refused) : r.path;
+    if (!refused.empty()) return refused;
     if (model.empty()) continue;  // SDFormat says what is wrong with the folder
     if (++models_ > kMaxModels) {
       return chain.front() + ": more than " + std::to_string(kMaxModels) +

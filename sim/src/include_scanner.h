@@ -49,8 +49,9 @@ class IncludeScanner {
   static bool harmless(const std::string& model_name);
 
   /// The SDF file of a model folder, as SDFormat picks it from `model.config` (the `<sdf>` of
-  /// the highest version it reads, 1.9 at most), or "" when there is none.
-  static std::string modelFile(const std::string& model_dir);
+  /// the highest version it reads, 1.9 at most), or "" when there is none. One outside the
+  /// folder (`..`, an absolute path) is none, and said in `refused` when given.
+  static std::string modelFile(const std::string& model_dir, std::string* refused = nullptr);
 
  private:
   struct Parsed {

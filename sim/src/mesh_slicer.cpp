@@ -1,15 +1,20 @@
 #include "mesh_slicer.h"
 
-#include <algorithm>
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <system_error>
 #include <unordered_map>
+
+#include "bounded_mesh_files.h"
 
 namespace apfm::sim {
 namespace {
@@ -92,6 +97,13 @@ std::vector<Point> simplified(const std::vector<Point>& pts, bool closed) {
   return out;
 }
 
+/// Whether a Collada file declares an XML entity (a billion-laughs file expands them).
+bool declaresEntity(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("<!ENTITY") != std::string::npos;
+}
+
 }  // namespace
 
 const MeshSlicer::Loaded& MeshSlicer::load(const std::string& file) {
@@ -114,9 +126,20 @@ const MeshSlicer::Loaded& MeshSlicer::load(const std::string& file) {
   } else {
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const aiScene* scene = importer.ReadFile(
-        file, aiProcess_Triangulate | aiProcess_ValidateDataStructure | aiProcess_SortByPType);
-    if (!scene || !scene->mRootNode) {
+    // Every file Assimp opens (the mesh, an OBJ's .mtl, ...) is opened by us, under the mesh's
+    // bound; the importer owns the handler.
+    auto* files = new BoundedMeshFiles(kMaxFileBytes);
+    importer.SetIOHandler(files);
+    const bool entities = ext == ".dae" && declaresEntity(file);
+    const aiScene* scene =
+        entities ? nullptr
+                 : importer.ReadFile(file, aiProcess_Triangulate | aiProcess_ValidateDataStructure |
+                                               aiProcess_SortByPType);
+    if (entities) {
+      loaded.error = "mesh " + file + ": an XML entity declaration (refused: Collada needs none)";
+    } else if (!files->problem().empty()) {
+      loaded.error = "mesh " + file + ": " + files->problem();
+    } else if (!scene || !scene->mRootNode) {
       std::string why = importer.GetErrorString();
       std::replace(why.begin(), why.end(), '\n', ' ');
       loaded.error = "mesh " + file + ": not a mesh Assimp reads (" + why + ")";
@@ -225,6 +248,20 @@ MeshSlicer::Cut MeshSlicer::cut(const std::string& file, const Affine& m, double
   };
   run(true);
   run(false);
+  // A room's lengths are at most 1e6 m: a cut beyond them is a scale or a mesh gone wrong (a
+  // <scale> of 1e200), not an obstacle.
+  for (const SdfPath& path : result.paths) {
+    for (const double c : path.xy_m) {
+      if (!(std::abs(c) <= kMaxReachM)) {
+        result.paths.clear();
+        result.error = "mesh " + file + ": its cut reaches " + std::to_string(std::abs(c)) +
+                       " m from the world's origin, beyond the " +
+                       std::to_string(static_cast<long long>(kMaxReachM)) +
+                       " m a room may span (check the <scale>)";
+        return result;
+      }
+    }
+  }
   return result;
 }
 

@@ -21,6 +21,8 @@ namespace apfm::sim {
 class MeshSlicer {
  public:
   static constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{64} << 20;  // 64 MiB
+  /// A cut's points lie within this distance of the world's origin (m), or it is an error.
+  static constexpr double kMaxReachM = 1e6;
   static constexpr std::size_t kMaxTriangles = 2'000'000;
 
   /// Row-major 3x4 affine map from the file's frame (after its units and nodes) to the world:

@@ -76,6 +76,8 @@ FuelParts fuelParts(const std::string& after_host) {
   std::vector<std::string> parts = split(percentDecoded(after_host));
   if (!parts.empty() && parts[0] == "1.0") parts.erase(parts.begin());
   if (parts.size() < 3 || lower(parts[1]) != "models") return p;
+  // Nothing of a Fuel URI may lead out of its model's folder in the cache.
+  if (std::find(parts.begin(), parts.end(), "..") != parts.end()) return p;
   p.owner = parts[0];
   p.name = parts[2];
   std::size_t i = 3;
@@ -84,6 +86,20 @@ FuelParts fuelParts(const std::string& after_host) {
   for (; i < parts.size(); ++i) p.rest += (p.rest.empty() ? "" : "/") + parts[i];
   p.ok = true;
   return p;
+}
+
+/// Whether `p`, its links followed, lies under one of `dirs` (theirs followed): a link inside a
+/// model path may point to another folder only when a model path holds that folder too.
+bool staysUnder(const fs::path& p, const std::vector<std::string>& dirs) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(p, ec);
+  if (ec) return false;
+  return std::any_of(dirs.begin(), dirs.end(), [&](const std::string& dir) {
+    std::error_code dir_ec;
+    const fs::path home = fs::canonical(dir, dir_ec);
+    return !dir_ec &&
+           std::mismatch(home.begin(), home.end(), real.begin(), real.end()).first == home.end();
+  });
 }
 
 }  // namespace
@@ -157,10 +173,18 @@ ModelUriResolver::Result ModelUriResolver::resolve(const std::string& uri,
 
 ModelUriResolver::Result ModelUriResolver::resolveModel(const std::string& rest) const {
   Result r;
+  // A model:// URI names a place under a model path: an absolute path or a `..` past its start
+  // (percent-decoded already) would leave them, and is found nowhere.
+  const fs::path relative = fs::path(rest).lexically_normal();
+  const bool leaves = relative.is_absolute() || (!relative.empty() && *relative.begin() == "..");
+  if (leaves) {
+    r.searched.push_back("(nowhere: 'model://" + rest + "' leads out of the model paths)");
+    return r;
+  }
   for (const std::string& dir : model_dirs_) {
     const fs::path p = (fs::path(dir) / rest).lexically_normal();
     r.searched.push_back(p.string());
-    if (isThere(p)) {
+    if (isThere(p) && staysUnder(p, model_dirs_)) {
       r.path = p.string();
       return r;
     }

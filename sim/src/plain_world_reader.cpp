@@ -22,6 +22,7 @@
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
+#include "apfm/reached_file.h"
 #include "apfm/sim/world_importer.h"
 #include "include_scanner.h"
 #include "model_uri_resolver.h"
@@ -489,7 +490,7 @@ class Walk {
     if (const auto it = included_.find(file); it != included_.end()) return it->second;
     std::string text, why;
     try {
-      text = readTextFile(file, kMaxWorldFileBytes);
+      text = readRegularFile(file, kMaxWorldFileBytes);
     } catch (const Error&) {
       notPlain(at, "an included file not read");
     }

@@ -162,6 +162,11 @@ void FigureStyleTest::badStyleFilesNameTheKey() {
       {R"({"palette": {"total": "not a colour"}})", "palette.total"},
       {R"({"lines": {"total": {"dash": "wavy"}}})", "lines.total.dash"},
       {R"({"axes": {"forces": {"magnitude": [5, 1]}}})", "axes.forces.magnitude"},
+      // Ranges that crashed or hung the plotter (issue 29): beyond +-1e12, an ulp-wide span.
+      {R"({"axes": {"forces": {"angle": [-1e20, 1e20]}}})", "axes.forces.angle"},
+      {R"({"axes": {"forces": {"magnitude": [1, 1.0000000000000002]}}})", "axes.forces.magnitude"},
+      {R"({"axes": {"scan": {"angle": [-1e300, null]}}})", "axes.scan.angle"},
+      {R"({"axes": {"room": {"x": [1e9, 1.000000000000001e9]}}})", "axes.room.x"},
       {R"({"markers": {"every": 0}})", "markers.every"},
       {R"({"colour": "red"})", "colour"},
       {R"({"font": )", "line"}};

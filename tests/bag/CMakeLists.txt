@@ -31,6 +31,7 @@ add_executable(bag_tests
   cdr_test.cpp
   sqlite_bags_test.cpp
   rosbag2_samples_test.cpp
+  hostile_bags_test.cpp
 )
 target_link_libraries(bag_tests PRIVATE apfm_bag apfm_bag_test_fixtures GTest::gtest_main
                       yaml-cpp)

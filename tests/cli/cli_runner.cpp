@@ -14,11 +14,15 @@
 namespace apfm::test {
 
 CliResult runApfm(const std::string& args, const std::string& env) {
+  return runCommand(env + std::string(APFM_CLI) + " " + args);
+}
+
+CliResult runCommand(const std::string& command_line) {
   // A file of its own per call: tests of one process may run programs from several threads.
   static std::atomic<int> calls{0};
   const std::string err_file = testing::TempDir() + "/apfm_cli_stderr_" + std::to_string(getpid()) +
                                "_" + std::to_string(calls++) + ".txt";
-  const std::string command = env + std::string(APFM_CLI) + " " + args + " 2>" + err_file;
+  const std::string command = command_line + " 2>" + err_file;
   CliResult r;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return r;

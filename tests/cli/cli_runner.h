@@ -15,6 +15,8 @@ struct CliResult {
 /// Runs the real `apfm` binary through the shell, as a user or a script would: `args` after the
 /// program, `env` ("NAME=value ", may be empty) before it.
 CliResult runApfm(const std::string& args, const std::string& env = "");
+/// Runs a whole shell command line the same way (its stderr captured).
+CliResult runCommand(const std::string& command);
 
 /// The complete lines of `path` as far as it was written when asked (0 when it does not exist):
 /// a run's journal can grow faster than a reader to its end could follow, so the read stops at

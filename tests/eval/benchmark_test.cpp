@@ -53,6 +53,28 @@ TEST(BarnScore, RowsAreScoredFromTheReferenceAndWarnWithout) {
   EXPECT_NE(warnings[0].find("world_999"), std::string::npos);
 }
 
+TEST(BarnScore, AReferenceOfNulBytesIsRefusedAndAnEmptyOneSaid) {
+  // Issue 29: an optimal_paths.csv of NUL bytes was read as a header and no rows.
+  const Benchmark barn = Benchmark::load("barn");
+  const std::string dir = testing::TempDir() + "/nul_reference_" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/optimal_paths.csv", std::ios::binary) << std::string(4096, '\0');
+  try {
+    (void)barn.readReference(dir);
+    ADD_FAILURE() << "NUL bytes accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("optimal_paths.csv: byte 0: a NUL byte"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(dir + "/optimal_paths.csv", std::ios::binary) << "world,length\n";
+  std::vector<std::string> warnings;
+  EXPECT_TRUE(barn.readReference(dir, &warnings).empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("holds no lengths"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(BarnWorld, CylindersImportedExactly) {
   // Every unit_cylinder's pose in the world's <state>, read from the text, against the room.
   const std::string path = kBarn + "/world_0.world";

@@ -25,3 +25,14 @@ apfm_add_fuzzer(fuzz_planner apfm_core)
 # The world import loads its SDFormat module with dlopen: building the fuzzer builds the module
 # too (apfm_sim depends on it), instrumented like every target of this build.
 apfm_add_fuzzer(fuzz_world_import apfm_sim)
+# Issue 29: a bag folder's metadata.yaml (beside a FIFO and a link out), an MCAP's chunk indexes
+# (repeated, overlapping, anywhere), and a figure style (its reader compiled here with Qt, as
+# the plotter is not built with the fuzzers).
+apfm_add_fuzzer(fuzz_bag_folder apfm_bag)
+target_compile_definitions(fuzz_bag_folder PRIVATE ${APFM_TEST_DEFINES})
+apfm_add_fuzzer(fuzz_mcap_chunk_index apfm_bag)
+find_package(Qt6 REQUIRED COMPONENTS Gui Widgets)
+apfm_add_fuzzer(fuzz_figure_style apfm_core Qt6::Gui Qt6::Widgets)
+target_sources(fuzz_figure_style PRIVATE ${APFM_SOURCE_DIR}/app/plotter/figure_style.cpp
+               ${APFM_SOURCE_DIR}/app/plotter/theme.cpp)
+target_include_directories(fuzz_figure_style PRIVATE ${APFM_SOURCE_DIR}/app/plotter)

@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include <map>
 #include <optional>
 
+#include "../support/address_limit.h"
 #include "apfm/sim/box.h"
 #include "apfm/sim/lidar.h"
 #include "apfm/sim/polyline.h"
@@ -556,6 +558,92 @@ TEST(GazeboWorld, TurtleBot3WorldsAreClosedArenasFromTheirSpawnPoses) {
       EXPECT_EQ(open_beams, 96) << "beams -131 .. -36 degrees";
     }
   }
+}
+
+// The second attack (issue 29): paths that leave the model paths, FIFOs and oversized side
+// files reached through a world, entity declarations in Collada, absurd scales.
+namespace hostile {
+
+/// The import's error, or "" (in a child under a 2 GB address-space limit, with a watchdog: a
+/// FIFO waited on fails the test instead of stalling the suite).
+std::string limitedError(const std::string& world) {
+  const std::string problem = ::apfm::test::inLimitedChild(
+      [&]() -> std::string {
+        return "ERROR " + errorOf([&] { importWorld(world, Parameters{}); });
+      },
+      120);
+  return problem;
+}
+
+}  // namespace hostile
+
+TEST(GazeboWorld, UrisThatLeaveTheModelPathsAreFoundNowhere) {
+  Env env;
+  TempDir dir;
+  writeCrate(dir.path() / "secret", 1.0);
+  fs::create_directories(dir.path() / "w");
+  const std::string secret = (dir.path() / "secret" / "crate").string();
+  for (const std::string& uri :
+       {std::string("model://../secret/crate"), std::string("model://%2e%2e/secret/crate"),
+        std::string("model://crate/../../secret/crate"), "model://" + secret}) {
+    SCOPED_TRACE(uri);
+    const std::string world = dir.write("w/w.sdf", worldXml(include(uri)));
+    EXPECT_THAT(errorOf([&] { importWorld(world, Parameters{}); }), HasSubstr("not found"));
+  }
+  // A model folder that is a link out of every model path.
+  fs::create_directories(dir.path() / "w" / "models");
+  fs::create_directory_symlink(dir.path() / "secret" / "crate",
+                               dir.path() / "w" / "models" / "crate");
+  const std::string linked = dir.write("w/w.sdf", worldXml(include("model://crate")));
+  EXPECT_THAT(errorOf([&] { importWorld(linked, Parameters{}); }), HasSubstr("not found"));
+  // ... but one inside them is followed.
+  EXPECT_DOUBLE_EQ(crateWidth(linked, {(dir.path() / "secret").string()}), 1.0);
+  // A model.config whose <sdf> leaves its folder.
+  fs::create_directories(dir.path() / "w" / "models" / "escape");
+  std::ofstream(dir.path() / "w" / "models" / "escape" / "model.config")
+      << "<?xml version=\"1.0\"?><model><name>m</name><sdf version=\"1.7\">../../../secret/crate/"
+         "model.sdf</sdf></model>";
+  const std::string escape = dir.write("w/w.sdf", worldXml(include("model://escape")));
+  EXPECT_THAT(errorOf([&] { importWorld(escape, Parameters{}); }),
+              HasSubstr("outside the model's folder"));
+}
+
+TEST(GazeboWorld, FifosReachedThroughAWorldAreRefusedNotWaitedOn) {
+  Env env;
+  TempDir dir;
+  // An included model's SDF file that is a FIFO.
+  fs::create_directories(dir.path() / "m");
+  std::ofstream(dir.path() / "m" / "model.config")
+      << "<?xml version=\"1.0\"?><model><name>m</name><sdf version=\"1.7\">model.sdf</sdf></model>";
+  ASSERT_EQ(::mkfifo(dir.file("m/model.sdf").c_str(), 0600), 0);
+  const std::string world = dir.write("w.sdf", worldXml(include("model://m")));
+  EXPECT_THAT(hostile::limitedError(world), HasSubstr("model.sdf: not a regular file"));
+  // An OBJ whose mtllib is a FIFO, then a 3 GB sparse file.
+  fs::remove_all(dir.path() / "m");
+  writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../cube.obj"));
+  dir.write("cube.obj", std::string("mtllib side.mtl\n") + kCubeObj);
+  ASSERT_EQ(::mkfifo(dir.file("side.mtl").c_str(), 0600), 0);
+  EXPECT_THAT(hostile::limitedError(world), HasSubstr("side.mtl: not a regular file"));
+  fs::remove(dir.file("side.mtl"));
+  std::ofstream(dir.file("side.mtl")) << "newmtl a\n";
+  fs::resize_file(dir.file("side.mtl"), 3ull << 30);
+  EXPECT_THAT(hostile::limitedError(world), HasSubstr("side.mtl: 3072 MiB, over the"));
+}
+
+TEST(GazeboWorld, ColladaEntityDeclarationsAndAbsurdScalesAreRefused) {
+  Env env;
+  TempDir dir;
+  std::string dae = cubeDae(10);
+  dae.insert(dae.find("<COLLADA"), "<!DOCTYPE COLLADA [<!ENTITY a \"aaaaaaaa\">]>\n");
+  dir.write("bomb.dae", dae);
+  writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../bomb.dae"));
+  const std::string world = dir.write("w.sdf", worldXml(include("model://m")));
+  EXPECT_THAT(errorOf([&] { importWorld(world, Parameters{}); }),
+              HasSubstr("bomb.dae: an XML entity declaration"));
+  dir.write("cube.obj", kCubeObj);
+  writeModel(dir.path() / "m", meshModelSdf("m", "model://m/../cube.obj", "1e200 1e200 1"));
+  EXPECT_THAT(errorOf([&] { importWorld(world, Parameters{}); }),
+              HasSubstr("m a room may span (check the <scale>)"));
 }
 
 }  // namespace

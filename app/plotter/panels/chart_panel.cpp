@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "axis_span.h"
 #include "panels/chart_interaction.h"
 #include "panels/chart_legend.h"
 #include "panels/marker_images.h"
@@ -148,14 +149,20 @@ void ChartPanel::setStyledRange(QValueAxis* axis, const FigureStyle::Range& rang
     const double interval = niceTickInterval(span);
     max = min + std::ceil(span / interval - 1e-9) * interval;
   }
-  if (!(max > min)) max = min + 1.0;
+  if (!usableSpan(min, max)) max = min + std::max(1.0, 1e-6 * std::abs(min));
   setTicks(axis, min, max);
 }
 
 void ChartPanel::setAngleRange(QValueAxis* axis, const FigureStyle::Range& range) {
-  const double min = range.min.value_or(-180.0);
-  const double max = range.max.value_or(180.0);
-  if (max - min > 150.0) {
+  double min = range.min.value_or(-180.0);
+  double max = range.max.value_or(180.0);
+  // One end given beyond the other's default (or too close to it): the default turn instead.
+  if (!usableSpan(min, max)) {
+    min = -180.0;
+    max = 180.0;
+  }
+  // At most 24 ticks of 60 degrees; a wider span gets round steps like any axis.
+  if (max - min > 150.0 && max - min <= 24 * 60.0) {
     // Whole turns in 60-degree steps: 30 crowd the labels of a column-wide figure.
     if (axis->max() != max || axis->min() != min) axis->setRange(min, max);
     axis->setTickType(QValueAxis::TicksDynamic);

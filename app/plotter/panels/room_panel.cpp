@@ -13,6 +13,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/sim/room.h"
+#include "axis_span.h"
 #include "panels/off_thread_path_item.h"
 #include "panels/room_edit_tool.h"
 #include "panels/room_view.h"
@@ -341,7 +342,8 @@ void RoomPanel::showRun() {
   const double right = style.room_x.max.value_or(home.right());
   const double bottom = style.room_y.min.value_or(home.top());
   const double top = style.room_y.max.value_or(home.bottom());
-  if (right > left && top > bottom) home = QRectF(QPointF(left, bottom), QPointF(right, top));
+  if (usableSpan(left, right) && usableSpan(bottom, top))
+    home = QRectF(QPointF(left, bottom), QPointF(right, top));
   view_->setHomeRect(home);
 
   const double radius = model()->parameters().robot_width / 2.0;

@@ -75,7 +75,11 @@ QList<double> RoomView::ticks(bool horizontal) const {
   // About one tick every 70 pixels, never more than 40 (a zoomed-out view).
   const double step = niceTickInterval(hi - lo, std::clamp(pixels / 70.0, 2.0, 40.0));
   QList<double> out;
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) {
+  // Counted, not summed: a step below the values' resolution would never advance a sum.
+  const double first = std::ceil(lo / step - 1e-9) * step;
+  for (int i = 0; i < 200; ++i) {
+    const double t = first + i * step;
+    if (!(t <= hi + 1e-9 * step)) break;
     out.append(std::abs(t) < 1e-9 * step ? 0.0 : t);
   }
   return out;

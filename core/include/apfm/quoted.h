@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace apfm {
 
@@ -18,5 +19,17 @@ std::string escapedExcerpt(std::string_view text, std::size_t max_bytes = kMaxQu
 
 /// escapedExcerpt in single quotes: how messages quote a key, a cell or a token.
 std::string quotedExcerpt(std::string_view text, std::size_t max_bytes = kMaxQuotedBytes);
+
+/// How long an error line may be: a list in it is cut, and a longer line ends "... (N more
+/// characters)".
+inline constexpr std::size_t kMaxErrorLineBytes = 300;
+
+/// `items` joined with ", ", cut after about `max_bytes` with "... and N more".
+std::string joinedList(const std::vector<std::string>& items,
+                       std::size_t max_bytes = kMaxErrorLineBytes / 2);
+
+/// `line` whole when at most kMaxErrorLineBytes long, else its start and "... (N more
+/// characters)": the last guard of every error line the programs print.
+std::string cutLine(std::string_view line, std::size_t max_bytes = kMaxErrorLineBytes);
 
 }  // namespace apfm

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <vector>
@@ -41,7 +42,9 @@ class CdrReader {
   /// A sequence length, checked against `element_size` bytes per element left in the buffer.
   std::uint32_t sequenceLength(std::size_t element_size);
   /// A float32 sequence: length, then the values.
-  void f32Sequence(std::vector<float>& out);
+  /// Throws std::invalid_argument for more than `max_count` elements, before allocating.
+  void f32Sequence(std::vector<float>& out,
+                   std::size_t max_count = std::numeric_limits<std::uint32_t>::max());
   void f64Sequence(std::vector<double>& out);
   /// Reads a DHEADER where XCDR2 delimited encoding puts one before a struct or a sequence of
   /// non-primitive elements (nothing in plain encodings).

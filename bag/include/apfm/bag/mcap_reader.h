@@ -72,6 +72,9 @@ class McapReader : public MessageSource {
     std::span<const std::byte> content;
     bool found = false;
   };
+  /// Merges repeated chunk indexes and drops overlapping ones (damage), leaving chunks_ in
+  /// offset order.
+  void dropRepeatedChunks();
   std::vector<WantedChunk> wantedChunks(const std::vector<bool>& wanted) const;
   /// unpackChunk of a wanted chunk, or the damage of an index that points at none: the one
   /// step both ways of reading chunks take (any thread).
@@ -107,7 +110,8 @@ class McapReader : public MessageSource {
   };
   std::unordered_map<std::uint16_t, Schema> schemas_;
   std::unordered_map<std::uint16_t, std::size_t> channel_topic_;
-  std::vector<std::string> topic_schema_data_;  // by topic, as info_.topics
+  std::unordered_map<std::string, std::size_t> topic_by_name_;  ///< into info_.topics
+  std::vector<std::string> topic_schema_data_;                  // by topic, as info_.topics
   std::map<std::string, std::map<std::string, std::string>> metadata_;
   std::vector<std::byte> chunk_buffer_;
   std::vector<std::byte> next_chunk_buffer_;  ///< the chunk unpacked while one is walked

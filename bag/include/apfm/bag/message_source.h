@@ -13,6 +13,18 @@
 
 namespace apfm::bag {
 
+/// What a bag's bytes are believed to hold before anything is allocated for them: a chunk or a
+/// message decompresses to at most kMaxDecompressedBytes and to at most kMaxCompressionRatio
+/// times its compressed size (plus 1 MiB); sqlite hands out no value longer than it either.
+/// Beyond it the chunk or message is damage, skipped with a warning.
+inline constexpr std::uint64_t kMaxDecompressedBytes = std::uint64_t{256} << 20;
+inline constexpr std::uint64_t kMaxCompressionRatio = 4096;
+/// Whether `claimed` decompressed bytes from `compressed` bytes are within the bounds above.
+inline bool believableSize(std::uint64_t claimed, std::uint64_t compressed) {
+  return claimed <= kMaxDecompressedBytes &&
+         claimed <= compressed * kMaxCompressionRatio + (1u << 20);
+}
+
 /// One message as a storage hands it out. `data` is valid only during the callback (it points
 /// into a decompressed chunk or a database row).
 struct BagMessage {

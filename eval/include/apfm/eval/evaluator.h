@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apfm/eval/room_generator.h"
@@ -56,11 +58,18 @@ class Evaluator {
 };
 
 /// The rooms of a folder: every `.json` room file and Gazebo world in it, by file name; a name
-/// ending `_easy`, `_medium`, `_hard` or `_dynamic` gives the difficulty. Throws apfm::Error.
+/// ending `_easy`, `_medium`, `_hard` or `_dynamic` gives the difficulty. A room file's name on
+/// anything but a regular file (a dangling link, a FIFO, a device) is skipped, one line in
+/// `warnings` each. Throws apfm::Error.
 std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params,
-                                       const std::vector<std::string>& model_paths = {});
+                                       const std::vector<std::string>& model_paths = {},
+                                       std::vector<std::string>* warnings = nullptr);
 
 /// Every `count`-th room from `index` (the shard index/count of a sweep).
-std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, int index, int count);
+std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, std::uint64_t index,
+                                 std::uint64_t count);
+/// "I/N" as two 64-bit numbers, 0 <= I < N; throws apfm::Error "--shard 'TEXT': ..." quoting the
+/// text as given.
+std::pair<std::uint64_t, std::uint64_t> parseShard(const std::string& text);
 
 }  // namespace apfm::eval
