@@ -282,7 +282,7 @@ TEST_F(HostileBags, StampsAtTheEndsOfInt64GiveTimesTheReadersAccept) {
   b.chunk(records, records.size(), "");
   const std::string file = path("stamps.mcap");
   McapBuilder::write(file, b.finish(""));
-  const Run run = loadRun(file);
+  const apfm::Run run = loadRun(file);
   ASSERT_EQ(run.frames.size(), 4u);
   double last = -1.0;
   for (const Frame& f : run.frames) {
@@ -469,7 +469,7 @@ TEST_F(HostileBags, AJsonRecordingBeyondTheReadersBoundIsRefusedBeforeWriting) {
   McapBuilder::write(file, b.finish(""));
   const std::string out = path("long.json");
   const std::string problem = ::apfm::test::inLimitedChild([&]() -> std::string {
-    const Run run = loadRun(file, LoadOptions{{}, true});
+    const apfm::Run run = loadRun(file, LoadOptions{{}, true});
     try {
       writeResolvedRecording(out, run, Parameters{}, file);
       return "written";
