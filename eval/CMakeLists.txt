@@ -16,6 +16,7 @@ add_library(apfm_eval STATIC
   src/benchmark_replay.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_benchmarks.cpp
   src/evaluator.cpp
+  src/npy_array.cpp
   src/results_csv.cpp
   src/room_generator.cpp
   src/run_metrics.cpp

@@ -1,6 +1,8 @@
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <limits>
+#include <optional>
 
 #include "apfm/bag/run_reader.h"
 #include "command.h"
@@ -58,6 +60,35 @@ nlohmann::json summarize(const Run& run) {
   return out;
 }
 
+/// The span of the scans' header stamps (what the plotter's time axis shows) beside the log
+/// time's `duration_s`, and a note when the two differ: a simulation's stamps run on its own
+/// clock, so a bag recorded over two hours of wall time may hold five minutes of simulated time.
+void addStampSpan(nlohmann::json& out, const std::string& file, double log_span_s) {
+  bag::LoadOptions options;
+  options.compact_scans = true;
+  Run run;
+  try {
+    run = bag::loadRun(file, options);
+  } catch (const std::exception&) {
+    return;  // a bag without scans (or one the reader refuses): its index is all there is to say
+  }
+  std::optional<double> first, last;
+  for (const Frame& f : run.frames) {
+    if (!f.time_s) continue;
+    if (!first) first = f.time_s;
+    last = f.time_s;
+  }
+  if (!first) return;
+  const double stamps_s = *last - *first;
+  out["scan_frames"] = run.frames.size();
+  out["stamp_span_s"] = stamps_s;
+  if (std::abs(stamps_s - log_span_s) > std::max(1.0, 0.01 * log_span_s)) {
+    out["note"] =
+        "duration_s is the log time from the first to the last message; stamp_span_s the scans' "
+        "header stamps (the plotter's time), which run on the recording's own clock";
+  }
+}
+
 }  // namespace
 
 void addInspectCommand(CLI::App& app) {
@@ -72,7 +103,9 @@ void addInspectCommand(CLI::App& app) {
     std::string warning;
     if (const auto info = bag::inspectBag(*file, &warning)) {
       if (!warning.empty()) std::cerr << "apfm: warning: " << warning << '\n';
-      std::cout << bagToJson(*info).dump() << '\n';
+      nlohmann::json out = bagToJson(*info);
+      addStampSpan(out, *file, info->durationS());
+      std::cout << out.dump() << '\n';
       return;
     }
     const Run run = bag::loadRun(*file);

@@ -1,5 +1,6 @@
 #include <QApplication>
 #include <QFileInfo>
+#include <QStatusBar>
 #include <QTextStream>
 #include <QTimer>
 #include <cstdio>
@@ -79,7 +80,20 @@ int runPlotter(int argc, char** argv) {
     const int first_frame = command_line.firstFrame();
     QObject::connect(
         window.loader(), &RunLoader::loaded, &window,
-        [&window, first_frame] { window.model()->setCurrentIndex(first_frame); },
+        [&window, &err, first_frame] {
+          RunModel* model = window.model();
+          if (first_frame >= model->frameCount() && model->frameCount() > 0) {
+            // Said, not silently clamped: the user asked for a frame the run does not have.
+            const QString message =
+                QObject::tr("--frame %1: past the end of %2, whose last frame is %3")
+                    .arg(first_frame)
+                    .arg(QFileInfo(model->source()).fileName())
+                    .arg(model->frameCount() - 1);
+            err << "apfm-plotter: " << message << Qt::endl;
+            window.statusBar()->showMessage(message);
+          }
+          model->setCurrentIndex(first_frame);
+        },
         Qt::SingleShotConnection);
     QStringList paths;
     for (const QString& file : files) paths.append(QFileInfo(file).absoluteFilePath());

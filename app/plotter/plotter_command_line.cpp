@@ -130,7 +130,7 @@ QString PlotterCommandLine::check() const {
       throw apfm::Error("--theme: light or dark, not " +
                         quoted(parser_.value(theme_)).toStdString());
     }
-    for (const char* name : {"frames", "format", "size", "panels"}) {
+    for (const char* name : {"frames", "format", "size", "panels", "dpi"}) {
       if (parser_.isSet(QString::fromLatin1(name)) && !exporting) {
         throw apfm::Error(std::string("--") + name +
                           " applies to an export: give --export DIR or --report FILE with it");
@@ -143,6 +143,7 @@ QString PlotterCommandLine::check() const {
       parseNameList(QStringLiteral("--panels"), parser_.value(QStringLiteral("panels")),
                     PlotRenderer::panelNames());
       parseSize(parser_.value(QStringLiteral("size")));
+      if (parser_.isSet(QStringLiteral("dpi"))) parseDpi(parser_.value(QStringLiteral("dpi")));
       if (parser_.isSet(QStringLiteral("frames")) &&
           parser_.value(QStringLiteral("frames")).trimmed().isEmpty()) {
         throw apfm::Error("--frames: empty list (all, N, A-B, comma separated)");

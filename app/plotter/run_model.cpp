@@ -7,6 +7,7 @@
 
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/sim/navigation_status.h"
 #include "frame_matching.h"
 #include "theme.h"
 
@@ -89,8 +90,8 @@ QString RunModel::statusText() const {
 }
 
 QString RunModel::statusText(const std::string& status) {
-  if (status == "reached_wall_ahead") return QStringLiteral("reached (wall ahead)");
-  return QString::fromStdString(status);
+  // The simulator's one wording, which the live controls and messages use too.
+  return QString::fromStdString(apfm::sim::statusLabel(status));
 }
 
 void RunModel::setCurrentIndex(int index) {

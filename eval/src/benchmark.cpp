@@ -8,6 +8,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
+#include "apfm/eval/npy_array.h"
 #include "apfm/json_file.h"
 #include "apfm/json_path.h"
 #include "apfm/kernel.h"
@@ -102,7 +103,7 @@ Benchmark Benchmark::fromJson(const nlohmann::json& doc, const std::string& sour
     const JsonPath at = root.key("scoring");
     const auto& s = at.object(doc["scoring"]);
     at.rejectUnknownKeys(s, {"kind", "reference", "reference_room_prefix", "reference_speed_mps",
-                             "clip_low", "clip_high"});
+                             "clip_low", "clip_high", "reference_paths"});
     const std::string kind = at.key("kind").string(at.required(s, "kind"));
     if (kind != "barn") at.key("kind").fail("'" + kind + "' is not a known scoring (barn)");
     b.reference_file_ = at.key("reference").string(at.required(s, "reference"));
@@ -116,6 +117,22 @@ Benchmark Benchmark::fromJson(const nlohmann::json& doc, const std::string& sour
     if (!(b.reference_speed_mps_ > 0.0)) at.key("reference_speed_mps").fail("must be > 0 (m/s)");
     if (!(b.clip_low_ > 0.0 && b.clip_high_ >= b.clip_low_)) {
       at.fail("want 0 < clip_low <= clip_high");
+    }
+    if (s.contains("reference_paths")) {
+      const JsonPath pat = at.key("reference_paths");
+      const auto& r = pat.object(s["reference_paths"]);
+      pat.rejectUnknownKeys(r, {"folder", "file_prefix", "cell_m", "origin_m"});
+      ReferencePaths paths;
+      paths.folder = pat.key("folder").string(pat.required(r, "folder"));
+      paths.file_prefix = pat.key("file_prefix").string(pat.required(r, "file_prefix"));
+      paths.cell_m = pat.key("cell_m").number(pat.required(r, "cell_m"));
+      if (!(paths.cell_m > 0.0)) pat.key("cell_m").fail("must be > 0 (m)");
+      const auto& origin = pat.required(r, "origin_m");
+      if (!origin.is_array() || origin.size() != 2) pat.key("origin_m").fail("want [x, y] (m)");
+      paths.origin_m = Eigen::Vector2d(pat.key("origin_m").index(0).number(origin[0]),
+                                       pat.key("origin_m").index(1).number(origin[1]));
+      if (!b.start_ || !b.goal_) pat.fail("a path of cells needs the protocol's start and goal");
+      b.reference_paths_ = paths;
     }
   }
   // Every method's parameters must stand, and a robot's top speed bounds the speed.
@@ -198,6 +215,10 @@ std::map<std::string, double> Benchmark::readReference(const std::string& dir,
   const std::string path = (std::filesystem::path(dir) / reference_file_).string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
+    if (reference_paths_ &&
+        std::filesystem::is_directory(std::filesystem::path(dir) / reference_paths_->folder, ec)) {
+      return readReferencePaths(dir);
+    }
     if (warnings) warnings->push_back(path + ": not found: no run is scored");
     return out;
   }
@@ -219,6 +240,41 @@ std::map<std::string, double> Benchmark::readReference(const std::string& dir,
         length <= 0.0) {
       throw Error(where + ": '" + value + "' is not a length in metres");
     }
+    out[reference_prefix_ + room] = length;
+  }
+  return out;
+}
+
+std::map<std::string, double> Benchmark::readReferencePaths(const std::string& dir) const {
+  // BARN's run.py: start -> the centre of each cell of the path -> goal, straight segments.
+  std::map<std::string, double> out;
+  const ReferencePaths& paths = *reference_paths_;
+  const std::filesystem::path folder = std::filesystem::path(dir) / paths.folder;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name.starts_with(paths.file_prefix) && name.ends_with(".npy")) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    const std::string name = file.filename().string();
+    const std::string room =
+        name.substr(paths.file_prefix.size(), name.size() - paths.file_prefix.size() - 4);
+    const NpyArray cells = NpyArray::readFile(file.string());
+    if (cells.shape().size() != 2 || cells.shape()[1] != 2) {
+      throw Error(file.string() + ": want cells of shape (n, 2) (col, row)");
+    }
+    Eigen::Vector2d at(start_->x_m, start_->y_m);
+    double length = 0.0;
+    for (std::size_t i = 0; i < cells.shape()[0]; ++i) {
+      const Eigen::Vector2d next =
+          paths.origin_m + paths.cell_m * Eigen::Vector2d(cells.at(i, 0), cells.at(i, 1));
+      length += (next - at).norm();
+      at = next;
+    }
+    length += (*goal_ - at).norm();
     out[reference_prefix_ + room] = length;
   }
   return out;

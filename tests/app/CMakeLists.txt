@@ -41,3 +41,7 @@ apfm_add_qt_test(plotter_bag_test bag_test.cpp)
 target_link_libraries(plotter_bag_test PRIVATE apfm_bag_test_fixtures)
 target_compile_definitions(plotter_bag_test PRIVATE APFM_NPM_BAGS_DIR="${APFM_NPM_BAGS_DIR}")
 set_tests_properties(plotter_bag_test PROPERTIES FIXTURES_REQUIRED bag_npm_bags)
+# The figure check (issue 28): what every panel and export draws of real-looking data reads.
+apfm_add_qt_test(plotter_figure_check_test figure_check_test.cpp)
+target_sources(plotter_figure_check_test PRIVATE figure_check.cpp)
+target_link_libraries(plotter_figure_check_test PRIVATE apfm_bag_test_fixtures)

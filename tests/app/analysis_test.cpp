@@ -420,7 +420,7 @@ void AnalysisTest::collisionIsMarkedAndSaid() {
 
 void AnalysisTest::wallAheadIsSaidAsPeopleReadIt() {
   QCOMPARE(RunModel::statusText("reached_wall_ahead"), QStringLiteral("reached (wall ahead)"));
-  QCOMPARE(RunModel::statusText("max_steps"), QStringLiteral("max_steps"));
+  QCOMPARE(RunModel::statusText("max_steps"), QStringLiteral("max steps"));
   QCOMPARE(RunModel::statusText("stuck"), QStringLiteral("stuck"));
   MainWindow window;
   openShown(window);

@@ -331,7 +331,7 @@ void ExportTest::reportOfASimulatedRun() {
     QVERIFY2(page.contains(QString::fromLatin1(image)), image);
     QVERIFY(!QImage(QDir(dir.path()).filePath(QString::fromLatin1(image))).isNull());
   }
-  QVERIFY(page.contains(QStringLiteral("Figure 3. Frame 15 of ")));
+  QVERIFY(page.contains(QStringLiteral("Figure 3. Frame 15 / ")));
   QVERIFY(page.contains(QStringLiteral("The safe direction")));
   QVERIFY(page.contains(QStringLiteral("End status: ")));
 }

@@ -377,7 +377,7 @@ void FigureStyleTest::comparisonReportTablesAndOverlaysTheRuns() {
   QVERIFY(page.contains(QStringLiteral("Figure 1. Traversed path")));
   QVERIFY(page.contains(QStringLiteral("the paths of the runs compared with it (gaussian)")));
   for (const char* own :
-       {"Figure 2. Frame 0 of 28", "Figure 3. Frame 15 of 28", "Figure 4. Frame 27 of 28"}) {
+       {"Figure 2. Frame 0 / 27", "Figure 3. Frame 15 / 27", "Figure 4. Frame 27 / 27"}) {
     const qsizetype at = page.indexOf(QLatin1String(own));
     QVERIFY2(at >= 0, own);
     QVERIFY(page.indexOf(QStringLiteral("the runs compared overlaid"), at) > at);
@@ -431,8 +431,8 @@ void FigureStyleTest::captionsAreTheReportsOwn() {
   QTextStream err_stream(&err);
   QCOMPARE(runExport(options, out_stream, err_stream), 0);
   const QString page = QString::fromUtf8(readAll(options.report_path));
-  for (const char* own : {"Figure 1. Traversed path", "Figure 2. Frame 0 of 28",
-                          "Figure 3. Frame 15 of 28", "Figure 4. Frame 27 of 28"}) {
+  for (const char* own : {"Figure 1. Traversed path", "Figure 2. Frame 0 / 27",
+                          "Figure 3. Frame 15 / 27", "Figure 4. Frame 27 / 27"}) {
     QVERIFY2(page.contains(QLatin1String(own)), own);
   }
   QVERIFY(!page.contains(QRegularExpression(QStringLiteral("Fig\\. ?\\d"))));

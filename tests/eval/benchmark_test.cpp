@@ -12,6 +12,7 @@
 #include "apfm/error.h"
 #include "apfm/eval/benchmark_replay.h"
 #include "apfm/eval/evaluator.h"
+#include "apfm/eval/npy_array.h"
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
 #include "apfm/sim/world_importer.h"
@@ -199,3 +200,54 @@ TEST(BenchmarkReplayFile, RoundTripsAndRebuildsTheEvaluationsRun) {
 
 }  // namespace
 }  // namespace apfm::eval
+
+// BARN as its repository lays it out: world_N.world beside path_files/path_N.npy, no CSV. The
+// lengths measured from the cells are the CSV's (which was computed from the same files).
+TEST(BarnProtocol, ReferencePathsFromNpyAsTheCsv) {
+  const Benchmark barn = Benchmark::load("barn");
+  const auto from_csv = barn.readReference(kBarn, nullptr);
+  ASSERT_EQ(from_csv.size(), 12u);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("apfm_barn_npy_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy(std::filesystem::path(kBarn) / "path_files", dir / "path_files");
+  std::vector<std::string> warnings;
+  const auto from_npy = barn.readReference(dir.string(), &warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(from_npy.size(), from_csv.size());
+  for (const auto& [room, length] : from_csv) {
+    ASSERT_TRUE(from_npy.count(room)) << room;
+    EXPECT_NEAR(from_npy.at(room), length, 1e-5) << room;
+  }
+  // A file that is no array is named.
+  { std::ofstream(dir / "path_files" / "path_7.npy") << "not numpy"; }
+  try {
+    barn.readReference(dir.string(), nullptr);
+    ADD_FAILURE() << "a bad .npy was read";
+  } catch (const apfm::Error& error) {
+    EXPECT_NE(std::string(error.what()).find("path_7.npy: not a NumPy"), std::string::npos)
+        << error.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(NpyArray, ReadsTypesAndRejectsDamage) {
+  // '<f4' of shape (3,), written by hand from the format's description.
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (3,), }";
+  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::string bytes("\x93NUMPY\x01\x00", 8);
+  bytes += static_cast<char>(header.size() & 0xff);
+  bytes += static_cast<char>(header.size() >> 8);
+  bytes += header;
+  for (float v : {1.5f, -2.0f, 4.25f}) bytes.append(reinterpret_cast<const char*>(&v), 4);
+  const NpyArray a = NpyArray::parse(bytes, "a.npy");
+  ASSERT_EQ(a.shape(), std::vector<std::size_t>{3});
+  EXPECT_EQ(a.values(), (std::vector<double>{1.5, -2.0, 4.25}));
+  // Cut short: the values announced are not there.
+  EXPECT_THROW(NpyArray::parse(bytes.substr(0, bytes.size() - 2), "a.npy"), apfm::Error);
+  std::string fortran = bytes;
+  fortran.replace(fortran.find("False"), 5, "True ");
+  EXPECT_THROW(NpyArray::parse(fortran, "a.npy"), apfm::Error);
+}

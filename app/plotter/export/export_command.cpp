@@ -32,6 +32,7 @@ const QString kFormat = QStringLiteral("format");
 const QString kSize = QStringLiteral("size");
 const QString kPanels = QStringLiteral("panels");
 const QString kStyle = QStringLiteral("style");
+const QString kDpi = QStringLiteral("dpi");
 
 const QString kSeries = QStringLiteral("series");
 
@@ -52,9 +53,10 @@ std::vector<const apfm::Frame*> shownFrames(const RunModel& model) {
 /// One plot file; false when that panel has nothing of this kind (the room as CSV, a frame
 /// without a scan as scan CSV).
 bool writeOne(const RunModel& model, PlotRenderer& renderer, const apfm::Frame& frame,
-              const QString& panel, const QString& format, const QSize& size, const QString& path) {
+              const QString& panel, const QString& format, const QSize& size, const QString& path,
+              double dpi) {
   if (format == QLatin1String("png")) {
-    renderer.writePng(panel, size, path);
+    renderer.writePng(panel, size, path, dpi);
   } else if (format == QLatin1String("svg")) {
     renderer.writeSvg(panel, size, path);
   } else if (format == QLatin1String("pdf")) {
@@ -84,7 +86,8 @@ void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& o
         auto* series = qobject_cast<SeriesPanel*>(renderer.panel(kSeries));
         apfm::writeFileAtomic(path.toStdString(), seriesCsv(series->facts().frames));
       } else {
-        writeOne(model, renderer, *model.currentFrame(), kSeries, format, options.size, path);
+        writeOne(model, renderer, *model.currentFrame(), kSeries, format, options.size, path,
+                 options.dpi);
       }
       out << path << Qt::endl;
     }
@@ -99,7 +102,7 @@ void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& o
     for (const QString& panel : per_frame) {
       for (const QString& format : options.formats) {
         const QString path = dir.filePath(fileName(index, panel, format));
-        if (writeOne(model, renderer, frame, panel, format, options.size, path)) {
+        if (writeOne(model, renderer, frame, panel, format, options.size, path, options.dpi)) {
           out << path << Qt::endl;
         }
         ++done;
@@ -182,6 +185,10 @@ void addExportOptions(QCommandLineParser& parser) {
                                    "palette, legend, axis ranges, grid; its figure size and "
                                    "formats apply where --size and --format are not given."),
                     QStringLiteral("FILE")});
+  parser.addOption({kDpi,
+                    QStringLiteral("Resolution of the PNGs (dots per inch; default 600 with the "
+                                   "paper style, else the screen's): the figure keeps its size."),
+                    QStringLiteral("N")});
 }
 
 bool exportRequested(const QCommandLineParser& parser) {
@@ -206,6 +213,7 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
     options.panels = parseNameList(QStringLiteral("--panels"), parser.value(kPanels),
                                    PlotRenderer::panelNames());
     options.size = parseSize(parser.value(kSize));
+    if (parser.isSet(kDpi)) options.dpi = parseDpi(parser.value(kDpi));
   } catch (const apfm::Error& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;
     return 2;
@@ -230,6 +238,7 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
       effective.size = style.figureSizePx(renderer.resolution(), options.size);
     }
     if (options.formats_from_style) effective.formats = style.formats;
+    effective.dpi = pngDpi(options.dpi, style.name);
     renderer.setFigureStyle(style);
     apfm::bag::LoadOptions compact;
     compact.compact_scans = true;  // the model reads scans through frameAt

@@ -34,4 +34,19 @@ QSize parseSize(const QString& text) {
   return {width, height};
 }
 
+double parseDpi(const QString& text) {
+  bool ok = false;
+  const double dpi = text.toDouble(&ok);
+  // Past 2400 dpi an 85 mm figure is 8,000 pixels a side: a typo rather than a printer.
+  if (!ok || !(dpi >= 50.0 && dpi <= 2400.0)) {
+    throw apfm::Error("--dpi: not a resolution from 50 to 2400: '" + text.toStdString() + "'");
+  }
+  return dpi;
+}
+
+double pngDpi(double dpi, const QString& style_name) {
+  if (dpi > 0.0) return dpi;
+  return style_name == QLatin1String("paper") ? 600.0 : 0.0;
+}
+
 }  // namespace apfm::plotter

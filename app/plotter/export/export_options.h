@@ -21,7 +21,16 @@ struct ExportOptions {
   /// --size / --format not given: the style's figure size and formats where it has them.
   bool size_from_style = false;
   bool formats_from_style = false;
+  /// --dpi: the PNGs' resolution (0: not given; the paper style's default is 600, else the
+  /// screen's). The figure keeps its size in points; only its pixels grow.
+  double dpi = 0.0;
 };
+
+/// "--dpi N": a number from 50 to 2400; throws apfm::Error naming the option.
+double parseDpi(const QString& text);
+/// The PNG resolution of an export: `dpi` when given, else 600 for the paper style, else 0 (the
+/// screen's).
+double pngDpi(double dpi, const QString& style_name);
 
 /// Splits "a,b" lists and "WxH" sizes and checks names; throws apfm::Error naming the option
 /// ("--format: unknown format 'gif' (png, svg, pdf, csv)").

@@ -6,6 +6,7 @@
 #include <QPicture>
 #include <QToolBar>
 #include <algorithm>
+#include <cmath>
 
 #include "apfm/error.h"
 #include "figure_writer.h"
@@ -61,7 +62,12 @@ ForcesPanel* PlotRenderer::forcesPanel() const {
 int PlotRenderer::resolution() const { return panels_.first()->logicalDpiX(); }
 
 QImage PlotRenderer::image(const QString& name, const QSize& size) {
-  return panel(name)->renderImage(size);
+  Panel* p = panel(name);
+  // The charts lay their wrapping legends out through posted events after a resize: drawn at
+  // once, a legend overlaps the axis title it has not yet made room for.
+  p->renderImage(size);
+  QCoreApplication::sendPostedEvents();
+  return p->renderImage(size);
 }
 
 void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& painter,
@@ -95,6 +101,36 @@ void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& paint
 
 void PlotRenderer::writePng(const QString& name, const QSize& size, const QString& path) {
   FigureWriter::writePng(path, image(name, size));
+}
+
+void PlotRenderer::writePng(const QString& name, const QSize& size, const QString& path,
+                            double dpi) {
+  FigureWriter::writePng(path, image(name, size, dpi));
+}
+
+QImage PlotRenderer::image(const QString& name, const QSize& size, double dpi) {
+  if (!(dpi > resolution())) return image(name, size);
+  Panel* p = panel(name);
+  // Laid out as on screen first (legends settle through posted events), then drawn through a
+  // scaled painter: text and lines are drawn at the finer pixels, not an image blown up.
+  p->renderImage(size);
+  QCoreApplication::sendPostedEvents();
+  layOut(*p, size);
+  const double scale = dpi / resolution();
+  QImage out(QSize(static_cast<int>(std::lround(size.width() * scale)),
+                   static_cast<int>(std::lround(size.height() * scale))),
+             QImage::Format_ARGB32_Premultiplied);
+  out.fill(p->theme().plot_background);
+  {
+    QPainter painter(&out);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.scale(scale, scale);
+    p->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
+  }
+  const int per_metre = static_cast<int>(std::lround(dpi / 0.0254));
+  out.setDotsPerMeterX(per_metre);
+  out.setDotsPerMeterY(per_metre);
+  return out;
 }
 
 void PlotRenderer::writeSvg(const QString& name, const QSize& size, const QString& path) {

@@ -51,6 +51,11 @@ class PlotRenderer {
   /// Written through FigureWriter (the one checked-write path); throw apfm::Error "<path>: <why>"
   /// when the file cannot be made.
   void writePng(const QString& name, const QSize& size, const QString& path);
+  /// The same at `dpi` (0: the screen's): laid out at `size`, drawn with dpi / resolution()
+  /// pixels a logical pixel, so that a print figure has the pixels its size in points needs.
+  void writePng(const QString& name, const QSize& size, const QString& path, double dpi);
+  /// `name` laid out at `size` and drawn at `dpi` (resolution() or less: image()).
+  QImage image(const QString& name, const QSize& size, double dpi);
   void writeSvg(const QString& name, const QSize& size, const QString& path);
   void writePdf(const QString& name, const QSize& size, const QString& path);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "apfm/bag/run_reader.h"
 #include "apfm/sim/navigation_status.h"
 #include "figure_style.h"
 #include "run_model.h"
@@ -22,9 +23,19 @@ QString number(double value, int decimals = 2) {
 
 QString degrees(double rad) { return number(rad * 180.0 / std::numbers::pi, 1) + kDegree; }
 
+/// Whether the run was read from a ROS 2 bag (its reader says so; false for a live run).
+bool isBag(const RunModel& model) {
+  try {
+    return apfm::bag::readerFor(model.source().toStdString()).is_bag;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 QString frameAndTime(const RunModel& model) {
   const apfm::Frame* frame = model.currentFrame();
-  QString text = QStringLiteral("Frame %1 of %2").arg(model.currentIndex()).arg(model.frameCount());
+  // The window's numbering ("11 / 27", from 0 over the last frame), not a second one.
+  QString text = QStringLiteral("Frame %1").arg(model.frameText(model.currentIndex()));
   if (frame && frame->time_s) text += QStringLiteral(" (t = %1 s)").arg(number(*frame->time_s, 1));
   return text;
 }
@@ -115,7 +126,11 @@ QStringList parameterLines(const RunModel& model) {
 QString endStatusLine(const RunModel& model) {
   QString text = QStringLiteral("%1 frames.").arg(model.frameCount());
   const auto& meta = model.run().meta;
-  if (!meta) return text + QStringLiteral(" A file of the paper's ROS 2 node: no end status.");
+  if (!meta) {
+    return text + (isBag(model)
+                       ? QStringLiteral(" A ROS 2 bag: no end status.")
+                       : QStringLiteral(" A file of the paper's ROS 2 node: no end status."));
+  }
   text += QStringLiteral(" End status: %1.")
               .arg(meta->status.empty() ? QStringLiteral("in progress") : model.statusText());
   if (meta->final_pose) {

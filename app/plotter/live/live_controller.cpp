@@ -80,8 +80,11 @@ LiveController::LiveController(QMainWindow* window, RunModel* model, RunLoader* 
   window_->addDockWidget(Qt::RightDockWidgetArea, params_dock_);
   connect(params_panel_, &ParametersPanel::parametersChanged, this,
           &LiveController::applyParameters);
-  connect(session_, &LiveSession::started, this,
-          [this] { params_panel_->setParameters(session_->parameters()); });
+  connect(session_, &LiveSession::started, this, [this] {
+    params_panel_->setParameters(session_->parameters());
+    // A new start (Reset included) ends what the last run's "ended" said.
+    window_->statusBar()->clearMessage();
+  });
   connect(loader, &RunLoader::loaded, this,
           [this] { params_panel_->setParameters(model_->parameters()); });
   // A replayed file replaces the live run in the model, so the session has nothing to drive.

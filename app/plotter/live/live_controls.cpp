@@ -66,9 +66,9 @@ void LiveControls::updateState() {
   if (!active) {
     status_->setText(tr("open a room to simulate"));
   } else if (ended) {
-    status_->setText(
-        tr("ended: <b>%1</b>")
-            .arg(QString::fromStdString(std::string(apfm::sim::statusName(session_->status())))));
+    status_->setText(tr("ended: <b>%1</b>")
+                         .arg(QString::fromStdString(
+                             apfm::sim::statusLabel(apfm::sim::statusName(session_->status())))));
   } else {
     status_->setText(session_->isRunning() ? tr("running") : tr("ready"));
   }

@@ -51,6 +51,20 @@ void ChartLegend::setMarkerShape(const QAbstractSeries* series, MarkerShape shap
   shapes_.insert(series, shape);
 }
 
+void ChartLegend::setLineMarker(const QAbstractSeries* line, std::optional<MarkerShape> shape) {
+  if (shape) {
+    line_markers_.insert(line, *shape);
+  } else {
+    line_markers_.remove(line);
+  }
+  update();
+}
+
+std::optional<MarkerShape> ChartLegend::lineMarker(const QAbstractSeries* line) const {
+  const auto it = line_markers_.constFind(line);
+  return it == line_markers_.constEnd() ? std::nullopt : std::optional<MarkerShape>(*it);
+}
+
 double ChartLegend::sampleWidth() const {
   // Long enough for a dash pattern to show twice.
   return QFontMetricsF(font_).height() * 2.2;
@@ -91,7 +105,11 @@ void ChartLegend::relayout() {
   QMargins margins(kChartMargin, kChartMargin, kChartMargin, kChartMargin);
   const int room = static_cast<int>(std::ceil(height_));
   if (top_) {
-    margins.setTop(kChartMargin + room);
+    // The top tick label is centred on the plot's top edge: half of it stands above the plot,
+    // where the rows would otherwise cover it.
+    const int half_label =
+        rows_.isEmpty() ? 0 : static_cast<int>(std::ceil(0.6 * QFontMetricsF(font_).height()));
+    margins.setTop(kChartMargin + room + half_label);
   } else {
     margins.setBottom(kChartMargin + room);
   }
@@ -139,6 +157,13 @@ void ChartLegend::drawSample(QPainter& painter, const QAbstractSeries* series,
     pen.setDashOffset(0.0);
     painter.setPen(pen);
     painter.drawLine(QPointF(box.left(), mid), QPointF(box.right(), mid));
+    if (const auto marker = line_markers_.constFind(series); marker != line_markers_.constEnd()) {
+      const double side = box.height() * 0.6;
+      painter.setPen(QPen(pen.color(), 1.2));
+      painter.setBrush(Qt::NoBrush);
+      painter.drawPath(
+          markerPath(*marker, QRectF(box.center().x() - side / 2.0, mid - side / 2.0, side, side)));
+    }
   }
 }
 

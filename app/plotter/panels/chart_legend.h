@@ -5,6 +5,7 @@
 #include <QGraphicsItem>
 #include <QHash>
 #include <QList>
+#include <optional>
 
 #include "panels/marker_images.h"
 
@@ -30,6 +31,10 @@ class ChartLegend : public QGraphicsItem {
   void setTextColor(const QColor& color);
   /// How a scatter series' entry looks (its markers' shape); circles otherwise.
   void setMarkerShape(const QAbstractSeries* series, MarkerShape shape);
+  /// The markers drawn along a line series (by an unnamed scatter series of its colour), shown
+  /// on its entry's stretch of line; nullopt for a plain line.
+  void setLineMarker(const QAbstractSeries* line, std::optional<MarkerShape> shape);
+  std::optional<MarkerShape> lineMarker(const QAbstractSeries* line) const;
   /// The chart's margins (the default plus the rows' height on the legend's side) and the rows
   /// for the chart's width and entries now; call after the entries or the chart's size changed.
   void relayout();
@@ -56,6 +61,7 @@ class ChartLegend : public QGraphicsItem {
   QFont font_;
   QColor text_color_{Qt::black};
   QHash<const QAbstractSeries*, MarkerShape> shapes_;
+  QHash<const QAbstractSeries*, MarkerShape> line_markers_;
   QList<QList<Entry>> rows_;
   double height_ = 0.0;
 };

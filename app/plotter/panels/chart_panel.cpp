@@ -97,8 +97,10 @@ QValueAxis* ChartPanel::makeAngleAxis(const QString& title) {
   return axis;
 }
 
-void ChartPanel::setTicks(QValueAxis* axis, double min, double max) {
-  const double interval = niceTickInterval(max - min);
+void ChartPanel::setTicks(QValueAxis* axis, double min, double max, double count,
+                          double given_interval) {
+  const double interval =
+      given_interval > 0.0 ? given_interval : niceTickInterval(max - min, count);
   const double anchor = std::ceil(min / interval - 1e-9) * interval;
   // The axis lays out its labels at every change: a range 1000 times wider set before its
   // coarser interval made a label per old tick (1,250 for an hour-long bag, tens of MB at the
@@ -134,6 +136,19 @@ void ChartPanel::setNiceRange(QValueAxis* axis, double top) {
   const double interval = niceTickInterval(top);
   const double nice_top = top > 0.0 ? std::ceil(top / interval - 1e-9) * interval : 1.0;
   setTicks(axis, 0.0, nice_top);
+}
+
+void ChartPanel::setNiceSpan(QValueAxis* axis, double low, double high, double count) {
+  if (!(high > low)) {
+    const double centre = std::isfinite(low) ? low : 0.0;
+    low = centre - 1.0;
+    high = centre + 1.0;
+  }
+  const double interval = niceTickInterval(high - low, count);
+  // The step found for the span itself: the widened span may round to a coarser one, which
+  // leaves two ticks.
+  setTicks(axis, std::floor(low / interval + 1e-9) * interval,
+           std::ceil(high / interval - 1e-9) * interval, count, interval);
 }
 
 void ChartPanel::setStyledRange(QValueAxis* axis, const FigureStyle::Range& range, double top) {

@@ -74,6 +74,9 @@ class ChartPanel : public Panel {
   static void setAngleRange(QValueAxis* axis, const FigureStyle::Range& range);
   /// Sets [0, top rounded up] with ticks at round values; does nothing when already so.
   static void setNiceRange(QValueAxis* axis, double top);
+  /// Sets [low, high] widened to round values, ticked at about `count` round steps (a short
+  /// chart's axis takes fewer than the default).
+  static void setNiceSpan(QValueAxis* axis, double low, double high, double count);
   /// The style's range where it fixes one, the ends it leaves open as setNiceRange would
   /// ([0, top rounded up]).
   static void setStyledRange(QValueAxis* axis, const FigureStyle::Range& range, double top);
@@ -96,7 +99,9 @@ class ChartPanel : public Panel {
 
  private:
   void styleAxis(QAbstractAxis* axis) const;
-  static void setTicks(QValueAxis* axis, double min, double max);
+  /// [min, max] ticked at round values: `interval` when given (> 0), else about `count` of them.
+  static void setTicks(QValueAxis* axis, double min, double max, double count = 5.0,
+                       double interval = 0.0);
 
   QStackedWidget* stack_;
   QList<QChartView*> views_;

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QChart>
+#include <QFontMetricsF>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -13,6 +14,7 @@
 #include <optional>
 
 #include "apfm/sim/navigation_status.h"
+#include "panels/chart_legend.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -90,7 +92,9 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   QAbstractSeries* series[] = {repulsive_, attractive_, total_};
   if (which < 0 || which > 2) return;
   series[which]->setVisible(visible);
-  marks_[which]->setVisible(visible);
+  // In a comparison the dash alone tells the field, for every run alike (the overlays carry no
+  // markers).
+  marks_[which]->setVisible(visible && overlays_.isEmpty());
   // Showing a series shows its Qt legend entry again: the markers stay out of it.
   for (QLegendMarker* marker : currentChart()->legend()->markers(marks_[which])) {
     marker->setVisible(false);
@@ -159,8 +163,15 @@ void ForcesPanel::showComparison() {
 
 QPen ForcesPanel::runPen(const FigureStyle::Line& line, const QColor& colour) const {
   // The style's width and dash, the run's colour: in a comparison the dash tells the field and
-  // the colour the run, whatever palette the style has.
-  QPen pen = figureStyle().pen(line, colour, logicalDpiX());
+  // the colour the run, whatever palette the style has. A style that draws the repulsive and the
+  // total alike (the screen's, both solid) has them told apart by colour; here colour is the
+  // run's, so the repulsive is dashed.
+  FigureStyle::Line shown = line;
+  const FigureStyle& style = figureStyle();
+  if (&line == &style.repulsive && style.repulsive.dash == style.total.dash) {
+    shown.dash = style.total.dash == Qt::DashLine ? Qt::DotLine : Qt::DashLine;
+  }
+  QPen pen = style.pen(shown, colour, logicalDpiX());
   pen.setColor(colour);
   return pen;
 }
@@ -256,6 +267,16 @@ void ForcesPanel::showFrame() {
   // step lower for each compared run so that their labels do not overlap; the lines run down to
   // the total's value there.
   const double top = magnitude_axis_->max();
+  // A label stands above its marker: each marker sits a label's height and a marker below the
+  // last, the first that far below the plot's top, so that no label leaves the plot or covers
+  // another.
+  const double plot_px = currentChart()->plotArea().height();
+  const double label_px =
+      QFontMetricsF(safe_point_->pointLabelsFont()).height() + safeMarkerSize() + 4.0;
+  const double step = plot_px > 0.0 ? std::clamp(label_px / plot_px, 0.05, 0.3) : 0.12;
+  const auto height_of = [&](qsizetype run) {
+    return top * std::max(0.15, 1.0 - step * static_cast<double>(run + 1));
+  };
   const auto label = [](const QString& prefix, std::optional<double> safe) {
     return safe ? QStringLiteral("%1 %2°").arg(prefix).arg(*safe, 0, 'f', 1) : QString();
   };
@@ -266,13 +287,13 @@ void ForcesPanel::showFrame() {
   QString main_label =
       label(overlays_.isEmpty() ? tr("safe") : model()->runName(0), s.safe_angle_deg);
   if (ignored && !main_label.isEmpty()) main_label += tr(" (ignored: goal reached)");
-  placeSafeMarker(safe_line_, safe_point_, s.total, s.safe_angle_deg, top * 0.9, main_label);
+  placeSafeMarker(safe_line_, safe_point_, s.total, s.safe_angle_deg, height_of(0), main_label);
   const auto& compared = model()->comparisons();
   for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
     overlays_[i].total->replace(run.series.total);
     overlays_[i].repulsive->replace(run.series.repulsive);
-    const double height = top * std::max(0.3, 0.9 - 0.12 * static_cast<double>(i + 1));
+    const double height = height_of(i + 1);
     QString run_label = label(run.name, run.series.safe_angle_deg);
     // Each run's own end: its last frame's direction is not taken once it reached its goal.
     const bool run_ended = run.matched == static_cast<int>(run.run.frames.size()) - 1 &&
@@ -299,6 +320,12 @@ void ForcesPanel::restyle() {
     marks_[i]->setBorderColor(color);
     const int size = std::max(2, static_cast<int>(std::lround(px(style.marker_pt))));
     setMarkers(marks_[i], shapes[i], color, color, size, false);
+    const bool marked = style.marker_every > 0 && overlays_.isEmpty();
+    marks_[i]->setVisible(fields[i]->isVisible() && overlays_.isEmpty());
+    if (ChartLegend* legend = legendOf(currentChart())) {
+      legend->setLineMarker(fields[i],
+                            marked ? std::optional<MarkerShape>(shapes[i]) : std::nullopt);
+    }
   }
   const QColor safe = style.color(style.safe.color, t.safe);
   safe_line_->setPen(style.pen(style.safe, t.safe, dpi));

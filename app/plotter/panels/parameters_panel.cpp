@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -31,22 +32,25 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent), method_(new
   form->addRow(tr("Method"), method_);
   connect(method_, &QComboBox::currentIndexChanged, this, &ParametersPanel::applyMethod);
 
+  // The slider spans the usual values; the box takes every value the parameters allow
+  // (Parameters::validate), so a run made with a 30 m range shows 30 m, not the slider's end.
   addRow(QStringLiteral("threshold"), tr("Threshold"), &apfm::Parameters::threshold, 0.05, 6.0,
-         0.05, tr(" m"));
+         0.05, tr(" m"), {0.01, apfm::kMaxParameterLengthM});
   addRow(QStringLiteral("robot_width"), tr("Robot width"), &apfm::Parameters::robot_width, 0.0, 1.0,
-         0.01, tr(" m"));
+         0.01, tr(" m"), {0.0, apfm::kMaxParameterLengthM});
   addRow(QStringLiteral("range_max"), tr("Range"), &apfm::Parameters::range_max, 0.5, 12.0, 0.1,
-         tr(" m"));
-  addRow(QStringLiteral("gamma"), tr("Gamma"), &apfm::Parameters::gamma, 0.0, 30.0, 0.01,
-         QString());
+         tr(" m"), {0.01, apfm::kMaxParameterLengthM});
+  addRow(QStringLiteral("gamma"), tr("Gamma"), &apfm::Parameters::gamma, 0.0, 30.0, 0.01, QString(),
+         {0.0, apfm::kMaxParameterGain});
   addRow(QStringLiteral("goal_deg"), tr("Goal direction"), &apfm::Parameters::goal_deg, -180.0,
-         180.0, 1.0, tr("°"));
+         180.0, 1.0, tr("°"), {-apfm::kMaxParameterAngleDeg, apfm::kMaxParameterAngleDeg});
   addRow(QStringLiteral("speed"), tr("Speed"), &apfm::Parameters::speed, 0.01, 1.0, 0.01,
-         tr(" m/s"));
+         tr(" m/s"), {0.0, apfm::kMaxParameterSpeedMps});
   addRow(QStringLiteral("step_time"), tr("Step time"), &apfm::Parameters::step_time, 0.05, 5.0,
-         0.05, tr(" s"));
+         0.05, tr(" s"), {0.001, apfm::kMaxParameterTimeS});
   addRow(QStringLiteral("lidar_noise_sigma"), tr("LiDAR noise σ"),
-         &apfm::Parameters::lidar_noise_sigma, 0.0, 0.5, 0.005, tr(" m"));
+         &apfm::Parameters::lidar_noise_sigma, 0.0, 0.5, 0.005, tr(" m"),
+         {0.0, apfm::kMaxParameterLengthM});
   for (Row& row : rows_) {
     auto* line = new QHBoxLayout;
     line->addWidget(row.slider, 1);
@@ -58,9 +62,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent), method_(new
 
 void ParametersPanel::addRow(const QString& name, const QString& label,
                              double apfm::Parameters::*member, double min, double max, double step,
-                             const QString& unit) {
+                             const QString& unit, std::pair<double, double> allowed) {
   auto* spin = new QDoubleSpinBox(this);
-  spin->setRange(min, max);
+  spin->setRange(allowed.first, allowed.second);
   spin->setSingleStep(step);
   spin->setDecimals(step < 0.01 ? 3 : 2);
   spin->setSuffix(unit);
@@ -84,10 +88,15 @@ void ParametersPanel::setValue(Row& row, double value) {
   updating_ = true;
   row.spin->setValue(value);
   params_.*row.member = row.spin->value();  // as shown, rounded to the box's decimals
-  row.slider->setValue(static_cast<int>(
-      std::lround((params_.*row.member - row.min) / (row.max - row.min) * kSliderSteps)));
+  row.slider->setValue(sliderPosition(row, params_.*row.member));
   updating_ = false;
   emit parametersChanged(params_);
+}
+
+int ParametersPanel::sliderPosition(const Row& row, double value) {
+  // Past the slider's span it rests at its end; the box shows the value itself.
+  const double at = std::clamp((value - row.min) / (row.max - row.min), 0.0, 1.0);
+  return static_cast<int>(std::lround(at * kSliderSteps));
 }
 
 void ParametersPanel::applyMethod() {
@@ -119,8 +128,7 @@ void ParametersPanel::showValues() {
   for (Row& row : rows_) {
     const double value = params_.*row.member;
     row.spin->setValue(value);
-    row.slider->setValue(
-        static_cast<int>(std::lround((value - row.min) / (row.max - row.min) * kSliderSteps)));
+    row.slider->setValue(sliderPosition(row, value));
   }
   const QString item = params_.method == "apf"
                            ? kApfItem

@@ -2,6 +2,7 @@
 
 #include <QList>
 #include <QWidget>
+#include <utility>
 
 #include "apfm/parameters.h"
 
@@ -41,7 +42,10 @@ class ParametersPanel : public QWidget {
   };
 
   void addRow(const QString& name, const QString& label, double apfm::Parameters::*member,
-              double min, double max, double step, const QString& unit);
+              double min, double max, double step, const QString& unit,
+              std::pair<double, double> allowed);
+  /// The slider's position for `value`, at its end for values past its span.
+  static int sliderPosition(const Row& row, double value);
   void showValues();
   void setValue(Row& row, double value);
   void applyMethod();

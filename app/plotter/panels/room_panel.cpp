@@ -1,5 +1,6 @@
 #include "panels/room_panel.h"
 
+#include <QFontMetricsF>
 #include <QGraphicsEllipseItem>
 #include <QGraphicsItemGroup>
 #include <QGraphicsLineItem>
@@ -10,9 +11,11 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <cmath>
+#include <unordered_set>
 
 #include "apfm/angles.h"
 #include "apfm/sim/room.h"
+#include "frame_series.h"
 #include "panels/off_thread_path_item.h"
 #include "panels/room_edit_tool.h"
 #include "panels/room_view.h"
@@ -50,6 +53,26 @@ QPen cosmeticPen(const QColor& color, double width_px, Qt::PenStyle style = Qt::
 
 /// Pose of frame `frame`, or the origin for files without poses.
 apfm::Pose2D poseOf(const apfm::Frame& frame) { return frame.pose_world.value_or(apfm::Pose2D{}); }
+
+/// Calls `f` with each return of `frame`'s scan (a finite reading within the range) in the world
+/// frame at `pose` (metres).
+template <typename F>
+void forEachReturn(const apfm::Frame& frame, const apfm::Pose2D& pose, double range_max_m, F f) {
+  if (!frame.scan) return;
+  const apfm::Scan& scan = *frame.scan;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const double r = scan.ranges_m[i];
+    if (!(std::isfinite(r) && r > 0.0 && r <= range_max_m)) continue;
+    const double a = pose.yaw_rad + scan.angleRad(i);
+    f(QPointF(pose.x_m + r * std::cos(a), pose.y_m + r * std::sin(a)));
+  }
+}
+
+/// At most this many frames are read for the view's bounds and the returns map: a bag's hour is
+/// 36,000 scans, and a few hundred spread over it show the same walls.
+constexpr int kSampledFrames = 400;
+/// The returns map's cell (metres): about a beam's spread at a few metres.
+constexpr double kMapCellM = 0.05;
 
 void addArrow(QPainterPath& path, const QPointF& from, double angle_rad, double length_m) {
   const QPointF tip = from + QPointF(std::cos(angle_rad), std::sin(angle_rad)) * length_m;
@@ -114,6 +137,10 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   path_ = addOffThreadPath(scene_);
   headings_ = addOffThreadPath(scene_);
   hits_ = addOffThreadPath(scene_);
+  returns_ = addOffThreadPath(scene_);
+  map_ = addOffThreadPath(scene_);
+  map_->setAntialiasing(false);
+  map_->setVisible(false);
   full_path_->setThinnedOnScreen(true);
   path_->setThinnedOnScreen(true);
   robot_ = new QGraphicsItemGroup;
@@ -140,17 +167,23 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
   rays_->setZValue(2);
   path_->setZValue(3);
   headings_->setZValue(4);
+  map_->setZValue(0.5);
+  returns_->setZValue(4.5);
   hits_->setZValue(5);
   robot_->setZValue(6);
   hint_->setZValue(7);
 
   QAction* fit = toolBar()->addAction(tr("Fit"));
   fit->setToolTip(tr("Show the whole room (or double click the view)"));
-  connect(fit, &QAction::triggered, view_, &RoomView::fitHome);
+  connect(fit, &QAction::triggered, view_, &RoomView::fit);
   QAction* zoom_in = toolBar()->addAction(tr("Zoom in"));
   connect(zoom_in, &QAction::triggered, view_, [this] { view_->zoomBy(1.25); });
   QAction* zoom_out = toolBar()->addAction(tr("Zoom out"));
   connect(zoom_out, &QAction::triggered, view_, [this] { view_->zoomBy(0.8); });
+  map_action_ = toolBar()->addAction(tr("Returns map"));
+  map_action_->setCheckable(true);
+  map_action_->setToolTip(tr("Show the returns of every frame so far, faint: what the robot saw"));
+  connect(map_action_, &QAction::toggled, this, &RoomPanel::setReturnsMapShown);
   restyle();
   showRun();
 }
@@ -248,6 +281,102 @@ void RoomPanel::showAppended() {
 
 QString RoomPanel::endText() const { return end_text_->text(); }
 
+QRectF RoomPanel::robotRect() const {
+  if (!robot_->isVisible()) return {};
+  return robot_->mapRectToScene(robot_body_->rect());
+}
+
+QRectF RoomPanel::pathRect() const {
+  const QPainterPath& path = path_->path();
+  return path.elementCount() == 0 ? QRectF() : path.boundingRect();
+}
+
+QRectF RoomPanel::returnsRect() const {
+  QRectF bounds;
+  for (const OffThreadPathItem* item : {returns_, hits_}) {
+    if (item->path().elementCount() > 0) bounds = bounds.united(item->path().boundingRect());
+  }
+  return bounds;
+}
+
+QString RoomPanel::hintText() const { return hint_->text(); }
+
+bool RoomPanel::returnsMapShown() const { return map_action_->isChecked(); }
+
+void RoomPanel::setReturnsMapShown(bool on) {
+  if (map_action_->isChecked() != on) map_action_->setChecked(on);
+  map_->setVisible(on);
+  drawReturnsMap();
+}
+
+void RoomPanel::drawReturnsMap() {
+  map_cells_ = 0;
+  const int index = model()->currentIndex();
+  if (!map_->isVisible() || index < 0) {
+    map_->setPath({});
+    return;
+  }
+  const apfm::Run& run = model()->run();
+  const int stride = std::max(1, (index + 1) / kSampledFrames);
+  std::unordered_set<std::int64_t> cells;
+  QPainterPath map;
+  apfm::Frame scratch;
+  for (int i = index; i >= 0; i -= stride) {
+    const apfm::Frame& f = run.frameAt(static_cast<std::size_t>(i), scratch);
+    if (!f.pose_world) continue;
+    const double range_max =
+        effectiveRangeMax(f, model()->parameters(), model()->hasRunParameters());
+    forEachReturn(f, *f.pose_world, range_max, [&](const QPointF& p) {
+      const auto cx = static_cast<std::int64_t>(std::floor(p.x() / kMapCellM));
+      const auto cy = static_cast<std::int64_t>(std::floor(p.y() / kMapCellM));
+      if (!cells.insert((cx << 32) ^ (cy & 0xffffffff)).second) return;
+      map.addRect(QRectF(cx * kMapCellM, cy * kMapCellM, kMapCellM, kMapCellM));
+    });
+  }
+  map_cells_ = static_cast<int>(cells.size());
+  map_->setPath(map);
+}
+
+QRectF RoomPanel::homeBounds() {
+  QRectF bounds = room_.bounds().united(rebuildFullPath());
+  if (!room_.isEmpty() || !model()->extents().has_poses) return bounds;
+  // No room: what the robot saw is the room, so the view holds the returns too.
+  const apfm::Run& run = model()->run();
+  const int count = model()->frameCount();
+  const int stride = std::max(1, count / kSampledFrames);
+  apfm::Frame scratch;
+  double left = bounds.left(), right = bounds.right(), top = bounds.top(), bottom = bounds.bottom();
+  bool any = !bounds.isNull();
+  for (int i = 0; i < count; i += stride) {
+    const apfm::Frame& f = run.frameAt(static_cast<std::size_t>(i), scratch);
+    if (!f.pose_world || !f.scan) continue;
+    const double range_max =
+        effectiveRangeMax(f, model()->parameters(), model()->hasRunParameters());
+    forEachReturn(f, *f.pose_world, range_max, [&](const QPointF& p) {
+      if (!any) {
+        left = right = p.x();
+        top = bottom = p.y();
+        any = true;
+      }
+      left = std::min(left, p.x());
+      right = std::max(right, p.x());
+      top = std::min(top, p.y());
+      bottom = std::max(bottom, p.y());
+    });
+  }
+  return any ? QRectF(QPointF(left, top), QPointF(right, bottom)) : bounds;
+}
+
+void RoomPanel::updateHint() {
+  const apfm::Frame* frame = model()->currentFrame();
+  if (frame && !frame->pose_world && model()->extents().has_poses) {
+    // Short: it must fit a column-wide figure.
+    hint_->setText(tr("No pose yet (no odometry): no robot"));
+  } else {
+    hint_->setText(run_hint_);
+  }
+}
+
 QGraphicsPathItem* RoomPanel::comparedPath(int position) const {
   return position >= 0 && position < others_.size() ? others_[position].path : nullptr;
 }
@@ -286,6 +415,30 @@ void RoomPanel::drawEnd() {
   end_mark_->setPath(mark);
   end_text_->setText(status);
   end_text_->setPos(at + QPointF(radius, radius));
+  stackEndLabels();
+}
+
+QFont RoomPanel::labelFont() const {
+  QFont font(figureStyle().font_family);
+  font.setPointSizeF(figureStyle().legend_pt);
+  return font;
+}
+
+void RoomPanel::stackEndLabels() {
+  QList<QGraphicsSimpleTextItem*> labels{end_text_};
+  for (const Other& other : std::as_const(others_)) labels.append(other.end);
+  const double row = QFontMetricsF(labelFont()).height() * 1.15;
+  // Ends nearer than this (metres) share a place: labels a robot's width apart still collide at
+  // the zoom that shows a whole room.
+  const double near = 0.75;
+  for (qsizetype i = 0; i < labels.size(); ++i) {
+    int rows = 0;
+    for (qsizetype j = 0; j < i; ++j) {
+      if (labels[j]->text().isEmpty()) continue;
+      if (QLineF(labels[j]->pos(), labels[i]->pos()).length() < near) ++rows;
+    }
+    labels[i]->setTransform(QTransform::fromTranslate(0.0, rows * row));
+  }
 }
 
 void RoomPanel::showComparison() {
@@ -321,14 +474,16 @@ void RoomPanel::showComparison() {
                                             : QStringLiteral("%1: %2").arg(run.name, ended));
     others_[i].end->setBrush(run.colour);
     others_[i].end->setVisible(last.has_value());
+    others_[i].end->setFont(labelFont());
     if (last) others_[i].end->setPos(*last);
   }
+  stackEndLabels();
 }
 
 void RoomPanel::showRun() {
   readRecordedRoom();
   drawRoom();
-  QRectF bounds = room_.bounds().united(rebuildFullPath());
+  QRectF bounds = homeBounds();
   const double reach = model()->extents().has_poses ? 0.5 : model()->rangeMaxM();
   if (bounds.width() < 1e-6 || bounds.height() < 1e-6) {
     bounds = QRectF(-reach, -reach, 2 * reach, 2 * reach);
@@ -349,29 +504,36 @@ void RoomPanel::showRun() {
   robot_nose_->setLine(0.0, 0.0, radius * 2.2, 0.0);
   if (model()->isEmpty() && !room_.isEmpty()) {
     // A room without frames: a live session that has not stepped yet.
-    hint_->setText(tr("Live room: press Step or Run; Edit room changes it"));
+    run_hint_ = tr("Live room: press Step or Run; Edit room changes it");
   } else if (model()->isEmpty()) {
-    hint_->setText(tr("Open a recording (File → Open) to see the room and the path"));
+    run_hint_ = tr("Open a recording (File → Open) to see the room and the path");
   } else if (!model()->extents().has_poses) {
-    hint_->setText(tr("No poses in this file: the scan is drawn around the robot"));
+    run_hint_ = tr("No poses in this file: the scan is drawn around the robot");
   } else {
-    hint_->setText(!room_problem_.isEmpty()
-                       ? tr("The room does not read: %1").arg(room_problem_)
-                       : (room_.isEmpty() ? tr("No room in this recording") : QString()));
+    run_hint_ = !room_problem_.isEmpty()
+                    ? tr("The room does not read: %1").arg(room_problem_)
+                    : (room_.isEmpty() ? tr("No room in this recording") : QString());
   }
-  hint_->setPos(bounds.left(), bounds.top());
+  hint_->setText(run_hint_);
+  hint_->setPos(home.left(), home.bottom());
   drawEnd();
 }
 
 void RoomPanel::showFrame() {
   if (const apfm::sim::Room* shown = shownRoom(); shown && shown->hasMovingObstacles()) drawRoom();
   const apfm::Frame* frame = model()->currentFrame();
-  robot_->setVisible(frame != nullptr);
+  // A bag's first scans may come before its first odometry: no pose, so no robot, rather than
+  // one at the origin metres from where it is.
+  const bool placed = frame && (frame->pose_world || !model()->extents().has_poses);
+  robot_->setVisible(placed);
+  updateHint();
+  drawReturnsMap();
   if (!frame) {
     path_->setPath({});
     headings_->setPath({});
     rays_->setPath({});
     hits_->setPath({});
+    returns_->setPath({});
     path_points_ = 0;
     return;
   }
@@ -417,7 +579,8 @@ void RoomPanel::showFrame() {
 
   QPainterPath rays;
   QPainterPath hits;
-  if (frame->scan) {
+  QPainterPath returns;
+  if (frame->scan && placed) {
     const apfm::Scan& scan = *frame->scan;
     const double range_max = model()->rangeMaxM();
     const double threshold = model()->thresholdM();
@@ -433,7 +596,11 @@ void RoomPanel::showFrame() {
       const double a = pose.yaw_rad + scan.angleRad(i);
       const QPointF end = origin + QPointF(std::cos(a), std::sin(a)) * drawn;
       fan.append(end);
-      if (hit && r < threshold) addDot(hits, end, dot);
+      if (hit && r < threshold) {
+        addDot(hits, end, dot);
+      } else if (hit) {
+        addDot(returns, end, 0.6 * dot);
+      }
     }
     if (!scan.coversFullCircle()) fan.append(origin);
     rays.addPolygon(fan);
@@ -441,6 +608,8 @@ void RoomPanel::showFrame() {
   }
   rays_->setPath(rays);
   hits_->setPath(hits);
+  returns_->setPath(returns);
+  if (placed && frame->pose_world) view_->keepInView(origin);
 }
 
 void RoomPanel::restyle() {
@@ -493,10 +662,19 @@ void RoomPanel::restyle() {
   rays_->setBrush(t.rays);
   hits_->setPen(Qt::NoPen);
   hits_->setBrush(t.obstacle_points);
+  returns_->setPen(Qt::NoPen);
+  returns_->setBrush(t.scan);
+  map_->setPen(Qt::NoPen);
+  QColor faint = t.scan;
+  faint.setAlphaF(0.3);
+  map_->setBrush(faint);
   robot_body_->setBrush(t.plot_background);
   robot_body_->setPen(cosmeticPen(t.robot, 2.0));
   robot_nose_->setPen(cosmeticPen(t.robot, 2.0));
   hint_->setBrush(t.text);
+  hint_->setFont(labelFont());
+  end_text_->setFont(labelFont());
+  for (const Other& other : std::as_const(others_)) other.end->setFont(labelFont());
   end_mark_->setPen(cosmeticPen(t.obstacle_points, 2.0));
   end_text_->setBrush(t.obstacle_points);
   if (edit_tool_) edit_tool_->refresh(t);

@@ -3,6 +3,7 @@
 #include "panels/panel.h"
 #include "panels/room_drawing.h"
 
+class QAction;
 class QGraphicsEllipseItem;
 class QGraphicsItemGroup;
 class QGraphicsLineItem;
@@ -46,6 +47,18 @@ class RoomPanel : public Panel {
   QString endText() const;
   /// The trajectory drawn for compared run `position`, null past the end.
   QGraphicsPathItem* comparedPath(int position) const;
+  /// The robot's disc in the world (metres), null when no robot is drawn (a frame without pose).
+  QRectF robotRect() const;
+  /// The bounds of the path drawn so far, and of the current scan's returns (world, metres).
+  QRectF pathRect() const;
+  QRectF returnsRect() const;
+  /// The text over the view that says why something is not drawn (empty when all is).
+  QString hintText() const;
+  /// Whether the returns of every frame so far are drawn as a faint map (RViz's decay).
+  void setReturnsMapShown(bool on);
+  bool returnsMapShown() const;
+  /// Number of map cells drawn (for tests).
+  int returnsMapCells() const { return map_cells_; }
 
  protected:
   void showFrame() override;
@@ -66,6 +79,17 @@ class RoomPanel : public Panel {
   QRectF rebuildFullPath();
   /// The end marker and status text of the main run (after a new run or a live step).
   void drawEnd();
+  /// Where the view fits: the room, the path and, without a room, the returns of the run's scans.
+  QRectF homeBounds();
+  /// The faint map of the returns of frames 0 .. current (when shown).
+  void drawReturnsMap();
+  /// The end labels of the runs, each stacked below the earlier ones that end near it (two runs
+  /// with the same end would print over each other).
+  void stackEndLabels();
+  /// The style's font for the room's labels.
+  QFont labelFont() const;
+  /// The hint of the run (no poses, no room), and of the current frame (no pose yet).
+  void updateHint();
 
   /// What a compared run adds to the room.
   struct Other {
@@ -85,6 +109,11 @@ class RoomPanel : public Panel {
   OffThreadPathItem* headings_ = nullptr;
   OffThreadPathItem* rays_ = nullptr;
   OffThreadPathItem* hits_ = nullptr;
+  OffThreadPathItem* returns_ = nullptr;
+  OffThreadPathItem* map_ = nullptr;
+  QAction* map_action_ = nullptr;
+  int map_cells_ = 0;
+  QString run_hint_;
   QGraphicsItemGroup* robot_ = nullptr;
   QGraphicsEllipseItem* robot_body_ = nullptr;
   QGraphicsLineItem* robot_nose_ = nullptr;

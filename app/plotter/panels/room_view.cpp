@@ -50,6 +50,7 @@ QRectF RoomView::plotRect() const {
 }
 
 void RoomView::fitHome() {
+  user_panned_ = false;
   if (home_.isEmpty()) return;
   // Large scene rect so that panning past the room stays possible once zoomed in.
   setSceneRect(home_.adjusted(-home_.width() * 2, -home_.height() * 2, home_.width() * 2,
@@ -161,6 +162,28 @@ void RoomView::drawForeground(QPainter* painter, const QRectF& rect) {
   painter->restore();
 }
 
+void RoomView::fit() {
+  user_zoomed_ = false;
+  fitHome();
+}
+
+QRectF RoomView::shownWorld() const { return viewportTransform().inverted().mapRect(plotRect()); }
+
+void RoomView::keepInView(const QPointF& world) {
+  if (user_panned_ || shownWorld().contains(world)) return;
+  const QRectF inner = plotRect();
+  const QPointF offset_px = QRectF(viewport()->rect()).center() - inner.center();
+  const double s = transform().m11();
+  if (s <= 0.0) return;
+  centerOn(world + QPointF(offset_px.x() / s, -offset_px.y() / s));
+}
+
+void RoomView::mouseMoveEvent(QMouseEvent* event) {
+  // A drag pans (ScrollHandDrag): from then on the view stays where the user put it.
+  if (event->buttons() & Qt::LeftButton) user_panned_ = true;
+  QGraphicsView::mouseMoveEvent(event);
+}
+
 void RoomView::zoomBy(double factor) {
   user_zoomed_ = true;
   scale(factor, factor);
@@ -173,8 +196,7 @@ void RoomView::wheelEvent(QWheelEvent* event) {
 }
 
 void RoomView::mouseDoubleClickEvent(QMouseEvent* event) {
-  user_zoomed_ = false;
-  fitHome();
+  fit();
   event->accept();
 }
 

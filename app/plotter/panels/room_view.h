@@ -35,11 +35,19 @@ class RoomView : public QGraphicsView {
   /// the user's zoom and pan.
   void setHomeRect(const QRectF& world);
   void fitHome();
+  /// The user's Fit: forgets their zoom and pan and fits the home rect again.
+  void fit();
   void zoomBy(double factor);
+  /// While the playing robot is followed (the user has not panned since the last fit): centres
+  /// the view on `world` (metres) when it has left the part of the world shown.
+  void keepInView(const QPointF& world);
+  /// The part of the world inside plotRect() (metres).
+  QRectF shownWorld() const;
 
  protected:
   void wheelEvent(QWheelEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void drawBackground(QPainter* painter, const QRectF& rect) override;
   void drawForeground(QPainter* painter, const QRectF& rect) override;
@@ -51,6 +59,7 @@ class RoomView : public QGraphicsView {
   Axes axes_;
   QRectF home_;
   bool user_zoomed_ = false;
+  bool user_panned_ = false;
 };
 
 }  // namespace apfm::plotter

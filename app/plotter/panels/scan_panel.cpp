@@ -34,7 +34,8 @@ double drawnRange(double range_m, double range_max_m) {
 }
 
 /// A scan as a chart draws it: every beam at `position(angle_deg)`, and the beams closer than
-/// the threshold, which the obstacle points mark.
+/// the threshold, which the obstacle points mark. With `gaps` a beam with no return is a break
+/// in the line rather than a reading at the range: a flat line at 3.5 m reads as a wall there.
 struct DrawnScan {
   QList<QPointF> ranges;
   QList<QPointF> blocked;
@@ -42,11 +43,13 @@ struct DrawnScan {
 
 template <typename Position>
 DrawnScan drawnScan(const QList<QPointF>& ranges_m, double range_max_m, double threshold_m,
-                    Position position) {
+                    Position position, bool gaps = false) {
   DrawnScan out;
   out.ranges.reserve(ranges_m.size());
   for (const QPointF& beam : ranges_m) {
-    const QPointF p(position(beam.x()), drawnRange(beam.y(), range_max_m));
+    const bool returned = std::isfinite(beam.y()) && beam.y() > 0.0;
+    const QPointF p(position(beam.x()),
+                    gaps && !returned ? NAN : drawnRange(beam.y(), range_max_m));
     out.ranges.append(p);
     if (p.y() < threshold_m) out.blocked.append(p);
   }
@@ -205,14 +208,22 @@ void ScanPanel::showRun() {
   fitted_top_m_ = -1.0;
   setAngleRange(angle_axis_, figureStyle().scan_angle);
   updateRangeAxis();
+  nameThreshold();
+}
+
+void ScanPanel::nameThreshold() {
+  // Followed at every frame: a threshold changed mid-run (the Parameters dock) renames it.
   const QString label = tr("threshold %1 m").arg(model()->thresholdM(), 0, 'f', 2);
+  if (threshold_->name() == label) return;
   threshold_->setName(label);
   polar_threshold_->setName(label);
+  updateLegends();
 }
 
 void ScanPanel::showFrame() {
   // The range can change with the frame (a live run's first scan brings the sensor's range).
   updateRangeAxis();
+  nameThreshold();
   if (isPolar()) {
     showPolar();
   } else {
@@ -223,8 +234,10 @@ void ScanPanel::showFrame() {
 void ScanPanel::showCartesian() {
   const FrameSeries& s = model()->currentSeries();
   const double threshold = model()->thresholdM();
-  const DrawnScan scan = drawnScan(s.ranges_m, model()->rangeMaxM(), threshold,
-                                   [](double angle_deg) { return angle_deg; });
+  // The line is drawn off the GUI thread, which breaks it at a value that is not finite.
+  const DrawnScan scan = drawnScan(
+      s.ranges_m, model()->rangeMaxM(), threshold, [](double angle_deg) { return angle_deg; },
+      true);
   range_->replace(scan.ranges);
   obstacle_points_->replace(scan.blocked);
   const auto& compared = model()->comparisons();

@@ -49,6 +49,8 @@ class ScanPanel : public ChartPanel {
   void showPolar();
   double rangeAxisMax() const;
   /// Fits the range axis to rangeAxisMax() when that changed (and the user has not zoomed).
+  /// Names the threshold line after the value drawn now.
+  void nameThreshold();
   void updateRangeAxis();
 
   QAction* polar_action_ = nullptr;

@@ -5,6 +5,7 @@
 #include <QChartView>
 #include <QLegend>
 #include <QLineSeries>
+#include <QScrollArea>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <QValueAxis>
@@ -13,6 +14,7 @@
 
 #include "frame_matching.h"
 #include "panels/chart_interaction.h"
+#include "panels/chart_legend.h"
 #include "panels/line_envelope.h"
 #include "run_model.h"
 
@@ -86,13 +88,13 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     // The charts are short: the metric's name is the title, the axes carry only numbers.
     chart->setTitle(tr(kInfo[m].axis));
     c.x_axis = new QValueAxis;
-    c.x_axis->setLabelFormat(QStringLiteral("%d"));
+    // Whole frames: "%.0f" gains decimals only for steps that need them (ChartPanel::setTicks).
+    c.x_axis->setLabelFormat(QStringLiteral("%.0f"));
     c.x_axis->setTitleText(tr("frame"));
     c.x_axis->setTitleVisible(false);
     c.y_axis = new QValueAxis;
     c.y_axis->setTitleText(tr(kInfo[m].axis));
     c.y_axis->setTitleVisible(false);
-    c.y_axis->setTickCount(3);
     c.y_axis->setLabelFormat(QStringLiteral("%.3g"));
     chart->addAxis(c.x_axis, Qt::AlignBottom);
     chart->addAxis(c.y_axis, Qt::AlignLeft);
@@ -101,7 +103,6 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     c.cursor->attachAxis(c.x_axis);
     c.cursor->attachAxis(c.y_axis);
     c.view = makeChartView(chart, column);
-    c.view->setMinimumHeight(85);
     ChartInteraction* interaction = interactionOf(c.view);
     interaction->setClickMoves(true);
     connect(interaction, &ChartInteraction::clickedAt, this,
@@ -119,7 +120,14 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     c.view->setVisible(kInfo[m].shown);
     connect(c.toggle, &QAction::toggled, this, [this, m](bool on) { setMetricVisible(m, on); });
   }
-  setCurrentChart(addPage(column));
+  // Each chart keeps the height its title and ticks need; more charts than the dock holds
+  // scroll rather than squeeze each to one tick.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidget(column);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  setCurrentChart(addPage(scroll));
   restyle();
   showRun();
   showComparison();
@@ -128,8 +136,27 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
 void SeriesPanel::setMetricVisible(int metric, bool visible) {
   if (metric < 0 || metric >= kMetrics) return;
   MetricChart& c = charts_[static_cast<std::size_t>(metric)];
-  c.view->setVisible(visible);
+  // A quantity no run has (the clearance without a room) gets no chart at all.
+  c.view->setVisible(visible && c.has_values);
   if (c.toggle->isChecked() != visible) c.toggle->setChecked(visible);
+  updateFrameTitles();
+}
+
+void SeriesPanel::updateFrameTitles() {
+  // The frame axis is named once, under the lowest chart shown.
+  int lowest = -1;
+  for (int m = 0; m < kMetrics; ++m) {
+    if (charts_[static_cast<std::size_t>(m)].view->isVisibleTo(this)) lowest = m;
+  }
+  // The charts share the frame axis, stacked: its numbers under the lowest chart only, as
+  // stacked plots do, which leaves the others their height for the values.
+  for (int m = 0; m < kMetrics; ++m) {
+    QValueAxis* x = charts_[static_cast<std::size_t>(m)].x_axis;
+    if (x->isTitleVisible() != (m == lowest)) x->setTitleVisible(m == lowest);
+    if (x->labelsVisible() != (m == lowest)) x->setLabelsVisible(m == lowest);
+    charts_[static_cast<std::size_t>(m)].view->setMinimumHeight(
+        chart_height_ + (m == lowest ? frame_axis_height_ : 0));
+  }
 }
 
 bool SeriesPanel::isMetricVisible(int metric) const {
@@ -159,6 +186,7 @@ const RunFacts& SeriesPanel::factsOf(std::size_t run) const {
 
 void SeriesPanel::fillLines() {
   for (int metric = 0; metric < kMetrics; ++metric) fillChart(metric);
+  updateFrameTitles();
 }
 
 void SeriesPanel::fillChart(int metric) {
@@ -213,14 +241,21 @@ void SeriesPanel::fillChart(int metric) {
   }
   if (!zoomed) {
     const auto [y_min, y_max] = paddedRange(low, high);
-    c.y_axis->setRange(y_min, y_max);
-    c.x_axis->setRange(0.0, std::max(1, count - 1));
+    // Three or four round ticks: a short chart has room for no more labels.
+    setNiceSpan(c.y_axis, y_min, y_max, 2.5);
+    setNiceSpan(c.x_axis, 0.0, std::max(1, count - 1), 5.0);
+    // The frames end at the last one: no empty stretch past it.
+    if (c.x_axis->max() != std::max(1, count - 1)) c.x_axis->setMax(std::max(1, count - 1));
   }
-  if (metric == Clearance && !any_room) {
-    const QString title = tr("clearance (no room)");
-    if (c.y_axis->titleText() != title) c.y_axis->setTitleText(title);
-  } else if (metric == Clearance) {
-    c.y_axis->setTitleText(tr(kInfo[metric].axis));
+  const bool has_values = low <= high && (metric != Clearance || any_room);
+  if (has_values != c.has_values) {
+    c.has_values = has_values;
+    c.toggle->setEnabled(has_values);
+    c.toggle->setToolTip(
+        has_values ? tr("Show or hide the %1 over time").arg(tr(kInfo[metric].button).toLower())
+                   : tr("No run here has the %1 (a room, scans or times)")
+                         .arg(tr(kInfo[metric].button).toLower()));
+    setMetricVisible(metric, c.toggle->isChecked());
   }
   // Setting even the same title lays the chart out again.
   if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
@@ -231,7 +266,26 @@ void SeriesPanel::showRun() { fillLines(); }
 // The model has measured the new frames already.
 void SeriesPanel::showAppended() { fillLines(); }
 
-void SeriesPanel::showComparison() { fillLines(); }
+void SeriesPanel::showComparison() {
+  fillLines();
+  showLegends();
+}
+
+void SeriesPanel::showLegends() {
+  // The charts are the main run's unless runs are compared: then each names the runs (in the
+  // style's place; Qt's own legend, beside the plot, would list the cursor too).
+  const bool compared = model()->runCount() > 1;
+  const bool rows = figureStyle().legend == FigureStyle::LegendPlace::Top ||
+                    figureStyle().legend == FigureStyle::LegendPlace::Bottom;
+  for (MetricChart& c : charts_) {
+    QChart* chart = c.view->chart();
+    chart->legend()->setVisible(false);
+    if (ChartLegend* legend = legendOf(chart)) {
+      legend->setVisible(compared && rows);
+      legend->relayout();
+    }
+  }
+}
 
 void SeriesPanel::fitAxes() { fillLines(); }
 
@@ -248,6 +302,15 @@ void SeriesPanel::showFrame() {
 
 void SeriesPanel::restyle() {
   styleCharts();
+  showLegends();
+  const FigureStyle& style = figureStyle();
+  // The title and four tick labels of the value axis one above another; the lowest chart also
+  // the frame axis's numbers and title (updateFrameTitles).
+  chart_height_ =
+      static_cast<int>(std::ceil(px(style.title_pt) * 1.4 + px(style.tick_pt) * 1.3 * 3.5 + 8.0));
+  frame_axis_height_ =
+      static_cast<int>(std::ceil(px(style.tick_pt) * 2.0 + px(style.label_pt) * 2.0));
+  updateFrameTitles();
   for (MetricChart& c : charts_) {
     c.cursor->setPen(QPen(theme().safe, 1.2, Qt::DashLine));
     for (qsizetype r = 0; r < c.runs.size(); ++r) {

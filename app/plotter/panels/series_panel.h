@@ -50,6 +50,7 @@ class SeriesPanel : public ChartPanel {
     QLineSeries* cursor = nullptr;
     QList<QLineSeries*> runs;
     QAction* toggle = nullptr;
+    bool has_values = true;  ///< some run has a value of the metric
   };
 
   /// Run `run`'s facts (0 the main run, the model's).
@@ -59,8 +60,14 @@ class SeriesPanel : public ChartPanel {
   /// The lines of chart `metric` and its axes.
   void fillChart(int metric);
   void fitAxes() override;
+  /// The legends: the runs' names in a comparison, none for one run.
+  void showLegends();
+  /// Names the frame axis under the lowest chart shown only.
+  void updateFrameTitles();
 
   std::array<MetricChart, kMetrics> charts_;
+  int chart_height_ = 85;       ///< a chart's least height (pixels): its title and values
+  int frame_axis_height_ = 30;  ///< what the lowest chart adds: the frame axis
 };
 
 }  // namespace apfm::plotter

@@ -47,8 +47,10 @@ class Benchmark {
   void score(std::vector<RunMetrics>& rows, const std::map<std::string, double>& reference_m,
              std::vector<std::string>* warnings) const;
   /// The reference file of `dir` read as a map from room name to length (BARN: `world_N` for the
-  /// row N). A missing file is an empty map and one line in `warnings`. Throws apfm::Error on a
-  /// malformed file.
+  /// row N). Without it, the protocol's reference paths where `dir` has their folder (BARN's own
+  /// layout: `path_files/path_N.npy` beside `world_N.world`), each path measured as the
+  /// benchmark measures it. A missing file is an empty map and one line in `warnings`. Throws
+  /// apfm::Error on a malformed file.
   std::map<std::string, double> readReference(const std::string& dir,
                                               std::vector<std::string>* warnings) const;
 
@@ -61,6 +63,17 @@ class Benchmark {
   }
 
  private:
+  /// Reference paths as grid cells in NumPy files (`scoring.reference_paths`): the folder, the
+  /// files' prefix before the room's number, the cell size and the world position of cell (0, 0)'s
+  /// centre (metres).
+  struct ReferencePaths {
+    std::string folder;
+    std::string file_prefix;
+    double cell_m = 0.0;
+    Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
+  };
+  std::map<std::string, double> readReferencePaths(const std::string& dir) const;
+
   std::string name_;
   std::string source_;
   std::string context_;
@@ -71,6 +84,7 @@ class Benchmark {
   std::map<std::string, nlohmann::json> methods_;
   std::string reference_file_;
   std::string reference_prefix_;
+  std::optional<ReferencePaths> reference_paths_;
   double reference_speed_mps_ = 1.0;
   double clip_low_ = 2.0;
   double clip_high_ = 8.0;
