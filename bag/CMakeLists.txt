@@ -24,6 +24,7 @@ set(APFM_BAG_READ_SOURCES
   src/bag_run.cpp
   src/mcap_recording.cpp
   src/run_reader.cpp
+  src/foxglove_client_protocol.cpp
 )
 # Writing: the MCAP writer, CDR encoding, our schemas.
 set(APFM_BAG_WRITE_SOURCES

@@ -1,4 +1,4 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Concurrent)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Charts Svg Concurrent WebSockets)
 qt_standard_project_setup()
 
 # Everything but main() lives in a library so that the QtTest programs link the very code the
@@ -60,6 +60,11 @@ add_library(apfm_plotter_lib STATIC
   live/live_controller.cpp
   live/what_if.cpp
   live/changed_frames_strip.cpp
+  live/robot_connection.cpp
+  live/robot_recording.cpp
+  live/robot_record_command.cpp
+  live/robot_connect_dialog.cpp
+  live/robot_controller.cpp
   room_editor.cpp
   room_edit_command.cpp
   panels/parameters_panel.cpp
@@ -68,7 +73,7 @@ add_library(apfm_plotter_lib STATIC
 add_library(apfm::plotter_lib ALIAS apfm_plotter_lib)
 target_include_directories(apfm_plotter_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(apfm_plotter_lib
-  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent apfm_eval apfm_sim apfm_bag apfm_core)
+  PUBLIC Qt6::Widgets Qt6::Charts Qt6::Svg Qt6::Concurrent Qt6::WebSockets apfm_eval apfm_sim apfm_bag apfm_core)
 target_compile_definitions(apfm_plotter_lib PUBLIC APFM_VERSION="${PROJECT_VERSION}"
   PRIVATE APFM_SOURCE_SAMPLES_DIR="${APFM_SOURCE_DIR}/samples")
 set_target_properties(apfm_plotter_lib PROPERTIES AUTORCC ON)

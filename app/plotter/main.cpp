@@ -9,6 +9,8 @@
 
 #include "export/export_command.h"
 #include "live/live_controller.h"
+#include "live/robot_controller.h"
+#include "live/robot_record_command.h"
 #include "main_window.h"
 #include "plotter_command_line.h"
 #include "run_loader.h"
@@ -66,6 +68,9 @@ int runPlotter(int argc, char** argv) {
   if (exportRequested(command_line.parser())) {
     return runExportCommand(command_line.parser(), out, err);
   }
+  if (command_line.wantsConnect() && command_line.connectSeconds() > 0) {
+    return runRobotRecordCommand(command_line, out, err);
+  }
 
   // SIGTERM and Ctrl+C quit as the window's close does, so that live journals are removed.
   SignalQuitter quitter;
@@ -74,6 +79,10 @@ int runPlotter(int argc, char** argv) {
   window.show();
   // After the window is up: a bar in the window, never a question before the file opens.
   QTimer::singleShot(0, window.live(), &LiveController::offerRecovery);
+  if (command_line.wantsConnect()) {
+    window.robot()->connectTo(command_line.connectUrl(), command_line.scanTopic(),
+                              command_line.odomTopic(), command_line.recordPath());
+  }
   const QStringList files = command_line.files();
   if (!files.isEmpty()) {
     const int first_frame = command_line.firstFrame();

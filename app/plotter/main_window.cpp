@@ -19,6 +19,7 @@
 #include "figure_style_dialog.h"
 #include "live/live_controller.h"
 #include "live/live_session.h"
+#include "live/robot_controller.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
 #include "panels/panel_table.h"
@@ -48,7 +49,8 @@ MainWindow::MainWindow(QWidget* parent)
       model_(new RunModel(this)),
       loader_(new RunLoader(model_, this, this)),
       timeline_(new TimelineWidget(model_, this)),
-      live_(new LiveController(this, model_, loader_)) {
+      live_(new LiveController(this, model_, loader_)),
+      robot_(new RobotController(this, model_, loader_, live_)) {
   initPlotterResources();
   setWindowTitle(tr("APFM Plotter"));
   setWindowIcon(QIcon(QStringLiteral(":/apfm/apfm-plotter.svg")));
@@ -85,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent)
   addToolBar(Qt::BottomToolBarArea, timeline_bar);
   addToolBarBreak(Qt::BottomToolBarArea);
   addToolBar(Qt::BottomToolBarArea, live_->whatIfBar());
+  addToolBar(Qt::BottomToolBarArea, robot_->toolBar());
 
   new RunStatusLabels(model_, statusBar());
 
@@ -168,6 +171,8 @@ void MainWindow::buildMenus() {
       file->addAction(tr("&Add to Comparison…"), this, &MainWindow::chooseComparison);
   compare->setToolTip(tr("Show another run (or the same scans re-solved) beside the open one"));
   live_->addFileActions(file);
+  file->addSeparator();
+  robot_->addFileActions(file);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
   file->addSeparator();
   QAction* style = file->addAction(tr("Figure &Style…"), this, [this] {
@@ -369,6 +374,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   saveSettings();
   loader_->cancel();
   live_->shutdown();
+  robot_->shutdown();
   event->accept();
 }
 

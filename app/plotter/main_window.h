@@ -18,6 +18,7 @@ class LiveController;
 class FrameDetailsPanel;
 class Panel;
 class RecentFiles;
+class RobotController;
 class RoomPanel;
 class RunLoader;
 class RunModel;
@@ -55,6 +56,8 @@ class MainWindow : public QMainWindow {
   FrameDetailsPanel* detailsPanel() const;
   SeriesPanel* seriesPanel() const;
   LiveController* live() const { return live_; }
+  /// A running robot's connection and its view (File → Connect to Robot…).
+  RobotController* robot() const { return robot_; }
   /// The panel of panelTable() row `name`, or null.
   Panel* panel(const QString& name) const { return panels_.value(name); }
   QList<Panel*> panels() const { return panels_.values(); }
@@ -83,6 +86,7 @@ class MainWindow : public QMainWindow {
   QMap<QString, Panel*> panels_;
   TimelineWidget* timeline_;
   LiveController* live_;
+  RobotController* robot_;
   QList<QDockWidget*> docks_;
   QMenu* view_menu_ = nullptr;
   RecentFiles* recent_ = nullptr;

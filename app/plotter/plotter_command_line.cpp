@@ -10,6 +10,7 @@
 #include "export/export_command.h"
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
+#include "live/robot_connection.h"
 
 namespace apfm::plotter {
 
@@ -51,7 +52,27 @@ PlotterCommandLine::PlotterCommandLine()
              QStringLiteral("Colours: light or dark (kept for the next start)."),
              QStringLiteral("NAME")),
       platform_(QStringLiteral("platform"), QStringLiteral("Qt's platform plugin."),
-                QStringLiteral("NAME")) {
+                QStringLiteral("NAME")),
+      connect_(QStringLiteral("connect"),
+               QStringLiteral("Connect to a running robot's Foxglove WebSocket server "
+                              "(foxglove_bridge, ws://HOST:8765) and show its scans live."),
+               QStringLiteral("URL")),
+      scan_topic_(QStringLiteral("scan-topic"),
+                  QStringLiteral("With --connect: the LaserScan topic (else the only one, else "
+                                 "/scan)."),
+                  QStringLiteral("T")),
+      odom_topic_(QStringLiteral("odom-topic"),
+                  QStringLiteral("With --connect: the Odometry topic (else the only one, else "
+                                 "/odom)."),
+                  QStringLiteral("T")),
+      record_(QStringLiteral("record"),
+              QStringLiteral("With --connect: record every frame received to OUT (.json or "
+                             ".mcap)."),
+              QStringLiteral("OUT")),
+      for_(QStringLiteral("for"),
+           QStringLiteral("With --connect: record for S seconds without a window, print a "
+                          "JSON summary and exit."),
+           QStringLiteral("S")) {
   parser_.setApplicationDescription(QStringLiteral(
       "Replays runs of the Laplace APFM: LiDAR scans, forces and the robot's path.\n"
       "FILE is a forces file (the paper's ROS 2 node format), a recording of `apfm simulate`\n"
@@ -70,6 +91,9 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(frame_);
   parser_.addOption(theme_);
   addExportOptions(parser_);
+  for (const QCommandLineOption* option : {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
+    parser_.addOption(*option);
+  }
   // QGuiApplication's options that take a value, then its flags (QGuiApplication's
   // documentation); QApplication removes them from argv itself.
   platform_.setFlags(QCommandLineOption::HiddenFromHelp);
@@ -130,6 +154,32 @@ QString PlotterCommandLine::check() const {
       throw apfm::Error("--theme: light or dark, not " +
                         quoted(parser_.value(theme_)).toStdString());
     }
+    if (!parser_.isSet(connect_)) {
+      for (const char* name : {"scan-topic", "odom-topic", "record", "for"}) {
+        if (parser_.isSet(QString::fromLatin1(name))) {
+          throw apfm::Error(std::string("--") + name + " applies to --connect URL");
+        }
+      }
+    } else {
+      if (!positional.isEmpty() || exporting) {
+        throw apfm::Error("--connect shows a robot: give no FILE, --export or --report with it");
+      }
+      RobotConnection::parseUrl(parser_.value(connect_));
+      if (parser_.isSet(for_)) {
+        const double seconds = parser_.value(for_).toDouble(&ok);
+        if (!ok || !(seconds > 0) || seconds > 1e7) {
+          throw apfm::Error("--for: " + quoted(parser_.value(for_)).toStdString() +
+                            " is not a number of seconds above 0");
+        }
+      }
+      if (parser_.isSet(record_)) {
+        const QString suffix = QFileInfo(parser_.value(record_)).suffix().toLower();
+        if (suffix != QLatin1String("json") && suffix != QLatin1String("mcap")) {
+          throw apfm::Error("--record " + parser_.value(record_).toStdString() +
+                            ": a recording is named .json or .mcap");
+        }
+      }
+    }
     for (const char* name : {"frames", "format", "size", "panels"}) {
       if (parser_.isSet(QString::fromLatin1(name)) && !exporting) {
         throw apfm::Error(std::string("--") + name +
@@ -173,7 +223,17 @@ bool PlotterCommandLine::wantsBench() const { return parser_.isSet(bench_); }
 QString PlotterCommandLine::benchFile() const { return parser_.value(bench_); }
 
 bool PlotterCommandLine::isHeadless() const {
-  return wantsHelp() || wantsVersion() || wantsBench() || exportRequested(parser_);
+  return wantsHelp() || wantsVersion() || wantsBench() || exportRequested(parser_) ||
+         (wantsConnect() && parser_.isSet(for_));
+}
+
+bool PlotterCommandLine::wantsConnect() const { return parser_.isSet(connect_); }
+QString PlotterCommandLine::connectUrl() const { return parser_.value(connect_); }
+QString PlotterCommandLine::scanTopic() const { return parser_.value(scan_topic_); }
+QString PlotterCommandLine::odomTopic() const { return parser_.value(odom_topic_); }
+QString PlotterCommandLine::recordPath() const { return parser_.value(record_); }
+double PlotterCommandLine::connectSeconds() const {
+  return parser_.isSet(for_) ? parser_.value(for_).toDouble() : 0.0;
 }
 
 int PlotterCommandLine::firstFrame() const { return parser_.value(frame_).toInt(); }

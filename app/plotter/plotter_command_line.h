@@ -27,7 +27,16 @@ class PlotterCommandLine {
 
   bool wantsHelp() const;
   bool wantsVersion() const;
-  /// --help, --version, --bench-scrub, --export or --report: nothing is shown on a screen.
+  /// --connect URL (a robot's Foxglove WebSocket server) and its options: --scan-topic,
+  /// --odom-topic, --record OUT, --for S (record headless for S seconds).
+  bool wantsConnect() const;
+  QString connectUrl() const;
+  QString scanTopic() const;
+  QString odomTopic() const;
+  QString recordPath() const;
+  /// --for's seconds (0 without it: a window).
+  double connectSeconds() const;
+  /// --help, --version, --bench-scrub, --export, --report or --for: nothing is shown on a screen.
   bool isHeadless() const;
   QString benchFile() const;
   bool wantsBench() const;
@@ -49,6 +58,7 @@ class PlotterCommandLine {
 
   QCommandLineParser parser_;
   QCommandLineOption help_, version_, bench_, frame_, theme_, platform_;
+  QCommandLineOption connect_, scan_topic_, odom_topic_, record_, for_;
 };
 
 }  // namespace apfm::plotter

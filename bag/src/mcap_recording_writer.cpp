@@ -123,6 +123,20 @@ void McapRecordingWriter::addChunk(const McapChunk::Sealed& chunk, std::size_t f
   frames_ += frames;
 }
 
+void McapRecordingWriter::addRawMessage(const std::string& topic, const std::string& type,
+                                        const std::string& definition, std::uint64_t log_time_ns,
+                                        std::span<const std::byte> cdr) {
+  auto channel = raw_channels_.find(topic);
+  if (channel == raw_channels_.end()) {
+    channel = raw_channels_
+                  .emplace(topic, mcap_.addChannel(topic, "cdr",
+                                                   mcap_.addSchema(type, "ros2msg", definition)))
+                  .first;
+  }
+  mcap_.addMessage(channel->second, log_time_ns, log_time_ns,
+                   std::string_view(reinterpret_cast<const char*>(cdr.data()), cdr.size()));
+}
+
 void McapRecordingWriter::finish(const std::optional<RecordingMeta>& meta) {
   if (meta) {
     std::optional<std::int64_t> start;

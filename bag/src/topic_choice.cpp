@@ -21,10 +21,12 @@ std::string allTopics(const BagInfo& info) {
   return out.empty() ? "none" : out;
 }
 
-// The chosen topic (checked), the only one of its type, or `fallback` among several.
-std::optional<std::size_t> choose(const BagInfo& info, const std::string& wanted, const char* type,
-                                  const char* fallback, const char* option,
-                                  const std::string& source, bool required) {
+}  // namespace
+
+std::optional<std::size_t> chooseTopic(const BagInfo& info, const std::string& wanted,
+                                       const char* type, const char* fallback, const char* option,
+                                       const std::string& source, bool required,
+                                       const char* place) {
   if (!wanted.empty()) {
     for (std::size_t i = 0; i < info.topics.size(); ++i) {
       if (info.topics[i].name != wanted) continue;
@@ -34,7 +36,7 @@ std::optional<std::size_t> choose(const BagInfo& info, const std::string& wanted
       }
       return i;
     }
-    throw Error(source + ": no topic " + wanted + " in the bag (its topics: " + allTopics(info) +
+    throw Error(source + ": no topic " + wanted + " " + place + " (its topics: " + allTopics(info) +
                 ")");
   }
   std::vector<std::size_t> candidates;
@@ -47,14 +49,12 @@ std::optional<std::size_t> choose(const BagInfo& info, const std::string& wanted
   }
   if (candidates.empty()) {
     if (!required) return std::nullopt;
-    throw Error(source + ": no " + type + " topic in the bag (its topics: " + allTopics(info) +
+    throw Error(source + ": no " + type + " topic " + place + " (its topics: " + allTopics(info) +
                 ")");
   }
   throw Error(source + ": several " + type + " topics (" + listTopics(info, candidates) +
               "); choose one with " + option);
 }
-
-}  // namespace
 
 bool isType(const std::string& type, const std::string& ros2_type) {
   if (type == ros2_type) return true;
@@ -68,8 +68,9 @@ ChosenTopics chooseTopics(const BagInfo& info, const TopicChoice& choice,
                           const std::string& source) {
   ChosenTopics out;
   out.scan =
-      *choose(info, choice.scan_topic, kLaserScanType, "/scan", "--scan-topic", source, true);
-  out.odom = choose(info, choice.odom_topic, kOdometryType, "/odom", "--odom-topic", source, false);
+      *chooseTopic(info, choice.scan_topic, kLaserScanType, "/scan", "--scan-topic", source, true);
+  out.odom =
+      chooseTopic(info, choice.odom_topic, kOdometryType, "/odom", "--odom-topic", source, false);
   return out;
 }
 

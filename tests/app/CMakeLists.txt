@@ -41,3 +41,15 @@ apfm_add_qt_test(plotter_bag_test bag_test.cpp)
 target_link_libraries(plotter_bag_test PRIVATE apfm_bag_test_fixtures)
 target_compile_definitions(plotter_bag_test PRIVATE APFM_NPM_BAGS_DIR="${APFM_NPM_BAGS_DIR}")
 set_tests_properties(plotter_bag_test PROPERTIES FIXTURES_REQUIRED bag_npm_bags)
+# A running robot: `--connect` against the protocol library's own Foxglove WebSocket server
+# (tests/npm/foxglove_test_server.js, with the npm packages of tests/npm) replaying the
+# reference writer's bags (the bag_npm_bags fixture).
+find_program(APFM_NODE_EXE node)
+apfm_add_qt_test(plotter_robot_test robot_test.cpp)
+target_compile_definitions(plotter_robot_test PRIVATE
+  APFM_PLOTTER_EXE="$<TARGET_FILE:apfm-plotter>" APFM_NODE_EXE="${APFM_NODE_EXE}"
+  APFM_NPM_DIR="${APFM_SOURCE_DIR}/tests/npm"
+  APFM_TEST_SERVER_JS="${APFM_SOURCE_DIR}/tests/npm/foxglove_test_server.js"
+  APFM_NPM_BAGS_DIR="${APFM_NPM_BAGS_DIR}")
+add_dependencies(plotter_robot_test apfm-plotter)
+set_tests_properties(plotter_robot_test PROPERTIES FIXTURES_REQUIRED bag_npm_bags TIMEOUT 400)

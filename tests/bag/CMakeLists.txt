@@ -29,6 +29,7 @@ apfm_set_warnings(apfm_bag_test_fixtures)
 
 add_executable(bag_tests
   cdr_test.cpp
+  foxglove_protocol_test.cpp
   sqlite_bags_test.cpp
   rosbag2_samples_test.cpp
 )

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "apfm/bag/mcap_chunk.h"
@@ -49,6 +51,12 @@ class McapRecordingWriter {
                    const Solution* solution, std::string& message) const;
   /// Writes a chunk of `frames` frames that encodeFrame filled and was sealed.
   void addChunk(const McapChunk::Sealed& chunk, std::size_t frames);
+  /// A message as another program sent it (a robot's LaserScan or Odometry as received), on
+  /// `topic` (a channel of its own from its first message, CDR, schema `type` with the ros2msg
+  /// `definition`), stamped `log_time_ns` (MCAP log and publish time, nanoseconds).
+  void addRawMessage(const std::string& topic, const std::string& type,
+                     const std::string& definition, std::uint64_t log_time_ns,
+                     std::span<const std::byte> cdr);
   /// Writes the metadata record of `meta` (none when it has no value), closes the file and gives
   /// it its path.
   void finish(const std::optional<RecordingMeta>& meta);
@@ -73,6 +81,7 @@ class McapRecordingWriter {
   enum class Topic { kScan, kFields, kPose };
   std::size_t frames_ = 0;
   std::string message_;  ///< the message being encoded (one buffer for all)
+  std::map<std::string, std::uint16_t> raw_channels_;  ///< addRawMessage's, by topic
 };
 
 /// The JSON text of a recording's meta object, as the JSON recording holds it under `meta`

@@ -30,6 +30,15 @@ bool isType(const std::string& type, const std::string& ros2_type);
 /// several; odometry likewise (`/odom`), and none is fine. Throws apfm::Error, one line naming
 /// `source` and the topic (or listing the candidates): a chosen topic that does not exist or has
 /// the wrong type, no LaserScan topic, several and none chosen.
+/// One of chooseTopics' two choices: `wanted` (checked: it exists and is a `type`), else the
+/// only topic of `type`, else `fallback` among several; none when there is none and it is not
+/// `required`. `option` is the option that chooses (`--scan-topic`), `place` where the topics are
+/// ("in the bag", "on the server"). Throws apfm::Error as chooseTopics does.
+std::optional<std::size_t> chooseTopic(const BagInfo& info, const std::string& wanted,
+                                       const char* type, const char* fallback, const char* option,
+                                       const std::string& source, bool required,
+                                       const char* place = "in the bag");
+
 ChosenTopics chooseTopics(const BagInfo& info, const TopicChoice& choice,
                           const std::string& source);
 

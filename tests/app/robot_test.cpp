@@ -1,0 +1,320 @@
+// `apfm-plotter --connect URL --record OUT --for S` against a Foxglove WebSocket server on
+// 127.0.0.1: the protocol library's own server (@foxglove/ws-protocol, tests/npm/
+// foxglove_test_server.js) replaying a bag the reference writer wrote. The recording must be
+// what the server sent (scans, stamps, poses), with both subprotocol names, across a server that
+// goes away and comes back, with bad messages among the good; every error is one line, exit 2,
+// nothing written. No timed assertion: waits only bound a test that would otherwise hang.
+#include <QDir>
+#include <QFileInfo>
+#include <QProcess>
+#include <QTcpServer>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "apfm/bag/bag_run.h"
+#include "apfm/bag/mcap_reader.h"
+#include "apfm/bag/run_reader.h"
+
+namespace {
+
+const QString kBags = QStringLiteral(APFM_NPM_BAGS_DIR);
+
+/// The test server, killed when the test ends.
+class TestServer {
+ public:
+  explicit TestServer(const QStringList& args) {
+    process_.setProgram(QStringLiteral(APFM_NODE_EXE));
+    process_.setArguments(QStringList{QStringLiteral(APFM_TEST_SERVER_JS)} + args);
+    process_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    process_.start();
+    QByteArray line;
+    while (process_.waitForReadyRead(30000)) {
+      line += process_.readAll();
+      if (line.contains('\n')) break;
+    }
+    if (line.startsWith("PORT ")) port_ = line.mid(5).trimmed().toInt();
+  }
+  ~TestServer() {
+    process_.kill();
+    process_.waitForFinished(10000);
+  }
+  int port() const { return port_; }
+  QString url() const { return QStringLiteral("ws://127.0.0.1:%1").arg(port_); }
+
+ private:
+  QProcess process_;
+  int port_ = 0;
+};
+
+struct Result {
+  int code = -1;
+  QString out, err;
+};
+
+Result runPlotter(const QStringList& args) {
+  QProcess plotter;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+  plotter.setProcessEnvironment(env);
+  plotter.start(QStringLiteral(APFM_PLOTTER_EXE), args);
+  Result r;
+  if (!plotter.waitForFinished(90000)) {
+    plotter.kill();
+    plotter.waitForFinished();
+    return r;
+  }
+  r.code = plotter.exitStatus() == QProcess::NormalExit ? plotter.exitCode() : -1;
+  r.out = QString::fromUtf8(plotter.readAllStandardOutput());
+  r.err = QString::fromUtf8(plotter.readAllStandardError());
+  return r;
+}
+
+bool sameReading(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+/// The recording at `out` holds the bag's frames: the same scans (REP 117 applied alike), stamps
+/// and poses (the odometry's at each scan's stamp, as the bag path interpolates it).
+void compareWithBag(const QString& out, const QString& bag) {
+  const apfm::Run sent = apfm::bag::loadRun(bag.toStdString());
+  const apfm::Run got = apfm::bag::loadRun(out.toStdString());
+  QCOMPARE(got.frames.size(), sent.frames.size());
+  QVERIFY(got.start_time_ns.has_value());
+  QCOMPARE(*got.start_time_ns, *sent.start_time_ns);
+  apfm::Frame a_buf, b_buf;
+  for (std::size_t i = 0; i < sent.frames.size(); ++i) {
+    const apfm::Frame& a = sent.frameAt(i, a_buf);
+    const apfm::Frame& b = got.frameAt(i, b_buf);
+    QVERIFY2(a.time_s && b.time_s && std::abs(*a.time_s - *b.time_s) < 1e-9,
+             qPrintable(QStringLiteral("frame %1: time").arg(i)));
+    QVERIFY(a.scan && b.scan);
+    QCOMPARE(b.scan->ranges_m.size(), a.scan->ranges_m.size());
+    QVERIFY(std::abs(b.scan->angle_min_rad - a.scan->angle_min_rad) < 1e-6);
+    QVERIFY(std::abs(b.scan->increment_rad - a.scan->increment_rad) < 1e-9);
+    for (std::size_t k = 0; k < a.scan->ranges_m.size(); ++k) {
+      QVERIFY2(sameReading(static_cast<float>(a.scan->ranges_m[k]),
+                           static_cast<float>(b.scan->ranges_m[k])),
+               qPrintable(QStringLiteral("frame %1 beam %2").arg(i).arg(k)));
+    }
+    QCOMPARE(b.pose_world.has_value(), a.pose_world.has_value());
+    if (a.pose_world) {
+      QVERIFY2(std::abs(a.pose_world->x_m - b.pose_world->x_m) < 1e-9 &&
+                   std::abs(a.pose_world->y_m - b.pose_world->y_m) < 1e-9 &&
+                   std::abs(a.pose_world->yaw_rad - b.pose_world->yaw_rad) < 1e-9,
+               qPrintable(QStringLiteral("frame %1: pose").arg(i)));
+    }
+    // Solved when received: the recording has the fields.
+    QVERIFY(!b.total.empty());
+  }
+}
+
+nlohmann::json summaryOf(const Result& r) {
+  const QStringList lines = r.out.trimmed().split(QLatin1Char('\n'));
+  if (lines.size() != 1) return {};
+  return nlohmann::json::parse(lines.front().toStdString(), nullptr, false);
+}
+
+/// A port nothing listens on (one just freed).
+int freePort() {
+  QTcpServer probe;
+  probe.listen(QHostAddress::LocalHost, 0);
+  return probe.serverPort();
+}
+
+}  // namespace
+
+class RobotTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void recordsJsonOverTheOldSubprotocol();
+  void recordsMcapOverTheNewSubprotocol();
+  void keepsEveryFrameAcrossAReconnect();
+  void refusesBadMessagesAndCountsThem();
+  void choosesTheScanTopicAsForBags();
+  void errorsAreOneLineAndWriteNothing_data();
+  void errorsAreOneLineAndWriteNothing();
+  void usageErrors();
+
+ private:
+  QTemporaryDir dir_;
+};
+
+void RobotTest::recordsJsonOverTheOldSubprotocol() {
+  const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
+  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--subprotocol"),
+                     QStringLiteral("websocket")});
+  QVERIFY(server.port() > 0);
+  const QString out = dir_.filePath(QStringLiteral("old.json"));
+  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
+                               out, QStringLiteral("--for"), QStringLiteral("4")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  const nlohmann::json summary = summaryOf(r);
+  QCOMPARE(summary.value("frames", -1), 20);
+  QCOMPARE(summary.value("dropped", -1), 0);
+  QCOMPARE(summary.value("reconnects", -1), 0);
+  QCOMPARE(summary.value("refused", -1), 0);
+  QCOMPARE(QString::fromStdString(summary.value("out", std::string())), out);
+  compareWithBag(out, bag);
+  QVERIFY(!QFileInfo::exists(out + QStringLiteral(".journal")));
+}
+
+void RobotTest::recordsMcapOverTheNewSubprotocol() {
+  const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
+  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--subprotocol"),
+                     QStringLiteral("sdk")});
+  QVERIFY(server.port() > 0);
+  const QString out = dir_.filePath(QStringLiteral("new.mcap"));
+  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
+                               out, QStringLiteral("--for"), QStringLiteral("4")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  QCOMPARE(summaryOf(r).value("frames", -1), 20);
+  compareWithBag(out, bag);
+  QVERIFY(!QFileInfo::exists(out + QStringLiteral(".journal")));
+
+  // The robot's own messages as received, byte for byte, beside the layout's.
+  auto messages = [](const QString& path, const std::string& topic) {
+    apfm::bag::McapReader reader(path.toStdString());
+    std::vector<bool> wanted(reader.info().topics.size(), false);
+    for (std::size_t i = 0; i < wanted.size(); ++i) wanted[i] = reader.info().topics[i].name == topic;
+    std::vector<std::vector<std::byte>> out_messages;
+    reader.readMessages(
+        wanted,
+        [&](const apfm::bag::BagMessage& m) { out_messages.emplace_back(m.data.begin(), m.data.end()); },
+        {}, nullptr);
+    return out_messages;
+  };
+  QCOMPARE(messages(out, "/robot/scan"), messages(bag, "/scan"));
+  const auto odom = messages(bag, "/odom");
+  QVERIFY(!odom.empty());
+  QCOMPARE(messages(out, "/robot/odom"), odom);
+
+  // The official reader takes it: container, CRCs, every message decoded by its schema.
+  QProcess validate;
+  validate.start(QStringLiteral(APFM_NODE_EXE),
+                 {QStringLiteral(APFM_NPM_DIR "/validate_mcap.mjs"), out});
+  QVERIFY(validate.waitForFinished(60000));
+  QVERIFY2(validate.exitCode() == 0, validate.readAllStandardOutput().constData());
+}
+
+void RobotTest::keepsEveryFrameAcrossAReconnect() {
+  const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
+  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--drop-after"),
+                     QStringLiteral("8"), QStringLiteral("--down-ms"), QStringLiteral("1000")});
+  QVERIFY(server.port() > 0);
+  const QString out = dir_.filePath(QStringLiteral("reconnect.mcap"));
+  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
+                               out, QStringLiteral("--for"), QStringLiteral("8")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  const nlohmann::json summary = summaryOf(r);
+  QCOMPARE(summary.value("frames", -1), 20);
+  QCOMPARE(summary.value("reconnects", -1), 1);
+  compareWithBag(out, bag);
+}
+
+void RobotTest::refusesBadMessagesAndCountsThem() {
+  const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
+  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--bad")});
+  QVERIFY(server.port() > 0);
+  const QString out = dir_.filePath(QStringLiteral("bad.json"));
+  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
+                               out, QStringLiteral("--for"), QStringLiteral("4")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  const nlohmann::json summary = summaryOf(r);
+  // Not JSON, JSON without op, a 5-byte binary, a subscription never made, the cut scan; the
+  // unknown opcode is a message of a capability not asked for, ignored.
+  QCOMPARE(summary.value("refused", -1), 5);
+  QCOMPARE(summary.value("frames", -1), 20);
+  compareWithBag(out, bag);
+}
+
+void RobotTest::choosesTheScanTopicAsForBags() {
+  const QString bag = kBags + QStringLiteral("/two_scan_topics.mcap");
+  TestServer server({QStringLiteral("--bag"), bag});
+  QVERIFY(server.port() > 0);
+  const QString out = dir_.filePath(QStringLiteral("rear.json"));
+  const Result r =
+      runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--scan-topic"),
+                  QStringLiteral("/scan_rear"), QStringLiteral("--record"), out,
+                  QStringLiteral("--for"), QStringLiteral("3")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  QCOMPARE(summaryOf(r).value("frames", -1), 5);
+}
+
+void RobotTest::errorsAreOneLineAndWriteNothing_data() {
+  QTest::addColumn<QStringList>("server");  // empty: no server at all
+  QTest::addColumn<QStringList>("extra");
+  QTest::addColumn<QString>("words");
+  const QString scans = kBags + QStringLiteral("/scans_zstd.mcap");
+  QTest::newRow("no server") << QStringList{} << QStringList{}
+                             << QStringLiteral("no server there (connection refused)");
+  QTest::newRow("plain http") << QStringList{QStringLiteral("--plain-http")} << QStringList{}
+                              << QStringLiteral("not a WebSocket server");
+  QTest::newRow("not foxglove") << QStringList{QStringLiteral("--not-foxglove")} << QStringList{}
+                                << QStringLiteral("not a Foxglove WebSocket server");
+  QTest::newRow("subprotocol refused")
+      << QStringList{QStringLiteral("--bag"), scans, QStringLiteral("--subprotocol"),
+                     QStringLiteral("other")}
+      << QStringList{} << QStringLiteral("refused the subprotocols foxglove.sdk.v1 and foxglove.websocket.v1");
+  QTest::newRow("no laserscan in 5 s")
+      << QStringList{QStringLiteral("--bag"), scans, QStringLiteral("--only"), QStringLiteral("/odom")}
+      << QStringList{} << QStringLiteral("no sensor_msgs/msg/LaserScan topic on the server");
+  QTest::newRow("several laserscans")
+      << QStringList{QStringLiteral("--bag"), kBags + QStringLiteral("/two_scan_topics.mcap")}
+      << QStringList{} << QStringLiteral("several sensor_msgs/msg/LaserScan topics");
+  QTest::newRow("scan topic of another type")
+      << QStringList{QStringLiteral("--bag"), scans}
+      << QStringList{QStringLiteral("--scan-topic"), QStringLiteral("/odom")}
+      << QStringLiteral("topic /odom is a nav_msgs/msg/Odometry");
+}
+
+void RobotTest::errorsAreOneLineAndWriteNothing() {
+  QFETCH(QStringList, server);
+  QFETCH(QStringList, extra);
+  QFETCH(QString, words);
+  std::unique_ptr<TestServer> running;
+  QString url = QStringLiteral("ws://127.0.0.1:%1").arg(freePort());
+  if (!server.isEmpty()) {
+    running = std::make_unique<TestServer>(server);
+    QVERIFY(running->port() > 0);
+    url = running->url();
+  }
+  const QString out = dir_.filePath(QStringLiteral("error_%1.mcap").arg(QTest::currentDataTag()));
+  const Result r = runPlotter(QStringList{QStringLiteral("--connect"), url, QStringLiteral("--record"),
+                                          out, QStringLiteral("--for"), QStringLiteral("20")} +
+                              extra);
+  QCOMPARE(r.code, 2);
+  QVERIFY(r.out.isEmpty());
+  const QStringList lines = r.err.trimmed().split(QLatin1Char('\n'));
+  QCOMPARE(lines.size(), 1);
+  QVERIFY2(lines.front().startsWith(url), qPrintable(lines.front()));
+  QVERIFY2(lines.front().contains(words), qPrintable(lines.front()));
+  QVERIFY(!QFileInfo::exists(out));
+  QVERIFY(!QFileInfo::exists(out + QStringLiteral(".journal")));
+  // No temporary file of the atomic writer either.
+  QCOMPARE(QDir(dir_.path()).entryList({QStringLiteral("*error_*")}, QDir::Files), QStringList{});
+}
+
+void RobotTest::usageErrors() {
+  for (const auto& [args, words] :
+       std::vector<std::pair<QStringList, QString>>{
+           {{QStringLiteral("--record"), QStringLiteral("x.json")},
+            QStringLiteral("--record applies to --connect URL")},
+           {{QStringLiteral("--connect"), QStringLiteral("http://robot:8765"), QStringLiteral("--for"),
+             QStringLiteral("1")},
+            QStringLiteral("starts with ws://")},
+           {{QStringLiteral("--connect"), QStringLiteral("ws://robot"), QStringLiteral("--for"),
+             QStringLiteral("soon")},
+            QStringLiteral("--for: 'soon' is not a number of seconds")},
+           {{QStringLiteral("--connect"), QStringLiteral("ws://robot"), QStringLiteral("--record"),
+             QStringLiteral("x.csv"), QStringLiteral("--for"), QStringLiteral("1")},
+            QStringLiteral("a recording is named .json or .mcap")}}) {
+    const Result r = runPlotter(args);
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains(words), qPrintable(r.err));
+    QCOMPARE(r.err.trimmed().split(QLatin1Char('\n')).size(), 1);
+  }
+}
+
+QTEST_GUILESS_MAIN(RobotTest)
+#include "robot_test.moc"

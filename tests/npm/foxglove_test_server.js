@@ -1,0 +1,197 @@
+// A Foxglove WebSocket server on 127.0.0.1 for the tests of `apfm-plotter --connect`: the
+// protocol library's own server (@foxglove/ws-protocol's FoxgloveServer on `ws`) replaying the
+// messages of an MCAP bag the reference writer wrote (write_test_bags.js), in log-time order,
+// one every --interval ms, stamped with their log time. Usage:
+//   node foxglove_test_server.js --bag BAG.mcap [options]
+// It prints "PORT <n>" once it listens (on a free port) and replays while a client is
+// subscribed to a LaserScan channel: a message is sent once, and a client that comes back gets
+// the rest. Options:
+//   --subprotocol websocket|sdk|other  the one name the server accepts (default websocket, the
+//                                      library's own; sdk is foxglove_bridge 3.x's; other accepts
+//                                      neither of the client's)
+//   --drop-after N     after the N-th scan: every connection cut and the server gone for
+//                      --down-ms (1000), then back on the same port
+//   --bad              before the replay, bad messages: text that is not JSON, JSON without op,
+//                      a 5-byte binary, a message for a subscription never made, an unknown
+//                      opcode, and the first scan cut short
+//   --only TOPIC,...   advertise only these topics of the bag
+//   --plain-http       no WebSocket at all: an HTTP server answering 200
+//   --not-foxglove     a WebSocket server whose first message is not serverInfo
+"use strict";
+const fs = require("fs/promises");
+const http = require("http");
+const { WebSocketServer } = require("ws");
+const { FoxgloveServer } = require("@foxglove/ws-protocol");
+const { McapIndexedReader } = require("@mcap/core");
+const { loadDecompressHandlers } = require("@mcap/support");
+
+const SUBPROTOCOLS = { websocket: "foxglove.websocket.v1", sdk: "foxglove.sdk.v1",
+                       other: "foxglove.websocket.v2" };
+
+function parseArgs(argv) {
+  const a = { subprotocol: "websocket", interval: 5, downMs: 1000, dropAfter: -1, bad: false,
+              only: null, plainHttp: false, notFoxglove: false, bag: null };
+  for (let i = 2; i < argv.length; ++i) {
+    const k = argv[i];
+    const v = () => argv[++i];
+    if (k === "--bag") a.bag = v();
+    else if (k === "--subprotocol") a.subprotocol = v();
+    else if (k === "--interval") a.interval = Number(v());
+    else if (k === "--down-ms") a.downMs = Number(v());
+    else if (k === "--drop-after") a.dropAfter = Number(v());
+    else if (k === "--bad") a.bad = true;
+    else if (k === "--only") a.only = v().split(",");
+    else if (k === "--plain-http") a.plainHttp = true;
+    else if (k === "--not-foxglove") a.notFoxglove = true;
+    else throw new Error("unknown option " + k);
+  }
+  return a;
+}
+
+async function readBag(path) {
+  const handle = await fs.open(path, "r");
+  const readable = {
+    size: async () => BigInt((await handle.stat()).size),
+    read: async (offset, length) => {
+      const buf = Buffer.alloc(Number(length));
+      await handle.read(buf, 0, Number(length), Number(offset));
+      return buf;
+    },
+  };
+  const reader = await McapIndexedReader.Initialize({
+    readable, decompressHandlers: await loadDecompressHandlers() });
+  const channels = [];
+  for (const [id, ch] of reader.channelsById) {
+    const schema = reader.schemasById.get(ch.schemaId);
+    channels.push({ id, topic: ch.topic, encoding: ch.messageEncoding, schemaName: schema.name,
+                    schemaEncoding: schema.encoding, schema: new TextDecoder().decode(schema.data) });
+  }
+  const messages = [];
+  for await (const m of reader.readMessages()) {
+    messages.push({ channelId: m.channelId, logTime: m.logTime, data: Buffer.from(m.data) });
+  }
+  await handle.close();
+  return { channels, messages };
+}
+
+function listen(server) {
+  return new Promise((resolve) => server.listen(server.wantedPort ?? 0, "127.0.0.1", resolve));
+}
+
+async function main() {
+  const args = parseArgs(process.argv);
+  if (args.plainHttp) {
+    const server = http.createServer((req, res) => { res.writeHead(200); res.end("hello\n"); });
+    await listen(server);
+    console.log(`PORT ${server.address().port}`);
+    return;
+  }
+  if (args.notFoxglove) {
+    const server = http.createServer();
+    const wss = new WebSocketServer({ server, handleProtocols: (p) => [...p][0] ?? false });
+    wss.on("connection", (ws) => ws.send(JSON.stringify({ hello: "world" })));
+    await listen(server);
+    console.log(`PORT ${server.address().port}`);
+    return;
+  }
+  const bag = await readBag(args.bag);
+  const fox = new FoxgloveServer({ name: "apfm-test-server" });
+  const channelOf = new Map();  // the bag's channel id -> the server's
+  const scanChannels = new Set();
+  for (const ch of bag.channels) {
+    if (args.only && !args.only.includes(ch.topic)) continue;
+    const id = fox.addChannel({ topic: ch.topic, encoding: ch.encoding, schemaName: ch.schemaName,
+                                schemaEncoding: ch.schemaEncoding, schema: ch.schema });
+    channelOf.set(ch.id, id);
+    if (ch.schemaName === "sensor_msgs/msg/LaserScan") scanChannels.add(id);
+  }
+  const messages = bag.messages.filter((m) => channelOf.has(m.channelId));
+  const subscribed = new Set();
+  const sockets = new Set();
+  let next = 0;
+  let scansSent = 0;
+  let down = false;
+  let timer = null;
+  let badDone = false;
+
+  const sendBad = () => {
+    for (const ws of sockets) {
+      ws.send("this is not JSON {");
+      ws.send(JSON.stringify({ no: "op" }));
+      ws.send(Buffer.from([1, 2, 3, 4, 5]));
+      const unknown = Buffer.alloc(13 + 8);
+      unknown.writeUInt8(1, 0);
+      unknown.writeUInt32LE(999, 1);
+      ws.send(unknown);
+      ws.send(Buffer.from([0x7f, 0, 0, 0]));
+    }
+    const firstScan = messages.find((m) => scanChannels.has(channelOf.get(m.channelId)));
+    if (firstScan) {
+      fox.sendMessage(channelOf.get(firstScan.channelId), firstScan.logTime - 1000000n,
+                      firstScan.data.subarray(0, Math.floor(firstScan.data.length / 2)));
+    }
+  };
+
+  const step = () => {
+    timer = null;
+    if (down || next >= messages.length) return;
+    if (![...scanChannels].some((c) => subscribed.has(c))) return;
+    const m = messages[next++];
+    const ch = channelOf.get(m.channelId);
+    fox.sendMessage(ch, m.logTime, m.data);
+    if (scanChannels.has(ch) && ++scansSent === args.dropAfter) {
+      goAway();
+      return;
+    }
+    timer = setTimeout(step, args.interval);
+  };
+  const kick = () => { if (timer === null && !down) timer = setTimeout(step, 50); };
+
+  fox.on("subscribe", (id) => {
+    subscribed.add(id);
+    if (args.bad && !badDone && scanChannels.has(id)) {
+      badDone = true;
+      setTimeout(sendBad, 20);
+    }
+    kick();
+  });
+  fox.on("unsubscribe", (id) => subscribed.delete(id));
+  fox.on("error", (e) => console.error("server error:", e.message));
+
+  let server = null;
+  let port = 0;
+  const up = async () => {
+    server = http.createServer();
+    server.wantedPort = port;
+    const wss = new WebSocketServer({
+      server, handleProtocols: (protocols) =>
+        protocols.has(SUBPROTOCOLS[args.subprotocol]) ? SUBPROTOCOLS[args.subprotocol] : false });
+    wss.on("connection", (ws, req) => {
+      sockets.add(ws);
+      ws.on("close", () => sockets.delete(ws));
+      fox.handleConnection(ws, `${req.socket.remoteAddress}:${req.socket.remotePort}`);
+    });
+    server.wss = wss;
+    await listen(server);
+    port = server.address().port;
+  };
+  // The robot goes away: what was sent has left (a pause), then every connection is cut without
+  // a closing handshake and nothing listens until it comes back.
+  const goAway = () => {
+    down = true;
+    setTimeout(() => {
+      for (const ws of sockets) ws.terminate();
+      server.wss.close();
+      server.close();
+      setTimeout(async () => {
+        await up();
+        down = false;
+        kick();
+      }, args.downMs);
+    }, 200);
+  };
+  await up();
+  console.log(`PORT ${port}`);
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
