@@ -167,9 +167,9 @@ QString PlotterCommandLine::check() const {
       RobotConnection::parseUrl(parser_.value(connect_));
       if (parser_.isSet(for_)) {
         const double seconds = parser_.value(for_).toDouble(&ok);
-        if (!ok || !(seconds > 0) || seconds > 1e7) {
+        if (!ok || !(seconds > 0) || seconds > 1e6) {
           throw apfm::Error("--for: " + quoted(parser_.value(for_)).toStdString() +
-                            " is not a number of seconds above 0");
+                            " is not a number of seconds above 0 (at most 1000000)");
         }
       }
       if (parser_.isSet(record_)) {

@@ -16,6 +16,9 @@
 #include "apfm/bag/bag_run.h"
 #include "apfm/bag/mcap_reader.h"
 #include "apfm/bag/run_reader.h"
+#include "live/robot_controller.h"
+#include "main_window.h"
+#include "run_model.h"
 
 namespace {
 
@@ -135,6 +138,7 @@ class RobotTest : public QObject {
   void errorsAreOneLineAndWriteNothing_data();
   void errorsAreOneLineAndWriteNothing();
   void usageErrors();
+  void theWindowShowsTheRobotLive();
 
  private:
   QTemporaryDir dir_;
@@ -316,5 +320,47 @@ void RobotTest::usageErrors() {
   }
 }
 
-QTEST_GUILESS_MAIN(RobotTest)
+void RobotTest::theWindowShowsTheRobotLive() {
+  using apfm::plotter::MainWindow;
+  using apfm::plotter::RobotController;
+  const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
+  // The robot goes away after 8 scans and comes back: the window reconnects, the frames stay.
+  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--drop-after"),
+                     QStringLiteral("8"), QStringLiteral("--down-ms"), QStringLiteral("500")});
+  QVERIFY(server.port() > 0);
+  MainWindow window;
+  window.show();
+  const QString out = dir_.filePath(QStringLiteral("window.mcap"));
+  QSignalSpy done(window.robot(), &RobotController::recordingDone);
+  window.robot()->connectTo(server.url(), {}, {}, out);
+  QVERIFY(window.robot()->isConnected());
+  QTRY_COMPARE_WITH_TIMEOUT(window.model()->frameCount(), 20, 60000);
+  // Following: the newest frame shown, solved with the Parameters dock's values.
+  QVERIFY(window.robot()->follows());
+  QCOMPARE(window.model()->currentIndex(), 19);
+  QVERIFY(!window.model()->currentSeries().total.isEmpty());
+  QVERIFY(window.model()->currentSeries().safe_angle_deg.has_value());
+  QTRY_VERIFY_WITH_TIMEOUT(window.robot()->statusText().contains(QStringLiteral("reconnects 1")),
+                           10000);
+  // Scrubbing back stops following; Follow returns to the newest frame.
+  window.model()->setCurrentIndex(3);
+  QVERIFY(!window.robot()->follows());
+  QCOMPARE(window.model()->currentIndex(), 3);
+  window.robot()->setFollow(true);
+  QCOMPARE(window.model()->currentIndex(), 19);
+  // The timeline's times are the robot's stamps from the first scan, across the reconnect.
+  const apfm::Run sent = apfm::bag::loadRun(bag.toStdString());
+  for (std::size_t i = 0; i < sent.frames.size(); ++i) {
+    QVERIFY(std::abs(*window.model()->run().frames[i].time_s - *sent.frames[i].time_s) < 1e-9);
+  }
+  window.robot()->disconnectFromRobot();
+  QVERIFY(!window.robot()->isConnected());
+  QCOMPARE(done.count(), 1);
+  QVERIFY2(done[0][2].toString().isEmpty(), qPrintable(done[0][2].toString()));
+  QCOMPARE(done[0][1].toULongLong(), 20ull);
+  QCOMPARE(window.model()->frameCount(), 20);
+  compareWithBag(out, bag);
+}
+
+QTEST_MAIN(RobotTest)
 #include "robot_test.moc"

@@ -17,6 +17,9 @@
 //   --only TOPIC,...   advertise only these topics of the bag
 //   --plain-http       no WebSocket at all: an HTTP server answering 200
 //   --not-foxglove     a WebSocket server whose first message is not serverInfo
+//   --synthetic HZ,BEAMS  no bag: a robot driving circles in a 6 m square room with a pillar,
+//                      live (stamped now): LaserScans of BEAMS beams at HZ, odometry at 30 Hz,
+//                      serialized by the reference CDR writer (for the screenshot and benchmark)
 "use strict";
 const fs = require("fs/promises");
 const http = require("http");
@@ -24,6 +27,8 @@ const { WebSocketServer } = require("ws");
 const { FoxgloveServer } = require("@foxglove/ws-protocol");
 const { McapIndexedReader } = require("@mcap/core");
 const { loadDecompressHandlers } = require("@mcap/support");
+const { parse } = require("@foxglove/rosmsg");
+const { MessageWriter } = require("@foxglove/rosmsg2-serialization");
 
 const SUBPROTOCOLS = { websocket: "foxglove.websocket.v1", sdk: "foxglove.sdk.v1",
                        other: "foxglove.websocket.v2" };
@@ -43,6 +48,7 @@ function parseArgs(argv) {
     else if (k === "--only") a.only = v().split(",");
     else if (k === "--plain-http") a.plainHttp = true;
     else if (k === "--not-foxglove") a.notFoxglove = true;
+    else if (k === "--synthetic") a.synthetic = v().split(",").map(Number);
     else throw new Error("unknown option " + k);
   }
   return a;
@@ -92,6 +98,10 @@ async function main() {
     wss.on("connection", (ws) => ws.send(JSON.stringify({ hello: "world" })));
     await listen(server);
     console.log(`PORT ${server.address().port}`);
+    return;
+  }
+  if (args.synthetic) {
+    await synthetic(args);
     return;
   }
   const bag = await readBag(args.bag);
@@ -192,6 +202,67 @@ async function main() {
   };
   await up();
   console.log(`PORT ${port}`);
+}
+
+// A robot that is not a bag: its messages made as they are sent.
+async function synthetic(args) {
+  const [hz, beams] = args.synthetic;
+  const defs = require("./write_test_bags.js");
+  const scanWriter = new MessageWriter(parse(defs.LASER_SCAN, { ros2: true }));
+  const odomWriter = new MessageWriter(parse(defs.ODOMETRY, { ros2: true }));
+  const fox = new FoxgloveServer({ name: "apfm-synthetic-robot" });
+  const scanCh = fox.addChannel({ topic: "/scan", encoding: "cdr", schemaName: "sensor_msgs/msg/LaserScan",
+                                  schemaEncoding: "ros2msg", schema: defs.LASER_SCAN });
+  const odomCh = fox.addChannel({ topic: "/odom", encoding: "cdr", schemaName: "nav_msgs/msg/Odometry",
+                                  schemaEncoding: "ros2msg", schema: defs.ODOMETRY });
+  const t0 = Date.now();
+  const pose = (t) => {
+    const a = 0.25 * t;  // 1.5 m circle about the centre, 4 m/min
+    return { x: 1.5 * Math.cos(a), y: 1.5 * Math.sin(a), yaw: a + Math.PI / 2 };
+  };
+  const stampOf = (ms) => ({ sec: Math.floor(ms / 1000), nanosec: (ms % 1000) * 1000000 });
+  const range = (p, angle) => {
+    const dx = Math.cos(angle), dy = Math.sin(angle);
+    let best = Infinity;
+    for (const [n, d] of [[dx, 3 - p.x], [-dx, 3 + p.x], [dy, 3 - p.y], [-dy, 3 + p.y]]) {
+      if (n > 1e-9) best = Math.min(best, d / n);
+    }
+    // A pillar of 0.4 m radius at the room's centre.
+    const cx = -p.x, cy = -p.y, b = cx * dx + cy * dy, c = cx * cx + cy * cy - 0.16;
+    const disc = b * b - c;
+    if (disc >= 0 && b - Math.sqrt(disc) > 0) best = Math.min(best, b - Math.sqrt(disc));
+    return best > 3.5 ? Infinity : best;
+  };
+  const increment = (2 * Math.PI) / beams;
+  setInterval(() => {
+    const ms = Date.now();
+    const p = pose((ms - t0) / 1000);
+    const ranges = new Float32Array(beams);
+    for (let i = 0; i < beams; ++i) ranges[i] = range(p, p.yaw - Math.PI + i * increment);
+    const data = scanWriter.writeMessage({
+      header: { stamp: stampOf(ms), frame_id: "base_scan" }, angle_min: -Math.PI,
+      angle_max: -Math.PI + (beams - 1) * increment, angle_increment: increment,
+      time_increment: 0, scan_time: 1 / hz, range_min: 0.12, range_max: 3.5, ranges,
+      intensities: new Float32Array(0) });
+    fox.sendMessage(scanCh, BigInt(ms) * 1000000n, data);
+  }, 1000 / hz);
+  setInterval(() => {
+    const ms = Date.now();
+    const p = pose((ms - t0) / 1000);
+    const data = odomWriter.writeMessage({
+      header: { stamp: stampOf(ms), frame_id: "odom" }, child_frame_id: "base_footprint",
+      pose: { pose: { position: { x: p.x, y: p.y, z: 0 },
+                      orientation: { x: 0, y: 0, z: Math.sin(p.yaw / 2), w: Math.cos(p.yaw / 2) } },
+              covariance: new Float64Array(36) },
+      twist: { twist: { linear: { x: 0.375, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0.25 } },
+               covariance: new Float64Array(36) } });
+    fox.sendMessage(odomCh, BigInt(ms) * 1000000n, data);
+  }, 1000 / 30);
+  const server = http.createServer();
+  const wss = new WebSocketServer({ server, handleProtocols: (p) => fox.handleProtocols(p) });
+  wss.on("connection", (ws, req) => fox.handleConnection(ws, `${req.socket.remotePort}`));
+  await listen(server);
+  console.log(`PORT ${server.address().port}`);
 }
 
 main().catch((e) => { console.error(e); process.exit(1); });

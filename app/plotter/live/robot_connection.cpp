@@ -96,6 +96,8 @@ void RobotConnection::open() {
   socket_->setMaxAllowedIncomingMessageSize(kMaxMessageBytes);
   connect(socket_, &QWebSocket::connected, this, &RobotConnection::onConnected);
   connect(socket_, &QWebSocket::disconnected, this, &RobotConnection::onDisconnected);
+  // A refused connection or a failed handshake may end without `disconnected`.
+  connect(socket_, &QWebSocket::error, this, &RobotConnection::onDisconnected);
   connect(socket_, &QWebSocket::textMessageReceived, this, &RobotConnection::onText);
   connect(socket_, &QWebSocket::binaryMessageReceived, this, &RobotConnection::onBinary);
   protocol_.reset();

@@ -1,6 +1,7 @@
 #include "live/robot_controller.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMainWindow>
@@ -167,7 +168,7 @@ void RobotController::setRecording(const QString& path) {
   if (!connection_) return;
   recording_path_ = path;
   QMetaObject::invokeMethod(
-      connection_, [c = connection_, path] { if (c) c->setRecording(path); },
+      connection_, [c = connection_, path] { c->setRecording(path); },
       Qt::QueuedConnection);
   if (record_action_) record_action_->setChecked(!path.isEmpty());
   updateStatus();
@@ -234,7 +235,7 @@ void RobotController::applyParameters() {
   }
   model_->setParameters(params);
   QMetaObject::invokeMethod(
-      connection_, [c = connection_, params] { if (c) c->setParameters(params); },
+      connection_, [c = connection_, params] { c->setParameters(params); },
       Qt::QueuedConnection);
 }
 
@@ -243,9 +244,9 @@ QString RobotController::statusText() const {
   QString text = state_text_;
   if (connection_) {
     const RobotConnection::Counts counts = connection_->counts();
-    text += tr(" · %1 frames/s · %2 dropped").arg(rate_hz_, 0, 'f', 1).arg(dropped_);
-    if (counts.refused > 0) text += tr(" · %1 refused").arg(counts.refused);
-    if (counts.reconnects > 0) text += tr(" · %1 reconnects").arg(counts.reconnects);
+    text += tr(" · %1 frames/s · dropped %2").arg(rate_hz_, 0, 'f', 1).arg(dropped_);
+    if (counts.refused > 0) text += tr(" · refused %1").arg(counts.refused);
+    if (counts.reconnects > 0) text += tr(" · reconnects %1").arg(counts.reconnects);
     if (!recording_path_.isEmpty()) text += tr(" · recording");
   }
   return text;

@@ -2,7 +2,6 @@
 
 #include <QElapsedTimer>
 #include <QObject>
-#include <QPointer>
 #include <QString>
 #include <QTimer>
 #include <cstdint>
@@ -79,7 +78,7 @@ class RobotController : public QObject {
   QAction* follow_action_;
   QLabel* status_;
   QThread* thread_ = nullptr;
-  QPointer<RobotConnection> connection_;
+  RobotConnection* connection_ = nullptr;  ///< lives on thread_, deleted as it ends
   QString state_text_;
   QString recording_path_;
   QTimer status_timer_;

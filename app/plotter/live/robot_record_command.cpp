@@ -1,7 +1,6 @@
 #include "live/robot_record_command.h"
 
 #include <QCoreApplication>
-#include <QEventLoop>
 #include <QFileInfo>
 #include <QTextStream>
 #include <QTimer>
@@ -32,27 +31,26 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
                              : QFileInfo(command_line.recordPath()).absoluteFilePath();
   if (!record.isEmpty()) connection.setRecording(record);
 
-  QEventLoop loop;
+  // The application's own loop, so that quit() (SIGTERM, SIGINT: SignalQuitter) ends it too.
+  QObject* loop = QCoreApplication::instance();
   QString failure;
   QString record_error;
-  QObject::connect(&connection, &RobotConnection::failed, &loop, [&](const QString& line) {
+  QObject::connect(&connection, &RobotConnection::failed, loop, [&](const QString& line) {
     failure = line;
-    loop.quit();
+    QCoreApplication::quit();
   });
-  QObject::connect(&connection, &RobotConnection::recordingDone, &loop,
+  QObject::connect(&connection, &RobotConnection::recordingDone, loop,
                    [&](const QString&, std::uint64_t, const QString& error) {
                      if (!error.isEmpty()) record_error = error;
                    });
-  QObject::connect(&connection, &RobotConnection::warning, &loop,
+  QObject::connect(&connection, &RobotConnection::warning, loop,
                    [&err](const QString& line) { err << line << Qt::endl; });
   // SIGTERM and Ctrl+C end the recording as the end of --for does: OUT is still written.
   SignalQuitter quitter;
-  QObject::connect(QCoreApplication::instance(), &QCoreApplication::aboutToQuit, &loop,
-                   &QEventLoop::quit);
-  QTimer::singleShot(static_cast<int>(command_line.connectSeconds() * 1000.0), &loop,
-                     &QEventLoop::quit);
+  QTimer::singleShot(static_cast<int>(command_line.connectSeconds() * 1000.0), loop,
+                     [] { QCoreApplication::quit(); });
   QTimer::singleShot(0, &connection, &RobotConnection::start);
-  loop.exec();
+  QCoreApplication::exec();
   if (!failure.isEmpty()) {
     err << failure << Qt::endl;
     return 2;
