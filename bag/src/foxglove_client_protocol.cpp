@@ -35,9 +35,8 @@ std::string stringField(const nlohmann::json& j, const char* key) {
 bool decodableSchema(const FoxgloveChannel& c) {
   // foxglove_bridge sends ROS 2 definitions as ros2msg (or ros2idl for IDL-only types): the CDR
   // layout of a LaserScan or Odometry is the same either way.
-  return c.encoding == "cdr" &&
-         (c.schema_encoding.empty() || c.schema_encoding == "ros2msg" ||
-          c.schema_encoding == "ros2idl");
+  return c.encoding == "cdr" && (c.schema_encoding.empty() || c.schema_encoding == "ros2msg" ||
+                                 c.schema_encoding == "ros2idl");
 }
 
 }  // namespace
@@ -178,8 +177,8 @@ std::vector<std::string> FoxgloveClientProtocol::choose() {
   const auto pick = [&](const std::string& wanted, const char* type, const char* fallback,
                         const char* option, bool required) -> std::optional<std::uint32_t> {
     try {
-      const auto at = chooseTopic(info, wanted, type, fallback, option, source_, required,
-                                  "on the server");
+      const auto at =
+          chooseTopic(info, wanted, type, fallback, option, source_, required, "on the server");
       if (at) return ids[*at];
       return std::nullopt;
     } catch (const Error&) {
@@ -203,9 +202,9 @@ std::vector<std::string> FoxgloveClientProtocol::choose() {
     const bool there = std::any_of(info.topics.begin(), info.topics.end(), [&](const TopicInfo& t) {
       return t.name == choice_.scan_topic;
     });
-    const auto scans = std::count_if(info.topics.begin(), info.topics.end(), [&](const TopicInfo& t) {
-      return isType(t.type, kLaserScanType);
-    });
+    const auto scans =
+        std::count_if(info.topics.begin(), info.topics.end(),
+                      [&](const TopicInfo& t) { return isType(t.type, kLaserScanType); });
     if ((!choice_.scan_topic.empty() && there) || (choice_.scan_topic.empty() && scans > 1)) throw;
     no_scan_reason_ = what;
   }
@@ -215,7 +214,8 @@ std::vector<std::string> FoxgloveClientProtocol::choose() {
   std::vector<std::string> out;
   nlohmann::json unsubscribe = nlohmann::json::array();
   nlohmann::json subscribe = nlohmann::json::array();
-  for (const auto& [kind, channel] : {std::pair{Kind::kScan, scan}, std::pair{Kind::kOdometry, odom}}) {
+  for (const auto& [kind, channel] :
+       {std::pair{Kind::kScan, scan}, std::pair{Kind::kOdometry, odom}}) {
     const auto current = subscriptionOf(kind);
     if (current && channel && subscriptions_.at(*current).channel == *channel) continue;
     if (current) {
@@ -240,8 +240,9 @@ std::vector<std::string> FoxgloveClientProtocol::choose() {
 
 FoxgloveMessage FoxgloveClientProtocol::onBinary(std::span<const std::byte> data) {
   if (!server_info_) {
-    throw Error(source_ + ": not a Foxglove WebSocket server (a binary message came before "
-                          "serverInfo)");
+    throw Error(source_ +
+                ": not a Foxglove WebSocket server (a binary message came before "
+                "serverInfo)");
   }
   FoxgloveMessage out;
   if (data.empty()) {

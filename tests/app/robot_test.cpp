@@ -146,12 +146,13 @@ class RobotTest : public QObject {
 
 void RobotTest::recordsJsonOverTheOldSubprotocol() {
   const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
-  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--subprotocol"),
-                     QStringLiteral("websocket")});
+  TestServer server(
+      {QStringLiteral("--bag"), bag, QStringLiteral("--subprotocol"), QStringLiteral("websocket")});
   QVERIFY(server.port() > 0);
   const QString out = dir_.filePath(QStringLiteral("old.json"));
-  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
-                               out, QStringLiteral("--for"), QStringLiteral("4")});
+  const Result r =
+      runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"), out,
+                  QStringLiteral("--for"), QStringLiteral("4")});
   QVERIFY2(r.code == 0, qPrintable(r.err));
   const nlohmann::json summary = summaryOf(r);
   QCOMPARE(summary.value("frames", -1), 20);
@@ -165,12 +166,13 @@ void RobotTest::recordsJsonOverTheOldSubprotocol() {
 
 void RobotTest::recordsMcapOverTheNewSubprotocol() {
   const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
-  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--subprotocol"),
-                     QStringLiteral("sdk")});
+  TestServer server(
+      {QStringLiteral("--bag"), bag, QStringLiteral("--subprotocol"), QStringLiteral("sdk")});
   QVERIFY(server.port() > 0);
   const QString out = dir_.filePath(QStringLiteral("new.mcap"));
-  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
-                               out, QStringLiteral("--for"), QStringLiteral("4")});
+  const Result r =
+      runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"), out,
+                  QStringLiteral("--for"), QStringLiteral("4")});
   QVERIFY2(r.code == 0, qPrintable(r.err));
   QCOMPARE(summaryOf(r).value("frames", -1), 20);
   compareWithBag(out, bag);
@@ -180,11 +182,14 @@ void RobotTest::recordsMcapOverTheNewSubprotocol() {
   auto messages = [](const QString& path, const std::string& topic) {
     apfm::bag::McapReader reader(path.toStdString());
     std::vector<bool> wanted(reader.info().topics.size(), false);
-    for (std::size_t i = 0; i < wanted.size(); ++i) wanted[i] = reader.info().topics[i].name == topic;
+    for (std::size_t i = 0; i < wanted.size(); ++i)
+      wanted[i] = reader.info().topics[i].name == topic;
     std::vector<std::vector<std::byte>> out_messages;
     reader.readMessages(
         wanted,
-        [&](const apfm::bag::BagMessage& m) { out_messages.emplace_back(m.data.begin(), m.data.end()); },
+        [&](const apfm::bag::BagMessage& m) {
+          out_messages.emplace_back(m.data.begin(), m.data.end());
+        },
         {}, nullptr);
     return out_messages;
   };
@@ -207,8 +212,9 @@ void RobotTest::keepsEveryFrameAcrossAReconnect() {
                      QStringLiteral("8"), QStringLiteral("--down-ms"), QStringLiteral("1000")});
   QVERIFY(server.port() > 0);
   const QString out = dir_.filePath(QStringLiteral("reconnect.mcap"));
-  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
-                               out, QStringLiteral("--for"), QStringLiteral("8")});
+  const Result r =
+      runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"), out,
+                  QStringLiteral("--for"), QStringLiteral("8")});
   QVERIFY2(r.code == 0, qPrintable(r.err));
   const nlohmann::json summary = summaryOf(r);
   QCOMPARE(summary.value("frames", -1), 20);
@@ -221,8 +227,9 @@ void RobotTest::refusesBadMessagesAndCountsThem() {
   TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--bad")});
   QVERIFY(server.port() > 0);
   const QString out = dir_.filePath(QStringLiteral("bad.json"));
-  const Result r = runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"),
-                               out, QStringLiteral("--for"), QStringLiteral("4")});
+  const Result r =
+      runPlotter({QStringLiteral("--connect"), server.url(), QStringLiteral("--record"), out,
+                  QStringLiteral("--for"), QStringLiteral("4")});
   QVERIFY2(r.code == 0, qPrintable(r.err));
   const nlohmann::json summary = summaryOf(r);
   // Not JSON, JSON without op, a 5-byte binary, a subscription never made, the cut scan; the
@@ -259,9 +266,11 @@ void RobotTest::errorsAreOneLineAndWriteNothing_data() {
   QTest::newRow("subprotocol refused")
       << QStringList{QStringLiteral("--bag"), scans, QStringLiteral("--subprotocol"),
                      QStringLiteral("other")}
-      << QStringList{} << QStringLiteral("refused the subprotocols foxglove.sdk.v1 and foxglove.websocket.v1");
+      << QStringList{}
+      << QStringLiteral("refused the subprotocols foxglove.sdk.v1 and foxglove.websocket.v1");
   QTest::newRow("no laserscan in 5 s")
-      << QStringList{QStringLiteral("--bag"), scans, QStringLiteral("--only"), QStringLiteral("/odom")}
+      << QStringList{QStringLiteral("--bag"), scans, QStringLiteral("--only"),
+                     QStringLiteral("/odom")}
       << QStringList{} << QStringLiteral("no sensor_msgs/msg/LaserScan topic on the server");
   QTest::newRow("several laserscans")
       << QStringList{QStringLiteral("--bag"), kBags + QStringLiteral("/two_scan_topics.mcap")}
@@ -284,9 +293,10 @@ void RobotTest::errorsAreOneLineAndWriteNothing() {
     url = running->url();
   }
   const QString out = dir_.filePath(QStringLiteral("error_%1.mcap").arg(QTest::currentDataTag()));
-  const Result r = runPlotter(QStringList{QStringLiteral("--connect"), url, QStringLiteral("--record"),
-                                          out, QStringLiteral("--for"), QStringLiteral("20")} +
-                              extra);
+  const Result r =
+      runPlotter(QStringList{QStringLiteral("--connect"), url, QStringLiteral("--record"), out,
+                             QStringLiteral("--for"), QStringLiteral("20")} +
+                 extra);
   QCOMPARE(r.code, 2);
   QVERIFY(r.out.isEmpty());
   const QStringList lines = r.err.trimmed().split(QLatin1Char('\n'));
@@ -300,12 +310,11 @@ void RobotTest::errorsAreOneLineAndWriteNothing() {
 }
 
 void RobotTest::usageErrors() {
-  for (const auto& [args, words] :
-       std::vector<std::pair<QStringList, QString>>{
+  for (const auto& [args, words] : std::vector<std::pair<QStringList, QString>>{
            {{QStringLiteral("--record"), QStringLiteral("x.json")},
             QStringLiteral("--record applies to --connect URL")},
-           {{QStringLiteral("--connect"), QStringLiteral("http://robot:8765"), QStringLiteral("--for"),
-             QStringLiteral("1")},
+           {{QStringLiteral("--connect"), QStringLiteral("http://robot:8765"),
+             QStringLiteral("--for"), QStringLiteral("1")},
             QStringLiteral("starts with ws://")},
            {{QStringLiteral("--connect"), QStringLiteral("ws://robot"), QStringLiteral("--for"),
              QStringLiteral("soon")},

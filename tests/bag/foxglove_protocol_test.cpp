@@ -35,8 +35,10 @@ std::vector<std::byte> messageData(std::uint32_t subscription, std::uint64_t tim
                                    const std::vector<std::byte>& payload) {
   std::vector<std::byte> out(13);
   out[0] = std::byte{1};
-  for (int i = 0; i < 4; ++i) out[1 + i] = std::byte(static_cast<std::uint8_t>(subscription >> (8 * i)));
-  for (int i = 0; i < 8; ++i) out[5 + i] = std::byte(static_cast<std::uint8_t>(timestamp >> (8 * i)));
+  for (int i = 0; i < 4; ++i)
+    out[1 + i] = std::byte(static_cast<std::uint8_t>(subscription >> (8 * i)));
+  for (int i = 0; i < 8; ++i)
+    out[5 + i] = std::byte(static_cast<std::uint8_t>(timestamp >> (8 * i)));
   out.insert(out.end(), payload.begin(), payload.end());
   return out;
 }
@@ -92,8 +94,8 @@ TEST(FoxgloveProtocol, SubscribesToTheScanAndOdometryAndDecodesTheirMessages) {
   ASSERT_EQ(m.scan.ranges_m.size(), 3u);
   EXPECT_TRUE(std::isnan(m.scan.ranges_m[1]));  // beyond range_max: no return (REP 117)
   EXPECT_EQ(m.payload.size(), scan.size());
-  const FoxgloveMessage o =
-      p.onBinary(messageData(subs[1].first, 99, test::odometryCdr(true, true, 3, 0, 1.5, -2.0, 0.25)));
+  const FoxgloveMessage o = p.onBinary(
+      messageData(subs[1].first, 99, test::odometryCdr(true, true, 3, 0, 1.5, -2.0, 0.25)));
   ASSERT_EQ(o.kind, Kind::kOdometry);
   EXPECT_EQ(o.stamp_ns, 3'000'000'000);
   EXPECT_DOUBLE_EQ(o.pose_world.x_m, 1.5);
@@ -180,14 +182,14 @@ TEST(FoxgloveProtocol, ChoosesChannelsAsABagsTopics) {
   // A LaserScan in JSON is not one this client decodes: as if it were not there.
   FoxgloveClientProtocol json({}, kUrl);
   json.onText(serverInfo());
-  EXPECT_TRUE(json.onText(advertise({channel(1, "/scan", "sensor_msgs/msg/LaserScan", "json")}))
-                  .empty());
+  EXPECT_TRUE(
+      json.onText(advertise({channel(1, "/scan", "sensor_msgs/msg/LaserScan", "json")})).empty());
   EXPECT_EQ(json.scanChannel(), nullptr);
   // Odometry is optional: none means frames without poses.
   FoxgloveClientProtocol scan_only({}, kUrl);
   scan_only.onText(serverInfo());
-  EXPECT_EQ(subscriptions(scan_only.onText(
-                              advertise({channel(1, "/scan", "sensor_msgs/msg/LaserScan")}))[0])
+  EXPECT_EQ(subscriptions(
+                scan_only.onText(advertise({channel(1, "/scan", "sensor_msgs/msg/LaserScan")}))[0])
                 .size(),
             1u);
   EXPECT_EQ(scan_only.odomChannel(), nullptr);

@@ -31,8 +31,9 @@ RobotConnectDialog::RobotConnectDialog(QWidget* parent)
   url_->addItems(recentUrls());
   if (url_->count() == 0) url_->setEditText(QStringLiteral("ws://localhost:8765"));
   url_->setMinimumContentsLength(28);
-  url_->setToolTip(tr("The robot's Foxglove WebSocket server: on the robot, "
-                      "ros2 launch foxglove_bridge foxglove_bridge_launch.xml (port 8765)"));
+  url_->setToolTip(
+      tr("The robot's Foxglove WebSocket server: on the robot, "
+         "ros2 launch foxglove_bridge foxglove_bridge_launch.xml (port 8765)"));
   scan_topic_->setPlaceholderText(tr("the only LaserScan, else /scan"));
   odom_topic_->setPlaceholderText(tr("the only Odometry, else /odom"));
   error_->setWordWrap(true);

@@ -38,8 +38,8 @@ QUrl RobotConnection::parseUrl(const QString& text) {
   return url;
 }
 
-RobotConnection::RobotConnection(QUrl url, apfm::bag::TopicChoice topics,
-                                 apfm::Parameters params, QObject* parent)
+RobotConnection::RobotConnection(QUrl url, apfm::bag::TopicChoice topics, apfm::Parameters params,
+                                 QObject* parent)
     : QObject(parent),
       url_(std::move(url)),
       source_(url_.toString()),
@@ -51,9 +51,8 @@ RobotConnection::RobotConnection(QUrl url, apfm::bag::TopicChoice topics,
   connect(&reconnect_timer_, &QTimer::timeout, this, &RobotConnection::open);
   connect(&scan_wait_timer_, &QTimer::timeout, this, [this] {
     if (protocol_.scanChannel()) return;
-    const std::string why = protocol_.hasServerInfo()
-                                ? protocol_.noScanReason()
-                                : source_.toStdString() + ": no serverInfo";
+    const std::string why = protocol_.hasServerInfo() ? protocol_.noScanReason()
+                                                      : source_.toStdString() + ": no serverInfo";
     fail(QString::fromStdString(why) + QStringLiteral(" within %1 s").arg(kScanWaitMs / 1000));
   });
   setParameters(params);
@@ -97,7 +96,8 @@ void RobotConnection::open() {
   connect(socket_, &QWebSocket::connected, this, &RobotConnection::onConnected);
   connect(socket_, &QWebSocket::disconnected, this, &RobotConnection::onDisconnected);
   // A refused connection or a failed handshake may end without `disconnected`.
-  connect(socket_, &QWebSocket::error, this, &RobotConnection::onDisconnected);
+  connect(socket_, qOverload<QAbstractSocket::SocketError>(&QWebSocket::error), this,
+          [this](QAbstractSocket::SocketError) { onDisconnected(); });
   connect(socket_, &QWebSocket::textMessageReceived, this, &RobotConnection::onText);
   connect(socket_, &QWebSocket::binaryMessageReceived, this, &RobotConnection::onBinary);
   protocol_.reset();
@@ -107,9 +107,10 @@ void RobotConnection::open() {
     names << QString::fromStdString(name);
   }
   options.setSubprotocols(names);
-  setState(ever_connected_ ? State::kReconnecting : State::kConnecting,
-           (ever_connected_ ? QStringLiteral("reconnecting to ") : QStringLiteral("connecting to ")) +
-               source_);
+  setState(
+      ever_connected_ ? State::kReconnecting : State::kConnecting,
+      (ever_connected_ ? QStringLiteral("reconnecting to ") : QStringLiteral("connecting to ")) +
+          source_);
   socket_->open(url_, options);
 }
 
@@ -147,10 +148,10 @@ void RobotConnection::onConnected() {
       names << QString::fromStdString(name);
     }
     const QString line =
-        source_ + QStringLiteral(": the server refused the subprotocols %1%2")
-                      .arg(names.join(QStringLiteral(" and ")),
-                           chosen.isEmpty() ? QString()
-                                            : QStringLiteral(" (it chose %1)").arg(chosen));
+        source_ +
+        QStringLiteral(": the server refused the subprotocols %1%2")
+            .arg(names.join(QStringLiteral(" and ")),
+                 chosen.isEmpty() ? QString() : QStringLiteral(" (it chose %1)").arg(chosen));
     if (!ever_connected_) {
       fail(line);
     } else {
@@ -178,10 +179,9 @@ void RobotConnection::onDisconnected() {
 
 void RobotConnection::scheduleReconnect() {
   if (reconnect_timer_.isActive() || stopping_) return;
-  setState(State::kReconnecting,
-           QStringLiteral("connection to %1 lost (%2); retrying in %3 s")
-               .arg(source_, socketProblem())
-               .arg(backoff_ms_ / 1000.0, 0, 'f', 2));
+  setState(State::kReconnecting, QStringLiteral("connection to %1 lost (%2); retrying in %3 s")
+                                     .arg(source_, socketProblem())
+                                     .arg(backoff_ms_ / 1000.0, 0, 'f', 2));
   reconnect_timer_.start(backoff_ms_);
   backoff_ms_ = std::min(backoff_ms_ * 2, kMaxBackoffMs);
 }
@@ -213,7 +213,8 @@ void RobotConnection::setState(State state, const QString& text) {
 void RobotConnection::onText(const QString& text) {
   try {
     const QByteArray utf8 = text.toUtf8();
-    send(protocol_.onText(std::string_view(utf8.constData(), static_cast<std::size_t>(utf8.size()))));
+    send(protocol_.onText(
+        std::string_view(utf8.constData(), static_cast<std::size_t>(utf8.size()))));
   } catch (const apfm::Error& e) {
     if (!ever_connected_) {
       fail(QString::fromUtf8(e.what()));

@@ -61,8 +61,8 @@ RobotController::RobotController(QMainWindow* window, RunModel* model, RunLoader
 RobotController::~RobotController() { shutdown(); }
 
 void RobotController::addFileActions(QMenu* file) {
-  connect_action_ = file->addAction(tr("Connect to &Robot…"), this,
-                                    &RobotController::chooseAndConnect);
+  connect_action_ =
+      file->addAction(tr("Connect to &Robot…"), this, &RobotController::chooseAndConnect);
   record_action_ = file->addAction(tr("Re&cord Robot…"), this, &RobotController::chooseRecording);
   record_action_->setCheckable(true);
   record_action_->setEnabled(false);
@@ -86,9 +86,9 @@ void RobotController::chooseRecording() {
     setRecording(QString());
     return;
   }
-  const QString path = QFileDialog::getSaveFileName(
-      window_, tr("Record Robot"), QString(),
-      tr("MCAP recording (*.mcap);;JSON recording (*.json)"));
+  const QString path =
+      QFileDialog::getSaveFileName(window_, tr("Record Robot"), QString(),
+                                   tr("MCAP recording (*.mcap);;JSON recording (*.json)"));
   if (path.isEmpty()) {
     record_action_->setChecked(false);
     return;
@@ -168,8 +168,7 @@ void RobotController::setRecording(const QString& path) {
   if (!connection_) return;
   recording_path_ = path;
   QMetaObject::invokeMethod(
-      connection_, [c = connection_, path] { c->setRecording(path); },
-      Qt::QueuedConnection);
+      connection_, [c = connection_, path] { c->setRecording(path); }, Qt::QueuedConnection);
   if (record_action_) record_action_->setChecked(!path.isEmpty());
   updateStatus();
 }
@@ -235,8 +234,7 @@ void RobotController::applyParameters() {
   }
   model_->setParameters(params);
   QMetaObject::invokeMethod(
-      connection_, [c = connection_, params] { c->setParameters(params); },
-      Qt::QueuedConnection);
+      connection_, [c = connection_, params] { c->setParameters(params); }, Qt::QueuedConnection);
 }
 
 QString RobotController::statusText() const {
@@ -254,7 +252,8 @@ QString RobotController::statusText() const {
 
 void RobotController::updateStatus() {
   if (rate_clock_.isValid() && rate_clock_.elapsed() >= 1000) {
-    rate_hz_ = static_cast<double>(rate_frames_) * 1000.0 / static_cast<double>(rate_clock_.restart());
+    rate_hz_ =
+        static_cast<double>(rate_frames_) * 1000.0 / static_cast<double>(rate_clock_.restart());
     rate_frames_ = 0;
   }
   status_->setText(statusText());

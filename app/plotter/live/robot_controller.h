@@ -42,8 +42,8 @@ class RobotController : public QObject {
 
   /// Connects to `url` (the model is given to the robot's run); `record`, when not empty, starts
   /// recording to it at once. Errors show in the status bar and a message box.
-  void connectTo(const QString& url, const QString& scan_topic = {},
-                 const QString& odom_topic = {}, const QString& record = {});
+  void connectTo(const QString& url, const QString& scan_topic = {}, const QString& odom_topic = {},
+                 const QString& record = {});
   /// Stops the connection (a recording is written). The frames stay in the model.
   void disconnectFromRobot();
   /// Starts recording to `path`, or stops and writes the recording with "".

@@ -59,19 +59,20 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
   const RobotConnection::Counts counts = connection.counts();
   if (counts.frames == 0) {
     // No frame: the recording had nothing to write (nor a journal, opened by the first frame).
-    err << url.toString() << ": no LaserScan message received in "
-        << command_line.connectSeconds() << " s; nothing written" << Qt::endl;
+    err << url.toString() << ": no LaserScan message received in " << command_line.connectSeconds()
+        << " s; nothing written" << Qt::endl;
     return 2;
   }
   if (!record_error.isEmpty()) {
     err << record_error << Qt::endl;
     return 2;
   }
-  nlohmann::json summary = {{"frames", counts.frames},
-                            {"dropped", 0},
-                            {"refused", counts.refused},
-                            {"reconnects", counts.reconnects},
-                            {"out", record.isEmpty() ? nlohmann::json() : nlohmann::json(record.toStdString())}};
+  nlohmann::json summary = {
+      {"frames", counts.frames},
+      {"dropped", 0},
+      {"refused", counts.refused},
+      {"reconnects", counts.reconnects},
+      {"out", record.isEmpty() ? nlohmann::json() : nlohmann::json(record.toStdString())}};
   out << QString::fromStdString(summary.dump()) << Qt::endl;
   return 0;
 }

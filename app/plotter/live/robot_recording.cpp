@@ -59,8 +59,8 @@ void RobotRecording::addRaw(const std::string& topic, const std::string& type,
   if (format_ != apfm::bag::RecordingFormat::kMcap) return;
   if (!mcap_) {
     if (pending_.size() < kMaxPendingRaw) {
-      pending_.push_back(
-          PendingRaw{topic, type, definition, stamp_ns, std::vector<std::byte>(cdr.begin(), cdr.end())});
+      pending_.push_back(PendingRaw{topic, type, definition, stamp_ns,
+                                    std::vector<std::byte>(cdr.begin(), cdr.end())});
     }
     return;
   }

@@ -33,8 +33,8 @@ struct FoxgloveMessage {
   /// The message's header stamp (nanoseconds since the epoch), or the server's timestamp of the
   /// message when the stamp is 0 (as a bag's log time stands in for it).
   std::int64_t stamp_ns = 0;
-  Scan scan;           ///< kScan: the LaserScan, REP 117 applied (scanFromMessage)
-  Pose2D pose_world;   ///< kOdometry: the odometry's planar pose (metres, radians)
+  Scan scan;                           ///< kScan: the LaserScan, REP 117 applied (scanFromMessage)
+  Pose2D pose_world;                   ///< kOdometry: the odometry's planar pose (metres, radians)
   std::span<const std::byte> payload;  ///< the CDR message as received (valid as the input)
   const FoxgloveChannel* channel = nullptr;  ///< valid until the next text message
 };
