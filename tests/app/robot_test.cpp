@@ -60,6 +60,11 @@ Result runPlotter(const QStringList& args) {
   QProcess plotter;
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
   env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+  // Qt's own warning about a missing runtime folder is not the program's line.
+  static QTemporaryDir runtime;
+  QFile::setPermissions(runtime.path(),
+                        QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+  env.insert(QStringLiteral("XDG_RUNTIME_DIR"), runtime.path());
   plotter.setProcessEnvironment(env);
   plotter.start(QStringLiteral(APFM_PLOTTER_EXE), args);
   Result r;
@@ -74,7 +79,10 @@ Result runPlotter(const QStringList& args) {
   return r;
 }
 
-bool sameReading(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+/// A JSON recording writes no return as the sensor's range_max (formats.md), an MCAP as +inf.
+bool sameReading(double a, double b, double range_max) {
+  return (std::isnan(a) && (std::isnan(b) || b == range_max)) || a == b;
+}
 
 /// The recording at `out` holds the bag's frames: the same scans (REP 117 applied alike), stamps
 /// and poses (the odometry's at each scan's stamp, as the bag path interpolates it).
@@ -95,9 +103,10 @@ void compareWithBag(const QString& out, const QString& bag) {
     QVERIFY(std::abs(b.scan->angle_min_rad - a.scan->angle_min_rad) < 1e-6);
     QVERIFY(std::abs(b.scan->increment_rad - a.scan->increment_rad) < 1e-9);
     for (std::size_t k = 0; k < a.scan->ranges_m.size(); ++k) {
-      QVERIFY2(sameReading(static_cast<float>(a.scan->ranges_m[k]),
-                           static_cast<float>(b.scan->ranges_m[k])),
-               qPrintable(QStringLiteral("frame %1 beam %2").arg(i).arg(k)));
+      QVERIFY2(
+          sameReading(static_cast<float>(a.scan->ranges_m[k]),
+                      static_cast<float>(b.scan->ranges_m[k]), a.scan->range_max_m.value_or(-1.0)),
+          qPrintable(QStringLiteral("frame %1 beam %2").arg(i).arg(k)));
     }
     QCOMPARE(b.pose_world.has_value(), a.pose_world.has_value());
     if (a.pose_world) {

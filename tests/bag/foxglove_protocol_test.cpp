@@ -27,8 +27,11 @@ nlohmann::json channel(std::uint32_t id, const std::string& topic, const std::st
           {"schema", "float32 x"}};
 }
 
-std::string advertise(const nlohmann::json& channels) {
-  return nlohmann::json{{"op", "advertise"}, {"channels", channels}}.dump();
+// A vector, not a braced json: nlohmann takes a one-element braced list as that element.
+std::string advertise(const std::vector<nlohmann::json>& channels) {
+  nlohmann::json j = {{"op", "advertise"}};
+  j["channels"] = channels;
+  return j.dump();
 }
 
 std::vector<std::byte> messageData(std::uint32_t subscription, std::uint64_t timestamp,
