@@ -17,7 +17,7 @@
 //   --only TOPIC,...   advertise only these topics of the bag
 //   --plain-http       no WebSocket at all: an HTTP server answering 200
 //   --not-foxglove     a WebSocket server whose first message is not serverInfo
-//   --synthetic HZ,BEAMS  no bag: a robot driving circles in a 6 m square room with a pillar,
+//   --synthetic HZ,BEAMS  no bag: a robot driving circles about a pillar in a 6 m square room,
 //                      live (stamped now): LaserScans of BEAMS beams at HZ, odometry at 30 Hz,
 //                      serialized by the reference CDR writer (for the screenshot and benchmark)
 "use strict";
@@ -217,8 +217,8 @@ async function synthetic(args) {
                                   schemaEncoding: "ros2msg", schema: defs.ODOMETRY });
   const t0 = Date.now();
   const pose = (t) => {
-    const a = 0.25 * t;  // 1.5 m circle about the centre, 4 m/min
-    return { x: 1.5 * Math.cos(a), y: 1.5 * Math.sin(a), yaw: a + Math.PI / 2 };
+    const a = 0.25 * t;  // 1.2 m circle about the pillar, 0.3 m/s
+    return { x: 1.2 * Math.cos(a), y: 1.2 * Math.sin(a), yaw: a + Math.PI / 2 };
   };
   const stampOf = (ms) => ({ sec: Math.floor(ms / 1000), nanosec: (ms % 1000) * 1000000 });
   const range = (p, angle) => {
@@ -227,8 +227,8 @@ async function synthetic(args) {
     for (const [n, d] of [[dx, 3 - p.x], [-dx, 3 + p.x], [dy, 3 - p.y], [-dy, 3 + p.y]]) {
       if (n > 1e-9) best = Math.min(best, d / n);
     }
-    // A pillar of 0.4 m radius at the room's centre.
-    const cx = -p.x, cy = -p.y, b = cx * dx + cy * dy, c = cx * cx + cy * cy - 0.16;
+    // A pillar of 0.5 m radius at the room's centre.
+    const cx = -p.x, cy = -p.y, b = cx * dx + cy * dy, c = cx * cx + cy * cy - 0.25;
     const disc = b * b - c;
     if (disc >= 0 && b - Math.sqrt(disc) > 0) best = Math.min(best, b - Math.sqrt(disc));
     return best > 3.5 ? Infinity : best;
@@ -254,7 +254,7 @@ async function synthetic(args) {
       pose: { pose: { position: { x: p.x, y: p.y, z: 0 },
                       orientation: { x: 0, y: 0, z: Math.sin(p.yaw / 2), w: Math.cos(p.yaw / 2) } },
               covariance: new Float64Array(36) },
-      twist: { twist: { linear: { x: 0.375, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0.25 } },
+      twist: { twist: { linear: { x: 0.3, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0.25 } },
                covariance: new Float64Array(36) } });
     fox.sendMessage(odomCh, BigInt(ms) * 1000000n, data);
   }, 1000 / 30);

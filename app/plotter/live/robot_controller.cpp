@@ -58,7 +58,14 @@ RobotController::RobotController(QMainWindow* window, RunModel* model, RunLoader
   connect(&status_timer_, &QTimer::timeout, this, &RobotController::updateStatus);
 }
 
-RobotController::~RobotController() { shutdown(); }
+RobotController::~RobotController() {
+  // The window's model and widgets may be gone already: only the thread is stopped here (the
+  // window's close calls shutdown(), which also takes the last frames and says what was written).
+  if (!thread_) return;
+  QMetaObject::invokeMethod(connection_, &RobotConnection::stop, Qt::QueuedConnection);
+  thread_->quit();
+  thread_->wait();
+}
 
 void RobotController::addFileActions(QMenu* file) {
   connect_action_ =
