@@ -15,6 +15,7 @@ option(APFM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(APFM_BUILD_PLOTTER "Build the Qt desktop program" ON)
 option(APFM_BUILD_TESTS "Build the tests" ON)
 option(APFM_BUILD_BENCH "Build the benchmarks" ON)
+option(APFM_BUILD_PYTHON "Build the Python module (pybind11, for /usr/bin/python3)" ON)
 
 include(GNUInstallDirs)
 include(cmake/ApfmWarnings.cmake)
@@ -45,6 +46,10 @@ add_subdirectory(eval)
 # APFM_BUILD_BENCH.
 add_subdirectory(bench)
 add_subdirectory(app)
+# The fuzzing build instruments for libFuzzer, which a Python extension cannot load.
+if(APFM_BUILD_PYTHON AND NOT APFM_FUZZ)
+  add_subdirectory(python)
+endif()
 
 if(APFM_BUILD_TESTS)
   enable_testing()

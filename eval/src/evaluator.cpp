@@ -169,8 +169,17 @@ std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters&
     }
   }
   std::sort(files.begin(), files.end());
+  std::vector<std::string> paths(files.begin(), files.end());
+  if (paths.empty()) throw Error(dir + ": no room files (.json, .sdf, .world) in the folder");
+  return loadRoomFiles(paths, params, model_paths);
+}
+
+std::vector<GeneratedRoom> loadRoomFiles(const std::vector<std::string>& paths,
+                                         const Parameters& params,
+                                         const std::vector<std::string>& model_paths) {
+  namespace fs = std::filesystem;
   std::vector<GeneratedRoom> rooms;
-  for (const auto& f : files) {
+  for (const fs::path f : paths) {
     std::string name = f.stem().string();
     if (name.size() > 5 && name.ends_with(".room")) name.resize(name.size() - 5);
     std::string difficulty;
@@ -180,7 +189,6 @@ std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters&
     rooms.push_back(
         {name, difficulty, sim::loadRoom(f.string(), params, "", nullptr, model_paths)});
   }
-  if (rooms.empty()) throw Error(dir + ": no room files (.json, .sdf, .world) in the folder");
   return rooms;
 }
 

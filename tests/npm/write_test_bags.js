@@ -209,5 +209,5 @@ async function main() {
   await writeRecording(path.join(dir, "recording.mcap"));
 }
 
-module.exports = { writeBag, zstd };
+module.exports = { writeBag, writerFor, zstd, LASER_SCAN, ODOMETRY };
 if (require.main === module) main().catch((e) => { console.error(e); process.exit(1); });

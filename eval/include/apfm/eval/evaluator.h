@@ -60,6 +60,12 @@ class Evaluator {
 std::vector<GeneratedRoom> loadRoomDir(const std::string& dir, const Parameters& params,
                                        const std::vector<std::string>& model_paths = {});
 
+/// The rooms of these files (room files or Gazebo worlds), in the order given, named and graded
+/// by their file names as loadRoomDir names them. Throws apfm::Error.
+std::vector<GeneratedRoom> loadRoomFiles(const std::vector<std::string>& paths,
+                                         const Parameters& params,
+                                         const std::vector<std::string>& model_paths = {});
+
 /// Every `count`-th room from `index` (the shard index/count of a sweep).
 std::vector<GeneratedRoom> shard(std::vector<GeneratedRoom> rooms, int index, int count);
 

@@ -1,0 +1,131 @@
+#include <pybind11/stl.h>
+
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "apfm/error.h"
+#include "apfm/eval/benchmark.h"
+#include "apfm/eval/evaluator.h"
+#include "bindings.h"
+#include "python_parameters.h"
+
+namespace apfm::python {
+namespace {
+
+std::vector<std::string> methodList(const py::object& methods) {
+  if (methods.is_none()) return {"laplace"};
+  std::vector<std::string> out;
+  auto add = [&out](const std::string& list) {
+    std::string item;
+    for (char c : list + ",") {
+      if (c == ',') {
+        if (!item.empty()) out.push_back(item);
+        item.clear();
+      } else if (c != ' ') {
+        item += c;
+      }
+    }
+  };
+  if (py::isinstance<py::str>(methods)) {
+    add(methods.cast<std::string>());
+  } else {
+    for (const auto& m : methods) add(py::str(m).cast<std::string>());
+  }
+  if (out.empty()) throw Error("evaluate: methods names no method");
+  return out;
+}
+
+py::dict rowToDict(const eval::RunMetrics& r) {
+  py::dict d;
+  d["room"] = r.room;
+  d["difficulty"] = r.difficulty;
+  d["method"] = r.method;
+  d["status"] = r.status;
+  d["steps"] = r.steps;
+  d["path_length_m"] = r.path_length_m;
+  d["path_efficiency"] = r.path_efficiency;
+  d["min_clearance_m"] = r.min_clearance_m;
+  d["mean_clearance_m"] = r.mean_clearance_m;
+  d["heading_oscillation_deg"] = r.heading_oscillation_deg;
+  d["mean_compute_us"] = r.mean_compute_us;
+  d["max_compute_us"] = r.max_compute_us;
+  d["time_s"] = r.time_s;
+  d["score"] = r.score ? py::object(py::float_(*r.score)) : py::object(py::none());
+  return d;
+}
+
+py::list evaluate(const py::object& rooms_arg, const std::optional<std::string>& benchmark,
+                  const py::object& methods_arg, const py::object& params,
+                  const std::optional<int> jobs, const std::vector<std::string>& model_paths) {
+  // The steps of `apfm evaluate --rooms ... [--benchmark B] [--kernels M] [--params P]`.
+  const eval::Benchmark protocol = eval::Benchmark::load(benchmark.value_or("rooms"));
+  const nlohmann::json user = parametersJson(params);
+  const std::vector<std::string> methods = methodList(methods_arg);
+  std::map<std::string, Parameters> per_method;
+  for (const auto& m : methods) {
+    per_method[m] = protocol.parametersFor(m, user, parametersSource(params));
+  }
+  const Parameters base = per_method.begin()->second;
+  // A folder as --rooms names one, or files of rooms and worlds; a benchmark's reference file
+  // is looked up in each folder they come from.
+  std::vector<std::string> files, folders;
+  const bool is_folder = !py::isinstance<py::list>(rooms_arg) && !py::isinstance<py::tuple>(rooms_arg);
+  if (is_folder) {
+    folders.push_back(pathOf(rooms_arg, "evaluate: rooms"));
+  } else {
+    std::set<std::string> seen;
+    for (const auto& r : rooms_arg) {
+      files.push_back(pathOf(r, "evaluate: rooms"));
+      const std::string dir = std::filesystem::path(files.back()).parent_path().string();
+      if (seen.insert(dir).second) folders.push_back(dir.empty() ? "." : dir);
+    }
+    if (files.empty()) throw Error("evaluate: rooms is an empty list");
+  }
+  if (jobs && *jobs < 1) throw Error("evaluate: jobs: want at least 1 (None: every core)");
+
+  std::vector<eval::RunMetrics> rows;
+  std::vector<std::string> warnings;
+  {
+    py::gil_scoped_release nogil;
+    std::vector<eval::GeneratedRoom> rooms = is_folder
+                                                 ? eval::loadRoomDir(folders[0], base, model_paths)
+                                                 : eval::loadRoomFiles(files, base, model_paths);
+    for (auto& room : rooms) protocol.prepare(room);
+    std::map<std::string, double> reference;
+    if (protocol.scored()) {
+      for (const auto& dir : folders) reference.merge(protocol.readReference(dir, &warnings));
+    }
+    eval::Evaluator evaluator(methods, base, jobs.value_or(0));
+    evaluator.setMethodParameters(per_method);
+    rows = evaluator.run(rooms);
+    protocol.score(rows, reference, &warnings);
+  }
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  for (const auto& w : warnings) warn(w, py::module_::import("builtins").attr("RuntimeWarning"));
+  py::list out;
+  for (const auto& r : rows) out.append(rowToDict(r));
+  return out;
+}
+
+}  // namespace
+
+void bindEvaluate(py::module_& m) {
+  m.def("evaluate", &evaluate, py::arg("rooms"), py::arg("benchmark") = py::none(),
+        py::arg("methods") = py::none(), py::arg("params") = py::none(),
+        py::arg("jobs") = py::none(), py::arg("model_paths") = std::vector<std::string>{},
+        R"doc(Runs every method in every room, as `apfm evaluate --rooms` does, and returns the rows of
+results.csv as dicts (room, difficulty, method, status, steps, path_length_m,
+path_efficiency, min_clearance_m, mean_clearance_m, heading_oscillation_deg,
+mean_compute_us, max_compute_us, time_s, score; score None when not scored).
+
+rooms: a folder of room files and worlds, or a list of their paths (a benchmark's
+reference file, BARN's optimal_paths.csv, is read from their folders).
+benchmark: a built-in protocol (barn) or a protocol file; None: our own rooms' protocol.
+methods: a list or a comma-separated str (laplace, gaussian, sech, logistic, apf); default laplace.
+params: a dict as a parameters file holds it, or its path: the base of every run.
+jobs: threads (None: every core). The GIL is released while the runs go.
+Raises apfm.Error with the command line's one-line message.)doc");
+}
+
+}  // namespace apfm::python

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "apfm/parameters.h"
+
+namespace apfm::python {
+
+namespace py = pybind11;
+
+/// A path given as str or os.PathLike, as a str.
+std::string pathOf(const py::handle& path, const std::string& what);
+
+/// `params` as a parameters file's JSON: null for None, the dict as given, or the file read (a
+/// str or os.PathLike path). Throws apfm::Error.
+nlohmann::json parametersJson(const py::object& params);
+/// The name errors give `params`: its path, or "params".
+std::string parametersSource(const py::object& params);
+
+/// The parameters of a call, in the command line's order (method_options.h): `base`, then
+/// `params` (as parametersJson reads it), then the sensor's own range, then `overrides` (keyword
+/// arguments named as a parameters file's keys). An override `method` may also be one word as
+/// `evaluate` names methods: a kernel (laplace, gaussian, sech, logistic: APFM with it) or apf.
+/// Validated. Throws apfm::Error naming the place ("keyword arguments: threshold: ...").
+Parameters callParameters(const py::object& params, const py::dict& overrides,
+                          std::optional<double> sensor_range_max_m = std::nullopt,
+                          const Parameters& base = Parameters{});
+
+}  // namespace apfm::python

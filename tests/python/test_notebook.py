@@ -1,0 +1,26 @@
+"""samples/python/bag_analysis.ipynb runs from top to bottom under `jupyter nbconvert --execute`."""
+
+import json
+import os
+import subprocess
+import sys
+
+from conftest import NPM_BAGS, SAMPLES
+
+
+def test_notebook_executes(tmp_path):
+    notebook = SAMPLES / "python" / "bag_analysis.ipynb"
+    env = dict(os.environ, APFM_BAG=str(NPM_BAGS / "scans_zstd.mcap"),
+               APFM_FIGURE=str(tmp_path / "figure.png"))
+    done = subprocess.run(
+        [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
+         "--ExecutePreprocessor.kernel_name=python3", "--ExecutePreprocessor.timeout=120",
+         "--output-dir", str(tmp_path), "--output", "executed.ipynb", str(notebook)],
+        cwd=notebook.parent, env=env, capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr
+    executed = json.loads((tmp_path / "executed.ipynb").read_text())
+    text = "".join(o.get("text", "") for c in executed["cells"] if c["cell_type"] == "code"
+                   for o in c.get("outputs", []))
+    assert "the kernels disagree on" in text
+    assert "<apfm.Run 20 frames>" in text
+    assert (tmp_path / "figure.png").stat().st_size > 10_000
