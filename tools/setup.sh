@@ -8,7 +8,9 @@ packages=(cmake ninja-build g++ pkg-config qt6-base-dev libqt6opengl6-dev qt6-ch
   nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libsdformat-dev libsimdjson-dev fonts-dejavu-core clang libclang-rt-14-dev
   libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev libdeflate-dev libyaml-cpp-dev libassimp-dev
-  ccache lz4)
+  ccache lz4
+  pybind11-dev pybind11-json-dev python3-dev python3-numpy python3-pytest python3-dask
+  python3-distributed python3-matplotlib jupyter-nbconvert python3-ipykernel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

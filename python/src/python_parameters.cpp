@@ -87,12 +87,12 @@ Parameters callParameters(const py::object& params, const py::dict& overrides,
     } else if (name == "method") {
       // One word for a method, as evaluate names them: a kernel is APFM with that kernel.
       const std::string method = text(value, name);
-      if (method == "apfm" || method == "apf") {
-        p.method = method;
-      } else {
-        kernelByName(method);  // the kernels' own error for a typo
+      const std::vector<std::string> kernels = kernelNames();
+      if (std::find(kernels.begin(), kernels.end(), method) != kernels.end()) {
         p.method = "apfm";
         p.kernel = method;
+      } else {
+        p.method = method;  // apfm, apf, or a typo that validate() names as --method's
       }
     }
   }

@@ -19,8 +19,9 @@ def test_notebook_executes(tmp_path):
         cwd=notebook.parent, env=env, capture_output=True, text=True, check=False)
     assert done.returncode == 0, done.stderr
     executed = json.loads((tmp_path / "executed.ipynb").read_text())
-    text = "".join(o.get("text", "") for c in executed["cells"] if c["cell_type"] == "code"
-                   for o in c.get("outputs", []))
+    # A stream's text is a str or a list of lines.
+    text = "".join("".join(o.get("text", "")) for c in executed["cells"]
+                   if c["cell_type"] == "code" for o in c.get("outputs", []))
     assert "the kernels disagree on" in text
     assert "<apfm.Run 20 frames>" in text
     assert (tmp_path / "figure.png").stat().st_size > 10_000
