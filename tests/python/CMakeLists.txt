@@ -24,5 +24,5 @@ foreach(name load solve simulate evaluate errors dask notebook)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${APFM_PYTEST_ENV}" TIMEOUT 300)
 endforeach()
-# The bags the reference MCAP writer writes (tests/npm) are read by load and the notebook.
-set_tests_properties(python_load python_notebook PROPERTIES FIXTURES_REQUIRED bag_npm_bags)
+# The bags the reference MCAP writer writes (tests/npm), which python_load reads.
+set_tests_properties(python_load PROPERTIES FIXTURES_REQUIRED bag_npm_bags)

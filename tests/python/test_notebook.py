@@ -5,12 +5,12 @@ import os
 import subprocess
 import sys
 
-from conftest import NPM_BAGS, SAMPLES
+from conftest import SAMPLES
 
 
 def test_notebook_executes(tmp_path):
     notebook = SAMPLES / "python" / "bag_analysis.ipynb"
-    env = dict(os.environ, APFM_BAG=str(NPM_BAGS / "scans_zstd.mcap"),
+    env = dict(os.environ, APFM_BAG=str(SAMPLES / "bags" / "cluttered_run.mcap"),
                APFM_FIGURE=str(tmp_path / "figure.png"))
     done = subprocess.run(
         [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
@@ -23,5 +23,5 @@ def test_notebook_executes(tmp_path):
     text = "".join("".join(o.get("text", "")) for c in executed["cells"]
                    if c["cell_type"] == "code" for o in c.get("outputs", []))
     assert "the kernels disagree on" in text
-    assert "<apfm.Run 20 frames>" in text
+    assert "<apfm.Run 90 frames>" in text
     assert (tmp_path / "figure.png").stat().st_size > 10_000
