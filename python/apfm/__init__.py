@@ -13,6 +13,8 @@ Errors are apfm.Error (a ValueError) with the command line's one-line message. T
 released while the C++ code works, so threads and Dask workers run in parallel.
 """
 
+import numpy  # noqa: F401  (the arrays are NumPy's: imported once, here, not at the first array)
+
 from ._apfm import (
     Error,
     Run,

@@ -15,22 +15,12 @@ namespace {
 
 std::vector<std::string> methodList(const py::object& methods) {
   if (methods.is_none()) return {"laplace"};
+  // A str is a comma-separated list, as --kernels takes it.
+  const py::object items = py::isinstance<py::str>(methods) ? methods.attr("split")(",") : methods;
   std::vector<std::string> out;
-  auto add = [&out](const std::string& list) {
-    std::string item;
-    for (char c : list + ",") {
-      if (c == ',') {
-        if (!item.empty()) out.push_back(item);
-        item.clear();
-      } else if (c != ' ') {
-        item += c;
-      }
-    }
-  };
-  if (py::isinstance<py::str>(methods)) {
-    add(methods.cast<std::string>());
-  } else {
-    for (const auto& m : methods) add(py::str(m).cast<std::string>());
+  for (const auto& m : items) {
+    const std::string name = py::str(m).attr("strip")().cast<std::string>();
+    if (!name.empty()) out.push_back(name);
   }
   if (out.empty()) throw Error("evaluate: methods names no method");
   return out;
@@ -70,7 +60,8 @@ py::list evaluate(const py::object& rooms_arg, const std::optional<std::string>&
   // A folder as --rooms names one, or files of rooms and worlds; a benchmark's reference file
   // is looked up in each folder they come from.
   std::vector<std::string> files, folders;
-  const bool is_folder = !py::isinstance<py::list>(rooms_arg) && !py::isinstance<py::tuple>(rooms_arg);
+  const bool is_folder =
+      !py::isinstance<py::list>(rooms_arg) && !py::isinstance<py::tuple>(rooms_arg);
   if (is_folder) {
     folders.push_back(pathOf(rooms_arg, "evaluate: rooms"));
   } else {
@@ -111,10 +102,11 @@ py::list evaluate(const py::object& rooms_arg, const std::optional<std::string>&
 }  // namespace
 
 void bindEvaluate(py::module_& m) {
-  m.def("evaluate", &evaluate, py::arg("rooms"), py::arg("benchmark") = py::none(),
-        py::arg("methods") = py::none(), py::arg("params") = py::none(),
-        py::arg("jobs") = py::none(), py::arg("model_paths") = std::vector<std::string>{},
-        R"doc(Runs every method in every room, as `apfm evaluate --rooms` does, and returns the rows of
+  m.def(
+      "evaluate", &evaluate, py::arg("rooms"), py::arg("benchmark") = py::none(),
+      py::arg("methods") = py::none(), py::arg("params") = py::none(), py::arg("jobs") = py::none(),
+      py::arg("model_paths") = std::vector<std::string>{},
+      R"doc(Runs every method in every room, as `apfm evaluate --rooms` does, and returns the rows of
 results.csv as dicts (room, difficulty, method, status, steps, path_length_m,
 path_efficiency, min_clearance_m, mean_clearance_m, heading_oscillation_deg,
 mean_compute_us, max_compute_us, time_s, score; score None when not scored).

@@ -24,7 +24,8 @@ PyRun load(const py::object& path, const std::optional<std::string>& scan_topic,
     run = bag::loadRun(file, options);
   }
   const py::object warn = py::module_::import("warnings").attr("warn");
-  for (const auto& w : run.warnings) warn(w, py::module_::import("builtins").attr("RuntimeWarning"));
+  for (const auto& w : run.warnings)
+    warn(w, py::module_::import("builtins").attr("RuntimeWarning"));
   return PyRun(std::move(run), file);
 }
 
@@ -32,8 +33,7 @@ PyRun resolve(const PyRun& in, const py::object& params, const py::kwargs& overr
   const Run& run = in.run();
   // As `apfm resolve`: a recording's own parameters are the base; a paper-node file or a bag has
   // none, so the defaults are, with a bag's sensor range.
-  const Parameters base =
-      run.meta && run.meta->parameters ? *run.meta->parameters : Parameters{};
+  const Parameters base = run.meta && run.meta->parameters ? *run.meta->parameters : Parameters{};
   std::optional<double> sensor_range;
   Frame scratch;
   if (const Frame* first = run.frames.empty() ? nullptr : &run.frameAt(0, scratch);

@@ -74,7 +74,8 @@ py::object PyRun::status() const {
 }
 
 void bindRun(py::module_& m) {
-  py::class_<PyRun>(m, "Run", R"doc(A run: frames of one recording, paper-node file, ROS 2 bag or simulation.
+  py::class_<PyRun>(m, "Run",
+                    R"doc(A run: frames of one recording, paper-node file, ROS 2 bag or simulation.
 
 Made by apfm.load, apfm.simulate and apfm.resolve; read-only. len(run) is its number of
 frames; the arrays have one row per frame, frame 0 first.)doc")

@@ -58,7 +58,9 @@ double PyScan::rangeMax() const {
 }
 
 void bindScan(py::module_& m) {
-  py::class_<PyScan>(m, "Scan", R"doc(One LiDAR sweep in the robot frame (x forward, y left, angles counter-clockwise).
+  py::class_<PyScan>(
+      m, "Scan",
+      R"doc(One LiDAR sweep in the robot frame (x forward, y left, angles counter-clockwise).
 
 Scan(ranges, angle_min_deg, angle_increment_deg, range_max, range_min=0.0)
 

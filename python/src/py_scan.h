@@ -16,8 +16,7 @@ class PyScan {
  public:
   /// Throws apfm::Error for no beams, a bad range or a scan outside the planners' bounds.
   PyScan(const py::array_t<double, py::array::c_style | py::array::forcecast>& ranges_m,
-         double angle_min_deg, double angle_increment_deg, double range_max_m,
-         double range_min_m);
+         double angle_min_deg, double angle_increment_deg, double range_max_m, double range_min_m);
   /// A scan as a reader or the simulator made it (kept as it is).
   explicit PyScan(Scan scan) : scan_(std::move(scan)) {}
 

@@ -26,7 +26,8 @@ py::array_t<double> PySolution::array(const std::vector<double>& v) {
 py::list PySolution::obstacles() const { return fromJson(obstaclesToJson(s_->obstacles)); }
 
 void bindSolution(py::module_& m) {
-  py::class_<PySolution>(m, "Solution", R"doc(The fields and the safe direction of one scan (apfm.solve).
+  py::class_<PySolution>(m, "Solution",
+                         R"doc(The fields and the safe direction of one scan (apfm.solve).
 
 The arrays have one value per beam, as `apfm fields` prints them: angles_deg, repulsive,
 attractive, total; obstacles is a list of dicts (center_deg, width_deg, distance, sigma_deg,

@@ -26,7 +26,7 @@ nlohmann::json parametersJson(const py::object& params) {
 
 std::string parametersSource(const py::object& params) {
   return params.is_none() || py::isinstance<py::dict>(params) ? std::string("params")
-                                                               : pathOf(params, "params");
+                                                              : pathOf(params, "params");
 }
 
 namespace {
@@ -50,7 +50,8 @@ std::string text(const py::handle& value, const std::string& name) {
 }  // namespace
 
 Parameters callParameters(const py::object& params, const py::dict& overrides,
-                          std::optional<double> sensor_range_max_m, const Parameters& base) {
+                          std::optional<double> sensor_range_max_m, const Parameters& base,
+                          bool validate) {
   Parameters p = base;
   if (const nlohmann::json file = parametersJson(params); !file.is_null()) {
     p = parametersFromJson(file, JsonPath(parametersSource(params)), base);
@@ -59,9 +60,8 @@ Parameters callParameters(const py::object& params, const py::dict& overrides,
   // Keys other than the command line's flags go through the parameters file's reader first;
   // the flags' keys are then set as the options set them, so that a bad value gets the message
   // `--threshold` gets.
-  static const std::vector<std::string> kFlags = {"threshold",   "gamma",     "goal_deg",
-                                                  "robot_width", "range_max", "kernel",
-                                                  "method"};
+  static const std::vector<std::string> kFlags = {"threshold", "gamma",  "goal_deg", "robot_width",
+                                                  "range_max", "kernel", "method"};
   nlohmann::json rest = nlohmann::json::object();
   for (const auto& [key, value] : overrides) {
     const std::string name = key.cast<std::string>();
@@ -96,7 +96,7 @@ Parameters callParameters(const py::object& params, const py::dict& overrides,
       }
     }
   }
-  p.validate();
+  if (validate) p.validate();
   return p;
 }
 

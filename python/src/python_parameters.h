@@ -25,9 +25,11 @@ std::string parametersSource(const py::object& params);
 /// `params` (as parametersJson reads it), then the sensor's own range, then `overrides` (keyword
 /// arguments named as a parameters file's keys). An override `method` may also be one word as
 /// `evaluate` names methods: a kernel (laplace, gaussian, sech, logistic: APFM with it) or apf.
-/// Validated. Throws apfm::Error naming the place ("keyword arguments: threshold: ...").
+/// Validated unless `validate` is false (for a caller whose planner validates them, as
+/// makePlanner does, with the same message). Throws apfm::Error naming the place ("keyword
+/// arguments: bogus: ...") or, for a bad value of a flag's key, validate()'s message.
 Parameters callParameters(const py::object& params, const py::dict& overrides,
                           std::optional<double> sensor_range_max_m = std::nullopt,
-                          const Parameters& base = Parameters{});
+                          const Parameters& base = Parameters{}, bool validate = true);
 
 }  // namespace apfm::python

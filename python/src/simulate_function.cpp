@@ -25,9 +25,8 @@ std::vector<double> numbers(const py::object& value, std::size_t count, const st
     v = value.cast<std::vector<double>>();
   } catch (const py::cast_error&) {
   }
-  if (v.size() != count || !std::all_of(v.begin(), v.end(), [](double x) {
-        return std::isfinite(x);
-      })) {
+  if (v.size() != count ||
+      !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
     throw Error(what + ": " + py::repr(value).cast<std::string>() + " is not " + form);
   }
   return v;
@@ -92,8 +91,8 @@ PyRun simulate(const py::object& room_arg, const py::object& params, const py::o
 
 void bindSimulate(py::module_& m) {
   m.def("simulate", &simulate, py::arg("room"), py::arg("params") = py::none(),
-        py::arg("start") = py::none(), py::arg("goal") = py::none(),
-        py::arg("method") = py::none(), py::arg("model_paths") = std::vector<std::string>{},
+        py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("method") = py::none(),
+        py::arg("model_paths") = std::vector<std::string>{},
         R"doc(Runs the paper's navigation loop in a room, as `apfm simulate` does, and returns the
 recording as a Run (run.status says how it ended; run.save(path) writes it).
 

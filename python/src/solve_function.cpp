@@ -1,4 +1,5 @@
 #include <memory>
+#include <optional>
 
 #include "apfm/planner.h"
 #include "bindings.h"
@@ -25,14 +26,60 @@ const Planner& plannerFor(const Parameters& params) {
   return *cache.planner;
 }
 
+/// Solutions Python has dropped, kept for the next solve: a loop over scans then allocates no
+/// buffers once they have grown. Guarded by the GIL (taken and given back with it held).
+std::vector<std::unique_ptr<Solution>>& spareSolutions() {
+  static std::vector<std::unique_ptr<Solution>> spare;
+  return spare;
+}
+
+std::shared_ptr<Solution> newSolution() {
+  auto& spare = spareSolutions();
+  std::unique_ptr<Solution> s;
+  if (spare.empty()) {
+    s = std::make_unique<Solution>();
+  } else {
+    s = std::move(spare.back());
+    spare.pop_back();
+  }
+  // The last reference goes with a Python object, so with the GIL held.
+  return std::shared_ptr<Solution>(s.release(), [](Solution* dropped) {
+    auto& pool = spareSolutions();
+    if (pool.size() < 8) {
+      pool.emplace_back(dropped);
+    } else {
+      delete dropped;
+    }
+  });
+}
+
+/// The planner of the defaults with a scan's own range (a call with no parameters), without
+/// building and comparing Parameters: the common call in a loop over a run's scans.
+const Planner& defaultPlannerFor(std::optional<double> range_max_m) {
+  thread_local std::unique_ptr<Planner> planner;
+  thread_local std::optional<double> range;
+  if (!planner || range != range_max_m) {
+    Parameters p;
+    if (range_max_m) p.range_max = *range_max_m;
+    planner = makePlanner(p);
+    range = range_max_m;
+  }
+  return *planner;
+}
+
 PySolution solve(const PyScan& scan, const py::object& params, const py::kwargs& overrides) {
   // As `apfm fields`: the scan's own range is the sensor's and beats a parameters file; a
-  // keyword beats it.
-  const Parameters p = callParameters(params, overrides, scan.scan().range_max_m);
-  auto solution = std::make_shared<Solution>();
+  // keyword beats it. The planner validates them (makePlanner, on a change of parameters).
+  std::optional<Parameters> p;
+  if (!params.is_none() || !overrides.empty()) {
+    p = callParameters(params, overrides, scan.scan().range_max_m, Parameters{},
+                       /*validate=*/false);
+  }
+  std::shared_ptr<Solution> solution = newSolution();
   {
     py::gil_scoped_release nogil;
-    plannerFor(p).solveInto(scan.scan(), *solution);
+    const Planner& planner = p ? plannerFor(*p) : defaultPlannerFor(scan.scan().range_max_m);
+    planner.solveInto(scan.scan(), *solution);
   }
   return PySolution(std::move(solution));
 }
