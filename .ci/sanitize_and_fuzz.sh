@@ -12,10 +12,12 @@ export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp"
 # -O1: the sanitizers find the same faults, and the suite runs several times faster than at -O0.
 # GCC 12 at -O1 with the sanitizers warns "maybe uninitialized" inside libstdc++'s std::regex
 # (std::function in its automaton): a known false positive; the release build keeps the warning.
+# Not the Python module: Debian's python3 cannot load an ASan-built extension without preloading
+# the ASan runtime into the interpreter, whose own leaks would then be reported.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g -Wno-maybe-uninitialized" \
   -DAPFM_WERROR=ON -DAPFM_SANITIZE=ON \
-  -DAPFM_BUILD_BENCH=OFF >/dev/null
+  -DAPFM_BUILD_BENCH=OFF -DAPFM_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j "$(nproc)"
 QT_QPA_PLATFORM=offscreen ctest --test-dir build-asan --output-on-failure -j "$(nproc)"
 

@@ -23,8 +23,13 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(APFM_DEB_EXTRA_DEPENDS "fonts-dejavu-core" CACHE STRING
-    "Runtime packages that no binary links (dpkg-shlibdeps cannot see them)")
+# The Python module is built for Debian's one python3 (3.11 on Debian 12) and imports NumPy.
+set(APFM_DEB_EXTRA_DEPENDS "fonts-dejavu-core")
+if(TARGET _apfm)
+  math(EXPR apfm_python_next "${APFM_PYTHON_MINOR} + 1")
+  string(APPEND APFM_DEB_EXTRA_DEPENDS ", python3 (>= 3.${APFM_PYTHON_MINOR}), "
+         "python3 (<< 3.${apfm_python_next}), python3-numpy")
+endif()
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${APFM_DEB_EXTRA_DEPENDS}")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${APFM_SOURCE_DIR}/resources/debian/prerm)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)

@@ -6,6 +6,8 @@
 # built for one ABI, and Debian's python3-numpy, -dask and -distributed are that one's.
 set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+# The package's Depends name the interpreter the module is built for (cmake/ApfmPackage.cmake).
+set(APFM_PYTHON_MINOR ${Python3_VERSION_MINOR} PARENT_SCOPE)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 find_package(pybind11_json 0.2 CONFIG REQUIRED)
 
