@@ -18,6 +18,14 @@ add_library(apfm_core STATIC
   src/apfm_planner.cpp
   src/apf_planner.cpp
   src/planner.cpp
+  src/method_registry.cpp
+  src/field_method.cpp
+  src/obstacle_grid.cpp
+  src/dwa_planner.cpp
+  src/vfh_planner.cpp
+  src/ftg_planner.cpp
+  src/external_method.cpp
+  src/exec_planner.cpp
   src/json_file.cpp
   src/atomic_file_writer.cpp
   src/background_flusher.cpp

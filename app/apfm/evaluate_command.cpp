@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "apfm/error.h"
 #include "apfm/eval/benchmark.h"
@@ -12,6 +13,7 @@
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
 #include "apfm/json_file.h"
+#include "apfm/method_registry.h"
 #include "apfm/parameters_file.h"
 #include "command.h"
 #include "world_options.h"
@@ -76,6 +78,7 @@ void addEvaluateCommand(CLI::App& app) {
     std::string rooms, out, summary, record, params, kernels = "laplace", shard,
                                                      difficulty = "mixed";
     int generate = 0, jobs = 0;
+    std::optional<double> planner_timeout;
     std::uint64_t seed = 1;
     std::vector<std::string> merge_inputs;
     WorldOptions world;
@@ -92,8 +95,12 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--difficulty", opt->difficulty,
                   "With --generate: easy|medium|hard|dynamic|mixed");
   cmd->add_option("--seed", opt->seed, "With --generate: the seed (default 1)");
-  cmd->add_option("--kernels", opt->kernels,
-                  "Comma-separated methods: laplace, gaussian, sech, logistic, apf");
+  cmd->add_option("--methods,--kernels", opt->kernels,
+                  "Comma-separated methods: " + methodWordsText() +
+                      " (--kernels is the older name)");
+  cmd->add_option("--planner-timeout", opt->planner_timeout,
+                  "exec: planners: the longest wait for an answer (s, default 5)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--params", opt->params, "Parameters file: the base of every run");
   cmd->add_option("--jobs", opt->jobs, "Threads (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_option("--out", opt->out, "results.csv to write");
@@ -165,9 +172,12 @@ void addEvaluateCommand(CLI::App& app) {
         eval::Benchmark::load(is_benchmark ? opt->benchmark : std::string("rooms"));
     const nlohmann::json user = opt->params.empty() ? nlohmann::json() : readJsonFile(opt->params);
     const std::vector<std::string> methods = splitList(opt->kernels);
-    if (methods.empty()) throw Error("evaluate: --kernels names no method");
+    if (methods.empty()) throw Error("evaluate: --methods names no method");
     std::map<std::string, Parameters> per_method;
-    for (const auto& m : methods) per_method[m] = protocol.parametersFor(m, user, opt->params);
+    for (const auto& m : methods) {
+      Parameters& p = per_method[m] = protocol.parametersFor(m, user, opt->params);
+      if (opt->planner_timeout) p.planner_timeout = *opt->planner_timeout;
+    }
     const Parameters params = per_method.begin()->second;
     std::vector<eval::GeneratedRoom> rooms;
     if (opt->generate > 0) {

@@ -4,7 +4,7 @@
 #include "apfm/angles.h"
 #include "apfm/forces_file.h"
 #include "apfm/parameters_file.h"
-#include "apfm/planner.h"
+#include "apfm/method_registry.h"
 #include "apfm/scan_file.h"
 #include "command.h"
 #include "method_options.h"
@@ -29,8 +29,8 @@ void addFieldsCommand(CLI::App& app) {
     // The range a scan file gives is the sensor's: it beats a parameters file and the default,
     // and an explicit --range-max beats it.
     const Parameters params = resolveParameters(opt->method, scan.range_max_m);
-    const Solution solution = makePlanner(params)->solve(scan);
-    const Frame frame = frameFromSolution(scan, solution);
+    // Every method: the fields' methods give their fields, the others their answer.
+    const Frame frame = planScanFrame(scan, params);
     // Written straight from the frame: a JSON document of the three fields cost about 1.1 KB
     // per beam (an object of two members per sample), ten million beams 11 GB.
     // --pretty is for reading by eye, on scans of a size one reads.

@@ -12,7 +12,7 @@ namespace apfm::cli {
 /// when given, wins over the parameters file, which wins over the defaults.
 struct MethodOptions {
   std::string params_file;
-  std::optional<double> threshold, gamma, goal_deg, robot_width, range_max;
+  std::optional<double> threshold, gamma, goal_deg, robot_width, range_max, planner_timeout;
   std::optional<std::string> kernel, method;
 };
 

@@ -2,6 +2,8 @@
 
 #include "apfm/bag/recording_file.h"
 #include "apfm/bag/run_reader.h"
+#include "apfm/error.h"
+#include "apfm/method_registry.h"
 #include "command.h"
 #include "method_options.h"
 
@@ -45,9 +47,21 @@ void addResolveCommand(CLI::App& app) {
     // What the plotter shows for a frame that records no safe direction (a bag's): its scan
     // solved with the base, which is what `changed_safe_direction` compares such a frame with.
     const Parameters shown = resolveParameters(MethodOptions{}, sensor_range, base);
+    // Re-solving is of fields: a method without them (dwa, vfh, ftg, exec:) answers a run, not
+    // a scan alone.
+    if (!methodByName(methodWord(params)).fields) {
+      std::string with;
+      for (const Method& m : methods()) {
+        if (m.fields) with += (with.empty() ? "" : ", ") + std::string(m.name);
+      }
+      throw Error("resolve: method '" + methodWord(params) +
+                  "' has no fields to re-solve a scan into; resolve re-solves with " + with +
+                  " (run it with apfm simulate or evaluate)");
+    }
+    const bool shown_solves = methodByName(methodWord(shown)).fields != nullptr;
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
     const bag::ResolvedRecording out =
-        bag::writeResolvedRecording(opt->out, in, params, opt->in, &shown);
+        bag::writeResolvedRecording(opt->out, in, params, opt->in, shown_solves ? &shown : nullptr);
     for (const auto& w : out.warnings) std::cerr << "apfm: warning: " << w << '\n';
     std::cout << nlohmann::json{{"frames", out.frames},
                                 {"changed_safe_direction", out.changed_safe_direction},

@@ -5,6 +5,8 @@
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
+#include "apfm/forces_file.h"
+#include "apfm/method_registry.h"
 #include "apfm/parameters_file.h"
 #include "apfm/scan_file.h"
 #include "apfm/sim/lidar.h"
@@ -48,7 +50,7 @@ void addScanCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "scan", "Print the simulated LiDAR's scan file at a pose in a room file or Gazebo world");
   struct Options {
-    std::string room, pose, params, robot;
+    std::string room, pose, params, robot, method;
     WorldOptions world;
     bool pretty = false;
     bool allow_outside = false;
@@ -61,12 +63,19 @@ void addScanCommand(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--params", opt->params, "Parameters file (JSON): lidar_* keys, range_max");
   cmd->add_option("--robot", opt->robot, "The world's robot model (Gazebo worlds)");
+  cmd->add_option("--method", opt->method,
+                  "Also solve the scan with this method (" + methodWordsText() +
+                      "): print its frame (fields, safe direction or command, debug values)");
   addWorldOptions(*cmd, opt->world, false);
   cmd->add_flag("--pretty", opt->pretty, "Indent the JSON output");
   cmd->add_flag("--allow-outside", opt->allow_outside,
                 "Scan even from a pose outside the room (its walls, or the box around its shapes)");
   cmd->callback([opt] {
-    const Parameters params = opt->params.empty() ? Parameters{} : readParametersFile(opt->params);
+    Parameters params = opt->params.empty() ? Parameters{} : readParametersFile(opt->params);
+    if (!opt->method.empty()) {
+      applyMethodWord(opt->method, params);
+      params.validate();
+    }
     const Pose2D pose = parsePose(opt->pose, "--pose");
     std::vector<std::string> warnings;
     const sim::Room room =
@@ -82,7 +91,16 @@ void addScanCommand(CLI::App& app) {
     }
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     sim::Lidar lidar(params);
-    std::cout << scanToJson(lidar.scan(room, pose)).dump(opt->pretty ? 2 : -1) << '\n';
+    const Scan scan = lidar.scan(room, pose);
+    if (!opt->method.empty()) {
+      Frame frame = planScanFrame(scan, params, pose);
+      frame.pose_world = pose;
+      nlohmann::json out = frameToJson(frame);
+      out["scan"] = scanToJson(scan);
+      std::cout << out.dump(opt->pretty ? 2 : -1) << '\n';
+      return;
+    }
+    std::cout << scanToJson(scan).dump(opt->pretty ? 2 : -1) << '\n';
   });
 }
 

@@ -103,6 +103,9 @@ void addSimulateCommand(CLI::App& app) {
     }
     recorder.finish(std::string(sim::statusName(navigator.status())), navigator.pose());
     recorder.write(opt->out);
+    if (navigator.status() == sim::NavigationStatus::kPlannerError) {
+      std::cerr << "apfm: simulate: " << navigator.plannerError() << '\n';
+    }
 
     auto finiteOrNull = [](double v) {
       return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json();

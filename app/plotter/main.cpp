@@ -71,6 +71,7 @@ int runPlotter(int argc, char** argv) {
   SignalQuitter quitter;
   MainWindow window;
   if (!command_line.theme().isEmpty()) window.setTheme(Theme::byName(command_line.theme()));
+  if (!command_line.method().isEmpty()) window.live()->setMethod(command_line.method());
   window.show();
   // After the window is up: a bar in the window, never a question before the file opens.
   QTimer::singleShot(0, window.live(), &LiveController::offerRecovery);

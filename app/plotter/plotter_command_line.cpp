@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apfm/error.h"
+#include "apfm/method_registry.h"
 #include "apfm/nearest_name.h"
 #include "export/export_command.h"
 #include "export/export_options.h"
@@ -50,6 +51,10 @@ PlotterCommandLine::PlotterCommandLine()
       theme_(QStringLiteral("theme"),
              QStringLiteral("Colours: light or dark (kept for the next start)."),
              QStringLiteral("NAME")),
+      method_(QStringLiteral("method"),
+              QStringLiteral("The method live sessions run: laplace, gaussian, sech, logistic, "
+                             "apf, dwa, vfh, ftg or exec:COMMAND (a planner of yours)."),
+              QStringLiteral("WORD")),
       platform_(QStringLiteral("platform"), QStringLiteral("Qt's platform plugin."),
                 QStringLiteral("NAME")) {
   parser_.setApplicationDescription(QStringLiteral(
@@ -69,6 +74,7 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(bench_);
   parser_.addOption(frame_);
   parser_.addOption(theme_);
+  parser_.addOption(method_);
   addExportOptions(parser_);
   // QGuiApplication's options that take a value, then its flags (QGuiApplication's
   // documentation); QApplication removes them from argv itself.
@@ -130,6 +136,13 @@ QString PlotterCommandLine::check() const {
       throw apfm::Error("--theme: light or dark, not " +
                         quoted(parser_.value(theme_)).toStdString());
     }
+    if (parser_.isSet(method_)) {
+      try {
+        apfm::methodByName(parser_.value(method_).toStdString());
+      } catch (const apfm::Error& e) {
+        throw apfm::Error(std::string("--method: ") + e.what());
+      }
+    }
     for (const char* name : {"frames", "format", "size", "panels"}) {
       if (parser_.isSet(QString::fromLatin1(name)) && !exporting) {
         throw apfm::Error(std::string("--") + name +
@@ -178,6 +191,7 @@ bool PlotterCommandLine::isHeadless() const {
 
 int PlotterCommandLine::firstFrame() const { return parser_.value(frame_).toInt(); }
 QString PlotterCommandLine::theme() const { return parser_.value(theme_); }
+QString PlotterCommandLine::method() const { return parser_.value(method_); }
 QStringList PlotterCommandLine::files() const { return parser_.positionalArguments(); }
 
 bool PlotterCommandLine::displayAvailable() const {

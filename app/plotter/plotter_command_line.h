@@ -35,6 +35,9 @@ class PlotterCommandLine {
   int firstFrame() const;
   /// --theme's value, "" when not given.
   QString theme() const;
+  /// --method's value (a word of the method registry: laplace, dwa, exec:COMMAND, ...), "" when
+  /// not given.
+  QString method() const;
   QStringList files() const;
 
   /// Whether the Qt platform that will be used can show a window: QT_QPA_PLATFORM (or
@@ -48,7 +51,7 @@ class PlotterCommandLine {
   QString check() const;
 
   QCommandLineParser parser_;
-  QCommandLineOption help_, version_, bench_, frame_, theme_, platform_;
+  QCommandLineOption help_, version_, bench_, frame_, theme_, method_, platform_;
 };
 
 }  // namespace apfm::plotter

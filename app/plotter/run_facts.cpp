@@ -55,6 +55,7 @@ class FrameMeter {
     f.frame = static_cast<int>(i);
     f.time_s = frame.time_s;
     f.has_pose = frame.pose_world.has_value();
+    f.debug = frame.debug;
     if (frame.scan && frame.total.empty() && planner_) {
       // As RunModel shows such a frame: solved from its scan (shownFrameSeries).
       planner_->solveInto(*frame.scan, solution_);

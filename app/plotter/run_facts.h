@@ -30,6 +30,8 @@ struct FrameFacts {
   /// frame for runs without times (see RunFacts::rate_per_second); none on frame 0.
   std::optional<double> safe_rate;
   bool has_pose = false;
+  /// The method's own values at this frame (an exec planner's "debug", a baseline's), by name.
+  std::vector<std::pair<std::string, double>> debug;
 };
 
 /// A whole run's facts, frame by frame.

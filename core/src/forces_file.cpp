@@ -187,6 +187,18 @@ Frame readFrame(const nlohmann::json& value, const JsonPath& where) {
   if (auto it = value.find("obstacles"); it != value.end()) {
     f.obstacles = readObstacles(*it, where.key("obstacles"));
   }
+  if (auto it = value.find("command"); it != value.end()) {
+    const JsonPath at = where.key("command");
+    at.object(*it);
+    at.rejectUnknownKeys(*it, {"v", "w"});
+    f.command_v_mps = at.key("v").number(at.required(*it, "v"));
+    f.command_w_rad_s = at.key("w").number(at.required(*it, "w"));
+  }
+  if (auto it = value.find("debug"); it != value.end()) {
+    const JsonPath at = where.key("debug");
+    at.object(*it);
+    for (const auto& [name, v] : it->items()) f.debug.emplace_back(name, at.key(name).number(v));
+  }
   return f;
 }
 
@@ -271,6 +283,12 @@ nlohmann::json seriesToJson(const FieldSeries& series) {
 
 }  // namespace
 
+nlohmann::json debugToJson(const std::vector<std::pair<std::string, double>>& debug) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, v] : debug) j[name] = v;
+  return j;
+}
+
 nlohmann::json frameToJson(const Frame& frame) {
   nlohmann::json j;
   j["repulsive"] = seriesToJson(frame.repulsive);
@@ -280,6 +298,10 @@ nlohmann::json frameToJson(const Frame& frame) {
   if (frame.pose_world) j["pose"] = poseToJson(*frame.pose_world);
   if (frame.safe_angle_deg) j["safe_angle_deg"] = *frame.safe_angle_deg;
   if (frame.obstacles) j["obstacles"] = obstaclesToJson(*frame.obstacles);
+  if (frame.command_v_mps && frame.command_w_rad_s) {
+    j["command"] = {{"v", *frame.command_v_mps}, {"w", *frame.command_w_rad_s}};
+  }
+  if (!frame.debug.empty()) j["debug"] = debugToJson(frame.debug);
   return j;
 }
 

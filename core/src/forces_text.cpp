@@ -42,6 +42,14 @@ void writeFrame(JsonTextWriter& w, const Frame& frame) {
   w.beginObject();
   w.key("attractive");
   writeSeries(w, frame.attractive);
+  if (frame.command_v_mps && frame.command_w_rad_s) {
+    w.key("command");
+    w.value(nlohmann::json{{"v", *frame.command_v_mps}, {"w", *frame.command_w_rad_s}});
+  }
+  if (!frame.debug.empty()) {
+    w.key("debug");
+    w.value(debugToJson(frame.debug));
+  }
   if (frame.obstacles) {
     w.key("obstacles");
     w.value(obstaclesToJson(*frame.obstacles));

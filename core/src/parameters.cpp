@@ -1,11 +1,13 @@
 #include "apfm/parameters.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
 #include "apfm/error.h"
 #include "apfm/kernel.h"
+#include "apfm/method_registry.h"
 #include "apfm/scan.h"
 
 namespace apfm {
@@ -39,10 +41,34 @@ void Parameters::validate() const {
   require(finite(range_max) && range_max > 0.0, "range_max", "must be a positive length (m)");
   require(finite(gamma) && gamma >= 0.0, "gamma", "must be a number >= 0");
   require(finite(goal_deg), "goal_deg", "must be a finite angle (degrees)");
-  if (method != "apfm" && method != "apf") {
-    throw Error("parameter 'method' is '" + method + "'; known methods: apfm, apf");
-  }
   kernelByName(kernel);  // throws with the list of known kernels
+  if (method == "exec" && exec_command.empty()) {
+    throw Error("parameter 'exec_command' must name the planner's command (method exec)");
+  }
+  std::vector<std::string> stored;  // the registry's stored methods: apfm, apf, dwa, ...
+  for (const Method& m : methods()) {
+    if (std::find(stored.begin(), stored.end(), m.stored_method) == stored.end()) {
+      stored.emplace_back(m.stored_method);
+    }
+  }
+  if (std::find(stored.begin(), stored.end(), method) == stored.end()) {
+    std::string list;
+    for (const auto& s : stored) list += (list.empty() ? "" : ", ") + s;
+    throw Error("parameter 'method' is '" + method + "'; known methods: " + list);
+  }
+  require(finite(planner_timeout) && planner_timeout > 0.0, "planner_timeout",
+          "must be a positive time (s)");
+  for (const auto& [name, value] : method_values) {
+    const MethodParameter* p = methodParameterByName(name);
+    if (p == nullptr || p->member != nullptr) {
+      throw Error("parameter '" + name + "' is no method's parameter");
+    }
+    if (!finite(value) || value < p->min || value > p->max) {
+      throw Error("parameter '" + name + "' must be from " + number(p->min) + " to " +
+                  number(p->max) + (*p->unit ? std::string(" ") + p->unit : "") + ", is " +
+                  number(value));
+    }
+  }
   require(finite(k_att) && k_att >= 0.0, "k_att", "must be a number >= 0");
   require(finite(k_rep) && k_rep >= 0.0, "k_rep", "must be a number >= 0");
   require(finite(speed) && speed >= 0.0, "speed", "must be a speed >= 0 (m/s)");

@@ -4,6 +4,7 @@
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
+#include "apfm/method_registry.h"
 #include "apfm/quoted.h"
 
 namespace apfm {
@@ -53,6 +54,8 @@ const std::vector<Field>& fields() {
       text("method", &Parameters::method),
       number("k_att", &Parameters::k_att),
       number("k_rep", &Parameters::k_rep),
+      text("exec_command", &Parameters::exec_command),
+      number("planner_timeout", &Parameters::planner_timeout),
       number("speed", &Parameters::speed),
       number("step_time", &Parameters::step_time),
       number("goal_tolerance", &Parameters::goal_tolerance),
@@ -203,7 +206,13 @@ Parameters parametersFromJson(const nlohmann::json& value, const JsonPath& where
     for (const Field& f : fields()) {
       if (key == f.name) field = &f;
     }
-    if (!field) where.key(key).fail("unknown parameter " + quotedExcerpt(key));
+    if (!field) {
+      // A baseline's own parameter (dwa_*, vfh_*, ...): the method registry names them.
+      const MethodParameter* own = methodParameterByName(key);
+      if (!own || own->member) where.key(key).fail("unknown parameter " + quotedExcerpt(key));
+      out.method_values[key] = where.key(key).number(v);
+      continue;
+    }
     field->read(v, where.key(key), out);
   }
   try {
@@ -225,12 +234,14 @@ nlohmann::json parametersToJson(const Parameters& params) {
     // The keys robot models brought are written only when they differ from the defaults, so
     // that a run of the paper's robot writes the very file it wrote before them.
     const std::string name = f.name;
-    if (name == "turn_time" || name == "time_limit" || name == "end_when_stuck") {
+    if (name == "turn_time" || name == "time_limit" || name == "end_when_stuck" ||
+        name == "exec_command" || name == "planner_timeout") {
       if (f.write(params) == f.write(defaults)) continue;
     }
     j[f.name] = f.write(params);
   }
   if (!(params.robot == defaults.robot)) j["robot"] = robotToJson(params.robot);
+  for (const auto& [name, value] : params.method_values) j[name] = value;
   return j;
 }
 

@@ -10,7 +10,7 @@
 #include "apfm/error.h"
 #include "apfm/json_file.h"
 #include "apfm/json_path.h"
-#include "apfm/kernel.h"
+#include "apfm/method_registry.h"
 #include "apfm/parameters_file.h"
 #include "builtin_benchmarks.h"
 
@@ -82,12 +82,10 @@ Benchmark Benchmark::fromJson(const nlohmann::json& doc, const std::string& sour
   b.parameters_ = objectOrEmpty(doc, "parameters", root);
   for (const auto& [key, v] : objectOrEmpty(doc, "methods", root).items()) {
     const JsonPath at = root.key("methods").key(key);
-    if (key != "apf") {
-      try {
-        kernelByName(key);
-      } catch (const Error& e) {
-        at.fail(std::string("not a method: ") + e.what());
-      }
+    try {
+      methodByName(key);
+    } catch (const Error& e) {
+      at.fail(std::string("not a method: ") + e.what());
     }
     b.methods_[key] = at.object(v);
   }
@@ -119,9 +117,9 @@ Benchmark Benchmark::fromJson(const nlohmann::json& doc, const std::string& sour
     }
   }
   // Every method's parameters must stand, and a robot's top speed bounds the speed.
-  for (const std::string& m : kernelNames()) b.parametersFor(m, nlohmann::json(), "");
-  const Parameters apf = b.parametersFor("apf", nlohmann::json(), "");
-  (void)apf;
+  for (const Method& m : methods()) {
+    if (std::string_view(m.name) != "exec") b.parametersFor(m.name, nlohmann::json(), "");
+  }
   return b;
 }
 
@@ -141,13 +139,7 @@ Parameters Benchmark::parametersFor(const std::string& method, const nlohmann::j
     }
     p = parametersFromJson(user, at, p);
   }
-  if (method == "apf") {
-    p.method = "apf";
-  } else {
-    kernelByName(method);
-    p.method = "apfm";
-    p.kernel = method;
-  }
+  applyMethodWord(method, p);
   if (p.speed > p.robot.max_speed_mps * (1.0 + 1e-12)) {
     root.key("methods").key(method).key("speed").fail("is above the top speed of robot '" +
                                                       p.robot.name + "'");

@@ -8,6 +8,7 @@
 #include "apfm/eval/evaluator.h"
 #include "apfm/json_file.h"
 #include "apfm/json_path.h"
+#include "apfm/method_registry.h"
 #include "apfm/sim/room_loader.h"
 
 namespace apfm::eval {
@@ -87,7 +88,7 @@ std::string BenchmarkReplay::record(const std::string& room, const std::string& 
     protocol.score(rows, protocol.readReference(rooms, &warnings), &warnings);
     *metrics = rows.front();
   }
-  return (fs::path(dir) / (room + "_" + method + ".mcap")).string();
+  return (fs::path(dir) / (room + "_" + methodFileWord(method) + ".mcap")).string();
 }
 
 }  // namespace apfm::eval

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
@@ -11,7 +13,7 @@
 #include "apfm/angles.h"
 #include "apfm/error.h"
 #include "apfm/json_file.h"
-#include "apfm/kernel.h"
+#include "apfm/method_registry.h"
 #include "apfm/planner.h"
 #include "apfm/sim/navigation_status.h"
 #include "apfm/sim/navigator.h"
@@ -21,6 +23,13 @@
 
 namespace apfm::eval {
 namespace {
+
+// How far the robot turned off its heading at a frame (degrees): the safe direction, or a
+// velocity command's turn over the step.
+double turnDeg(const Frame& f, const Parameters& params) {
+  if (f.safe_angle_deg) return *f.safe_angle_deg;
+  return radToDeg(f.command_w_rad_s.value_or(0.0) * params.step_time);
+}
 
 RunMetrics measure(const GeneratedRoom& room, const std::string& method, const Parameters& params,
                    const sim::Navigator& nav) {
@@ -47,13 +56,18 @@ RunMetrics measure(const GeneratedRoom& room, const std::string& method, const P
                                  ? robot.clearanceM(room.room.at(*frames[i].time_s))
                                  : robot.clearanceM(room.room);
     clearance_sum += clearance;
-    if (i > 0)
-      turn_sum += std::abs(wrapAngleDeg(*frames[i].safe_angle_deg - *frames[i - 1].safe_angle_deg));
+    if (i > 0) turn_sum += std::abs(wrapAngleDeg(turnDeg(frames[i], params) - turnDeg(frames[i - 1], params)));
   }
   m.mean_clearance_m = frames.empty() ? 0.0 : clearance_sum / static_cast<double>(frames.size());
   m.heading_oscillation_deg =
       frames.size() > 1 ? turn_sum / static_cast<double>(frames.size() - 1) : 0.0;
-  // The planner's own time per scan, measured apart from the LiDAR and the robot.
+  // The planner's own time per scan, measured apart from the LiDAR and the robot: re-solved for
+  // a method of fields, as the loop measured it for the others (stateful ones, exec planners).
+  if (methodByName(methodWord(params)).fields == nullptr) {
+    m.mean_compute_us = nav.planMeanUs();
+    m.max_compute_us = nav.planMaxUs();
+    return m;
+  }
   const auto planner = makePlanner(params);
   double total_us = 0.0, max_us = 0.0;
   for (const Frame& f : frames) {
@@ -82,13 +96,7 @@ Evaluator::Evaluator(std::vector<std::string> methods, Parameters params, int jo
 Parameters Evaluator::parametersFor(const std::string& method) const {
   const auto it = per_method_.find(method);
   Parameters p = it != per_method_.end() ? it->second : params_;
-  if (method == "apf") {
-    p.method = "apf";
-  } else {
-    kernelByName(method);  // a clear error for a typo
-    p.method = "apfm";
-    p.kernel = method;
-  }
+  applyMethodWord(method, p);  // a clear error for a typo
   return p;
 }
 
@@ -103,13 +111,18 @@ RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& metho
   const Parameters params = parametersFor(method);
   sim::Navigator nav(room.room, params);
   nav.run();
+  if (nav.status() == sim::NavigationStatus::kPlannerError) {
+    // One line, then the evaluation goes on: the row records the status.
+    std::fprintf(stderr, "apfm: %s with %s: %s\n", room.name.c_str(), method.c_str(),
+                 nav.plannerError().c_str());
+  }
   const bool failed = !sim::isReachedStatus(sim::statusName(nav.status()));
   if (!record_dir_.empty() && (failed || !record_only_failures_)) {
     sim::Recorder recorder(params, sim::roomToJson(room.room));
     for (const Frame& f : nav.frames()) recorder.addFrame(f);
     recorder.finish(std::string(sim::statusName(nav.status())), nav.pose());
     recorder.write(
-        (std::filesystem::path(record_dir_) / (room.name + "_" + method + record_extension_))
+        (std::filesystem::path(record_dir_) / (room.name + "_" + methodFileWord(method) + record_extension_))
             .string());
   }
   return measure(room, method, params, nav);

@@ -5,17 +5,19 @@
 #include <cstdio>
 #include <map>
 
-#include "apfm/kernel.h"
+#include "apfm/method_registry.h"
 #include "apfm/sim/navigation_status.h"
 
 namespace apfm::eval {
 namespace {
 
+// The registry's order; exec planners and unknown words after it.
 int methodRank(const std::string& m) {
-  const auto names = kernelNames();
-  const auto it = std::find(names.begin(), names.end(), m);
-  if (it != names.end()) return static_cast<int>(it - names.begin());
-  return m == "apf" ? static_cast<int>(names.size()) : static_cast<int>(names.size()) + 1;
+  const auto& all = methods();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (m == all[i].name) return static_cast<int>(i);
+  }
+  return static_cast<int>(all.size());
 }
 
 int difficultyRank(const std::string& d) {

@@ -7,7 +7,7 @@ namespace apfm::sim {
 
 namespace {
 
-constexpr std::array<std::pair<NavigationStatus, std::string_view>, 7> kNames{{
+constexpr std::array<std::pair<NavigationStatus, std::string_view>, 8> kNames{{
     {NavigationStatus::kRunning, "running"},
     {NavigationStatus::kReached, "reached"},
     {NavigationStatus::kReachedWallAhead, "reached_wall_ahead"},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<NavigationStatus, std::string_view>, 7> kNames{{
     {NavigationStatus::kStuck, "stuck"},
     {NavigationStatus::kMaxSteps, "max_steps"},
     {NavigationStatus::kTimeout, "timeout"},
+    {NavigationStatus::kPlannerError, "planner_error"},
 }};
 
 }  // namespace
@@ -36,6 +37,7 @@ std::optional<NavigationStatus> statusFromName(std::string_view name) {
 std::string statusLabel(std::string_view name) {
   if (name == "reached_wall_ahead") return "reached (wall ahead)";
   if (name == "max_steps") return "max steps";
+  if (name == "planner_error") return "planner error";
   return std::string(name);
 }
 

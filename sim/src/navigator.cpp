@@ -1,11 +1,13 @@
 #include "apfm/sim/navigator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "apfm/angles.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/method_registry.h"
 
 namespace apfm::sim {
 
@@ -17,9 +19,13 @@ constexpr double kStuckProgressM = 0.05;  // less progress than this over the wi
 }  // namespace
 
 Navigator::Navigator(Room room, const Parameters& params)
+    : Navigator(std::move(room), params, std::unique_ptr<ExternalPlanner>()) {}
+
+Navigator::Navigator(Room room, const Parameters& params, std::unique_ptr<ExternalPlanner> planner)
     : room_(std::move(room)),
       params_(params),
-      planner_(makePlanner(params)),
+      method_(planner ? (params.validate(), makeExternalMethod(std::move(planner)))
+                      : makeMethodPlanner(params)),
       lidar_(params),
       robot_(Footprint(params.robot, params.robot_width), room_.start()) {
   if (!robot_.footprint().isDisc() && room_.hasMovingObstacles()) {
@@ -99,7 +105,9 @@ bool Navigator::step() {
   if (finished()) return false;
   const std::size_t k = frame_count_;
   const double heading = goalHeadingRad();
-  robot_.setYaw(heading);
+  // The paper's loop faces the goal before each scan; a method with a heading of its own (DWA,
+  // an exec planner) scans where it stands.
+  if (method_->facesGoal()) robot_.setYaw(heading);
 
   const bool timed = params_.turn_time == "max_rate";
   // Instant turns keep the paper's times exactly: k steps, not a sum of k step times.
@@ -108,8 +116,41 @@ bool Navigator::step() {
   // The LiDAR sees the moving obstacles where they are at the scan's time.
   const Scan scan = room_.hasMovingObstacles() ? lidar_.scan(room_.at(time_s), lidarPose())
                                                : lidar_.scan(room_, lidarPose());
-  const Solution solution = planner_->solve(scan);
-  Frame frame = frameFromSolution(scan, solution);
+  PlannerRequest request;
+  request.step = k;
+  request.time_s = time_s;
+  request.pose_world = robot_.pose();
+  request.goal_world = room_.goal();
+  request.goal_rad = wrapAngle(heading - robot_.pose().yaw_rad);
+  request.scan = &scan;
+  request.params = &params_;
+  request.v_mps = v_mps_;
+  request.w_rad_s = w_rad_s_;
+  command_.debug.clear();
+  command_.has_fields = false;
+  try {
+    const auto t0 = std::chrono::steady_clock::now();
+    method_->plan(request, command_);
+    const double us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    plan_total_us_ += us;
+    plan_max_us_ = std::max(plan_max_us_, us);
+    ++plan_steps_;
+  } catch (const PlannerError& e) {
+    status_ = NavigationStatus::kPlannerError;
+    planner_error_ = "step " + std::to_string(k) + ": " + e.what();
+    method_.reset();  // ends an exec planner's process now
+    return false;
+  }
+  PlannerCommand& command = command_;
+  if (command.velocity) {
+    // Within the robot's limits; the applied values are the ones recorded.
+    command.v_mps = std::clamp(command.v_mps, -params_.robot.max_speed_mps,
+                               params_.robot.max_speed_mps);
+    command.w_rad_s = std::clamp(command.w_rad_s, -params_.robot.max_turn_rate_rad_s,
+                                 params_.robot.max_turn_rate_rad_s);
+  }
+  Frame frame = frameFromCommand(scan, command);
   frame.time_s = time_s;
   frame.pose_world = robot_.pose();
   if (!keep_all_frames_) frames_.clear();
@@ -129,8 +170,17 @@ bool Navigator::step() {
   }
   if (finished()) return false;
 
+  if (command.velocity) {
+    driveArc(command.v_mps, command.w_rad_s, time_s);
+    if (finished()) return false;
+    next_scan_s_ = time_s + params_.step_time;
+    return true;
+  }
+  v_mps_ = params_.speed;
+  w_rad_s_ = 0.0;
   const Eigen::Vector2d from = robot_.position();
-  const double turn_s = turnTo(wrapAngle(heading + solution.safe_angle_rad), time_s);
+  const double turn_s =
+      turnTo(wrapAngle(robot_.pose().yaw_rad + command.safe_angle_rad), time_s);
   if (finished()) {
     path_.push_back(robot_.position());
     return false;
@@ -160,6 +210,54 @@ bool Navigator::step() {
   if (finished()) return false;
   next_scan_s_ = back_start_s + back_s;
   return true;
+}
+
+void Navigator::driveArc(double v_mps, double w_rad_s, double start_s) {
+  v_mps_ = v_mps;
+  w_rad_s_ = w_rad_s;
+  const double total_turn = w_rad_s * params_.step_time;
+  // Sub-steps of at most 0.1 rad of turn: the chords stay within 1/800 of their length of the arc.
+  const int parts = std::max(1, static_cast<int>(std::ceil(std::abs(total_turn) / 0.1)));
+  const double dt = params_.step_time / parts, dturn = total_turn / parts;
+  // The chord of one sub-arc: 2 (v / w) sin(w dt / 2), v dt when straight.
+  const double chord =
+      std::abs(dturn) < 1e-12 ? v_mps * dt : 2.0 * (v_mps / w_rad_s) * std::sin(0.5 * dturn);
+  for (int i = 0; i < parts; ++i) {
+    const double t0 = start_s + i * dt;
+    const double yaw0 = robot_.pose().yaw_rad;
+    if (dturn != 0.0) {
+      const Robot::Turn half = robot_.turn(room_, 0.5 * dturn);
+      if (half.touched) {
+        status_ = NavigationStatus::kCollision;
+        time_s_ = t0;
+        path_.push_back(robot_.position());
+        return;
+      }
+      robot_.setYaw(wrapAngle(yaw0 + 0.5 * dturn));
+    }
+    const Eigen::Vector2d from = robot_.position();
+    const Robot::Move move = robot_.drive(room_, chord, t0, dt);
+    path_.push_back(robot_.position());
+    path_length_m_ += std::abs(move.driven_m);
+    const double swept = room_.hasMovingObstacles()
+                             ? robot_.sweptClearanceM(room_, from, path_.back(), t0, move.elapsed_s)
+                             : robot_.sweptClearanceM(room_, from, path_.back());
+    min_clearance_m_ = std::min(min_clearance_m_, std::max(0.0, swept));
+    if (move.touched) {
+      status_ = NavigationStatus::kCollision;
+      time_s_ = t0 + (std::abs(chord) > 0.0 ? dt * std::abs(move.driven_m / chord) : 0.0);
+      return;
+    }
+    if (dturn != 0.0) {
+      const Robot::Turn half = robot_.turn(room_, 0.5 * dturn);
+      if (half.touched) {
+        status_ = NavigationStatus::kCollision;
+        time_s_ = t0 + dt;
+        return;
+      }
+      robot_.setYaw(wrapAngle(yaw0 + dturn));
+    }
+  }
 }
 
 NavigationStatus Navigator::run() {

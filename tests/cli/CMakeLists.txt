@@ -5,8 +5,10 @@ target_link_libraries(apfm_write_fault_shim PRIVATE ${CMAKE_DL_LIBS})
 apfm_set_warnings(apfm_write_fault_shim)
 
 add_executable(cli_tests cli_runner.cpp cli_test.cpp kill_test.cpp bad_input_test.cpp write_fault_test.cpp
-  worlds_cli_test.cpp usage_test.cpp journal_test.cpp)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main GTest::gmock)
+  worlds_cli_test.cpp usage_test.cpp journal_test.cpp methods_cli_test.cpp)
+# apfm_core for the method registry: methods_cli_test runs every method it lists.
+target_link_libraries(cli_tests PRIVATE apfm_core nlohmann_json::nlohmann_json GTest::gtest_main
+                      GTest::gmock)
 target_compile_definitions(cli_tests PRIVATE ${APFM_TEST_DEFINES} APFM_CLI="$<TARGET_FILE:apfm>"
                            APFM_FAULT_SHIM="$<TARGET_FILE:apfm_write_fault_shim>")
 add_dependencies(cli_tests apfm apfm_write_fault_shim)

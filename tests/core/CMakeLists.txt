@@ -13,8 +13,13 @@ add_executable(core_tests
   fast_planner_test.cpp
   fast_forces_reader_test.cpp
   nearest_name_test.cpp
+  method_registry_test.cpp
+  baselines_test.cpp
+  exec_planner_test.cpp
 )
 target_link_libraries(core_tests PRIVATE apfm_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(core_tests PRIVATE ${APFM_TEST_DEFINES})
+# The baselines' tests look at their histograms and windows (core/src).
+target_include_directories(core_tests PRIVATE ${APFM_SOURCE_DIR}/core/src)
 apfm_set_warnings(core_tests)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60)

@@ -173,7 +173,7 @@ TEST(Parameters, ValidationNamesTheParameter) {
   p.kernel = "nope";
   EXPECT_THROW(p.validate(), Error);
   p = {};
-  p.method = "dwa";
+  p.method = "rrt";  // not a method of the registry
   EXPECT_THROW(p.validate(), Error);
   p = {};
   p.lidar_increment_deg = 0;

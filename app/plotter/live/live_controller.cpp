@@ -1,5 +1,7 @@
 #include "live_controller.h"
 
+#include "apfm/method_registry.h"
+
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
@@ -173,6 +175,13 @@ void LiveController::addFileActions(QMenu* file) {
   connect(session_, &LiveSession::started, this, enable);
   connect(session_, &LiveSession::stopped, this, enable);
   enable();
+}
+
+void LiveController::setMethod(const QString& word) {
+  apfm::Parameters params = session_->parameters();
+  apfm::applyMethodWord(word.toStdString(), params);
+  session_->setParameters(params);
+  params_panel_->setParameters(params);
 }
 
 void LiveController::applyParameters() {

@@ -76,6 +76,9 @@ class LiveController : public QObject {
   /// once and shown in place, and the run goes on with them; on a recorded run with scans the
   /// run is re-solved beside the recording (WhatIf). Bad values show in the status bar.
   void applyParameters();
+  /// The method live sessions run (the plotter's --method WORD, a word of the method registry):
+  /// the Parameters dock shows it with its own parameters. Throws apfm::Error for an unknown word.
+  void setMethod(const QString& word);
   /// Writes the live run as a recording / the room as edited as a room file (atomically);
   /// errors show in a message box. Return whether the file was written.
   bool saveRecording(const QString& path);

@@ -13,6 +13,7 @@
 
 #include "apfm/error.h"
 #include "apfm/json_path.h"
+#include "apfm/method_registry.h"
 #include "apfm/planner.h"
 #include "apfm/run.h"
 #include "apfm/run_resolver.h"
@@ -112,6 +113,15 @@ void LiveSession::setParameters(const apfm::Parameters& params) {
 apfm::Frame LiveSession::resolveFrame(const apfm::Frame& frame, const apfm::Parameters& params) {
   if (!frame.scan) throw apfm::Error("frame: no scan to re-solve");
   params.validate();
+  if (apfm::methodByName(apfm::methodWord(params)).fields == nullptr) {
+    // A method without fields answers the frame's scan as a first step would; an exec planner
+    // is asked by the run only (one process a run), so its frame stays as it answered.
+    if (params.method == "exec") return frame;
+    apfm::Frame out = apfm::planScanFrame(*frame.scan, params, frame.pose_world.value_or(apfm::Pose2D{}));
+    out.time_s = frame.time_s;
+    out.pose_world = frame.pose_world;
+    return out;
+  }
   apfm::Solution solution;
   return apfm::resolveFrame(frame, *apfm::makePlanner(params), solution);
 }

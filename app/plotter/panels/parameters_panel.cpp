@@ -7,38 +7,35 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <cmath>
+#include <algorithm>
 #include <string>
+#include <string_view>
 
-#include "apfm/kernel.h"
+#include "apfm/error.h"
+#include "apfm/method_registry.h"
 
 namespace apfm::plotter {
 
 namespace {
 // Slider positions per parameter; fine enough to drag smoothly, coarse enough to stay cheap.
 constexpr int kSliderSteps = 1000;
-// The method box holds "apfm:<kernel>" for the APFM with a kernel, "apf" for the classic one.
-const QString kApfItem = QStringLiteral("apf");
 }  // namespace
 
 ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent), method_(new QComboBox(this)) {
   auto* form = new QFormLayout(this);
-  for (const std::string& kernel : apfm::kernelNames()) {
-    const QString name = QString::fromStdString(kernel);
-    method_->addItem(tr("APFM, %1 kernel").arg(name), QStringLiteral("apfm:") + name);
+  form_ = form;
+  // The registry's words; an exec planner comes from the command line (--method exec:...) and
+  // is added when a run names one.
+  for (const apfm::Method& m : apfm::methods()) {
+    if (std::string_view(m.name) == "exec") continue;
+    method_->addItem(QString::fromUtf8(m.description), QString::fromUtf8(m.name));
   }
-  method_->addItem(tr("Classic APF"), kApfItem);
-  method_->setToolTip(tr("The method: the APFM with a kernel, or the classic APF (eq. 1-3)"));
+  method_->setToolTip(tr("The method (the method registry: APFM kernels, APF, DWA, VFH+, Follow "
+                         "the Gap, exec planners)"));
   form->addRow(tr("Method"), method_);
   connect(method_, &QComboBox::currentIndexChanged, this, &ParametersPanel::applyMethod);
 
-  addRow(QStringLiteral("threshold"), tr("Threshold"), &apfm::Parameters::threshold, 0.05, 6.0,
-         0.05, tr(" m"));
-  addRow(QStringLiteral("robot_width"), tr("Robot width"), &apfm::Parameters::robot_width, 0.0, 1.0,
-         0.01, tr(" m"));
-  addRow(QStringLiteral("range_max"), tr("Range"), &apfm::Parameters::range_max, 0.5, 12.0, 0.1,
-         tr(" m"));
-  addRow(QStringLiteral("gamma"), tr("Gamma"), &apfm::Parameters::gamma, 0.0, 30.0, 0.01,
-         QString());
+  addMethodRows();
   addRow(QStringLiteral("goal_deg"), tr("Goal direction"), &apfm::Parameters::goal_deg, -180.0,
          180.0, 1.0, tr("°"));
   addRow(QStringLiteral("speed"), tr("Speed"), &apfm::Parameters::speed, 0.01, 1.0, 0.01,
@@ -52,13 +49,74 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent), method_(new
     line->addWidget(row.slider, 1);
     line->addWidget(row.spin);
     form->addRow(row.spin->toolTip(), line);
+    row.line = line;
   }
   showValues();
 }
 
+void ParametersPanel::addMethodRows() {
+  // The APFM's rows keep the ranges they always had; another method's parameter gets a range
+  // from its bounds about its default.
+  struct Shown {
+    const char* name;
+    double min, max, step;
+  };
+  static const Shown shown[] = {{"threshold", 0.05, 6.0, 0.05},
+                                {"robot_width", 0.0, 1.0, 0.01},
+                                {"range_max", 0.5, 12.0, 0.1},
+                                {"gamma", 0.0, 30.0, 0.01}};
+  for (const apfm::Method& m : apfm::methods()) {
+    for (const apfm::MethodParameter& p : m.parameters) {
+      if (spinBox(QString::fromUtf8(p.name))) continue;
+      double lo = p.min, hi = std::min(p.max, std::max(4.0 * std::abs(p.default_value), p.min + 1.0));
+      double step = (hi - lo) / 100.0;
+      for (const Shown& s : shown) {
+        if (std::string_view(s.name) == p.name) {
+          lo = s.min;
+          hi = s.max;
+          step = s.step;
+        }
+      }
+      const QString unit = *p.unit ? QStringLiteral(" ") + QString::fromUtf8(p.unit) : QString();
+      addRow(QString::fromUtf8(p.name), QString::fromUtf8(p.name) + QStringLiteral(": ") +
+                                             QString::fromUtf8(p.description),
+             nullptr, lo, hi, step, unit, &p);
+    }
+  }
+}
+
+void ParametersPanel::showMethodRows() {
+  const apfm::Method* method = nullptr;
+  try {
+    method = &apfm::methodByName(apfm::methodWord(params_));
+  } catch (const apfm::Error&) {
+  }
+  for (const Row& row : rows_) {
+    if (!row.parameter) continue;
+    bool own = false;
+    if (method) {
+      for (const apfm::MethodParameter& p : method->parameters) own = own || row.name == p.name;
+    }
+    if (row.line) form_->setRowVisible(row.line, own);
+  }
+}
+
+double ParametersPanel::valueOf(const Row& row) const {
+  if (row.parameter) return apfm::methodParameterValue(params_, *row.parameter);
+  return params_.*row.member;
+}
+
+void ParametersPanel::store(const Row& row, double value) {
+  if (row.parameter) {
+    apfm::setMethodParameterValue(params_, *row.parameter, value);
+  } else {
+    params_.*row.member = value;
+  }
+}
+
 void ParametersPanel::addRow(const QString& name, const QString& label,
                              double apfm::Parameters::*member, double min, double max, double step,
-                             const QString& unit) {
+                             const QString& unit, const apfm::MethodParameter* parameter) {
   auto* spin = new QDoubleSpinBox(this);
   spin->setRange(min, max);
   spin->setSingleStep(step);
@@ -69,7 +127,7 @@ void ParametersPanel::addRow(const QString& name, const QString& label,
   auto* slider = new QSlider(Qt::Horizontal, this);
   slider->setRange(0, kSliderSteps);
   slider->setToolTip(label);
-  rows_.append(Row{name, member, spin, slider, min, max});
+  rows_.append(Row{name, member, parameter, spin, slider, min, max});
   const int index = static_cast<int>(rows_.size()) - 1;
   connect(spin, &QDoubleSpinBox::valueChanged, this,
           [this, index](double value) { setValue(rows_[index], value); });
@@ -83,22 +141,17 @@ void ParametersPanel::setValue(Row& row, double value) {
   if (updating_) return;
   updating_ = true;
   row.spin->setValue(value);
-  params_.*row.member = row.spin->value();  // as shown, rounded to the box's decimals
+  store(row, row.spin->value());  // as shown, rounded to the box's decimals
   row.slider->setValue(static_cast<int>(
-      std::lround((params_.*row.member - row.min) / (row.max - row.min) * kSliderSteps)));
+      std::lround((valueOf(row) - row.min) / (row.max - row.min) * kSliderSteps)));
   updating_ = false;
   emit parametersChanged(params_);
 }
 
 void ParametersPanel::applyMethod() {
   if (updating_) return;
-  const QString item = method_->currentData().toString();
-  if (item == kApfItem) {
-    params_.method = "apf";
-  } else {
-    params_.method = "apfm";
-    params_.kernel = item.section(QLatin1Char(':'), 1).toStdString();
-  }
+  apfm::applyMethodWord(method_->currentData().toString().toStdString(), params_);
+  showMethodRows();
   emit parametersChanged(params_);
 }
 
@@ -117,16 +170,15 @@ QDoubleSpinBox* ParametersPanel::spinBox(const QString& name) const {
 void ParametersPanel::showValues() {
   updating_ = true;
   for (Row& row : rows_) {
-    const double value = params_.*row.member;
+    const double value = valueOf(row);
     row.spin->setValue(value);
     row.slider->setValue(
         static_cast<int>(std::lround((value - row.min) / (row.max - row.min) * kSliderSteps)));
   }
-  const QString item = params_.method == "apf"
-                           ? kApfItem
-                           : QStringLiteral("apfm:") + QString::fromStdString(params_.kernel);
-  const int index = method_->findData(item);
-  if (index >= 0) method_->setCurrentIndex(index);
+  const QString word = QString::fromStdString(apfm::methodWord(params_));
+  if (method_->findData(word) < 0) method_->addItem(word, word);  // an exec planner's
+  method_->setCurrentIndex(method_->findData(word));
+  showMethodRows();
   updating_ = false;
 }
 

@@ -3,16 +3,21 @@
 #include <QList>
 #include <QWidget>
 
+#include "apfm/method_registry.h"
 #include "apfm/parameters.h"
 
 class QComboBox;
+class QFormLayout;
+class QLayout;
 class QDoubleSpinBox;
 class QSlider;
 
 namespace apfm::plotter {
 
-/// Edits the parameters of the method, the loop and the simulated LiDAR: threshold, robot width,
-/// range, gamma, goal direction, method and kernel, speed, step time and LiDAR noise. Every edit
+/// Edits the parameters of the method, the loop and the simulated LiDAR: the method (the method
+/// registry's words) and the chosen method's own parameters (the registry's rows: the APFM's
+/// threshold, robot width, range and gamma, DWA's accelerations, ...), then goal direction,
+/// speed, step time and LiDAR noise. Every edit
 /// (each slider position while dragging) emits parametersChanged at once, so the plots can follow.
 class ParametersPanel : public QWidget {
   Q_OBJECT
@@ -33,15 +38,24 @@ class ParametersPanel : public QWidget {
  private:
   struct Row {
     QString name;
-    double apfm::Parameters::*member;
+    double apfm::Parameters::*member;  ///< a loop parameter's, or nullptr
+    const apfm::MethodParameter* parameter;  ///< a method's parameter, or nullptr
     QDoubleSpinBox* spin;
     QSlider* slider;
     double min;
     double max;
+    QLayout* line = nullptr;  ///< the form's row (slider and box), hidden with the method
   };
 
   void addRow(const QString& name, const QString& label, double apfm::Parameters::*member,
-              double min, double max, double step, const QString& unit);
+              double min, double max, double step, const QString& unit,
+              const apfm::MethodParameter* parameter = nullptr);
+  /// The registry's parameters of every method, one row each (hidden unless the method is
+  /// chosen).
+  void addMethodRows();
+  void showMethodRows();
+  double valueOf(const Row& row) const;
+  void store(const Row& row, double value);
   void showValues();
   void setValue(Row& row, double value);
   void applyMethod();
@@ -49,6 +63,7 @@ class ParametersPanel : public QWidget {
   apfm::Parameters params_;
   QList<Row> rows_;
   QComboBox* method_;
+  QFormLayout* form_ = nullptr;
   bool updating_ = false;
 };
 

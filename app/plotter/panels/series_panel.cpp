@@ -43,6 +43,8 @@ constexpr MetricInfo kInfo[] = {
      QT_TRANSLATE_NOOP("SeriesPanel", "clearance (m)"), true},
     {QT_TRANSLATE_NOOP("SeriesPanel", "Turn rate"),
      QT_TRANSLATE_NOOP("SeriesPanel", "turn (deg/s)"), false},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Debug"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "method's debug values"), false},
 };
 
 std::optional<double> valueOf(const FrameFacts& f, int metric) {
@@ -161,7 +163,60 @@ void SeriesPanel::fillLines() {
   for (int metric = 0; metric < kMetrics; ++metric) fillChart(metric);
 }
 
+void SeriesPanel::fillDebugChart() {
+  const RunModel& m = *model();
+  const RunFacts& facts = factsOf(0);
+  MetricChart& c = charts_[Debug];
+  QChart* chart = c.view->chart();
+  // The names in the order the frames first give them.
+  std::vector<std::string> names;
+  for (const FrameFacts& f : facts.frames) {
+    for (const auto& [name, v] : f.debug) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  const auto wanted = static_cast<qsizetype>(names.size());
+  while (c.runs.size() > wanted) {
+    QLineSeries* line = c.runs.takeLast();
+    chart->removeSeries(line);
+    delete line;
+  }
+  while (c.runs.size() < wanted) {
+    auto* line = new QLineSeries;
+    chart->addSeries(line);
+    line->attachAxis(c.x_axis);
+    line->attachAxis(c.y_axis);
+    c.runs.append(line);
+  }
+  double low = INFINITY, high = -INFINITY;
+  const int count = static_cast<int>(facts.frames.size());
+  for (qsizetype n = 0; n < wanted; ++n) {
+    QList<QPointF> points;
+    for (int i = 0; i < count; ++i) {
+      for (const auto& [name, v] : facts.frames[static_cast<std::size_t>(i)].debug) {
+        if (name != names[static_cast<std::size_t>(n)] || !std::isfinite(v)) continue;
+        points.append(QPointF(i, v));
+        low = std::min(low, v);
+        high = std::max(high, v);
+      }
+    }
+    c.runs[n]->setName(QString::fromStdString(names[static_cast<std::size_t>(n)]));
+    c.runs[n]->setPen(QPen(Theme::runColour(static_cast<int>(n)), 1.5));
+    c.runs[n]->replace(lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
+  }
+  chart->legend()->setVisible(wanted > 0);
+  const auto [y_min, y_max] = paddedRange(low, high);
+  c.y_axis->setRange(y_min, y_max);
+  c.x_axis->setRange(0.0, std::max(1, m.frameCount() - 1));
+  // A run that reports values shows them; one that does not keeps the chart as the user set it.
+  if (wanted > 0 && !c.toggle->isChecked()) setMetricVisible(Debug, true);
+}
+
 void SeriesPanel::fillChart(int metric) {
+  if (metric == Debug) {
+    fillDebugChart();
+    return;
+  }
   const RunModel& m = *model();
   const int count = m.frameCount();
   const auto run_count = static_cast<std::size_t>(m.runCount());
@@ -250,6 +305,7 @@ void SeriesPanel::restyle() {
   styleCharts();
   for (MetricChart& c : charts_) {
     c.cursor->setPen(QPen(theme().safe, 1.2, Qt::DashLine));
+    if (&c == &charts_[Debug]) continue;  // a line per name, coloured as it is filled
     for (qsizetype r = 0; r < c.runs.size(); ++r) {
       c.runs[r]->setPen(QPen(model()->runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
     }

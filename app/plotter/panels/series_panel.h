@@ -22,7 +22,17 @@ class SeriesPanel : public ChartPanel {
   Q_OBJECT
 
  public:
-  enum Metric { SafeAngle, MinRange, Obstacles, RepulsivePeak, Clearance, SafeRate, kMetrics };
+  /// Debug: the main run's method values (an exec planner's "debug"), one line a name.
+  enum Metric {
+    SafeAngle,
+    MinRange,
+    Obstacles,
+    RepulsivePeak,
+    Clearance,
+    SafeRate,
+    Debug,
+    kMetrics
+  };
 
   explicit SeriesPanel(RunModel* model, QWidget* parent = nullptr);
 
@@ -58,6 +68,8 @@ class SeriesPanel : public ChartPanel {
   void fillLines();
   /// The lines of chart `metric` and its axes.
   void fillChart(int metric);
+  /// The Debug chart: a line per debug name of the main run (shown when the run has any).
+  void fillDebugChart();
   void fitAxes() override;
 
   std::array<MetricChart, kMetrics> charts_;

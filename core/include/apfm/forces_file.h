@@ -42,6 +42,8 @@ void appendLidarJson(std::string& out, const Scan& scan, double range_max_m);
 nlohmann::json obstaclesToJson(const std::vector<Obstacle>& obstacles);
 /// The frame a solution of `scan` gives: fields, obstacles, safe angle, the scan itself.
 Frame frameFromSolution(const Scan& scan, const Solution& solution);
+/// A frame's debug values as the files write them: an object of name: number (names sorted).
+nlohmann::json debugToJson(const std::vector<std::pair<std::string, double>>& debug);
 /// The safe direction of a solution as frameFromSolution gives it its `safe_angle_deg`
 /// (degrees, robot frame, tidied: tidyDeg).
 double safeAngleDeg(const Solution& solution);

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "apfm/obstacle.h"
@@ -29,6 +31,13 @@ struct Frame {
   std::optional<Pose2D> pose_world;      ///< where the scan was taken
   std::optional<double> safe_angle_deg;  ///< robot frame, (-180, 180]
   std::optional<std::vector<Obstacle>> obstacles;
+  /// The velocity command applied after this frame's scan (a DWA's or an exec planner's v/w,
+  /// clamped to the robot's limits): forward m/s and turn rad/s.
+  std::optional<double> command_v_mps;
+  std::optional<double> command_w_rad_s;
+  /// Named values the method reported at this frame (an exec planner's "debug", a baseline's
+  /// internals), in its order.
+  std::vector<std::pair<std::string, double>> debug;
 };
 
 }  // namespace apfm

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "apfm/robot_model.h"
@@ -29,9 +30,16 @@ struct Parameters {
   double gamma = 6.36;     ///< attractive gain, eq. (7)
   double goal_deg = 0.0;   ///< goal direction, robot frame
   std::string kernel = "laplace";
-  std::string method = "apfm";  ///< "apfm" (with kernel) or "apf" (classic, eq. 1-3)
+  /// The method as files store it: "apfm" (with kernel), "apf", "dwa", "vfh", "ftg", "exec"
+  /// (with exec_command); method_registry.h maps it to and from the one-word name.
+  std::string method = "apfm";
   double k_att = 1.0;           ///< apf attractive gain
   double k_rep = 1.0;           ///< apf repulsive gain
+  std::string exec_command;     ///< method "exec": the planner's command line
+  double planner_timeout = 5.0;  ///< s; method "exec": the longest wait for an answer
+  /// The baselines' own parameters (dwa_*, vfh_*, ftg_*) by file name; one missing is its
+  /// default (the registry's row gives names, units, defaults and bounds).
+  std::map<std::string, double> method_values;
 
   // The loop.
   double speed = 0.1;           ///< m/s

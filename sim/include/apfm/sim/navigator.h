@@ -4,9 +4,10 @@
 #include <memory>
 #include <vector>
 
+#include "apfm/external_planner.h"
 #include "apfm/frame.h"
+#include "apfm/method_planner.h"
 #include "apfm/parameters.h"
-#include "apfm/planner.h"
 #include "apfm/sim/lidar.h"
 #include "apfm/sim/navigation_status.h"
 #include "apfm/sim/robot.h"
@@ -29,6 +30,11 @@ class Navigator {
   /// Validates `params` (throws apfm::Error, also for a polygon footprint in a room with moving
   /// obstacles, which only a disc meets). The robot starts at the room's start pose.
   Navigator(Room room, const Parameters& params);
+  /// The same loop with `planner` as the method (params.method is not used to plan): each step
+  /// asks it with the exec protocol's request and follows its answer (a safe_angle_deg answer
+  /// as the paper's loop does, a v/w answer as an arc). A failure ends the run as
+  /// kPlannerError. For planners outside this program (a Python callable, ...).
+  Navigator(Room room, const Parameters& params, std::unique_ptr<ExternalPlanner> planner);
 
   /// One iteration. Returns true while the run goes on, false once it has ended (then a further
   /// call does nothing). Each call that runs records exactly one frame.
@@ -37,6 +43,8 @@ class Navigator {
   NavigationStatus run();
 
   NavigationStatus status() const { return status_; }
+  /// After kPlannerError: the one line saying at which step and what was wrong.
+  const std::string& plannerError() const { return planner_error_; }
   bool finished() const { return status_ != NavigationStatus::kRunning; }
   /// The robot's pose now: after a collision where it touched, otherwise where it took the last
   /// scan (facing the goal heading) or, between steps, where the next scan will be taken.
@@ -54,6 +62,9 @@ class Navigator {
   /// Seconds of simulated time so far: the time of the last scan, or after a collision the
   /// time of the contact.
   double timeS() const { return time_s_; }
+  /// The method's own time per step so far (microseconds): mean and largest.
+  double planMeanUs() const { return plan_steps_ ? plan_total_us_ / plan_steps_ : 0.0; }
+  double planMaxUs() const { return plan_max_us_; }
   /// Metres driven so far.
   double pathLengthM() const { return path_length_m_; }
   /// The smallest gap between the robot's disc and any shape along the path so far (m, >= 0;
@@ -79,7 +90,17 @@ class Navigator {
 
   Room room_;
   Parameters params_;
-  std::unique_ptr<Planner> planner_;
+  /// Drives the arc (v, w) for step_time from `start_s` in sub-steps (turn half, chord, turn
+  /// half: each ends exactly on the arc); sets status_ to collision on contact.
+  void driveArc(double v_mps, double w_rad_s, double start_s);
+
+  std::unique_ptr<MethodPlanner> method_;
+  PlannerCommand command_;
+  std::string planner_error_;
+  double plan_total_us_ = 0.0, plan_max_us_ = 0.0;
+  std::size_t plan_steps_ = 0;
+  double v_mps_ = 0.0;    ///< the speeds applied during the last step
+  double w_rad_s_ = 0.0;
   Lidar lidar_;
   Robot robot_;
   NavigationStatus status_ = NavigationStatus::kRunning;
