@@ -95,9 +95,9 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--difficulty", opt->difficulty,
                   "With --generate: easy|medium|hard|dynamic|mixed");
   cmd->add_option("--seed", opt->seed, "With --generate: the seed (default 1)");
-  cmd->add_option("--methods,--kernels", opt->kernels,
-                  "Comma-separated methods: " + methodWordsText() +
-                      " (--kernels is the older name)");
+  cmd->add_option(
+      "--methods,--kernels", opt->kernels,
+      "Comma-separated methods: " + methodWordsText() + " (--kernels is the older name)");
   cmd->add_option("--planner-timeout", opt->planner_timeout,
                   "exec: planners: the longest wait for an answer (s, default 5)")
       ->check(CLI::PositiveNumber);

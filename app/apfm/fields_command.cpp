@@ -3,8 +3,8 @@
 
 #include "apfm/angles.h"
 #include "apfm/forces_file.h"
-#include "apfm/parameters_file.h"
 #include "apfm/method_registry.h"
+#include "apfm/parameters_file.h"
 #include "apfm/scan_file.h"
 #include "command.h"
 #include "method_options.h"

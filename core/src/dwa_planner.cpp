@@ -12,7 +12,7 @@ namespace apfm {
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-constexpr double kClearanceReachM = 1.0;  // the obstacle cost looks this far from an arc
+constexpr double kClearanceReachM = 0.5;  // the obstacle cost looks this far from an arc
 
 double value(const Parameters& p, const char* name) {
   return methodParameterValue(p, *methodParameterByName(name));
@@ -100,8 +100,8 @@ void DwaPlanner::plan(const PlannerRequest& request, PlannerCommand& out) {
   double best_cost = std::numeric_limits<double>::infinity();
   double best_v = 0.0, best_w = 0.0, best_clearance = 0.0;
   for (int iv = 0; iv < v_samples_; ++iv) {
-    const double v = v_samples_ == 1 ? win.v_max
-                                     : win.v_min + (win.v_max - win.v_min) * iv / (v_samples_ - 1);
+    const double v =
+        v_samples_ == 1 ? win.v_max : win.v_min + (win.v_max - win.v_min) * iv / (v_samples_ - 1);
     for (int iw = 0; iw < w_samples_; ++iw) {
       const double w = w_samples_ == 1
                            ? 0.5 * (win.w_min + win.w_max)
@@ -110,18 +110,22 @@ void DwaPlanner::plan(const PlannerRequest& request, PlannerCommand& out) {
       Eigen::Vector2d p(0.0, 0.0);
       double yaw = 0.0, nearest = kClearanceReachM;
       bool hit = collides(p, yaw);
-      for (int k = 0; k < steps && !hit; ++k) {
+      // The heading error is >= 0: an arc whose speed and obstacle costs alone reach the best
+      // cost so far cannot win, and its rollout stops there.
+      const double speed_cost = speed_gain_ * (v_top_ - v);
+      bool beaten = false;
+      for (int k = 0; k < steps && !hit && !beaten; ++k) {
         yaw += w * dt_;
         p += v * dt_ * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
         nearest = std::min(nearest, grid_.nearestM(p, kClearanceReachM));
         hit = nearest <= radius_ && collides(p, yaw);
+        beaten = speed_cost + obstacle_gain_ / std::max(nearest, 1e-9) >= best_cost;
       }
-      if (hit) continue;
+      if (hit || beaten) continue;
       const Eigen::Vector2d to_goal = goal - p;
-      const double heading_error =
-          std::abs(wrapAngle(std::atan2(to_goal.y(), to_goal.x()) - yaw));
-      const double cost = goal_gain_ * heading_error + speed_gain_ * (v_top_ - v) +
-                          obstacle_gain_ / std::max(nearest, 1e-9);
+      const double heading_error = std::abs(wrapAngle(std::atan2(to_goal.y(), to_goal.x()) - yaw));
+      const double cost =
+          goal_gain_ * heading_error + speed_cost + obstacle_gain_ / std::max(nearest, 1e-9);
       if (cost < best_cost) {
         best_cost = cost;
         best_v = v;

@@ -17,8 +17,8 @@ namespace apfm {
 /// arc's end| + speed_gain * (v_max - v) + obstacle_gain / (nearest obstacle along the arc),
 /// an arc whose footprint meets an obstacle point refused. No admissible arc: stop, and when
 /// already stopped turn (PythonRobotics' stuck rule). Obstacles are the scan's returns in the
-/// robot frame, in an ObstacleGrid; the clearance is looked up within 1 m of the arc (farther
-/// counts as 1 m).
+/// robot frame, in an ObstacleGrid; the clearance is looked up within 0.5 m of the arc (farther
+/// counts as 0.5 m), and a rollout stops once its speed and obstacle costs alone lose.
 class DwaPlanner final : public MethodPlanner {
  public:
   explicit DwaPlanner(const Parameters& params);
@@ -39,7 +39,7 @@ class DwaPlanner final : public MethodPlanner {
   double min_speed_, accel_, yaw_accel_, predict_, dt_;
   int v_samples_, w_samples_;
   double goal_gain_, speed_gain_, obstacle_gain_;
-  double radius_;  ///< bounding radius of the footprint, padding included
+  double radius_;                           ///< bounding radius of the footprint, padding included
   std::vector<Eigen::Vector2d> footprint_;  ///< empty for a disc
   double padding_;
   std::vector<Eigen::Vector2d> points_;

@@ -51,7 +51,8 @@ std::vector<std::string> splitCommandLine(const std::string& command) {
       in_word = false;
     } else if (c == '\'') {
       const std::size_t end = command.find('\'', i + 1);
-      if (end == std::string::npos) throw Error("command " + quotedExcerpt(command) + ": unclosed '");
+      if (end == std::string::npos)
+        throw Error("command " + quotedExcerpt(command) + ": unclosed '");
       word.append(command, i + 1, end - i - 1);
       i = end;
       in_word = true;
@@ -133,8 +134,8 @@ void ExecPlanner::end(double grace_s) {
     *fd = -1;
   }
   if (pid_ <= 0) return;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(grace_s));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(grace_s));
   for (;;) {
     int status = 0;
     const pid_t r = waitpid(pid_, &status, WNOHANG);
@@ -169,8 +170,10 @@ std::string ExecPlanner::exitText() {
     }
   }
   if (pid_ > 0 || exit_status_ < 0) return "closed its stdout";
-  if (WIFEXITED(exit_status_)) return "exited with status " + std::to_string(WEXITSTATUS(exit_status_));
-  if (WIFSIGNALED(exit_status_)) return "was killed by signal " + std::to_string(WTERMSIG(exit_status_));
+  if (WIFEXITED(exit_status_))
+    return "exited with status " + std::to_string(WEXITSTATUS(exit_status_));
+  if (WIFSIGNALED(exit_status_))
+    return "was killed by signal " + std::to_string(WTERMSIG(exit_status_));
   return "ended";
 }
 
@@ -187,11 +190,11 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
     throw PlannerError(start_error_);
   }
   if (to_child_ < 0) throw PlannerError("the planner has ended");
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s_));
-  const std::string timeout_text =
-      "the planner " + quotedExcerpt(program_) + " gave no answer within " + number(timeout_s_) +
-      " s (--planner-timeout)";
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(timeout_s_));
+  const std::string timeout_text = "the planner " + quotedExcerpt(program_) +
+                                   " gave no answer within " + number(timeout_s_) +
+                                   " s (--planner-timeout)";
   std::string line = request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   line += '\n';
   for (std::size_t sent = 0; sent < line.size();) {
@@ -236,13 +239,15 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
     char chunk[65536];
     const ssize_t n = recv(from_child_, chunk, sizeof chunk, MSG_DONTWAIT);
     if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
-    if (n <= 0) fail("the planner " + quotedExcerpt(program_) + " " + exitText() + " before answering");
+    if (n <= 0)
+      fail("the planner " + quotedExcerpt(program_) + " " + exitText() + " before answering");
     buffer_.append(chunk, static_cast<std::size_t>(n));
   }
 }
 
 std::unique_ptr<MethodPlanner> makeExecMethod(const Parameters& params) {
-  return makeExternalMethod(std::make_unique<ExecPlanner>(params.exec_command, params.planner_timeout));
+  return makeExternalMethod(
+      std::make_unique<ExecPlanner>(params.exec_command, params.planner_timeout));
 }
 
 }  // namespace apfm

@@ -36,8 +36,7 @@ double finiteNumber(const nlohmann::json& answer, const char* key) {
   return it->get<double>();
 }
 
-std::vector<double> numbers(const nlohmann::json& v, const std::string& where,
-                            std::size_t size) {
+std::vector<double> numbers(const nlohmann::json& v, const std::string& where, std::size_t size) {
   if (!v.is_array()) throw PlannerError(where + " is not an array");
   if (v.size() != size) {
     throw PlannerError(where + " has " + std::to_string(v.size()) + " values, the scan " +
@@ -103,8 +102,7 @@ nlohmann::json plannerRequestJson(const PlannerRequest& request) {
 void readPlannerAnswer(const nlohmann::json& answer, const Scan& scan, PlannerCommand& out) {
   if (!answer.is_object()) throw PlannerError("the answer is not a JSON object");
   for (const auto& [key, v] : answer.items()) {
-    if (key != "safe_angle_deg" && key != "v" && key != "w" && key != "fields" &&
-        key != "debug") {
+    if (key != "safe_angle_deg" && key != "v" && key != "w" && key != "fields" && key != "debug") {
       throw PlannerError("the answer has an unknown key \"" + key.substr(0, 40) + "\"");
     }
   }

@@ -23,8 +23,7 @@ FtgPlanner::FtgPlanner(const Parameters& params)
       half_fov_(0.5 * value(params, "ftg_fov_deg") * kPi / 180.0),
       radius_(robotRadiusM(params)) {}
 
-double FtgPlanner::gapCentreRad(double right_rad, double right_m, double left_rad,
-                                double left_m) {
+double FtgPlanner::gapCentreRad(double right_rad, double right_m, double left_rad, double left_m) {
   // The paper measures phi1 to the right and phi2 to the left of the heading; with
   // phi1 = -right and phi2 = left, phi1 + phi2 is the gap's width whichever side it lies on.
   const double phi1 = -right_rad, width = left_rad - right_rad;
@@ -100,7 +99,8 @@ void FtgPlanner::plan(const PlannerRequest& request, PlannerCommand& out) {
     std::size_t far = 0;
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const double r = scan.ranges_m[i];
-      if (std::isfinite(r) && (!std::isfinite(scan.ranges_m[far]) || r > scan.ranges_m[far])) far = i;
+      if (std::isfinite(r) && (!std::isfinite(scan.ranges_m[far]) || r > scan.ranges_m[far]))
+        far = i;
     }
     heading = wrapAngle(scan.angleRad(far));
   }

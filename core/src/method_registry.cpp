@@ -82,7 +82,8 @@ std::vector<MethodParameter> ftgParameters() {
       {"threshold", "m", 1.0, 1e-9, kMaxParameterLengthM, "a beam closer is an obstacle",
        &Parameters::threshold},
       {"ftg_alpha", "m", 100.0, 0.0, 1e9, "weight of the gap against the goal (paper: 100)"},
-      {"ftg_fov_deg", "deg", 180.0, 1.0, 360.0, "the field of view gaps are sought in (paper: 180)"},
+      {"ftg_fov_deg", "deg", 180.0, 1.0, 360.0,
+       "the field of view gaps are sought in (paper: 180)"},
   };
 }
 
@@ -99,8 +100,8 @@ const std::vector<Method>& table() {
        makeFieldMethod, makeApfmFields},
       {"gaussian", "APFM, Gaussian kernel", "apfm", "gaussian", apfmParameters(), makeFieldMethod,
        makeApfmFields},
-      {"sech", "APFM, hyperbolic secant kernel", "apfm", "sech", apfmParameters(),
-       makeFieldMethod, makeApfmFields},
+      {"sech", "APFM, hyperbolic secant kernel", "apfm", "sech", apfmParameters(), makeFieldMethod,
+       makeApfmFields},
       {"logistic", "APFM, logistic kernel", "apfm", "logistic", apfmParameters(), makeFieldMethod,
        makeApfmFields},
       {"apf", "classic artificial potential field (Khatib; eq. 1-3)", "apf", "", apfParameters(),
@@ -173,8 +174,7 @@ double methodParameterValue(const Parameters& params, const MethodParameter& par
   return it == params.method_values.end() ? parameter.default_value : it->second;
 }
 
-void setMethodParameterValue(Parameters& params, const MethodParameter& parameter,
-                             double value) {
+void setMethodParameterValue(Parameters& params, const MethodParameter& parameter, double value) {
   if (parameter.member) {
     params.*parameter.member = value;
   } else {
@@ -232,7 +232,8 @@ Frame planScanFrame(const Scan& scan, const Parameters& params, const Pose2D& po
   PlannerCommand command;
   method->plan(request, command);
   if (command.velocity) {
-    command.v_mps = std::clamp(command.v_mps, -params.robot.max_speed_mps, params.robot.max_speed_mps);
+    command.v_mps =
+        std::clamp(command.v_mps, -params.robot.max_speed_mps, params.robot.max_speed_mps);
     command.w_rad_s = std::clamp(command.w_rad_s, -params.robot.max_turn_rate_rad_s,
                                  params.robot.max_turn_rate_rad_s);
   }

@@ -93,10 +93,10 @@ void VfhPlanner::plan(const PlannerRequest& request, PlannerCommand& out) {
   }
 
   const int k_goal = static_cast<int>(std::lround(wrapAngle(request.goal_rad) / sector_));
-  const int k_prev = has_previous_ ? static_cast<int>(std::lround(
-                                         wrapAngle(previous_world_rad_ - request.pose_world.yaw_rad) /
-                                         sector_))
-                                   : k_goal;
+  const int k_prev =
+      has_previous_ ? static_cast<int>(std::lround(
+                          wrapAngle(previous_world_rad_ - request.pose_world.yaw_rad) / sector_))
+                    : k_goal;
   const auto norm = [n](int k) { return ((k % n) + n) % n; };
   double best_cost = std::numeric_limits<double>::infinity();
   int best = -1, valleys = 0;

@@ -4,8 +4,8 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -56,7 +56,9 @@ RunMetrics measure(const GeneratedRoom& room, const std::string& method, const P
                                  ? robot.clearanceM(room.room.at(*frames[i].time_s))
                                  : robot.clearanceM(room.room);
     clearance_sum += clearance;
-    if (i > 0) turn_sum += std::abs(wrapAngleDeg(turnDeg(frames[i], params) - turnDeg(frames[i - 1], params)));
+    if (i > 0)
+      turn_sum +=
+          std::abs(wrapAngleDeg(turnDeg(frames[i], params) - turnDeg(frames[i - 1], params)));
   }
   m.mean_clearance_m = frames.empty() ? 0.0 : clearance_sum / static_cast<double>(frames.size());
   m.heading_oscillation_deg =
@@ -121,9 +123,9 @@ RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& metho
     sim::Recorder recorder(params, sim::roomToJson(room.room));
     for (const Frame& f : nav.frames()) recorder.addFrame(f);
     recorder.finish(std::string(sim::statusName(nav.status())), nav.pose());
-    recorder.write(
-        (std::filesystem::path(record_dir_) / (room.name + "_" + methodFileWord(method) + record_extension_))
-            .string());
+    recorder.write((std::filesystem::path(record_dir_) /
+                    (room.name + "_" + methodFileWord(method) + record_extension_))
+                       .string());
   }
   return measure(room, method, params, nav);
 }

@@ -145,8 +145,8 @@ bool Navigator::step() {
   PlannerCommand& command = command_;
   if (command.velocity) {
     // Within the robot's limits; the applied values are the ones recorded.
-    command.v_mps = std::clamp(command.v_mps, -params_.robot.max_speed_mps,
-                               params_.robot.max_speed_mps);
+    command.v_mps =
+        std::clamp(command.v_mps, -params_.robot.max_speed_mps, params_.robot.max_speed_mps);
     command.w_rad_s = std::clamp(command.w_rad_s, -params_.robot.max_turn_rate_rad_s,
                                  params_.robot.max_turn_rate_rad_s);
   }
@@ -179,8 +179,7 @@ bool Navigator::step() {
   v_mps_ = params_.speed;
   w_rad_s_ = 0.0;
   const Eigen::Vector2d from = robot_.position();
-  const double turn_s =
-      turnTo(wrapAngle(robot_.pose().yaw_rad + command.safe_angle_rad), time_s);
+  const double turn_s = turnTo(wrapAngle(robot_.pose().yaw_rad + command.safe_angle_rad), time_s);
   if (finished()) {
     path_.push_back(robot_.position());
     return false;

@@ -96,8 +96,8 @@ TEST(MethodsCli, AFailingPlannerIsPlannerErrorAndEvaluateGoesOn) {
   EXPECT_EQ(rec["meta"]["status"], "planner_error");
 
   const std::string csv = temp("dies.csv");
-  const Result eval = apfm::test::runApfm("evaluate --generate 2 --methods laplace," + word +
-                                          " --out " + csv);
+  const Result eval =
+      apfm::test::runApfm("evaluate --generate 2 --methods laplace," + word + " --out " + csv);
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   std::ifstream rows(csv);
   const std::string text((std::istreambuf_iterator<char>(rows)), std::istreambuf_iterator<char>());

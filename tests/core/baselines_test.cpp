@@ -56,7 +56,7 @@ TEST(DwaTest, OpenFieldGoalAheadChoosesTheFastestStraightArc) {
   DwaPlanner dwa(p);
   PlannerCommand c;
   dwa.plan(r, c);
-  // cost = 0.15 * heading error + (1.0 - v) + 1 / 1 m: least at v = 0.52, w = 0.
+  // cost = 0.15 * heading error + (1.0 - v) + 1 / 0.5 m: least at v = 0.52, w = 0.
   ASSERT_TRUE(c.velocity);
   EXPECT_NEAR(c.v_mps, 0.52, 1e-12);
   EXPECT_NEAR(c.w_rad_s, 0.0, 1e-12);

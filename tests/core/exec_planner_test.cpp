@@ -67,8 +67,9 @@ TEST(ExecPlannerTest, EveryFailureIsAPlannerErrorAndEndsTheProcess) {
       {"array", "sys.stdin.readline()\nprint('[1, 2]', flush=True)\ntime.sleep(30)\n",
        "not a JSON object"},
       {"timeout", "sys.stdin.readline()\ntime.sleep(30)\n", "no answer within 0.3 s"},
-      {"huge", "sys.stdin.readline()\nsys.stdout.write('x' * (65 << 20))\nsys.stdout.flush()\n"
-               "time.sleep(30)\n",
+      {"huge",
+       "sys.stdin.readline()\nsys.stdout.write('x' * (65 << 20))\nsys.stdout.flush()\n"
+       "time.sleep(30)\n",
        "longer than 64 MiB"},
       {"closed", "import os\nos.close(1)\ntime.sleep(30)\n", "before answering"},
   };
@@ -94,8 +95,9 @@ TEST(ExecPlannerTest, TheDestructorEndsAPlannerThatIgnoresEndOfInput) {
   test::TempDir dir;
   pid_t pid = -1;
   {
-    ExecPlanner planner(script(dir, "sys.stdin.readline()\nprint('{}', flush=True)\n"
-                                    "sys.stdin.read()\ntime.sleep(60)\n"),
+    ExecPlanner planner(script(dir,
+                               "sys.stdin.readline()\nprint('{}', flush=True)\n"
+                               "sys.stdin.read()\ntime.sleep(60)\n"),
                         5.0);
     pid = planner.pid();
     EXPECT_EQ(planner.answer({}), nlohmann::json::object());

@@ -26,7 +26,8 @@ TEST(MethodRegistryTest, TheWordsOfTheIssueInOrder) {
 }
 
 TEST(MethodRegistryTest, WordsRoundTripThroughTheStoredMethod) {
-  for (const std::string word : {"laplace", "sech", "apf", "dwa", "vfh", "ftg", "exec:python3 x.py"}) {
+  for (const std::string word :
+       {"laplace", "sech", "apf", "dwa", "vfh", "ftg", "exec:python3 x.py"}) {
     Parameters p;
     applyMethodWord(word, p);
     EXPECT_EQ(methodWord(p), word);

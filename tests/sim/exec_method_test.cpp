@@ -29,8 +29,7 @@ Room openRoom() {
 
 Parameters execParams(const test::TempDir& dir, const std::string& body) {
   Parameters p;
-  applyMethodWord("exec:/usr/bin/python3 " +
-                      dir.write("planner.py", "import sys, json\n" + body),
+  applyMethodWord("exec:/usr/bin/python3 " + dir.write("planner.py", "import sys, json\n" + body),
                   p);
   p.max_steps = 3;
   p.planner_timeout = 10.0;

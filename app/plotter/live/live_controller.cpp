@@ -1,7 +1,5 @@
 #include "live_controller.h"
 
-#include "apfm/method_registry.h"
-
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
@@ -26,6 +24,7 @@
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
+#include "apfm/method_registry.h"
 #include "apfm/sim/claimed_journal.h"
 #include "apfm/sim/journal_reader.h"
 #include "apfm/sim/navigation_status.h"

@@ -117,7 +117,8 @@ apfm::Frame LiveSession::resolveFrame(const apfm::Frame& frame, const apfm::Para
     // A method without fields answers the frame's scan as a first step would; an exec planner
     // is asked by the run only (one process a run), so its frame stays as it answered.
     if (params.method == "exec") return frame;
-    apfm::Frame out = apfm::planScanFrame(*frame.scan, params, frame.pose_world.value_or(apfm::Pose2D{}));
+    apfm::Frame out =
+        apfm::planScanFrame(*frame.scan, params, frame.pose_world.value_or(apfm::Pose2D{}));
     out.time_s = frame.time_s;
     out.pose_world = frame.pose_world;
     return out;

@@ -6,8 +6,8 @@
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 #include <QSlider>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <string_view>
 
@@ -30,8 +30,9 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent), method_(new
     if (std::string_view(m.name) == "exec") continue;
     method_->addItem(QString::fromUtf8(m.description), QString::fromUtf8(m.name));
   }
-  method_->setToolTip(tr("The method (the method registry: APFM kernels, APF, DWA, VFH+, Follow "
-                         "the Gap, exec planners)"));
+  method_->setToolTip(
+      tr("The method (the method registry: APFM kernels, APF, DWA, VFH+, Follow "
+         "the Gap, exec planners)"));
   form->addRow(tr("Method"), method_);
   connect(method_, &QComboBox::currentIndexChanged, this, &ParametersPanel::applyMethod);
 
@@ -68,7 +69,8 @@ void ParametersPanel::addMethodRows() {
   for (const apfm::Method& m : apfm::methods()) {
     for (const apfm::MethodParameter& p : m.parameters) {
       if (spinBox(QString::fromUtf8(p.name))) continue;
-      double lo = p.min, hi = std::min(p.max, std::max(4.0 * std::abs(p.default_value), p.min + 1.0));
+      double lo = p.min,
+             hi = std::min(p.max, std::max(4.0 * std::abs(p.default_value), p.min + 1.0));
       double step = (hi - lo) / 100.0;
       for (const Shown& s : shown) {
         if (std::string_view(s.name) == p.name) {
@@ -78,8 +80,8 @@ void ParametersPanel::addMethodRows() {
         }
       }
       const QString unit = *p.unit ? QStringLiteral(" ") + QString::fromUtf8(p.unit) : QString();
-      addRow(QString::fromUtf8(p.name), QString::fromUtf8(p.name) + QStringLiteral(": ") +
-                                             QString::fromUtf8(p.description),
+      addRow(QString::fromUtf8(p.name),
+             QString::fromUtf8(p.name) + QStringLiteral(": ") + QString::fromUtf8(p.description),
              nullptr, lo, hi, step, unit, &p);
     }
   }
@@ -142,8 +144,8 @@ void ParametersPanel::setValue(Row& row, double value) {
   updating_ = true;
   row.spin->setValue(value);
   store(row, row.spin->value());  // as shown, rounded to the box's decimals
-  row.slider->setValue(static_cast<int>(
-      std::lround((valueOf(row) - row.min) / (row.max - row.min) * kSliderSteps)));
+  row.slider->setValue(
+      static_cast<int>(std::lround((valueOf(row) - row.min) / (row.max - row.min) * kSliderSteps)));
   updating_ = false;
   emit parametersChanged(params_);
 }

@@ -38,7 +38,7 @@ class ParametersPanel : public QWidget {
  private:
   struct Row {
     QString name;
-    double apfm::Parameters::*member;  ///< a loop parameter's, or nullptr
+    double apfm::Parameters::*member;        ///< a loop parameter's, or nullptr
     const apfm::MethodParameter* parameter;  ///< a method's parameter, or nullptr
     QDoubleSpinBox* spin;
     QSlider* slider;

@@ -1,7 +1,8 @@
 #pragma once
 
-#include <string>
 #include <sys/types.h>
+
+#include <string>
 #include <vector>
 
 #include "apfm/external_planner.h"
@@ -43,8 +44,8 @@ class ExecPlanner final : public ExternalPlanner {
   std::string program_;
   double timeout_s_;
   std::string start_error_;  ///< why the program could not be started, or empty
-  int to_child_ = -1;    ///< our end of its stdin (a socket: writes never raise SIGPIPE)
-  int from_child_ = -1;  ///< our end of its stdout
+  int to_child_ = -1;        ///< our end of its stdin (a socket: writes never raise SIGPIPE)
+  int from_child_ = -1;      ///< our end of its stdout
   pid_t pid_ = -1;
   int exit_status_ = -1;  ///< waitpid's status once reaped
   std::string buffer_;    ///< bytes read past the last answer line

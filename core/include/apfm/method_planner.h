@@ -20,14 +20,14 @@ namespace apfm {
 /// What the navigation loop tells a method at one step.
 struct PlannerRequest {
   std::size_t step = 0;
-  double time_s = 0.0;   ///< the scan's time, s since the run began
-  Pose2D pose_world;     ///< where the scan was taken (the robot's origin)
+  double time_s = 0.0;                        ///< the scan's time, s since the run began
+  Pose2D pose_world;                          ///< where the scan was taken (the robot's origin)
   std::optional<Eigen::Vector2d> goal_world;  ///< the goal point (world frame, m), if any
-  double goal_rad = 0.0;  ///< the goal's direction in the robot frame (radians)
-  const Scan* scan = nullptr;        ///< the frame's scan as recorded (never null when planning)
+  double goal_rad = 0.0;                      ///< the goal's direction in the robot frame (radians)
+  const Scan* scan = nullptr;          ///< the frame's scan as recorded (never null when planning)
   const Parameters* params = nullptr;  ///< the run's parameters (robot model included)
-  double v_mps = 0.0;      ///< the forward speed applied during the last step (0 at the start)
-  double w_rad_s = 0.0;    ///< the turn rate applied during the last step
+  double v_mps = 0.0;    ///< the forward speed applied during the last step (0 at the start)
+  double w_rad_s = 0.0;  ///< the turn rate applied during the last step
 };
 
 /// A method's answer for one step.

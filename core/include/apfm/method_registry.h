@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "apfm/method_planner.h"
 #include "apfm/frame.h"
+#include "apfm/method_planner.h"
 #include "apfm/parameters.h"
 #include "apfm/planner.h"
 

@@ -33,9 +33,9 @@ struct Parameters {
   /// The method as files store it: "apfm" (with kernel), "apf", "dwa", "vfh", "ftg", "exec"
   /// (with exec_command); method_registry.h maps it to and from the one-word name.
   std::string method = "apfm";
-  double k_att = 1.0;           ///< apf attractive gain
-  double k_rep = 1.0;           ///< apf repulsive gain
-  std::string exec_command;     ///< method "exec": the planner's command line
+  double k_att = 1.0;            ///< apf attractive gain
+  double k_rep = 1.0;            ///< apf repulsive gain
+  std::string exec_command;      ///< method "exec": the planner's command line
   double planner_timeout = 5.0;  ///< s; method "exec": the longest wait for an answer
   /// The baselines' own parameters (dwa_*, vfh_*, ftg_*) by file name; one missing is its
   /// default (the registry's row gives names, units, defaults and bounds).

@@ -16,13 +16,13 @@ enum class NavigationStatus {
   kCollision,
   kStuck,
   kMaxSteps,
-  kTimeout,  ///< a benchmark's time limit (time_limit)
+  kTimeout,      ///< a benchmark's time limit (time_limit)
   kPlannerError  ///< the method failed (an exec planner exited, wrote junk, took too long)
 };
 
 /// The word files, summaries and CSV use (formats.md, "Recording"): "running", "reached",
-/// "reached_wall_ahead", "collision", "stuck", "max_steps", "timeout", "planner_error"; the recording's `meta.status` (where
-/// a run in progress is "").
+/// "reached_wall_ahead", "collision", "stuck", "max_steps", "timeout", "planner_error"; the
+/// recording's `meta.status` (where a run in progress is "").
 std::string_view statusName(NavigationStatus status);
 /// The status of that word, or nothing.
 std::optional<NavigationStatus> statusFromName(std::string_view name);

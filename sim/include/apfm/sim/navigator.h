@@ -99,7 +99,7 @@ class Navigator {
   std::string planner_error_;
   double plan_total_us_ = 0.0, plan_max_us_ = 0.0;
   std::size_t plan_steps_ = 0;
-  double v_mps_ = 0.0;    ///< the speeds applied during the last step
+  double v_mps_ = 0.0;  ///< the speeds applied during the last step
   double w_rad_s_ = 0.0;
   Lidar lidar_;
   Robot robot_;
