@@ -24,11 +24,13 @@ namespace {
 std::vector<std::string> splitList(const std::string& list) {
   std::vector<std::string> out;
   std::string item;
+  // Blanks around a word go; those inside stay (exec:python3 planner.py).
   for (char c : list + ",") {
     if (c == ',') {
-      if (!item.empty()) out.push_back(item);
+      const auto first = item.find_first_not_of(' '), last = item.find_last_not_of(' ');
+      if (first != std::string::npos) out.push_back(item.substr(first, last - first + 1));
       item.clear();
-    } else if (c != ' ') {
+    } else {
       item += c;
     }
   }

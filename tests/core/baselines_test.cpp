@@ -82,7 +82,11 @@ TEST(DwaTest, EveryArcOfTheWindowMeetsTheWallSoItStops) {
   dwa.plan(r, c);
   EXPECT_EQ(c.v_mps, 0.0);
   EXPECT_EQ(c.w_rad_s, 0.0);
-  // Once stopped, PythonRobotics' rule turns it on the spot.
+  // Stopped against it (0.09 m, inside the 0.1 m disc: no arc at all is admissible),
+  // PythonRobotics' rule turns it on the spot.
+  for (int deg = -80; deg <= 80; ++deg) {
+    scan.ranges_m[test::paperBeam(deg)] = 0.09 / std::cos(degToRad(deg));
+  }
   r.v_mps = 0.0;
   dwa.plan(r, c);
   EXPECT_EQ(c.v_mps, 0.0);
