@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apfm/error.h"
+#include "apfm/method_registry.h"
 #include "apfm/nearest_name.h"
 #include "export/export_command.h"
 #include "export/export_options.h"
@@ -51,6 +52,10 @@ PlotterCommandLine::PlotterCommandLine()
       theme_(QStringLiteral("theme"),
              QStringLiteral("Colours: light or dark (kept for the next start)."),
              QStringLiteral("NAME")),
+      method_(QStringLiteral("method"),
+              QStringLiteral("The method live sessions run: laplace, gaussian, sech, logistic, "
+                             "apf, dwa, vfh, ftg or exec:COMMAND (a planner of yours)."),
+              QStringLiteral("WORD")),
       platform_(QStringLiteral("platform"), QStringLiteral("Qt's platform plugin."),
                 QStringLiteral("NAME")),
       connect_(QStringLiteral("connect"),
@@ -90,6 +95,7 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(bench_);
   parser_.addOption(frame_);
   parser_.addOption(theme_);
+  parser_.addOption(method_);
   addExportOptions(parser_);
   for (const QCommandLineOption* option : {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
     parser_.addOption(*option);
@@ -153,6 +159,13 @@ QString PlotterCommandLine::check() const {
         parser_.value(theme_) != QLatin1String("dark")) {
       throw apfm::Error("--theme: light or dark, not " +
                         quoted(parser_.value(theme_)).toStdString());
+    }
+    if (parser_.isSet(method_)) {
+      try {
+        apfm::methodByName(parser_.value(method_).toStdString());
+      } catch (const apfm::Error& e) {
+        throw apfm::Error(std::string("--method: ") + e.what());
+      }
     }
     if (!parser_.isSet(connect_)) {
       for (const char* name : {"scan-topic", "odom-topic", "record", "for"}) {
@@ -239,6 +252,7 @@ double PlotterCommandLine::connectSeconds() const {
 
 int PlotterCommandLine::firstFrame() const { return parser_.value(frame_).toInt(); }
 QString PlotterCommandLine::theme() const { return parser_.value(theme_); }
+QString PlotterCommandLine::method() const { return parser_.value(method_); }
 QStringList PlotterCommandLine::files() const { return parser_.positionalArguments(); }
 
 bool PlotterCommandLine::displayAvailable() const {

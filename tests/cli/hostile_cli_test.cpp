@@ -118,9 +118,9 @@ TEST_F(HostileCli, ShardsAreParsedIn64BitsAndQuotedAsGiven) {
 
 TEST_F(HostileCli, EvaluateRefusesRepeatedMethodsAndCollidingOutputs) {
   const std::string gen = "evaluate --generate 2 ";
-  auto r = apfm(gen + "--kernels laplace,laplace --out " + path("r.csv"));
+  auto r = apfm(gen + "--methods laplace,laplace --out " + path("r.csv"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("--kernels names laplace twice"));
+  EXPECT_THAT(r.err, HasSubstr("--methods names laplace twice"));
   r = apfm(gen + "--out " + path("x") + " --summary " + path("x"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("--out and --summary are the same file"));

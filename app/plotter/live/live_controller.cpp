@@ -24,6 +24,7 @@
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
 #include "apfm/json_file.h"
+#include "apfm/method_registry.h"
 #include "apfm/sim/claimed_journal.h"
 #include "apfm/sim/journal_reader.h"
 #include "apfm/sim/navigation_status.h"
@@ -176,6 +177,13 @@ void LiveController::addFileActions(QMenu* file) {
   connect(session_, &LiveSession::started, this, enable);
   connect(session_, &LiveSession::stopped, this, enable);
   enable();
+}
+
+void LiveController::setMethod(const QString& word) {
+  apfm::Parameters params = session_->parameters();
+  apfm::applyMethodWord(word.toStdString(), params);
+  session_->setParameters(params);
+  params_panel_->setParameters(params);
 }
 
 void LiveController::applyParameters() {
