@@ -60,7 +60,7 @@ TEST(BarnScore, AReferenceOfNulBytesIsRefusedAndAnEmptyOneSaid) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/optimal_paths.csv", std::ios::binary) << std::string(4096, '\0');
   try {
-    (void)barn.readReference(dir);
+    (void)barn.readReference(dir, nullptr);
     ADD_FAILURE() << "NUL bytes accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("optimal_paths.csv: byte 0: a NUL byte"),
