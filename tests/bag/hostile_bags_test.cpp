@@ -156,7 +156,8 @@ TEST_F(HostileBags, ChunksThatClaimGigabytesAllocateNothingForTheClaim) {
   McapBuilder b;
   std::string good = scanChannel() + McapBuilder::message(kScanChannel, 1, scan(1, 8));
   b.chunk(good, good.size(), "");
-  const std::string noise = randomBytes(300 << 10);
+  // 600 KB: 4096 times it passes 2 GiB, so that only the 256 MiB bound refuses the claim.
+  const std::string noise = randomBytes(600 << 10);
   // Random bytes claiming 2 GiB, four times, zstd and lz4; and a real bomb (zeros) of 200 MiB.
   for (int i = 0; i < 4; ++i) b.chunk(noise, std::uint64_t{2} << 30, i % 2 ? "lz4" : "zstd");
   b.chunk(zstdZeros(200u << 20), 200u << 20, "zstd");
@@ -166,7 +167,7 @@ TEST_F(HostileBags, ChunksThatClaimGigabytesAllocateNothingForTheClaim) {
   const std::string indexed = path("bombs.mcap"), linear = path("bombs_linear.mcap");
   McapBuilder::write(indexed, b.finish(summary));
   McapBuilder::write(linear, unfinished);
-  ASSERT_LT(fs::file_size(indexed), 2u << 20);
+  ASSERT_LT(fs::file_size(indexed), 3u << 20);
   for (const std::string& file : {indexed, linear}) {
     const std::string problem = ::apfm::test::inLimitedChild([&]() -> std::string {
       std::string warning;
