@@ -131,6 +131,10 @@ TEST(FastPlanner, MatchesReferenceOnCoarseAndMultiTurnScans) {
   compareOn({45, -179.0, 8.0}, 100, 9);
   compareOn({20, 0.0, 400.0}, 100, 10);
   compareOn({50, 10.0, 20.0}, 100, 11);  // covers more than one turn
+  // Issue 29: increments just short of a turn lay the beams as -0.01 and 0.5 degrees do, and
+  // take the runs (not the literal formula, quadratic in the beams): as exact as the reference.
+  compareOn({2000, -179.0, 359.99}, 10, 15);
+  compareOn({720, 0.0, -359.5}, 10, 16);
 }
 
 TEST(FastPlanner, MatchesReferenceOnTenThousandBeams) {
