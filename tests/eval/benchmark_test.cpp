@@ -201,6 +201,9 @@ TEST(BenchmarkReplayFile, RoundTripsAndRebuildsTheEvaluationsRun) {
 }  // namespace
 }  // namespace apfm::eval
 
+namespace apfm::eval {
+namespace {
+
 // BARN as its repository lays it out: world_N.world beside path_files/path_N.npy, no CSV. The
 // lengths measured from the cells are the CSV's (which was computed from the same files).
 TEST(BarnProtocol, ReferencePathsFromNpyAsTheCsv) {
@@ -251,3 +254,6 @@ TEST(NpyArray, ReadsTypesAndRejectsDamage) {
   fortran.replace(fortran.find("False"), 5, "True ");
   EXPECT_THROW(NpyArray::parse(fortran, "a.npy"), apfm::Error);
 }
+
+}  // namespace
+}  // namespace apfm::eval
