@@ -280,8 +280,8 @@ void FigureStyleTest::vectorMarkersAreOnePathPerSeries() {
   const QByteArray a = readAll(with_marks);
   const QByteArray b = readAll(without);
   // The three fields' markers (circles, diamonds, triangles every 8th beam): three paths more,
-  // each holding its 45 markers, and no image.
-  QCOMPARE(a.count("<path") - b.count("<path"), 3);
+  // each holding its 45 markers, and the legend's three samples show their marker: no image.
+  QCOMPARE(a.count("<path") - b.count("<path"), 6);
   QCOMPARE(a.count("<image"), 0);
   QVERIFY2(a.size() > b.size() + 3 * 45 * 20, qPrintable(QString::number(a.size() - b.size())));
 }

@@ -195,7 +195,7 @@ void LiveTest::windowOpensARoomAndRunsToTheEnd() {
   QTRY_VERIFY_WITH_TIMEOUT(!session->isRunning(), 60000);
   QVERIFY(session->status() != apfm::sim::NavigationStatus::kRunning);
   QVERIFY(controls->statusLabel()->text().contains(
-      QString::fromStdString(std::string(apfm::sim::statusName(session->status())))));
+      QString::fromStdString(apfm::sim::statusLabel(apfm::sim::statusName(session->status())))));
   QVERIFY(!controls->stepButton()->isEnabled());
   const int frames = window.model()->frameCount();
   controls->resetButton()->click();
