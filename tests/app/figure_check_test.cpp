@@ -7,6 +7,7 @@
 
 #include <QChartView>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
@@ -19,8 +20,10 @@
 #include "apfm/bag/run_reader.h"
 #include "apfm/run_resolver.h"
 #include "cdr_builder.h"
+#include "export/export_options.h"
 #include "export/plot_renderer.h"
 #include "figure_style.h"
+#include "panels/parameters_panel.h"
 #include "panels/room_panel.h"
 #include "panels/room_view.h"
 #include "run_model.h"
@@ -109,6 +112,8 @@ class FigureCheckTest : public QObject {
   void bagRoomHoldsRobotPathAndReturns();
   void returnsMapShowsWhatTheRobotSaw();
   void checkFindsWhatAReaderWouldSee();
+  void parametersShowEveryAllowedValue();
+  void pngAtPrintResolution();
 
  private:
   /// The model of case `name` (see figuresRead_data).
@@ -289,6 +294,36 @@ void FigureCheckTest::checkFindsWhatAReaderWouldSee() {
   round.setTickAnchor(0.0);
   round.setTickInterval(0.5);
   QVERIFY(figure_check::checkValueAxis(round, QStringLiteral("test")).isEmpty());
+}
+
+void FigureCheckTest::parametersShowEveryAllowedValue() {
+  // A BARN run: 30 m of range at 2 m/s, past the sliders' ends (12 m, 1 m/s).
+  ParametersPanel panel;
+  apfm::Parameters params;
+  params.range_max = 30.0;
+  params.speed = 2.0;
+  panel.setParameters(params);
+  QCOMPARE(panel.spinBox(QStringLiteral("range_max"))->value(), 30.0);
+  QCOMPARE(panel.spinBox(QStringLiteral("speed"))->value(), 2.0);
+  panel.spinBox(QStringLiteral("range_max"))->setValue(40.0);
+  QCOMPARE(panel.parameters().range_max, 40.0);
+}
+
+void FigureCheckTest::pngAtPrintResolution() {
+  RunModel model;
+  loadCase(model, QStringLiteral("room recording"));
+  PlotRenderer renderer(&model);
+  const QSize size(321, 234);
+  const QImage screen = renderer.image(QStringLiteral("forces"), size);
+  const QImage print = renderer.image(QStringLiteral("forces"), size, 600.0);
+  const double scale = 600.0 / renderer.resolution();
+  QCOMPARE(print.width(), static_cast<int>(std::lround(size.width() * scale)));
+  QCOMPARE(print.dotsPerMeterX(), static_cast<int>(std::lround(600.0 / 0.0254)));
+  QVERIFY(print.width() > 2 * screen.width());
+  QVERIFY(hasColour(print, Theme::light().total));
+  QCOMPARE(pngDpi(0.0, QStringLiteral("paper")), 600.0);
+  QCOMPARE(pngDpi(0.0, QStringLiteral("screen")), 0.0);
+  QCOMPARE(pngDpi(300.0, QStringLiteral("paper")), 300.0);
 }
 
 }  // namespace apfm::plotter
