@@ -1,8 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "apfm/bag/run_reader.h"
 #include "command.h"
@@ -60,6 +63,10 @@ nlohmann::json summarize(const Run& run) {
   return out;
 }
 
+/// Up to this many LaserScans, `inspect` reads a bag's scans for their stamps by default (a
+/// 20-minute bag at 10 Hz, about 0.1 s); beyond, it reads only the index, as it always did.
+constexpr std::uint64_t kStampScanLimit = 12000;
+
 /// The span of the scans' header stamps (what the plotter's time axis shows) beside the log
 /// time's `duration_s`, and a note when the two differ: a simulation's stamps run on its own
 /// clock, so a bag recorded over two hours of wall time may hold five minutes of simulated time.
@@ -95,16 +102,30 @@ void addInspectCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "inspect",
       "Print one JSON line about a file: for a ROS 2 bag its storage, files, duration and topics "
-      "(from its index or summary, without reading the messages); for a forces file or a "
-      "recording (JSON or MCAP) a summary of what the plotter's loader reads");
+      "(from its index or summary; and, see --stamps, its scans' header-stamp span); for a forces "
+      "file or a recording (JSON or MCAP) a summary of what the plotter's loader reads");
   auto file = std::make_shared<std::string>();
+  auto stamps = std::make_shared<std::string>("auto");
   cmd->add_option("file", *file, "Bag (folder, .db3, .mcap), forces file or recording")->required();
-  cmd->callback([file] {
+  cmd->add_option("--stamps", *stamps,
+                  "For a bag: read its scans for stamp_span_s (their header stamps' span): auto "
+                  "(when it holds at most " +
+                      std::to_string(kStampScanLimit) +
+                      " LaserScans, so that inspecting a long bag stays a read of its index), "
+                      "always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
+  cmd->callback([file, stamps] {
     std::string warning;
     if (const auto info = bag::inspectBag(*file, &warning)) {
       if (!warning.empty()) std::cerr << "apfm: warning: " << warning << '\n';
       nlohmann::json out = bagToJson(*info);
-      addStampSpan(out, *file, info->durationS());
+      std::uint64_t scans = 0;
+      for (const bag::TopicInfo& t : info->topics) {
+        if (t.type == "sensor_msgs/msg/LaserScan") scans += t.count;
+      }
+      if (*stamps == "always" || (*stamps == "auto" && scans <= kStampScanLimit)) {
+        addStampSpan(out, *file, info->durationS());
+      }
       std::cout << out.dump() << '\n';
       return;
     }
