@@ -1,5 +1,7 @@
 #include "live/robot_recording.h"
 
+#include <cmath>
+
 #include "apfm/bag/mcap_recording_writer.h"
 #include "apfm/error.h"
 #include "apfm/sim/recorder.h"
@@ -31,24 +33,36 @@ apfm::RecordingMeta RobotRecording::meta() const {
 
 void RobotRecording::addFrame(const apfm::Frame& frame, std::int64_t start_ns) {
   if (!journal_) {
-    start_ns_ = start_ns;
+    // A recording started during a session starts at its own first frame: frame 0 at time 0,
+    // its clock the frame's stamp.
+    offset_s_ = frame.time_s.value_or(0.0);
+    const std::int64_t first_ns =
+        start_ns + static_cast<std::int64_t>(std::llround(offset_s_ * 1e9));
+    start_ns_ = first_ns;
     journal_ = std::make_unique<apfm::sim::Recorder>(params_, nullptr);
     journal_->keepNoFrames();
     journal_->openJournal(path_);
     if (format_ == apfm::bag::RecordingFormat::kMcap) {
       mcap_ = std::make_unique<apfm::bag::McapRecordingWriter>(
-          path_, meta(), start_ns > 0 ? static_cast<std::uint64_t>(start_ns) : 0);
+          path_, meta(), first_ns > 0 ? static_cast<std::uint64_t>(first_ns) : 0);
     }
     run_.meta = meta();
-    run_.start_time_ns = start_ns;
+    run_.start_time_ns = first_ns;
   }
-  journal_->addFrame(frame);
+  const apfm::Frame* own = &frame;
+  apfm::Frame rebased;
+  if (offset_s_ != 0.0 && frame.time_s) {
+    rebased = frame;
+    rebased.time_s = *frame.time_s - offset_s_;
+    own = &rebased;
+  }
+  journal_->addFrame(*own);
   if (mcap_) {
-    mcap_->addFrame(frame);
+    mcap_->addFrame(*own);
     for (const PendingRaw& p : pending_) writeRaw(p.topic, p.type, p.definition, p.stamp_ns, p.cdr);
     pending_.clear();
   } else {
-    run_.frames.push_back(frame);
+    run_.frames.push_back(*own);
   }
   ++frames_;
 }

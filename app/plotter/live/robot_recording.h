@@ -27,9 +27,9 @@ namespace apfm::plotter {
 /// crash loses at most the frame in flight) and written atomically by finish(). A `.json` output
 /// is the JSON recording; a `.mcap` output is the layout `apfm resolve` writes, streamed as
 /// frames come, plus the robot's own messages as received on `/robot<topic>` (`/robot/scan`,
-/// `/robot/odom`: CDR with the schema the server advertised). Frame times count from the first
-/// scan's stamp, kept as the recording's start_time_ns. Nothing is on disk before the first frame.
-/// Qt-free; used on the connection's thread only.
+/// `/robot/odom`: CDR with the schema the server advertised). Frame times count from the
+/// recording's first frame, whose stamp is the recording's start_time_ns. Nothing is on disk before
+/// the first frame. Qt-free; used on the connection's thread only.
 class RobotRecording {
  public:
   /// Throws apfm::Error for an output that is neither `.json` nor `.mcap`.
@@ -72,6 +72,7 @@ class RobotRecording {
   std::unique_ptr<apfm::bag::McapRecordingWriter> mcap_;
   apfm::Run run_;  ///< a JSON recording's frames (an MCAP's are in the file)
   std::optional<std::int64_t> start_ns_;
+  double offset_s_ = 0.0;  ///< the session's time of the recording's first frame (seconds)
   std::vector<PendingRaw> pending_;
   std::size_t frames_ = 0;
 };
