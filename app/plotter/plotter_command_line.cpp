@@ -91,7 +91,8 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(frame_);
   parser_.addOption(theme_);
   addExportOptions(parser_);
-  for (const QCommandLineOption* option : {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
+  for (const QCommandLineOption* option :
+       {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
     parser_.addOption(*option);
   }
   // QGuiApplication's options that take a value, then its flags (QGuiApplication's
