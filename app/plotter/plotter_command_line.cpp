@@ -97,7 +97,8 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(theme_);
   parser_.addOption(method_);
   addExportOptions(parser_);
-  for (const QCommandLineOption* option : {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
+  for (const QCommandLineOption* option :
+       {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
     parser_.addOption(*option);
   }
   // QGuiApplication's options that take a value, then its flags (QGuiApplication's
