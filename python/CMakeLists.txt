@@ -28,6 +28,7 @@ pybind11_add_module(_apfm NO_EXTRAS
   src/py_solution.cpp
   src/load_function.cpp
   src/solve_function.cpp
+  src/py_planner.cpp
   src/simulate_function.cpp
   src/evaluate_function.cpp
 )

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,7 +35,7 @@ double turnDeg(const Frame& f, const Parameters& params) {
 }
 
 RunMetrics measure(const GeneratedRoom& room, const std::string& method, const Parameters& params,
-                   const sim::Navigator& nav) {
+                   const sim::Navigator& nav, bool external) {
   RunMetrics m;
   m.room = room.name;
   m.difficulty = room.difficulty;
@@ -68,7 +68,7 @@ RunMetrics measure(const GeneratedRoom& room, const std::string& method, const P
       frames.size() > 1 ? turn_sum / static_cast<double>(frames.size() - 1) : 0.0;
   // The planner's own time per scan, measured apart from the LiDAR and the robot: re-solved for
   // a method of fields, as the loop measured it for the others (stateful ones, exec planners).
-  if (methodByName(methodWord(params)).fields == nullptr) {
+  if (external || methodByName(methodWord(params)).fields == nullptr) {
     m.mean_compute_us = nav.planMeanUs();
     m.max_compute_us = nav.planMaxUs();
     return m;
@@ -93,7 +93,6 @@ RunMetrics measure(const GeneratedRoom& room, const std::string& method, const P
 
 Evaluator::Evaluator(std::vector<std::string> methods, Parameters params, int jobs)
     : methods_(std::move(methods)), params_(std::move(params)), jobs_(jobs) {
-  if (methods_.empty()) throw Error("no method to evaluate");
   for (const auto& m : methods_) parametersFor(m).validate();
   if (jobs_ <= 0) jobs_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
@@ -101,8 +100,18 @@ Evaluator::Evaluator(std::vector<std::string> methods, Parameters params, int jo
 Parameters Evaluator::parametersFor(const std::string& method) const {
   const auto it = per_method_.find(method);
   Parameters p = it != per_method_.end() ? it->second : params_;
-  applyMethodWord(method, p);  // a clear error for a typo
+  if (!external_.contains(method)) applyMethodWord(method, p);  // a clear error for a typo
   return p;
+}
+
+void Evaluator::addExternalMethod(std::string name,
+                                  std::function<std::unique_ptr<ExternalPlanner>()> make) {
+  if (std::find(methods_.begin(), methods_.end(), name) != methods_.end()) {
+    throw Error("method '" + name + "' is evaluated twice");
+  }
+  external_[name] = std::move(make);
+  methods_.push_back(std::move(name));
+  parametersFor(methods_.back()).validate();
 }
 
 void Evaluator::setRecordFormat(const std::string& format) {
@@ -114,7 +123,10 @@ void Evaluator::setRecordFormat(const std::string& format) {
 
 RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& method) const {
   const Parameters params = parametersFor(method);
-  sim::Navigator nav(room.room, params);
+  const auto external = external_.find(method);
+  sim::Navigator nav = external == external_.end()
+                           ? sim::Navigator(room.room, params)
+                           : sim::Navigator(room.room, params, external->second());
   nav.run();
   if (nav.status() == sim::NavigationStatus::kPlannerError) {
     // One line, then the evaluation goes on: the row records the status.
@@ -130,10 +142,12 @@ RunMetrics Evaluator::runOne(const GeneratedRoom& room, const std::string& metho
                     (room.name + "_" + methodFileWord(method) + record_extension_))
                        .string());
   }
-  return measure(room, method, params, nav);
+  return measure(room, method, params, nav, external != external_.end());
 }
 
 std::vector<RunMetrics> Evaluator::run(const std::vector<GeneratedRoom>& rooms) const {
+  // Checked here, not when built: addExternalMethod may add the only one.
+  if (methods_.empty()) throw Error("no method to evaluate");
   if (!record_dir_.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(record_dir_, ec);

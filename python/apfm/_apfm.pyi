@@ -1,7 +1,7 @@
 """Type stubs of apfm's extension module (see apfm/__init__.py)."""
 
 import os
-from typing import Any, Iterable, Mapping, Optional, Sequence, Union
+from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -94,23 +94,46 @@ def resolve(run: Run, params: Params = None, **overrides: Any) -> Run:
 def solve(scan: Scan, params: Params = None, **overrides: Any) -> Solution:
     """Solves one scan, as `apfm fields` does."""
 
+Request = dict[str, Any]
+"""The exec protocol's request (README, "Your own planner"): step, time_s, pose {x, y, yaw_deg},
+goal {x, y} or None, robot {name, footprint, max_speed, max_turn_rate_deg_s, ...}, scan
+{angle_min_deg, angle_increment_deg, range_min, range_max, ranges (m, None: no return)}."""
+Answer = Mapping[str, Any]
+"""{"safe_angle_deg": H} (turn by H, drive speed * step_time, face the goal again) or
+{"v": m/s, "w": rad/s} (an exact arc for step_time, clamped to the robot's limits); optionally
+"fields" {angle_deg, total, repulsive, attractive} and "debug" {name: number}."""
+Planner = Callable[[Request], Answer]
+
 def simulate(
     room: Union[PathLike, Mapping[str, Any]],
     params: Params = None,
+    planner: Optional[Planner] = None,
     start: Optional[Sequence[float]] = None,
     goal: Optional[Sequence[float]] = None,
     method: Optional[str] = None,
     model_paths: Sequence[str] = ...,
     **overrides: Any,
 ) -> Run:
-    """Runs the navigation loop in a room or world, as `apfm simulate` does."""
+    """Runs the navigation loop in a room or world, as `apfm simulate` does.
+
+    planner: a callable taking the exec protocol's request dict and returning its answer dict,
+    called once a step with the GIL held (the loop runs without it). An exception or a bad
+    answer ends the run as status planner_error, the frames before kept (a RuntimeWarning
+    names the step and why). method: a word of the method registry (laplace, gaussian, sech,
+    logistic, apf, dwa, vfh, ftg, exec:COMMAND); not with planner."""
 
 def evaluate(
     rooms: Union[PathLike, Sequence[PathLike]],
     benchmark: Optional[str] = None,
     methods: Union[None, str, Iterable[str]] = None,
     params: Params = None,
+    planner: Optional[Planner] = None,
     jobs: Optional[int] = None,
     model_paths: Sequence[str] = ...,
 ) -> list[dict[str, Any]]:
-    """The rows of results.csv, as `apfm evaluate --rooms` writes them."""
+    """The rows of results.csv, as `apfm evaluate --rooms` writes them.
+
+    methods: words of the method registry (default laplace, or none with a planner). planner:
+    as simulate's, evaluated after the methods, its rows' method python:NAME (its
+    __qualname__). With jobs > 1 the runs go in parallel but the calls of a Python planner
+    take turns on the GIL."""

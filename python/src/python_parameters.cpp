@@ -4,7 +4,7 @@
 
 #include "apfm/error.h"
 #include "apfm/json_file.h"
-#include "apfm/kernel.h"
+#include "apfm/method_registry.h"
 #include "apfm/parameters_file.h"
 #include "python_json.h"
 
@@ -84,17 +84,18 @@ Parameters callParameters(const py::object& params, const py::dict& overrides,
       p.range_max = number(value, name);
     } else if (name == "kernel") {
       p.kernel = text(value, name);
-    } else if (name == "method") {
-      // One word for a method, as evaluate names them: a kernel is APFM with that kernel.
-      const std::string method = text(value, name);
-      const std::vector<std::string> kernels = kernelNames();
-      if (std::find(kernels.begin(), kernels.end(), method) != kernels.end()) {
-        p.method = "apfm";
-        p.kernel = method;
-      } else {
-        p.method = method;  // apfm, apf, or a typo that validate() names as --method's
-      }
     }
+  }
+  if (overrides.contains("method")) {
+    // One word of the method registry, as --method takes it ("apfm": APFM with the kernel
+    // keyword's kernel); a kernel keyword then beats a kernel word, as --kernel does.
+    const std::string method = text(overrides["method"], "method");
+    if (method == "apfm") {
+      p.method = "apfm";
+    } else {
+      applyMethodWord(method, p);
+    }
+    if (overrides.contains("kernel")) p.kernel = text(overrides["kernel"], "kernel");
   }
   if (validate) p.validate();
   return p;

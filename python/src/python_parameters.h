@@ -23,8 +23,8 @@ std::string parametersSource(const py::object& params);
 
 /// The parameters of a call, in the command line's order (method_options.h): `base`, then
 /// `params` (as parametersJson reads it), then the sensor's own range, then `overrides` (keyword
-/// arguments named as a parameters file's keys). An override `method` may also be one word as
-/// `evaluate` names methods: a kernel (laplace, gaussian, sech, logistic: APFM with it) or apf.
+/// arguments named as a parameters file's keys). An override `method` is one word of the method
+/// registry (laplace, ..., dwa, exec:COMMAND), or "apfm" for the APFM with `kernel`'s kernel.
 /// Validated unless `validate` is false (for a caller whose planner validates them, as
 /// makePlanner does, with the same message). Throws apfm::Error naming the place ("keyword
 /// arguments: bogus: ...") or, for a bad value of a flag's key, validate()'s message.

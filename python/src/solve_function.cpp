@@ -94,7 +94,8 @@ direction (apfm.Solution).
 params: None (the paper's Table 2), a dict as a parameters file holds it, or its path. The
 scan's range_max is the sensor's and beats it; keyword overrides beat both: threshold=,
 gamma=, goal_deg=, robot_width=, range_max=, kernel= (laplace, gaussian, sech, logistic),
-method= (apfm, apf, or a kernel's name), and any other parameters-file key.
+method= (a method with fields: laplace, gaussian, sech, logistic, apf; apfm: kernel='s), and
+any other parameters-file key.
 Raises apfm.Error naming a bad parameter.)doc");
 }
 

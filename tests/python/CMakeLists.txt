@@ -17,7 +17,7 @@ if(APFM_SANITIZE)
        ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
 endif()
 
-foreach(name load solve simulate evaluate errors dask notebook)
+foreach(name load solve simulate evaluate errors dask notebook planner)
   add_test(NAME python_${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py

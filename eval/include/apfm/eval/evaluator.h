@@ -3,12 +3,14 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "apfm/eval/room_generator.h"
 #include "apfm/eval/run_metrics.h"
+#include "apfm/external_planner.h"
 #include "apfm/parameters.h"
 
 namespace apfm::eval {
@@ -18,8 +20,9 @@ namespace apfm::eval {
 /// threads: the same inputs give the same rows, timings apart.
 class Evaluator {
  public:
-  /// `methods`: kernel names and/or "apf" (throws apfm::Error for an unknown one). `params` is
-  /// the base every run starts from; `jobs` <= 0 uses every core.
+  /// `methods`: words of the method registry (throws apfm::Error for an unknown one; run()
+  /// throws when there is no method at all). `params` is the base every run starts from;
+  /// `jobs` <= 0 uses every core.
   Evaluator(std::vector<std::string> methods, Parameters params, int jobs = 0);
 
   /// The parameters of each named method (a benchmark's), instead of `params`; parametersFor
@@ -27,6 +30,12 @@ class Evaluator {
   void setMethodParameters(std::map<std::string, Parameters> per_method) {
     per_method_ = std::move(per_method);
   }
+  /// A method outside the registry (a Python callable, ...), evaluated after the named ones: its
+  /// rows are named `name`, its runs take the base parameters (or setMethodParameters' for
+  /// `name`) and ask a planner `make` builds for each run, on the worker threads (so `make` and
+  /// the planners must be safe to use from several threads). Throws apfm::Error for a name
+  /// already evaluated.
+  void addExternalMethod(std::string name, std::function<std::unique_ptr<ExternalPlanner>()> make);
   /// Writes each run's recording (`<room>_<method>.mcap` or `.json`, see setRecordFormat) and
   /// each room file into `dir` (created if needed).
   void setRecordDir(std::string dir) { record_dir_ = std::move(dir); }
@@ -51,6 +60,7 @@ class Evaluator {
   Parameters params_;
   int jobs_;
   std::map<std::string, Parameters> per_method_;
+  std::map<std::string, std::function<std::unique_ptr<ExternalPlanner>()>> external_;
   std::string record_dir_;
   std::string record_extension_ = ".mcap";
   bool record_only_failures_ = false;
