@@ -1,7 +1,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <memory>
 
 #include "apfm/error.h"
 #include "apfm/eval/evaluator.h"
@@ -9,6 +11,7 @@
 #include "apfm/eval/room_generator.h"
 #include "apfm/eval/statistics.h"
 #include "apfm/eval/summary.h"
+#include "apfm/external_planner.h"
 #include "apfm/sim/cylinder.h"
 #include "apfm/sim/room_file.h"
 
@@ -119,6 +122,48 @@ TEST(Evaluator, DeterministicWhateverTheThreadsAndShards) {
     EXPECT_LE(r.path_efficiency, 1.0);
     EXPECT_GT(r.steps, 0);
   }
+}
+
+// A planner outside the registry: it answers "straight on" until step `fail_at`, then fails.
+class StraightOn final : public ExternalPlanner {
+ public:
+  explicit StraightOn(int fail_at) : fail_at_(fail_at) {}
+  nlohmann::json answer(const nlohmann::json& request) override {
+    if (request["step"].get<int>() == fail_at_) throw PlannerError("raised ValueError: enough");
+    return {{"safe_angle_deg", 0.0}};
+  }
+
+ private:
+  int fail_at_;
+};
+
+TEST(Evaluator, AnExternalMethodIsEvaluatedAfterTheNamedOnes) {
+  const auto rooms = RoomGenerator("mixed", 7).generate(0, 2);
+  Evaluator e({"laplace"}, Parameters{}, 2);
+  std::atomic<int> made{0};
+  e.addExternalMethod("python:straight", [&made] {
+    ++made;
+    return std::make_unique<StraightOn>(3);
+  });
+  const auto rows = e.run(rooms);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(made.load(), 2);  // one planner per run
+  for (std::size_t i : {1u, 3u}) {
+    EXPECT_EQ(rows[i].method, "python:straight");
+    EXPECT_EQ(rows[i].room, rows[i - 1].room);
+    // Ended by the planner at step 3 unless the room ended the run first, the frames kept.
+    if (rows[i].status == "planner_error") EXPECT_EQ(rows[i].steps, 3) << i;
+  }
+  EXPECT_THROW(e.addExternalMethod("laplace", [] { return std::make_unique<StraightOn>(0); }),
+               Error);
+  // The external method alone is a method enough.
+  Evaluator alone({}, Parameters{}, 1);
+  alone.addExternalMethod("python:straight", [] { return std::make_unique<StraightOn>(0); });
+  const auto lone = alone.run(rooms);
+  ASSERT_EQ(lone.size(), 2u);
+  EXPECT_EQ(lone[0].status, "planner_error");
+  EXPECT_EQ(lone[0].steps, 0);
+  EXPECT_THROW(Evaluator({}, Parameters{}, 1).run(rooms), Error);
 }
 
 TEST(ResultsCsv, RoundTripsExactly) {

@@ -218,3 +218,16 @@ def test_evaluate_with_a_planner(tmp_path, capfd):
     assert [r["method"] for r in rows] == ["python:test_evaluate_with_a_planner.<locals>.fails"] * 2
     assert [(r["status"], r["steps"]) for r in rows] == [("planner_error", 1)] * 2
     assert "step 1: raised KeyError: 'x'" in capfd.readouterr().err
+
+
+def test_ctrl_c_in_the_planner_stops_the_call():
+    def planner(req):
+        if req["step"] == 2:
+            raise KeyboardInterrupt
+        return {"safe_angle_deg": 0.0}
+
+    with pytest.raises(KeyboardInterrupt):
+        apfm.simulate(OPEN, planner=planner, max_steps=10)
+    with pytest.raises(KeyboardInterrupt):
+        apfm.evaluate([SAMPLES / "rooms" / "corridor.json", SAMPLES / "rooms" / "u_trap.json"],
+                      planner=planner, jobs=2)
