@@ -87,8 +87,10 @@ void addSimulateCommand(CLI::App& app) {
     for (const auto& w : warnings) std::cerr << "apfm: warning: " << w << '\n';
     recorder.stream(opt->out);
     while (true) {
+      const std::size_t before = navigator.frameCount();
       const bool more = navigator.step();
-      recorder.addFrame(navigator.frames().back());
+      // A step whose planner failed records no frame (at step 0 there is none to repeat).
+      if (navigator.frameCount() > before) recorder.addFrame(navigator.frames().back());
       if (!more) break;
       if (const int signal_number = g_stop_signal) {
         std::cerr << "apfm: simulate: stopped by "

@@ -30,7 +30,12 @@ nlohmann::json PyPlanner::answer(const nlohmann::json& request) {
   } catch (py::error_already_set& e) {
     if (e.matches(PyExc_KeyboardInterrupt) && interrupted_) *interrupted_ = true;
     // One line: the exception's type and message, without pybind11's traceback.
-    std::string text = py::str(e.value()).cast<std::string>();
+    std::string text;
+    try {
+      text = py::str(e.value()).cast<std::string>();
+    } catch (const py::error_already_set&) {
+      text = "(its message cannot be shown)";  // its __str__ raised too
+    }
     std::replace(text.begin(), text.end(), '\n', ' ');
     const std::string type = e.type().attr("__name__").cast<std::string>();
     throw PlannerError("raised " + type + (text.empty() ? "" : ": " + text));

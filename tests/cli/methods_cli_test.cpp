@@ -94,6 +94,14 @@ TEST(MethodsCli, AFailingPlannerIsPlannerErrorAndEvaluateGoesOn) {
   const auto rec = nlohmann::json::parse(in);
   EXPECT_EQ(rec["forces"].size(), 1u);
   EXPECT_EQ(rec["meta"]["status"], "planner_error");
+  // A planner that fails at once leaves a recording of no frame (no crash, no frame repeated).
+  const Result at_once =
+      apfm::test::runApfm("simulate --room " + sample("rooms/cluttered.json") + " --out " + run +
+                          " --method " + quoted("exec:/usr/bin/false"));
+  ASSERT_EQ(at_once.exit_code, 0) << at_once.err;
+  EXPECT_THAT(at_once.err, HasSubstr("step 0: "));
+  std::ifstream again(run);
+  EXPECT_EQ(nlohmann::json::parse(again)["forces"].size(), 0u);
 
   const std::string csv = temp("dies.csv");
   const Result eval =

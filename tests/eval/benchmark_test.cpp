@@ -61,7 +61,7 @@ TEST(BarnScore, AReferenceOfNulBytesIsRefusedAndAnEmptyOneSaid) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/optimal_paths.csv", std::ios::binary) << std::string(4096, '\0');
   try {
-    (void)barn.readReference(dir);
+    (void)barn.readReference(dir, nullptr);
     ADD_FAILURE() << "NUL bytes accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("optimal_paths.csv: byte 0: a NUL byte"),
@@ -220,9 +220,6 @@ TEST(BenchmarkReplayFile, RoundTripsAndRebuildsTheEvaluationsRun) {
   fs::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace apfm::eval
-
 // BARN as its repository lays it out: world_N.world beside path_files/path_N.npy, no CSV. The
 // lengths measured from the cells are the CSV's (which was computed from the same files).
 TEST(BarnProtocol, ReferencePathsFromNpyAsTheCsv) {
@@ -273,3 +270,6 @@ TEST(NpyArray, ReadsTypesAndRejectsDamage) {
   fortran.replace(fortran.find("False"), 5, "True ");
   EXPECT_THROW(NpyArray::parse(fortran, "a.npy"), apfm::Error);
 }
+
+}  // namespace
+}  // namespace apfm::eval

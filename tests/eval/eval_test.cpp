@@ -152,7 +152,9 @@ TEST(Evaluator, AnExternalMethodIsEvaluatedAfterTheNamedOnes) {
     EXPECT_EQ(rows[i].method, "python:straight");
     EXPECT_EQ(rows[i].room, rows[i - 1].room);
     // Ended by the planner at step 3 unless the room ended the run first, the frames kept.
-    if (rows[i].status == "planner_error") EXPECT_EQ(rows[i].steps, 3) << i;
+    if (rows[i].status == "planner_error") {
+      EXPECT_EQ(rows[i].steps, 3) << i;
+    }
   }
   EXPECT_THROW(e.addExternalMethod("laplace", [] { return std::make_unique<StraightOn>(0); }),
                Error);

@@ -231,3 +231,16 @@ def test_ctrl_c_in_the_planner_stops_the_call():
     with pytest.raises(KeyboardInterrupt):
         apfm.evaluate([SAMPLES / "rooms" / "corridor.json", SAMPLES / "rooms" / "u_trap.json"],
                       planner=planner, jobs=2)
+
+
+def test_an_exception_whose_message_raises_too():
+    class Odd(Exception):
+        def __str__(self):
+            raise TypeError("no")
+
+    def planner(req):
+        raise Odd()
+
+    with pytest.warns(RuntimeWarning, match="step 0: raised Odd: .its message cannot be shown"):
+        run = apfm.simulate(OPEN, planner=planner)
+    assert run.status == "planner_error"
