@@ -89,7 +89,7 @@ void addSimulateCommand(CLI::App& app) {
     while (true) {
       const std::size_t before = navigator.frameCount();
       const bool more = navigator.step();
-      // A step that failed in the planner records no frame (planner_error).
+      // A step whose planner failed records no frame (at step 0 there is none to repeat).
       if (navigator.frameCount() > before) recorder.addFrame(navigator.frames().back());
       if (!more) break;
       if (const int signal_number = g_stop_signal) {

@@ -167,12 +167,6 @@ TEST(BarnProtocol, ShardsMergedEqualOneRun) {
   EXPECT_EQ(a.benchmarkTable(), b.benchmarkTable());
 }
 
-}  // namespace
-}  // namespace apfm::eval
-
-namespace apfm::eval {
-namespace {
-
 TEST(BenchmarkReplayFile, RoundTripsAndRebuildsTheEvaluationsRun) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("apfm_replay_" + std::to_string(::getpid()));
@@ -219,12 +213,6 @@ TEST(BenchmarkReplayFile, RoundTripsAndRebuildsTheEvaluationsRun) {
   }
   fs::remove_all(dir);
 }
-
-}  // namespace
-}  // namespace apfm::eval
-
-namespace apfm::eval {
-namespace {
 
 // BARN as its repository lays it out: world_N.world beside path_files/path_N.npy, no CSV. The
 // lengths measured from the cells are the CSV's (which was computed from the same files).
