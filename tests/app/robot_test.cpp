@@ -29,7 +29,11 @@ class TestServer {
  public:
   explicit TestServer(const QStringList& args) {
     process_.setProgram(QStringLiteral(APFM_NODE_EXE));
-    process_.setArguments(QStringList{QStringLiteral(APFM_TEST_SERVER_JS)} + args);
+    // --exit-with-stdin: should this test crash, its server goes too (an orphan would hold
+    // ctest's output pipe open until the test's timeout).
+    process_.setArguments(
+        QStringList{QStringLiteral(APFM_TEST_SERVER_JS), QStringLiteral("--exit-with-stdin")} +
+        args);
     process_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     process_.start();
     QByteArray line;

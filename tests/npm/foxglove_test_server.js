@@ -17,6 +17,8 @@
 //   --only TOPIC,...   advertise only these topics of the bag
 //   --plain-http       no WebSocket at all: an HTTP server answering 200
 //   --not-foxglove     a WebSocket server whose first message is not serverInfo
+//   --exit-with-stdin  exit when standard input closes: the test that started it holds that
+//                      pipe, so a test that crashes takes its server with it
 //   --synthetic HZ,BEAMS  no bag: a robot driving circles about a pillar in a 6 m square room,
 //                      live (stamped now): LaserScans of BEAMS beams at HZ, odometry at 30 Hz,
 //                      serialized by the reference CDR writer (for the screenshot and benchmark)
@@ -49,6 +51,7 @@ function parseArgs(argv) {
     else if (k === "--plain-http") a.plainHttp = true;
     else if (k === "--not-foxglove") a.notFoxglove = true;
     else if (k === "--synthetic") a.synthetic = v().split(",").map(Number);
+    else if (k === "--exit-with-stdin") a.exitWithStdin = true;
     else throw new Error("unknown option " + k);
   }
   return a;
@@ -86,6 +89,11 @@ function listen(server) {
 
 async function main() {
   const args = parseArgs(process.argv);
+  if (args.exitWithStdin) {
+    process.stdin.on("end", () => process.exit(0));
+    process.stdin.on("error", () => process.exit(0));
+    process.stdin.resume();
+  }
   if (args.plainHttp) {
     const server = http.createServer((req, res) => { res.writeHead(200); res.end("hello\n"); });
     await listen(server);

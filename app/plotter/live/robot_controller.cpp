@@ -189,11 +189,13 @@ void RobotController::disconnectFromRobot() {
   }
   thread_->quit();
   thread_->wait();
-  // The recording's result came as a queued signal: deliver it before the connection goes.
+  // The thread's end deleted the connection (deleteLater on finished): the queued signals
+  // delivered below (the recording's result, its last state) must not read it.
+  connection_ = nullptr;
+  // The recording's result came as a queued signal: deliver it before the thread goes.
   QCoreApplication::sendPostedEvents(this);
   delete thread_;
   thread_ = nullptr;
-  connection_ = nullptr;
   recording_path_.clear();
   status_timer_.stop();
   if (connect_action_) {
