@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "apfm/error.h"
+#include "apfm/method_planner.h"
 #include "apfm/quoted.h"
 #include "methods.h"
 
@@ -23,6 +24,7 @@ namespace apfm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr auto kSpin = std::chrono::microseconds(40);  ///< see exchange()
 
 int millisLeft(Clock::time_point deadline) {
   const auto left =
@@ -184,7 +186,25 @@ void ExecPlanner::fail(const std::string& what) {
   throw PlannerError(what);
 }
 
+void ExecPlanner::failTimeout() {
+  fail("the planner " + quotedExcerpt(program_) + " gave no answer within " + number(timeout_s_) +
+       " s (--planner-timeout)");
+}
+
 nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
+  line_ = request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  line_ += '\n';
+  return exchange();
+}
+
+nlohmann::json ExecPlanner::answerRequest(const PlannerRequest& request) {
+  line_.clear();
+  appendPlannerRequestLine(request, line_);
+  line_ += '\n';
+  return exchange();
+}
+
+nlohmann::json ExecPlanner::exchange() {
   if (!start_error_.empty()) {
     failed_ = true;
     throw PlannerError(start_error_);
@@ -192,14 +212,9 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
   if (to_child_ < 0) throw PlannerError("the planner has ended");
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s_));
-  const std::string timeout_text = "the planner " + quotedExcerpt(program_) +
-                                   " gave no answer within " + number(timeout_s_) +
-                                   " s (--planner-timeout)";
-  std::string line = request.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  line += '\n';
-  for (std::size_t sent = 0; sent < line.size();) {
+  for (std::size_t sent = 0; sent < line_.size();) {
     const ssize_t n =
-        send(to_child_, line.data() + sent, line.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
+        send(to_child_, line_.data() + sent, line_.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n > 0) {
       sent += static_cast<std::size_t>(n);
       continue;
@@ -208,7 +223,7 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
       pollfd p{to_child_, POLLOUT, 0};
       const int left = millisLeft(deadline);
-      if (left == 0 || poll(&p, 1, left) == 0) fail(timeout_text);
+      if (left == 0 || poll(&p, 1, left) == 0) failTimeout();
       continue;
     }
     fail("the planner " + quotedExcerpt(program_) + " " + exitText() + " (reading its request)");
@@ -231,12 +246,26 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
       fail("the planner's answer line is longer than " + std::to_string(kMaxAnswerBytes >> 20) +
            " MiB");
     }
+    char chunk[65536];
+    // A planner that answers at once does so within tens of microseconds: ask again for a
+    // moment before sleeping in poll(), since waking a sleeping thread on a busy or virtual
+    // machine costs about as much again.
+    // The cost: at most kSpin of CPU a step when the planner is slower than that.
+    const auto spin_until = Clock::now() + kSpin;
+    ssize_t got = -1;
+    while (Clock::now() < spin_until) {
+      got = recv(from_child_, chunk, sizeof chunk, MSG_DONTWAIT);
+      if (got >= 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) break;
+    }
+    if (got > 0) {
+      buffer_.append(chunk, static_cast<std::size_t>(got));
+      continue;
+    }
     pollfd p{from_child_, POLLIN, 0};
     const int left = millisLeft(deadline);
     const int ready = left == 0 ? 0 : poll(&p, 1, left);
     if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) fail(timeout_text);
-    char chunk[65536];
+    if (ready <= 0) failTimeout();
     const ssize_t n = recv(from_child_, chunk, sizeof chunk, MSG_DONTWAIT);
     if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
     if (n <= 0)

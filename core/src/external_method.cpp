@@ -3,6 +3,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/method_planner.h"
+#include "json_text_writer.h"
 
 namespace apfm {
 namespace {
@@ -58,7 +59,7 @@ class ExternalMethod final : public MethodPlanner {
   explicit ExternalMethod(std::unique_ptr<ExternalPlanner> planner)
       : planner_(std::move(planner)) {}
   void plan(const PlannerRequest& request, PlannerCommand& out) override {
-    const nlohmann::json answer = planner_->answer(plannerRequestJson(request));
+    const nlohmann::json answer = planner_->answerRequest(request);
     readPlannerAnswer(answer, *request.scan, out);
   }
   bool facesGoal() const override { return false; }
@@ -68,6 +69,62 @@ class ExternalMethod final : public MethodPlanner {
 };
 
 }  // namespace
+
+nlohmann::json ExternalPlanner::answerRequest(const PlannerRequest& request) {
+  return answer(plannerRequestJson(request));
+}
+
+void appendPlannerRequestLine(const PlannerRequest& request, std::string& out) {
+  const Scan& scan = *request.scan;
+  const Parameters& params = *request.params;
+  // Keys in nlohmann's (sorted) order, so that the bytes are plannerRequestJson's dump().
+  JsonTextWriter w(out, -1);
+  w.beginObject();
+  w.key("goal");
+  if (request.goal_world) {
+    w.beginObject();
+    w.key("x");
+    w.number(request.goal_world->x());
+    w.key("y");
+    w.number(request.goal_world->y());
+    w.endObject();
+  } else {
+    w.value(nullptr);
+  }
+  w.key("pose");
+  w.beginObject();
+  w.key("x");
+  w.number(request.pose_world.x_m);
+  w.key("y");
+  w.number(request.pose_world.y_m);
+  w.key("yaw_deg");
+  w.number(request.pose_world.yaw_rad * kRadToDeg);
+  w.endObject();
+  w.key("robot");
+  // The model's name comes from a user's file: invalid UTF-8 is replaced, as the old dump did.
+  w.raw(robotJson(params.robot, params)
+            .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  w.key("scan");
+  w.beginObject();
+  w.key("angle_increment_deg");
+  w.number(scan.increment_rad * kRadToDeg);
+  w.key("angle_min_deg");
+  w.number(scan.angle_min_rad * kRadToDeg);
+  w.key("range_max");
+  w.number(scan.range_max_m.value_or(params.range_max));
+  w.key("range_min");
+  w.number(params.robot.lidar_range_min_m);
+  w.key("ranges");
+  w.beginArray();
+  for (const double r : scan.ranges_m) w.number(r);  // a no return (non-finite) is null
+  w.endArray();
+  w.endObject();
+  w.key("step");
+  w.integer(static_cast<long long>(request.step));
+  w.key("time_s");
+  w.number(request.time_s);
+  w.endObject();
+}
 
 nlohmann::json plannerRequestJson(const PlannerRequest& request) {
   const Scan& scan = *request.scan;

@@ -70,6 +70,11 @@ void JsonTextWriter::integer(long long value) {
   out_ += std::to_string(value);
 }
 
+void JsonTextWriter::raw(std::string_view json_text) {
+  beforeValue();
+  out_ += json_text;
+}
+
 void JsonTextWriter::value(const nlohmann::json& value) {
   if (value.is_object() && !value.empty()) {
     beginObject();

@@ -26,6 +26,8 @@ class JsonTextWriter {
   void integer(long long value);
   /// Any small document, laid out as dump() would at this depth.
   void value(const nlohmann::json& value);
+  /// A value already written as JSON text by the caller (compact writers only).
+  void raw(std::string_view json_text);
 
  private:
   void beforeValue();

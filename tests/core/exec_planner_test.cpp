@@ -5,8 +5,10 @@
 #include <signal.h>
 
 #include <cerrno>
+#include <limits>
 
 #include "apfm/error.h"
+#include "apfm/method_planner.h"
 #include "temp_files.h"
 
 namespace apfm {
@@ -46,6 +48,61 @@ for line in sys.stdin:
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(planner.answer({{"step", k}}), (nlohmann::json{{"safe_angle_deg", k * 10}}));
   }
+}
+
+// The exec planner writes its request straight from the loop's request; it must be the very line
+// the protocol's JSON object dumps to, whatever the request holds.
+TEST(PlannerRequestLineTest, IsTheRequestObjectsDumpByteForByte) {
+  Parameters params;
+  Scan scan;
+  scan.angle_min_rad = -3.1;
+  scan.increment_rad = 0.0174532925199432957;
+  scan.ranges_m = {0.5,
+                   1.0 / 3.0,
+                   std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN(),
+                   3.4999998569488525,
+                   1e-7,
+                   12345.5};
+  PlannerRequest request;
+  request.step = 41;
+  request.time_s = 4.1000000000000005;
+  request.pose_world = Pose2D{2.19, -1.1, 0.7};
+  request.scan = &scan;
+  request.params = &params;
+  const auto lineOf = [&] {
+    std::string line = "kept:";
+    appendPlannerRequestLine(request, line);
+    return line;
+  };
+  EXPECT_EQ(lineOf(), "kept:" + plannerRequestJson(request).dump());
+  request.goal_world = Eigen::Vector2d(-0.25, 7.0);
+  scan.range_max_m = 3.5;
+  params.robot.name = "bad\xff\"name\"";
+  params.robot.footprint_m = {{0.1, 0.1}, {-0.1, 0.1}, {-0.1, -0.1}};
+  EXPECT_EQ(lineOf(), "kept:" + plannerRequestJson(request).dump(
+                                    -1, ' ', false, nlohmann::json::error_handler_t::replace));
+  scan.ranges_m.clear();
+  EXPECT_EQ(lineOf(), "kept:" + plannerRequestJson(request).dump(
+                                    -1, ' ', false, nlohmann::json::error_handler_t::replace));
+}
+
+TEST(ExecPlannerTest, SendsTheRequestLineItWasGiven) {
+  test::TempDir dir;
+  ExecPlanner planner(script(dir, R"(
+for line in sys.stdin:
+    print(json.dumps({"line": line}), flush=True)
+)"),
+                      5.0);
+  Parameters params;
+  Scan scan;
+  scan.increment_rad = 0.5;
+  scan.ranges_m = {1.25, std::numeric_limits<double>::infinity()};
+  PlannerRequest request;
+  request.step = 3;
+  request.scan = &scan;
+  request.params = &params;
+  EXPECT_EQ(planner.answerRequest(request).at("line"), plannerRequestJson(request).dump() + "\n");
 }
 
 TEST(ExecPlannerTest, AProgramThatCannotStartFailsAtItsFirstAnswer) {

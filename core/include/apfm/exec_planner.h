@@ -32,11 +32,16 @@ class ExecPlanner final : public ExternalPlanner {
   ExecPlanner& operator=(const ExecPlanner&) = delete;
 
   nlohmann::json answer(const nlohmann::json& request) override;
+  /// Writes the request line straight from the loop's request (appendPlannerRequestLine).
+  nlohmann::json answerRequest(const PlannerRequest& request) override;
   /// The child's process id (-1 when it could not be started or has been ended).
   pid_t pid() const { return pid_; }
 
  private:
+  /// Sends `line_` (one request, its newline included) and reads one answer line.
+  nlohmann::json exchange();
   [[noreturn]] void fail(const std::string& what);
+  [[noreturn]] void failTimeout();
   /// Ends the child: closes our end, then waits up to `grace_s` before killing it.
   void end(double grace_s);
   std::string exitText();
@@ -49,6 +54,7 @@ class ExecPlanner final : public ExternalPlanner {
   pid_t pid_ = -1;
   int exit_status_ = -1;  ///< waitpid's status once reaped
   std::string buffer_;    ///< bytes read past the last answer line
+  std::string line_;      ///< the request being sent, reused from step to step
   bool failed_ = false;
 };
 

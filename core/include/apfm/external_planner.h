@@ -7,6 +7,8 @@
 
 namespace apfm {
 
+struct PlannerRequest;
+
 /// A planner that lives outside this program and speaks the exec protocol (README, "Your own
 /// planner"): each step the navigation loop hands it one request and takes one answer, both as
 /// the JSON objects the protocol's lines hold. `exec:COMMAND` is one implementation (a child
@@ -31,6 +33,11 @@ class ExternalPlanner {
   /// not a JSON object, took too long, raised): the run then ends as `planner_error` with the
   /// frames before this step kept, and answer() is not called again.
   virtual nlohmann::json answer(const nlohmann::json& request) = 0;
+  /// The same step from the loop's own request, which the loop calls. The default builds the
+  /// request's JSON object (plannerRequestJson) and calls answer(); a planner that only needs the
+  /// request's text (exec:) overrides it to write the line without building the document, which
+  /// is a large part of the protocol's cost on a 360-beam scan.
+  virtual nlohmann::json answerRequest(const PlannerRequest& request);
 };
 
 /// The planner failed; what() says what was wrong, in one line, without the step (the loop adds

@@ -63,6 +63,9 @@ class MethodPlanner {
 /// The protocol's request line for `request` (README, "Your own planner"): step, time_s, pose
 /// (yaw in degrees), goal or null, robot, scan (ranges in m, null for no return).
 nlohmann::json plannerRequestJson(const PlannerRequest& request);
+/// Appends that request as one compact JSON line, without the newline: byte for byte
+/// `plannerRequestJson(request).dump()`, written straight from the request (no document built).
+void appendPlannerRequestLine(const PlannerRequest& request, std::string& out);
 /// Reads a planner's answer into `out`, checking its shape: safe_angle_deg, or v and w, finite
 /// numbers; fields (four arrays of one number per beam, or fewer arrays with angle_deg) and debug
 /// (name: number) optional. Throws PlannerError naming what is wrong.
