@@ -132,7 +132,9 @@ TEST(ExecPlannerTest, EveryFailureIsAPlannerErrorAndEndsTheProcess) {
   };
   for (const Failure& f : failures) {
     test::TempDir dir;
-    ExecPlanner planner(script(dir, f.body), f.label == std::string("huge") ? 30.0 : 0.3);
+    // Only the timeout case may be short: a Python start-up on a loaded machine (or under ASan)
+    // can take longer than 0.3 s, which would turn every other failure into a timeout.
+    ExecPlanner planner(script(dir, f.body), f.label == std::string("timeout") ? 0.3 : 30.0);
     const pid_t pid = planner.pid();
     ASSERT_GT(pid, 0) << f.label;
     bool threw = false;
