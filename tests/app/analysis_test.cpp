@@ -193,19 +193,23 @@ void AnalysisTest::clickOnTheSeriesMovesTheTimeline() {
   QChartView* view = series->metricView(SeriesPanel::SafeAngle);
   QValueAxis* y = axisOf(view, Qt::Vertical);
   const double mid_y = (y->min() + y->max()) / 2;
-  QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, pixelOf(view, QPointF(10.0, mid_y)));
+  // The paper run has times: the x axis is in seconds.
+  QVERIFY(series->xInSeconds());
+  const auto at = [&](int frame) { return pixelOf(view, QPointF(series->xOfFrame(frame), mid_y)); };
+  QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, at(10));
   QCOMPARE(window.model()->currentIndex(), 10);
-  QCOMPARE(series->cursorSeries(SeriesPanel::SafeAngle)->at(0).x(), 10.0);
+  QCOMPARE(series->cursorSeries(SeriesPanel::SafeAngle)->at(0).x(), series->xOfFrame(10));
   // A drag keeps moving it.
-  QTest::mousePress(view->viewport(), Qt::LeftButton, {}, pixelOf(view, QPointF(4.0, mid_y)));
+  QTest::mousePress(view->viewport(), Qt::LeftButton, {}, at(4));
   QCOMPARE(window.model()->currentIndex(), 4);
-  QTest::mouseMove(view->viewport(), pixelOf(view, QPointF(20.0, mid_y)));
+  QTest::mouseMove(view->viewport(), at(20));
   QCOMPARE(window.model()->currentIndex(), 20);
-  QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, pixelOf(view, QPointF(20.0, mid_y)));
+  QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, at(20));
   // The hover read-out names the run and its value at that frame.
   const auto& facts = series->facts().frames;
-  QTest::mouseMove(view->viewport(), pixelOf(view, QPointF(7.0, mid_y)));
+  QTest::mouseMove(view->viewport(), at(7));
   const QString text = series->interactionOf(view)->hoverText();
+  QVERIFY2(text.startsWith(QLatin1String("time (s): ")), qPrintable(text));
   QVERIFY2(text.contains(QStringLiteral("paper_room.json: %1")
                              .arg(QString::number(*facts[7].safe_angle_deg, 'g', 4))),
            qPrintable(text));
@@ -274,8 +278,8 @@ void AnalysisTest::seriesOfALongRunIsItsEnvelopeUntilZoomed() {
   apfm::Run run;
   constexpr int kFrames = 6000;
   for (int i = 0; i < kFrames; ++i) {
+    // No times: the x axis counts frames, which the zoom below is measured in.
     apfm::Frame f;
-    f.time_s = 0.1 * i;
     f.safe_angle_deg = std::fmod(7.0 * i, 170.0) - 85.0;
     run.frames.push_back(f);
   }

@@ -12,6 +12,7 @@
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QGraphicsView>
+#include <QLineSeries>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
@@ -23,9 +24,12 @@
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
 #include "figure_style.h"
+#include "panels/forces_panel.h"
 #include "panels/parameters_panel.h"
 #include "panels/room_panel.h"
 #include "panels/room_view.h"
+#include "panels/scan_panel.h"
+#include "panels/series_panel.h"
 #include "run_model.h"
 #include "sqlite_bag_fixture.h"
 #include "test_support.h"
@@ -114,6 +118,10 @@ class FigureCheckTest : public QObject {
   void checkFindsWhatAReaderWouldSee();
   void parametersShowEveryAllowedValue();
   void pngAtPrintResolution();
+  void seriesAxisIsTimeForRunsWithTimes();
+  void identicalScanOfASecondRunShows();
+  void whatIfDrawsEveryField();
+  void scanFanLeavesNoReturnBeamsOut();
 
  private:
   /// The model of case `name` (see figuresRead_data).
@@ -186,20 +194,7 @@ void FigureCheckTest::figuresRead() {
     }
   }
   problems.removeDuplicates();
-  // Known and not yet fixed: in the print styles the Series panel's lowest chart still elides
-  // its frame axis's numbers at the figure's size.
-  QStringList elided_series;
-  for (const QString& p : std::as_const(problems)) {
-    if (p.startsWith(QLatin1String("series")) && p.endsWith(QLatin1String("is elided"))) {
-      elided_series << p;
-    }
-  }
-  for (const QString& p : std::as_const(elided_series)) problems.removeAll(p);
   QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
-  if (!elided_series.isEmpty() && style != QLatin1String("screen")) {
-    QEXPECT_FAIL("", "the Series panel's frame axis in the print styles", Continue);
-  }
-  QVERIFY2(elided_series.isEmpty(), qPrintable(elided_series.join(QLatin1Char('\n'))));
 }
 
 void FigureCheckTest::bagRoomHoldsRobotPathAndReturns() {
@@ -324,6 +319,143 @@ void FigureCheckTest::pngAtPrintResolution() {
   QCOMPARE(pngDpi(0.0, QStringLiteral("paper")), 600.0);
   QCOMPARE(pngDpi(0.0, QStringLiteral("screen")), 0.0);
   QCOMPARE(pngDpi(300.0, QStringLiteral("paper")), 300.0);
+}
+
+void FigureCheckTest::seriesAxisIsTimeForRunsWithTimes() {
+  RunModel model;
+  SeriesPanel series(&model);
+  model.setRun(apfm::bag::loadRun(bag_.toStdString()), bag_);
+  const auto x_axis = [&](int metric) {
+    return qobject_cast<QValueAxis*>(
+        series.metricView(metric)->chart()->axes(Qt::Horizontal).value(0));
+  };
+  // A bag's scans at 5 Hz: the x axis is time, 0 to 4.8 s, and each point at its frame's time.
+  QVERIFY(series.xInSeconds());
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->titleText(), QStringLiteral("time (s)"));
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->min(), 0.0);
+  QVERIFY(std::abs(x_axis(SeriesPanel::SafeAngle)->max() - 0.2 * (kScans - 1)) < 1e-6);
+  const QLineSeries* safe = series.runSeries(SeriesPanel::SafeAngle, 0);
+  QCOMPARE(safe->count(), kScans);
+  for (int i = 0; i < kScans; ++i) {
+    QVERIFY(std::abs(safe->at(i).x() - *model.run().frames[static_cast<std::size_t>(i)].time_s) <
+            1e-9);
+  }
+  // The cursor follows in seconds, and a click at a time moves to the frame nearest it.
+  model.setCurrentIndex(7);
+  QVERIFY(std::abs(series.cursorSeries(SeriesPanel::SafeAngle)->at(0).x() - 1.4) < 1e-6);
+  QCOMPARE(series.frameAt(1.45), 7);
+  QCOMPARE(series.frameAt(1.55), 8);
+  QCOMPARE(series.frameAt(-3.0), 0);
+  QCOMPARE(series.frameAt(99.0), kScans - 1);
+  // Every chart shown names its quantity with its unit.
+  for (int m = 0; m < SeriesPanel::kMetrics; ++m) {
+    if (!series.metricView(m)->isVisibleTo(&series)) continue;
+    const QString title = series.metricView(m)->chart()->title();
+    QVERIFY2(title.contains(QLatin1Char('(')) && title.endsWith(QLatin1Char(')')),
+             qPrintable(title));
+  }
+  // Compared with a run without times: frames for both.
+  apfm::Run timeless = model.run();
+  for (apfm::Frame& f : timeless.frames) f.time_s.reset();
+  model.addComparison(std::move(timeless), QStringLiteral("timeless"));
+  QVERIFY(!series.xInSeconds());
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->titleText(), QStringLiteral("frame"));
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->max(), kScans - 1.0);
+  QCOMPARE(series.cursorSeries(SeriesPanel::SafeAngle)->at(0).x(), 7.0);
+  QCOMPARE(series.frameAt(8.2), 8);
+  // A file of the paper's node has no times: frames.
+  const QString node = QStringLiteral(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json");
+  model.setRun(apfm::bag::loadRun(node.toStdString()), node);
+  QVERIFY(!series.xInSeconds());
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->titleText(), QStringLiteral("frame"));
+}
+
+void FigureCheckTest::identicalScanOfASecondRunShows() {
+  RunModel model;
+  ScanPanel scan(&model);
+  apfm::Run run = apfm::bag::loadRun(bag_.toStdString());
+  // The same scans less the last: matched by time, the scan shown is the same as the main one's.
+  apfm::Run same = run;
+  same.frames.pop_back();
+  model.setRun(std::move(run), bag_);
+  model.addComparison(std::move(same), QStringLiteral("B"));
+  QVERIFY(!model.comparisons().front().by_index);
+  model.setCurrentIndex(5);
+  QLineSeries* other = scan.comparedScanSeries(0);
+  QVERIFY(other);
+  QVERIFY2(other->name().contains(QLatin1String("B: same scan as")), qPrintable(other->name()));
+  // Drawn dashed over the main run's line: both colours show.
+  QCOMPARE(other->pen().style(), Qt::DashLine);
+  // Past the other run's end its last scan is matched; change one reading: no longer the same.
+  apfm::Run changed = model.run();
+  changed.frames.pop_back();
+  for (apfm::Frame& f : changed.frames) {
+    if (!f.scan) continue;
+    f.scan->ranges_m[10] = 0.5;
+  }
+  model.removeComparison(0);
+  model.addComparison(std::move(changed), QStringLiteral("C"));
+  model.setCurrentIndex(6);
+  other = scan.comparedScanSeries(0);
+  QVERIFY(other);
+  QCOMPARE(other->name(), QStringLiteral("scan, C"));
+  QCOMPARE(other->pen().style(), Qt::SolidLine);
+}
+
+void FigureCheckTest::whatIfDrawsEveryField() {
+  RunModel model;
+  ForcesPanel forces(&model);
+  loadCase(model, QStringLiteral("a bag's what-if"));
+  model.setCurrentIndex(3);
+  // Every field of the what-if is drawn, in its colour, the dash telling the field.
+  QList<Qt::PenStyle> dashes;
+  for (int which = 0; which < 3; ++which) {
+    QLineSeries* field = forces.comparedFieldSeries(0, which);
+    QVERIFY(field);
+    QVERIFY2(field->count() > 0, qPrintable(field->name()));
+    QVERIFY(field->isVisible());
+    QCOMPARE(field->pen().color(), model.runColour(1));
+    dashes << field->pen().style();
+  }
+  QVERIFY(forces.comparedFieldSeries(0, 1)->name().startsWith(QLatin1String("attractive, ")));
+  QVERIFY(dashes[0] != dashes[1] && dashes[1] != dashes[2] && dashes[0] != dashes[2]);
+  // The base run's fields likewise: its colour, the same dash per field.
+  QLineSeries* base[] = {forces.repulsiveSeries(), forces.attractiveSeries(), forces.totalSeries()};
+  for (int which = 0; which < 3; ++which) {
+    QCOMPARE(base[which]->pen().color(), model.runColour(0));
+    QCOMPARE(base[which]->pen().style(), dashes[which]);
+  }
+  // Hiding a field hides it for every run.
+  forces.setSeriesVisible(1, false);
+  QVERIFY(!forces.comparedFieldSeries(0, 1)->isVisible());
+}
+
+void FigureCheckTest::scanFanLeavesNoReturnBeamsOut() {
+  RunModel model;
+  RoomPanel room(&model);
+  model.setRun(apfm::bag::loadRun(bag_.toStdString()), bag_);
+  model.setCurrentIndex(1);
+  const QRectF robot = room.robotRect();
+  QVERIFY(!robot.isNull());
+  const QPointF origin = robot.center();
+  const QPainterPath fan = room.scanFan();
+  QVERIFY(fan.elementCount() > kBeams / 2);
+  // The box's walls are at most 1.81 m away: nothing of the fan reaches the 3.5 m range.
+  for (int i = 0; i < fan.elementCount(); ++i) {
+    const QPointF p = fan.elementAt(i);
+    QVERIFY2(std::hypot(p.x() - origin.x(), p.y() - origin.y()) < 1.9,
+             qPrintable(QStringLiteral("%1, %2").arg(p.x()).arg(p.y())));
+  }
+  // A beam with no return (every fourth) is a gap; between two returns the fan is filled.
+  const apfm::Scan& scan = *model.run().frames[1].scan;
+  const double yaw = model.run().frames[1].pose_world->yaw_rad;
+  const auto along = [&](double angle, double r) {
+    return origin + QPointF(std::cos(yaw + angle), std::sin(yaw + angle)) * r;
+  };
+  QVERIFY(!std::isfinite(scan.ranges_m[100]));
+  QVERIFY(!fan.contains(along(scan.angleRad(100), 0.3)));
+  QVERIFY(std::isfinite(scan.ranges_m[101]) && std::isfinite(scan.ranges_m[102]));
+  QVERIFY(fan.contains(along(0.5 * (scan.angleRad(101) + scan.angleRad(102)), 0.3)));
 }
 
 }  // namespace apfm::plotter

@@ -61,8 +61,9 @@ ForcesPanel* PlotRenderer::forcesPanel() const {
 
 int PlotRenderer::resolution() const { return panels_.first()->logicalDpiX(); }
 
-QImage PlotRenderer::image(const QString& name, const QSize& size) {
+QImage PlotRenderer::image(const QString& name, const QSize& asked) {
   Panel* p = panel(name);
+  const QSize size = p->figureSize(asked);
   // The charts lay their wrapping legends out through posted events after a resize: drawn at
   // once, a legend overlaps the axis title it has not yet made room for.
   p->renderImage(size);
@@ -108,9 +109,10 @@ void PlotRenderer::writePng(const QString& name, const QSize& size, const QStrin
   FigureWriter::writePng(path, image(name, size, dpi));
 }
 
-QImage PlotRenderer::image(const QString& name, const QSize& size, double dpi) {
-  if (!(dpi > resolution())) return image(name, size);
+QImage PlotRenderer::image(const QString& name, const QSize& asked, double dpi) {
+  if (!(dpi > resolution())) return image(name, asked);
   Panel* p = panel(name);
+  const QSize size = p->figureSize(asked);
   // Laid out as on screen first (legends settle through posted events), then drawn through a
   // scaled painter: text and lines are drawn at the finer pixels, not an image blown up.
   p->renderImage(size);
@@ -133,13 +135,15 @@ QImage PlotRenderer::image(const QString& name, const QSize& size, double dpi) {
   return out;
 }
 
-void PlotRenderer::writeSvg(const QString& name, const QSize& size, const QString& path) {
+void PlotRenderer::writeSvg(const QString& name, const QSize& asked, const QString& path) {
+  const QSize size = panel(name)->figureSize(asked);
   FigureWriter::writeSvg(path, size, resolution(), name, [&](QPainter& painter) {
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
   });
 }
 
-void PlotRenderer::writePdf(const QString& name, const QSize& size, const QString& path) {
+void PlotRenderer::writePdf(const QString& name, const QSize& asked, const QString& path) {
+  const QSize size = panel(name)->figureSize(asked);
   FigureWriter::writePdf(path, size, resolution(), name, [&](QPainter& painter) {
     paint(name, size, painter, QRectF(QPointF(0, 0), QSizeF(size)));
   });

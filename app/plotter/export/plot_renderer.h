@@ -43,7 +43,8 @@ class PlotRenderer {
   /// as on screen (at 72 dpi the legends' texts are laid out too wide and dropped).
   int resolution() const;
 
-  /// `name` drawn at `size` (logical pixels).
+  /// `name` drawn at `size` (logical pixels), or at the taller size the panel needs to show
+  /// everything (Panel::figureSize: the Series panel's charts); likewise the writers below.
   QImage image(const QString& name, const QSize& size);
   /// `name` laid out at `size` and painted into `target` of `painter` (scaled to fit).
   void paint(const QString& name, const QSize& size, QPainter& painter, const QRectF& target);

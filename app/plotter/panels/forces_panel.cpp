@@ -92,6 +92,10 @@ void ForcesPanel::setSeriesVisible(int which, bool visible) {
   QAbstractSeries* series[] = {repulsive_, attractive_, total_};
   if (which < 0 || which > 2) return;
   series[which]->setVisible(visible);
+  for (const Overlay& overlay : std::as_const(overlays_)) {
+    QLineSeries* fields[] = {overlay.repulsive, overlay.attractive, overlay.total};
+    fields[which]->setVisible(visible);
+  }
   // In a comparison the dash alone tells the field, for every run alike (the overlays carry no
   // markers).
   marks_[which]->setVisible(visible && overlays_.isEmpty());
@@ -113,6 +117,12 @@ QLineSeries* ForcesPanel::comparedTotalSeries(int position) const {
   return position >= 0 && position < overlays_.size() ? overlays_[position].total : nullptr;
 }
 
+QLineSeries* ForcesPanel::comparedFieldSeries(int position, int which) const {
+  if (position < 0 || position >= overlays_.size() || which < 0 || which > 2) return nullptr;
+  const Overlay& overlay = overlays_[position];
+  return which == 0 ? overlay.repulsive : which == 1 ? overlay.attractive : overlay.total;
+}
+
 QScatterSeries* ForcesPanel::comparedSafeMarker(int position) const {
   return position >= 0 && position < overlays_.size() ? overlays_[position].safe_point : nullptr;
 }
@@ -125,6 +135,7 @@ void ForcesPanel::showComparison() {
     dropMarkers(overlay.safe_point);
     for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(overlay.total),
                                     static_cast<QAbstractSeries*>(overlay.repulsive),
+                                    static_cast<QAbstractSeries*>(overlay.attractive),
                                     static_cast<QAbstractSeries*>(overlay.safe_line),
                                     static_cast<QAbstractSeries*>(overlay.safe_point)}) {
       currentChart()->removeSeries(series);
@@ -132,15 +143,22 @@ void ForcesPanel::showComparison() {
     }
   }
   while (overlays_.size() < count) {
-    Overlay overlay{new QLineSeries, new QLineSeries, new QLineSeries, new QScatterSeries};
+    Overlay overlay{new QLineSeries, new QLineSeries, new QLineSeries, new QLineSeries,
+                    new QScatterSeries};
     overlay.safe_point->setMarkerSize(11.0);
     overlay.safe_point->setPointLabelsVisible(true);
     overlay.safe_point->setPointLabelsClipping(false);
     for (QAbstractSeries* series : {static_cast<QAbstractSeries*>(overlay.total),
                                     static_cast<QAbstractSeries*>(overlay.repulsive),
+                                    static_cast<QAbstractSeries*>(overlay.attractive),
                                     static_cast<QAbstractSeries*>(overlay.safe_line),
                                     static_cast<QAbstractSeries*>(overlay.safe_point)}) {
       addSeries(series);
+    }
+    QAbstractSeries* fields[] = {overlay.repulsive, overlay.attractive, overlay.total};
+    for (int which = 0; which < 3; ++which) {
+      fields[which]->setVisible(!series_actions_.value(which) ||
+                                series_actions_[which]->isChecked());
     }
     currentChart()->legend()->markers(overlay.safe_line).value(0)->setVisible(false);
     currentChart()->legend()->markers(overlay.safe_point).value(0)->setVisible(false);
@@ -150,30 +168,52 @@ void ForcesPanel::showComparison() {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
     overlays_[i].total->setName(tr("total, %1").arg(run.name));
     overlays_[i].repulsive->setName(tr("repulsive, %1").arg(run.name));
+    overlays_[i].attractive->setName(tr("attractive, %1").arg(run.name));
     styleOverlay(overlays_[i], run.colour);
   }
   // In a comparison the main run's lines are named by the run too.
   const bool compared_runs = count > 0;
   repulsive_->setName(compared_runs ? tr("repulsive, %1").arg(model()->runName(0))
                                     : tr("repulsive"));
+  attractive_->setName(compared_runs ? tr("attractive, %1").arg(model()->runName(0))
+                                     : tr("attractive"));
   total_->setName(compared_runs ? tr("total, %1").arg(model()->runName(0)) : tr("total"));
   restyle();
   updateLegends();
 }
 
 QPen ForcesPanel::runPen(const FigureStyle::Line& line, const QColor& colour) const {
-  // The style's width and dash, the run's colour: in a comparison the dash tells the field and
-  // the colour the run, whatever palette the style has. A style that draws the repulsive and the
-  // total alike (the screen's, both solid) has them told apart by colour; here colour is the
-  // run's, so the repulsive is dashed.
-  FigureStyle::Line shown = line;
-  const FigureStyle& style = figureStyle();
-  if (&line == &style.repulsive && style.repulsive.dash == style.total.dash) {
-    shown.dash = style.total.dash == Qt::DashLine ? Qt::DotLine : Qt::DashLine;
-  }
-  QPen pen = style.pen(shown, colour, logicalDpiX());
+  QPen pen = figureStyle().pen(line, colour, logicalDpiX());
   pen.setColor(colour);
   return pen;
+}
+
+QPen ForcesPanel::fieldPen(int which, const QColor& colour) const {
+  // The style's width and dash, the run's colour: in a comparison the dash tells the field and
+  // the colour the run, whatever palette the style has. A style that draws two fields alike (the
+  // screen's repulsive and total, both solid) has them told apart by colour; here colour is the
+  // run's, so the later of the two takes the first dash the others do not use.
+  const FigureStyle& style = figureStyle();
+  const FigureStyle::Line* lines[] = {&style.repulsive, &style.attractive, &style.total};
+  // The total keeps its dash, then the repulsive, then the attractive.
+  Qt::PenStyle dashes[3] = {Qt::NoPen, Qt::NoPen, style.total.dash};
+  for (int field : {0, 1}) {
+    // dashes[field] is still NoPen here: only the fields before it count.
+    const auto unused = [&](Qt::PenStyle dash) { return dash != dashes[2] && dash != dashes[0]; };
+    Qt::PenStyle dash = lines[field]->dash;
+    if (!unused(dash)) {
+      for (Qt::PenStyle spare : {Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::DashDotDotLine}) {
+        if (unused(spare)) {
+          dash = spare;
+          break;
+        }
+      }
+    }
+    dashes[field] = dash;
+  }
+  FigureStyle::Line shown = *lines[which];
+  shown.dash = dashes[which];
+  return runPen(shown, colour);
 }
 
 void ForcesPanel::styleMainRun() {
@@ -182,9 +222,10 @@ void ForcesPanel::styleMainRun() {
   if (overlays_.isEmpty()) return;
   const QColor colour = model()->runColour(0);
   const FigureStyle& style = figureStyle();
-  repulsive_->setPen(runPen(style.repulsive, colour));
-  total_->setPen(runPen(style.total, colour));
-  for (int i : {0, 2}) {
+  repulsive_->setPen(fieldPen(0, colour));
+  attractive_->setPen(fieldPen(1, colour));
+  total_->setPen(fieldPen(2, colour));
+  for (int i : {0, 1, 2}) {
     marks_[i]->setColor(colour);
     marks_[i]->setBorderColor(colour);
   }
@@ -197,8 +238,9 @@ void ForcesPanel::styleMainRun() {
 
 void ForcesPanel::styleOverlay(const Overlay& overlay, const QColor& colour) {
   const FigureStyle& style = figureStyle();
-  overlay.total->setPen(runPen(style.total, colour));
-  overlay.repulsive->setPen(runPen(style.repulsive, colour));
+  overlay.total->setPen(fieldPen(2, colour));
+  overlay.repulsive->setPen(fieldPen(0, colour));
+  overlay.attractive->setPen(fieldPen(1, colour));
   overlay.safe_line->setPen(runPen(style.safe, colour));
   overlay.safe_point->setColor(colour);
   overlay.safe_point->setBorderColor(colour);
@@ -293,6 +335,7 @@ void ForcesPanel::showFrame() {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];
     overlays_[i].total->replace(run.series.total);
     overlays_[i].repulsive->replace(run.series.repulsive);
+    overlays_[i].attractive->replace(run.series.attractive);
     const double height = height_of(i + 1);
     QString run_label = label(run.name, run.series.safe_angle_deg);
     // Each run's own end: its last frame's direction is not taken once it reached its goal.

@@ -17,8 +17,10 @@ namespace apfm::plotter {
 /// style asks (circles, diamonds, triangles), and the safe direction marked with its value.
 /// Each field can be hidden; the magnitude axis is either fixed over the whole run (still while
 /// scrubbing) or fitted to the frame. Every compared run (and the what-if's re-solve) overlays
-/// its total and repulsive fields as lines in its colour, with its own safe-direction marker;
-/// the legend then names each run's lines ("total, gaussian"). This one mechanism draws the
+/// its three fields as lines in its colour, with its own safe-direction marker: then the colour
+/// tells the run and the dash the field (total solid, repulsive dashed, attractive dotted unless
+/// the style says otherwise), the main run's lines too, and the legend names each run's lines
+/// ("total, gaussian"). This one mechanism draws the
 /// window's comparison, `--export` of several FILEs and the comparison report's figures.
 class ForcesPanel : public ChartPanel {
   Q_OBJECT
@@ -39,6 +41,8 @@ class ForcesPanel : public ChartPanel {
   /// The series of compared run `position` (RunModel::comparisons order), null past the end.
   QLineSeries* comparedTotalSeries(int position) const;
   QScatterSeries* comparedSafeMarker(int position) const;
+  /// Field `which` (0 repulsive, 1 attractive, 2 total) of compared run `position`, or null.
+  QLineSeries* comparedFieldSeries(int position, int which) const;
 
  protected:
   void showFrame() override;
@@ -51,6 +55,7 @@ class ForcesPanel : public ChartPanel {
   struct Overlay {
     QLineSeries* total = nullptr;
     QLineSeries* repulsive = nullptr;
+    QLineSeries* attractive = nullptr;
     QLineSeries* safe_line = nullptr;
     QScatterSeries* safe_point = nullptr;
   };
@@ -62,6 +67,9 @@ class ForcesPanel : public ChartPanel {
   void styleOverlay(const Overlay& overlay, const QColor& colour);
   void styleMainRun();
   QPen runPen(const FigureStyle::Line& line, const QColor& colour) const;
+  /// Field `which`'s pen in a comparison: the style's width, the run's colour and a dash that
+  /// differs from the other two fields' (the style's where it already does).
+  QPen fieldPen(int which, const QColor& colour) const;
   /// The dotted line from the total's value at `safe_deg` up to the labelled marker at `height`.
   void placeSafeMarker(QLineSeries* line, QScatterSeries* point, const QList<QPointF>& total,
                        std::optional<double> safe_deg, double height, const QString& label);

@@ -42,6 +42,9 @@ class Panel : public QWidget {
   /// While on, the panel draws for a vector device (SVG, PDF): everything as paths and text,
   /// no images (PlotRenderer::paint turns it on around its vector pass).
   virtual void setVectorOutput(bool /*on*/) {}
+  /// The size a figure of this panel is drawn at when `asked` is asked for: that size, or taller
+  /// where the panel needs more height to show everything (the Series panel's stacked charts).
+  virtual QSize figureSize(const QSize& asked) const { return asked; }
 
  protected:
   /// The content goes here, below the toolbar.

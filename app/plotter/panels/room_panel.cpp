@@ -300,6 +300,8 @@ QRectF RoomPanel::returnsRect() const {
   return bounds;
 }
 
+QPainterPath RoomPanel::scanFan() const { return rays_->path(); }
+
 QString RoomPanel::hintText() const { return hint_->text(); }
 
 bool RoomPanel::returnsMapShown() const { return map_action_->isChecked(); }
@@ -593,11 +595,13 @@ void RoomPanel::showFrame() {
     fan.reserve(static_cast<qsizetype>(scan.size()) + 1);
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const double r = scan.ranges_m[i];
-      const bool hit = std::isfinite(r) && r > 0.0 && r <= range_max;
-      const double drawn = hit ? r : range_max;
+      const bool returned = std::isfinite(r) && r > 0.0;
+      const bool hit = returned && r <= range_max;
       const double a = pose.yaw_rad + scan.angleRad(i);
-      const QPointF end = origin + QPointF(std::cos(a), std::sin(a)) * drawn;
-      fan.append(end);
+      const QPointF end = origin + QPointF(std::cos(a), std::sin(a)) * std::min(r, range_max);
+      // A beam with no return is a gap in the fan (its corner at the robot), as in the scan
+      // chart: filled out to the range it would read as a wall seen there.
+      fan.append(returned ? end : origin);
       if (hit && r < threshold) {
         addDot(hits, end, dot);
       } else if (hit) {

@@ -52,6 +52,8 @@ class RoomPanel : public Panel {
   /// The bounds of the path drawn so far, and of the current scan's returns (world, metres).
   QRectF pathRect() const;
   QRectF returnsRect() const;
+  /// The current scan's fan (world, metres): the area the LiDAR saw, beams with no return left out.
+  QPainterPath scanFan() const;
   /// The text over the view that says why something is not drawn (empty when all is).
   QString hintText() const;
   /// Whether the returns of every frame so far are drawn as a faint map (RViz's decay).

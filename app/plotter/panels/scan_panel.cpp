@@ -56,6 +56,19 @@ DrawnScan drawnScan(const QList<QPointF>& ranges_m, double range_max_m, double t
   return out;
 }
 
+/// Whether two scans read the same (a beam with no return equals one with none).
+bool sameScan(const QList<QPointF>& a, const QList<QPointF>& b) {
+  if (a.size() != b.size() || a.isEmpty()) return false;
+  for (qsizetype i = 0; i < a.size(); ++i) {
+    const bool a_none = !std::isfinite(a[i].y());
+    if (a[i].x() != b[i].x() || a_none != !std::isfinite(b[i].y()) ||
+        (!a_none && a[i].y() != b[i].y())) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 ScanPanel::ScanPanel(RunModel* model, QWidget* parent)
@@ -173,12 +186,7 @@ void ScanPanel::showComparison() {
   }
   if (same) {
     // The same runs (a what-if frame re-solved, a rename): only names and colours.
-    for (qsizetype i = 0; i < others_.size(); ++i) {
-      if (!others_[i]) continue;
-      const ComparedRun& run = compared[static_cast<std::size_t>(i)];
-      others_[i]->setName(tr("scan, %1").arg(run.name));
-      others_[i]->setPen(QPen(run.colour, 1.4));
-    }
+    for (qsizetype i = 0; i < others_.size(); ++i) styleComparedScan(i, identical_.value(i));
     updateLegends();
     return;
   }
@@ -188,20 +196,40 @@ void ScanPanel::showComparison() {
     delete series;
   }
   others_.clear();
+  identical_.clear();
   for (const ComparedRun& run : model()->comparisons()) {
+    identical_.append(false);
     if (run.by_index) {
       others_.append(nullptr);
       continue;
     }
     auto* series = new QLineSeries;
-    series->setName(tr("scan, %1").arg(run.name));
-    series->setPen(QPen(run.colour, 1.4));
     chart->addSeries(series);
     series->attachAxis(angle_axis_);
     series->attachAxis(range_axis_);
     others_.append(series);
+    styleComparedScan(others_.size() - 1, false);
   }
   updateLegends();
+}
+
+void ScanPanel::styleComparedScan(qsizetype i, bool identical) {
+  QLineSeries* series = others_.value(i);
+  const auto& compared = model()->comparisons();
+  if (!series || i >= static_cast<qsizetype>(compared.size())) return;
+  identical_[i] = identical;
+  const ComparedRun& run = compared[static_cast<std::size_t>(i)];
+  const QString name = identical
+                           ? tr("scan, %1: same scan as %2").arg(run.name, model()->runName(0))
+                           : tr("scan, %1").arg(run.name);
+  // Dashed over the main run's line, both colours show where the two are one.
+  QPen pen(run.colour, 1.4, identical ? Qt::DashLine : Qt::SolidLine);
+  pen.setCapStyle(Qt::FlatCap);
+  if (series->pen() != pen) series->setPen(pen);
+  if (series->name() != name) {
+    series->setName(name);
+    updateLegends();
+  }
 }
 
 void ScanPanel::showRun() {
@@ -251,6 +279,7 @@ void ScanPanel::showCartesian() {
     others_[i]->replace(drawnScan(run.series.ranges_m, other_max, threshold, [](double angle_deg) {
                           return angle_deg;
                         }).ranges);
+    styleComparedScan(i, run.matched >= 0 && sameScan(run.series.ranges_m, s.ranges_m));
   }
 
   const double top = range_axis_->max();

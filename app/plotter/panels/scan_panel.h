@@ -51,6 +51,9 @@ class ScanPanel : public ChartPanel {
   /// Fits the range axis to rangeAxisMax() when that changed (and the user has not zoomed).
   /// Names the threshold line after the value drawn now.
   void nameThreshold();
+  /// Compared scan `i`'s name and pen: dashed and named "same scan as" the main run's when its
+  /// matched scan is the current one's, which it would otherwise hide.
+  void styleComparedScan(qsizetype i, bool identical);
   void updateRangeAxis();
 
   QAction* polar_action_ = nullptr;
@@ -76,6 +79,7 @@ class ScanPanel : public ChartPanel {
   QScatterSeries* polar_points_ = nullptr;
   /// Per compared run (RunModel::comparisons order): its cartesian scan, null when by index.
   QList<QLineSeries*> others_;
+  QList<bool> identical_;  ///< parallel to others_: the scan shown is the main run's
 };
 
 }  // namespace apfm::plotter

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QChart>
 #include <QChartView>
+#include <QFontMetricsF>
 #include <QLegend>
 #include <QLineSeries>
 #include <QScrollArea>
@@ -16,6 +17,7 @@
 #include "panels/chart_interaction.h"
 #include "panels/chart_legend.h"
 #include "panels/line_envelope.h"
+#include "panels/nice_ticks.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -24,6 +26,8 @@ namespace {
 
 // More buckets than a chart's pixels: at any window width a line looks as with every frame.
 constexpr int kLineBuckets = 2048;
+// The ticks a value axis has at most: a chart's least height holds their labels (restyle).
+constexpr int kMostValueTicks = 4;
 
 struct MetricInfo {
   const char* button;
@@ -34,17 +38,17 @@ struct MetricInfo {
 // The toolbar's names and the charts' axis titles, in Metric order.
 constexpr MetricInfo kInfo[] = {
     {QT_TRANSLATE_NOOP("SeriesPanel", "Safe direction"),
-     QT_TRANSLATE_NOOP("SeriesPanel", "safe (deg)"), true},
+     QT_TRANSLATE_NOOP("SeriesPanel", "safe direction (deg)"), true},
     {QT_TRANSLATE_NOOP("SeriesPanel", "Nearest range"),
-     QT_TRANSLATE_NOOP("SeriesPanel", "nearest (m)"), true},
-    {QT_TRANSLATE_NOOP("SeriesPanel", "Obstacles"), QT_TRANSLATE_NOOP("SeriesPanel", "obstacles"),
-     false},
+     QT_TRANSLATE_NOOP("SeriesPanel", "nearest range (m)"), true},
+    {QT_TRANSLATE_NOOP("SeriesPanel", "Obstacles"),
+     QT_TRANSLATE_NOOP("SeriesPanel", "obstacles (count)"), false},
     {QT_TRANSLATE_NOOP("SeriesPanel", "Peak repulsive"),
-     QT_TRANSLATE_NOOP("SeriesPanel", "peak repulsive"), false},
+     QT_TRANSLATE_NOOP("SeriesPanel", "peak repulsive (magnitude)"), false},
     {QT_TRANSLATE_NOOP("SeriesPanel", "Clearance"),
      QT_TRANSLATE_NOOP("SeriesPanel", "clearance (m)"), true},
     {QT_TRANSLATE_NOOP("SeriesPanel", "Turn rate"),
-     QT_TRANSLATE_NOOP("SeriesPanel", "turn (deg/s)"), false},
+     QT_TRANSLATE_NOOP("SeriesPanel", "turn rate (deg/s)"), false},
     {QT_TRANSLATE_NOOP("SeriesPanel", "Debug"),
      QT_TRANSLATE_NOOP("SeriesPanel", "method's debug values"), false},
 };
@@ -64,6 +68,17 @@ std::optional<double> valueOf(const FrameFacts& f, int metric) {
     default:
       return f.safe_rate;
   }
+}
+
+/// Whether every frame of `run` has a time, in order: its series can be drawn against seconds.
+bool hasTimes(const apfm::Run& run) {
+  if (run.frames.empty()) return false;
+  double last = -INFINITY;
+  for (const apfm::Frame& f : run.frames) {
+    if (!f.time_s || !std::isfinite(*f.time_s) || *f.time_s < last) return false;
+    last = *f.time_s;
+  }
+  return true;
 }
 
 /// [min, max] of the values with a little room, never empty.
@@ -92,7 +107,7 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     c.x_axis = new QValueAxis;
     // Whole frames: "%.0f" gains decimals only for steps that need them (ChartPanel::setTicks).
     c.x_axis->setLabelFormat(QStringLiteral("%.0f"));
-    c.x_axis->setTitleText(tr("frame"));
+    c.x_axis->setTitleText(tr("frame"));  // or seconds: chooseXUnit
     c.x_axis->setTitleVisible(false);
     c.y_axis = new QValueAxis;
     c.y_axis->setTitleText(tr(kInfo[m].axis));
@@ -108,7 +123,7 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
     ChartInteraction* interaction = interactionOf(c.view);
     interaction->setClickMoves(true);
     connect(interaction, &ChartInteraction::clickedAt, this,
-            [this](double x) { this->model()->setCurrentIndex(static_cast<int>(std::lround(x))); });
+            [this](double x) { this->model()->setCurrentIndex(frameAt(x)); });
     // Zoomed into a run longer than the line's envelope: the frames in view in more detail.
     connect(c.x_axis, &QValueAxis::rangeChanged, this, [this, m, interaction] {
       if (interaction->isZoomed() && this->model()->frameCount() > 2 * kLineBuckets) fillChart(m);
@@ -157,8 +172,16 @@ void SeriesPanel::updateFrameTitles() {
     if (x->isTitleVisible() != (m == lowest)) x->setTitleVisible(m == lowest);
     if (x->labelsVisible() != (m == lowest)) x->setLabelsVisible(m == lowest);
     charts_[static_cast<std::size_t>(m)].view->setMinimumHeight(
-        chart_height_ + (m == lowest ? frame_axis_height_ : 0));
+        chart_height_ + legend_height_ + (m == lowest ? frame_axis_height_ : 0));
   }
+}
+
+QSize SeriesPanel::figureSize(const QSize& asked) const {
+  int needed = 0;
+  for (const MetricChart& c : charts_) {
+    if (c.view->isVisibleTo(this)) needed += c.view->minimumHeight();
+  }
+  return QSize(asked.width(), std::max(asked.height(), needed));
 }
 
 bool SeriesPanel::isMetricVisible(int metric) const {
@@ -186,13 +209,60 @@ const RunFacts& SeriesPanel::factsOf(std::size_t run) const {
   return run == 0 ? model()->facts() : model()->comparisons()[run - 1].facts;
 }
 
+void SeriesPanel::chooseXUnit() {
+  const RunModel& m = *model();
+  // Seconds only when every run has times: a run without them has no place on a time axis.
+  bool seconds = !m.isEmpty() && hasTimes(m.run());
+  for (const ComparedRun& other : m.comparisons()) seconds = seconds && hasTimes(other.run);
+  x_in_seconds_ = seconds;
+  const QString title = seconds ? tr("time (s)") : tr("frame");
+  for (MetricChart& c : charts_) {
+    if (c.x_axis->titleText() != title) c.x_axis->setTitleText(title);
+  }
+}
+
+double SeriesPanel::xOfFrame(int index) const {
+  if (!x_in_seconds_) return index;
+  const auto& frames = model()->run().frames;
+  if (frames.empty()) return 0.0;
+  const auto at =
+      static_cast<std::size_t>(std::clamp(index, 0, static_cast<int>(frames.size()) - 1));
+  return frames[at].time_s.value_or(0.0);
+}
+
+int SeriesPanel::frameAt(double x) const {
+  const int count = model()->frameCount();
+  if (count <= 0) return 0;
+  if (!x_in_seconds_) return std::clamp(static_cast<int>(std::lround(x)), 0, count - 1);
+  // The times are in order (hasTimes): the frame whose time is nearest x.
+  const auto& frames = model()->run().frames;
+  const auto after =
+      std::lower_bound(frames.begin(), frames.end(), x,
+                       [](const apfm::Frame& f, double t) { return f.time_s.value_or(0.0) < t; });
+  int index = static_cast<int>(after - frames.begin());
+  if (index >= count) return count - 1;
+  if (index > 0 && x - *frames[static_cast<std::size_t>(index) - 1].time_s <
+                       *frames[static_cast<std::size_t>(index)].time_s - x) {
+    --index;
+  }
+  return index;
+}
+
+std::pair<double, double> SeriesPanel::xRange() const {
+  const int last = std::max(0, model()->frameCount() - 1);
+  const double low = xOfFrame(0);
+  const double high = xOfFrame(last);
+  // A run of one frame (or of one instant) still gets an axis of some width.
+  return {low, high > low ? high : low + 1.0};
+}
+
 void SeriesPanel::fillLines() {
+  chooseXUnit();
   for (int metric = 0; metric < kMetrics; ++metric) fillChart(metric);
   updateFrameTitles();
 }
 
 void SeriesPanel::fillDebugChart() {
-  const RunModel& m = *model();
   const RunFacts& facts = factsOf(0);
   MetricChart& c = charts_[Debug];
   QChart* chart = c.view->chart();
@@ -218,24 +288,25 @@ void SeriesPanel::fillDebugChart() {
   }
   double low = INFINITY, high = -INFINITY;
   const int count = static_cast<int>(facts.frames.size());
+  const auto [x_min, x_max] = xRange();
   for (qsizetype n = 0; n < wanted; ++n) {
     QList<QPointF> points;
     for (int i = 0; i < count; ++i) {
       for (const auto& [name, v] : facts.frames[static_cast<std::size_t>(i)].debug) {
         if (name != names[static_cast<std::size_t>(n)] || !std::isfinite(v)) continue;
-        points.append(QPointF(i, v));
+        points.append(QPointF(xOfFrame(i), v));
         low = std::min(low, v);
         high = std::max(high, v);
       }
     }
     c.runs[n]->setName(QString::fromStdString(names[static_cast<std::size_t>(n)]));
     c.runs[n]->setPen(QPen(Theme::runColour(static_cast<int>(n)), 1.5));
-    c.runs[n]->replace(lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
+    c.runs[n]->replace(lineEnvelope(points, x_min, x_max, kLineBuckets));
   }
   chart->legend()->setVisible(wanted > 0);
   const auto [y_min, y_max] = paddedRange(low, high);
   c.y_axis->setRange(y_min, y_max);
-  c.x_axis->setRange(0.0, std::max(1, m.frameCount() - 1));
+  c.x_axis->setRange(x_min, x_max);
   // A run that reports values shows them; one that does not keeps the chart as the user set it.
   if (wanted > 0 && !c.toggle->isChecked()) setMetricVisible(Debug, true);
 }
@@ -247,6 +318,7 @@ void SeriesPanel::fillChart(int metric) {
   }
   const RunModel& m = *model();
   const int count = m.frameCount();
+  const auto [x_min, x_max] = xRange();
   const auto run_count = static_cast<std::size_t>(m.runCount());
   bool any_room = false;
   for (std::size_t r = 0; r < run_count; ++r) any_room = any_room || factsOf(r).has_room;
@@ -275,32 +347,51 @@ void SeriesPanel::fillChart(int metric) {
     const bool by_index = r == 0 || m.comparisons()[static_cast<std::size_t>(r - 1)].by_index;
     QList<QPointF> points;
     points.reserve(count);
-    for (int i = 0; i < count; ++i) {
-      const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
-      if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
-      const auto value = valueOf(facts.frames[static_cast<std::size_t>(at)], metric);
-      if (!value || !std::isfinite(*value)) continue;
-      points.append(QPointF(i, *value));
+    const auto add = [&](double x, const FrameFacts& f) {
+      const auto value = valueOf(f, metric);
+      if (!value || !std::isfinite(*value)) return;
+      points.append(QPointF(x, *value));
       low = std::min(low, *value);
       high = std::max(high, *value);
+    };
+    if (x_in_seconds_) {
+      // On a time axis every run is drawn at its own times, over the main run's span.
+      for (const FrameFacts& f : facts.frames) {
+        if (f.time_s && *f.time_s >= x_min && *f.time_s <= x_max) add(*f.time_s, f);
+      }
+    } else {
+      for (int i = 0; i < count; ++i) {
+        const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
+        if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
+        add(i, facts.frames[static_cast<std::size_t>(at)]);
+      }
     }
     c.runs[r]->setName(m.runName(static_cast<int>(r)));
     c.runs[r]->setPen(QPen(m.runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
     // What the plot's width can show of a long run, over the frames in view when zoomed.
     c.runs[r]->replace(zoomed ? lineEnvelope(points, c.x_axis->min(), c.x_axis->max(), kLineBuckets)
-                              : lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
+                              : lineEnvelope(points, x_min, x_max, kLineBuckets));
   }
   if (metric == SafeRate) {
-    c.y_axis->setTitleText(model()->facts().rate_per_second ? tr("turn (deg/s)")
-                                                            : tr("turn (deg/frame)"));
+    c.y_axis->setTitleText(model()->facts().rate_per_second ? tr("turn rate (deg/s)")
+                                                            : tr("turn rate (deg/frame)"));
   }
   if (!zoomed) {
     const auto [y_min, y_max] = paddedRange(low, high);
-    // Three or four round ticks: a short chart has room for no more labels.
-    setNiceSpan(c.y_axis, y_min, y_max, 2.5);
-    setNiceSpan(c.x_axis, 0.0, std::max(1, count - 1), 5.0);
-    // The frames end at the last one: no empty stretch past it.
-    if (c.x_axis->max() != std::max(1, count - 1)) c.x_axis->setMax(std::max(1, count - 1));
+    // Three or four round ticks: a chart of the least height has room for no more labels (Qt
+    // Charts elides every label of a value axis with more ticks than its height holds).
+    double interval = niceTickInterval(y_max - y_min, 2.5);
+    for (int widen = 0; widen < 4; ++widen) {
+      const double ticks =
+          std::ceil(y_max / interval - 1e-9) - std::floor(y_min / interval + 1e-9) + 1.0;
+      if (ticks <= kMostValueTicks) break;
+      interval = niceTickInterval(y_max - y_min, 2.5 / (widen + 2.0));
+    }
+    setNiceSpan(c.y_axis, y_min, y_max, (y_max - y_min) / interval);
+    setNiceSpan(c.x_axis, x_min, x_max, 5.0);
+    // The run starts and ends at its first and last frame: no empty stretch either side (the
+    // ticks stay at their round values).
+    if (c.x_axis->min() != x_min || c.x_axis->max() != x_max) c.x_axis->setRange(x_min, x_max);
   }
   const bool has_values = low <= high && (metric != Clearance || any_room);
   if (has_values != c.has_values) {
@@ -340,6 +431,32 @@ void SeriesPanel::showLegends() {
       legend->relayout();
     }
   }
+  // The rows the legend will wrap onto at this width (as ChartLegend lays them out: a sample
+  // of 2.2 lines, its label, 1.6 lines between entries), each 1.25 lines, and its margins.
+  int height = 0;
+  if (compared && rows) {
+    QFont font(figureStyle().font_family);
+    font.setPointSizeF(figureStyle().legend_pt);
+    const QFontMetricsF metrics(font);
+    const double room = std::max(200, width() - 12);
+    int lines = 1;
+    double x = 0.0;
+    for (int r = 0; r < model()->runCount(); ++r) {
+      const double entry = metrics.height() * 2.55 + metrics.horizontalAdvance(model()->runName(r));
+      if (x > 0.0 && x + metrics.height() * 1.6 + entry > room) {
+        ++lines;
+        x = 0.0;
+      } else if (x > 0.0) {
+        x += metrics.height() * 1.6;
+      }
+      x += entry;
+    }
+    height = static_cast<int>(std::ceil(metrics.height() * 1.25 * lines + 2.0 + 12.0));
+  }
+  if (height != legend_height_) {
+    legend_height_ = height;
+    updateFrameTitles();
+  }
 }
 
 void SeriesPanel::fitAxes() { fillLines(); }
@@ -351,7 +468,8 @@ void SeriesPanel::showFrame() {
       c.cursor->clear();
       continue;
     }
-    c.cursor->replace({QPointF(index, c.y_axis->min()), QPointF(index, c.y_axis->max())});
+    const double x = xOfFrame(index);
+    c.cursor->replace({QPointF(x, c.y_axis->min()), QPointF(x, c.y_axis->max())});
   }
 }
 
@@ -359,12 +477,26 @@ void SeriesPanel::restyle() {
   styleCharts();
   showLegends();
   const FigureStyle& style = figureStyle();
-  // The title and four tick labels of the value axis one above another; the lowest chart also
-  // the frame axis's numbers and title (updateFrameTitles).
-  chart_height_ =
-      static_cast<int>(std::ceil(px(style.title_pt) * 1.4 + px(style.tick_pt) * 1.3 * 3.5 + 8.0));
-  frame_axis_height_ =
-      static_cast<int>(std::ceil(px(style.tick_pt) * 2.0 + px(style.label_pt) * 2.0));
+  // The heights Qt Charts' layout needs not to elide a label. It keeps a margin around each
+  // line of text (its text items') and pads each tick label, gives a value axis's label
+  // 1/ticks of the chart's height, and a horizontal axis at most 40 % of the plot's and axes'
+  // height (CartesianChartLayout), eliding what does not fit.
+  const auto text_height = [this](double pt, bool bold) {
+    QFont font(figureStyle().font_family);
+    font.setPointSizeF(pt);
+    font.setBold(bold);
+    return QFontMetricsF(font).height() + 8.0;
+  };
+  const double per_tick = text_height(style.tick_pt, false) + 8.0;
+  const double title = text_height(style.title_pt, true);
+  const double x_axis =
+      text_height(style.tick_pt, false) + text_height(style.label_pt, false) + 9.0;
+  // The title, then a plot as tall as three steps between the four tick labels.
+  chart_height_ = static_cast<int>(std::ceil(title + (kMostValueTicks - 1) * per_tick + 4.0));
+  // The lowest chart also holds the shared x axis's numbers and title (updateFrameTitles).
+  const double lowest =
+      title + std::max((kMostValueTicks - 1) * per_tick + x_axis, x_axis / 0.4) + 4.0;
+  frame_axis_height_ = static_cast<int>(std::ceil(lowest)) - chart_height_;
   updateFrameTitles();
   for (MetricChart& c : charts_) {
     c.cursor->setPen(QPen(theme().safe, 1.2, Qt::DashLine));

@@ -44,6 +44,15 @@ class SeriesPanel : public ChartPanel {
   QLineSeries* cursorSeries(int metric) const;
   /// The main run's facts, as series.csv writes them.
   const RunFacts& facts() const { return factsOf(0); }
+  /// Tall enough for every chart shown at its least height (a figure never scrolls).
+  QSize figureSize(const QSize& asked) const override;
+  /// Whether the x axis is time in seconds (every run has times: recordings with times, bags,
+  /// live runs) rather than frames.
+  bool xInSeconds() const { return x_in_seconds_; }
+  /// Where frame `index` of the main run sits on the x axis: its time (seconds) or the index.
+  double xOfFrame(int index) const;
+  /// The main run's frame nearest `x` (x axis units), clamped to the run.
+  int frameAt(double x) const;
 
  protected:
   void showFrame() override;
@@ -76,10 +85,17 @@ class SeriesPanel : public ChartPanel {
   void showLegends();
   /// Names the frame axis under the lowest chart shown only.
   void updateFrameTitles();
+  /// Chooses seconds or frames for the x axis from the runs shown.
+  void chooseXUnit();
+  /// The x range the charts show when not zoomed (x axis units): the whole run. The one place
+  /// that decides it, so a live view of the last minutes is one change here.
+  std::pair<double, double> xRange() const;
 
   std::array<MetricChart, kMetrics> charts_;
   int chart_height_ = 85;       ///< a chart's least height (pixels): its title and values
   int frame_axis_height_ = 30;  ///< what the lowest chart adds: the frame axis
+  int legend_height_ = 0;       ///< what a comparison's legend rows add to each chart
+  bool x_in_seconds_ = false;   ///< see xInSeconds()
 };
 
 }  // namespace apfm::plotter
