@@ -12,6 +12,7 @@
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QGraphicsView>
+#include <QLabel>
 #include <QLineSeries>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,11 +21,13 @@
 
 #include "apfm/bag/run_reader.h"
 #include "apfm/run_resolver.h"
+#include "bag_context.h"
 #include "cdr_builder.h"
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
 #include "figure_style.h"
 #include "panels/forces_panel.h"
+#include "panels/frame_details_panel.h"
 #include "panels/parameters_panel.h"
 #include "panels/room_panel.h"
 #include "panels/room_view.h"
@@ -122,6 +125,7 @@ class FigureCheckTest : public QObject {
   void identicalScanOfASecondRunShows();
   void whatIfDrawsEveryField();
   void scanFanLeavesNoReturnBeamsOut();
+  void bagDetailsSayWhenAndWhere();
 
  private:
   /// The model of case `name` (see figuresRead_data).
@@ -456,6 +460,27 @@ void FigureCheckTest::scanFanLeavesNoReturnBeamsOut() {
   QVERIFY(!fan.contains(along(scan.angleRad(100), 0.3)));
   QVERIFY(std::isfinite(scan.ranges_m[101]) && std::isfinite(scan.ranges_m[102]));
   QVERIFY(fan.contains(along(0.5 * (scan.angleRad(101) + scan.angleRad(102)), 0.3)));
+}
+
+void FigureCheckTest::bagDetailsSayWhenAndWhere() {
+  RunModel model;
+  FrameDetailsPanel details(&model);
+  model.setRun(apfm::bag::loadRun(bag_.toStdString()), bag_);
+  // The first scan's stamp, 1,700,000,000 s after the epoch, as a date and time in UTC.
+  QCOMPARE(details.clockLabel()->text(), QStringLiteral("2023-11-14T22:13:20.000Z (UTC)"));
+  QVERIFY(details.clockLabel()->isVisibleTo(&details));
+  const QString topics = details.topicsLabel()->text();
+  QVERIFY(details.topicsLabel()->isVisibleTo(&details));
+  for (const char* part : {"/scan (sensor_msgs/msg/LaserScan)", "frame base_scan",
+                           "odometry /odom (nav_msgs/msg/Odometry)"}) {
+    QVERIFY2(topics.contains(QLatin1String(part)), qPrintable(topics));
+  }
+  QCOMPARE(isoUtc(1'700'000'000'123'456'789), QStringLiteral("2023-11-14T22:13:20.123Z"));
+  // A recording of a simulation has no clock and is no bag: neither row.
+  const QString paper_room = QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json");
+  model.setRun(apfm::bag::loadRun(paper_room.toStdString()), paper_room);
+  QVERIFY(!details.clockLabel()->isVisibleTo(&details));
+  QVERIFY(!details.topicsLabel()->isVisibleTo(&details));
 }
 
 }  // namespace apfm::plotter

@@ -10,6 +10,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/parameters_file.h"
+#include "bag_context.h"
 #include "panels/obstacle_table_model.h"
 #include "run_model.h"
 
@@ -54,6 +55,7 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   auto* splitter = new QSplitter(Qt::Vertical, this);
   auto* top = new QWidget(splitter);
   auto* form = new QFormLayout(top);
+  form_ = form;
   form->setContentsMargins(8, 6, 8, 6);
   form->setLabelAlignment(Qt::AlignRight);
   frame_ = new QLabel(top);
@@ -61,7 +63,10 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   pose_ = new QLabel(top);
   safe_ = new QLabel(top);
   status_ = new QLabel(top);
-  for (QLabel* label : {frame_, time_, pose_, safe_, status_}) {
+  clock_ = new QLabel(top);
+  topics_ = new QLabel(top);
+  topics_->setWordWrap(true);
+  for (QLabel* label : {frame_, time_, pose_, safe_, status_, clock_, topics_}) {
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
   }
   safe_->setToolTip(tr("The safe direction in the robot frame (0° ahead, positive to the left)"));
@@ -70,6 +75,11 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   form->addRow(tr("Pose (world):"), pose_);
   form->addRow(tr("Safe direction:"), safe_);
   form->addRow(tr("Run ended:"), status_);
+  clock_->setToolTip(
+      tr("When frame 0 was taken on the run's clock (a bag's first scan stamp); the times above "
+         "count from it"));
+  form->addRow(tr("Clock start:"), clock_);
+  form->addRow(tr("Bag:"), topics_);
 
   runs_ = makeTable({tr("run"), tr("frame"), tr("safe (°)"), tr("ended")}, splitter);
   runs_->setToolTip(
@@ -143,6 +153,27 @@ void FrameDetailsPanel::showRuns() {
 }
 
 void FrameDetailsPanel::showRun() {
+  const auto& start = model()->run().start_time_ns;
+  clock_->setText(start ? tr("%1 (UTC)").arg(isoUtc(*start)) : QString());
+  form_->setRowVisible(clock_, start.has_value());
+  // The bag's index and first scan: read once as it opens.
+  const std::optional<BagContext> bag =
+      model()->isEmpty() ? std::nullopt : readBagContext(model()->source().toStdString());
+  if (bag) {
+    const QString frame =
+        bag->scan_frame_id.empty() ? tr("not known") : QString::fromStdString(bag->scan_frame_id);
+    QString text = tr("scan %1 (%2), frame %3")
+                       .arg(QString::fromStdString(bag->scan_topic),
+                            QString::fromStdString(bag->scan_type), frame);
+    text += bag->odom_topic.empty() ? tr("; no odometry (no poses)")
+                                    : tr("; odometry %1 (%2)")
+                                          .arg(QString::fromStdString(bag->odom_topic),
+                                               QString::fromStdString(bag->odom_type));
+    topics_->setText(text);
+  } else {
+    topics_->clear();
+  }
+  form_->setRowVisible(topics_, bag.has_value());
   const nlohmann::json params = apfm::parametersToJson(model()->parameters());
   parameters_->setRowCount(0);
   parameters_->setRowCount(static_cast<int>(params.size()));

@@ -2,6 +2,7 @@
 
 #include "panels/panel.h"
 
+class QFormLayout;
 class QLabel;
 class QTableView;
 class QTableWidget;
@@ -13,7 +14,8 @@ class ObstacleTableModel;
 /// The numbers behind the plots: time, pose, safe direction, the obstacles table (centre,
 /// width, distance, sigma, amplitude) and the run's parameters. How the run ended (its status)
 /// is said on every frame, marked on the last. With a comparison, a table puts every run side by
-/// side: its name (editable), the frame matched, its safe direction and how it ended.
+/// side: its name (editable), the frame matched, its safe direction and how it ended. A run on
+/// a clock (a bag) gives its start as a date and time in UTC, and a bag its topics and frame.
 class FrameDetailsPanel : public Panel {
   Q_OBJECT
 
@@ -24,6 +26,10 @@ class FrameDetailsPanel : public Panel {
   QTableWidget* parametersTable() const { return parameters_; }
   QTableWidget* runsTable() const { return runs_; }
   QLabel* statusLabel() const { return status_; }
+  /// The clock's start ("2023-11-14T22:13:20.000Z (UTC)"); hidden for runs without a clock.
+  QLabel* clockLabel() const { return clock_; }
+  /// A bag's topics and its scans' frame; hidden for other files.
+  QLabel* topicsLabel() const { return topics_; }
 
  protected:
   void showFrame() override;
@@ -39,6 +45,9 @@ class FrameDetailsPanel : public Panel {
   QLabel* pose_ = nullptr;
   QLabel* safe_ = nullptr;
   QLabel* status_ = nullptr;
+  QFormLayout* form_ = nullptr;
+  QLabel* clock_ = nullptr;
+  QLabel* topics_ = nullptr;
   QTableWidget* runs_ = nullptr;
   QLabel* obstacle_note_ = nullptr;
   ObstacleTableModel* obstacle_model_ = nullptr;
