@@ -1,7 +1,8 @@
 // The figure check (figure_check.h) over what the plotter draws of the data users have: a
 // recording in its room, a TurtleBot3-like bag whose robot starts metres from the origin with its
 // first scan before its first odometry and many no-return beams, a comparison of two runs with
-// the same end, a bag's what-if; each panel as the exporter draws it, in the screen, paper and
+// the same end, a bag's what-if, a live run stepped a few frames; each panel as the exporter draws
+// it, in the screen, paper and
 // slides styles, at the style's figure size.
 #include "figure_check.h"
 
@@ -14,6 +15,7 @@
 #include <QGraphicsView>
 #include <QLabel>
 #include <QLineSeries>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
@@ -26,6 +28,7 @@
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
 #include "figure_style.h"
+#include "live/live_session.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
 #include "panels/parameters_panel.h"
@@ -136,6 +139,8 @@ class FigureCheckTest : public QObject {
 };
 
 void FigureCheckTest::initTestCase() {
+  // The live run's journal goes to the test's own data folder.
+  QStandardPaths::setTestModeEnabled(true);
   QVERIFY(dir_.isValid());
   bag_ = dir_.filePath(QStringLiteral("far_start.db3"));
   bagtest::writeSqliteBag(bag_.toStdString(), 4, kTopics, farBagMessages());
@@ -164,8 +169,8 @@ void FigureCheckTest::loadCase(RunModel& model, const QString& name) {
 void FigureCheckTest::figuresRead_data() {
   QTest::addColumn<QString>("data");
   QTest::addColumn<QString>("style");
-  for (const char* data :
-       {"room recording", "bag far from the origin", "comparison, same end", "a bag's what-if"}) {
+  for (const char* data : {"room recording", "bag far from the origin", "comparison, same end",
+                           "a bag's what-if", "live run"}) {
     for (const char* style : {"screen", "paper", "slides"}) {
       QTest::newRow(qPrintable(QStringLiteral("%1, %2").arg(data, style))) << data << style;
     }
@@ -176,7 +181,14 @@ void FigureCheckTest::figuresRead() {
   QFETCH(QString, data);
   QFETCH(QString, style);
   RunModel model;
-  loadCase(model, data);
+  // A live simulation of the paper's room, stepped a few frames as a user would.
+  LiveSession live(&model);
+  if (data == QLatin1String("live run")) {
+    live.open(QStringLiteral(APFM_SAMPLES_DIR "/rooms/paper_room.json"), apfm::Parameters{});
+    for (int step = 0; step < 6; ++step) QVERIFY(live.step());
+  } else {
+    loadCase(model, data);
+  }
   QVERIFY(model.frameCount() > 2);
   PlotRenderer renderer(&model);
   const FigureStyle figure_style = styleNamed(style);
