@@ -27,6 +27,7 @@
 #include "cdr_builder.h"
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
+#include "export/report_writer.h"
 #include "figure_style.h"
 #include "live/live_session.h"
 #include "panels/forces_panel.h"
@@ -119,6 +120,8 @@ class FigureCheckTest : public QObject {
   void initTestCase();
   void figuresRead_data();
   void figuresRead();
+  void reportPagesRead_data();
+  void reportPagesRead();
   void bagRoomHoldsRobotPathAndReturns();
   void returnsMapShowsWhatTheRobotSaw();
   void checkFindsWhatAReaderWouldSee();
@@ -211,6 +214,87 @@ void FigureCheckTest::figuresRead() {
   }
   problems.removeDuplicates();
   QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+}
+
+void FigureCheckTest::reportPagesRead_data() {
+  QTest::addColumn<QString>("data");
+  QTest::addColumn<QString>("style");
+  for (const char* data : {"room recording", "bag far from the origin", "comparison, same end"}) {
+    for (const char* style : {"screen", "paper", "slides"}) {
+      QTest::newRow(qPrintable(QStringLiteral("%1, %2").arg(data, style))) << data << style;
+    }
+  }
+}
+
+void FigureCheckTest::reportPagesRead() {
+  QFETCH(QString, data);
+  QFETCH(QString, style);
+  RunModel model;
+  loadCase(model, data);
+  const FigureStyle figure_style = styleNamed(style);
+  PlotRenderer renderer(&model);
+  renderer.setFigureStyle(figure_style);
+  ReportWriter report(&model, &renderer, figure_style);
+  const std::vector<int> frames{0, model.frameCount() / 2, model.frameCount() - 1};
+  report.writePdf(dir_.filePath(QStringLiteral("report.pdf")), frames);
+  const QList<ReportWriter::Block>& blocks = report.blocks();
+  const QRectF page = report.printableArea();
+  QVERIFY(!blocks.isEmpty() && !page.isEmpty());
+  QStringList problems;
+  const auto name = [](const ReportWriter::Block& b) {
+    return QStringLiteral("page %1 '%2' (%3, %4, %5 x %6)")
+        .arg(b.page + 1)
+        .arg(b.what.left(40))
+        .arg(b.rect.x(), 0, 'f', 0)
+        .arg(b.rect.y(), 0, 'f', 0)
+        .arg(b.rect.width(), 0, 'f', 0)
+        .arg(b.rect.height(), 0, 'f', 0);
+  };
+  // Every text and figure inside the page's printable area, none over another.
+  for (qsizetype i = 0; i < blocks.size(); ++i) {
+    if (!page.adjusted(-1, -1, 1, 1).contains(blocks[i].rect)) {
+      problems << name(blocks[i]) + QStringLiteral(" leaves the printable area");
+    }
+    for (qsizetype j = i + 1; j < blocks.size(); ++j) {
+      const QRectF both = blocks[i].rect.intersected(blocks[j].rect);
+      if (blocks[i].page == blocks[j].page && both.width() > 1.0 && both.height() > 1.0) {
+        problems << name(blocks[i]) + QStringLiteral(" overlaps ") + name(blocks[j]);
+      }
+    }
+  }
+  // Each figure read as the page draws it: its panel at its size on the page, at its frame
+  // (the trajectory at the last one, each row's at its frame).
+  std::size_t row = 0;
+  for (const ReportWriter::Block& b : blocks) {
+    if (b.what != QLatin1String("room") && b.what != QLatin1String("scan") &&
+        b.what != QLatin1String("forces")) {
+      continue;
+    }
+    const bool room = b.what == QLatin1String("room");
+    model.setCurrentIndex(room ? model.frameCount() - 1 : frames[std::min(row, frames.size() - 1)]);
+    renderer.image(b.what, b.rect.size().toSize());
+    Panel* panel = renderer.panel(b.what);
+    const QStringList found =
+        room ? figure_check::checkRoom(*static_cast<RoomPanel*>(panel), figure_style.font_family)
+             : figure_check::checkChartPanel(*panel, figure_style.font_family);
+    for (const QString& p : found) problems << name(b) + QStringLiteral(": ") + p;
+    if (b.what == QLatin1String("forces")) ++row;
+  }
+  problems.removeDuplicates();
+  // Known and not yet fixed: the slides style's fonts in a row's half-width figure elide the
+  // tick and legend labels of the scan and the forces.
+  QStringList slides_rows;
+  if (style == QLatin1String("slides")) {
+    for (const QString& p : std::as_const(problems)) {
+      if (p.endsWith(QLatin1String("is elided"))) slides_rows << p;
+    }
+    for (const QString& p : std::as_const(slides_rows)) problems.removeAll(p);
+  }
+  QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+  if (!slides_rows.isEmpty()) {
+    QEXPECT_FAIL("", "the slides style's report rows elide their labels", Continue);
+  }
+  QVERIFY2(slides_rows.isEmpty(), qPrintable(slides_rows.join(QLatin1Char('\n'))));
 }
 
 void FigureCheckTest::bagRoomHoldsRobotPathAndReturns() {

@@ -32,7 +32,10 @@ QString html(const QString& text) { return text.toHtmlEscaped(); }
 /// orientation), starting a new page when the next block does not fit.
 class PageFlow {
  public:
-  PageFlow(QPdfWriter& pdf, QPainter& painter) : pdf_(pdf), painter_(painter) { reset(); }
+  PageFlow(QPdfWriter& pdf, QPainter& painter, QList<ReportWriter::Block>& blocks)
+      : pdf_(pdf), painter_(painter), blocks_(blocks) {
+    reset();
+  }
 
   QRectF page() const { return page_; }
   double top() const { return y_; }
@@ -47,14 +50,18 @@ class PageFlow {
   void need(double height) {
     if (height <= remaining() || y_ <= page_.top()) return;
     pdf_.newPage();
+    ++page_number_;
     reset();
   }
+  /// Notes a block laid out on this page.
+  void note(const QRectF& rect, const QString& what) { blocks_.append({page_number_, rect, what}); }
   void paragraph(const QString& text, const QFont& font, double space_after) {
     const double height = measure(text, font, page_.width());
     need(height);
     painter_.setFont(font);
-    painter_.drawText(QRectF(page_.left(), y_, page_.width(), height),
-                      Qt::TextWordWrap | Qt::AlignLeft, text);
+    const QRectF box(page_.left(), y_, page_.width(), height);
+    painter_.drawText(box, Qt::TextWordWrap | Qt::AlignLeft, text);
+    note(box, text);
     y_ += height + space_after;
   }
   void advance(double height) { y_ += height; }
@@ -67,8 +74,10 @@ class PageFlow {
 
   QPdfWriter& pdf_;
   QPainter& painter_;
+  QList<ReportWriter::Block>& blocks_;
   QRectF page_;
   double y_ = 0.0;
+  int page_number_ = 0;
 };
 
 }  // namespace
@@ -108,7 +117,9 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
                                   QMarginsF(margin, margin, margin, margin),
                                   QPageLayout::Millimeter));
     QPainter painter(&pdf);
-    PageFlow flow(pdf, painter);
+    blocks_.clear();
+    PageFlow flow(pdf, painter, blocks_);
+    printable_ = flow.page();
     QFont body(style_.font_family);
     body.setPointSizeF(style_.caption_pt + 1.0);
     QFont heading = body;
@@ -130,6 +141,8 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       const double fractions[] = {0.26, 0.2, 0.1, 0.12, 0.18, 0.14};
       const double line = flow.measure(QStringLiteral("Ag"), caption, width) * 1.3;
       flow.need(line * rows.size() + line * 3);
+      flow.note(QRectF(flow.page().left(), flow.top(), width, line * rows.size()),
+                QStringLiteral("table"));
       painter.setFont(caption);
       for (qsizetype r = 0; r < rows.size(); ++r) {
         double x = flow.page().left();
@@ -165,6 +178,7 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
     const QRectF room_area(flow.page().left(), flow.top(), width, room_height);
     // Panels are laid out at their size on the page: fonts and lines at the style's points.
     renderer_->paint(QStringLiteral("room"), room_area.size().toSize(), painter, room_area);
+    flow.note(room_area, QStringLiteral("room"));
     flow.advance(room_height + gap * 0.4);
     flow.paragraph(room_caption, caption, gap * 1.5);
     ++figure;
@@ -181,6 +195,8 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       const QRectF right(left.right() + gap, flow.top(), half, row_height);
       renderer_->paint(QStringLiteral("scan"), left.size().toSize(), painter, left);
       renderer_->paint(QStringLiteral("forces"), right.size().toSize(), painter, right);
+      flow.note(left, QStringLiteral("scan"));
+      flow.note(right, QStringLiteral("forces"));
       painter.setFont(caption);
       painter.drawText(QRectF(left.left(), left.top(), 3 * gap, 2 * gap), QStringLiteral("(a)"));
       painter.drawText(QRectF(right.left(), right.top(), 3 * gap, 2 * gap), QStringLiteral("(b)"));

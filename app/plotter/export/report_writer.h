@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QList>
+#include <QRectF>
 #include <QString>
 #include <QStringList>
 #include <vector>
@@ -21,6 +22,14 @@ class RunModel;
 /// code (PlotRenderer) in the same style.
 class ReportWriter {
  public:
+  /// One block the last writePdf laid out: a paragraph, the outcomes table or a figure, in the
+  /// page's printable area (device pixels, origin at its top-left corner).
+  struct Block {
+    int page = 0;  ///< 0 the first
+    QRectF rect;
+    QString what;  ///< the paragraph's text, "table", or the figure's panel name
+  };
+
   ReportWriter(RunModel* model, PlotRenderer* renderer, const FigureStyle& style);
 
   /// A vector PDF, written atomically. Throws apfm::Error naming the file on failure.
@@ -28,6 +37,10 @@ class ReportWriter {
   /// An HTML page with PNGs beside it (`<stem>_room.png`, `<stem>_frame_0015_scan.png`...).
   /// Returns every file written, the page last.
   QStringList writeHtml(const QString& path, const std::vector<int>& frames);
+  /// What the last writePdf laid out, in order, and its pages' printable area: the figure check
+  /// reads them (every block on its page, none over another).
+  const QList<Block>& blocks() const { return blocks_; }
+  QRectF printableArea() const { return printable_; }
 
  private:
   /// The model compares runs (RunModel::comparisons): the report adds the table of outcomes, and
@@ -41,6 +54,8 @@ class ReportWriter {
   RunModel* model_;
   PlotRenderer* renderer_;
   FigureStyle style_;
+  QList<Block> blocks_;
+  QRectF printable_;
 };
 
 }  // namespace apfm::plotter

@@ -326,9 +326,12 @@ void ForcesPanel::showFrame() {
   const auto& meta = model()->run().meta;
   const bool ignored = model()->currentIndex() == model()->frameCount() - 1 && meta &&
                        apfm::sim::isReachedStatus(meta->status);
-  QString main_label =
+  const QString main_label =
       label(overlays_.isEmpty() ? tr("safe") : model()->runName(0), s.safe_angle_deg);
-  if (ignored && !main_label.isEmpty()) main_label += tr(" (ignored: goal reached)");
+  // Whether a run's marker is at its reached goal, whose direction is not taken: said in the
+  // legend, as a label that long would run over the axis.
+  QStringList ignored_runs;
+  if (ignored && s.safe_angle_deg) ignored_runs << model()->runName(0);
   placeSafeMarker(safe_line_, safe_point_, s.total, s.safe_angle_deg, height_of(0), main_label);
   const auto& compared = model()->comparisons();
   for (qsizetype i = 0; i < overlays_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
@@ -337,13 +340,20 @@ void ForcesPanel::showFrame() {
     overlays_[i].repulsive->replace(run.series.repulsive);
     overlays_[i].attractive->replace(run.series.attractive);
     const double height = height_of(i + 1);
-    QString run_label = label(run.name, run.series.safe_angle_deg);
+    const QString run_label = label(run.name, run.series.safe_angle_deg);
     // Each run's own end: its last frame's direction is not taken once it reached its goal.
     const bool run_ended = run.matched == static_cast<int>(run.run.frames.size()) - 1 &&
                            run.run.meta && apfm::sim::isReachedStatus(run.run.meta->status);
-    if (run_ended && !run_label.isEmpty()) run_label += tr(" (ignored: goal reached)");
+    if (run_ended && run.series.safe_angle_deg) ignored_runs << run.name;
     placeSafeMarker(overlays_[i].safe_line, overlays_[i].safe_point, run.series.total,
                     run.series.safe_angle_deg, height, run_label);
+  }
+  // Short enough for a legend beside the plot (the slides style's) to keep whole.
+  const QString safe_name =
+      ignored_runs.isEmpty() ? tr("safe direction") : tr("safe: not taken (goal reached)");
+  if (safe_point_->name() != safe_name) {
+    safe_point_->setName(safe_name);
+    updateLegends();
   }
 }
 
