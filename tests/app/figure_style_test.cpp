@@ -304,8 +304,10 @@ void FigureStyleTest::legendLabelsAreWholeAtPaperWidth() {
       QRegularExpression(QStringLiteral("width=\"([0-9.]+)mm\"")).match(svg);
   QVERIFY(size.hasMatch() && std::abs(size.captured(1).toDouble() - 85.0) < 0.5);
   const QStringList texts = svgTexts(svg);
-  for (const char* label : {"repulsive, laplace", "attractive", "total, laplace", "safe direction",
-                            "total, gaussian", "repulsive, gaussian"}) {
+  // Every field of every run, named by its run (colour = run, dash = field).
+  for (const char* label :
+       {"repulsive, laplace", "attractive, laplace", "total, laplace", "safe direction",
+        "total, gaussian", "repulsive, gaussian", "attractive, gaussian"}) {
     QVERIFY2(texts.contains(QLatin1String(label)), qPrintable(texts.join(QLatin1Char('|'))));
   }
   for (const QString& text : texts) {
