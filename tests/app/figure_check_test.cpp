@@ -1,7 +1,8 @@
 // The figure check (figure_check.h) over what the plotter draws of the data users have: a
 // recording in its room, a TurtleBot3-like bag whose robot starts metres from the origin with its
 // first scan before its first odometry and many no-return beams, a comparison of two runs with
-// the same end, a bag's what-if; each panel as the exporter draws it, in the screen, paper and
+// the same end, a bag's what-if, a live run stepped a few frames; each panel as the exporter draws
+// it, in the screen, paper and
 // slides styles, at the style's figure size.
 #include "figure_check.h"
 
@@ -12,6 +13,9 @@
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QGraphicsView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
@@ -19,13 +23,20 @@
 
 #include "apfm/bag/run_reader.h"
 #include "apfm/run_resolver.h"
+#include "bag_context.h"
 #include "cdr_builder.h"
 #include "export/export_options.h"
 #include "export/plot_renderer.h"
+#include "export/report_writer.h"
 #include "figure_style.h"
+#include "live/live_session.h"
+#include "panels/forces_panel.h"
+#include "panels/frame_details_panel.h"
 #include "panels/parameters_panel.h"
 #include "panels/room_panel.h"
 #include "panels/room_view.h"
+#include "panels/scan_panel.h"
+#include "panels/series_panel.h"
 #include "run_model.h"
 #include "sqlite_bag_fixture.h"
 #include "test_support.h"
@@ -109,11 +120,18 @@ class FigureCheckTest : public QObject {
   void initTestCase();
   void figuresRead_data();
   void figuresRead();
+  void reportPagesRead_data();
+  void reportPagesRead();
   void bagRoomHoldsRobotPathAndReturns();
   void returnsMapShowsWhatTheRobotSaw();
   void checkFindsWhatAReaderWouldSee();
   void parametersShowEveryAllowedValue();
   void pngAtPrintResolution();
+  void seriesAxisIsTimeForRunsWithTimes();
+  void identicalScanOfASecondRunShows();
+  void whatIfDrawsEveryField();
+  void scanFanLeavesNoReturnBeamsOut();
+  void bagDetailsSayWhenAndWhere();
 
  private:
   /// The model of case `name` (see figuresRead_data).
@@ -124,6 +142,8 @@ class FigureCheckTest : public QObject {
 };
 
 void FigureCheckTest::initTestCase() {
+  // The live run's journal goes to the test's own data folder.
+  QStandardPaths::setTestModeEnabled(true);
   QVERIFY(dir_.isValid());
   bag_ = dir_.filePath(QStringLiteral("far_start.db3"));
   bagtest::writeSqliteBag(bag_.toStdString(), 4, kTopics, farBagMessages());
@@ -152,8 +172,8 @@ void FigureCheckTest::loadCase(RunModel& model, const QString& name) {
 void FigureCheckTest::figuresRead_data() {
   QTest::addColumn<QString>("data");
   QTest::addColumn<QString>("style");
-  for (const char* data :
-       {"room recording", "bag far from the origin", "comparison, same end", "a bag's what-if"}) {
+  for (const char* data : {"room recording", "bag far from the origin", "comparison, same end",
+                           "a bag's what-if", "live run"}) {
     for (const char* style : {"screen", "paper", "slides"}) {
       QTest::newRow(qPrintable(QStringLiteral("%1, %2").arg(data, style))) << data << style;
     }
@@ -164,7 +184,14 @@ void FigureCheckTest::figuresRead() {
   QFETCH(QString, data);
   QFETCH(QString, style);
   RunModel model;
-  loadCase(model, data);
+  // A live simulation of the paper's room, stepped a few frames as a user would.
+  LiveSession live(&model);
+  if (data == QLatin1String("live run")) {
+    live.open(QStringLiteral(APFM_SAMPLES_DIR "/rooms/paper_room.json"), apfm::Parameters{});
+    for (int step = 0; step < 6; ++step) QVERIFY(live.step());
+  } else {
+    loadCase(model, data);
+  }
   QVERIFY(model.frameCount() > 2);
   PlotRenderer renderer(&model);
   const FigureStyle figure_style = styleNamed(style);
@@ -186,20 +213,88 @@ void FigureCheckTest::figuresRead() {
     }
   }
   problems.removeDuplicates();
-  // Known and not yet fixed: in the print styles the Series panel's lowest chart still elides
-  // its frame axis's numbers at the figure's size.
-  QStringList elided_series;
-  for (const QString& p : std::as_const(problems)) {
-    if (p.startsWith(QLatin1String("series")) && p.endsWith(QLatin1String("is elided"))) {
-      elided_series << p;
+  QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+}
+
+void FigureCheckTest::reportPagesRead_data() {
+  QTest::addColumn<QString>("data");
+  QTest::addColumn<QString>("style");
+  for (const char* data : {"room recording", "bag far from the origin", "comparison, same end"}) {
+    for (const char* style : {"screen", "paper", "slides"}) {
+      QTest::newRow(qPrintable(QStringLiteral("%1, %2").arg(data, style))) << data << style;
     }
   }
-  for (const QString& p : std::as_const(elided_series)) problems.removeAll(p);
-  QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
-  if (!elided_series.isEmpty() && style != QLatin1String("screen")) {
-    QEXPECT_FAIL("", "the Series panel's frame axis in the print styles", Continue);
+}
+
+void FigureCheckTest::reportPagesRead() {
+  QFETCH(QString, data);
+  QFETCH(QString, style);
+  RunModel model;
+  loadCase(model, data);
+  const FigureStyle figure_style = styleNamed(style);
+  PlotRenderer renderer(&model);
+  renderer.setFigureStyle(figure_style);
+  ReportWriter report(&model, &renderer, figure_style);
+  const std::vector<int> frames{0, model.frameCount() / 2, model.frameCount() - 1};
+  report.writePdf(dir_.filePath(QStringLiteral("report.pdf")), frames);
+  const QList<ReportWriter::Block>& blocks = report.blocks();
+  const QRectF page = report.printableArea();
+  QVERIFY(!blocks.isEmpty() && !page.isEmpty());
+  QStringList problems;
+  const auto name = [](const ReportWriter::Block& b) {
+    return QStringLiteral("page %1 '%2' (%3, %4, %5 x %6)")
+        .arg(b.page + 1)
+        .arg(b.what.left(40))
+        .arg(b.rect.x(), 0, 'f', 0)
+        .arg(b.rect.y(), 0, 'f', 0)
+        .arg(b.rect.width(), 0, 'f', 0)
+        .arg(b.rect.height(), 0, 'f', 0);
+  };
+  // Every text and figure inside the page's printable area, none over another.
+  for (qsizetype i = 0; i < blocks.size(); ++i) {
+    if (!page.adjusted(-1, -1, 1, 1).contains(blocks[i].rect)) {
+      problems << name(blocks[i]) + QStringLiteral(" leaves the printable area");
+    }
+    for (qsizetype j = i + 1; j < blocks.size(); ++j) {
+      const QRectF both = blocks[i].rect.intersected(blocks[j].rect);
+      if (blocks[i].page == blocks[j].page && both.width() > 1.0 && both.height() > 1.0) {
+        problems << name(blocks[i]) + QStringLiteral(" overlaps ") + name(blocks[j]);
+      }
+    }
   }
-  QVERIFY2(elided_series.isEmpty(), qPrintable(elided_series.join(QLatin1Char('\n'))));
+  // Each figure read as the page draws it: its panel at its size on the page, at its frame
+  // (the trajectory at the last one, each row's at its frame).
+  std::size_t row = 0;
+  for (const ReportWriter::Block& b : blocks) {
+    if (b.what != QLatin1String("room") && b.what != QLatin1String("scan") &&
+        b.what != QLatin1String("forces")) {
+      continue;
+    }
+    const bool room = b.what == QLatin1String("room");
+    model.setCurrentIndex(room ? model.frameCount() - 1 : frames[std::min(row, frames.size() - 1)]);
+    renderer.image(b.what, b.rect.size().toSize());
+    Panel* panel = renderer.panel(b.what);
+    const QStringList found =
+        room ? figure_check::checkRoom(*static_cast<RoomPanel*>(panel), figure_style.font_family)
+             : figure_check::checkChartPanel(*panel, figure_style.font_family);
+    for (const QString& p : found) problems << name(b) + QStringLiteral(": ") + p;
+    if (b.what == QLatin1String("forces")) ++row;
+  }
+  problems.removeDuplicates();
+  // Known and not yet fixed: the slides style's fonts in a row's half-width figure elide the
+  // tick and legend labels of the scan and the forces.
+  QStringList slides_rows;
+  if (style == QLatin1String("slides")) {
+    for (const QString& p : std::as_const(problems)) {
+      if (p.endsWith(QLatin1String("is elided"))) slides_rows << p;
+    }
+    for (const QString& p : std::as_const(slides_rows)) problems.removeAll(p);
+  }
+  QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+  if (!slides_rows.isEmpty()) {
+    QEXPECT_FAIL("", "the slides style's report rows elide their labels", Continue);
+  }
+  QVERIFY2(slides_rows.isEmpty(), qPrintable(slides_rows.join(QLatin1Char('\n'))));
 }
 
 void FigureCheckTest::bagRoomHoldsRobotPathAndReturns() {
@@ -324,6 +419,164 @@ void FigureCheckTest::pngAtPrintResolution() {
   QCOMPARE(pngDpi(0.0, QStringLiteral("paper")), 600.0);
   QCOMPARE(pngDpi(0.0, QStringLiteral("screen")), 0.0);
   QCOMPARE(pngDpi(300.0, QStringLiteral("paper")), 300.0);
+}
+
+void FigureCheckTest::seriesAxisIsTimeForRunsWithTimes() {
+  RunModel model;
+  SeriesPanel series(&model);
+  model.setRun(apfm::bag::loadRun(bag_.toStdString()), bag_);
+  const auto x_axis = [&](int metric) {
+    return qobject_cast<QValueAxis*>(
+        series.metricView(metric)->chart()->axes(Qt::Horizontal).value(0));
+  };
+  // A bag's scans at 5 Hz: the x axis is time, 0 to 4.8 s, and each point at its frame's time.
+  QVERIFY(series.xInSeconds());
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->titleText(), QStringLiteral("time (s)"));
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->min(), 0.0);
+  QVERIFY(std::abs(x_axis(SeriesPanel::SafeAngle)->max() - 0.2 * (kScans - 1)) < 1e-6);
+  const QLineSeries* safe = series.runSeries(SeriesPanel::SafeAngle, 0);
+  QCOMPARE(safe->count(), kScans);
+  for (int i = 0; i < kScans; ++i) {
+    QVERIFY(std::abs(safe->at(i).x() - *model.run().frames[static_cast<std::size_t>(i)].time_s) <
+            1e-9);
+  }
+  // The cursor follows in seconds, and a click at a time moves to the frame nearest it.
+  model.setCurrentIndex(7);
+  QVERIFY(std::abs(series.cursorSeries(SeriesPanel::SafeAngle)->at(0).x() - 1.4) < 1e-6);
+  QCOMPARE(series.frameAt(1.45), 7);
+  QCOMPARE(series.frameAt(1.55), 8);
+  QCOMPARE(series.frameAt(-3.0), 0);
+  QCOMPARE(series.frameAt(99.0), kScans - 1);
+  // Every chart shown names its quantity with its unit.
+  for (int m = 0; m < SeriesPanel::kMetrics; ++m) {
+    if (!series.metricView(m)->isVisibleTo(&series)) continue;
+    const QString title = series.metricView(m)->chart()->title();
+    QVERIFY2(title.contains(QLatin1Char('(')) && title.endsWith(QLatin1Char(')')),
+             qPrintable(title));
+  }
+  // Compared with a run without times: frames for both.
+  apfm::Run timeless = model.run();
+  for (apfm::Frame& f : timeless.frames) f.time_s.reset();
+  model.addComparison(std::move(timeless), QStringLiteral("timeless"));
+  QVERIFY(!series.xInSeconds());
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->titleText(), QStringLiteral("frame"));
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->max(), kScans - 1.0);
+  QCOMPARE(series.cursorSeries(SeriesPanel::SafeAngle)->at(0).x(), 7.0);
+  QCOMPARE(series.frameAt(8.2), 8);
+  // A file of the paper's node has no times: frames.
+  const QString node = QStringLiteral(APFM_SAMPLES_DIR "/paper_node/paper_node_small.json");
+  model.setRun(apfm::bag::loadRun(node.toStdString()), node);
+  QVERIFY(!series.xInSeconds());
+  QCOMPARE(x_axis(SeriesPanel::SafeAngle)->titleText(), QStringLiteral("frame"));
+}
+
+void FigureCheckTest::identicalScanOfASecondRunShows() {
+  RunModel model;
+  ScanPanel scan(&model);
+  apfm::Run run = apfm::bag::loadRun(bag_.toStdString());
+  // The same scans less the last: matched by time, the scan shown is the same as the main one's.
+  apfm::Run same = run;
+  same.frames.pop_back();
+  model.setRun(std::move(run), bag_);
+  model.addComparison(std::move(same), QStringLiteral("B"));
+  QVERIFY(!model.comparisons().front().by_index);
+  model.setCurrentIndex(5);
+  QLineSeries* other = scan.comparedScanSeries(0);
+  QVERIFY(other);
+  QVERIFY2(other->name().contains(QLatin1String("B: same scan as")), qPrintable(other->name()));
+  // Drawn dashed over the main run's line: both colours show.
+  QCOMPARE(other->pen().style(), Qt::DashLine);
+  // Past the other run's end its last scan is matched; change one reading: no longer the same.
+  apfm::Run changed = model.run();
+  changed.frames.pop_back();
+  for (apfm::Frame& f : changed.frames) {
+    if (!f.scan) continue;
+    f.scan->ranges_m[10] = 0.5;
+  }
+  model.removeComparison(0);
+  model.addComparison(std::move(changed), QStringLiteral("C"));
+  model.setCurrentIndex(6);
+  other = scan.comparedScanSeries(0);
+  QVERIFY(other);
+  QCOMPARE(other->name(), QStringLiteral("scan, C"));
+  QCOMPARE(other->pen().style(), Qt::SolidLine);
+}
+
+void FigureCheckTest::whatIfDrawsEveryField() {
+  RunModel model;
+  ForcesPanel forces(&model);
+  loadCase(model, QStringLiteral("a bag's what-if"));
+  model.setCurrentIndex(3);
+  // Every field of the what-if is drawn, in its colour, the dash telling the field.
+  QList<Qt::PenStyle> dashes;
+  for (int which = 0; which < 3; ++which) {
+    QLineSeries* field = forces.comparedFieldSeries(0, which);
+    QVERIFY(field);
+    QVERIFY2(field->count() > 0, qPrintable(field->name()));
+    QVERIFY(field->isVisible());
+    QCOMPARE(field->pen().color(), model.runColour(1));
+    dashes << field->pen().style();
+  }
+  QVERIFY(forces.comparedFieldSeries(0, 1)->name().startsWith(QLatin1String("attractive, ")));
+  QVERIFY(dashes[0] != dashes[1] && dashes[1] != dashes[2] && dashes[0] != dashes[2]);
+  // The base run's fields likewise: its colour, the same dash per field.
+  QLineSeries* base[] = {forces.repulsiveSeries(), forces.attractiveSeries(), forces.totalSeries()};
+  for (int which = 0; which < 3; ++which) {
+    QCOMPARE(base[which]->pen().color(), model.runColour(0));
+    QCOMPARE(base[which]->pen().style(), dashes[which]);
+  }
+  // Hiding a field hides it for every run.
+  forces.setSeriesVisible(1, false);
+  QVERIFY(!forces.comparedFieldSeries(0, 1)->isVisible());
+}
+
+void FigureCheckTest::scanFanLeavesNoReturnBeamsOut() {
+  RunModel model;
+  RoomPanel room(&model);
+  model.setRun(apfm::bag::loadRun(bag_.toStdString()), bag_);
+  model.setCurrentIndex(1);
+  const QRectF robot = room.robotRect();
+  QVERIFY(!robot.isNull());
+  const QPointF origin = robot.center();
+  const QPainterPath fan = room.scanFan();
+  QVERIFY(fan.elementCount() > kBeams / 2);
+  // The box's walls are at most 1.81 m away: nothing of the fan reaches the 3.5 m range.
+  for (int i = 0; i < fan.elementCount(); ++i) {
+    const QPointF p = fan.elementAt(i);
+    QVERIFY2(std::hypot(p.x() - origin.x(), p.y() - origin.y()) < 1.9,
+             qPrintable(QStringLiteral("%1, %2").arg(p.x()).arg(p.y())));
+  }
+  // A beam with no return (every fourth) is a gap; between two returns the fan is filled.
+  const apfm::Scan& scan = *model.run().frames[1].scan;
+  const double yaw = model.run().frames[1].pose_world->yaw_rad;
+  const auto along = [&](double angle, double r) {
+    return origin + QPointF(std::cos(yaw + angle), std::sin(yaw + angle)) * r;
+  };
+  QVERIFY(!std::isfinite(scan.ranges_m[100]));
+  QVERIFY(!fan.contains(along(scan.angleRad(100), 0.3)));
+  QVERIFY(std::isfinite(scan.ranges_m[101]) && std::isfinite(scan.ranges_m[102]));
+  QVERIFY(fan.contains(along(0.5 * (scan.angleRad(101) + scan.angleRad(102)), 0.3)));
+}
+
+void FigureCheckTest::bagDetailsSayWhenAndWhere() {
+  RunModel model;
+  FrameDetailsPanel details(&model);
+  model.setRun(apfm::bag::loadRun(bag_.toStdString()), bag_);
+  // The first scan's stamp, 1,700,000,000 s after the epoch, as a date and time in UTC.
+  QCOMPARE(details.clockLabel()->text(), QStringLiteral("2023-11-14T22:13:20.000Z (UTC)"));
+  QVERIFY(details.clockLabel()->isVisibleTo(&details));
+  const QString topics = details.topicsLabel()->text();
+  QVERIFY(details.topicsLabel()->isVisibleTo(&details));
+  for (const char* part : {"/scan (sensor_msgs/msg/LaserScan)", "frame base_scan",
+                           "odometry /odom (nav_msgs/msg/Odometry)"}) {
+    QVERIFY2(topics.contains(QLatin1String(part)), qPrintable(topics));
+  }
+  QCOMPARE(isoUtc(1'700'000'000'123'456'789), QStringLiteral("2023-11-14T22:13:20.123Z"));
+  // A recording of a simulation has no clock and is no bag: neither row.
+  const QString paper_room = QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json");
+  model.setRun(apfm::bag::loadRun(paper_room.toStdString()), paper_room);
+  QVERIFY(!details.clockLabel()->isVisibleTo(&details));
+  QVERIFY(!details.topicsLabel()->isVisibleTo(&details));
 }
 
 }  // namespace apfm::plotter
