@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apfm/bench/room_scans.h"
+#include "apfm/method_registry.h"
 #include "apfm/planner.h"
 
 namespace apfm::bench {
@@ -29,15 +30,17 @@ void run(benchmark::State& state, const Planner& planner, bool into) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// One pair per kernel; "ours" reuses its Solution (solveInto), "ours_alloc" allocates a new
-// one per scan as solve() does, to show what the buffers are worth.
+// One pair per method of the registry that solves a scan into fields (the APFM with each
+// kernel, the classic APF, whose reference is itself); "ours" reuses its Solution (solveInto),
+// "ours_alloc" allocates a new one per scan as solve() does, to show what the buffers are worth.
 void registerAll() {
-  for (const char* kernel : {"laplace", "gaussian", "sech", "logistic"}) {
+  for (const Method& m : methods()) {
+    if (!m.fields) continue;
     Parameters params;
-    params.kernel = kernel;
+    applyMethodWord(m.name, params);
     std::shared_ptr<const Planner> ref = makeReferencePlanner(params);
     std::shared_ptr<const Planner> fast = makePlanner(params);
-    const std::string base = std::string("fields_") + kernel;
+    const std::string base = std::string("fields_") + m.name;
     benchmark::RegisterBenchmark((base + "/baseline").c_str(),
                                  [ref](benchmark::State& s) { run(s, *ref, false); });
     benchmark::RegisterBenchmark((base + "/ours").c_str(),

@@ -4,6 +4,7 @@
 #include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
 #include "apfm/method_registry.h"
+#include "apfm/run_resolver.h"
 #include "command.h"
 #include "method_options.h"
 
@@ -13,8 +14,10 @@ void addResolveCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "resolve",
       "Solve every scan of a ROS 2 bag, or re-solve those of a recording or of a paper-node file "
-      "(with `lidar`), with the given parameters; writes a recording and prints a summary with "
-      "the frames whose safe direction changed");
+      "(with `lidar`), with the given parameters and any method (one without fields, such as "
+      "dwa or exec:, re-decides the frames in order from their poses, scans and recorded "
+      "motion); writes a recording and prints a summary with the frames whose safe direction "
+      "(or velocity command) changed");
   struct Options {
     std::string in, out;
     bag::LoadOptions load;
@@ -36,28 +39,12 @@ void addResolveCommand(CLI::App& app) {
     const Run in = bag::loadRun(opt->in, opt->load);
     // A recording's own parameters are the base the what-if changes; a paper-node file or a bag
     // has none, so the defaults (the paper's Table 2) are, with a bag's sensor range.
-    const Parameters base = in.meta && in.meta->parameters ? *in.meta->parameters : Parameters{};
-    std::optional<double> sensor_range;
-    Frame scratch;
-    if (const Frame* first = in.frames.empty() ? nullptr : &in.frameAt(0, scratch);
-        !in.meta && first && first->scan) {
-      sensor_range = first->scan->range_max_m;
-    }
-    const Parameters params = resolveParameters(opt->method, sensor_range, base);
+    const ResolveBase base = resolveBase(in);
+    const Parameters params = resolveParameters(opt->method, base.sensor_range_m, base.parameters);
     // What the plotter shows for a frame that records no safe direction (a bag's): its scan
     // solved with the base, which is what `changed_safe_direction` compares such a frame with.
-    const Parameters shown = resolveParameters(MethodOptions{}, sensor_range, base);
-    // Re-solving is of fields: a method without them (dwa, vfh, ftg, exec:) answers a run, not
-    // a scan alone.
-    if (!methodByName(methodWord(params)).fields) {
-      std::string with;
-      for (const Method& m : methods()) {
-        if (m.fields) with += (with.empty() ? "" : ", ") + std::string(m.name);
-      }
-      throw Error("resolve: method '" + methodWord(params) +
-                  "' has no fields to re-solve a scan into; resolve re-solves with " + with +
-                  " (run it with apfm simulate or evaluate)");
-    }
+    const Parameters shown =
+        resolveParameters(MethodOptions{}, base.sensor_range_m, base.parameters);
     const bool shown_solves = methodByName(methodWord(shown)).fields != nullptr;
     for (const auto& w : in.warnings) std::cerr << "apfm: warning: " << w << '\n';
     const bag::ResolvedRecording out =

@@ -7,6 +7,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/bag/bag_run.h"
+#include "apfm/bag/recording_messages.h"
 #include "apfm/bag/recording_schemas.h"
 #include "apfm/bag/ros_messages.h"
 #include "apfm/error.h"
@@ -18,6 +19,7 @@ namespace {
 constexpr const char* kFieldsTopic = "/apfm/fields";
 constexpr const char* kScanTopic = "/scan";
 constexpr const char* kPoseTopic = "/apfm/pose";
+constexpr const char* kDecisionTopic = "/apfm/decision";
 constexpr std::int64_t kEpochFloorNs = 1'000'000'000'000'000;
 
 std::optional<std::size_t> topicIndex(const BagInfo& info, const std::string& name) {
@@ -66,14 +68,17 @@ Run readMcapRecording(McapReader& mcap, const std::string& source, const Progres
   const bool float32_fields = fieldsAreFloat32(mcap.schemaData(fields_topic));
   const auto scan_topic = topicIndex(info, kScanTopic);
   const auto pose_topic = topicIndex(info, kPoseTopic);
+  const auto decision_topic = topicIndex(info, kDecisionTopic);
   std::vector<bool> wanted(info.topics.size(), false);
   wanted[fields_topic] = true;
   if (scan_topic) wanted[*scan_topic] = true;
   if (pose_topic) wanted[*pose_topic] = true;
+  if (decision_topic) wanted[*decision_topic] = true;
 
   std::map<std::int64_t, Frame> frames;  // by header stamp
   std::map<std::int64_t, Scan> scans;
   std::map<std::int64_t, Pose2D> poses;
+  std::map<std::int64_t, Frame> decisions;  // the command and debug values only
   std::vector<std::string> damage;
   mcap.readMessages(
       wanted,
@@ -98,6 +103,12 @@ Run readMcapRecording(McapReader& mcap, const std::string& source, const Progres
           } else if (scan_topic && m.topic == *scan_topic) {
             const LaserScanMessage s = decodeLaserScan(m.data);
             scans[s.stamp.ns()] = scanFromMessage(s);
+          } else if (decision_topic && m.topic == *decision_topic) {
+            Frame decided;
+            const std::int64_t stamp = decodeDecision(
+                std::string_view(reinterpret_cast<const char*>(m.data.data()), m.data.size()),
+                decided);
+            decisions[stamp] = std::move(decided);
           } else {
             const PoseStampedMessage p = decodePoseStamped(m.data);
             poses[p.stamp.ns()] = Pose2D{p.position_m.x, p.position_m.y, p.orientation.yawRad()};
@@ -124,6 +135,11 @@ Run readMcapRecording(McapReader& mcap, const std::string& source, const Progres
     frame.time_s = static_cast<double>(stamp - t0) * 1e-9;
     if (auto s = scans.find(stamp); s != scans.end()) frame.scan = std::move(s->second);
     if (auto p = poses.find(stamp); p != poses.end()) frame.pose_world = p->second;
+    if (auto d = decisions.find(stamp); d != decisions.end()) {
+      frame.command_v_mps = d->second.command_v_mps;
+      frame.command_w_rad_s = d->second.command_w_rad_s;
+      frame.debug = std::move(d->second.debug);
+    }
     run.frames.push_back(std::move(frame));
   }
   if (std::string w = damageWarning(all); !w.empty()) run.warnings.push_back(std::move(w));

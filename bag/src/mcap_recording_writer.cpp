@@ -72,9 +72,14 @@ void McapRecordingWriter::encodeMessages(std::size_t index, const Frame& frame,
     encodePoseStamped(message, *frame.pose_world, stamp);
     emit(Topic::kPose, stamp);
   }
+  // A solved frame is the solution's, which has no command or debug values.
+  if (!solution && hasDecision(frame)) {
+    encodeDecision(message, frame, stamp);
+    emit(Topic::kDecision, stamp);
+  }
 }
 
-void McapRecordingWriter::openChannels(bool scans, bool poses) {
+void McapRecordingWriter::openChannels(bool scans, bool poses, bool decisions) {
   if (scans && !scan_channel_) {
     scan_channel_ = mcap_.addChannel(
         "/scan", "cdr", mcap_.addSchema(kLaserScanSchemaName, "ros2msg", kLaserScanDefinition));
@@ -83,14 +88,20 @@ void McapRecordingWriter::openChannels(bool scans, bool poses) {
     pose_channel_ = mcap_.addChannel(
         "/apfm/pose", "cdr", mcap_.addSchema(kPoseStampedType, "ros2msg", kPoseStampedDefinition));
   }
+  if (decisions && !decision_channel_) {
+    decision_channel_ =
+        mcap_.addChannel("/apfm/decision", "json",
+                         mcap_.addSchema(kDecisionType, "jsonschema", decisionJsonSchema()));
+  }
 }
 
 void McapRecordingWriter::addFrame(const Frame& frame) {
-  openChannels(frame.scan.has_value(), frame.pose_world.has_value());
+  openChannels(frame.scan.has_value(), frame.pose_world.has_value(), hasDecision(frame));
   encodeMessages(frames_, frame, nullptr, message_, [&](Topic topic, std::uint64_t stamp) {
-    const std::uint16_t channel = topic == Topic::kScan   ? *scan_channel_
-                                  : topic == Topic::kPose ? *pose_channel_
-                                                          : fields_channel_;
+    const std::uint16_t channel = topic == Topic::kScan       ? *scan_channel_
+                                  : topic == Topic::kPose     ? *pose_channel_
+                                  : topic == Topic::kDecision ? *decision_channel_
+                                                              : fields_channel_;
     mcap_.addMessage(channel, stamp, stamp, message_);
   });
   ++frames_;
@@ -99,7 +110,8 @@ void McapRecordingWriter::addFrame(const Frame& frame) {
 void McapRecordingWriter::encodeFrame(McapChunk& chunk, Sequences& sequences, std::size_t index,
                                       const Frame& frame, const Solution* solution,
                                       std::string& message) const {
-  if ((frame.scan && !scan_channel_) || (frame.pose_world && !pose_channel_)) {
+  if ((frame.scan && !scan_channel_) || (frame.pose_world && !pose_channel_) ||
+      (!solution && hasDecision(frame) && !decision_channel_)) {
     throw Error("MCAP recording: frame " + std::to_string(index) +
                 " needs a channel that is not open (openChannels)");
   }
@@ -113,6 +125,9 @@ void McapRecordingWriter::encodeFrame(McapChunk& chunk, Sequences& sequences, st
         break;
       case Topic::kPose:
         chunk.addMessage(*pose_channel_, sequences.pose++, stamp, stamp, message);
+        break;
+      case Topic::kDecision:
+        chunk.addMessage(*decision_channel_, sequences.decision++, stamp, stamp, message);
         break;
     }
   });

@@ -6,9 +6,11 @@
 #include <mutex>
 
 #include "apfm/bag/mcap_recording_writer.h"
+#include "apfm/bag/recording_messages.h"
 #include "apfm/block_pipeline.h"
 #include "apfm/error.h"
 #include "apfm/forces_file.h"
+#include "apfm/method_registry.h"
 #include "apfm/planner.h"
 #include "apfm/recording_bounds.h"
 #include "apfm/run_resolver.h"
@@ -75,8 +77,10 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
     if (run.hasScan(i)) ++next.scan;
     ++next.fields;
     if (run.frames[i].pose_world) ++next.pose;
+    // A frame without a scan keeps what it recorded, its decision too.
+    if (!run.hasScan(i) && hasDecision(run.frames[i])) ++next.decision;
   }
-  writer.openChannels(true, next.pose > 0);
+  writer.openChannels(true, next.pose > 0, next.decision > 0);
 
   const std::size_t threads = resolveThreads(n);
   std::vector<ChunkMaker> makers(threads);
@@ -145,6 +149,34 @@ ResolvedRecording writeSolvedChunks(McapRecordingWriter& writer, const Run& run,
   return out;
 }
 
+// A method without fields (DWA, VFH+, Follow the Gap, exec:) re-decides the frames in order
+// (resolveFrames), each written as it comes: no chunks on other threads, since one instance of
+// the method (an exec planner's one process) answers every frame.
+ResolvedRecording writeDecidedFrames(McapRecordingWriter& writer, const Run& run,
+                                     const Parameters& params, const std::string& source,
+                                     const Parameters* shown) {
+  const auto shown_planner =
+      shown && methodByName(methodWord(*shown)).fields ? makePlanner(*shown) : nullptr;
+  ResolvedRecording out;
+  Frame scratch;
+  Solution solution;
+  const ResolvedFrames done = resolveFrames(run, params, source, [&](std::size_t i, Frame&& f) {
+    const Frame& recorded = run.frames[i];
+    std::optional<double> before = recordedSafeAngleDeg(recorded);
+    if (!before && shown_planner && run.hasScan(i)) {
+      shown_planner->solveInto(*run.frameAt(i, scratch).scan, solution);
+      before = safeAngleDeg(solution);
+    }
+    if (safeDirectionsDiffer(before, recordedSafeAngleDeg(f)) || commandsDiffer(recorded, f)) {
+      out.changed_safe_direction.push_back(i);
+    }
+    writer.addFrame(f);
+  });
+  out.frames = run.frames.size();
+  out.warnings = done.warnings;
+  return out;
+}
+
 }  // namespace
 
 RecordingFormat recordingFormatFor(const std::string& path) {
@@ -193,7 +225,9 @@ ResolvedRecording writeResolvedRecording(const std::string& path, const Run& run
   McapWriter::Options options;
   options.zstd_level = kSolvedZstdLevel;
   McapRecordingWriter writer(path, meta, mcapStartNs(run), options);
-  out = writeSolvedChunks(writer, run, params, source, shown);
+  out = methodByName(methodWord(params)).fields
+            ? writeSolvedChunks(writer, run, params, source, shown)
+            : writeDecidedFrames(writer, run, params, source, shown);
   writer.finish(meta);
   return out;
 }

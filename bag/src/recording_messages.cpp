@@ -7,6 +7,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/bag/cdr_writer.h"
+#include "apfm/bag/ros_messages.h"
 #include "apfm/forces_file.h"
 
 namespace apfm::bag {
@@ -266,6 +267,54 @@ std::string sceneUpdateJson(const nlohmann::json& room, std::uint64_t stamp_ns) 
     }
   }
   return update.dump();
+}
+
+bool hasDecision(const Frame& frame) {
+  return (frame.command_v_mps && frame.command_w_rad_s) || !frame.debug.empty();
+}
+
+void encodeDecision(std::string& out, const Frame& frame, std::uint64_t stamp_ns) {
+  nlohmann::ordered_json j = {
+      {"timestamp", {{"sec", stamp_ns / kNsPerS}, {"nsec", stamp_ns % kNsPerS}}}};
+  if (frame.command_v_mps && frame.command_w_rad_s) {
+    j["command"] = {{"v", *frame.command_v_mps}, {"w", *frame.command_w_rad_s}};
+  }
+  if (!frame.debug.empty()) {
+    nlohmann::ordered_json debug = nlohmann::ordered_json::object();
+    for (const auto& [name, value] : frame.debug) debug[name] = value;
+    j["debug"] = std::move(debug);
+  }
+  out = j.dump();
+}
+
+std::int64_t decodeDecision(std::string_view text, Frame& frame) {
+  nlohmann::ordered_json j;
+  try {
+    j = nlohmann::ordered_json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw CdrError{std::string("not JSON (") + e.what() + ")"};
+  }
+  const auto stamp = j.is_object() ? j.find("timestamp") : j.end();
+  if (stamp == j.end() || !stamp->is_object() || !(*stamp)["sec"].is_number_unsigned() ||
+      !(*stamp)["nsec"].is_number_unsigned() || (*stamp)["sec"].get<std::uint64_t>() > 1ULL << 32) {
+    throw CdrError{"no timestamp {sec, nsec}"};
+  }
+  const auto ns = static_cast<std::int64_t>((*stamp)["sec"].get<std::uint64_t>() * kNsPerS +
+                                            (*stamp)["nsec"].get<std::uint64_t>() % kNsPerS);
+  if (const auto c = j.find("command"); c != j.end()) {
+    if (!c->is_object() || !(*c)["v"].is_number() || !(*c)["w"].is_number()) {
+      throw CdrError{"command is not {v, w}"};
+    }
+    frame.command_v_mps = (*c)["v"].get<double>();
+    frame.command_w_rad_s = (*c)["w"].get<double>();
+  }
+  if (const auto d = j.find("debug"); d != j.end()) {
+    if (!d->is_object()) throw CdrError{"debug is not an object"};
+    for (const auto& [name, value] : d->items()) {
+      if (value.is_number()) frame.debug.emplace_back(name, value.get<double>());
+    }
+  }
+  return ns;
 }
 
 }  // namespace apfm::bag

@@ -8,6 +8,7 @@ const std::string_view kLaserScanSchemaName = "sensor_msgs/msg/LaserScan";
 const std::string_view kFieldsType = "apfm_msgs/msg/Fields";
 const std::string_view kPoseStampedType = "geometry_msgs/msg/PoseStamped";
 const std::string_view kSceneUpdateType = "foxglove.SceneUpdate";
+const std::string_view kDecisionType = "apfm.Decision";
 
 // The dependency blocks, each opened by the separator rosbag2 writes between them.
 #define APFM_MSG_SEPARATOR \
@@ -141,6 +142,21 @@ std::string sceneUpdateJsonSchema() {
   const ordered_json body =
       object({{"deletions", arrayOf(deletion)}, {"entities", arrayOf(entity)}});
   for (const auto& [key, value] : body.items()) schema[key] = value;
+  return schema.dump();
+}
+
+std::string decisionJsonSchema() {
+  const ordered_json time = object({{"sec", integer()}, {"nsec", integer()}});
+  ordered_json schema = {
+      {"$schema", "https://json-schema.org/draft/2020-12/schema"},
+      {"title", "apfm.Decision"},
+      {"description", "A method's velocity command (m/s, rad/s) and debug values at one frame"},
+      {"type", "object"},
+      {"properties",
+       {{"timestamp", time},
+        {"command", object({{"v", number()}, {"w", number()}})},
+        {"debug", {{"type", "object"}, {"additionalProperties", number()}}}}},
+      {"required", {"timestamp"}}};
   return schema.dump();
 }
 

@@ -204,6 +204,14 @@ std::unique_ptr<MethodPlanner> makeMethodPlanner(const Parameters& params) {
   return methodByName(methodWord(params)).make(params);
 }
 
+void clampToRobot(PlannerCommand& command, const Parameters& params) {
+  if (!command.velocity) return;
+  command.v_mps =
+      std::clamp(command.v_mps, -params.robot.max_speed_mps, params.robot.max_speed_mps);
+  command.w_rad_s = std::clamp(command.w_rad_s, -params.robot.max_turn_rate_rad_s,
+                               params.robot.max_turn_rate_rad_s);
+}
+
 Frame frameFromCommand(const Scan& scan, const PlannerCommand& command) {
   Frame frame;
   if (command.has_fields) {
@@ -231,12 +239,7 @@ Frame planScanFrame(const Scan& scan, const Parameters& params, const Pose2D& po
   request.params = &params;
   PlannerCommand command;
   method->plan(request, command);
-  if (command.velocity) {
-    command.v_mps =
-        std::clamp(command.v_mps, -params.robot.max_speed_mps, params.robot.max_speed_mps);
-    command.w_rad_s = std::clamp(command.w_rad_s, -params.robot.max_turn_rate_rad_s,
-                                 params.robot.max_turn_rate_rad_s);
-  }
+  clampToRobot(command, params);
   return frameFromCommand(scan, command);
 }
 

@@ -31,16 +31,9 @@ PyRun load(const py::object& path, const std::optional<std::string>& scan_topic,
 
 PyRun resolve(const PyRun& in, const py::object& params, const py::kwargs& overrides) {
   const Run& run = in.run();
-  // As `apfm resolve`: a recording's own parameters are the base; a paper-node file or a bag has
-  // none, so the defaults are, with a bag's sensor range.
-  const Parameters base = run.meta && run.meta->parameters ? *run.meta->parameters : Parameters{};
-  std::optional<double> sensor_range;
-  Frame scratch;
-  if (const Frame* first = run.frames.empty() ? nullptr : &run.frameAt(0, scratch);
-      !run.meta && first && first->scan) {
-    sensor_range = first->scan->range_max_m;
-  }
-  const Parameters p = callParameters(params, overrides, sensor_range, base);
+  // As `apfm resolve`: the run's own parameters, or the defaults with a bag's sensor range.
+  const ResolveBase base = resolveBase(run);
+  const Parameters p = callParameters(params, overrides, base.sensor_range_m, base.parameters);
   Run out;
   {
     py::gil_scoped_release nogil;

@@ -6,6 +6,33 @@
 
 namespace apfm::python {
 
+namespace {
+
+/// Solutions Python has dropped, kept for the next solve. Guarded by the GIL (taken and given
+/// back with it held); a few are enough for a loop that keeps the last few.
+std::vector<std::unique_ptr<Solution>>& spareSolutions() {
+  static std::vector<std::unique_ptr<Solution>> spare;
+  return spare;
+}
+
+}  // namespace
+
+PySolution::PySolution() {
+  auto& spare = spareSolutions();
+  if (spare.empty()) {
+    s_ = std::make_unique<Solution>();
+  } else {
+    s_ = std::move(spare.back());
+    spare.pop_back();
+  }
+}
+
+PySolution::~PySolution() {
+  if (!s_) return;  // moved from
+  auto& spare = spareSolutions();
+  if (spare.size() < 8) spare.push_back(std::move(s_));
+}
+
 double PySolution::safeAngleDeg() const { return apfm::safeAngleDeg(*s_); }
 
 py::array_t<double> PySolution::anglesDeg() const {

@@ -15,7 +15,16 @@ namespace py = pybind11;
 /// made when read, so that a caller who wants only the safe direction pays for no copies.
 class PySolution {
  public:
-  explicit PySolution(std::shared_ptr<const Solution> solution) : s_(std::move(solution)) {}
+  /// A Solution to fill, its buffers those of a dropped apfm.Solution when there is one (a loop
+  /// over scans then allocates nothing once they have grown). With the GIL held.
+  PySolution();
+  PySolution(PySolution&&) noexcept = default;
+  PySolution& operator=(PySolution&&) noexcept = default;
+  /// Gives the buffers back for the next solve (the GIL is held: a Python object is dropped).
+  ~PySolution();
+
+  /// The solution to fill (before it is handed to Python).
+  Solution& solution() { return *s_; }
 
   double safeAngleDeg() const;
   py::array_t<double> anglesDeg() const;
@@ -29,7 +38,7 @@ class PySolution {
  private:
   static py::array_t<double> array(const std::vector<double>& v);
 
-  std::shared_ptr<const Solution> s_;
+  std::unique_ptr<Solution> s_;
 };
 
 void bindSolution(py::module_& m);

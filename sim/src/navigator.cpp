@@ -143,13 +143,8 @@ bool Navigator::step() {
     return false;
   }
   PlannerCommand& command = command_;
-  if (command.velocity) {
-    // Within the robot's limits; the applied values are the ones recorded.
-    command.v_mps =
-        std::clamp(command.v_mps, -params_.robot.max_speed_mps, params_.robot.max_speed_mps);
-    command.w_rad_s = std::clamp(command.w_rad_s, -params_.robot.max_turn_rate_rad_s,
-                                 params_.robot.max_turn_rate_rad_s);
-  }
+  // Within the robot's limits; the applied values are the ones recorded.
+  clampToRobot(command, params_);
   Frame frame = frameFromCommand(scan, command);
   frame.time_s = time_s;
   frame.pose_world = robot_.pose();

@@ -1,10 +1,17 @@
 #include <QLineSeries>
 #include <QScatterSeries>
+#include <QTemporaryDir>
 #include <QTest>
 
+#include "apfm/bag/recording_file.h"
+#include "apfm/method_registry.h"
+#include "apfm/sim/cylinder.h"
+#include "apfm/sim/navigator.h"
+#include "apfm/sim/room_file.h"
 #include "main_window.h"
 #include "panels/forces_panel.h"
 #include "panels/scan_panel.h"
+#include "panels/series_panel.h"
 #include "run_model.h"
 #include "test_support.h"
 
@@ -19,6 +26,7 @@ class SeriesTest : public QObject {
   void everySampleOpens();
   void paperNodeFileWithOneAttractiveSample();
   void bothAngleConventionsPlotTheSame();
+  void execPlannersFieldsAndDebugFromMcap();
 };
 
 void SeriesTest::everySampleOpens_data() {
@@ -99,6 +107,61 @@ void SeriesTest::bothAngleConventionsPlotTheSame() {
 }
 
 }  // namespace apfm::plotter
+
+void SeriesTest::execPlannersFieldsAndDebugFromMcap() {
+  // samples/planners/scored_beams.py answers its costs as fields and two debug values; an MCAP
+  // recording carries both, and the window draws them as it draws the JSON recording's.
+  apfm::sim::Room room;
+  room.setWalls(apfm::sim::RoomWalls{8.0, 6.0});
+  room.setStart(apfm::Pose2D{-3.0, 0.0, 0.0});
+  room.setGoal(Eigen::Vector2d(3.0, 0.0));
+  room.addObstacle(std::make_shared<apfm::sim::Cylinder>(Eigen::Vector2d(0.0, 0.2), 0.5));
+  apfm::Parameters params;
+  apfm::applyMethodWord("exec:/usr/bin/python3 " APFM_SAMPLES_DIR "/planners/scored_beams.py",
+                        params);
+  params.max_steps = 6;
+  params.planner_timeout = 30.0;
+  apfm::sim::Navigator nav(room, params);
+  nav.run();
+  QCOMPARE(static_cast<int>(nav.frames().size()), 6);
+  apfm::Run run;
+  run.meta = apfm::RecordingMeta{};
+  run.meta->parameters = params;
+  run.meta->room = apfm::sim::roomToJson(room);
+  run.frames = nav.frames();
+  QTemporaryDir dir;
+  const QString json = dir.filePath(QStringLiteral("run.json"));
+  const QString mcap = dir.filePath(QStringLiteral("run.mcap"));
+  apfm::bag::writeRecording(json.toStdString(), run);
+  apfm::bag::writeRecording(mcap.toStdString(), run);
+  MainWindow from_json;
+  MainWindow from_mcap;
+  QVERIFY(loadAndWait(from_json, json));
+  QVERIFY(loadAndWait(from_mcap, mcap));
+  for (int i : {0, 5}) {
+    from_json.model()->setCurrentIndex(i);
+    from_mcap.model()->setCurrentIndex(i);
+    const QList<QPointF> a = from_json.forcesPanel()->totalSeries()->points();
+    const QList<QPointF> b = from_mcap.forcesPanel()->totalSeries()->points();
+    QCOMPARE(a.size(), 360);
+    QCOMPARE(b.size(), a.size());
+    for (qsizetype k = 0; k < a.size(); ++k) {
+      QVERIFY(std::abs(a[k].x() - b[k].x()) < 1e-6);
+      QVERIFY(std::abs(a[k].y() - b[k].y()) < 1e-5 * std::max(1.0, std::abs(a[k].y())));
+    }
+    QCOMPARE(from_mcap.forcesPanel()->repulsiveSeries()->count(), 360);
+  }
+  // The Series panel plots the debug values, in the planner's order, one point a frame.
+  SeriesPanel* series = from_mcap.seriesPanel();
+  QVERIFY(series->isMetricVisible(SeriesPanel::Debug));
+  QVERIFY(series->runSeries(SeriesPanel::Debug, 0) && series->runSeries(SeriesPanel::Debug, 1));
+  QCOMPARE(series->runSeries(SeriesPanel::Debug, 0)->name(), QStringLiteral("best_cost"));
+  QCOMPARE(series->runSeries(SeriesPanel::Debug, 1)->name(), QStringLiteral("nearest_m"));
+  QCOMPARE(series->runSeries(SeriesPanel::Debug, 0)->count(), 6);
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    QCOMPARE(series->facts().frames[i].debug, run.frames[i].debug);
+  }
+}
 
 QTEST_MAIN(apfm::plotter::SeriesTest)
 #include "series_test.moc"

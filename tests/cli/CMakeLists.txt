@@ -12,6 +12,11 @@ target_link_libraries(cli_tests PRIVATE apfm_core nlohmann_json::nlohmann_json G
 target_compile_definitions(cli_tests PRIVATE ${APFM_TEST_DEFINES} APFM_CLI="$<TARGET_FILE:apfm>"
                            APFM_FAULT_SHIM="$<TARGET_FILE:apfm_write_fault_shim>")
 add_dependencies(cli_tests apfm apfm_write_fault_shim)
+if(TARGET apfm_bench)
+  # methods_cli_test: the fields benchmark lists the registry's methods.
+  target_compile_definitions(cli_tests PRIVATE APFM_BENCH_EXE="$<TARGET_FILE:apfm_bench>")
+  add_dependencies(cli_tests apfm_bench)
+endif()
 if(TARGET apfm-plotter)
   # Not a dependency: building the CLI tests need not build the plotter; a whole build has both.
   target_compile_definitions(cli_tests PRIVATE APFM_PLOTTER="$<TARGET_FILE:apfm-plotter>")

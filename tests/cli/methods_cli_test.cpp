@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "apfm/method_registry.h"
@@ -57,15 +59,21 @@ TEST(MethodsCli, EveryRegisteredMethodRunsThroughEveryCommand) {
     EXPECT_NE(summary["status"], "planner_error") << sim.err;
     EXPECT_GE(summary["steps"].get<int>(), 1);
 
-    // Re-solving is of fields: the others refuse in one line.
-    const Result resolve =
-        apfm::test::runApfm("resolve " + run + " --out " + temp("resolved.json") + method);
-    if (m.fields) {
-      EXPECT_EQ(resolve.exit_code, 0) << resolve.err;
-    } else {
-      EXPECT_EQ(resolve.exit_code, 2);
-      EXPECT_THAT(resolve.err, HasSubstr("has no fields to re-solve"));
+    // resolve re-solves (fields) or re-decides (the others) every frame, to JSON and MCAP; with
+    // the run's own method and parameters nothing changes.
+    for (const std::string ext : {".json", ".mcap"}) {
+      const Result resolve =
+          apfm::test::runApfm("resolve " + run + " --out " + temp("resolved" + ext) + method);
+      ASSERT_EQ(resolve.exit_code, 0) << resolve.err;
+      const auto r = nlohmann::json::parse(resolve.out);
+      EXPECT_EQ(r["frames"], summary["steps"]);
+      EXPECT_EQ(r["changed_safe_direction"], nlohmann::json::array()) << ext;
     }
+    std::ifstream resolved(temp("resolved.json"));
+    const auto doc = nlohmann::json::parse(resolved);
+    const auto& first = doc["forces"][0];
+    EXPECT_TRUE(first.contains("safe_angle_deg") || first.contains("command"));
+    EXPECT_EQ(first["total"].empty(), m.fields == nullptr);
 
     const std::string csv = temp("results.csv");
     const Result eval = apfm::test::runApfm("evaluate --generate 2 --methods " + quoted(word) +
@@ -76,6 +84,29 @@ TEST(MethodsCli, EveryRegisteredMethodRunsThroughEveryCommand) {
     EXPECT_THAT(text, HasSubstr(std::string(m.name)));
     std::filesystem::remove(run);
   }
+}
+
+TEST(MethodsCli, TheFieldsBenchmarkListsTheRegistrysMethodsWithFields) {
+#ifndef APFM_BENCH_EXE
+  GTEST_SKIP() << "built without the benchmarks";
+#else
+  const Result list =
+      apfm::test::runCommand(std::string(APFM_BENCH_EXE) + " --benchmark_list_tests=true");
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  std::set<std::string> listed;
+  std::istringstream lines(list.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with("fields_")) listed.insert(line);
+  }
+  std::set<std::string> expected;
+  for (const apfm::Method& m : apfm::methods()) {
+    if (!m.fields) continue;
+    for (const char* kind : {"/baseline", "/ours", "/ours_alloc"}) {
+      expected.insert(std::string("fields_") + m.name + kind);
+    }
+  }
+  EXPECT_EQ(listed, expected);
+#endif
 }
 
 TEST(MethodsCli, AFailingPlannerIsPlannerErrorAndEvaluateGoesOn) {

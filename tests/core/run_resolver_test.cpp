@@ -159,6 +159,30 @@ TEST(RunResolver, AFailingSinkStopsEveryThread) {
   EXPECT_THROW(resolveFrames(in, invalid, "long", [](std::size_t, Frame&&) {}), Error);
 }
 
+TEST(RunResolver, TheBaseIsTheRecordingsParametersOrTheDefaultsWithABagsRange) {
+  apfm::Run bag;
+  Frame f;
+  f.scan = Scan{};
+  f.scan->ranges_m = {1.0, 2.0};
+  f.scan->range_max_m = 12.5;
+  bag.frames.push_back(f);
+  EXPECT_EQ(resolveBase(bag).parameters, Parameters{});
+  EXPECT_EQ(resolveBase(bag).sensor_range_m, 12.5);
+  // A recording's own parameters, and its scans' range is not the sensor's to override them.
+  apfm::Run recording = bag;
+  recording.meta = RecordingMeta{};
+  recording.meta->parameters = Parameters{};
+  recording.meta->parameters->threshold = 0.7;
+  EXPECT_EQ(resolveBase(recording).parameters.threshold, 0.7);
+  EXPECT_FALSE(resolveBase(recording).sensor_range_m);
+  // A paper-node file: no meta, no lidar.
+  const apfm::Run paper = readForcesFile(kPaperNode);
+  EXPECT_EQ(resolveBase(paper).parameters, Parameters{});
+  EXPECT_EQ(resolveBase(paper).sensor_range_m,
+            paper.frames[0].scan ? paper.frames[0].scan->range_max_m : std::nullopt);
+  EXPECT_FALSE(resolveBase(apfm::Run{}).sensor_range_m);
+}
+
 TEST(RunResolver, ARunWithoutScansIsAnError) {
   apfm::Run in;
   in.frames.resize(2);

@@ -24,5 +24,11 @@ foreach(name load solve simulate evaluate errors dask notebook planner)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${APFM_PYTEST_ENV}" TIMEOUT 300)
 endforeach()
+# The GIL test hangs, not fails, when the GIL is held: a short timeout makes the hang a failure.
+add_test(NAME python_gil
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_gil.py
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(python_gil PROPERTIES ENVIRONMENT "${APFM_PYTEST_ENV}" TIMEOUT 60)
 # The bags the reference MCAP writer writes (tests/npm), which python_load reads.
 set_tests_properties(python_load PROPERTIES FIXTURES_REQUIRED bag_npm_bags)

@@ -14,6 +14,7 @@ add_executable(sim_tests
   polyline_test.cpp
   plain_world_test.cpp
   exec_method_test.cpp
+  redecide_test.cpp
 )
 # sim/src: the plain world reader is checked against the SDFormat module it stands in for.
 target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core

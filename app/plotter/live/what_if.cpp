@@ -8,7 +8,6 @@
 #include "apfm/run_resolver.h"
 #include "background_pool.h"
 #include "changed_frames_strip.h"
-#include "live_session.h"
 #include "run_facts.h"
 #include "run_model.h"
 
@@ -109,7 +108,9 @@ void WhatIf::showCurrent() {
   if (!frame.scan || !shown || at >= shown->run.frames.size() || solved_.count(at)) return;
   try {
     solved_.insert(at);
-    model_->replaceWhatIfFrame(index, LiveSession::resolveFrame(frame, *params_));
+    // The same path as the whole run's (resolveRun): a method without fields decides the frame
+    // from its recorded pose, scan and motion.
+    model_->replaceWhatIfFrame(index, apfm::resolveRunFrame(*recorded_, at, *params_));
   } catch (const apfm::Error&) {
     // The recorded frame stays in the compared run; the whole-run re-solve reports the error.
   }

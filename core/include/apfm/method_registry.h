@@ -67,6 +67,9 @@ std::string methodFileWord(std::string_view word);
 /// Builds the method `params` names for one run.
 std::unique_ptr<MethodPlanner> makeMethodPlanner(const Parameters& params);
 
+/// A velocity command within the robot's limits (v within +-max_speed_mps, w within
+/// +-max_turn_rate_rad_s): the values the loop applies and records. A heading is left as it is.
+void clampToRobot(PlannerCommand& command, const Parameters& params);
 /// The frame a command makes of its scan: the fields when it has some, the safe direction (or
 /// the velocity command), the debug values. No time or pose.
 Frame frameFromCommand(const Scan& scan, const PlannerCommand& command);

@@ -16,11 +16,12 @@ namespace apfm::bag {
 /// Writes a recording as MCAP, frame by frame (README, "Recordings as MCAP"): `/scan`
 /// (sensor_msgs/msg/LaserScan), `/apfm/fields` (apfm_msgs/msg/Fields), `/apfm/pose`
 /// (geometry_msgs/msg/PoseStamped) as CDR, the room on `/apfm/room` as a JSON
-/// foxglove.SceneUpdate, and at the end the metadata record `apfm` whose `meta` is the JSON text
-/// of the recording's meta (with `start_time_ns` when `start_ns` is not 0, so that the clock
-/// survives a round trip). Frame time t (seconds) is stamped `start_ns + t * 1e9`; a frame
-/// without a time is stamped at its index times the run's step time. Nothing is kept per frame:
-/// a run of any length streams through one chunk.
+/// foxglove.SceneUpdate, a frame's velocity command and debug values (when it has them: a DWA's,
+/// an exec planner's) on `/apfm/decision` as JSON (apfm.Decision), and at the end the metadata
+/// record `apfm` whose `meta` is the JSON text of the recording's meta (with `start_time_ns` when
+/// `start_ns` is not 0, so that the clock survives a round trip). Frame time t (seconds) is stamped
+/// `start_ns + t * 1e9`; a frame without a time is stamped at its index times the run's step time.
+/// Nothing is kept per frame: a run of any length streams through one chunk.
 class McapRecordingWriter {
  public:
   /// Opens `path` (atomically: nothing is there until finish()) for a run whose meta is known
@@ -29,7 +30,7 @@ class McapRecordingWriter {
   McapRecordingWriter(const std::string& path, const std::optional<RecordingMeta>& meta,
                       std::uint64_t start_ns = 0, McapWriter::Options options = {});
 
-  /// Writes the frame's scan, fields and pose (those it has).
+  /// Writes the frame's scan, fields, pose and decision (those it has).
   void addFrame(const Frame& frame);
 
   // Frames encoded on other threads: openChannels, then encodeFrame into chunks (on any
@@ -37,11 +38,11 @@ class McapRecordingWriter {
 
   /// Per channel, the messages before a frame: the sequence numbers its messages take.
   struct Sequences {
-    std::uint32_t scan = 0, fields = 0, pose = 0;
+    std::uint32_t scan = 0, fields = 0, pose = 0, decision = 0;
   };
-  /// Opens the scan and pose channels (those asked for, unless open) now rather than at the
-  /// first frame that has one.
-  void openChannels(bool scans, bool poses);
+  /// Opens the scan, pose and decision channels (those asked for, unless open) now rather than
+  /// at the first frame that has one.
+  void openChannels(bool scans, bool poses, bool decisions = false);
   /// What addFrame writes for frame `index` of the run, into `chunk` (`sequences` advances;
   /// `message` is a buffer). With `solution` (of frame.scan), the frame written is the one
   /// frameFromSolution makes, its time and pose kept: resolveFrame's frame, encoded from the
@@ -76,9 +77,9 @@ class McapRecordingWriter {
   double step_time_s_;
   std::uint16_t fields_channel_ = 0;
   // The scan and pose channels appear with their first message: a run without poses has none.
-  std::optional<std::uint16_t> scan_channel_, pose_channel_;
+  std::optional<std::uint16_t> scan_channel_, pose_channel_, decision_channel_;
   // The frames' channels: which one each message goes on (encodeMessages).
-  enum class Topic { kScan, kFields, kPose };
+  enum class Topic { kScan, kFields, kPose, kDecision };
   std::size_t frames_ = 0;
   std::string message_;  ///< the message being encoded (one buffer for all)
   std::map<std::string, std::uint16_t> raw_channels_;  ///< addRawMessage's, by topic

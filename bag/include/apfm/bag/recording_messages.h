@@ -51,6 +51,16 @@ void encodeFields(std::string& out, const Frame& frame, std::uint64_t stamp_ns);
 /// value a beam, straight from the solution): byte for byte what encodeFields of that frame is.
 void encodeFields(std::string& out, const Scan& scan, const Solution& solution,
                   std::uint64_t stamp_ns);
+/// Whether a frame has what a `/apfm/decision` message carries: a velocity command or debug values.
+bool hasDecision(const Frame& frame);
+/// The JSON text of the frame's `/apfm/decision` message (decisionJsonSchema): `timestamp`
+/// {sec, nsec}, `command` {v, w} when it has one, `debug` {name: number} in the frame's order
+/// when it has some. Into `out` (replaced).
+void encodeDecision(std::string& out, const Frame& frame, std::uint64_t stamp_ns);
+/// A `/apfm/decision` message read back: its stamp (ns) and, into `frame`, the command and the
+/// debug values (a debug value that is not a number, NaN written as null, is left out). Throws
+/// CdrError (ros_messages.h) naming what is wrong when it is not such a message.
+std::int64_t decodeDecision(std::string_view text, Frame& frame);
 /// CDR of `geometry_msgs/msg/PoseStamped` for `pose_world` (frame_id `world`, z = 0, the yaw as
 /// a rotation about z).
 void encodePoseStamped(std::string& out, const Pose2D& pose_world, std::uint64_t stamp_ns);

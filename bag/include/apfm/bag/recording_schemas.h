@@ -19,6 +19,7 @@ extern const std::string_view kFieldsDefinitionFloat64;
 extern const std::string_view kPoseStampedType;  ///< "geometry_msgs/msg/PoseStamped"
 extern const std::string_view kPoseStampedDefinition;
 extern const std::string_view kSceneUpdateType;  ///< "foxglove.SceneUpdate"
+extern const std::string_view kDecisionType;     ///< "apfm.Decision" (JSON, `/apfm/decision`)
 
 /// True when a Fields definition text (a file's schema) holds its fields as float32 (layout 2),
 /// false for layout 1 (float64).
@@ -28,5 +29,8 @@ bool fieldsAreFloat32(std::string_view definition);
 /// SceneUpdate that draw boxes, cylinders and spheres, every member required as Foxglove reads
 /// them.
 std::string sceneUpdateJsonSchema();
+/// The JSON Schema of the `/apfm/decision` messages (encodeDecision): the frame's stamp, and the
+/// velocity command and the debug values (name: number) a method gave, each when it gave them.
+std::string decisionJsonSchema();
 
 }  // namespace apfm::bag
