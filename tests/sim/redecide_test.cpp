@@ -28,10 +28,10 @@ Room clutteredRoom() {
 }
 
 // The run a navigator drove, as a recording holds it (its room and parameters in the meta).
-Run simulated(const Parameters& params) {
+apfm::Run simulated(const Parameters& params) {
   Navigator nav(clutteredRoom(), params);
   nav.run();
-  Run run;
+  apfm::Run run;
   run.meta = RecordingMeta{};
   run.meta->parameters = params;
   run.meta->room = roomToJson(clutteredRoom());
@@ -51,9 +51,9 @@ TEST(RedecideTest, EveryMethodReDecidesItsOwnRunExactly) {
     Parameters p;
     applyMethodWord(wordOf(m), p);
     p.max_steps = 40;
-    const Run recorded = simulated(p);
+    const apfm::Run recorded = simulated(p);
     ASSERT_GE(recorded.frames.size(), 10u);
-    const Run again = resolveRun(recorded, p, "run");
+    const apfm::Run again = resolveRun(recorded, p, "run");
     ASSERT_EQ(again.frames.size(), recorded.frames.size());
     EXPECT_TRUE(changedSafeDirections(recorded, again).empty());
     for (std::size_t i = 0; i < recorded.frames.size(); ++i) {
@@ -72,10 +72,10 @@ TEST(RedecideTest, EveryMethodReDecidesItsOwnRunExactly) {
 TEST(RedecideTest, AnotherMethodDecidesTheSameScansOtherwise) {
   Parameters laplace;
   laplace.max_steps = 40;
-  const Run recorded = simulated(laplace);
+  const apfm::Run recorded = simulated(laplace);
   Parameters dwa = laplace;
   applyMethodWord("dwa", dwa);
-  const Run decided = resolveRun(recorded, dwa, "run");
+  const apfm::Run decided = resolveRun(recorded, dwa, "run");
   ASSERT_EQ(decided.frames.size(), recorded.frames.size());
   // Every frame a velocity command now, within the robot's limits, and none a safe direction.
   for (const Frame& f : decided.frames) {
@@ -93,7 +93,7 @@ TEST(RedecideTest, TheRequestsMotionIsTheRecordedOne) {
   Parameters dwa;
   applyMethodWord("dwa", dwa);
   dwa.max_steps = 10;
-  const Run recorded = simulated(dwa);
+  const apfm::Run recorded = simulated(dwa);
   // At rest at the start; then the previous frame's applied command.
   const PlannerRequest first = recordedRequest(recorded, 0, recorded.frames[0], dwa);
   EXPECT_EQ(first.v_mps, 0.0);
@@ -109,11 +109,11 @@ TEST(RedecideTest, TheRequestsMotionIsTheRecordedOne) {
   Parameters laplace;
   laplace.speed = 0.3;
   laplace.max_steps = 5;
-  const Run headed = simulated(laplace);
+  const apfm::Run headed = simulated(laplace);
   const PlannerRequest after = recordedRequest(headed, 2, headed.frames[2], dwa);
   EXPECT_EQ(after.v_mps, 0.3);
   EXPECT_EQ(after.w_rad_s, 0.0);
-  Run bag;
+  apfm::Run bag;
   for (int i = 0; i < 2; ++i) {
     Frame f;
     f.scan = recorded.frames[0].scan;
@@ -132,7 +132,7 @@ TEST(RedecideTest, AFailingPlannerFailsTheResolveNamingTheFrame) {
   test::TempDir dir;
   Parameters laplace;
   laplace.max_steps = 6;
-  const Run recorded = simulated(laplace);
+  const apfm::Run recorded = simulated(laplace);
   Parameters exec;
   applyMethodWord(
       "exec:/usr/bin/python3 " + dir.write("p.py",
