@@ -106,8 +106,6 @@ void SeriesTest::bothAngleConventionsPlotTheSame() {
   }
 }
 
-}  // namespace apfm::plotter
-
 void SeriesTest::execPlannersFieldsAndDebugFromMcap() {
   // samples/planners/scored_beams.py answers its costs as fields and two debug values; an MCAP
   // recording carries both, and the window draws them as it draws the JSON recording's.
@@ -162,6 +160,8 @@ void SeriesTest::execPlannersFieldsAndDebugFromMcap() {
     QCOMPARE(series->facts().frames[i].debug, run.frames[i].debug);
   }
 }
+
+}  // namespace apfm::plotter
 
 QTEST_MAIN(apfm::plotter::SeriesTest)
 #include "series_test.moc"

@@ -345,5 +345,38 @@ TEST(McapRecordingWriter, OurReaderLoadsItAsTheRecordingItIs) {
   }
 }
 
+TEST(McapRecordingWriter, ADwaRunsCommandsAndDebugValuesComeBack) {
+  // A velocity method's frames have no safe direction: their applied (v, w) and the debug
+  // values are on /apfm/decision, and both recordings read back the same.
+  apfm::test::TempDir dir;
+  apfm::Run run = simulate(APFM_SAMPLES_DIR "/rooms/cluttered.json", 3);
+  run.frames[1].debug = {{"zeta", 2.5}, {"alpha", -1e-300}};  // order kept, not sorted
+  for (Frame& f : run.frames) {
+    f.safe_angle_deg.reset();
+    f.command_v_mps = 0.25;
+    f.command_w_rad_s = -0.125 * static_cast<double>(f.debug.size() + 1);
+  }
+  const std::string mcap = dir.file("run.mcap");
+  writeRecording(mcap, run);
+  const apfm::Run back = loadRun(mcap);
+  ASSERT_EQ(back.frames.size(), run.frames.size());
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    EXPECT_EQ(back.frames[i].command_v_mps, run.frames[i].command_v_mps) << i;
+    EXPECT_EQ(back.frames[i].command_w_rad_s, run.frames[i].command_w_rad_s) << i;
+    EXPECT_EQ(back.frames[i].debug, run.frames[i].debug) << i;
+    EXPECT_FALSE(back.frames[i].safe_angle_deg) << i;
+  }
+  // A frame with neither writes no decision message; a bad one is skipped with a warning.
+  Frame plain;
+  std::string text;
+  EXPECT_FALSE(hasDecision(plain));
+  encodeDecision(text, run.frames[1], 1'500'000'000ULL);
+  Frame decoded;
+  EXPECT_EQ(decodeDecision(text, decoded), 1'500'000'000);
+  EXPECT_EQ(decoded.debug, run.frames[1].debug);
+  EXPECT_THROW(decodeDecision("{\"command\": 1}", decoded), CdrError);
+  EXPECT_THROW(decodeDecision("not json", decoded), CdrError);
+}
+
 }  // namespace
 }  // namespace apfm::bag
