@@ -60,7 +60,9 @@ Raises apfm.Error with the command line's one-line message.)doc");
         R"doc(Solves every scan of a run again, as `apfm resolve` does: the run's own parameters
 (a recording's), or the defaults with a bag's sensor range, are the base; then `params`
 (a dict as a parameters file holds it, or its path), then keyword overrides (threshold=,
-gamma=, kernel=, method=, ...). Returns a new Run; times and poses are kept.)doc");
+gamma=, kernel=, method=, ...). Any method: one without fields (dwa, vfh, ftg, exec:) decides
+the frames again in order from their poses, scans and recorded motion. Returns a new Run;
+times and poses are kept.)doc");
 }
 
 }  // namespace apfm::python
