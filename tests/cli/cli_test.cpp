@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -18,6 +19,7 @@
 namespace {
 
 using testing::HasSubstr;
+using testing::Not;
 
 using Result = apfm::test::CliResult;
 
@@ -233,6 +235,63 @@ TEST(ApfmCli, BarnBenchmarkWritesWhatAReplayNeedsBesideItsResults) {
   std::ifstream results(csv);
   const std::string text((std::istreambuf_iterator<char>(results)), {});
   EXPECT_THAT(text, HasSubstr("world_75,,laplace,"));
+  fs::remove_all(dir);
+}
+
+// BARN as its repository lays it out (issue 28): world_N.world beside path_files/path_N.npy and
+// no optimal_paths.csv scores every world, with no warning, as the CSV does.
+TEST(ApfmCli, BarnOwnLayoutScoresEveryWorldAsTheCsvDoes) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("apfm_cli_barn_npy_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const fs::path barn = sample("benchmarks/barn");
+  for (const char* layout : {"npy", "csv"}) {
+    fs::create_directories(dir / layout);
+    for (const auto& entry : fs::directory_iterator(barn)) {
+      if (entry.path().extension() == ".world") {
+        fs::copy_file(entry.path(), dir / layout / entry.path().filename());
+      }
+    }
+  }
+  fs::copy(barn / "path_files", dir / "npy" / "path_files");
+  fs::copy_file(barn / "optimal_paths.csv", dir / "csv" / "optimal_paths.csv");
+  ASSERT_FALSE(fs::exists(dir / "npy" / "optimal_paths.csv"));
+  // layout -> "world,method" -> score
+  std::map<std::string, std::map<std::string, double>> scores;
+  for (const char* layout : {"npy", "csv"}) {
+    SCOPED_TRACE(layout);
+    const std::string csv = (dir / (std::string(layout) + ".csv")).string();
+    const Result r = apfm("evaluate --benchmark barn --rooms " + (dir / layout).string() +
+                          " --kernels laplace,apf --jobs 2 --out " + csv);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // Progress lines only: no warning of any kind.
+    std::istringstream err(r.err);
+    for (std::string line; std::getline(err, line);) {
+      EXPECT_THAT(line, testing::MatchesRegex("evaluate: [0-9]+/24 runs")) << line;
+    }
+    EXPECT_THAT(r.out, Not(HasSubstr(" - "))) << r.out;
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    ASSERT_TRUE(line.ends_with(",score")) << line;
+    while (std::getline(in, line)) {
+      const std::string score = line.substr(line.rfind(',') + 1);
+      EXPECT_FALSE(score.empty()) << line;
+      const auto first = line.find(','), second = line.find(',', first + 1);
+      const auto third = line.find(',', second + 1);
+      if (score.empty()) continue;
+      scores[layout][line.substr(0, first) + "," + line.substr(second + 1, third - second - 1)] =
+          std::stod(score);
+    }
+  }
+  ASSERT_EQ(scores["npy"].size(), 24u);
+  ASSERT_EQ(scores["csv"].size(), 24u);
+  // The CSV's lengths are the .npy paths' rounded to the micrometre.
+  for (const auto& [run, score] : scores["csv"]) {
+    ASSERT_TRUE(scores["npy"].count(run)) << run;
+    EXPECT_NEAR(scores["npy"][run], score, 1e-6) << run;
+  }
   fs::remove_all(dir);
 }
 
