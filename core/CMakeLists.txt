@@ -30,6 +30,7 @@ add_library(apfm_core STATIC
   src/atomic_file_writer.cpp
   src/background_flusher.cpp
   src/input_files.cpp
+  src/fifo_notice.cpp
   src/quoted.cpp
   src/json_path.cpp
   src/text_position.cpp

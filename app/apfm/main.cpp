@@ -6,6 +6,7 @@
 #include <string>
 
 #include "apfm/error.h"
+#include "apfm/fifo_notice.h"
 #include "apfm/input_files.h"
 #include "apfm/quoted.h"
 #include "command.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   apfm::cli::addBenchCommand(app);
   // Every command is one shot: none may write over a file it read.
   apfm::InputFiles::guardOutputs();
+  apfm::FifoNotice::enable("apfm");
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apfm/fifo_notice.h"
 #include "export/export_command.h"
 #include "live/live_controller.h"
 #include "live/robot_controller.h"
@@ -24,6 +25,7 @@ namespace apfm::plotter {
 int runPlotter(int argc, char** argv) {
   // The command line is checked before QApplication exists: a usage error, or a window asked
   // for without a display, must be one line and exit 2, not Qt's abort for a missing platform.
+  apfm::FifoNotice::enable("apfm-plotter");
   QStringList arguments;
   for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
   PlotterCommandLine command_line;

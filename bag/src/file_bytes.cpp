@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "apfm/error.h"
+#include "apfm/fifo_notice.h"
 #include "apfm/input_files.h"
 
 namespace apfm::bag {
@@ -83,6 +84,8 @@ FileBytes::~FileBytes() {
 }
 
 std::vector<std::byte> readFileHead(const std::string& path, std::size_t n) {
+  // A FIFO has no head to peek at: its bytes are read once, by the reader that takes it.
+  if (FifoNotice::isStream(path)) return {};
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return {};
   struct stat st {};

@@ -1,12 +1,18 @@
 #include "apfm/bag/run_reader.h"
 
 #include <filesystem>
+#include <string_view>
+#include <utility>
 
 #include "apfm/bag/bag_run.h"
 #include "apfm/bag/mcap_reader.h"
 #include "apfm/bag/mcap_recording.h"
 #include "apfm/bag/storage.h"
 #include "apfm/error.h"
+#include "apfm/fifo_notice.h"
+#include "apfm/forces_file.h"
+#include "apfm/json_file.h"
+#include "apfm/recording_bounds.h"
 
 namespace apfm::bag {
 namespace {
@@ -52,7 +58,20 @@ Run readRecording(const std::string& path, const LoadOptions&, const ProgressFn&
 
 Run readJson(const std::string& path, const LoadOptions&, const ProgressFn& progress,
              const std::atomic<bool>* cancel) {
-  return readForcesFile(path, progress, cancel);
+  if (!FifoNotice::isStream(path)) return readForcesFile(path, progress, cancel);
+  // A FIFO (or a device) can be read once, front to back: a JSON recording can, a bag cannot
+  // (its readers seek), and its bytes cannot be peeked at first without taking them.
+  const std::string text = readTextFile(path, kMaxForcesFileBytes);
+  for (const auto& [magic, kind] : {std::pair<std::string_view, const char*>{"\x89MCAP", "an MCAP"},
+                                    {std::string_view("SQLite format 3\0", 16), "a sqlite3"},
+                                    {"\x28\xb5\x2f\xfd", "a zstd-compressed"}}) {
+    if (std::string_view(text).starts_with(magic)) {
+      throw Error(path + ": " + kind +
+                  " bag through a FIFO: a bag is read by seeking, so it must be a regular file "
+                  "(save it to one first)");
+    }
+  }
+  return runFromJson(parseJsonText(text, path), path);
 }
 
 }  // namespace

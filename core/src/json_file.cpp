@@ -14,6 +14,7 @@
 
 #include "apfm/atomic_file_writer.h"
 #include "apfm/error.h"
+#include "apfm/fifo_notice.h"
 #include "apfm/input_files.h"
 #include "apfm/quoted.h"
 #include "apfm/reached_file.h"
@@ -102,7 +103,9 @@ std::string readFileBounded(const std::string& path, std::size_t max_bytes, bool
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a file");
   const std::string limit = std::to_string(max_bytes >> 20) + " MiB";
   // A file the program reached on its own (listed, included) is opened without blocking: a FIFO
-  // there is refused, not waited on for ever.
+  // there is refused, not waited on for ever; one named on the command line is waited on, saying
+  // so.
+  if (!regular_only) FifoNotice::beforeOpening(path);
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (regular_only ? O_NONBLOCK : 0));
   if (fd < 0) throw Error(path + ": cannot be read: " + std::strerror(errno));
   InputFiles::note(path);

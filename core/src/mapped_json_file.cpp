@@ -7,11 +7,15 @@
 
 #include <string_view>
 
+#include "apfm/fifo_notice.h"
 #include "apfm/input_files.h"
 
 namespace apfm {
 
 bool MappedJsonFile::open(const std::string& path) {
+  // Only a regular file is mapped: opening a FIFO would block, or take its writer's data away
+  // from the reader that comes next.
+  if (FifoNotice::isStream(path)) return false;
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
   InputFiles::note(path);

@@ -170,3 +170,56 @@ TEST_F(HostileCli, ErrorLinesAreShort) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Runs `program` (a shell command ending in a FIFO's path) in the background, waits until it
+/// says it waits for that FIFO (and fails the script if it never does: 60 s of polls), then
+/// writes `feed` (a file) into the FIFO and waits for the program: its stdout, stderr and exit.
+apfm::test::CliResult feedFifo(const fs::path& dir, const std::string& program,
+                               const std::string& feed) {
+  const std::string fifo = (dir / "in.json").string();
+  const std::string err = (dir / "err.txt").string();
+  const std::string out = (dir / "out.txt").string();
+  fs::remove(fifo);
+  fs::remove(err);
+  fs::remove(out);
+  if (::mkfifo(fifo.c_str(), 0600) != 0) return {};
+  const std::string script =
+      "( " + program + " " + fifo + " > " + out + " 2> " + err +
+      " & pid=$!; i=0; until grep -q 'waiting for data on FIFO' " + err +
+      "; do i=$((i+1)); if [ $i -gt 1200 ]; then kill $pid; echo 'no notice' >&2; exit 9; fi; "
+      "sleep 0.05; done; cat " +
+      feed + " > " + fifo + "; wait $pid )";
+  apfm::test::CliResult r = apfm::test::runCommand(script);
+  std::ifstream o(out), e(err);
+  r.out.assign(std::istreambuf_iterator<char>(o), {});
+  r.err += std::string(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+}  // namespace
+
+// A FIFO named on the command line (issue 29): read like `cat` would, after a line on stderr
+// that says what the program waits for; a bag, whose readers seek, refused in one line.
+TEST_F(HostileCli, AFifoOnTheCommandLineIsWaitedOnSayingSo) {
+  const std::string run = APFM_SAMPLES_DIR "/runs/paper_room.json";
+  const std::string fifo = path("in.json");
+  auto r = feedFifo(dir_, limits() + APFM_CLI " inspect", run);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("apfm: waiting for data on FIFO " + fifo + "\u2026"));
+  EXPECT_THAT(r.out, HasSubstr("\"frames\":28"));
+  r = feedFifo(dir_, limits() + APFM_CLI " inspect", APFM_SAMPLES_DIR "/bags/cluttered_run.mcap");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(fifo + ": an MCAP bag through a FIFO: a bag is read by seeking"));
+#ifdef APFM_PLOTTER
+  if (!fs::exists(APFM_PLOTTER)) GTEST_SKIP() << "the plotter is not built";
+  r = feedFifo(dir_,
+               "QT_QPA_PLATFORM=offscreen " + limits() + APFM_PLOTTER " --export " + path("plots") +
+                   " --frames 0 --panels forces",
+               run);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("apfm-plotter: waiting for data on FIFO " + fifo + "\u2026"));
+  EXPECT_TRUE(fs::exists(path("plots/frame_0000_forces.png"))) << r.out;
+#endif
+}
