@@ -28,4 +28,7 @@ target_include_directories(apfm_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include 
 target_link_libraries(apfm_eval PUBLIC apfm_sim apfm_core)
 find_package(Threads REQUIRED)
 target_link_libraries(apfm_eval PRIVATE Threads::Threads)
+# Boost.Math (header only) for the Student-t quantile of the mean score's interval.
+find_package(Boost REQUIRED)
+target_link_libraries(apfm_eval PRIVATE Boost::headers)
 apfm_set_warnings(apfm_eval)

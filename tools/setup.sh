@@ -10,7 +10,7 @@ packages=(cmake ninja-build g++ pkg-config qt6-base-dev libqt6opengl6-dev qt6-ch
   libsqlite3-dev libzstd-dev liblz4-dev zlib1g-dev libdeflate-dev libyaml-cpp-dev libassimp-dev
   ccache lz4 python3 dpkg-dev file qt6-websockets-dev
   pybind11-dev pybind11-json-dev python3-dev python3-numpy python3-pytest python3-dask
-  python3-distributed python3-matplotlib jupyter-nbconvert python3-ipykernel)
+  python3-distributed python3-matplotlib jupyter-nbconvert python3-ipykernel libboost-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,12 +12,18 @@
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
 #include <QGraphicsView>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QScrollBar>
+#include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QValueAxis>
 #include <cmath>
 
 #include "apfm/bag/run_reader.h"
+#include "apfm/eval/results_csv.h"
 #include "apfm/run_resolver.h"
 #include "cdr_builder.h"
 #include "export/export_options.h"
@@ -26,6 +32,8 @@
 #include "panels/parameters_panel.h"
 #include "panels/room_panel.h"
 #include "panels/room_view.h"
+#include "results/results_charts.h"
+#include "results/results_window.h"
 #include "run_model.h"
 #include "sqlite_bag_fixture.h"
 #include "test_support.h"
@@ -93,6 +101,35 @@ FigureStyle styleNamed(const QString& name) {
              : FigureStyle::readFile(QStringLiteral(APFM_SAMPLES_DIR "/styles/%1.json").arg(name));
 }
 
+/// A BARN results table as `apfm evaluate --benchmark barn` writes it: 5 methods on 12 worlds,
+/// each with a status, a time and a score, and path efficiencies over an odd range (0.696 to
+/// 0.98, the box plots' ticks once fell at 0.696 / 0.776 / 1.014).
+std::vector<apfm::eval::RunMetrics> barnResults() {
+  std::vector<apfm::eval::RunMetrics> rows;
+  const char* methods[] = {"laplace", "gaussian", "sech", "logistic", "apf"};
+  for (int w = 0; w < 12; ++w) {
+    for (int m = 0; m < 5; ++m) {
+      apfm::eval::RunMetrics r;
+      r.room = "world_" + std::to_string(25 * w);
+      r.method = methods[m];
+      const int k = (7 * w + 3 * m) % 10;
+      r.status = k < 6 ? "reached" : k < 8 ? "collision" : "timeout";
+      r.steps = 20 + k;
+      r.path_length_m = 10.0 + 0.3 * k;
+      r.path_efficiency = 0.696 + 0.0284 * ((w + m) % 11);
+      r.min_clearance_m = 0.05 + 0.013 * ((3 * w + m) % 9);
+      r.mean_clearance_m = 0.8 + 0.01 * k;
+      r.heading_oscillation_deg = 5.0 + k;
+      r.mean_compute_us = 2.0;
+      r.max_compute_us = 20.0;
+      r.time_s = r.status == "timeout" ? 100.0 : 9.0 + k;
+      r.score = r.status == "reached" ? 0.5 - 0.03 * k - 0.01 * m : 0.0;
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
 apfm::Run gaussianOf(const apfm::Run& run) {
   apfm::Parameters params;
   if (run.meta && run.meta->parameters) params = *run.meta->parameters;
@@ -114,6 +151,8 @@ class FigureCheckTest : public QObject {
   void checkFindsWhatAReaderWouldSee();
   void parametersShowEveryAllowedValue();
   void pngAtPrintResolution();
+  void resultsRead_data();
+  void resultsRead();
 
  private:
   /// The model of case `name` (see figuresRead_data).
@@ -121,6 +160,7 @@ class FigureCheckTest : public QObject {
 
   QTemporaryDir dir_;
   QString bag_;
+  QString results_;
 };
 
 void FigureCheckTest::initTestCase() {
@@ -128,6 +168,8 @@ void FigureCheckTest::initTestCase() {
   bag_ = dir_.filePath(QStringLiteral("far_start.db3"));
   bagtest::writeSqliteBag(bag_.toStdString(), 4, kTopics, farBagMessages());
   QVERIFY(QFileInfo(bag_).size() < 300'000);
+  results_ = dir_.filePath(QStringLiteral("barn.csv"));
+  apfm::eval::writeResultsCsv(results_.toStdString(), barnResults());
 }
 
 void FigureCheckTest::loadCase(RunModel& model, const QString& name) {
@@ -324,6 +366,72 @@ void FigureCheckTest::pngAtPrintResolution() {
   QCOMPARE(pngDpi(0.0, QStringLiteral("paper")), 600.0);
   QCOMPARE(pngDpi(0.0, QStringLiteral("screen")), 0.0);
   QCOMPARE(pngDpi(300.0, QStringLiteral("paper")), 300.0);
+}
+
+void FigureCheckTest::resultsRead_data() {
+  QTest::addColumn<QString>("style");
+  for (const char* style : {"screen", "paper", "slides"}) QTest::newRow(style) << style;
+}
+
+// BARN's results (issue 28): the window at its default size and `--export charts` at the style's
+// figure size, every chart (the score chart with its intervals first) read by the figure check;
+// legends that name the methods; a summary table that needs no scrolling.
+void FigureCheckTest::resultsRead() {
+  QFETCH(QString, style);
+  const FigureStyle figure_style = styleNamed(style);
+  ResultsWindow window(results_);
+  window.setFigureStyle(figure_style);
+  QCOMPARE(window.chartNames(),
+           QStringList({"score", "outcomes", "path_efficiency", "min_clearance"}));
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  const QStringList methods = {"laplace", "gaussian", "sech", "logistic", "apf"};
+  QStringList problems;
+  auto check = [&](QChartView& view, const QString& where) {
+    for (const QString& p : figure_check::checkChartView(view, figure_style.font_family)) {
+      problems << QStringLiteral("%1: %2").arg(where, p);
+    }
+    QChart* chart = view.chart();
+    if (!chart->legend()->isVisible()) return;
+    QStringList named;
+    for (QLegendMarker* marker : chart->legend()->markers()) {
+      if (marker->isVisible()) named << marker->label();
+    }
+    if (named != methods) {
+      problems << QStringLiteral("%1: the legend names %2").arg(where, named.join(", "));
+    }
+  };
+  auto* tabs = window.findChild<QTabWidget*>(QStringLiteral("resultsCharts"));
+  QVERIFY(tabs);
+  for (const QString& name : window.chartNames()) {
+    QChartView* view = window.chartView(name);
+    QVERIFY(view);
+    tabs->setCurrentWidget(view);
+    QCoreApplication::processEvents();
+    check(*view, QStringLiteral("window %1").arg(name));
+  }
+  // The score chart: a bar per method with an interval over it (one series each).
+  QChart* score = window.chartView(QStringLiteral("score"))->chart();
+  QCOMPARE(score->series().size(), 1 + methods.size());
+  QTableWidget* table = window.summaryTable();
+  QCOMPARE(table->rowCount(), 5);
+  QVERIFY2(table->horizontalScrollBar()->maximum() == 0,
+           qPrintable(QStringLiteral("the summary scrolls by %1 px at %2 px")
+                          .arg(table->horizontalScrollBar()->maximum())
+                          .arg(table->viewport()->width())));
+  QCOMPARE(table->verticalScrollBar()->maximum(), 0);
+  // The exported charts, laid out at the style's figure size as --export charts does.
+  const QSize size = figure_style.figureSizePx(96.0, QSize(900, 560));
+  for (const QString& name : window.chartNames()) {
+    QChartView view(makeResultsChart(name, window.rows(), figure_style));
+    view.resize(size);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    check(view,
+          QStringLiteral("export %1 at %2x%3").arg(name).arg(size.width()).arg(size.height()));
+  }
+  problems.removeDuplicates();
+  QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
 }
 
 }  // namespace apfm::plotter

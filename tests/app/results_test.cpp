@@ -59,7 +59,7 @@ class ResultsTest : public QObject {
     const QStringList files =
         w.exportCharts(out.path(), QSize(800, 500),
                        {QStringLiteral("png"), QStringLiteral("svg"), QStringLiteral("pdf")});
-    QCOMPARE(files.size(), 9);
+    QCOMPARE(files.size(), 12);  // outcomes, success by difficulty, efficiency, clearance
     for (const QString& f : files) {
       QVERIFY2(QFileInfo(f).size() > 1000, qPrintable(f));
       if (!f.endsWith(".png")) continue;
@@ -86,8 +86,8 @@ class ResultsTest : public QObject {
     QTextStream out_stream(&out_text), err_stream(&err_text);
     QCOMPARE(runExport(options, out_stream, err_stream), 0);
     const QStringList listed = out_text.split('\n', Qt::SkipEmptyParts);
-    QCOMPARE(listed.size(), 6);
-    QCOMPARE(QDir(options.export_dir).entryList(QDir::Files).size(), 6);  // nothing else
+    QCOMPARE(listed.size(), 8);
+    QCOMPARE(QDir(options.export_dir).entryList(QDir::Files).size(), 8);  // nothing else
     QVERIFY(listed.contains(QDir(options.export_dir).filePath("results_success.png")));
     QCOMPARE(QImage(QDir(options.export_dir).filePath("results_success.png")).size(),
              QSize(700, 420));

@@ -31,6 +31,19 @@ TEST(Statistics, WilsonIntervalKnownValues) {
   EXPECT_EQ(wilson(0, 0).rate, 0.0);
 }
 
+TEST(Statistics, MeanIntervalKnownValues) {
+  // By hand: 1, 2, 3, 4, 5: mean 3, s = sqrt(2.5) = 1.58114, t(0.975, 4) = 2.776445,
+  // half 2.776445 * 1.58114 / sqrt(5) = 1.96324.
+  const MeanInterval m = meanInterval({1, 2, 3, 4, 5});
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.low, 3.0 - 1.96324, 1e-5);
+  EXPECT_NEAR(m.high, 3.0 + 1.96324, 1e-5);
+  const MeanInterval one = meanInterval({0.25});
+  EXPECT_EQ(one.low, 0.25);
+  EXPECT_EQ(one.high, 0.25);
+  EXPECT_TRUE(std::isnan(meanInterval({}).mean));
+}
+
 TEST(Statistics, Median) {
   EXPECT_EQ(median({3, 1, 2}), 2);
   EXPECT_EQ(median({4, 1, 3, 2}), 2.5);

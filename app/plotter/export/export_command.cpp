@@ -118,9 +118,15 @@ void exportPlots(RunModel& model, PlotRenderer& renderer, const ExportOptions& o
   }
 }
 
-/// `--export DIR` of a results table (apfm evaluate's results.csv): its three charts.
+/// `--export DIR` of a results table (apfm evaluate's results.csv): its charts, in the style.
 int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream& err) {
   std::unique_ptr<apfm::plotter::ResultsWindow> results;
+  // The charts are laid out at 96 logical dpi (exportCharts), so a style's figure size in mm
+  // becomes pixels at that resolution.
+  constexpr double kChartsDpi = 96.0;
+  FigureStyle style = FigureStyle::screen();
+  QSize size = options.size;
+  QStringList formats = options.formats;
   try {
     const std::string input = options.input.toStdString();
     if (!options.report_path.isEmpty()) {
@@ -128,11 +134,15 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
                         " is a results table, which has no report: use --export DIR");
     }
     if (!options.frames.isEmpty()) throw apfm::Error("--frames: " + input + " has no frames");
-    if (options.formats.contains(QLatin1String("csv"))) {
+    if (!options.style_path.isEmpty()) style = FigureStyle::readFile(options.style_path);
+    if (options.size_from_style) size = style.figureSizePx(kChartsDpi, options.size);
+    if (options.formats_from_style) formats = style.formats;
+    if (formats.contains(QLatin1String("csv"))) {
       throw apfm::Error("--format csv: " + input + " is already the table of the runs");
     }
-    FigureWriter::checkFormats(options.formats, QStringLiteral("results charts"));
+    FigureWriter::checkFormats(formats, QStringLiteral("results charts"));
     results = std::make_unique<apfm::plotter::ResultsWindow>(options.input);
+    results->setFigureStyle(style);
   } catch (const std::exception& error) {
     err << "apfm-plotter: " << error.what() << Qt::endl;
     return 2;
@@ -141,8 +151,7 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
     if (!QDir().mkpath(options.export_dir)) {
       throw apfm::Error(options.export_dir.toStdString() + ": cannot create the folder");
     }
-    for (const QString& path :
-         results->exportCharts(options.export_dir, options.size, options.formats)) {
+    for (const QString& path : results->exportCharts(options.export_dir, size, formats)) {
       out << path << Qt::endl;
     }
   } catch (const std::exception& error) {

@@ -91,35 +91,49 @@ ResultsWindow::ResultsWindow(const QString& csv_path, QWidget* parent)
   fillSummary();
   fillRuns();
 
-  auto chartView = [this](QChart* chart) {
-    auto* v = new QChartView(chart, this);
-    v->setRenderHint(QPainter::Antialiasing);
-    v->setMinimumSize(360, 260);
-    return v;
-  };
-  const eval::Summary summary(rows_);
-  success_view_ = chartView(makeSuccessChart(summary));
-  efficiency_view_ = chartView(makeDistributionChart(
-      rows_, tr("Path efficiency (runs that reached the goal)"),
-      tr("straight distance / path length"), &eval::RunMetrics::path_efficiency, true));
-  clearance_view_ = chartView(makeDistributionChart(rows_, tr("Minimum clearance"), tr("m"),
-                                                    &eval::RunMetrics::min_clearance_m, false));
   auto* charts = new QTabWidget(this);
-  charts->addTab(success_view_, tr("Success"));
-  charts->addTab(efficiency_view_, tr("Path efficiency"));
-  charts->addTab(clearance_view_, tr("Clearance"));
+  charts->setObjectName(QStringLiteral("resultsCharts"));
+  const QStringList tab_names = {tr("Score"), tr("Outcomes"), tr("Success"), tr("Path efficiency"),
+                                 tr("Clearance")};
+  const QStringList all_names = {QStringLiteral("score"), QStringLiteral("outcomes"),
+                                 QStringLiteral("success"), QStringLiteral("path_efficiency"),
+                                 QStringLiteral("min_clearance")};
+  for (const QString& name : chartNames()) {
+    auto* view = new QChartView(makeResultsChart(name, rows_, style_), this);
+    view->setRenderHint(QPainter::Antialiasing);
+    view->setMinimumSize(360, 260);
+    chart_views_[name] = view;
+    charts->addTab(view, tab_names.value(static_cast<int>(all_names.indexOf(name))));
+  }
 
-  auto* top = new QSplitter(Qt::Horizontal, this);
-  top->addWidget(summary_table_);
-  top->addWidget(charts);
+  // The summary above, whole (a row per method and difficulty needs no scrolling); the charts
+  // and the runs side by side below it.
+  summary_table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+  summary_table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  summary_table_->resizeColumnsToContents();
+  summary_table_->resizeRowsToContents();
+  int table_height =
+      summary_table_->horizontalHeader()->height() + 2 * summary_table_->frameWidth();
+  for (int row = 0; row < summary_table_->rowCount(); ++row) {
+    table_height += summary_table_->rowHeight(row);
+  }
+  summary_table_->setMinimumHeight(std::min(table_height, 360));
+  summary_table_->setMaximumHeight(table_height);
   auto* runs = new QWidget(this);
   auto* runs_layout = new QVBoxLayout(runs);
   runs_layout->setContentsMargins(0, 0, 0, 0);
   runs_layout->addWidget(makeFilters());
   runs_layout->addWidget(runs_view_);
+  auto* bottom = new QSplitter(Qt::Horizontal, this);
+  bottom->addWidget(charts);
+  bottom->addWidget(runs);
+  bottom->setStretchFactor(0, 1);
+  bottom->setStretchFactor(1, 1);
   auto* split = new QSplitter(Qt::Vertical, this);
-  split->addWidget(top);
-  split->addWidget(runs);
+  split->addWidget(summary_table_);
+  split->addWidget(bottom);
+  split->setStretchFactor(0, 0);
+  split->setStretchFactor(1, 1);
   setCentralWidget(split);
   resize(1400, 800);
   connect(&replay_watcher_, &QFutureWatcher<Replay>::finished, this,
@@ -352,35 +366,40 @@ void ResultsWindow::replayFinished() {
   emit openRequested(path);
 }
 
+QStringList ResultsWindow::chartNames() const { return resultsChartNames(rows_); }
+
+QChartView* ResultsWindow::chartView(const QString& name) const {
+  const auto it = chart_views_.find(name);
+  return it == chart_views_.end() ? nullptr : it->second;
+}
+
+void ResultsWindow::setFigureStyle(const FigureStyle& style) {
+  style_ = style;
+  for (auto& [name, view] : chart_views_) {
+    QChart* old = view->chart();
+    view->setChart(makeResultsChart(name, rows_, style_));
+    delete old;  // setChart leaves the old chart to its caller
+  }
+}
+
 QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size,
                                         const QStringList& formats) const {
   FigureWriter::checkFormats(formats, QStringLiteral("results charts"));
   // Fresh charts in a scene of their own: a chart of the window would have to be shown (and
   // resized) before it lays itself out, and export must work with no window at all.
-  const eval::Summary summary(rows_);
-  auto makeChart = [&](int which) -> QChart* {
-    if (which == 0) return makeSuccessChart(summary);
-    if (which == 1) {
-      return makeDistributionChart(rows_, tr("Path efficiency (runs that reached the goal)"),
-                                   tr("straight distance / path length"),
-                                   &eval::RunMetrics::path_efficiency, true);
-    }
-    return makeDistributionChart(rows_, tr("Minimum clearance"), tr("m"),
-                                 &eval::RunMetrics::min_clearance_m, false);
-  };
-  const char* names[] = {"results_success", "results_path_efficiency", "results_min_clearance"};
+  const QStringList names = chartNames();
   const QRectF area(QPointF(0, 0), QSizeF(size));
   // One figure pixel per device pixel on the page: the charts have no screen to take it from.
   constexpr int kDpi = 96;
   QStringList written;
-  for (int which = 0; which < 3; ++which) {
+  for (const QString& name : names) {
     QGraphicsScene scene;
-    QChart* chart = makeChart(which);
+    QChart* chart = makeResultsChart(name, rows_, style_);
     scene.addItem(chart);  // the scene owns it now
     chart->setGeometry(area);
     for (const QString& format : formats) {
-      const QString path = QDir(dir).filePath(QString(names[which]) + "." + format);
-      const QString title = QString::fromLatin1(names[which]);
+      const QString title = QStringLiteral("results_") + name;
+      const QString path = QDir(dir).filePath(title + "." + format);
       auto draw = [&](QPainter& p) {
         p.setRenderHint(QPainter::Antialiasing);
         scene.render(&p, area, area);

@@ -12,6 +12,7 @@
 
 #include "apfm/eval/benchmark_replay.h"
 #include "apfm/eval/run_metrics.h"
+#include "figure_style.h"
 
 class QChartView;
 class QComboBox;
@@ -28,13 +29,13 @@ namespace apfm::plotter {
 class RunsFilterModel;
 
 /// The results of `apfm evaluate` (a results.csv): the summary per method and difficulty as a
-/// table, success rates per method and difficulty as bars, and the distributions of path
-/// efficiency and clearance as box plots; every run in a table below, sorted by any column and
-/// filtered by world, method and status, where a double-click opens the run's recording (or its
-/// room, live) when `--record` kept them. A benchmark's results (BARN: runs with a score) add
-/// the time and score of each run and the mean score and timeout rate of each method, and a run
-/// that was not recorded is rebuilt from its world and the protocol (`<csv>.benchmark.json`)
-/// on a worker thread, then opened.
+/// table, the outcomes' rates per method (and success per difficulty) as bars with their
+/// intervals, and the distributions of path efficiency and clearance as box plots; every run in a
+/// table below, sorted by any column and filtered by world, method and status, where a double-click
+/// opens the run's recording (or its room, live) when `--record` kept them. A benchmark's results
+/// (BARN: runs with a score) add the time and score of each run and the mean score and timeout rate
+/// of each method, a chart of the mean scores, and a run that was not recorded is rebuilt from its
+/// world and the protocol (`<csv>.benchmark.json`) on a worker thread, then opened.
 class ResultsWindow : public QMainWindow {
   Q_OBJECT
 
@@ -57,9 +58,19 @@ class ResultsWindow : public QMainWindow {
   /// How many runs the filters let through.
   int shownRuns() const;
 
-  /// Writes the three charts (success rates, path efficiency, minimum clearance) into `dir` as
-  /// `results_<chart>.<format>` for each of `formats` (png, svg, pdf), `size` logical pixels
-  /// (points for SVG and PDF); returns their paths. Each file is written whole or not at all;
+  /// The charts' names (resultsChartNames): one tab each, one file each in exportCharts().
+  QStringList chartNames() const;
+  /// The tab of chart `name` (nullptr for a name not in chartNames()).
+  QChartView* chartView(const QString& name) const;
+  /// Draws the charts (tabs and exports) in `style`.
+  void setFigureStyle(const FigureStyle& style);
+  const FigureStyle& figureStyle() const { return style_; }
+  /// The summary table (one row per method and difficulty).
+  QTableWidget* summaryTable() const { return summary_table_; }
+
+  /// Writes the charts into `dir` as `results_<chart>.<format>` for each of `formats` (png,
+  /// svg, pdf), `size` logical pixels (points for SVG and PDF), in figureStyle(); returns their
+  /// paths. Each file is written whole or not at all;
   /// throws apfm::Error naming the file when one cannot be written, or before writing anything
   /// when a format is none of FigureWriter::formats().
   QStringList exportCharts(const QString& dir, const QSize& size, const QStringList& formats) const;
@@ -94,9 +105,8 @@ class ResultsWindow : public QMainWindow {
   RunsFilterModel* runs_filter_ = nullptr;
   QTableView* runs_view_ = nullptr;
   QLabel* shown_label_ = nullptr;
-  QChartView* success_view_ = nullptr;
-  QChartView* efficiency_view_ = nullptr;
-  QChartView* clearance_view_ = nullptr;
+  FigureStyle style_ = FigureStyle::screen();
+  std::map<QString, QChartView*> chart_views_;
   // Rebuilt runs live in a folder of the window's own, one recording per run, reused.
   std::unique_ptr<QTemporaryDir> replay_dir_;
   std::map<int, QString> replayed_;
