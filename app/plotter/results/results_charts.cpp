@@ -5,6 +5,7 @@
 #include <QBarSet>
 #include <QBoxPlotSeries>
 #include <QBoxSet>
+#include <QFontMetricsF>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -97,20 +98,10 @@ void applyStyle(QChart* chart, const QString& title, const FigureStyle& style) {
   legend_font.setPointSizeF(style.legend_pt);
   legend->setFont(legend_font);
   legend->setLabelColor(theme.text);
-  switch (style.legend) {
-    case FigureStyle::LegendPlace::Top:
-      legend->setAlignment(Qt::AlignTop);
-      break;
-    case FigureStyle::LegendPlace::Left:
-      legend->setAlignment(Qt::AlignLeft);
-      break;
-    case FigureStyle::LegendPlace::Right:
-      legend->setAlignment(Qt::AlignRight);
-      break;
-    default:
-      legend->setAlignment(Qt::AlignBottom);
-      break;
-  }
+  // A column beside the plot: Qt's one row above or below cuts the methods' names short in a
+  // narrow figure (a paper's column), and the bars' colours need every name whole.
+  legend->setAlignment(style.legend == FigureStyle::LegendPlace::Left ? Qt::AlignLeft
+                                                                      : Qt::AlignRight);
   if (style.legend == FigureStyle::LegendPlace::None) legend->hide();
   for (QAbstractAxis* axis : chart->axes()) {
     QFont labels(style.font_family);
@@ -127,6 +118,22 @@ void applyStyle(QChart* chart, const QString& title, const FigureStyle& style) {
     axis->setGridLineVisible(style.grid && qobject_cast<QValueAxis*>(axis) != nullptr);
     axis->setLinePenColor(theme.axis);
   }
+}
+
+/// The category labels upright while each fits its category's width, turned a quarter (reading
+/// upwards) once they do not: Qt elides them ("lapl…") otherwise.
+void turnLabelsThatDoNotFit(QChart* chart, QBarCategoryAxis* axis) {
+  auto fit = [chart, axis] {
+    const QFontMetricsF metrics(axis->labelsFont());
+    double widest = 0.0;
+    for (const QString& label : axis->categories()) {
+      widest = std::max(widest, metrics.horizontalAdvance(label));
+    }
+    const double room = chart->plotArea().width() / std::max<qsizetype>(1, axis->count());
+    const int angle = widest + 2.0 * metrics.height() <= room ? 0 : -90;  // Qt wants a margin
+    if (axis->labelsAngle() != angle) axis->setLabelsAngle(angle);
+  };
+  QObject::connect(chart, &QChart::plotAreaChanged, axis, fit);
 }
 
 /// A 95% interval drawn over bar `set` of `sets` in category `category`: a vertical line with a
@@ -197,6 +204,7 @@ QChart* makeBarChart(const QStringList& methods, const QStringList& categories,
   setRoundTicks(y, 0.0, high);
   addIntervals(chart, x, y, intervals, static_cast<int>(methods.size()), style);
   applyStyle(chart, title, style);
+  turnLabelsThatDoNotFit(chart, x);
   return chart;
 }
 
@@ -209,7 +217,8 @@ QChart* makeScoreChart(const std::vector<eval::RunMetrics>& rows, const FigureSt
   if (levels.empty()) {
     QSet<QString> worlds;
     for (const auto& r : rows) worlds.insert(QString::fromStdString(r.room));
-    categories << QObject::tr("%n world(s)", nullptr, static_cast<int>(worlds.size()));
+    categories << (worlds.size() == 1 ? QObject::tr("1 world")
+                                      : QObject::tr("%1 worlds").arg(worlds.size()));
   }
   auto value = [&](int m, int c) {
     std::vector<double> scores;
@@ -221,8 +230,7 @@ QChart* makeScoreChart(const std::vector<eval::RunMetrics>& rows, const FigureSt
     }
     return eval::meanInterval(scores);
   };
-  return makeBarChart(methods, categories, value, 0.0,
-                      QObject::tr("Mean score per method (95% interval)"),
+  return makeBarChart(methods, categories, value, 0.0, QObject::tr("Mean score (95% CI)"),
                       QObject::tr("mean score"), style);
 }
 
@@ -241,8 +249,7 @@ QChart* makeOutcomeChart(const std::vector<eval::RunMetrics>& rows, const Figure
     return eval::MeanInterval{100.0 * p.rate, 100.0 * p.low, 100.0 * p.high};
   };
   QChart* chart = makeBarChart(methodNames(summary), categories, value, 100.0,
-                               QObject::tr("Outcomes per method (95% interval)"),
-                               QObject::tr("runs (%)"), style);
+                               QObject::tr("Outcomes (95% CI)"), QObject::tr("runs (%)"), style);
   return chart;
 }
 
@@ -262,8 +269,8 @@ QChart* makeSuccessChart(const std::vector<eval::RunMetrics>& rows, const Figure
     return eval::MeanInterval{NAN, NAN, NAN};
   };
   return makeBarChart(methodNames(summary), categories, value, 100.0,
-                      QObject::tr("Success per method and difficulty (95% interval)"),
-                      QObject::tr("success (%)"), style);
+                      QObject::tr("Success by difficulty (95% CI)"), QObject::tr("success (%)"),
+                      style);
 }
 
 QChart* makeDistributionChart(const std::vector<eval::RunMetrics>& rows, const QString& title,
@@ -312,6 +319,7 @@ QChart* makeDistributionChart(const std::vector<eval::RunMetrics>& rows, const Q
   series->attachAxis(y);
   setRoundTicks(y, std::isfinite(lo) ? lo : 0.0, std::isfinite(hi) ? hi : 1.0);
   applyStyle(chart, title, style);
+  turnLabelsThatDoNotFit(chart, x);
   chart->legend()->hide();  // the axis names the methods
   return chart;
 }
@@ -339,12 +347,11 @@ QChart* makeResultsChart(const QString& name, const std::vector<eval::RunMetrics
   if (name == QLatin1String("outcomes")) return makeOutcomeChart(rows, style);
   if (name == QLatin1String("success")) return makeSuccessChart(rows, style);
   if (name == QLatin1String("path_efficiency")) {
-    return makeDistributionChart(rows, QObject::tr("Path efficiency (runs that reached the goal)"),
-                                 QObject::tr("straight distance / path length"),
-                                 &eval::RunMetrics::path_efficiency, true, style);
+    return makeDistributionChart(rows, QObject::tr("Path efficiency (reached)"),
+                                 QObject::tr("path efficiency"), &eval::RunMetrics::path_efficiency,
+                                 true, style);
   }
-  return makeDistributionChart(rows, QObject::tr("Minimum clearance"),
-                               QObject::tr("minimum clearance (m)"),
+  return makeDistributionChart(rows, QObject::tr("Minimum clearance"), QObject::tr("clearance (m)"),
                                &eval::RunMetrics::min_clearance_m, false, style);
 }
 

@@ -2,8 +2,10 @@
 
 #include <QChartView>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -129,6 +131,8 @@ ResultsWindow::ResultsWindow(const QString& csv_path, QWidget* parent)
   bottom->addWidget(runs);
   bottom->setStretchFactor(0, 1);
   bottom->setStretchFactor(1, 1);
+  // Half each: the runs table's wide columns scroll, the charts' labels cannot.
+  bottom->setSizes({700, 700});
   auto* split = new QSplitter(Qt::Vertical, this);
   split->addWidget(summary_table_);
   split->addWidget(bottom);
@@ -397,6 +401,12 @@ QStringList ResultsWindow::exportCharts(const QString& dir, const QSize& size,
     QChart* chart = makeResultsChart(name, rows_, style_);
     scene.addItem(chart);  // the scene owns it now
     chart->setGeometry(area);
+    // Laid out whole before it is drawn: turning the category labels (turnLabelsThatDoNotFit)
+    // asks for a second layout, which the window's event loop would run and an export must.
+    for (int pass = 0; pass < 3; ++pass) {
+      QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+      chart->layout()->activate();
+    }
     for (const QString& format : formats) {
       const QString title = QStringLiteral("results_") + name;
       const QString path = QDir(dir).filePath(title + "." + format);
