@@ -19,6 +19,7 @@ set(APFM_BAG_READ_SOURCES
   src/mcap_reader.cpp
   src/sqlite_bag_reader.cpp
   src/bag_folder.cpp
+  src/yaml_depth.cpp
   src/storage.cpp
   src/topic_choice.cpp
   src/bag_run.cpp

@@ -1,5 +1,6 @@
 #include "apfm/bag/bag_folder.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "apfm/json_file.h"
 #include "apfm/quoted.h"
 #include "apfm/reached_file.h"
+#include "yaml_depth.h"
 
 namespace apfm::bag {
 namespace fs = std::filesystem;
@@ -55,8 +57,15 @@ Listing readMetadata(const std::string& folder, const std::string& yaml_path,
   YAML::Node root;
   // Read by us (only a regular file, bounded, without blocking), parsed from memory.
   const std::string text = readRegularFile(yaml_path, kMaxSmallFileBytes);
+  const auto tooDeep = [&](std::size_t line) {
+    return Error(yaml_path + ": line " + std::to_string(line) + ": nesting deeper than " +
+                 std::to_string(kMaxYamlDepth) + " levels (a rosbag2 metadata.yaml has five)");
+  };
+  if (const std::size_t line = firstLineTooDeep(text, kMaxYamlDepth)) throw tooDeep(line);
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw tooDeep(static_cast<std::size_t>(e.mark.line + 1));  // what the scan above missed
   } catch (const YAML::Exception& e) {
     throw Error(yaml_path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -35,6 +35,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::McapBuilder;
 using testing::HasSubstr;
+using testing::Not;
 
 constexpr std::uint16_t kScanChannel = 1;
 
@@ -456,6 +457,43 @@ TEST_F(HostileBags, FifosAndPathsOutOfTheFolderAreRefusedNotWaitedOn) {
   fs::remove(path("metadata.yaml"));
   ASSERT_EQ(::mkfifo(path("metadata.yaml").c_str(), 0600), 0);
   EXPECT_THAT(errorOf(dir_.string()), HasSubstr("metadata.yaml: not a regular file"));
+}
+
+// A metadata.yaml nested 10,000 deep (issue 29), in block, flow and "- - -" form: one line
+// naming the file, the line and what is wrong, not yaml-cpp's "bad file".
+TEST_F(HostileBags, DeepYamlIsOneLineNamingTheFileAndTheNesting) {
+  const int n = 10000;
+  std::string block = "rosbag2_bagfile_information:\n";
+  for (int i = 0; i < n; ++i)
+    block += std::string(2 * (i + 1), ' ') + "k" + std::to_string(i) + ":\n";
+  const std::string head = "rosbag2_bagfile_information:\n  version: 5\n  x: ";
+  std::string dashes = "rosbag2_bagfile_information:\n  x:\n  ";
+  for (int i = 0; i < n; ++i) dashes += "- ";
+  dashes += "1\n";
+  for (const std::string& text : {block, head + std::string(n, '[') + std::string(n, ']') + "\n",
+                                  head + "'[[[[' " +
+                                      [&] {
+                                        std::string flow;
+                                        for (int i = 0; i < n; ++i) flow += "{a: ";
+                                        return flow + "1" + std::string(n, '}');
+                                      }() +
+                                      "\n",
+                                  dashes}) {
+    std::ofstream(path("metadata.yaml"), std::ios::trunc) << text;
+    std::size_t frames = 0;
+    const std::string error = framesOrError(dir_.string(), &frames);
+    SCOPED_TRACE(text.substr(0, 80));
+    EXPECT_THAT(error, HasSubstr("metadata.yaml: line "));
+    EXPECT_THAT(error, HasSubstr(": nesting deeper than 256 levels"));
+    EXPECT_EQ(error.find('\n'), std::string::npos);
+    EXPECT_LT(error.size(), 300u);
+  }
+  // 200 levels are no error of nesting (the file is still no rosbag2 metadata).
+  std::string ok = "rosbag2_bagfile_information:\n  version: 5\n  x: ";
+  ok += std::string(200, '[') + std::string(200, ']') + "\n";
+  std::ofstream(path("metadata.yaml"), std::ios::trunc) << ok;
+  std::size_t frames = 0;
+  EXPECT_THAT(framesOrError(dir_.string(), &frames), Not(HasSubstr("nesting")));
 }
 
 TEST_F(HostileBags, AJsonRecordingBeyondTheReadersBoundIsRefusedBeforeWriting) {
