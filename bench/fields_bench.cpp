@@ -2,6 +2,7 @@
 // scans of rooms with 0 to 12 obstacles, one scan per iteration, cycling through 130 scans.
 #include <benchmark/benchmark.h>
 
+#include "apfm/angles.h"
 #include "apfm/bench/room_scans.h"
 #include "apfm/planner.h"
 
@@ -47,7 +48,47 @@ void registerAll() {
   }
 }
 
-const bool registered = (registerAll(), true);
+// Issue 29: a scan whose increment stays coarse modulo a turn (200 degrees: the beams repeat
+// every 9) with an obstacle every few beams, one obstacle per 4 of its 20,000 beams: the literal
+// formula costs beams x obstacles, ours the period x obstacles plus the beams.
+Scan coarseScan(double increment_deg) {
+  Scan scan;
+  scan.angle_min_rad = -kPi;
+  scan.increment_rad = increment_deg * kPi / 180.0;
+  scan.ranges_m.resize(20000);
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    scan.ranges_m[i] = i % 4 == 0 ? 0.3 + 0.001 * static_cast<double>(i % 97) : 5.0;
+  }
+  return scan;
+}
+
+void runOne(benchmark::State& state, const Planner& planner, const Scan& scan) {
+  Solution out;
+  for (auto _ : state) {
+    planner.solveInto(scan, out);
+    benchmark::DoNotOptimize(out.safe_index);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void registerCoarse() {
+  Parameters params;
+  std::shared_ptr<const Planner> ref = makeReferencePlanner(params);
+  std::shared_ptr<const Planner> fast = makePlanner(params);
+  for (double increment : {200.0, 360.0}) {
+    const Scan scan = coarseScan(increment);
+    const std::string base =
+        "fields_coarse_" + std::to_string(static_cast<int>(increment)) + "deg_20000_beams";
+    benchmark::RegisterBenchmark((base + "/baseline").c_str(), [ref, scan](benchmark::State& s) {
+      runOne(s, *ref, scan);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark((base + "/ours").c_str(), [fast, scan](benchmark::State& s) {
+      runOne(s, *fast, scan);
+    })->Unit(benchmark::kMillisecond);
+  }
+}
+
+const bool registered = (registerAll(), registerCoarse(), true);
 
 }  // namespace
 }  // namespace apfm::bench

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "apfm/angles.h"
 #include "apfm/obstacle_detector.h"
@@ -33,6 +34,29 @@ double negligibleX(const Kernel& kernel) {
 }
 
 constexpr std::size_t kTotalChunk = 32;
+
+// Whether an increment reduced modulo a turn is too coarse for the runs (addObstacleField).
+bool coarseIncrement(double increment_rad) {
+  const double increment =
+      std::abs(increment_rad) <= kPi / 8.0 ? increment_rad : wrapAngle(increment_rad);
+  const double step = std::abs(increment);
+  return !(step <= kPi / 8.0) || !(step > 0.0);
+}
+
+// The smallest p <= kMaxPeriod for which p increments make whole turns to the precision of the
+// angles themselves (p * |increment| within a few ulps of a multiple of 2 pi), so that beam i
+// lies where beam i mod p does; 0 when none does. 200 degrees: 9 (five turns), 360: 1.
+constexpr std::size_t kMaxPeriod = 360;
+std::size_t anglePeriod(double increment_rad, std::size_t beams) {
+  for (std::size_t p = 1; p <= std::min(kMaxPeriod, beams); ++p) {
+    const double turns = static_cast<double>(p) * increment_rad;
+    const double residue = std::abs(turns - kTwoPi * std::round(turns / kTwoPi));
+    // The angles' own rounding (angle_min + i * increment) is about i * |increment| * eps: a
+    // residue of a few ulps of p * |increment| moves beam i by less than that.
+    if (residue <= 8.0 * std::numeric_limits<double>::epsilon() * std::abs(turns)) return p;
+  }
+  return 0;
+}
 
 // total = attractive + repulsive, and the smallest total of each chunk of kTotalChunk beams,
 // from eight running minima side by side (one minimum would be a serial chain of comparisons).
@@ -112,7 +136,14 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
   setAmplitudes(out.obstacles, kernel_, params_.range_max);
 
   out.repulsive.assign(n, 0.0);
-  for (const Obstacle& o : out.obstacles) addObstacleField(scan, o, out.repulsive);
+  const std::size_t period = coarseIncrement(scan.increment_rad) && !out.obstacles.empty()
+                                 ? anglePeriod(scan.increment_rad, n)
+                                 : 0;
+  if (period > 0) {
+    addPeriodicFields(scan, out.obstacles, period, out.repulsive);
+  } else {
+    for (const Obstacle& o : out.obstacles) addObstacleField(scan, o, out.repulsive);
+  }
   if (n == 0) {
     out.safe_index = 0;
     out.safe_angle_rad = goal_rad_;
@@ -158,6 +189,20 @@ bool ApfmPlanner::copyGeometry(const Scan& scan, Solution& out) const {
   out.angles_rad.assign(g.angles_rad.begin(), g.angles_rad.end());
   out.attractive.assign(g.attractive.begin(), g.attractive.end());
   return g.attractive_finite;
+}
+
+void ApfmPlanner::addPeriodicFields(const Scan& scan, const std::vector<Obstacle>& obstacles,
+                                    std::size_t period, std::vector<double>& repulsive) const {
+  // Summed over the obstacles in their order at each of the period's beams, as the literal
+  // formula sums them at every beam.
+  for (std::size_t r = 0; r < period; ++r) {
+    double sum = 0.0;
+    for (const Obstacle& o : obstacles) {
+      if (o.amplitude != 0.0) sum += obstacleFieldAt(o, kernel_, scan.angleRad(r));
+    }
+    repulsive[r] = sum;
+  }
+  for (std::size_t i = period; i < repulsive.size(); ++i) repulsive[i] = repulsive[i - period];
 }
 
 void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,

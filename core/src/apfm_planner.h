@@ -40,6 +40,11 @@ class ApfmPlanner final : public Planner {
   bool copyGeometry(const Scan& scan, Solution& out) const;
   APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o,
                                       std::vector<double>& repulsive) const;
+  /// The repulsive field of a coarse scan whose beams repeat their angles every `period` beams
+  /// (an increment of 200 degrees every 9, of 360 every beam): each obstacle's field at the
+  /// period's angles, then copied along the scan, so linear in beams plus obstacles x period.
+  void addPeriodicFields(const Scan& scan, const std::vector<Obstacle>& obstacles,
+                         std::size_t period, std::vector<double>& repulsive) const;
 
   Parameters params_;
   const Kernel& kernel_;

@@ -135,6 +135,13 @@ TEST(FastPlanner, MatchesReferenceOnCoarseAndMultiTurnScans) {
   // take the runs (not the literal formula, quadratic in the beams): as exact as the reference.
   compareOn({2000, -179.0, 359.99}, 10, 15);
   compareOn({720, 0.0, -359.5}, 10, 16);
+  // Increments that stay coarse modulo a turn but repeat their angles (200 degrees every 9
+  // beams, 360 every beam, 90 every 4): the period's fields copied along the scan.
+  compareOn({1800, -179.0, 200.0}, 5, 17);
+  compareOn({900, 10.0, -200.0}, 5, 18);
+  compareOn({600, 0.0, 360.0}, 5, 19);
+  compareOn({600, -180.0, 90.0}, 5, 20);
+  compareOn({400, 5.0, 720.0}, 5, 21);
 }
 
 TEST(FastPlanner, MatchesReferenceOnTenThousandBeams) {
