@@ -57,51 +57,8 @@ PySolution solve(const PyScan& scan, const py::object& params, const py::kwargs&
   return solution;
 }
 
-/// The GIL given up for a scope, without pybind11's bookkeeping of its thread states.
-class GilReleased {
- public:
-  GilReleased() : state_(PyEval_SaveThread()) {}
-  ~GilReleased() { PyEval_RestoreThread(state_); }
-  GilReleased(const GilReleased&) = delete;
-  GilReleased& operator=(const GilReleased&) = delete;
-
- private:
-  PyThreadState* state_;
-};
-
-/// solve() as pybind11 dispatches it: every call but the plainest, and every error.
-PyObject* parsedSolve = nullptr;
-
-/// apfm.solve(scan) with nothing else, the call of a loop over a run's scans, without pybind11's
-/// dispatcher (its argument vectors, the keyword dict, the overload loop): a vectorcall function
-/// that takes the Scan, solves it with the GIL released and returns the Solution. Any other call
-/// (params, keywords, not a Scan) and any error go to parsedSolve, which parses, solves and
-/// raises exactly as it always did.
-PyObject* fastSolve(PyObject*, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
-  if (nargs == 1 && kwnames == nullptr) {
-    try {
-      py::detail::make_caster<PyScan> caster;
-      if (caster.load(args[0], /*convert=*/false)) {
-        const PyScan& scan = py::detail::cast_op<const PyScan&>(caster);
-        PySolution solution;
-        {
-          GilReleased nogil;
-          defaultPlannerFor(scan.scan().range_max_m).solveInto(scan.scan(), solution.solution());
-        }
-        return py::cast(std::move(solution)).release().ptr();
-      }
-    } catch (...) {
-      // parsedSolve raises it as apfm.Error (or what it is), with its message.
-    }
-  }
-  return PyObject_Vectorcall(parsedSolve, args, static_cast<std::size_t>(nargs), kwnames);
-}
-
 constexpr const char* kSolveDoc =
-    R"doc(solve(scan, params=None, **overrides)
---
-
-Solves one scan as `apfm fields` does: the obstacles, the three fields and the safe
+    R"doc(Solves one scan as `apfm fields` does: the obstacles, the three fields and the safe
 direction (apfm.Solution).
 
 params: None (the paper's Table 2), a dict as a parameters file holds it, or its path. The
@@ -111,23 +68,10 @@ method= (a method with fields: laplace, gaussian, sech, logistic, apf; apfm: ker
 any other parameters-file key.
 Raises apfm.Error naming a bad parameter.)doc";
 
-PyMethodDef solveDef = {"solve",
-                        reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&fastSolve)),
-                        METH_FASTCALL | METH_KEYWORDS, kSolveDoc};
-
 }  // namespace
 
 void bindSolve(py::module_& m) {
-  // The parsing function is the module's (private) attribute, which keeps it alive as long as
-  // the module; apfm.solve is the fast one, a function of the module (so it pickles by name).
-  py::cpp_function parsed(&solve, py::name("solve"), py::scope(m), py::arg("scan"),
-                          py::arg("params") = py::none());
-  m.attr("_solve_parsed") = parsed;
-  parsedSolve = parsed.ptr();
-  py::object fast = py::reinterpret_steal<py::object>(
-      PyCFunction_NewEx(&solveDef, m.ptr(), py::str("apfm._apfm").ptr()));
-  if (!fast) throw py::error_already_set();
-  m.attr("solve") = fast;
+  m.def("solve", &solve, py::arg("scan"), py::arg("params") = py::none(), kSolveDoc);
 }
 
 }  // namespace apfm::python
