@@ -24,6 +24,10 @@ add_library(apfm_plotter_lib STATIC
   panels/panel.cpp
   panels/chart_panel.cpp
   panels/chart_interaction.cpp
+  panels/chart_context_menu.cpp
+  error_line.cpp
+  window_layout.cpp
+  shortcuts_dialog.cpp
   panels/panel_table.cpp
   panels/series_panel.cpp
   panels/line_envelope.cpp
@@ -58,6 +62,7 @@ add_library(apfm_plotter_lib STATIC
   live/live_controls.cpp
   live/recovery_bar.cpp
   live/live_controller.cpp
+  live/model_folders_dialog.cpp
   live/what_if.cpp
   live/changed_frames_strip.cpp
   live/robot_connection.cpp

@@ -15,6 +15,7 @@
 #include <exception>
 
 #include "apfm/json_file.h"
+#include "error_line.h"
 
 namespace apfm::plotter {
 
@@ -178,7 +179,7 @@ void FigureStyleDialog::loadFile() {
     problem_->hide();
   } catch (const std::exception& error) {
     // The fields keep the style they showed.
-    problem_->setText(QString::fromStdString(error.what()));
+    problem_->setText(errorLine(QString::fromStdString(error.what())));
     problem_->show();
   }
 }
@@ -191,7 +192,7 @@ void FigureStyleDialog::saveFile() {
     apfm::writeFileAtomic(path.toStdString(), style().toJson().dump(2) + "\n");
     problem_->hide();
   } catch (const std::exception& error) {
-    problem_->setText(QString::fromStdString(error.what()));
+    problem_->setText(errorLine(QString::fromStdString(error.what())));
     problem_->show();
   }
 }

@@ -3,7 +3,11 @@
 #include <QBuffer>
 #include <QPageSize>
 #include <QPainter>
+#include <QFileInfo>
 #include <QPdfWriter>
+#include <QPicture>
+#include <QWidget>
+#include <cmath>
 #include <QSvgGenerator>
 #include <string_view>
 
@@ -84,6 +88,53 @@ void FigureWriter::writePdf(const QString& path, const QSize& size, int dpi, con
     paint(painter);
   }
   writeBytes(path, file.data());
+}
+
+QImage FigureWriter::widgetImage(QWidget& widget, double scale, const QColor& background) {
+  const QSize size = widget.size();
+  QImage out(QSize(static_cast<int>(std::lround(size.width() * scale)),
+                   static_cast<int>(std::lround(size.height() * scale))),
+             QImage::Format_ARGB32_Premultiplied);
+  out.fill(background);
+  {
+    QPainter painter(&out);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.scale(scale, scale);
+    widget.render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
+  }
+  return out;
+}
+
+void FigureWriter::paintWidget(QWidget& widget, QPainter& painter) {
+  // QWidget::render sends the pending resize events and paints through the painter's device,
+  // so charts and the room stay vector graphics on SVG and PDF. Recorded at the origin first:
+  // legends clip in untranslated coordinates and lose entries when drawn straight at an offset.
+  QPicture picture;
+  {
+    QPainter recorder(&picture);
+    widget.render(&recorder, QPoint(), QRegion(),
+                  QWidget::DrawChildren | QWidget::DrawWindowBackground);
+  }
+  painter.drawPicture(0, 0, picture);
+}
+
+void FigureWriter::writeWidget(const QString& path, QWidget& widget, double png_scale,
+                               const QColor& background, const QString& title) {
+  const QString format = QFileInfo(path).suffix().toLower();
+  checkFormats({format}, QStringLiteral("figures"));
+  const int dpi = widget.logicalDpiX();
+  const auto paint = [&widget](QPainter& painter) { paintWidget(widget, painter); };
+  if (format == QLatin1String("png")) {
+    QImage image = widgetImage(widget, png_scale, background);
+    const int per_metre = static_cast<int>(std::lround(dpi * png_scale / 0.0254));
+    image.setDotsPerMeterX(per_metre);
+    image.setDotsPerMeterY(per_metre);
+    writePng(path, image);
+  } else if (format == QLatin1String("svg")) {
+    writeSvg(path, widget.size(), dpi, title, paint);
+  } else {
+    writePdf(path, widget.size(), dpi, title, paint);
+  }
 }
 
 }  // namespace apfm::plotter

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QColor>
 #include <QImage>
 #include <QSize>
 #include <QString>
@@ -8,6 +9,7 @@
 #include <functional>
 
 class QPainter;
+class QWidget;
 
 namespace apfm::plotter {
 
@@ -36,6 +38,16 @@ class FigureWriter {
                        const PaintFn& paint);
   static void writePdf(const QString& path, const QSize& size, int dpi, const QString& title,
                        const PaintFn& paint);
+
+  /// `widget` (laid out, shown or not) drawn at its size through a painter scaled by `scale`
+  /// (text and lines drawn at the finer pixels, not an image blown up), on `background`.
+  static QImage widgetImage(QWidget& widget, double scale, const QColor& background);
+  /// `widget` painted at its size onto `painter` (a vector device: it stays paths and text).
+  static void paintWidget(QWidget& widget, QPainter& painter);
+  /// `widget` at its size to `path` in the format its suffix names (png, svg, pdf; PNG at
+  /// `png_scale` device pixels a logical pixel); throws apfm::Error "<path>: <why>".
+  static void writeWidget(const QString& path, QWidget& widget, double png_scale,
+                          const QColor& background, const QString& title);
 };
 
 }  // namespace apfm::plotter

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "error_line.h"
 #include "export/export_command.h"
 #include "live/live_controller.h"
 #include "live/robot_controller.h"
@@ -18,6 +19,7 @@
 #include "run_model.h"
 #include "scrub_bench.h"
 #include "signal_quitter.h"
+#include "window_layout.h"
 
 namespace apfm::plotter {
 
@@ -28,7 +30,7 @@ int runPlotter(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
   PlotterCommandLine command_line;
   if (const QString error = command_line.parse(arguments); !error.isEmpty()) {
-    std::fprintf(stderr, "%s\n", error.toLocal8Bit().constData());
+    std::fprintf(stderr, "%s\n", errorLine(error).toLocal8Bit().constData());
     return 2;
   }
   if (!command_line.isHeadless() && !command_line.displayAvailable()) {
@@ -78,6 +80,10 @@ int runPlotter(int argc, char** argv) {
   MainWindow window;
   if (!command_line.theme().isEmpty()) window.setTheme(Theme::byName(command_line.theme()));
   if (!command_line.method().isEmpty()) window.live()->setMethod(command_line.method());
+  if (!command_line.layout().isEmpty() &&
+      !WindowLayout::loadShowingErrors(window, command_line.layout())) {
+    err << errorLine("apfm-plotter: " + window.statusBar()->currentMessage()) << Qt::endl;
+  }
   window.show();
   // After the window is up: a bar in the window, never a question before the file opens.
   QTimer::singleShot(0, window.live(), &LiveController::offerRecovery);
@@ -99,8 +105,8 @@ int runPlotter(int argc, char** argv) {
                     .arg(first_frame)
                     .arg(QFileInfo(model->source()).fileName())
                     .arg(model->frameCount() - 1);
-            err << "apfm-plotter: " << message << Qt::endl;
-            window.statusBar()->showMessage(message);
+            err << errorLine("apfm-plotter: " + message) << Qt::endl;
+            window.statusBar()->showMessage(errorLine(message));
           }
           model->setCurrentIndex(first_frame);
         },

@@ -16,6 +16,7 @@
 #include <QToolBar>
 
 #include "apfm/json_file.h"
+#include "error_line.h"
 #include "figure_style_dialog.h"
 #include "live/live_controller.h"
 #include "live/live_session.h"
@@ -31,18 +32,14 @@
 #include "run_loader.h"
 #include "run_model.h"
 #include "run_status_labels.h"
+#include "shortcuts_dialog.h"
 #include "timeline_widget.h"
+#include "window_layout.h"
 
 // Q_INIT_RESOURCE declares a function of the global namespace: it cannot be used inside ours.
 static void initPlotterResources() { Q_INIT_RESOURCE(apfm_plotter); }
 
 namespace apfm::plotter {
-
-namespace {
-// Bump when the set, names or default places of the docks change, so an old saved layout is
-// neither half-applied nor kept where the default moved on (3: Series a tab beside Forces).
-constexpr int kLayoutVersion = 3;
-}  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
@@ -100,7 +97,7 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->showMessage(
         warnings.empty()
             ? tr("Opened %1").arg(QFileInfo(path).fileName())
-            : tr("Opened with warnings: %1").arg(QString::fromStdString(warnings.front())),
+            : errorLine(tr("Opened with warnings: %1").arg(QString::fromStdString(warnings.front()))),
         8000);
   });
   connect(loader_, &RunLoader::compared, this, [this](const QString& path) {
@@ -193,6 +190,8 @@ void MainWindow::buildMenus() {
   for (QDockWidget* dock : docks_) view_menu_->addAction(dock->toggleViewAction());
   view_menu_->addAction(live_->parametersDock()->toggleViewAction());
   view_menu_->addAction(tr("Reset &layout"), this, &MainWindow::arrangeDefaultLayout);
+  view_menu_->addAction(tr("&Save Layout…"), this, [this] { WindowLayout::chooseAndSave(*this); });
+  view_menu_->addAction(tr("L&oad Layout…"), this, [this] { WindowLayout::chooseAndLoad(*this); });
   view_menu_->addSeparator();
   QAction* polar = view_menu_->addAction(tr("&Polar scan"));
   polar->setCheckable(true);
@@ -219,6 +218,11 @@ void MainWindow::buildMenus() {
   playback->addActions(timeline_->playbackActions());
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
+    auto* dialog = new ShortcutsDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
+  });
   help->addAction(tr("&About APFM Plotter"), this, [this] {
     QMessageBox::about(this, tr("About APFM Plotter"),
                        tr("<h3>APFM Plotter %1</h3><p>Replays runs of the Laplace artificial "
@@ -309,10 +313,10 @@ void MainWindow::openResults(const QString& path) {
 }
 
 void MainWindow::showLoadError(const QString& path, const QString& message) {
-  statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
+  statusBar()->showMessage(errorLine(tr("Could not open %1").arg(QFileInfo(path).fileName())), 8000);
   // open() rather than exec(): the window keeps running (and a test can read and close it).
   auto* box =
-      new QMessageBox(QMessageBox::Warning, tr("Cannot open file"), message, QMessageBox::Ok, this);
+      new QMessageBox(QMessageBox::Warning, tr("Cannot open file"), errorLine(message), QMessageBox::Ok, this);
   box->setInformativeText(model_->isEmpty() ? QString() : tr("The file that was open stays open."));
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
@@ -353,7 +357,7 @@ void MainWindow::restoreSettings() {
     }
   }
   restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("windowState")).toByteArray(), kLayoutVersion);
+  restoreState(settings.value(QStringLiteral("windowState")).toByteArray(), kDockStateVersion);
   timeline_->setSpeed(settings.value(QStringLiteral("playbackSpeed"), 1.0).toDouble());
   timeline_->setLoops(settings.value(QStringLiteral("loop"), false).toBool());
   scanPanel()->setPolar(settings.value(QStringLiteral("polarScan"), false).toBool());
@@ -362,7 +366,7 @@ void MainWindow::restoreSettings() {
 void MainWindow::saveSettings() const {
   QSettings settings;
   settings.setValue(QStringLiteral("geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("windowState"), saveState(kLayoutVersion));
+  settings.setValue(QStringLiteral("windowState"), saveState(kDockStateVersion));
   settings.setValue(QStringLiteral("theme"), theme_.name());
   settings.setValue(QStringLiteral("figureStyle"), QString::fromStdString(style_.toJson().dump()));
   settings.setValue(QStringLiteral("playbackSpeed"), timeline_->speed());

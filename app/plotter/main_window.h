@@ -35,6 +35,11 @@ class MainWindow : public QMainWindow {
  public:
   explicit MainWindow(QWidget* parent = nullptr);
 
+  /// The version of the docks' record (saveState) in the settings and in layout files. Bump
+  /// when the set, names or default places of the docks change, so an old saved layout is
+  /// neither half-applied nor kept where the default moved on (3: Series a tab beside Forces).
+  static constexpr int kDockStateVersion = 3;
+
   /// Starts loading `path` off the GUI thread; errors show in a message box, the open run stays.
   void openFile(const QString& path);
   /// Opens `paths[0]` and adds the others to the comparison as each finishes loading.

@@ -56,6 +56,10 @@ PlotterCommandLine::PlotterCommandLine()
               QStringLiteral("The method live sessions run: laplace, gaussian, sech, logistic, "
                              "apf, dwa, vfh, ftg or exec:COMMAND (a planner of yours)."),
               QStringLiteral("WORD")),
+      layout_(QStringLiteral("layout"),
+              QStringLiteral("Arrange the window as the layout FILE says (View > Save Layout: "
+                             "docks, panels shown, figure style, size)."),
+              QStringLiteral("FILE")),
       platform_(QStringLiteral("platform"), QStringLiteral("Qt's platform plugin."),
                 QStringLiteral("NAME")),
       connect_(QStringLiteral("connect"),
@@ -96,6 +100,7 @@ PlotterCommandLine::PlotterCommandLine()
   parser_.addOption(frame_);
   parser_.addOption(theme_);
   parser_.addOption(method_);
+  parser_.addOption(layout_);
   addExportOptions(parser_);
   for (const QCommandLineOption* option :
        {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
@@ -167,6 +172,9 @@ QString PlotterCommandLine::check() const {
       } catch (const apfm::Error& e) {
         throw apfm::Error(std::string("--method: ") + e.what());
       }
+    }
+    if (parser_.isSet(layout_) && isHeadless()) {
+      throw apfm::Error("--layout arranges the window: not with --export, --report or --for");
     }
     if (!parser_.isSet(connect_)) {
       for (const char* name : {"scan-topic", "odom-topic", "record", "for"}) {
@@ -254,6 +262,7 @@ double PlotterCommandLine::connectSeconds() const {
 int PlotterCommandLine::firstFrame() const { return parser_.value(frame_).toInt(); }
 QString PlotterCommandLine::theme() const { return parser_.value(theme_); }
 QString PlotterCommandLine::method() const { return parser_.value(method_); }
+QString PlotterCommandLine::layout() const { return parser_.value(layout_); }
 QStringList PlotterCommandLine::files() const { return parser_.positionalArguments(); }
 
 bool PlotterCommandLine::displayAvailable() const {

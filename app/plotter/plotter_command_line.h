@@ -47,6 +47,8 @@ class PlotterCommandLine {
   /// --method's value (a word of the method registry: laplace, dwa, exec:COMMAND, ...), "" when
   /// not given.
   QString method() const;
+  /// --layout's file (a layout of View → Save Layout…), "" when not given.
+  QString layout() const;
   QStringList files() const;
 
   /// Whether the Qt platform that will be used can show a window: QT_QPA_PLATFORM (or
@@ -60,7 +62,7 @@ class PlotterCommandLine {
   QString check() const;
 
   QCommandLineParser parser_;
-  QCommandLineOption help_, version_, bench_, frame_, theme_, method_, platform_;
+  QCommandLineOption help_, version_, bench_, frame_, theme_, method_, layout_, platform_;
   QCommandLineOption connect_, scan_topic_, odom_topic_, record_, for_;
 };
 

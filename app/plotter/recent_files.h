@@ -18,6 +18,11 @@ class RecentFiles : public QObject {
   void add(const QString& path);
   QStringList files() const;
 
+  /// The menu's names of `files` (absolute paths): the file name, and for names that more than
+  /// one of them share, " — " and the shortest end of the folder that tells them apart
+  /// ("run.json — …/a" and "run.json — …/b"; the whole folder when one is the other's end).
+  static QStringList labels(const QStringList& files);
+
  signals:
   void openRequested(const QString& path);
 

@@ -1,6 +1,9 @@
 #include "apfm/bag/run_reader.h"
 
 #include <filesystem>
+#include <fstream>
+#include <string>
+#include <string_view>
 
 #include "apfm/bag/bag_run.h"
 #include "apfm/bag/mcap_reader.h"
@@ -55,6 +58,36 @@ Run readJson(const std::string& path, const LoadOptions&, const ProgressFn& prog
   return readForcesFile(path, progress, cancel);
 }
 
+/// Whether the JSON reader's failure `what` on `path` means the file is no run at all (not JSON,
+/// not an object, no "forces"), rather than a run with a fault somewhere inside.
+bool isNoRun(const std::string& path, const std::string& what) {
+  if (what.ends_with("missing key 'forces'")) return true;
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) return true;
+  // Missing, unreadable or no regular file (a FIFO would block): the reader's message says so.
+  if (!std::filesystem::is_regular_file(path, error)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  char head[4096];
+  in.read(head, sizeof head);
+  std::string_view text(head, static_cast<std::size_t>(in.gcount()));
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  return first != std::string_view::npos && text[first] != '{';
+}
+
+/// "MCAP recording of ours, rosbag2 bag folder, ... or forces file or recording (JSON)": the
+/// names of runReaders(), so the list cannot miss a reader.
+std::string readerKinds() {
+  std::string out;
+  const auto& table = runReaders();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (i > 0) out += i + 1 == table.size() ? " or " : ", ";
+    out += table[i].name;
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<RunReader>& runReaders() {
@@ -77,7 +110,14 @@ const RunReader& readerFor(const std::string& path) {
 
 Run loadRun(const std::string& path, const LoadOptions& options, const ProgressFn& progress,
             const std::atomic<bool>* cancel) {
-  return readerFor(path).read(path, options, progress, cancel);
+  const RunReader& reader = readerFor(path);
+  if (&reader != &runReaders().back()) return reader.read(path, options, progress, cancel);
+  try {
+    return reader.read(path, options, progress, cancel);
+  } catch (const Error& e) {
+    if (!isNoRun(path, e.what())) throw;
+    throw Error(std::string(e.what()) + "; not a run: the readers take a " + readerKinds());
+  }
 }
 
 std::optional<BagInfo> inspectBag(const std::string& path, std::string* warning) {

@@ -4,6 +4,9 @@
 #include <zstd.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <unordered_map>
 
 #include "apfm/error.h"
@@ -51,16 +54,46 @@ std::string immutableUri(const std::string& path) {
   return uri + "?immutable=1";
 }
 
+/// "the file is truncated (N of its M bytes)" when the database header's page count (valid when
+/// its change counter matches its version-valid-for number, SQLite's file format 1.3) says the
+/// file is longer than it is; empty otherwise.
+std::string truncation(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return {};
+  const auto size = std::filesystem::file_size(path, error);
+  if (error) return {};
+  std::ifstream in(path, std::ios::binary);
+  unsigned char header[100] = {};
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return {};
+  const auto be32 = [&header](int at) {
+    return (std::uint32_t{header[at]} << 24) | (std::uint32_t{header[at + 1]} << 16) |
+           (std::uint32_t{header[at + 2]} << 8) | std::uint32_t{header[at + 3]};
+  };
+  const std::uint32_t raw_page = (std::uint32_t{header[16]} << 8) | header[17];
+  const std::uint64_t page = raw_page == 1 ? 65536 : raw_page;
+  const std::uint64_t pages = be32(28);
+  if (page < 512 || pages == 0 || be32(24) != be32(92)) return {};
+  const std::uint64_t expected = page * pages;
+  if (size >= expected) return {};
+  return "the file is truncated (" + std::to_string(size) + " of its " +
+         std::to_string(expected) + " bytes)";
+}
+
 }  // namespace
+
+std::string SqliteBagReader::sqliteError() const {
+  std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+  return truncated_.empty() ? why : why + ", " + truncated_;
+}
 
 SqliteBagReader::SqliteBagReader(const std::string& path, const std::string& name,
                                  bool zstd_messages)
-    : name_(name), zstd_messages_(zstd_messages) {
+    : name_(name), truncated_(truncation(path)), zstd_messages_(zstd_messages) {
   info_.storage = "sqlite3";
   info_.files = {name};
   if (sqlite3_open_v2(immutableUri(path).c_str(), &db_, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI,
                       nullptr) != SQLITE_OK) {
-    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    const std::string why = sqliteError();
     sqlite3_close(db_);
     db_ = nullptr;
     throw Error(name_ + ": cannot open the sqlite3 database: " + why);
@@ -83,7 +116,7 @@ void SqliteBagReader::readInfo() {
   {
     Statement tables(db_, "SELECT name FROM sqlite_master WHERE type='table'");
     if (!tables.ok()) {
-      throw Error(name_ + ": not a rosbag2 database (" + sqlite3_errmsg(db_) + ")");
+      throw Error(name_ + ": not a rosbag2 database (" + sqliteError() + ")");
     }
     bool has_topics = false, has_messages = false, has_schema = false, has_definitions = false;
     int rc;
@@ -95,7 +128,7 @@ void SqliteBagReader::readInfo() {
       has_definitions |= t == "message_definitions";
     }
     if (rc != SQLITE_DONE) {
-      throw Error(name_ + ": the database is damaged (" + sqlite3_errmsg(db_) + ")");
+      throw Error(name_ + ": the database is damaged (" + sqliteError() + ")");
     }
     if (!has_topics || !has_messages) {
       throw Error(name_ + ": not a rosbag2 database (no `topics` and `messages` tables)");
@@ -114,7 +147,7 @@ void SqliteBagReader::readInfo() {
   std::unordered_map<long long, std::size_t> index;
   {
     Statement topics(db_, "SELECT id, name, type FROM topics ORDER BY id");
-    if (!topics.ok()) throw Error(name_ + ": topics table: " + sqlite3_errmsg(db_));
+    if (!topics.ok()) throw Error(name_ + ": topics table: " + sqliteError());
     int rc;
     while ((rc = sqlite3_step(topics.get())) == SQLITE_ROW) {
       const long long id = sqlite3_column_int64(topics.get(), 0);
@@ -123,12 +156,12 @@ void SqliteBagReader::readInfo() {
       info_.topics.push_back(TopicInfo{text(topics.get(), 1), text(topics.get(), 2), 0});
     }
     if (rc != SQLITE_DONE) {
-      throw Error(name_ + ": the topics table is damaged (" + sqlite3_errmsg(db_) + ")");
+      throw Error(name_ + ": the topics table is damaged (" + sqliteError() + ")");
     }
   }
   // Counted row by row (not GROUP BY) so that a damaged file is counted up to the damage.
   Statement rows(db_, "SELECT id, topic_id, timestamp FROM messages");
-  if (!rows.ok()) throw Error(name_ + ": messages table: " + sqlite3_errmsg(db_));
+  if (!rows.ok()) throw Error(name_ + ": messages table: " + sqliteError());
   int rc;
   long long last_id = 0;
   while ((rc = sqlite3_step(rows.get())) == SQLITE_ROW) {
@@ -143,7 +176,7 @@ void SqliteBagReader::readInfo() {
   }
   if (rc != SQLITE_DONE) {
     damage_.push_back(name_ + ": message " + std::to_string(last_id + 1) + ": unreadable (" +
-                      sqlite3_errmsg(db_) + "); the messages after it skipped");
+                      sqliteError() + "); the messages after it skipped");
   }
 }
 
@@ -157,7 +190,7 @@ void SqliteBagReader::readMessages(const std::vector<bool>& wanted, const Messag
   // Row order is the order rosbag2 wrote (arrival order); no ORDER BY, so that a damaged index
   // cannot hide the rows before the damage.
   Statement rows(db_, "SELECT id, topic_id, timestamp, data FROM messages");
-  if (!rows.ok()) throw Error(name_ + ": messages table: " + sqlite3_errmsg(db_));
+  if (!rows.ok()) throw Error(name_ + ": messages table: " + sqliteError());
   std::uint64_t done = 0;
   const std::uint64_t total = std::max<std::uint64_t>(info_.messages, 1);
   long long last_id = 0;
@@ -205,7 +238,7 @@ void SqliteBagReader::readMessages(const std::vector<bool>& wanted, const Messag
   }
   if (rc != SQLITE_DONE) {
     damage_.push_back(name_ + ": message " + std::to_string(last_id + 1) + ": unreadable (" +
-                      sqlite3_errmsg(db_) + "); the messages after it skipped");
+                      sqliteError() + "); the messages after it skipped");
   }
 }
 

@@ -16,6 +16,8 @@ endfunction()
 
 apfm_add_qt_test(plotter_series_test series_test.cpp)
 apfm_add_qt_test(plotter_window_test window_test.cpp)
+# Chart context menus, layouts in files, the shortcut list, capped error lines (issues 28, 29).
+apfm_add_qt_test(plotter_window_tools_test window_tools_test.cpp)
 apfm_add_qt_test(plotter_render_test render_test.cpp)
 apfm_add_qt_test(plotter_results_test results_test.cpp)
 apfm_add_qt_test(plotter_export_test export_test.cpp)

@@ -10,6 +10,7 @@
 #include "apfm/error.h"
 #include "apfm/input_files.h"
 #include "apfm/json_file.h"
+#include "error_line.h"
 #include "export/csv_tables.h"
 #include "export/frame_list.h"
 #include "export/plot_renderer.h"
@@ -134,7 +135,7 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
     FigureWriter::checkFormats(options.formats, QStringLiteral("results charts"));
     results = std::make_unique<apfm::plotter::ResultsWindow>(options.input);
   } catch (const std::exception& error) {
-    err << "apfm-plotter: " << error.what() << Qt::endl;
+    err << errorLine("apfm-plotter: " + QString::fromUtf8(error.what())) << Qt::endl;
     return 2;
   }
   try {
@@ -146,7 +147,7 @@ int runResultsExport(const ExportOptions& options, QTextStream& out, QTextStream
       out << path << Qt::endl;
     }
   } catch (const std::exception& error) {
-    err << "apfm-plotter: " << error.what() << Qt::endl;
+    err << errorLine("apfm-plotter: " + QString::fromUtf8(error.what())) << Qt::endl;
     return 2;
   }
   return 0;
@@ -215,7 +216,7 @@ int runExportCommand(const QCommandLineParser& parser, QTextStream& out, QTextSt
     options.size = parseSize(parser.value(kSize));
     if (parser.isSet(kDpi)) options.dpi = parseDpi(parser.value(kDpi));
   } catch (const apfm::Error& error) {
-    err << "apfm-plotter: " << error.what() << Qt::endl;
+    err << errorLine("apfm-plotter: " + QString::fromUtf8(error.what())) << Qt::endl;
     return 2;
   }
   return runExport(options, out, err);
@@ -264,7 +265,7 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
     report_frames = options.frames.isEmpty() ? paperFrames(model.frameCount())
                                              : parseFrameList(options.frames, model.frameCount());
   } catch (const std::exception& error) {
-    err << "apfm-plotter: " << error.what() << Qt::endl;
+    err << errorLine("apfm-plotter: " + QString::fromUtf8(error.what())) << Qt::endl;
     return 2;
   }
 
@@ -287,7 +288,7 @@ int runExport(const ExportOptions& options, QTextStream& out, QTextStream& err) 
       }
     }
   } catch (const std::exception& error) {
-    err << "apfm-plotter: " << error.what() << Qt::endl;
+    err << errorLine("apfm-plotter: " + QString::fromUtf8(error.what())) << Qt::endl;
     return 2;
   }
   return 0;

@@ -3,7 +3,6 @@
 #include <QCoreApplication>
 #include <QLayout>
 #include <QPainter>
-#include <QPicture>
 #include <QToolBar>
 #include <algorithm>
 #include <cmath>
@@ -84,17 +83,7 @@ void PlotRenderer::paint(const QString& name, const QSize& size, QPainter& paint
   const double scale = std::min(target.width() / size.width(), target.height() / size.height());
   painter.translate(target.topLeft());
   painter.scale(scale, scale);
-  // QWidget::render sends the pending resize events and paints through the painter's device,
-  // so the charts and the room stay vector graphics on SVG and PDF.
-  // Recorded at the origin first: legends clip in untranslated coordinates and lose entries
-  // when drawn straight at an offset.
-  QPicture picture;
-  {
-    QPainter recorder(&picture);
-    p->render(&recorder, QPoint(), QRegion(),
-              QWidget::DrawChildren | QWidget::DrawWindowBackground);
-  }
-  painter.drawPicture(0, 0, picture);
+  FigureWriter::paintWidget(*p, painter);
   painter.restore();
   p->setVectorOutput(false);
 }
@@ -116,17 +105,7 @@ QImage PlotRenderer::image(const QString& name, const QSize& size, double dpi) {
   p->renderImage(size);
   QCoreApplication::sendPostedEvents();
   layOut(*p, size);
-  const double scale = dpi / resolution();
-  QImage out(QSize(static_cast<int>(std::lround(size.width() * scale)),
-                   static_cast<int>(std::lround(size.height() * scale))),
-             QImage::Format_ARGB32_Premultiplied);
-  out.fill(p->theme().plot_background);
-  {
-    QPainter painter(&out);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.scale(scale, scale);
-    p->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
-  }
+  QImage out = FigureWriter::widgetImage(*p, dpi / resolution(), p->theme().plot_background);
   const int per_metre = static_cast<int>(std::lround(dpi / 0.0254));
   out.setDotsPerMeterX(per_metre);
   out.setDotsPerMeterY(per_metre);

@@ -7,7 +7,6 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QInputDialog>
 #include <QLabel>
 #include <QLocale>
 #include <QMainWindow>
@@ -30,8 +29,10 @@
 #include "apfm/sim/navigation_status.h"
 #include "apfm/sim/room_file.h"
 #include "changed_frames_strip.h"
+#include "error_line.h"
 #include "live_controls.h"
 #include "live_session.h"
+#include "model_folders_dialog.h"
 #include "panels/parameters_panel.h"
 #include "recovery_bar.h"
 #include "room_editor.h"
@@ -141,21 +142,8 @@ void LiveController::addFileActions(QMenu* file) {
                          [this, path, start] { openRoom(path, start); });
     }
   });
-  QAction* model_paths = file->addAction(tr("Gazebo &Model Folders…"), this, [this] {
-    bool ok = false;
-    const QString text = QInputDialog::getMultiLineText(
-        window_, tr("Gazebo model folders"),
-        tr("Folders searched first for a world's model:// URIs, one a line (then "
-           "GAZEBO_MODEL_PATH, GZ_SIM_RESOURCE_PATH, IGN_GAZEBO_RESOURCE_PATH, SDF_PATH, the "
-           "world's folder and its models/ neighbour):"),
-        modelPaths().join(QLatin1Char('\n')), &ok);
-    if (!ok) return;
-    QStringList folders;
-    for (const QString& line : text.split(QLatin1Char('\n'))) {
-      if (!line.trimmed().isEmpty()) folders << line.trimmed();
-    }
-    setModelPaths(folders);
-  });
+  QAction* model_paths = file->addAction(tr("Gazebo &Model Folders…"), this,
+                                         [this] { ModelFoldersDialog::edit(window_); });
   model_paths->setToolTip(tr("Where Gazebo worlds' models are looked for first"));
   QAction* save_recording = file->addAction(tr("Save &Recording…"), this, [this] {
     // The extension chooses the format (bag::recordingFormatFor): MCAP opens in Foxglove.
@@ -242,7 +230,7 @@ QString LiveController::askSavePath(const QString& title, const QStringList& fil
 }
 
 void LiveController::showError(const QString& title, const QString& text) {
-  auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, window_);
+  auto* box = new QMessageBox(QMessageBox::Warning, title, errorLine(text), QMessageBox::Ok, window_);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
 }
@@ -253,7 +241,13 @@ void LiveController::openRoom(const QString& path, std::optional<apfm::Pose2D> s
     editor_->setRoom(session_->room());
     showMessage(tr("Live simulation of %1: press Step or Run").arg(QFileInfo(path).fileName()));
   } catch (const apfm::Error& error) {
-    showError(tr("Cannot open room"), QString::fromUtf8(error.what()));
+    const QString message = QString::fromUtf8(error.what());
+    if (ModelFoldersDialog::isMissingModel(message)) {
+      ModelFoldersDialog::offer(window_, message,
+                                [this, path, start_world] { openRoom(path, start_world); });
+    } else {
+      showError(tr("Cannot open room"), message);
+    }
   }
 }
 
@@ -374,7 +368,7 @@ void LiveController::setModelPaths(const QStringList& folders) {
 }
 
 void LiveController::showMessage(const QString& text, int timeout_ms) {
-  window_->statusBar()->showMessage(text, timeout_ms);
+  window_->statusBar()->showMessage(errorLine(text), timeout_ms);
 }
 
 }  // namespace apfm::plotter

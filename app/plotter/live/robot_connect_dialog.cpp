@@ -10,6 +10,7 @@
 #include <QVBoxLayout>
 
 #include "apfm/error.h"
+#include "error_line.h"
 #include "live/robot_connection.h"
 
 namespace apfm::plotter {
@@ -60,7 +61,7 @@ void RobotConnectDialog::accept() {
   try {
     RobotConnection::parseUrl(url());
   } catch (const apfm::Error& e) {
-    error_->setText(QString::fromUtf8(e.what()));
+    error_->setText(errorLine(QString::fromUtf8(e.what())));
     error_->show();
     return;
   }

@@ -12,6 +12,7 @@
 #include <QToolBar>
 
 #include "apfm/error.h"
+#include "error_line.h"
 #include "live/live_controller.h"
 #include "live/live_session.h"
 #include "live/robot_connect_dialog.h"
@@ -109,7 +110,7 @@ void RobotController::connectTo(const QString& url_text, const QString& scan_top
   try {
     url = RobotConnection::parseUrl(url_text);
   } catch (const apfm::Error& e) {
-    QMessageBox::warning(window_, tr("Connect to Robot"), QString::fromUtf8(e.what()));
+    QMessageBox::warning(window_, tr("Connect to Robot"), errorLine(QString::fromUtf8(e.what())));
     return;
   }
   disconnectFromRobot();
@@ -142,19 +143,19 @@ void RobotController::connectTo(const QString& url_text, const QString& scan_top
             updateStatus();
           });
   connect(connection, &RobotConnection::failed, this, [this](const QString& line) {
-    window_->statusBar()->showMessage(line, 0);
-    QMessageBox::warning(window_, tr("Connect to Robot"), line);
+    window_->statusBar()->showMessage(errorLine(line), 0);
+    QMessageBox::warning(window_, tr("Connect to Robot"), errorLine(line));
     disconnectFromRobot();
   });
   connect(connection, &RobotConnection::warning, this,
-          [this](const QString& line) { window_->statusBar()->showMessage(line, 8000); });
+          [this](const QString& line) { window_->statusBar()->showMessage(errorLine(line), 8000); });
   connect(connection, &RobotConnection::recordingDone, this,
           [this](const QString& path, std::uint64_t frames, const QString& error) {
             if (error.isEmpty()) {
               window_->statusBar()->showMessage(
                   tr("Recorded %1 frames to %2").arg(frames).arg(path), 8000);
             } else {
-              QMessageBox::warning(window_, tr("Record Robot"), error);
+              QMessageBox::warning(window_, tr("Record Robot"), errorLine(error));
             }
             emit recordingDone(path, frames, error);
           });

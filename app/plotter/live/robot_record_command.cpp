@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apfm/error.h"
+#include "error_line.h"
 #include "live/robot_connection.h"
 #include "plotter_command_line.h"
 #include "signal_quitter.h"
@@ -19,7 +20,7 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
   try {
     url = RobotConnection::parseUrl(command_line.connectUrl());
   } catch (const apfm::Error& e) {
-    err << "apfm-plotter: " << e.what() << Qt::endl;
+    err << errorLine("apfm-plotter: " + QString::fromUtf8(e.what())) << Qt::endl;
     return 2;
   }
   apfm::bag::TopicChoice topics{command_line.scanTopic().toStdString(),
@@ -44,7 +45,7 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
                      if (!error.isEmpty()) record_error = error;
                    });
   QObject::connect(&connection, &RobotConnection::warning, loop,
-                   [&err](const QString& line) { err << line << Qt::endl; });
+                   [&err](const QString& line) { err << errorLine(line) << Qt::endl; });
   // SIGTERM and Ctrl+C end the recording as the end of --for does: OUT is still written.
   SignalQuitter quitter;
   QTimer::singleShot(static_cast<int>(command_line.connectSeconds() * 1000.0), loop,
@@ -52,7 +53,7 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
   QTimer::singleShot(0, &connection, &RobotConnection::start);
   QCoreApplication::exec();
   if (!failure.isEmpty()) {
-    err << failure << Qt::endl;
+    err << errorLine(failure) << Qt::endl;
     return 2;
   }
   connection.stop();
@@ -64,7 +65,7 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
     return 2;
   }
   if (!record_error.isEmpty()) {
-    err << record_error << Qt::endl;
+    err << errorLine(record_error) << Qt::endl;
     return 2;
   }
   nlohmann::json summary = {

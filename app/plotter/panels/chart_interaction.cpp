@@ -4,6 +4,7 @@
 #include <QChartView>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QRegularExpression>
 #include <QValueAxis>
 #include <QWheelEvent>
 #include <QXYSeries>
@@ -35,6 +36,35 @@ double halfSpacing(const QXYSeries& series) {
 }
 
 QString number(double value) { return QString::number(value, 'g', 4); }
+
+/// An axis title split into its name and unit: "range (m)" is ("range", "m"), "angle (deg)"
+/// ("angle", "°"), "turn (deg/s)" ("turn", "°/s"), "magnitude" ("magnitude", "").
+struct Quantity {
+  QString name;
+  QString unit;
+  bool whole = false;  ///< a count along the axis (frames): never "frame 12.37"
+
+  explicit Quantity(const QString& title) {
+    static const QRegularExpression with_unit(QStringLiteral("^(.*\\S)\\s*\\(([^()]+)\\)\\s*$"));
+    const auto m = with_unit.match(title);
+    name = m.hasMatch() ? m.captured(1) : title.trimmed();
+    unit = m.hasMatch() ? m.captured(2).trimmed() : QString();
+    if (unit == QLatin1String("deg") || unit.startsWith(QLatin1String("deg/"))) {
+      unit.replace(0, 3, QStringLiteral("°"));
+    }
+    whole = unit.isEmpty() && (name.compare(QLatin1String("frame"), Qt::CaseInsensitive) == 0 ||
+                               name.compare(QLatin1String("step"), Qt::CaseInsensitive) == 0);
+  }
+
+  /// `value` with the unit: "2.31 m", "-45°", "frame 12".
+  QString format(double value) const {
+    const QString text = whole ? QString::number(std::llround(value)) : number(value);
+    if (unit.isEmpty()) return text;
+    return unit.startsWith(QStringLiteral("°")) || unit == QLatin1String("%")
+               ? text + unit
+               : text + QLatin1Char(' ') + unit;
+  }
+};
 
 }  // namespace
 
@@ -105,12 +135,15 @@ void ChartInteraction::showReadOut(const QPoint& pos) {
   }
   const double x = chart->mapToValue(scene).x();
   const double span_tolerance = 0.015 * (x_axis->max() - x_axis->min());
-  QStringList lines{QStringLiteral("%1: %2").arg(x_axis->titleText(), number(x))};
+  const Quantity across(x_axis->titleText());
+  QValueAxis* y_axis = axis(Qt::Vertical);
+  const Quantity up(y_axis ? y_axis->titleText() : QString());
+  QStringList lines{QStringLiteral("%1: %2").arg(across.name, across.format(x))};
   for (QAbstractSeries* abstract : OffThreadSeriesItem::listedSeries(chart)) {
     auto* series = qobject_cast<QXYSeries*>(abstract);
     if (!series || !series->isVisible() || series->name().isEmpty()) continue;
     const auto p = nearestPoint(*series, x, std::max(span_tolerance, halfSpacing(*series)));
-    if (p) lines.append(QStringLiteral("%1: %2").arg(series->name(), number(p->y())));
+    if (p) lines.append(QStringLiteral("%1: %2").arg(series->name(), up.format(p->y())));
   }
   label_->setText(lines.join(QLatin1Char('\n')));
   label_->adjustSize();

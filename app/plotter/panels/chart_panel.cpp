@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "axis_span.h"
+#include "panels/chart_context_menu.h"
 #include "panels/chart_interaction.h"
 #include "panels/chart_legend.h"
 #include "panels/marker_images.h"
@@ -48,6 +49,7 @@ QChartView* ChartPanel::makeChartView(QChart* chart, QWidget* parent) {
     connect(interaction, &ChartInteraction::fitted, this, &ChartPanel::fitAxes);
   }
   interactions_.append(interaction);
+  new ChartContextMenu(view);  // after the interaction: it sees the right button's release first
   auto* legend = new ChartLegend(chart, false);
   legends_.append(legend);
   connect(chart, &QGraphicsWidget::geometryChanged, this, [legend] { legend->relayout(); });

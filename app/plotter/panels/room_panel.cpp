@@ -17,6 +17,7 @@
 #include "apfm/sim/room.h"
 #include "axis_span.h"
 #include "frame_series.h"
+#include "panels/chart_context_menu.h"
 #include "panels/off_thread_path_item.h"
 #include "panels/room_edit_tool.h"
 #include "panels/room_view.h"
@@ -127,6 +128,7 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
       scene_(new QGraphicsScene(this)),
       view_(new RoomView(scene_, this)) {
   contentLayout()->addWidget(view_);
+  new ChartContextMenu(view_);  // before the room editor's tool, whose menu comes first
   // Items never move between frames except the robot, so the BSP index only costs time.
   scene_->setItemIndexMethod(QGraphicsScene::NoIndex);
 

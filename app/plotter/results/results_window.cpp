@@ -29,7 +29,9 @@
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
 #include "background_pool.h"
+#include "error_line.h"
 #include "figure_writer.h"
+#include "panels/chart_context_menu.h"
 #include "results/results_charts.h"
 #include "results/runs_filter_model.h"
 
@@ -95,6 +97,7 @@ ResultsWindow::ResultsWindow(const QString& csv_path, QWidget* parent)
     auto* v = new QChartView(chart, this);
     v->setRenderHint(QPainter::Antialiasing);
     v->setMinimumSize(360, 260);
+    new ChartContextMenu(v);
     return v;
   };
   const eval::Summary summary(rows_);
@@ -337,7 +340,7 @@ void ResultsWindow::replayFinished() {
   if (row < 0) return;  // cancelled: the run is not opened
   if (!result.error.empty()) {
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot replay the run"),
-                                QString::fromStdString(result.error), QMessageBox::Ok, this);
+                                errorLine(QString::fromStdString(result.error)), QMessageBox::Ok, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
     return;

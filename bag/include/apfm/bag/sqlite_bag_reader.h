@@ -32,8 +32,12 @@ class SqliteBagReader : public MessageSource {
 
  private:
   void readInfo();
+  /// sqlite's message for the last failure, and ", the file is truncated (...)" when the file
+  /// is shorter than its header says.
+  std::string sqliteError() const;
 
   std::string name_;
+  std::string truncated_;  ///< "the file is truncated (N of its M bytes)", or empty
   sqlite3* db_ = nullptr;
   bool zstd_messages_ = false;
   int schema_version_ = 0;
