@@ -1,3 +1,4 @@
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
 #include <QChartView>
@@ -180,10 +181,12 @@ void WindowToolsTest::exportWritesTheChartAloneInEachFormat() {
   window.show();
   QVERIFY(loadAndWait(window, kSmall));
   QTemporaryDir dir;
+  dir.setAutoRemove(qEnvironmentVariableIsEmpty("APFM_KEEP_EXPORT"));
+  int number = 0;
   for (QGraphicsView* view : chartsOf(window)) {
     if (!view->isVisible()) continue;
     ChartContextMenu* menu = ChartContextMenu::of(view);
-    const QString base = dir.filePath(QStringLiteral("chart"));
+    const QString base = dir.filePath(QStringLiteral("chart_%1").arg(number++));
     menu->exportTo(base + QStringLiteral(".png"));
     const QImage image(base + QStringLiteral(".png"));
     // The chart alone: the view's size (twice its pixels), not the panel's with its toolbar.
@@ -203,6 +206,8 @@ void WindowToolsTest::exportWritesTheChartAloneInEachFormat() {
     QVERIFY2(QString::fromUtf8(e.what()).contains(QStringLiteral("png, svg or pdf")), e.what());
   }
   QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("chart.bmp"))));
+  QVERIFY(number >= 3);
+  if (!dir.autoRemove()) qInfo("exports in %s", qPrintable(dir.path()));
 }
 
 void WindowToolsTest::copyImagePutsTheChartOnTheClipboard() {
@@ -480,7 +485,7 @@ void WindowToolsTest::hoverReadOutsHaveUnitsAndWholeFrames() {
     auto* interaction = view->findChild<ChartInteraction*>();
     return interaction ? interaction->hoverText() : QString();
   };
-  auto* scan = qobject_cast<QChartView*>(chartsOf(*window.panel(QStringLiteral("scan")))[0]);
+  QChartView* scan = window.scanPanel()->currentView();
   const QString scan_text = hover(scan);
   QVERIFY2(QRegularExpression(QStringLiteral("^angle: -?[0-9.]+°")).match(scan_text).hasMatch(),
            qPrintable(scan_text));
@@ -488,15 +493,20 @@ void WindowToolsTest::hoverReadOutsHaveUnitsAndWholeFrames() {
   window.findChild<QDockWidget*>(QStringLiteral("seriesDock"))->show();
   window.findChild<QDockWidget*>(QStringLiteral("seriesDock"))->raise();
   QCoreApplication::processEvents();
+  int checked = 0;
   for (QGraphicsView* view : chartsOf(*window.panel(QStringLiteral("series")))) {
     auto* chart = qobject_cast<QChartView*>(view);
     if (!chart || !chart->isVisible()) continue;
     const QString text = hover(chart);
+    qInfo("%s", qPrintable(text));
+    ++checked;
     QVERIFY2(QRegularExpression(QStringLiteral("^(frame: [0-9]+|time: [0-9.]+ s)(\\n|$)"))
                  .match(text)
                  .hasMatch(),
              qPrintable(text));
   }
+  QVERIFY(checked >= 2);
+  qInfo("%s", qPrintable(scan_text));
 }
 
 void WindowToolsTest::textFileThatIsNoRunListsTheReaders() {
