@@ -23,6 +23,7 @@ class PlotterCliTest : public QObject {
  private slots:
   void usageErrors_data();
   void usageErrors();
+  void hugeFileNameMakesAShortLine();
 };
 
 void PlotterCliTest::usageErrors_data() {
@@ -73,6 +74,14 @@ void PlotterCliTest::usageErrors_data() {
                             << QStringList{"--size"};
   QTest::newRow("unknown panel") << QStringList{"--export", "out", "--panels", "map", node} << false
                                  << 2 << QStringList{"map"};
+  QTest::newRow("layout with an export")
+      << QStringList{"--layout", "l.json", "--export", "out", node} << false << 2
+      << QStringList{"--layout", "not with --export"};
+  QTest::newRow("layout missing value")
+      << QStringList{"--layout"} << true << 2 << QStringList{"--layout needs a value"};
+  // Issue 29: a hostile word of 10 kB makes a line of at most 300 characters.
+  QTest::newRow("10 kB option") << QStringList{"--" + QString(10000, QLatin1Char('x'))} << false
+                                << 2 << QStringList{"unknown option", "more characters"};
   QTest::newRow("help") << QStringList{"--help"} << false << 0 << QStringList{};
   QTest::newRow("version") << QStringList{"--version"} << false << 0 << QStringList{};
 }
@@ -106,8 +115,31 @@ void PlotterCliTest::usageErrors() {
   QVERIFY2(lines.size() == 1, qPrintable(err));
   QVERIFY2(lines.front().startsWith(QLatin1String("apfm-plotter: ")), qPrintable(err));
   for (const QString& word : words) QVERIFY2(lines.front().contains(word), qPrintable(err));
+  QVERIFY2(lines.front().size() <= 300, qPrintable(QString::number(lines.front().size())));
   QVERIFY(plotter.readAllStandardOutput().isEmpty());
   QVERIFY2(QDir(dir.path()).isEmpty(), "nothing written");
+}
+
+// Issue 29: the error of a file whose name is 10 kB long is one line of at most 300 characters
+// (read after Qt started, so Qt's own lines may come before it).
+void PlotterCliTest::hugeFileNameMakesAShortLine() {
+  QString hostile = QStringLiteral("/nonexistent");
+  while (hostile.size() < 10000) hostile += QStringLiteral("/a_folder_of_a_hostile_name");
+  QTemporaryDir dir;
+  QProcess plotter;
+  plotter.setWorkingDirectory(dir.path());
+  plotter.start(QStringLiteral(APFM_PLOTTER_EXE),
+                {QStringLiteral("--export"), QStringLiteral("out"), hostile + "/run.json"});
+  QVERIFY(plotter.waitForFinished(60000));
+  QCOMPARE(plotter.exitCode(), 2);
+  const QString err = QString::fromUtf8(plotter.readAllStandardError());
+  QStringList ours;
+  for (const QString& line : err.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
+    if (line.startsWith(QLatin1String("apfm-plotter: "))) ours.append(line);
+  }
+  QVERIFY2(ours.size() == 1, qPrintable(err));
+  QVERIFY2(ours.front().size() <= 300, qPrintable(QString::number(ours.front().size())));
+  QVERIFY2(ours.front().contains(QLatin1String("more characters")), qPrintable(err));
 }
 
 }  // namespace apfm::plotter

@@ -250,6 +250,7 @@ TEST(NpmBagsDamage, TruncatedFileLoadsItsIntactChunksWithOneWarning) {
   EXPECT_LT(run.frames.size(), 20u);
   ASSERT_EQ(run.warnings.size(), 1u);
   EXPECT_NE(run.warnings[0].find("byte "), std::string::npos) << run.warnings[0];
+  EXPECT_NE(run.warnings[0].find("truncated"), std::string::npos) << run.warnings[0];
 }
 
 TEST(NpmBagsDamage, ChunkWithABadCrcIsSkipped) {

@@ -235,9 +235,12 @@ TEST(SqliteBags, TruncatedDatabaseLoadsWhatIsIntactOrSaysWhy) {
     EXPECT_LT(run.frames.size(), 400u);
     ASSERT_EQ(run.warnings.size(), 1u);
     EXPECT_NE(run.warnings[0].find("message "), std::string::npos) << run.warnings[0];
+    // Said as such (from the header's page count), not only as sqlite's "malformed".
+    EXPECT_NE(run.warnings[0].find("truncated"), std::string::npos) << run.warnings[0];
   } catch (const Error& e) {
     // sqlite may refuse the cut file at once; the message then names it.
     EXPECT_NE(std::string(e.what()).find("bag_0.db3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
   }
 }
 
