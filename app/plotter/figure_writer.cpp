@@ -1,14 +1,14 @@
 #include "figure_writer.h"
 
 #include <QBuffer>
+#include <QFileInfo>
 #include <QPageSize>
 #include <QPainter>
-#include <QFileInfo>
 #include <QPdfWriter>
 #include <QPicture>
+#include <QSvgGenerator>
 #include <QWidget>
 #include <cmath>
-#include <QSvgGenerator>
 #include <string_view>
 
 #include "apfm/atomic_file_writer.h"

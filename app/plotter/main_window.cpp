@@ -97,7 +97,8 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->showMessage(
         warnings.empty()
             ? tr("Opened %1").arg(QFileInfo(path).fileName())
-            : errorLine(tr("Opened with warnings: %1").arg(QString::fromStdString(warnings.front()))),
+            : errorLine(
+                  tr("Opened with warnings: %1").arg(QString::fromStdString(warnings.front()))),
         8000);
   });
   connect(loader_, &RunLoader::compared, this, [this](const QString& path) {
@@ -313,10 +314,11 @@ void MainWindow::openResults(const QString& path) {
 }
 
 void MainWindow::showLoadError(const QString& path, const QString& message) {
-  statusBar()->showMessage(errorLine(tr("Could not open %1").arg(QFileInfo(path).fileName())), 8000);
+  statusBar()->showMessage(errorLine(tr("Could not open %1").arg(QFileInfo(path).fileName())),
+                           8000);
   // open() rather than exec(): the window keeps running (and a test can read and close it).
-  auto* box =
-      new QMessageBox(QMessageBox::Warning, tr("Cannot open file"), errorLine(message), QMessageBox::Ok, this);
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot open file"), errorLine(message),
+                              QMessageBox::Ok, this);
   box->setInformativeText(model_->isEmpty() ? QString() : tr("The file that was open stays open."));
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();

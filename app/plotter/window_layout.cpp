@@ -5,12 +5,12 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QList>
 #include <QMessageBox>
+#include <QRect>
 #include <QSettings>
 #include <QStatusBar>
 #include <exception>
-#include <QList>
-#include <QRect>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -70,8 +70,7 @@ Plan readPlan(const MainWindow& window, const json& doc, const std::string& sour
   root.rejectUnknownKeys(
       doc, {"apfm_plotter_layout", "window", "docks", "theme", "style", "polar_scan", "qt_state"});
   const long long version =
-      root.key("apfm_plotter_layout")
-          .integer(root.required(doc, "apfm_plotter_layout"), 1, 1000);
+      root.key("apfm_plotter_layout").integer(root.required(doc, "apfm_plotter_layout"), 1, 1000);
   if (version != WindowLayout::kVersion) {
     root.key("apfm_plotter_layout")
         .fail("version " + std::to_string(version) + " is newer than this program's (" +
@@ -102,7 +101,8 @@ Plan readPlan(const MainWindow& window, const json& doc, const std::string& sour
       const json& entry = where.object(docks[name]);
       where.rejectUnknownKeys(entry, {"visible", "floating"});
       DockPlan dock_plan;
-      if (entry.contains("visible")) dock_plan.visible = boolean(where.key("visible"), entry["visible"]);
+      if (entry.contains("visible"))
+        dock_plan.visible = boolean(where.key("visible"), entry["visible"]);
       if (entry.contains("floating")) {
         dock_plan.floating = boolean(where.key("floating"), entry["floating"]);
       }
@@ -163,8 +163,7 @@ json WindowLayout::capture(const MainWindow& window) {
       {"theme", window.theme().name().toStdString()},
       {"style", window.figureStyle().toJson()},
       {"polar_scan", window.scanPanel()->isPolar()},
-      {"qt_state",
-       window.saveState(MainWindow::kDockStateVersion).toBase64().toStdString()},
+      {"qt_state", window.saveState(MainWindow::kDockStateVersion).toBase64().toStdString()},
   };
 }
 
@@ -205,10 +204,10 @@ bool WindowLayout::loadShowingErrors(MainWindow& window, const QString& path) {
 }
 
 void WindowLayout::chooseAndSave(MainWindow& window) {
-  QString path = QFileDialog::getSaveFileName(
-      &window, QObject::tr("Save the layout"),
-      QDir(layoutFolder()).filePath(QStringLiteral("layout.json")),
-      QObject::tr("Plotter layouts (*.json)"));
+  QString path =
+      QFileDialog::getSaveFileName(&window, QObject::tr("Save the layout"),
+                                   QDir(layoutFolder()).filePath(QStringLiteral("layout.json")),
+                                   QObject::tr("Plotter layouts (*.json)"));
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   QSettings().setValue(QStringLiteral("layoutFolder"), QFileInfo(path).absolutePath());

@@ -75,8 +75,8 @@ std::string truncation(const std::string& path) {
   if (page < 512 || pages == 0 || be32(24) != be32(92)) return {};
   const std::uint64_t expected = page * pages;
   if (size >= expected) return {};
-  return "the file is truncated (" + std::to_string(size) + " of its " +
-         std::to_string(expected) + " bytes)";
+  return "the file is truncated (" + std::to_string(size) + " of its " + std::to_string(expected) +
+         " bytes)";
 }
 
 }  // namespace

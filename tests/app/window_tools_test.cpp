@@ -4,13 +4,13 @@
 #include <QChartView>
 #include <QClipboard>
 #include <QContextMenuEvent>
-#include <QDockWidget>
 #include <QDir>
+#include <QDockWidget>
 #include <QFile>
 #include <QInputDialog>
 #include <QMenu>
-#include <QRegularExpression>
 #include <QMessageBox>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -18,9 +18,9 @@
 #include <QTimer>
 #include <exception>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
-#include <nlohmann/json.hpp>
 
 #include "apfm/bag/run_reader.h"
 #include "apfm/error.h"
@@ -147,12 +147,14 @@ void WindowToolsTest::theMenuOpensOnARightClickNotOnADrag() {
     QContextMenuEvent event(QContextMenuEvent::Keyboard, middle, viewport->mapToGlobal(middle));
     QApplication::sendEvent(viewport, &event);
   });
-  QCOMPARE(texts, (QStringList{QStringLiteral("Export this chart…"), QStringLiteral("Copy image")}));
+  QCOMPARE(texts,
+           (QStringList{QStringLiteral("Export this chart…"), QStringLiteral("Copy image")}));
   // A right click: the platform's context-menu event at the press, the menu at the release.
   texts = menuTextsAfter([&] {
     QContextMenuEvent event(QContextMenuEvent::Mouse, middle, viewport->mapToGlobal(middle));
-    QMouseEvent press(QEvent::MouseButtonPress, QPointF(middle), viewport->mapToGlobal(QPointF(middle)),
-                      Qt::RightButton, Qt::RightButton, Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, QPointF(middle),
+                      viewport->mapToGlobal(QPointF(middle)), Qt::RightButton, Qt::RightButton,
+                      Qt::NoModifier);
     QApplication::sendEvent(viewport, &press);
     QApplication::sendEvent(viewport, &event);
     QMouseEvent release(QEvent::MouseButtonRelease, QPointF(middle),
@@ -164,8 +166,9 @@ void WindowToolsTest::theMenuOpensOnARightClickNotOnADrag() {
   // A right drag (the Series charts pan with it) opens no menu.
   texts = menuTextsAfter([&] {
     QContextMenuEvent event(QContextMenuEvent::Mouse, middle, viewport->mapToGlobal(middle));
-    QMouseEvent press(QEvent::MouseButtonPress, QPointF(middle), viewport->mapToGlobal(QPointF(middle)),
-                      Qt::RightButton, Qt::RightButton, Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, QPointF(middle),
+                      viewport->mapToGlobal(QPointF(middle)), Qt::RightButton, Qt::RightButton,
+                      Qt::NoModifier);
     QApplication::sendEvent(viewport, &press);
     QApplication::sendEvent(viewport, &event);
     const QPointF away(middle + QPoint(40, 0));
@@ -267,8 +270,9 @@ void WindowToolsTest::layoutComesBackFromItsFile() {
   QCOMPARE(window.figureStyle().tick_pt, 11.0);
   QCOMPARE(window.size(), QSize(1200, 700));
   // A hand-written layout of one key.
-  const QString small = writeFile(dir, QStringLiteral("small.json"),
-                                  R"({"apfm_plotter_layout": 1, "docks": {"forces": {"visible": true},
+  const QString small =
+      writeFile(dir, QStringLiteral("small.json"),
+                R"({"apfm_plotter_layout": 1, "docks": {"forces": {"visible": true},
                                       "room": {"visible": false}}})");
   WindowLayout::load(window, small);
   QVERIFY(!window.findChild<QDockWidget*>(QStringLiteral("forcesDock"))->isHidden());
@@ -360,12 +364,11 @@ void WindowToolsTest::shortcutListHasEveryActionWithAShortcut() {
   for (QAction* action : with_shortcut) {
     QString name = action->text().remove(QLatin1Char('&'));
     if (name.endsWith(QStringLiteral("…"))) name.chop(1);
-    const QString row =
-        name.trimmed() + QLatin1Char('|') +
-        action->shortcuts().front().toString(QKeySequence::NativeText);
-    QVERIFY2(std::any_of(rows.begin(), rows.end(),
-                         [&](const QString& r) { return r.startsWith(row); }),
-             qPrintable(row + QStringLiteral(" not in ") + rows.join(QStringLiteral("; "))));
+    const QString row = name.trimmed() + QLatin1Char('|') +
+                        action->shortcuts().front().toString(QKeySequence::NativeText);
+    QVERIFY2(
+        std::any_of(rows.begin(), rows.end(), [&](const QString& r) { return r.startsWith(row); }),
+        qPrintable(row + QStringLiteral(" not in ") + rows.join(QStringLiteral("; "))));
   }
   // A shortcut added later is listed without anyone editing the list.
   auto* extra = new QAction(QStringLiteral("Brand new"), &window);
@@ -399,21 +402,22 @@ void WindowToolsTest::hugeFileNameMakesAShortErrorLine() {
   window.openFile(path);
   QTRY_VERIFY_WITH_TIMEOUT(window.findChild<QMessageBox*>(), 60000);
   auto* box = window.findChild<QMessageBox*>();
-  QVERIFY2(box->text().size() <= kMaxErrorLineChars, qPrintable(QString::number(box->text().size())));
+  QVERIFY2(box->text().size() <= kMaxErrorLineChars,
+           qPrintable(QString::number(box->text().size())));
   QVERIFY(box->text().contains(QStringLiteral("more characters")));
   QVERIFY(window.statusBar()->currentMessage().size() <= kMaxErrorLineChars);
   box->close();
 }
 
 void WindowToolsTest::recentFilesTellSameNamesApart() {
-  const QStringList labels = RecentFiles::labels(
-      {QStringLiteral("/data/x/a/run.json"), QStringLiteral("/data/y/a/run.json"),
-       QStringLiteral("/data/b/run.json"), QStringLiteral("/data/b/other.json"),
-       QStringLiteral("/a/run.json")});
-  QCOMPARE(labels, (QStringList{QStringLiteral("run.json — …/x/a"),
-                                QStringLiteral("run.json — …/y/a"),
-                                QStringLiteral("run.json — …/b"), QStringLiteral("other.json"),
-                                QStringLiteral("run.json — /a")}));
+  const QStringList labels =
+      RecentFiles::labels({QStringLiteral("/data/x/a/run.json"),
+                           QStringLiteral("/data/y/a/run.json"), QStringLiteral("/data/b/run.json"),
+                           QStringLiteral("/data/b/other.json"), QStringLiteral("/a/run.json")});
+  QCOMPARE(labels,
+           (QStringList{QStringLiteral("run.json — …/x/a"), QStringLiteral("run.json — …/y/a"),
+                        QStringLiteral("run.json — …/b"), QStringLiteral("other.json"),
+                        QStringLiteral("run.json — /a")}));
   // One file of a name: the name alone.
   QCOMPARE(RecentFiles::labels({QStringLiteral("/data/b/run.json")}),
            QStringList{QStringLiteral("run.json")});
@@ -428,13 +432,13 @@ void WindowToolsTest::missingModelOffersTheModelFolders() {
   QTemporaryDir dir;
   QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("world")));
   QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("elsewhere/my_box")));
-  const QString world = writeFile(
-      dir, QStringLiteral("world/w.world"),
-      R"(<?xml version="1.0"?><sdf version="1.6"><world name="w">
+  const QString world = writeFile(dir, QStringLiteral("world/w.world"),
+                                  R"(<?xml version="1.0"?><sdf version="1.6"><world name="w">
            <include><uri>model://my_box</uri><pose>2 0 0.5 0 0 0</pose></include>
            </world></sdf>)");
-  writeFile(dir, QStringLiteral("elsewhere/my_box/model.config"),
-            R"(<?xml version="1.0"?><model><name>my_box</name><sdf version="1.6">model.sdf</sdf></model>)");
+  writeFile(
+      dir, QStringLiteral("elsewhere/my_box/model.config"),
+      R"(<?xml version="1.0"?><model><name>my_box</name><sdf version="1.6">model.sdf</sdf></model>)");
   writeFile(dir, QStringLiteral("elsewhere/my_box/model.sdf"),
             R"(<?xml version="1.0"?><sdf version="1.6"><model name="my_box"><static>true</static>
                <link name="l"><collision name="c"><geometry><box><size>0.5 0.5 1</size></box>

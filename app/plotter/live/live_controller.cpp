@@ -230,7 +230,8 @@ QString LiveController::askSavePath(const QString& title, const QStringList& fil
 }
 
 void LiveController::showError(const QString& title, const QString& text) {
-  auto* box = new QMessageBox(QMessageBox::Warning, title, errorLine(text), QMessageBox::Ok, window_);
+  auto* box =
+      new QMessageBox(QMessageBox::Warning, title, errorLine(text), QMessageBox::Ok, window_);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
 }

@@ -147,8 +147,9 @@ void RobotController::connectTo(const QString& url_text, const QString& scan_top
     QMessageBox::warning(window_, tr("Connect to Robot"), errorLine(line));
     disconnectFromRobot();
   });
-  connect(connection, &RobotConnection::warning, this,
-          [this](const QString& line) { window_->statusBar()->showMessage(errorLine(line), 8000); });
+  connect(connection, &RobotConnection::warning, this, [this](const QString& line) {
+    window_->statusBar()->showMessage(errorLine(line), 8000);
+  });
   connect(connection, &RobotConnection::recordingDone, this,
           [this](const QString& path, std::uint64_t frames, const QString& error) {
             if (error.isEmpty()) {

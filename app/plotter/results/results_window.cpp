@@ -339,8 +339,9 @@ void ResultsWindow::replayFinished() {
   const int row = std::exchange(replay_row_, -1);
   if (row < 0) return;  // cancelled: the run is not opened
   if (!result.error.empty()) {
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot replay the run"),
-                                errorLine(QString::fromStdString(result.error)), QMessageBox::Ok, this);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Cannot replay the run"),
+                        errorLine(QString::fromStdString(result.error)), QMessageBox::Ok, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
     return;
