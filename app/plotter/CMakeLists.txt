@@ -42,6 +42,7 @@ add_library(apfm_plotter_lib STATIC
   panels/forces_panel.cpp
   panels/room_panel.cpp
   panels/room_view.cpp
+  panels/room_read_out.cpp
   panels/room_edit_tool.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp

@@ -35,6 +35,7 @@
 #include "panels/chart_context_menu.h"
 #include "panels/chart_interaction.h"
 #include "panels/panel.h"
+#include "panels/room_read_out.h"
 #include "panels/room_view.h"
 #include "panels/scan_panel.h"
 #include "recent_files.h"
@@ -510,7 +511,19 @@ void WindowToolsTest::hoverReadOutsHaveUnitsAndWholeFrames() {
              qPrintable(text));
   }
   QVERIFY(checked >= 2);
-  qInfo("%s", qPrintable(scan_text));
+  // The room: the world position under the mouse, in metres.
+  auto* room = qobject_cast<RoomView*>(chartsOf(*window.panel(QStringLiteral("room")))[0]);
+  const QPoint centre = room->plotRect().center().toPoint();
+  QMouseEvent move(QEvent::MouseMove, QPointF(centre),
+                   room->viewport()->mapToGlobal(QPointF(centre)), Qt::NoButton, Qt::NoButton,
+                   Qt::NoModifier);
+  QApplication::sendEvent(room->viewport(), &move);
+  const QString room_text = room->findChild<RoomReadOut*>()->hoverText();
+  QVERIFY2(
+      QRegularExpression(QStringLiteral("^x: -?[0-9]+\\.[0-9]{2} m\\ny: -?[0-9]+\\.[0-9]{2} m$"))
+          .match(room_text)
+          .hasMatch(),
+      qPrintable(room_text));
 }
 
 void WindowToolsTest::textFileThatIsNoRunListsTheReaders() {

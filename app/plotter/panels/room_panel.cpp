@@ -20,6 +20,7 @@
 #include "panels/chart_context_menu.h"
 #include "panels/off_thread_path_item.h"
 #include "panels/room_edit_tool.h"
+#include "panels/room_read_out.h"
 #include "panels/room_view.h"
 #include "room_editor.h"
 #include "run_model.h"
@@ -129,6 +130,7 @@ RoomPanel::RoomPanel(RunModel* model, QWidget* parent)
       view_(new RoomView(scene_, this)) {
   contentLayout()->addWidget(view_);
   new ChartContextMenu(view_);  // before the room editor's tool, whose menu comes first
+  new RoomReadOut(view_);
   // Items never move between frames except the robot, so the BSP index only costs time.
   scene_->setItemIndexMethod(QGraphicsScene::NoIndex);
 
