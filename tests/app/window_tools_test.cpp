@@ -260,6 +260,9 @@ void WindowToolsTest::layoutComesBackFromItsFile() {
   const nlohmann::json saved = readJson(path);
   QCOMPARE(saved["docks"]["forces"]["visible"].get<bool>(), false);
   QCOMPARE(saved["docks"]["scan"]["visible"].get<bool>(), true);
+  // A tab behind another (Series behind Forces by default) is shown, not closed.
+  QCOMPARE(saved["docks"]["series"]["visible"].get<bool>(), true);
+  QCOMPARE(saved["docks"]["parameters"]["visible"].get<bool>(), true);
   MainWindow window;
   window.show();
   QVERIFY(!window.findChild<QDockWidget*>(QStringLiteral("forcesDock"))->isHidden());
