@@ -25,6 +25,10 @@ add_library(apfm_plotter_lib STATIC
   panels/panel.cpp
   panels/chart_panel.cpp
   panels/chart_interaction.cpp
+  panels/chart_context_menu.cpp
+  error_line.cpp
+  window_layout.cpp
+  shortcuts_dialog.cpp
   panels/panel_table.cpp
   panels/series_panel.cpp
   panels/line_envelope.cpp
@@ -39,6 +43,7 @@ add_library(apfm_plotter_lib STATIC
   panels/forces_panel.cpp
   panels/room_panel.cpp
   panels/room_view.cpp
+  panels/room_read_out.cpp
   panels/room_edit_tool.cpp
   panels/room_drawing.cpp
   panels/frame_details_panel.cpp
@@ -59,6 +64,7 @@ add_library(apfm_plotter_lib STATIC
   live/live_controls.cpp
   live/recovery_bar.cpp
   live/live_controller.cpp
+  live/model_folders_dialog.cpp
   live/what_if.cpp
   live/changed_frames_strip.cpp
   live/robot_connection.cpp

@@ -31,7 +31,9 @@
 #include "apfm/eval/results_csv.h"
 #include "apfm/eval/summary.h"
 #include "background_pool.h"
+#include "error_line.h"
 #include "figure_writer.h"
+#include "panels/chart_context_menu.h"
 #include "results/results_charts.h"
 #include "results/runs_filter_model.h"
 
@@ -104,6 +106,7 @@ ResultsWindow::ResultsWindow(const QString& csv_path, QWidget* parent)
     auto* view = new QChartView(makeResultsChart(name, rows_, style_), this);
     view->setRenderHint(QPainter::Antialiasing);
     view->setMinimumSize(360, 260);
+    new ChartContextMenu(view);
     chart_views_[name] = view;
     charts->addTab(view, tab_names.value(static_cast<int>(all_names.indexOf(name))));
   }
@@ -354,8 +357,9 @@ void ResultsWindow::replayFinished() {
   const int row = std::exchange(replay_row_, -1);
   if (row < 0) return;  // cancelled: the run is not opened
   if (!result.error.empty()) {
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Cannot replay the run"),
-                                QString::fromStdString(result.error), QMessageBox::Ok, this);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Cannot replay the run"),
+                        errorLine(QString::fromStdString(result.error)), QMessageBox::Ok, this);
     box->setAttribute(Qt::WA_DeleteOnClose);
     box->open();
     return;
