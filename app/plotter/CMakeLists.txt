@@ -18,6 +18,7 @@ add_library(apfm_plotter_lib STATIC
   figure_style_dialog.cpp
   recent_files.cpp
   scrub_bench.cpp
+  paint_watcher.cpp
   plotter_command_line.cpp
   signal_quitter.cpp
   background_pool.cpp
@@ -63,6 +64,7 @@ add_library(apfm_plotter_lib STATIC
   live/robot_connection.cpp
   live/robot_recording.cpp
   live/robot_record_command.cpp
+  live/robot_bench.cpp
   live/robot_connect_dialog.cpp
   live/robot_controller.cpp
   room_editor.cpp

@@ -10,6 +10,7 @@
 
 #include "export/export_command.h"
 #include "live/live_controller.h"
+#include "live/robot_bench.h"
 #include "live/robot_controller.h"
 #include "live/robot_record_command.h"
 #include "main_window.h"
@@ -39,7 +40,8 @@ int runPlotter(int argc, char** argv) {
   // for help and version always) they run on the offscreen platform.
   const bool text_only = command_line.wantsHelp() || command_line.wantsVersion();
   if (command_line.isHeadless() && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") &&
-      (text_only || command_line.wantsBench() || !command_line.displayAvailable())) {
+      (text_only || command_line.wantsBench() || command_line.liveBenchFrames() > 0 ||
+       !command_line.displayAvailable())) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   }
   // QApplication takes "--style NAME" for a widget style and drops it from argv; the figure style
@@ -71,6 +73,9 @@ int runPlotter(int argc, char** argv) {
   }
   if (command_line.wantsConnect() && command_line.connectSeconds() > 0) {
     return runRobotRecordCommand(command_line, out, err);
+  }
+  if (command_line.wantsConnect() && command_line.liveBenchFrames() > 0) {
+    return runRobotBench(command_line, out, err);
   }
 
   // SIGTERM and Ctrl+C quit as the window's close does, so that live journals are removed.

@@ -88,6 +88,10 @@ MainWindow::MainWindow(QWidget* parent)
   addToolBarBreak(Qt::BottomToolBarArea);
   addToolBar(Qt::BottomToolBarArea, live_->whatIfBar());
   addToolBar(Qt::BottomToolBarArea, robot_->toolBar());
+  // A robot followed: the Series panel over its last minutes.
+  connect(robot_, &RobotController::seriesSpanChanged, this, [this](double seconds) {
+    if (SeriesPanel* series = seriesPanel()) series->setRecentSpanS(seconds);
+  });
 
   new RunStatusLabels(model_, statusBar());
 

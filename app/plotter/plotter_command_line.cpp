@@ -77,7 +77,11 @@ PlotterCommandLine::PlotterCommandLine()
       for_(QStringLiteral("for"),
            QStringLiteral("With --connect: record for S seconds without a window, print a "
                           "JSON summary and exit."),
-           QStringLiteral("S")) {
+           QStringLiteral("S")),
+      bench_live_(QStringLiteral("bench-live"),
+                  QStringLiteral("With --connect: time N frames from their arrival to drawn, "
+                                 "the GUI thread's stalls and the memory, offscreen."),
+                  QStringLiteral("N")) {
   parser_.setApplicationDescription(QStringLiteral(
       "Replays runs of the Laplace APFM: LiDAR scans, forces and the robot's path.\n"
       "FILE is a forces file (the paper's ROS 2 node format), a recording of `apfm simulate`\n"
@@ -101,6 +105,8 @@ PlotterCommandLine::PlotterCommandLine()
        {&connect_, &scan_topic_, &odom_topic_, &record_, &for_}) {
     parser_.addOption(*option);
   }
+  bench_live_.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser_.addOption(bench_live_);
   // QGuiApplication's options that take a value, then its flags (QGuiApplication's
   // documentation); QApplication removes them from argv itself.
   platform_.setFlags(QCommandLineOption::HiddenFromHelp);
@@ -169,7 +175,7 @@ QString PlotterCommandLine::check() const {
       }
     }
     if (!parser_.isSet(connect_)) {
-      for (const char* name : {"scan-topic", "odom-topic", "record", "for"}) {
+      for (const char* name : {"scan-topic", "odom-topic", "record", "for", "bench-live"}) {
         if (parser_.isSet(QString::fromLatin1(name))) {
           throw apfm::Error(std::string("--") + name + " applies to --connect URL");
         }
@@ -184,6 +190,16 @@ QString PlotterCommandLine::check() const {
         if (!ok || !(seconds > 0) || seconds > 1e6) {
           throw apfm::Error("--for: " + quoted(parser_.value(for_)).toStdString() +
                             " is not a number of seconds above 0 (at most 1000000)");
+        }
+      }
+      if (parser_.isSet(bench_live_)) {
+        const int frames = parser_.value(bench_live_).toInt(&ok);
+        if (!ok || frames < 1) {
+          throw apfm::Error("--bench-live: " + quoted(parser_.value(bench_live_)).toStdString() +
+                            " is not a number of frames (1, 2, 3...)");
+        }
+        if (parser_.isSet(for_) || parser_.isSet(record_)) {
+          throw apfm::Error("--bench-live times the window: give no --for or --record with it");
         }
       }
       if (parser_.isSet(record_)) {
@@ -239,7 +255,7 @@ QString PlotterCommandLine::benchFile() const { return parser_.value(bench_); }
 
 bool PlotterCommandLine::isHeadless() const {
   return wantsHelp() || wantsVersion() || wantsBench() || exportRequested(parser_) ||
-         (wantsConnect() && parser_.isSet(for_));
+         (wantsConnect() && (parser_.isSet(for_) || parser_.isSet(bench_live_)));
 }
 
 bool PlotterCommandLine::wantsConnect() const { return parser_.isSet(connect_); }
@@ -249,6 +265,10 @@ QString PlotterCommandLine::odomTopic() const { return parser_.value(odom_topic_
 QString PlotterCommandLine::recordPath() const { return parser_.value(record_); }
 double PlotterCommandLine::connectSeconds() const {
   return parser_.isSet(for_) ? parser_.value(for_).toDouble() : 0.0;
+}
+
+int PlotterCommandLine::liveBenchFrames() const {
+  return parser_.isSet(bench_live_) ? parser_.value(bench_live_).toInt() : 0;
 }
 
 int PlotterCommandLine::firstFrame() const { return parser_.value(frame_).toInt(); }

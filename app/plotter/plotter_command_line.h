@@ -36,6 +36,9 @@ class PlotterCommandLine {
   QString recordPath() const;
   /// --for's seconds (0 without it: a window).
   double connectSeconds() const;
+  /// --bench-live N (with --connect): the window, offscreen, timed until N frames came
+  /// (robot_bench.h); 0 without it.
+  int liveBenchFrames() const;
   /// --help, --version, --bench-scrub, --export, --report or --for: nothing is shown on a screen.
   bool isHeadless() const;
   QString benchFile() const;
@@ -61,7 +64,7 @@ class PlotterCommandLine {
 
   QCommandLineParser parser_;
   QCommandLineOption help_, version_, bench_, frame_, theme_, method_, platform_;
-  QCommandLineOption connect_, scan_topic_, odom_topic_, record_, for_;
+  QCommandLineOption connect_, scan_topic_, odom_topic_, record_, for_, bench_live_;
 };
 
 }  // namespace apfm::plotter

@@ -36,13 +36,30 @@ void RunModel::setRun(apfm::Run run, const QString& source, RunSummary summary) 
   emit frameChanged(index_);
 }
 
-void RunModel::appendFrame(apfm::Frame frame) {
+void RunModel::appendFrame(apfm::Frame frame, bool float_scan) {
+  if (float_scan && frame.scan && run_.scans.size() == run_.frames.size()) {
+    // 4 MiB chunks (a huge page's multiple): an hour of scans is never moved nor held twice.
+    if (run_.scans.empty()) run_.scans.setChunkReadings(std::size_t{1} << 20);
+    const apfm::Scan& scan = *frame.scan;
+    readings_.assign(scan.ranges_m.begin(), scan.ranges_m.end());
+    run_.scans.append(scan.angle_min_rad, scan.increment_rad, scan.range_max_m, readings_);
+    frame.scan.reset();
+  }
   run_.frames.push_back(std::move(frame));
   extendRunFacts(facts_, run_, params_, params_from_run_, factsOptions());
   extents_.include(facts_.frames.back());
   if (run_.frames.size() <= 64) extents_.median_step_s = medianStepS(run_);
   emit framesAppended(frameCount());
   if (index_ < 0) setCurrentIndex(0);
+}
+
+void RunModel::setFramePose(int index, std::optional<apfm::Pose2D> pose) {
+  if (index < 0 || index >= frameCount()) return;
+  const auto at = static_cast<std::size_t>(index);
+  run_.frames[at].pose_world = pose;
+  if (at < facts_.frames.size()) facts_.frames[at].has_pose = pose.has_value();
+  if (pose) extents_.has_poses = true;
+  if (index == index_ && run_.isStored(at)) expanded_.pose_world = pose;
 }
 
 void RunModel::replaceFrame(int index, apfm::Frame frame) {

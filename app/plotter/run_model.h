@@ -39,8 +39,14 @@ class RunModel : public QObject {
   /// summarizeRun(run)'s.
   void setRun(apfm::Run run, const QString& source, RunSummary summary);
   /// Adds one frame at the end (a live session's newest step) without moving the current frame.
-  void appendFrame(apfm::Frame frame);
+  /// With `float_scan` (its readings came as float32: a robot's LaserScan) the frame's scan is
+  /// kept in run().scans, float32 in chunks, as a bag's are (half the memory of doubles, nothing
+  /// lost), whenever every frame before it is kept there too.
+  void appendFrame(apfm::Frame frame, bool float_scan = false);
   void clear();
+  /// Gives frame `index` its pose (a robot's, once the odometry after its scan came). Nothing
+  /// is redrawn: the panels take it with the next frame shown or appended.
+  void setFramePose(int index, std::optional<apfm::Pose2D> pose);
   /// Replaces frame `index` (e.g. re-solved with other parameters); shown again when current.
   void replaceFrame(int index, apfm::Frame frame);
   /// The parameters the panels draw with (threshold, range), e.g. while the user edits them;
@@ -131,6 +137,7 @@ class RunModel : public QObject {
 
   apfm::Run run_;
   apfm::Frame expanded_;  // the current frame with its scan, when run_ stores it compactly
+  std::vector<float> readings_;  // a float scan's readings on their way into run_.scans
   QString source_;
   apfm::Parameters params_;
   bool params_from_run_ = false;

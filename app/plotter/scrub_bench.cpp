@@ -5,15 +5,15 @@
 #include <QChartView>
 #include <QElapsedTimer>
 #include <QEventLoop>
-#include <QHash>
-#include <QSet>
 #include <QTableWidget>
 #include <QTimer>
 #include <algorithm>
 #include <ctime>
 #include <vector>
 
+#include "bench_percentile.h"
 #include "main_window.h"
+#include "paint_watcher.h"
 #include "panels/chart_panel.h"
 #include "panels/forces_panel.h"
 #include "panels/frame_details_panel.h"
@@ -27,51 +27,12 @@ namespace apfm::plotter {
 
 namespace {
 
-/// Notes which panels got a paint event since the last reset. A panel counts as repainted when
-/// any widget of its group painted (the details panel repaints only the labels that changed).
-class PaintWatcher : public QObject {
- public:
-  void watch(const QString& name, const QList<QWidget*>& group) {
-    for (QWidget* widget : group) {
-      group_of_.insert(widget, name);
-      widget->installEventFilter(this);
-    }
-    names_.insert(name);
-  }
-  void reset() { painted_.clear(); }
-  bool allPainted() const { return painted_.size() == names_.size(); }
-  QStringList missing() const {
-    QStringList out;
-    for (const QString& name : names_) {
-      if (!painted_.contains(name)) out << name;
-    }
-    return out;
-  }
-
- protected:
-  bool eventFilter(QObject* object, QEvent* event) override {
-    if (event->type() == QEvent::Paint) painted_.insert(group_of_.value(object));
-    return false;
-  }
-
- private:
-  QHash<QObject*, QString> group_of_;
-  QSet<QString> names_;
-  QSet<QString> painted_;
-};
-
 double processCpuMs() {
   timespec now{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) / 1e6;
 }
 
-double percentile(std::vector<double> values, double fraction) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto at = static_cast<std::size_t>(fraction * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(at, values.size() - 1)];
-}
 
 }  // namespace
 
@@ -151,13 +112,13 @@ int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {
   out << "window " << window.width() << 'x' << window.height() << " panels 4\n";
   out << "frames " << model->frameCount() << " switches " << times_ms.size() << '\n';
   out << "first_frame_ms " << QString::number(first_frame_ms, 'f', 1) << '\n';
-  out << "median_ms " << QString::number(percentile(times_ms, 0.5), 'f', 2) << '\n';
-  out << "p95_ms " << QString::number(percentile(times_ms, 0.95), 'f', 2) << '\n';
-  out << "max_ms " << QString::number(percentile(times_ms, 1.0), 'f', 2) << '\n';
+  out << "median_ms " << QString::number(benchPercentile(times_ms, 0.5), 'f', 2) << '\n';
+  out << "p95_ms " << QString::number(benchPercentile(times_ms, 0.95), 'f', 2) << '\n';
+  out << "max_ms " << QString::number(benchPercentile(times_ms, 1.0), 'f', 2) << '\n';
   // CPU time of the whole process (the raster engine's helper threads too) per switch: the
   // work done, which unlike wall time does not grow when other programs load the machine.
-  out << "median_cpu_ms " << QString::number(percentile(cpu_ms, 0.5), 'f', 2) << '\n';
-  out << "p95_cpu_ms " << QString::number(percentile(cpu_ms, 0.95), 'f', 2) << Qt::endl;
+  out << "median_cpu_ms " << QString::number(benchPercentile(cpu_ms, 0.5), 'f', 2) << '\n';
+  out << "p95_cpu_ms " << QString::number(benchPercentile(cpu_ms, 0.95), 'f', 2) << Qt::endl;
   return 0;
 }
 

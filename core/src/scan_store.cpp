@@ -1,5 +1,6 @@
 #include "apfm/scan_store.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -27,15 +28,22 @@ void ScanStore::append(double angle_min_rad, double increment_rad,
   if (ranges_m.size() > std::numeric_limits<std::uint32_t>::max()) {
     throw Error("scan: more than 2^32 readings");
   }
-  Readings& own = ownBuffer();
+  Readings* own = &ownBuffer();
+  if (chunk_readings_ > 0 && own->size() + ranges_m.size() > own->capacity()) {
+    if (!own->empty()) {
+      buffers_.push_back(std::make_shared<Readings>());
+      own = buffers_.back().get();
+    }
+    own->reserve(std::max(chunk_readings_, ranges_m.size()));
+  }
   Entry e;
-  e.offset = own.size();
+  e.offset = own->size();
   e.count = static_cast<std::uint32_t>(ranges_m.size());
   e.buffer = static_cast<std::uint32_t>(buffers_.size() - 1);
   e.angle_min_rad = angle_min_rad;
   e.increment_rad = increment_rad;
   e.range_max_m = range_max_m.value_or(std::numeric_limits<double>::quiet_NaN());
-  own.insert(own.end(), ranges_m.begin(), ranges_m.end());
+  own->insert(own->end(), ranges_m.begin(), ranges_m.end());
   entries_.push_back(e);
 }
 

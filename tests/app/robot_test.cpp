@@ -7,7 +7,9 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QProcess>
+#include <QLineSeries>
 #include <QTcpServer>
+#include <QValueAxis>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -18,6 +20,7 @@
 #include "apfm/bag/run_reader.h"
 #include "live/robot_controller.h"
 #include "main_window.h"
+#include "panels/series_panel.h"
 #include "run_model.h"
 
 namespace {
@@ -152,6 +155,8 @@ class RobotTest : public QObject {
   void errorsAreOneLineAndWriteNothing();
   void usageErrors();
   void theWindowShowsTheRobotLive();
+  void theSeriesShowTheLastMinutesWhileFollowing();
+  void theLiveBenchReportsLatencyStallsAndMemory();
 
  private:
   QTemporaryDir dir_;
@@ -237,7 +242,10 @@ void RobotTest::keepsEveryFrameAcrossAReconnect() {
 
 void RobotTest::refusesBadMessagesAndCountsThem() {
   const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");
-  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--bad")});
+  // Among the good scans: after the 5th, the 4th sent again (a duplicate: no frame, no drop) and
+  // a copy stamped 1 ns after it (out of order: older than the 5th, so dropped).
+  TestServer server({QStringLiteral("--bag"), bag, QStringLiteral("--bad"),
+                     QStringLiteral("--out-of-order"), QStringLiteral("5")});
   QVERIFY(server.port() > 0);
   const QString out = dir_.filePath(QStringLiteral("bad.json"));
   const Result r =
@@ -249,6 +257,8 @@ void RobotTest::refusesBadMessagesAndCountsThem() {
   // unknown opcode is a message of a capability not asked for, ignored.
   QCOMPARE(summary.value("refused", -1), 5);
   QCOMPARE(summary.value("frames", -1), 20);
+  // Dropped: decoded, but no frame of the output (the window adds those it did not draw).
+  QCOMPARE(summary.value("dropped", -1), 1);
   compareWithBag(out, bag);
 }
 
@@ -382,6 +392,101 @@ void RobotTest::theWindowShowsTheRobotLive() {
   QCOMPARE(done[0][1].toULongLong(), 20ull);
   QCOMPARE(window.model()->frameCount(), 20);
   compareWithBag(out, bag);
+  // The scans are kept as a bag's are, float32 in the model's store, and read back exactly.
+  const apfm::Run& live = window.model()->run();
+  QCOMPARE(live.scans.size(), std::size_t{20});
+  apfm::Frame a_buf, b_buf;
+  for (std::size_t i = 0; i < sent.frames.size(); ++i) {
+    QVERIFY(!live.frames[i].scan);
+    const apfm::Frame& a = sent.frameAt(i, a_buf);
+    const apfm::Frame& b = live.frameAt(i, b_buf);
+    QVERIFY(a.scan && b.scan);
+    QCOMPARE(b.scan->ranges_m.size(), a.scan->ranges_m.size());
+    for (std::size_t k = 0; k < a.scan->ranges_m.size(); ++k) {
+      QVERIFY(sameReading(a.scan->ranges_m[k], b.scan->ranges_m[k], -1.0));
+    }
+    QCOMPARE(b.scan->range_max_m, a.scan->range_max_m);
+  }
+  // Each frame was shown at once with the odometry's last pose, then given the one interpolated
+  // at its stamp: the poses are the bag's.
+  for (std::size_t i = 0; i < sent.frames.size(); ++i) {
+    QCOMPARE(live.frames[i].pose_world.has_value(), sent.frames[i].pose_world.has_value());
+    if (!sent.frames[i].pose_world) continue;
+    QVERIFY2(std::abs(live.frames[i].pose_world->x_m - sent.frames[i].pose_world->x_m) < 1e-9 &&
+                 std::abs(live.frames[i].pose_world->yaw_rad -
+                          sent.frames[i].pose_world->yaw_rad) < 1e-9,
+             qPrintable(QStringLiteral("frame %1: pose").arg(i)));
+  }
+  // Scrubbed back after the session, the frame shown has its scan and is solved.
+  window.model()->setCurrentIndex(4);
+  QVERIFY(window.model()->currentFrame()->scan.has_value());
+  QVERIFY(!window.model()->currentSeries().total.isEmpty());
+}
+
+void RobotTest::theSeriesShowTheLastMinutesWhileFollowing() {
+  using apfm::plotter::MainWindow;
+  const QString bag = kBags + QStringLiteral("/scans_zstd.mcap");  // 20 scans, 0.1 s apart
+  TestServer server({QStringLiteral("--bag"), bag});
+  QVERIFY(server.port() > 0);
+  MainWindow window;
+  window.show();
+  window.robot()->setSeriesSpanS(0.5);
+  window.robot()->connectTo(server.url());
+  QTRY_COMPARE_WITH_TIMEOUT(window.model()->frameCount(), 20, 60000);
+  apfm::plotter::SeriesPanel* series = window.seriesPanel();
+  const int safe = apfm::plotter::SeriesPanel::SafeAngle;
+  // Following: the last 0.5 s, frames 14 (1.4 s) to 19 (1.9 s), on the axis and in the line.
+  QCOMPARE(series->recentSpanS(), 0.5);
+  QCOMPARE(series->firstShownFrame(), 14);
+  auto* x_axis = qobject_cast<QValueAxis*>(
+      series->metricView(safe)->chart()->axes(Qt::Horizontal).front());
+  QVERIFY(x_axis);
+  QCOMPARE(x_axis->min(), 14.0);
+  QCOMPARE(x_axis->max(), 19.0);
+  QCOMPARE(series->runSeries(safe, 0)->points().front().x(), 14.0);
+  QCOMPARE(series->runSeries(safe, 0)->points().back().x(), 19.0);
+  // Scrubbed back: the whole session; Follow again: the last 0.5 s.
+  window.model()->setCurrentIndex(2);
+  QVERIFY(!window.robot()->follows());
+  QCOMPARE(series->firstShownFrame(), 0);
+  QCOMPARE(x_axis->min(), 0.0);
+  QCOMPARE(series->runSeries(safe, 0)->points().front().x(), 0.0);
+  window.robot()->setFollow(true);
+  QCOMPARE(series->firstShownFrame(), 14);
+  // Not live any more: the whole session.
+  window.robot()->disconnectFromRobot();
+  QCOMPARE(series->recentSpanS(), 0.0);
+  QCOMPARE(series->firstShownFrame(), 0);
+  QCOMPARE(x_axis->min(), 0.0);
+}
+
+void RobotTest::theLiveBenchReportsLatencyStallsAndMemory() {
+  // The synthetic robot, faster than real time: 40 scans of 360 beams, stamps 0.1 s apart.
+  TestServer server({QStringLiteral("--synthetic"), QStringLiteral("10,360"),
+                     QStringLiteral("--speed"), QStringLiteral("4"), QStringLiteral("--count"),
+                     QStringLiteral("40")});
+  QVERIFY(server.port() > 0);
+  const Result r = runPlotter({QStringLiteral("--connect"), server.url(),
+                               QStringLiteral("--bench-live"), QStringLiteral("40")});
+  QVERIFY2(r.code == 0, qPrintable(r.err));
+  QMap<QString, QString> values;
+  for (const QString& line : r.out.split(QLatin1Char('\n'), Qt::SkipEmptyParts)) {
+    values.insert(line.section(QLatin1Char(' '), 0, 0), line.section(QLatin1Char(' '), 1));
+  }
+  QCOMPARE(values.value(QStringLiteral("frames")).section(QLatin1Char(' '), 0, 0),
+           QStringLiteral("40"));
+  QCOMPARE(values.value(QStringLiteral("scans_stored")), QStringLiteral("40"));
+  // At least the last frame was drawn and timed; every figure is there and a number.
+  QVERIFY(values.value(QStringLiteral("drawn")).section(QLatin1Char(' '), 0, 0).toInt() >= 1);
+  for (const char* key : {"latency_median_ms", "latency_p95_ms", "latency_max_ms", "stall_max_ms",
+                          "frames_own_kb", "rss_peak_kb", "memory_ratio"}) {
+    bool ok = false;
+    const double value = values.value(QString::fromLatin1(key)).toDouble(&ok);
+    QVERIFY2(ok && value > 0.0, key);
+  }
+  // 40 scans of 360 float32 readings: 56 kB and their geometry, times and poses.
+  const int own_kb = values.value(QStringLiteral("frames_own_kb")).toInt();
+  QVERIFY2(own_kb >= 40 * 360 * 4 / 1024 && own_kb < 40 * 360 * 8 / 1024, qPrintable(r.out));
 }
 
 QTEST_MAIN(RobotTest)

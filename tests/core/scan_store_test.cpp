@@ -108,6 +108,39 @@ TEST(ScanStore, CopiesShareReadingsUntilOneGrows) {
   EXPECT_GT(a.bytes(), 1002 * sizeof(float));
 }
 
+TEST(ScanStore, AChunkedStoreKeepsEveryScanAcrossItsChunks) {
+  // Chunks of 2,000 readings: a 1081-beam scan fits once per chunk, a 300-beam one six times,
+  // and a scan larger than a chunk gets a chunk of its own size.
+  ScanStore store;
+  store.setChunkReadings(2000);
+  std::vector<std::vector<float>> written;
+  for (int i = 0; i < 40; ++i) {
+    std::vector<float> r = hokuyoRanges(static_cast<float>(i));
+    r.resize(i % 3 == 0 ? 1081 : i % 3 == 1 ? 300 : 2500, static_cast<float>(i));
+    store.append(kMin270, kInc270, i % 2 ? std::optional<double>(30.0) : std::nullopt, r);
+    written.push_back(std::move(r));
+    if (i == 20) {
+      // A copy taken while it grows reads as it was; the store goes on in chunks of its own.
+      const ScanStore copy = store;
+      store.append(kMin270, kInc270, 30.0, written.back());
+      ASSERT_EQ(copy.size(), 21u);
+      expectSameReadings(copy.scan(20), written[20]);
+      written.push_back(written.back());
+    }
+  }
+  ASSERT_EQ(store.size(), written.size());
+  std::size_t readings = 0;
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    expectSameReadings(store.scan(i), written[i]);
+    readings += written[i].size();
+  }
+  // The readings and a few words of geometry a scan: the chunks' spare room is not counted.
+  EXPECT_GE(store.bytes(), readings * sizeof(float));
+  EXPECT_LE(store.bytes(), readings * sizeof(float) + written.size() * 64);
+  EXPECT_EQ(store.scan(1).range_max_m, std::optional<double>(30.0));
+  EXPECT_FALSE(store.scan(0).range_max_m.has_value());
+}
+
 apfm::Run compactRun() {
   apfm::Run run;
   run.frames.resize(3);

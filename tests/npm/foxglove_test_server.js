@@ -14,6 +14,9 @@
 //   --bad              before the replay, bad messages: text that is not JSON, JSON without op,
 //                      a 5-byte binary, a message for a subscription never made, an unknown
 //                      opcode, and the first scan cut short
+//   --out-of-order N   after the N-th scan: scan N-1 again as it was (a duplicate), then scan
+//                      N-1 stamped 1 ns later (out of order: older than scan N, a stamp never
+//                      sent), then the replay goes on
 //   --only TOPIC,...   advertise only these topics of the bag
 //   --plain-http       no WebSocket at all: an HTTP server answering 200
 //   --not-foxglove     a WebSocket server whose first message is not serverInfo
@@ -22,6 +25,9 @@
 //   --synthetic HZ,BEAMS  no bag: a robot driving circles about a pillar in a 6 m square room,
 //                      live (stamped now): LaserScans of BEAMS beams at HZ, odometry at 30 Hz,
 //                      serialized by the reference CDR writer (for the screenshot and benchmark)
+//   --count N          with --synthetic: stop after N scans
+//   --speed X          with --synthetic: send X times faster than real time (the stamps still
+//                      1/HZ s apart, from the start; odometry at 30 Hz of the robot's time)
 "use strict";
 const fs = require("fs/promises");
 const http = require("http");
@@ -37,7 +43,8 @@ const SUBPROTOCOLS = { websocket: "foxglove.websocket.v1", sdk: "foxglove.sdk.v1
 
 function parseArgs(argv) {
   const a = { subprotocol: "websocket", interval: 5, downMs: 1000, dropAfter: -1, bad: false,
-              only: null, plainHttp: false, notFoxglove: false, bag: null };
+              only: null, plainHttp: false, notFoxglove: false, bag: null, outOfOrder: -1,
+              count: Infinity, speed: 0 };
   for (let i = 2; i < argv.length; ++i) {
     const k = argv[i];
     const v = () => argv[++i];
@@ -52,6 +59,9 @@ function parseArgs(argv) {
     else if (k === "--not-foxglove") a.notFoxglove = true;
     else if (k === "--synthetic") a.synthetic = v().split(",").map(Number);
     else if (k === "--exit-with-stdin") a.exitWithStdin = true;
+    else if (k === "--out-of-order") a.outOfOrder = Number(v());
+    else if (k === "--count") a.count = Number(v());
+    else if (k === "--speed") a.speed = Number(v());
     else throw new Error("unknown option " + k);
   }
   return a;
@@ -131,6 +141,7 @@ async function main() {
   let down = false;
   let timer = null;
   let badDone = false;
+  let lastScan = null;
 
   const sendBad = () => {
     for (const ws of sockets) {
@@ -157,7 +168,20 @@ async function main() {
     const m = messages[next++];
     const ch = channelOf.get(m.channelId);
     fox.sendMessage(ch, m.logTime, m.data);
-    if (scanChannels.has(ch) && ++scansSent === args.dropAfter) {
+    if (scanChannels.has(ch)) ++scansSent;
+    if (scanChannels.has(ch) && scansSent === args.outOfOrder && lastScan) {
+      fox.sendMessage(ch, lastScan.logTime, lastScan.data);
+      // CDR: 4 bytes of encapsulation, then the header's stamp (int32 sec, uint32 nanosec).
+      const later = Buffer.from(lastScan.data);
+      const le = later[1] === 1;
+      const nsec = le ? later.readUInt32LE(8) : later.readUInt32BE(8);
+      if (nsec < 999999999) {
+        if (le) later.writeUInt32LE(nsec + 1, 8); else later.writeUInt32BE(nsec + 1, 8);
+      }
+      fox.sendMessage(ch, lastScan.logTime + 1n, later);
+    }
+    if (scanChannels.has(ch)) lastScan = m;
+    if (scanChannels.has(ch) && scansSent === args.dropAfter) {
       goAway();
       return;
     }
@@ -242,8 +266,8 @@ async function synthetic(args) {
     return best > 3.5 ? Infinity : best;
   };
   const increment = (2 * Math.PI) / beams;
-  setInterval(() => {
-    const ms = Date.now();
+  let scans = 0;
+  const sendScan = (ms) => {
     const p = pose((ms - t0) / 1000);
     const ranges = new Float32Array(beams);
     for (let i = 0; i < beams; ++i) ranges[i] = range(p, p.yaw - Math.PI + i * increment);
@@ -253,9 +277,9 @@ async function synthetic(args) {
       time_increment: 0, scan_time: 1 / hz, range_min: 0.12, range_max: 3.5, ranges,
       intensities: new Float32Array(0) });
     fox.sendMessage(scanCh, BigInt(ms) * 1000000n, data);
-  }, 1000 / hz);
-  setInterval(() => {
-    const ms = Date.now();
+    ++scans;
+  };
+  const sendOdom = (ms) => {
     const p = pose((ms - t0) / 1000);
     const data = odomWriter.writeMessage({
       header: { stamp: stampOf(ms), frame_id: "odom" }, child_frame_id: "base_footprint",
@@ -265,7 +289,35 @@ async function synthetic(args) {
       twist: { twist: { linear: { x: 0.3, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0.25 } },
                covariance: new Float64Array(36) } });
     fox.sendMessage(odomCh, BigInt(ms) * 1000000n, data);
-  }, 1000 / 30);
+  };
+  if (args.speed > 0) {
+    // Faster than real time, from the first subscription: the robot's clock runs at --speed
+    // times the wall's; each scan goes with the odometry up to the first after its stamp.
+    let started = null;
+    let odoms = 0;
+    const scanMs = 1000 / hz, odomMs = 1000 / 30;
+    const tick = () => {
+      const due = Math.min(args.count, Math.floor(((Date.now() - started) * args.speed) / scanMs) + 1);
+      while (scans < due) {
+        const ms = t0 + Math.round(scans * scanMs);
+        while (t0 + Math.round(odoms * odomMs) <= ms + odomMs) sendOdom(t0 + Math.round(odoms++ * odomMs));
+        sendScan(ms);
+      }
+      if (scans >= args.count) clearInterval(timer);
+    };
+    let timer = null;
+    fox.on("subscribe", (id) => {
+      if (id !== scanCh || started !== null) return;
+      started = Date.now();
+      timer = setInterval(tick, Math.max(1, scanMs / args.speed / 2));
+    });
+  } else {
+    const scanTimer = setInterval(() => {
+      sendScan(Date.now());
+      if (scans >= args.count) clearInterval(scanTimer);
+    }, 1000 / hz);
+    setInterval(() => sendOdom(Date.now()), 1000 / 30);
+  }
   const server = http.createServer();
   const wss = new WebSocketServer({ server, handleProtocols: (p) => fox.handleProtocols(p) });
   wss.on("connection", (ws, req) => fox.handleConnection(ws, `${req.socket.remotePort}`));

@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -16,6 +17,7 @@ namespace apfm::plotter {
 namespace {
 
 const QString kRecentKey = QStringLiteral("robot/recentUrls");
+const QString kSpanKey = QStringLiteral("robot/seriesSpanS");
 constexpr int kMaxRecent = 10;
 
 }  // namespace
@@ -25,6 +27,7 @@ RobotConnectDialog::RobotConnectDialog(QWidget* parent)
       url_(new QComboBox(this)),
       scan_topic_(new QLineEdit(this)),
       odom_topic_(new QLineEdit(this)),
+      series_minutes_(new QDoubleSpinBox(this)),
       error_(new QLabel(this)) {
   setWindowTitle(tr("Connect to Robot"));
   url_->setEditable(true);
@@ -36,12 +39,21 @@ RobotConnectDialog::RobotConnectDialog(QWidget* parent)
          "ros2 launch foxglove_bridge foxglove_bridge_launch.xml (port 8765)"));
   scan_topic_->setPlaceholderText(tr("the only LaserScan, else /scan"));
   odom_topic_->setPlaceholderText(tr("the only Odometry, else /odom"));
+  series_minutes_->setRange(0.0, 24 * 60.0);
+  series_minutes_->setDecimals(1);
+  series_minutes_->setSuffix(tr(" min"));
+  series_minutes_->setSpecialValueText(tr("the whole session"));
+  series_minutes_->setValue(savedSeriesSpanS() / 60.0);
+  series_minutes_->setToolTip(
+      tr("While following the robot, the Series panel shows its last minutes; scrubbed back or "
+         "disconnected, the whole session"));
   error_->setWordWrap(true);
   error_->hide();
   auto* form = new QFormLayout;
   form->addRow(tr("Server &URL:"), url_);
   form->addRow(tr("&Scan topic:"), scan_topic_);
   form->addRow(tr("&Odometry topic:"), odom_topic_);
+  form->addRow(tr("Series over the &last:"), series_minutes_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   buttons->button(QDialogButtonBox::Ok)->setText(tr("&Connect"));
   connect(buttons, &QDialogButtonBox::accepted, this, &RobotConnectDialog::accept);
@@ -55,6 +67,13 @@ RobotConnectDialog::RobotConnectDialog(QWidget* parent)
 QString RobotConnectDialog::url() const { return url_->currentText().trimmed(); }
 QString RobotConnectDialog::scanTopic() const { return scan_topic_->text().trimmed(); }
 QString RobotConnectDialog::odomTopic() const { return odom_topic_->text().trimmed(); }
+double RobotConnectDialog::seriesSpanS() const { return series_minutes_->value() * 60.0; }
+
+double RobotConnectDialog::savedSeriesSpanS() {
+  bool ok = false;
+  const double seconds = QSettings().value(kSpanKey, 120.0).toDouble(&ok);
+  return ok && seconds >= 0.0 ? seconds : 120.0;
+}
 
 void RobotConnectDialog::accept() {
   try {
@@ -64,6 +83,7 @@ void RobotConnectDialog::accept() {
     error_->show();
     return;
   }
+  QSettings().setValue(kSpanKey, seriesSpanS());
   QDialog::accept();
 }
 

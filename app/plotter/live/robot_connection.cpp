@@ -4,6 +4,7 @@
 #include <QWebSocket>
 #include <QWebSocketHandshakeOptions>
 #include <algorithm>
+#include <chrono>
 #include <climits>
 
 #include "apfm/bag/ros_messages.h"
@@ -72,11 +73,27 @@ RobotConnection::Counts RobotConnection::counts() const {
   return counts_;
 }
 
-std::vector<apfm::Frame> RobotConnection::takeFrames() {
+std::vector<apfm::Frame> RobotConnection::takeFrames(std::vector<std::int64_t>* arrived_ns,
+                                                     std::vector<PoseFix>* poses) {
   std::lock_guard lock(mutex_);
   std::vector<apfm::Frame> out;
   out.swap(pending_);
+  if (arrived_ns) {
+    arrived_ns->clear();
+    arrived_ns->swap(pending_arrived_ns_);
+  }
+  pending_arrived_ns_.clear();
+  if (poses) {
+    poses->clear();
+    poses->swap(pending_poses_);
+  }
+  pending_poses_.clear();
   return out;
+}
+
+void RobotConnection::countDropped() {
+  std::lock_guard lock(mutex_);
+  ++counts_.dropped;
 }
 
 void RobotConnection::start() {
@@ -235,6 +252,9 @@ void RobotConnection::onText(const QString& text) {
 }
 
 void RobotConnection::onBinary(const QByteArray& data) {
+  const std::int64_t arrived_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                      std::chrono::steady_clock::now().time_since_epoch())
+                                      .count();
   apfm::bag::FoxgloveMessage message;
   try {
     message = protocol_.onBinary(std::span(reinterpret_cast<const std::byte*>(data.constData()),
@@ -271,14 +291,18 @@ void RobotConnection::onBinary(const QByteArray& data) {
     }
     release(false);
   } else if (message.kind == Kind::kScan) {
-    addScan(message);
+    addScan(message, arrived_ns);
   }
 }
 
-void RobotConnection::addScan(const apfm::bag::FoxgloveMessage& message) {
-  const std::int64_t newest = held_.empty() ? last_ns_.value_or(INT64_MIN) : held_.back().stamp_ns;
-  if (message.stamp_ns <= newest) {
-    // Sent again after a reconnect, or out of order: the timeline has it (or its place) already.
+void RobotConnection::addScan(const apfm::bag::FoxgloveMessage& message,
+                              std::int64_t arrived_ns) {
+  if (last_ns_ && message.stamp_ns <= *last_ns_) {
+    // Sent again (after a reconnect, a bridge may resend the last ones): the timeline has it. Out
+    // of order: its place in the timeline is past, so it is dropped.
+    const bool again = std::find(recent_stamps_.begin(), recent_stamps_.end(), message.stamp_ns) !=
+                       recent_stamps_.end();
+    if (!again) countDropped();
     return;
   }
   if (recording_) {
@@ -289,36 +313,26 @@ void RobotConnection::addScan(const apfm::bag::FoxgloveMessage& message) {
       emit warning(QString::fromUtf8(e.what()));
     }
   }
-  held_.push_back(HeldScan{message.stamp_ns, message.scan});
-  release(false);
-}
-
-void RobotConnection::release(bool all) {
-  // A scan waits for the odometry after its stamp so that its pose is interpolated as a bag's
-  // is (bag::poseAt); it waits no longer than the next scan, nor without an odometry channel.
-  const bool odometry = protocol_.odomChannel() != nullptr;
-  std::size_t done = 0;
-  for (; done < held_.size(); ++done) {
-    const HeldScan& held = held_[done];
-    const bool last = done + 1 == held_.size();
-    const bool pose_known = !poses_.empty() && poses_.back().t_ns >= held.stamp_ns;
-    if (!all && odometry && last && !pose_known) break;
-    makeFrame(held);
+  if (!start_ns_) start_ns_ = message.stamp_ns;
+  last_ns_ = message.stamp_ns;
+  constexpr std::size_t kRecentStamps = 256;
+  if (recent_stamps_.size() < kRecentStamps) {
+    recent_stamps_.push_back(message.stamp_ns);
+  } else {
+    recent_stamps_[recent_next_] = message.stamp_ns;
+    recent_next_ = (recent_next_ + 1) % kRecentStamps;
   }
-  held_.erase(held_.begin(), held_.begin() + static_cast<std::ptrdiff_t>(done));
-}
-
-void RobotConnection::makeFrame(const HeldScan& held) {
-  if (!start_ns_) start_ns_ = held.stamp_ns;
-  apfm::Frame frame;
-  frame.scan = held.scan;
-  frame.time_s = static_cast<double>(held.stamp_ns - *start_ns_) * 1e-9;
-  frame.pose_world = apfm::bag::poseAt(poses_, held.stamp_ns);
-  last_ns_ = held.stamp_ns;
+  HeldScan held;
+  held.stamp_ns = message.stamp_ns;
+  held.frame.scan = message.scan;
+  held.frame.time_s = static_cast<double>(message.stamp_ns - *start_ns_) * 1e-9;
+  // The odometry so far (the last pose): the window shows the frame now, and is told the
+  // interpolated pose when the odometry after the scan has come (release).
+  held.frame.pose_world = apfm::bag::poseAt(poses_, message.stamp_ns);
   if (planner_) {
     try {
       apfm::Solution solution;
-      frame = apfm::resolveFrame(frame, *planner_, solution);
+      held.frame = apfm::resolveFrame(held.frame, *planner_, solution);
     } catch (const apfm::Error& e) {
       {
         std::lock_guard lock(mutex_);
@@ -328,21 +342,57 @@ void RobotConnection::makeFrame(const HeldScan& held) {
       return;
     }
   }
-  if (recording_) {
-    try {
-      recording_->addFrame(frame, *start_ns_);
-    } catch (const apfm::Error& e) {
-      emit warning(QString::fromUtf8(e.what()));
-    }
-  }
   bool was_empty = false;
   {
     std::lock_guard lock(mutex_);
-    ++counts_.frames;
+    held.frame_number = counts_.frames++;
     if (feeds_window_) {
-      was_empty = pending_.empty();
-      pending_.push_back(std::move(frame));
+      was_empty = pending_.empty() && pending_poses_.empty();
+      pending_.push_back(held.frame);
+      pending_arrived_ns_.push_back(arrived_ns);
     }
+  }
+  if (was_empty) emit framesReady();
+  held_.push_back(std::move(held));
+  release(false);
+}
+
+void RobotConnection::release(bool all) {
+  // A scan's pose is interpolated as a bag's is (bag::poseAt) once the odometry after its stamp
+  // came; it waits no longer than the next scan, nor without an odometry channel.
+  const bool odometry = protocol_.odomChannel() != nullptr;
+  std::size_t done = 0;
+  for (; done < held_.size(); ++done) {
+    HeldScan& held = held_[done];
+    const bool last = done + 1 == held_.size();
+    const bool pose_known = !poses_.empty() && poses_.back().t_ns >= held.stamp_ns;
+    if (!all && odometry && last && !pose_known) break;
+    finishFrame(held);
+  }
+  held_.erase(held_.begin(), held_.begin() + static_cast<std::ptrdiff_t>(done));
+}
+
+void RobotConnection::finishFrame(HeldScan& held) {
+  const std::optional<apfm::Pose2D> pose = apfm::bag::poseAt(poses_, held.stamp_ns);
+  const bool moved = pose.has_value() != held.frame.pose_world.has_value() ||
+                     (pose && (pose->x_m != held.frame.pose_world->x_m ||
+                               pose->y_m != held.frame.pose_world->y_m ||
+                               pose->yaw_rad != held.frame.pose_world->yaw_rad));
+  held.frame.pose_world = pose;
+  if (recording_) {
+    try {
+      recording_->addFrame(held.frame, *start_ns_);
+    } catch (const apfm::Error& e) {
+      countDropped();
+      emit warning(QString::fromUtf8(e.what()));
+    }
+  }
+  if (!moved || !feeds_window_) return;
+  bool was_empty = false;
+  {
+    std::lock_guard lock(mutex_);
+    was_empty = pending_.empty() && pending_poses_.empty();
+    pending_poses_.push_back(PoseFix{held.frame_number, pose});
   }
   if (was_empty) emit framesReady();
 }

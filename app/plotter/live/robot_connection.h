@@ -29,9 +29,10 @@ class RobotRecording;
 /// say; a scan not newer than the last one is skipped), its pose is the odometry's at its stamp
 /// (bag::poseAt: a scan waits for the odometry after it, at most until the next scan, so that
 /// its pose is the bag's), and it is solved with the parameters
-/// (setParameters) here, on the connection's thread. Frames are recorded (setRecording) and
-/// handed to the window through takeFrames(), a queue guarded by a mutex: the window takes what
-/// came whenever it draws, never waits on the network.
+/// (setParameters) here, on the connection's thread. Frames are handed to the window through
+/// takeFrames(), a queue guarded by a mutex, as soon as they are solved (the window takes what
+/// came whenever it draws, never waits on the network, nor on the odometry: the pose follows as
+/// a fix), and recorded (setRecording) once their pose is known.
 ///
 /// The first connection must succeed: no server there, a server that is no (Foxglove) WebSocket
 /// server, one that refuses both subprotocols, or no LaserScan channel within 5 s is failed(),
@@ -53,6 +54,10 @@ class RobotConnection : public QObject {
     std::uint64_t refused = 0;     ///< messages that did not decode or solve
     std::uint64_t reconnects = 0;  ///< connections made again after one dropped
     std::uint64_t messages = 0;    ///< binary messages received
+    /// Scans received and decoded that made no frame of the output: older than the newest
+    /// scan (out of order; one sent again, of a stamp the timeline has, is no drop), or not
+    /// kept by the recording (its write failed). The window adds the frames it did not draw.
+    std::uint64_t dropped = 0;
   };
 
   RobotConnection(QUrl url, apfm::bag::TopicChoice topics, apfm::Parameters params,
@@ -70,8 +75,18 @@ class RobotConnection : public QObject {
 
   const QUrl& url() const { return url_; }
   Counts counts() const;
-  /// The frames made since the last call (moved out), oldest first.
-  std::vector<apfm::Frame> takeFrames();
+  /// A frame's pose once the odometry after its scan came (interpolated at its stamp, as a bag's
+  /// is), where it differs from the pose it was handed over with (the odometry's before it).
+  struct PoseFix {
+    std::uint64_t frame = 0;  ///< the frame's number: 0 the connection's first
+    std::optional<apfm::Pose2D> pose;
+  };
+  /// The frames made since the last call (moved out), oldest first, each handed over as soon as
+  /// its scan is solved (its pose the last odometry's so far); `arrived_ns`, when given, gets
+  /// each one's arrival (its scan's message received: steady_clock, ns), `poses` the poses fixed
+  /// since the last call, of frames handed over already or in this call.
+  std::vector<apfm::Frame> takeFrames(std::vector<std::int64_t>* arrived_ns = nullptr,
+                                      std::vector<PoseFix>* poses = nullptr);
   /// Whether takeFrames() is fed (the window's view). Off in the headless recorder.
   void setFeedsWindow(bool feeds) { feeds_window_ = feeds; }
 
@@ -107,12 +122,15 @@ class RobotConnection : public QObject {
   void scheduleReconnect();
   struct HeldScan {
     std::int64_t stamp_ns = 0;
-    apfm::Scan scan;
+    std::uint64_t frame_number = 0;
+    apfm::Frame frame;  ///< solved, its pose the odometry's before it
   };
-  void addScan(const apfm::bag::FoxgloveMessage& message);
-  /// Makes the frames of the scans held for their pose (`all`: every one, e.g. at stop).
+  void addScan(const apfm::bag::FoxgloveMessage& message, std::int64_t arrived_ns);
+  void countDropped();
+  /// Gives the scans held for their pose theirs (`all`: every one, e.g. at stop).
   void release(bool all);
-  void makeFrame(const HeldScan& held);
+  /// The frame's pose interpolated, recorded, and the window told when its pose changed.
+  void finishFrame(HeldScan& held);
   void finishRecording();
   QString socketProblem() const;
 
@@ -131,11 +149,15 @@ class RobotConnection : public QObject {
   std::vector<apfm::bag::TimedPose> poses_;  ///< odometry of the last seconds, by time
   std::optional<std::int64_t> start_ns_, last_ns_;
   std::vector<HeldScan> held_;  ///< scans waiting for the odometry after them
+  std::vector<std::int64_t> recent_stamps_;  ///< of the last frames made, a ring (duplicates)
+  std::size_t recent_next_ = 0;
   std::unique_ptr<RobotRecording> recording_;
   std::atomic<bool> feeds_window_{true};
 
   mutable std::mutex mutex_;  ///< guards pending_ and counts_
   std::vector<apfm::Frame> pending_;
+  std::vector<std::int64_t> pending_arrived_ns_;
+  std::vector<PoseFix> pending_poses_;
   Counts counts_;
 };
 

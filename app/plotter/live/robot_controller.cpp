@@ -1,6 +1,7 @@
 #include "live/robot_controller.h"
 
 #include <QAction>
+#include <algorithm>
 #include <QCoreApplication>
 #include <QFileDialog>
 #include <QLabel>
@@ -31,7 +32,8 @@ RobotController::RobotController(QMainWindow* window, RunModel* model, RunLoader
       live_(live),
       bar_(new QToolBar(tr("Robot"), window)),
       follow_action_(new QAction(tr("&Follow"), this)),
-      status_(new QLabel(window)) {
+      status_(new QLabel(window)),
+      series_span_s_(RobotConnectDialog::savedSeriesSpanS()) {
   bar_->setObjectName(QStringLiteral("robotBar"));
   follow_action_->setCheckable(true);
   follow_action_->setChecked(true);
@@ -42,6 +44,7 @@ RobotController::RobotController(QMainWindow* window, RunModel* model, RunLoader
       model_->setCurrentIndex(model_->frameCount() - 1);
       moving_ = false;
     }
+    updateSeriesSpan();
   });
   bar_->addAction(follow_action_);
   bar_->hide();
@@ -79,12 +82,29 @@ void RobotController::addFileActions(QMenu* file) {
   bar_->addAction(record_action_);
 }
 
+std::uint64_t RobotController::droppedFrames() const {
+  return dropped_ + (connection_ ? connection_->counts().dropped : connection_dropped_);
+}
+
 bool RobotController::follows() const { return follow_action_->isChecked(); }
 void RobotController::setFollow(bool follow) { follow_action_->setChecked(follow); }
+
+void RobotController::setSeriesSpanS(double seconds) {
+  series_span_s_ = std::max(0.0, seconds);
+  updateSeriesSpan();
+}
+
+void RobotController::updateSeriesSpan() {
+  const double span = connection_ && follows() ? series_span_s_ : 0.0;
+  if (span == shown_span_s_) return;
+  shown_span_s_ = span;
+  emit seriesSpanChanged(span);
+}
 
 void RobotController::chooseAndConnect() {
   RobotConnectDialog dialog(window_);
   if (dialog.exec() != QDialog::Accepted) return;
+  series_span_s_ = dialog.seriesSpanS();
   connectTo(dialog.url(), dialog.scanTopic(), dialog.odomTopic());
 }
 
@@ -123,6 +143,8 @@ void RobotController::connectTo(const QString& url_text, const QString& scan_top
   model_->setRun(std::move(run), url.toString());
   model_->setParameters(live_->parametersPanel()->parameters());
   dropped_ = 0;
+  connection_dropped_ = 0;
+  newest_arrived_ns_ = 0;
   rate_frames_ = 0;
   rate_hz_ = 0.0;
   rate_clock_.start();
@@ -169,6 +191,7 @@ void RobotController::connectTo(const QString& url_text, const QString& scan_top
   status_->show();
   status_timer_.start();
   setFollow(true);
+  updateSeriesSpan();
 }
 
 void RobotController::setRecording(const QString& path) {
@@ -184,8 +207,19 @@ void RobotController::disconnectFromRobot() {
   if (!thread_) return;
   takeFrames();
   if (connection_) {
-    // Stop runs on the connection's thread (it writes the recording there), then the thread ends.
-    QMetaObject::invokeMethod(connection_, &RobotConnection::stop, Qt::QueuedConnection);
+    // Stop runs on the connection's thread (it writes the recording there), then the thread
+    // ends; the wait is for the last counts (the connection never waits on this thread).
+    std::uint64_t dropped = 0;
+    QMetaObject::invokeMethod(
+        connection_,
+        [c = connection_, &dropped] {
+          c->stop();
+          dropped = c->counts().dropped;
+        },
+        Qt::BlockingQueuedConnection);
+    connection_dropped_ = dropped;
+    // What the stop made: the last frames' poses once every held scan was given its own.
+    takeFrames();
   }
   thread_->quit();
   thread_->wait();
@@ -205,13 +239,25 @@ void RobotController::disconnectFromRobot() {
   }
   state_text_ = tr("disconnected");
   updateStatus();
+  updateSeriesSpan();
 }
 
 void RobotController::shutdown() { disconnectFromRobot(); }
 
 void RobotController::takeFrames() {
   if (!connection_) return;
-  std::vector<apfm::Frame> frames = connection_->takeFrames();
+  std::vector<apfm::Frame> frames = connection_->takeFrames(&arrived_ns_, &pose_fixes_);
+  if (!frames.empty()) newest_arrived_ns_ = arrived_ns_.back();
+  // Frame numbers count the connection's frames, which are the model's from its first.
+  const auto applyPoses = [this] {
+    for (const RobotConnection::PoseFix& fix : pose_fixes_) {
+      if (fix.frame < static_cast<std::uint64_t>(model_->frameCount())) {
+        model_->setFramePose(static_cast<int>(fix.frame), fix.pose);
+      }
+    }
+  };
+  // Before the new frames are appended (the panels draw the path then), and after for theirs.
+  applyPoses();
   if (frames.empty()) return;
   for (apfm::Frame& frame : frames) {
     // The model solves the frame shown with the dock's values; fields of every frame would take
@@ -221,8 +267,10 @@ void RobotController::takeFrames() {
     frame.total.clear();
     frame.safe_angle_deg.reset();
     frame.obstacles.reset();
-    model_->appendFrame(std::move(frame));
+    // A LaserScan's ranges are float32: kept as a bag's are, in the model's compact store.
+    model_->appendFrame(std::move(frame), true);
   }
+  applyPoses();
   rate_frames_ += frames.size();
   if (follows()) {
     // Only the newest is drawn: the others came while the window was busy with an older one.
@@ -251,7 +299,7 @@ QString RobotController::statusText() const {
   QString text = state_text_;
   if (connection_) {
     const RobotConnection::Counts counts = connection_->counts();
-    text += tr(" · %1 frames/s · dropped %2").arg(rate_hz_, 0, 'f', 1).arg(dropped_);
+    text += tr(" · %1 frames/s · dropped %2").arg(rate_hz_, 0, 'f', 1).arg(droppedFrames());
     if (counts.refused > 0) text += tr(" · refused %1").arg(counts.refused);
     if (counts.reconnects > 0) text += tr(" · reconnects %1").arg(counts.reconnects);
     if (!recording_path_.isEmpty()) text += tr(" · recording");

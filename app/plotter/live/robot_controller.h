@@ -5,6 +5,10 @@
 #include <QString>
 #include <QTimer>
 #include <cstdint>
+#include <optional>
+
+#include "live/robot_connection.h"
+#include <vector>
 
 class QAction;
 class QLabel;
@@ -16,7 +20,6 @@ class QToolBar;
 namespace apfm::plotter {
 
 class LiveController;
-class RobotConnection;
 class RunLoader;
 class RunModel;
 
@@ -51,7 +54,16 @@ class RobotController : public QObject {
   bool isConnected() const { return connection_ != nullptr; }
   bool follows() const;
   void setFollow(bool follow);
-  std::uint64_t droppedFrames() const { return dropped_; }
+  /// The span the Series panel shows while following (seconds; 0 the whole session): the
+  /// Connect dialog's, kept in QSettings. seriesSpanChanged says what it shows now.
+  double seriesSpanS() const { return series_span_s_; }
+  void setSeriesSpanS(double seconds);
+  /// Frames received that were not drawn: they came while the window still drew an older one
+  /// (they are in the timeline), or made no frame at all (RobotConnection::Counts::dropped).
+  std::uint64_t droppedFrames() const;
+  /// When the newest frame taken arrived (its scan's message received; steady_clock ns, 0
+  /// before the first): the latency benchmark's start.
+  std::int64_t newestArrivalNs() const { return newest_arrived_ns_; }
   /// What the status bar shows about the connection ("" without one).
   QString statusText() const;
   /// Stops before the window closes.
@@ -60,6 +72,9 @@ class RobotController : public QObject {
  signals:
   /// A recording was written (`error` empty) or was not.
   void recordingDone(const QString& path, std::uint64_t frames, const QString& error);
+  /// The span the Series panel is to show now: seriesSpanS() while connected and following,
+  /// else 0 (the whole session).
+  void seriesSpanChanged(double seconds);
 
  private:
   void chooseAndConnect();
@@ -67,6 +82,7 @@ class RobotController : public QObject {
   void takeFrames();
   void updateStatus();
   void applyParameters();
+  void updateSeriesSpan();
 
   QMainWindow* window_;
   RunModel* model_;
@@ -86,6 +102,12 @@ class RobotController : public QObject {
   std::uint64_t rate_frames_ = 0;
   double rate_hz_ = 0.0;
   std::uint64_t dropped_ = 0;
+  std::uint64_t connection_dropped_ = 0;  ///< the last connection's, kept after it ends
+  std::vector<std::int64_t> arrived_ns_;
+  std::vector<RobotConnection::PoseFix> pose_fixes_;
+  std::int64_t newest_arrived_ns_ = 0;
+  double series_span_s_;
+  double shown_span_s_ = 0.0;
   bool moving_ = false;  ///< the controller moves the current frame (not the user)
 };
 

@@ -69,7 +69,7 @@ int runRobotRecordCommand(const PlotterCommandLine& command_line, QTextStream& o
   }
   nlohmann::json summary = {
       {"frames", counts.frames},
-      {"dropped", 0},
+      {"dropped", counts.dropped},
       {"refused", counts.refused},
       {"reconnects", counts.reconnects},
       {"out", record.isEmpty() ? nlohmann::json() : nlohmann::json(record.toStdString())}};

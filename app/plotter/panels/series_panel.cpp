@@ -218,9 +218,10 @@ void SeriesPanel::fillDebugChart() {
   }
   double low = INFINITY, high = -INFINITY;
   const int count = static_cast<int>(facts.frames.size());
+  const int first = std::min(firstShownFrame(), std::max(0, count - 1));
   for (qsizetype n = 0; n < wanted; ++n) {
     QList<QPointF> points;
-    for (int i = 0; i < count; ++i) {
+    for (int i = first; i < count; ++i) {
       for (const auto& [name, v] : facts.frames[static_cast<std::size_t>(i)].debug) {
         if (name != names[static_cast<std::size_t>(n)] || !std::isfinite(v)) continue;
         points.append(QPointF(i, v));
@@ -230,12 +231,12 @@ void SeriesPanel::fillDebugChart() {
     }
     c.runs[n]->setName(QString::fromStdString(names[static_cast<std::size_t>(n)]));
     c.runs[n]->setPen(QPen(Theme::runColour(static_cast<int>(n)), 1.5));
-    c.runs[n]->replace(lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
+    c.runs[n]->replace(lineEnvelope(points, first, std::max(first + 1, count - 1), kLineBuckets));
   }
   chart->legend()->setVisible(wanted > 0);
   const auto [y_min, y_max] = paddedRange(low, high);
   c.y_axis->setRange(y_min, y_max);
-  c.x_axis->setRange(0.0, std::max(1, m.frameCount() - 1));
+  c.x_axis->setRange(first, std::max(first + 1, m.frameCount() - 1));
   // A run that reports values shows them; one that does not keeps the chart as the user set it.
   if (wanted > 0 && !c.toggle->isChecked()) setMetricVisible(Debug, true);
 }
@@ -268,14 +269,17 @@ void SeriesPanel::fillChart(int metric) {
   }
   double low = INFINITY;
   double high = -INFINITY;
+  // The frames shown: all, or the recent span's (a robot followed).
+  const int first = std::min(firstShownFrame(), std::max(0, count - 1));
+  const int last = std::max(first + 1, count - 1);
   for (qsizetype r = 0; r < runs; ++r) {
     const RunFacts& facts = factsOf(static_cast<std::size_t>(r));
     const apfm::Run* other =
         r == 0 ? nullptr : &m.comparisons()[static_cast<std::size_t>(r - 1)].run;
     const bool by_index = r == 0 || m.comparisons()[static_cast<std::size_t>(r - 1)].by_index;
     QList<QPointF> points;
-    points.reserve(count);
-    for (int i = 0; i < count; ++i) {
+    points.reserve(count - first);
+    for (int i = first; i < count; ++i) {
       const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
       if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
       const auto value = valueOf(facts.frames[static_cast<std::size_t>(at)], metric);
@@ -288,7 +292,7 @@ void SeriesPanel::fillChart(int metric) {
     c.runs[r]->setPen(QPen(m.runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
     // What the plot's width can show of a long run, over the frames in view when zoomed.
     c.runs[r]->replace(zoomed ? lineEnvelope(points, c.x_axis->min(), c.x_axis->max(), kLineBuckets)
-                              : lineEnvelope(points, 0.0, std::max(1, count - 1), kLineBuckets));
+                              : lineEnvelope(points, first, last, kLineBuckets));
   }
   if (metric == SafeRate) {
     c.y_axis->setTitleText(model()->facts().rate_per_second ? tr("turn (deg/s)")
@@ -298,9 +302,10 @@ void SeriesPanel::fillChart(int metric) {
     const auto [y_min, y_max] = paddedRange(low, high);
     // Three or four round ticks: a short chart has room for no more labels.
     setNiceSpan(c.y_axis, y_min, y_max, 2.5);
-    setNiceSpan(c.x_axis, 0.0, std::max(1, count - 1), 5.0);
-    // The frames end at the last one: no empty stretch past it.
-    if (c.x_axis->max() != std::max(1, count - 1)) c.x_axis->setMax(std::max(1, count - 1));
+    setNiceSpan(c.x_axis, first, last, 5.0);
+    // The frames end at the last one (and start at the span's first): no empty stretch.
+    if (c.x_axis->max() != last) c.x_axis->setMax(last);
+    if (first > 0 && c.x_axis->min() != first) c.x_axis->setMin(first);
   }
   const bool has_values = low <= high && (metric != Clearance || any_room);
   if (has_values != c.has_values) {
@@ -317,6 +322,25 @@ void SeriesPanel::fillChart(int metric) {
 }
 
 void SeriesPanel::showRun() { fillLines(); }
+
+void SeriesPanel::setRecentSpanS(double seconds) {
+  const double span = seconds > 0.0 ? seconds : 0.0;
+  if (span == recent_span_s_) return;
+  recent_span_s_ = span;
+  fillLines();
+  showFrame();
+}
+
+int SeriesPanel::firstShownFrame() const {
+  const std::vector<FrameFacts>& frames = factsOf(0).frames;
+  if (recent_span_s_ <= 0.0 || frames.empty() || !frames.back().time_s) return 0;
+  const double from = *frames.back().time_s - recent_span_s_;
+  // Times grow frame by frame (a robot's stamps): the first at or after `from`.
+  const auto at = std::partition_point(frames.begin(), frames.end(), [from](const FrameFacts& f) {
+    return !f.time_s || *f.time_s < from;
+  });
+  return static_cast<int>(at - frames.begin());
+}
 
 // The model has measured the new frames already.
 void SeriesPanel::showAppended() { fillLines(); }

@@ -44,6 +44,13 @@ class SeriesPanel : public ChartPanel {
   QLineSeries* cursorSeries(int metric) const;
   /// The main run's facts, as series.csv writes them.
   const RunFacts& facts() const { return factsOf(0); }
+  /// Above 0: the charts show only the frames of the run's last `seconds` (by their times; a run
+  /// without times is shown whole), as for a robot's newest minutes while following it; 0, the
+  /// default, the whole run.
+  void setRecentSpanS(double seconds);
+  double recentSpanS() const { return recent_span_s_; }
+  /// The first frame the charts show: 0, or the first of the recent span.
+  int firstShownFrame() const;
 
  protected:
   void showFrame() override;
@@ -80,6 +87,7 @@ class SeriesPanel : public ChartPanel {
   std::array<MetricChart, kMetrics> charts_;
   int chart_height_ = 85;       ///< a chart's least height (pixels): its title and values
   int frame_axis_height_ = 30;  ///< what the lowest chart adds: the frame axis
+  double recent_span_s_ = 0.0;
 };
 
 }  // namespace apfm::plotter

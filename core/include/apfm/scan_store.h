@@ -26,6 +26,11 @@ class ScanStore {
  public:
   /// Makes room for `scans` scans of `readings` readings in all (a hint; never required).
   void reserve(std::size_t scans, std::size_t readings);
+  /// Grows in chunks from now on: an append that does not fit the room left starts a buffer of
+  /// at least `readings` readings instead of moving the last one to a larger place. For a store
+  /// that grows for hours (a live robot's scans), which thus never holds its readings twice
+  /// while they move, nor twice the room they need; 0 (the default) grows one buffer.
+  void setChunkReadings(std::size_t readings) { chunk_readings_ = readings; }
   /// Adds a scan at the end. Beam i points at `angle_min_rad + i * increment_rad`; a NaN
   /// reading is no return; `range_max_m` is the sensor's range, when the source gives one.
   void append(double angle_min_rad, double increment_rad, std::optional<double> range_max_m,
@@ -63,6 +68,7 @@ class ScanStore {
   /// The buffer appends go to: the last, unless it is shared (then a new one).
   Readings& ownBuffer();
   std::vector<std::shared_ptr<Readings>> buffers_;
+  std::size_t chunk_readings_ = 0;
 };
 
 }  // namespace apfm

@@ -1,0 +1,172 @@
+#include "live/robot_bench.h"
+
+#include <QApplication>
+#include <QChartView>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTimer>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "bench_percentile.h"
+#include "live/robot_controller.h"
+#include "main_window.h"
+#include "paint_watcher.h"
+#include "panels/forces_panel.h"
+#include "panels/frame_details_panel.h"
+#include "panels/room_panel.h"
+#include "panels/room_view.h"
+#include "panels/scan_panel.h"
+#include "panels/series_panel.h"
+#include "plotter_command_line.h"
+#include "run_model.h"
+
+namespace apfm::plotter {
+namespace {
+
+std::int64_t steadyNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+/// A line of /proc/self/status in kB ("VmRSS", "VmHWM"); 0 where there is none.
+long long statusKb(const char* key) {
+  QFile status(QStringLiteral("/proc/self/status"));
+  if (!status.open(QIODevice::ReadOnly)) return 0;
+  const QByteArray wanted = QByteArray(key) + ':';
+  for (const QByteArray& line : status.readAll().split('\n')) {
+    if (line.startsWith(wanted)) return line.mid(wanted.size()).trimmed().split(' ').front().toLongLong();
+  }
+  return 0;
+}
+
+QString ms(double value) { return QString::number(value, 'f', 2); }
+
+}  // namespace
+
+int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTextStream& err) {
+  const int wanted = command_line.liveBenchFrames();
+  MainWindow window;
+  window.resize(1600, 900);
+  window.show();
+  // The empty window drawn and settled: what the session adds is measured from here.
+  QElapsedTimer settle;
+  settle.start();
+  while (settle.elapsed() < 1000) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  const long long rss_empty_kb = statusKb("VmRSS");
+
+  // The panels on screen (the Series is a tab beside the Forces at first): each must have
+  // painted a frame for it to count as drawn.
+  PaintWatcher watcher;
+  QStringList watched;
+  const auto watch = [&](const QString& name, const QList<QWidget*>& group) {
+    QList<QWidget*> shown;
+    for (QWidget* widget : group) {
+      if (widget->isVisible()) shown << widget;
+    }
+    if (shown.isEmpty()) return;
+    watcher.watch(name, shown);
+    watched << name;
+  };
+  watch(QStringLiteral("scan"), {window.scanPanel()->currentView()->viewport()});
+  watch(QStringLiteral("forces"), {window.forcesPanel()->currentView()->viewport()});
+  watch(QStringLiteral("room"), {window.roomPanel()->view()->viewport()});
+  watch(QStringLiteral("details"), window.detailsPanel()->findChildren<QWidget*>());
+  QList<QWidget*> series;
+  for (int m = 0; m < SeriesPanel::kMetrics; ++m) {
+    series << window.seriesPanel()->metricView(m)->viewport();
+  }
+  watch(QStringLiteral("series"), series);
+
+  RunModel* model = window.model();
+  RobotController* robot = window.robot();
+  std::int64_t pending_arrival_ns = 0;  // of the frame shown and not yet drawn; 0: none
+  std::vector<double> latency_ms;
+  std::vector<double> gap_ms;
+  long long superseded = 0;  // shown, then replaced by a newer one before it was drawn
+  QObject::connect(model, &RunModel::frameChanged, &window, [&](int index) {
+    if (!robot->follows() || index != model->frameCount() - 1) return;
+    if (pending_arrival_ns != 0) ++superseded;
+    pending_arrival_ns = robot->newestArrivalNs();
+    watcher.reset();
+  });
+
+  // The watchdog: a 1 ms timer on the GUI thread. A gap between its ticks is a time the loop
+  // could not run (the longest is the longest stall); a tick after every panel painted the
+  // frame shown ends that frame's latency.
+  QTimer tick;
+  tick.setTimerType(Qt::PreciseTimer);
+  tick.setInterval(1);
+  std::int64_t last_tick_ns = 0;
+  std::int64_t last_frame_ns = steadyNs();
+  int last_count = 0;
+  int code = 0;
+  QObject::connect(&tick, &QTimer::timeout, &window, [&] {
+    const std::int64_t now = steadyNs();
+    if (last_tick_ns != 0 && model->frameCount() > 0) {
+      gap_ms.push_back(static_cast<double>(now - last_tick_ns) / 1e6);
+    }
+    last_tick_ns = now;
+    if (pending_arrival_ns != 0 && watcher.allPainted()) {
+      latency_ms.push_back(static_cast<double>(now - pending_arrival_ns) / 1e6);
+      pending_arrival_ns = 0;
+    }
+    if (model->frameCount() != last_count) {
+      last_count = model->frameCount();
+      last_frame_ns = now;
+    }
+    const bool done = model->frameCount() >= wanted && pending_arrival_ns == 0;
+    if (done || now - last_frame_ns > 30'000'000'000) {
+      if (!done) code = 1;
+      QCoreApplication::exit(code);
+    }
+  });
+  robot->connectTo(command_line.connectUrl(), command_line.scanTopic(), command_line.odomTopic());
+  tick.start();
+  QElapsedTimer wall;
+  wall.start();
+  QApplication::exec();
+  const double seconds = static_cast<double>(wall.elapsed()) / 1000.0;
+  const long long rss_peak_kb = statusKb("VmHWM");
+  const long long rss_end_kb = statusKb("VmRSS");
+  const std::uint64_t dropped = robot->droppedFrames();
+  robot->disconnectFromRobot();
+  if (code != 0) {
+    err << command_line.connectUrl() << ": " << model->frameCount() << " of " << wanted
+        << " frames, then none for 30 s" << Qt::endl;
+  }
+
+  const auto frames = static_cast<std::size_t>(model->frameCount());
+  const std::size_t scan_bytes = model->run().scans.bytes();
+  // A frame's own data: its compact scan, its time and its pose (x, y, yaw).
+  const std::size_t own_bytes = scan_bytes + frames * 4 * sizeof(double);
+  out << "url " << command_line.connectUrl() << '\n';
+  out << "window " << window.width() << 'x' << window.height() << " panels "
+      << watched.join(QLatin1Char(',')) << '\n';
+  out << "frames " << frames << " in " << QString::number(seconds, 'f', 1) << " s\n";
+  out << "drawn " << latency_ms.size() << " superseded " << superseded << " dropped " << dropped
+      << '\n';
+  out << "latency_median_ms " << ms(benchPercentile(latency_ms, 0.5)) << '\n';
+  out << "latency_p95_ms " << ms(benchPercentile(latency_ms, 0.95)) << '\n';
+  out << "latency_max_ms " << ms(benchPercentile(latency_ms, 1.0)) << '\n';
+  out << "stall_max_ms " << ms(benchPercentile(gap_ms, 1.0)) << '\n';
+  out << "stall_p99_ms " << ms(benchPercentile(gap_ms, 0.99)) << '\n';
+  out << "stalls_over_16ms "
+      << std::count_if(gap_ms.begin(), gap_ms.end(), [](double g) { return g > 16.0; }) << " of "
+      << gap_ms.size() << " ticks\n";
+  out << "scans_stored " << model->run().scans.size() << '\n';
+  out << "frames_own_kb " << own_bytes / 1024 << '\n';
+  out << "rss_empty_kb " << rss_empty_kb << '\n';
+  out << "rss_peak_kb " << rss_peak_kb << '\n';
+  out << "rss_end_kb " << rss_end_kb << '\n';
+  const double above = static_cast<double>(rss_peak_kb - rss_empty_kb);
+  out << "rss_above_empty_kb " << static_cast<long long>(above) << '\n';
+  out << "memory_ratio "
+      << QString::number(own_bytes ? above * 1024.0 / static_cast<double>(own_bytes) : 0.0, 'f', 3)
+      << Qt::endl;
+  return code;
+}
+
+}  // namespace apfm::plotter
