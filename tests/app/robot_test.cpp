@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QProcess>
+#include <QChartView>
 #include <QLineSeries>
 #include <QTcpServer>
 #include <QValueAxis>
