@@ -5,7 +5,9 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QTimer>
+#include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +26,13 @@
 
 namespace apfm::plotter {
 namespace {
+
+/// The calling thread's CPU time (ns): what it worked, as opposed to waited for a core.
+std::int64_t threadCpuNs() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
+}
 
 std::int64_t steadyNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -85,6 +94,7 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   std::int64_t pending_arrival_ns = 0;  // of the frame shown and not yet drawn; 0: none
   std::vector<double> latency_ms;
   std::vector<double> gap_ms;
+  std::vector<double> gap_cpu_ms;  // the GUI thread's own CPU in each gap
   long long superseded = 0;  // shown, then replaced by a newer one before it was drawn
   QObject::connect(model, &RunModel::frameChanged, &window, [&](int index) {
     if (!robot->follows() || index != model->frameCount() - 1) return;
@@ -100,15 +110,19 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   tick.setTimerType(Qt::PreciseTimer);
   tick.setInterval(1);
   std::int64_t last_tick_ns = 0;
+  std::int64_t last_tick_cpu_ns = 0;
   std::int64_t last_frame_ns = steadyNs();
   int last_count = 0;
   int code = 0;
   QObject::connect(&tick, &QTimer::timeout, &window, [&] {
     const std::int64_t now = steadyNs();
+    const std::int64_t cpu = threadCpuNs();
     if (last_tick_ns != 0 && model->frameCount() > 0) {
       gap_ms.push_back(static_cast<double>(now - last_tick_ns) / 1e6);
+      gap_cpu_ms.push_back(static_cast<double>(cpu - last_tick_cpu_ns) / 1e6);
     }
     last_tick_ns = now;
+    last_tick_cpu_ns = cpu;
     if (pending_arrival_ns != 0 && watcher.allPainted()) {
       latency_ms.push_back(static_cast<double>(now - pending_arrival_ns) / 1e6);
       pending_arrival_ns = 0;
@@ -153,6 +167,13 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   out << "latency_max_ms " << ms(benchPercentile(latency_ms, 1.0)) << '\n';
   out << "stall_max_ms " << ms(benchPercentile(gap_ms, 1.0)) << '\n';
   out << "stall_p99_ms " << ms(benchPercentile(gap_ms, 0.99)) << '\n';
+  // On a loaded machine a gap is mostly waiting for a core: the GUI thread's own work in it is
+  // what the program blocks the loop with.
+  out << "stall_cpu_max_ms " << ms(benchPercentile(gap_cpu_ms, 1.0)) << '\n';
+  out << "stall_cpu_p99_ms " << ms(benchPercentile(gap_cpu_ms, 0.99)) << '\n';
+  out << "stalls_cpu_over_16ms "
+      << std::count_if(gap_cpu_ms.begin(), gap_cpu_ms.end(), [](double g) { return g > 16.0; })
+      << '\n';
   out << "stalls_over_16ms "
       << std::count_if(gap_ms.begin(), gap_ms.end(), [](double g) { return g > 16.0; }) << " of "
       << gap_ms.size() << " ticks\n";

@@ -348,7 +348,13 @@ void RobotConnection::addScan(const apfm::bag::FoxgloveMessage& message,
     held.frame_number = counts_.frames++;
     if (feeds_window_) {
       was_empty = pending_.empty() && pending_poses_.empty();
-      pending_.push_back(held.frame);
+      // The window solves the frame it shows itself: its scan, time and pose, not the fields
+      // (ten times the scan), so that frames waiting for a busy window cost little.
+      apfm::Frame light;
+      light.scan = held.frame.scan;
+      light.time_s = held.frame.time_s;
+      light.pose_world = held.frame.pose_world;
+      pending_.push_back(std::move(light));
       pending_arrived_ns_.push_back(arrived_ns);
     }
   }

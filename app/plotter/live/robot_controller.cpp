@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
+#include <QSignalBlocker>
 #include <QMessageBox>
 #include <QStatusBar>
 #include <QThread>
@@ -259,12 +260,19 @@ void RobotController::takeFrames() {
   // Before the new frames are appended (the panels draw the path then), and after for theirs.
   applyPoses();
   if (frames.empty()) return;
-  for (apfm::Frame& frame : frames) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    apfm::Frame& frame = frames[i];
+    // The panels take a batch once (framesAppended for its last frame): each one's redrawing
+    // costs a pass over the session, which at 40 Hz, or when the window was busy, would make
+    // it fall further behind. The model's first frame is said at once (it becomes current).
+    const bool last = i + 1 == frames.size();
+    const QSignalBlocker quiet(last || model_->frameCount() == 0 ? nullptr : model_);
     // The model solves the frame shown with the dock's values; fields of every frame would take
     // ten times the scans' memory over a long session.
-    frame.repulsive.clear();
-    frame.attractive.clear();
-    frame.total.clear();
+    // (Emptied with their room: clear() would keep each frame's 17 kB of fields allocated.)
+    frame.repulsive = {};
+    frame.attractive = {};
+    frame.total = {};
     frame.safe_angle_deg.reset();
     frame.obstacles.reset();
     // A LaserScan's ranges are float32: kept as a bag's are, in the model's compact store.
