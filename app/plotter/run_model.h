@@ -136,7 +136,7 @@ class RunModel : public QObject {
   void emitComparisonChanged();
 
   apfm::Run run_;
-  apfm::Frame expanded_;  // the current frame with its scan, when run_ stores it compactly
+  apfm::Frame expanded_;         // the current frame with its scan, when run_ stores it compactly
   std::vector<float> readings_;  // a float scan's readings on their way into run_.scans
   QString source_;
   apfm::Parameters params_;

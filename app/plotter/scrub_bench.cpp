@@ -33,7 +33,6 @@ double processCpuMs() {
   return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) / 1e6;
 }
 
-
 }  // namespace
 
 int runScrubBench(const QString& path, QTextStream& out, QTextStream& err) {

@@ -4,14 +4,14 @@
 // what the server sent (scans, stamps, poses), with both subprotocol names, across a server that
 // goes away and comes back, with bad messages among the good; every error is one line, exit 2,
 // nothing written. No timed assertion: waits only bound a test that would otherwise hang.
+#include <QChartView>
 #include <QDir>
 #include <QFileInfo>
-#include <QProcess>
-#include <QChartView>
 #include <QLineSeries>
+#include <QProcess>
 #include <QTcpServer>
-#include <QValueAxis>
 #include <QTemporaryDir>
+#include <QValueAxis>
 #include <QtTest>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -414,8 +414,8 @@ void RobotTest::theWindowShowsTheRobotLive() {
     QCOMPARE(live.frames[i].pose_world.has_value(), sent.frames[i].pose_world.has_value());
     if (!sent.frames[i].pose_world) continue;
     QVERIFY2(std::abs(live.frames[i].pose_world->x_m - sent.frames[i].pose_world->x_m) < 1e-9 &&
-                 std::abs(live.frames[i].pose_world->yaw_rad -
-                          sent.frames[i].pose_world->yaw_rad) < 1e-9,
+                 std::abs(live.frames[i].pose_world->yaw_rad - sent.frames[i].pose_world->yaw_rad) <
+                     1e-9,
              qPrintable(QStringLiteral("frame %1: pose").arg(i)));
   }
   // Scrubbed back after the session, the frame shown has its scan and is solved.
@@ -439,8 +439,8 @@ void RobotTest::theSeriesShowTheLastMinutesWhileFollowing() {
   // Following: the last 0.5 s, frames 14 (1.4 s) to 19 (1.9 s), on the axis and in the line.
   QCOMPARE(series->recentSpanS(), 0.5);
   QCOMPARE(series->firstShownFrame(), 14);
-  auto* x_axis = qobject_cast<QValueAxis*>(
-      series->metricView(safe)->chart()->axes(Qt::Horizontal).front());
+  auto* x_axis =
+      qobject_cast<QValueAxis*>(series->metricView(safe)->chart()->axes(Qt::Horizontal).front());
   QVERIFY(x_axis);
   QCOMPARE(x_axis->min(), 14.0);
   QCOMPARE(x_axis->max(), 19.0);

@@ -7,8 +7,8 @@
 #include <QTimer>
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdint>
+#include <ctime>
 #include <vector>
 
 #include "bench_percentile.h"
@@ -46,7 +46,8 @@ long long statusKb(const char* key) {
   if (!status.open(QIODevice::ReadOnly)) return 0;
   const QByteArray wanted = QByteArray(key) + ':';
   for (const QByteArray& line : status.readAll().split('\n')) {
-    if (line.startsWith(wanted)) return line.mid(wanted.size()).trimmed().split(' ').front().toLongLong();
+    if (line.startsWith(wanted))
+      return line.mid(wanted.size()).trimmed().split(' ').front().toLongLong();
   }
   return 0;
 }
@@ -95,7 +96,7 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   std::vector<double> latency_ms;
   std::vector<double> gap_ms;
   std::vector<double> gap_cpu_ms;  // the GUI thread's own CPU in each gap
-  long long superseded = 0;  // shown, then replaced by a newer one before it was drawn
+  long long superseded = 0;        // shown, then replaced by a newer one before it was drawn
   QObject::connect(model, &RunModel::frameChanged, &window, [&](int index) {
     if (!robot->follows() || index != model->frameCount() - 1) return;
     if (pending_arrival_ns != 0) ++superseded;

@@ -295,8 +295,7 @@ void RobotConnection::onBinary(const QByteArray& data) {
   }
 }
 
-void RobotConnection::addScan(const apfm::bag::FoxgloveMessage& message,
-                              std::int64_t arrived_ns) {
+void RobotConnection::addScan(const apfm::bag::FoxgloveMessage& message, std::int64_t arrived_ns) {
   if (last_ns_ && message.stamp_ns <= *last_ns_) {
     // Sent again (after a reconnect, a bridge may resend the last ones): the timeline has it. Out
     // of order: its place in the timeline is past, so it is dropped.

@@ -148,7 +148,7 @@ class RobotConnection : public QObject {
   bool stopping_ = false;
   std::vector<apfm::bag::TimedPose> poses_;  ///< odometry of the last seconds, by time
   std::optional<std::int64_t> start_ns_, last_ns_;
-  std::vector<HeldScan> held_;  ///< scans waiting for the odometry after them
+  std::vector<HeldScan> held_;               ///< scans waiting for the odometry after them
   std::vector<std::int64_t> recent_stamps_;  ///< of the last frames made, a ring (duplicates)
   std::size_t recent_next_ = 0;
   std::unique_ptr<RobotRecording> recording_;

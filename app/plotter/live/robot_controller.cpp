@@ -1,17 +1,17 @@
 #include "live/robot_controller.h"
 
 #include <QAction>
-#include <algorithm>
 #include <QCoreApplication>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
-#include <QSignalBlocker>
 #include <QMessageBox>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QThread>
 #include <QToolBar>
+#include <algorithm>
 
 #include "apfm/error.h"
 #include "live/live_controller.h"

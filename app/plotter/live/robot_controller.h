@@ -6,9 +6,9 @@
 #include <QTimer>
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "live/robot_connection.h"
-#include <vector>
 
 class QAction;
 class QLabel;
