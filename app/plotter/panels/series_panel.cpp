@@ -250,7 +250,8 @@ int SeriesPanel::frameAt(double x) const {
 
 std::pair<double, double> SeriesPanel::xRange() const {
   const int last = std::max(0, model()->frameCount() - 1);
-  const double low = xOfFrame(0);
+  // The whole run, or the recent span's frames while a robot is followed.
+  const double low = xOfFrame(std::min(firstShownFrame(), last));
   const double high = xOfFrame(last);
   // A run of one frame (or of one instant) still gets an axis of some width.
   return {low, high > low ? high : low + 1.0};
@@ -289,9 +290,10 @@ void SeriesPanel::fillDebugChart() {
   double low = INFINITY, high = -INFINITY;
   const int count = static_cast<int>(facts.frames.size());
   const auto [x_min, x_max] = xRange();
+  const int first = std::min(firstShownFrame(), std::max(0, count - 1));
   for (qsizetype n = 0; n < wanted; ++n) {
     QList<QPointF> points;
-    for (int i = 0; i < count; ++i) {
+    for (int i = first; i < count; ++i) {
       for (const auto& [name, v] : facts.frames[static_cast<std::size_t>(i)].debug) {
         if (name != names[static_cast<std::size_t>(n)] || !std::isfinite(v)) continue;
         points.append(QPointF(xOfFrame(i), v));
@@ -340,6 +342,8 @@ void SeriesPanel::fillChart(int metric) {
   }
   double low = INFINITY;
   double high = -INFINITY;
+  // The frames shown: all, or the recent span's (a robot followed).
+  const int first = std::min(firstShownFrame(), std::max(0, count - 1));
   for (qsizetype r = 0; r < runs; ++r) {
     const RunFacts& facts = factsOf(static_cast<std::size_t>(r));
     const apfm::Run* other =
@@ -360,7 +364,7 @@ void SeriesPanel::fillChart(int metric) {
         if (f.time_s && *f.time_s >= x_min && *f.time_s <= x_max) add(*f.time_s, f);
       }
     } else {
-      for (int i = 0; i < count; ++i) {
+      for (int i = first; i < count; ++i) {
         const int at = other ? matchFrame(m.run(), i, *other, by_index) : i;
         if (at < 0 || at >= static_cast<int>(facts.frames.size())) continue;
         add(i, facts.frames[static_cast<std::size_t>(at)]);
@@ -408,6 +412,25 @@ void SeriesPanel::fillChart(int metric) {
 }
 
 void SeriesPanel::showRun() { fillLines(); }
+
+void SeriesPanel::setRecentSpanS(double seconds) {
+  const double span = seconds > 0.0 ? seconds : 0.0;
+  if (span == recent_span_s_) return;
+  recent_span_s_ = span;
+  fillLines();
+  showFrame();
+}
+
+int SeriesPanel::firstShownFrame() const {
+  const std::vector<FrameFacts>& frames = factsOf(0).frames;
+  if (recent_span_s_ <= 0.0 || frames.empty() || !frames.back().time_s) return 0;
+  const double from = *frames.back().time_s - recent_span_s_;
+  // Times grow frame by frame (a robot's stamps): the first at or after `from`.
+  const auto at = std::partition_point(frames.begin(), frames.end(), [from](const FrameFacts& f) {
+    return !f.time_s || *f.time_s < from;
+  });
+  return static_cast<int>(at - frames.begin());
+}
 
 // The model has measured the new frames already.
 void SeriesPanel::showAppended() { fillLines(); }

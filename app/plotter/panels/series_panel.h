@@ -53,6 +53,13 @@ class SeriesPanel : public ChartPanel {
   double xOfFrame(int index) const;
   /// The main run's frame nearest `x` (x axis units), clamped to the run.
   int frameAt(double x) const;
+  /// Above 0: the charts show only the frames of the run's last `seconds` (by their times; a run
+  /// without times is shown whole), as for a robot's newest minutes while following it; 0, the
+  /// default, the whole run.
+  void setRecentSpanS(double seconds);
+  double recentSpanS() const { return recent_span_s_; }
+  /// The first frame the charts show: 0, or the first of the recent span.
+  int firstShownFrame() const;
 
  protected:
   void showFrame() override;
@@ -96,6 +103,7 @@ class SeriesPanel : public ChartPanel {
   int frame_axis_height_ = 30;  ///< what the lowest chart adds: the frame axis
   int legend_height_ = 0;       ///< what a comparison's legend rows add to each chart
   bool x_in_seconds_ = false;   ///< see xInSeconds()
+  double recent_span_s_ = 0.0;
 };
 
 }  // namespace apfm::plotter
