@@ -22,6 +22,7 @@
 #include "error_line.h"
 #include "figure_style.h"
 #include "main_window.h"
+#include "panels/room_panel.h"
 #include "panels/scan_panel.h"
 
 namespace apfm::plotter {
@@ -61,14 +62,15 @@ struct Plan {
   std::optional<QString> theme;
   std::optional<FigureStyle> style;
   std::optional<bool> polar;
+  std::optional<bool> returns_map;
   std::optional<QByteArray> qt_state;
 };
 
 Plan readPlan(const MainWindow& window, const json& doc, const std::string& source) {
   const apfm::JsonPath root(source);
   root.object(doc);
-  root.rejectUnknownKeys(
-      doc, {"apfm_plotter_layout", "window", "docks", "theme", "style", "polar_scan", "qt_state"});
+  root.rejectUnknownKeys(doc, {"apfm_plotter_layout", "window", "docks", "theme", "style",
+                               "polar_scan", "returns_map", "qt_state"});
   const long long version =
       root.key("apfm_plotter_layout").integer(root.required(doc, "apfm_plotter_layout"), 1, 1000);
   if (version != WindowLayout::kVersion) {
@@ -119,6 +121,9 @@ Plan readPlan(const MainWindow& window, const json& doc, const std::string& sour
     plan.style = FigureStyle::fromJson(doc["style"], source + ": style", FigureStyle::screen());
   }
   if (doc.contains("polar_scan")) plan.polar = boolean(root.key("polar_scan"), doc["polar_scan"]);
+  if (doc.contains("returns_map")) {
+    plan.returns_map = boolean(root.key("returns_map"), doc["returns_map"]);
+  }
   if (doc.contains("qt_state")) {
     const apfm::JsonPath at = root.key("qt_state");
     const QByteArray text = QByteArray::fromStdString(at.string(doc["qt_state"]));
@@ -163,6 +168,7 @@ json WindowLayout::capture(const MainWindow& window) {
       {"theme", window.theme().name().toStdString()},
       {"style", window.figureStyle().toJson()},
       {"polar_scan", window.scanPanel()->isPolar()},
+      {"returns_map", window.roomPanel()->returnsMapShown()},
       {"qt_state", window.saveState(MainWindow::kDockStateVersion).toBase64().toStdString()},
   };
 }
@@ -189,6 +195,7 @@ void WindowLayout::load(MainWindow& window, const QString& path) {
   if (plan.theme) window.setTheme(Theme::byName(*plan.theme));
   if (plan.style) window.setFigureStyle(*plan.style);
   if (plan.polar) window.scanPanel()->setPolar(*plan.polar);
+  if (plan.returns_map) window.roomPanel()->setReturnsMapShown(*plan.returns_map);
 }
 
 bool WindowLayout::loadShowingErrors(MainWindow& window, const QString& path) {

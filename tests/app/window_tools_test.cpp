@@ -250,6 +250,7 @@ void WindowToolsTest::layoutComesBackFromItsFile() {
     window.resize(1200, 700);
     window.findChild<QDockWidget*>(QStringLiteral("forcesDock"))->hide();
     window.scanPanel()->setPolar(true);
+    window.roomPanel()->setReturnsMapShown(true);
     window.setTheme(Theme::byName(QStringLiteral("dark")));
     FigureStyle style = FigureStyle::screen();
     style.name = QStringLiteral("mine");
@@ -269,6 +270,7 @@ void WindowToolsTest::layoutComesBackFromItsFile() {
   WindowLayout::load(window, path);
   QVERIFY(window.findChild<QDockWidget*>(QStringLiteral("forcesDock"))->isHidden());
   QVERIFY(window.scanPanel()->isPolar());
+  QVERIFY(window.roomPanel()->returnsMapShown());
   QCOMPARE(window.theme().name(), QStringLiteral("dark"));
   QCOMPARE(window.figureStyle().name, QStringLiteral("mine"));
   QCOMPARE(window.figureStyle().tick_pt, 11.0);
