@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <ctime>
+#include <iterator>
 #include <vector>
 
 #include "bench_percentile.h"
@@ -170,6 +171,14 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   out << "stall_p99_ms " << ms(benchPercentile(gap_ms, 0.99)) << '\n';
   // On a loaded machine a gap is mostly waiting for a core: the GUI thread's own work in it is
   // what the program blocks the loop with.
+  out << "stall_cpu_median_ms " << ms(benchPercentile(gap_cpu_ms, 0.5)) << '\n';
+  // Most ticks find nothing to do: the median of the passes that did work (over 1 ms of CPU,
+  // the timer's own period) is the typical frame's cost.
+  std::vector<double> busy_cpu_ms;
+  std::copy_if(gap_cpu_ms.begin(), gap_cpu_ms.end(), std::back_inserter(busy_cpu_ms),
+               [](double g) { return g > 1.0; });
+  out << "busy_passes " << busy_cpu_ms.size() << " cpu_median_ms "
+      << ms(benchPercentile(busy_cpu_ms, 0.5)) << '\n';
   out << "stall_cpu_max_ms " << ms(benchPercentile(gap_cpu_ms, 1.0)) << '\n';
   out << "stall_cpu_p99_ms " << ms(benchPercentile(gap_cpu_ms, 0.99)) << '\n';
   out << "stalls_cpu_over_16ms "
