@@ -281,20 +281,7 @@ void FigureCheckTest::reportPagesRead() {
     if (b.what == QLatin1String("forces")) ++row;
   }
   problems.removeDuplicates();
-  // Known and not yet fixed: the slides style's fonts in a row's half-width figure elide the
-  // tick and legend labels of the scan and the forces.
-  QStringList slides_rows;
-  if (style == QLatin1String("slides")) {
-    for (const QString& p : std::as_const(problems)) {
-      if (p.endsWith(QLatin1String("is elided"))) slides_rows << p;
-    }
-    for (const QString& p : std::as_const(slides_rows)) problems.removeAll(p);
-  }
   QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
-  if (!slides_rows.isEmpty()) {
-    QEXPECT_FAIL("", "the slides style's report rows elide their labels", Continue);
-  }
-  QVERIFY2(slides_rows.isEmpty(), qPrintable(slides_rows.join(QLatin1Char('\n'))));
 }
 
 void FigureCheckTest::bagRoomHoldsRobotPathAndReturns() {

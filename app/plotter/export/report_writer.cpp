@@ -183,16 +183,28 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
     flow.paragraph(room_caption, caption, gap * 1.5);
     ++figure;
 
-    // Each chosen frame one row: scan (a) and forces (b) side by side, one caption.
+    // Each chosen frame one row: scan (a) and forces (b) side by side, one caption. A style whose
+    // figure is wider than half the page (the slides') sets its fonts for that width: its two
+    // figures go one above the other over the full width, so no label is cut to fit.
     const double half = (width - gap) / 2.0;
-    const double row_height = half * aspect;
+    const double dots_per_mm = renderer_->resolution() / 25.4;
+    const bool stacked = style_.width_mm * dots_per_mm > half * 1.05;
+    const double row_width = stacked ? width : half;
     for (const int frame : frames) {
       model_->setCurrentIndex(frame);
       const QString text = rowCaption(figure);
       const double text_height = flow.measure(text, caption, width);
-      flow.need(row_height + gap * 0.4 + text_height);
-      const QRectF left(flow.page().left(), flow.top(), half, row_height);
-      const QRectF right(left.right() + gap, flow.top(), half, row_height);
+      // Stacked, both figures and the caption share one page.
+      const double row_height =
+          stacked
+              ? std::min(row_width * aspect, (flow.page().height() - text_height - gap * 1.2) / 2.0)
+              : half * aspect;
+      const double row_total = stacked ? 2 * row_height + gap * 0.8 : row_height + gap * 0.4;
+      flow.need(row_total + text_height);
+      const QRectF left(flow.page().left(), flow.top(), row_width, row_height);
+      const QRectF right =
+          stacked ? QRectF(left.left(), left.bottom() + gap * 0.4, row_width, row_height)
+                  : QRectF(left.right() + gap, flow.top(), half, row_height);
       renderer_->paint(QStringLiteral("scan"), left.size().toSize(), painter, left);
       renderer_->paint(QStringLiteral("forces"), right.size().toSize(), painter, right);
       flow.note(left, QStringLiteral("scan"));
@@ -200,7 +212,7 @@ void ReportWriter::writePdf(const QString& path, const std::vector<int>& frames)
       painter.setFont(caption);
       painter.drawText(QRectF(left.left(), left.top(), 3 * gap, 2 * gap), QStringLiteral("(a)"));
       painter.drawText(QRectF(right.left(), right.top(), 3 * gap, 2 * gap), QStringLiteral("(b)"));
-      flow.advance(row_height + gap * 0.4);
+      flow.advance(row_total);
       flow.paragraph(text, caption, gap * 1.5);
       ++figure;
     }

@@ -14,7 +14,8 @@ class PlotRenderer;
 class RunModel;
 
 /// The report of a run a paper can use: parameters and end status, the trajectory to scale,
-/// then each chosen frame as one row (scan and forces side by side over the full width) with one
+/// then each chosen frame as one row (scan and forces side by side over the full width, or one
+/// above the other when the style's figure is wider than half the page, as the slides') with one
 /// caption, every figure numbered by the report (Figure 1, 2, ...). When the model compares runs
 /// (several FILEs), a table of the runs' outcomes follows the parameters and each row's forces
 /// figure overlays the runs, as the window and `--export` draw them. Every page has the style's
