@@ -35,6 +35,7 @@
 #include "panels/chart_context_menu.h"
 #include "panels/chart_interaction.h"
 #include "panels/panel.h"
+#include "panels/room_panel.h"
 #include "panels/room_read_out.h"
 #include "panels/room_view.h"
 #include "panels/scan_panel.h"
