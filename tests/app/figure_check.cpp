@@ -170,8 +170,10 @@ QStringList checkChartView(QChartView& view, const QString& family) {
   for (const QGraphicsItem* child : chart->childItems()) {
     const auto* legend = dynamic_cast<const ChartLegend*>(child);
     if (!legend || !shown(legend) || legend->boundingRect().height() <= 0.0) continue;
+    QStringList labels;
+    for (const QStringList& row : legend->rows()) labels << row;
     texts.append(
-        {legend->rows().value(0).join(QLatin1Char(' ')), QFont(family),
+        {labels.join(QLatin1Char(' ')), QFont(family),
          legend->deviceTransform(view.viewportTransform()).mapRect(legend->boundingRect())});
   }
   // Point labels (the safe directions' values) are painted by their series: placed as Qt
@@ -219,6 +221,32 @@ QStringList checkChartView(QChartView& view, const QString& family) {
   for (const QGraphicsItem* child : chart->childItems()) {
     if (const auto* legend = dynamic_cast<const ChartLegend*>(child); legend && shown(legend)) {
       wrapped = legend;
+    }
+  }
+  // Every series drawn with a name has its entry in whichever legend is shown (issue #28: Qt's
+  // legend beside the plot knew nothing of the series drawn off the GUI thread). Drawn: the
+  // chart's own visible series (a vector figure's markers are painted by their path item, at
+  // opacity 0) and those the off-thread item paints.
+  QList<const QAbstractSeries*> entries;
+  if (chart->legend()->isVisible()) {
+    for (QLegendMarker* marker : chart->legend()->markers()) {
+      if (marker->isVisible()) entries << marker->series();
+    }
+  }
+  if (wrapped) {
+    for (const QStringList& row : wrapped->rows()) {
+      for (const QString& label : row) {
+        for (QAbstractSeries* listed : OffThreadSeriesItem::listedSeries(chart)) {
+          if (listed->name() == label) entries << listed;
+        }
+      }
+    }
+  }
+  if (!entries.isEmpty()) {
+    for (QAbstractSeries* series : OffThreadSeriesItem::drawnSeries(chart) + chart->series()) {
+      if (series->isVisible() && !series->name().isEmpty() && !entries.contains(series)) {
+        problems << QStringLiteral("'%1' is drawn but not in the legend").arg(series->name());
+      }
     }
   }
   if (wrapped) {

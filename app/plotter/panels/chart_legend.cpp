@@ -22,13 +22,15 @@ constexpr int kChartMargin = 6;
 
 }  // namespace
 
-ChartLegend::ChartLegend(QChart* chart, bool top) : QGraphicsItem(chart), chart_(chart), top_(top) {
+ChartLegend::ChartLegend(QChart* chart, Qt::Edge side)
+    : QGraphicsItem(chart), chart_(chart), side_(side) {
   setZValue(1000.0);
 }
 
-void ChartLegend::setTop(bool top) {
-  if (top_ == top) return;
-  top_ = top;
+void ChartLegend::setSide(Qt::Edge side) {
+  if (side_ == side) return;
+  prepareGeometryChange();
+  side_ = side;
   relayout();
 }
 
@@ -82,7 +84,7 @@ QList<QList<ChartLegend::Entry>> ChartLegend::layOut(double width) const {
     if (!series->isVisible() || series->name().isEmpty()) continue;
     Entry entry{series, series->name(), 0.0};
     entry.width = sampleWidth() + gap + metrics.horizontalAdvance(entry.label);
-    if (rows.isEmpty() || (x > 0.0 && x + spacing + entry.width > width)) {
+    if (rows.isEmpty() || (x > 0.0 && (column() || x + spacing + entry.width > width))) {
       rows.append(QList<Entry>{});
       x = 0.0;
     } else if (x > 0.0) {
@@ -98,13 +100,30 @@ void ChartLegend::relayout() {
   const double width = chart_->size().width() - 2.0 * kChartMargin;
   rows_ = isVisible() && width > 0.0 ? layOut(width) : QList<QList<Entry>>{};
   const double height = rows_.isEmpty() ? 0.0 : rowHeight() * rows_.size() + 2.0;
-  if (height != height_) {
+  double widest = 0.0;
+  if (column()) {
+    for (const auto& row : std::as_const(rows_)) widest = std::max(widest, row.value(0).width);
+  } else if (!rows_.isEmpty()) {
+    widest = width;
+  }
+  if (height != height_ || widest != width_) {
     prepareGeometryChange();
     height_ = height;
+    width_ = widest;
   }
   QMargins margins(kChartMargin, kChartMargin, kChartMargin, kChartMargin);
   const int room = static_cast<int>(std::ceil(height_));
-  if (top_) {
+  if (column()) {
+    // The column and a gap of half a line before the axis' tick labels or the plot's edge.
+    const int beside =
+        rows_.isEmpty() ? 0
+                        : static_cast<int>(std::ceil(width_ + 0.5 * QFontMetricsF(font_).height()));
+    if (side_ == Qt::LeftEdge) {
+      margins.setLeft(kChartMargin + beside);
+    } else {
+      margins.setRight(kChartMargin + beside);
+    }
+  } else if (side_ == Qt::TopEdge) {
     // The top tick label is centred on the plot's top edge: half of it stands above the plot,
     // where the rows would otherwise cover it.
     const int half_label =
@@ -129,8 +148,17 @@ QList<QStringList> ChartLegend::rows() const {
 
 QRectF ChartLegend::boundingRect() const {
   const QSizeF size = chart_->size();
-  const double y = top_ ? kChartMargin : size.height() - kChartMargin - height_;
-  return QRectF(0.0, y, size.width(), height_);
+  switch (side_) {
+    case Qt::TopEdge:
+      return QRectF(0.0, kChartMargin, size.width(), height_);
+    case Qt::LeftEdge:
+      return QRectF(kChartMargin, (size.height() - height_) / 2.0, width_, height_);
+    case Qt::RightEdge:
+      return QRectF(size.width() - kChartMargin - width_, (size.height() - height_) / 2.0, width_,
+                    height_);
+    default:
+      return QRectF(0.0, size.height() - kChartMargin - height_, size.width(), height_);
+  }
 }
 
 void ChartLegend::drawSample(QPainter& painter, const QAbstractSeries* series,
@@ -182,8 +210,8 @@ void ChartLegend::paint(QPainter* painter, const QStyleOptionGraphicsItem* /*opt
     double row_width = 0.0;
     for (const Entry& entry : row) row_width += entry.width;
     row_width += spacing * static_cast<double>(row.size() - 1);
-    // Each row centred, as Qt Charts centres its legend.
-    double x = (bounds.width() - row_width) / 2.0;
+    // Each row centred, as Qt Charts centres its legend; a column's entries aligned on the left.
+    double x = column() ? bounds.left() : bounds.left() + (bounds.width() - row_width) / 2.0;
     for (const Entry& entry : row) {
       drawSample(*painter, entry.series, QRectF(x, y, sampleWidth(), rowHeight()));
       painter->setPen(text_color_);

@@ -14,19 +14,22 @@ class QChart;
 
 namespace apfm::plotter {
 
-/// A chart's legend above or below the plot that wraps onto as many rows as its entries need, so
+/// A chart's legend, above or below the plot wrapping onto as many rows as its entries need (so
 /// that no label is cut: Qt Charts' own legend lays its entries out in one row at the top or
-/// bottom and elides them ("…") when a narrow figure (a paper's column) has too little width.
-/// Its entries are the chart's visible series that have a name, each a stretch of the series'
-/// own pen (dash included, so that grayscale prints tell the fields apart), its marker for a
-/// scatter series, or a swatch of its fill for an area. The chart keeps the room it takes as a
-/// margin (relayout()).
+/// bottom and elides them, "…", when a narrow figure has too little width), or left or right of
+/// it in one column, an entry a row. Its entries are the chart's visible series that have a
+/// name, those drawn off the GUI thread included (OffThreadSeriesItem::listedSeries; Qt's own
+/// legend knows only the chart's series), each a stretch of the series' own pen (dash included,
+/// so that grayscale prints tell the fields apart), its marker for a scatter series, or a swatch
+/// of its fill for an area. The chart keeps the room it takes as a margin (relayout()).
 class ChartLegend : public QGraphicsItem {
  public:
-  /// A child of `chart`, drawn over it at `top` (else at the bottom).
-  ChartLegend(QChart* chart, bool top);
+  /// A child of `chart`, drawn over it on its `side` (Qt::TopEdge, BottomEdge, LeftEdge or
+  /// RightEdge).
+  ChartLegend(QChart* chart, Qt::Edge side);
 
-  void setTop(bool top);
+  void setSide(Qt::Edge side);
+  Qt::Edge side() const { return side_; }
   void setFont(const QFont& font);
   void setTextColor(const QColor& color);
   /// How a scatter series' entry looks (its markers' shape); circles otherwise.
@@ -35,10 +38,11 @@ class ChartLegend : public QGraphicsItem {
   /// on its entry's stretch of line; nullopt for a plain line.
   void setLineMarker(const QAbstractSeries* line, std::optional<MarkerShape> shape);
   std::optional<MarkerShape> lineMarker(const QAbstractSeries* line) const;
-  /// The chart's margins (the default plus the rows' height on the legend's side) and the rows
-  /// for the chart's width and entries now; call after the entries or the chart's size changed.
+  /// The chart's margins (the default plus the rows' height, or the column's width, on the
+  /// legend's side) and the rows for the chart's width and entries now; call after the entries
+  /// or the chart's size changed.
   void relayout();
-  /// The labels drawn, row by row (for tests and tooltips).
+  /// The labels drawn, row by row (a column has one label a row; for tests and tooltips).
   QList<QStringList> rows() const;
 
   QRectF boundingRect() const override;
@@ -51,19 +55,21 @@ class ChartLegend : public QGraphicsItem {
     double width = 0.0;
   };
 
+  bool column() const { return side_ == Qt::LeftEdge || side_ == Qt::RightEdge; }
   QList<QList<Entry>> layOut(double width) const;
   double sampleWidth() const;
   double rowHeight() const;
   void drawSample(QPainter& painter, const QAbstractSeries* series, const QRectF& box) const;
 
   QChart* chart_;
-  bool top_;
+  Qt::Edge side_;
   QFont font_;
   QColor text_color_{Qt::black};
   QHash<const QAbstractSeries*, MarkerShape> shapes_;
   QHash<const QAbstractSeries*, MarkerShape> line_markers_;
   QList<QList<Entry>> rows_;
-  double height_ = 0.0;
+  double height_ = 0.0;  ///< the rows' height, pixels
+  double width_ = 0.0;   ///< the widest row's width, pixels
 };
 
 }  // namespace apfm::plotter

@@ -21,6 +21,22 @@
 #include "panels/off_thread_series_item.h"
 
 namespace apfm::plotter {
+namespace {
+
+Qt::Edge legendSide(FigureStyle::LegendPlace place) {
+  switch (place) {
+    case FigureStyle::LegendPlace::Top:
+      return Qt::TopEdge;
+    case FigureStyle::LegendPlace::Left:
+      return Qt::LeftEdge;
+    case FigureStyle::LegendPlace::Right:
+      return Qt::RightEdge;
+    default:
+      return Qt::BottomEdge;
+  }
+}
+
+}  // namespace
 
 ChartPanel::ChartPanel(RunModel* model, const QString& title, QWidget* parent)
     : Panel(model, title, parent), stack_(new QStackedWidget(this)) {
@@ -48,7 +64,7 @@ QChartView* ChartPanel::makeChartView(QChart* chart, QWidget* parent) {
     connect(interaction, &ChartInteraction::fitted, this, &ChartPanel::fitAxes);
   }
   interactions_.append(interaction);
-  auto* legend = new ChartLegend(chart, false);
+  auto* legend = new ChartLegend(chart, Qt::BottomEdge);
   legends_.append(legend);
   connect(chart, &QGraphicsWidget::geometryChanged, this, [legend] { legend->relayout(); });
   return view;
@@ -276,29 +292,15 @@ void ChartPanel::styleCharts() {
     // A line series' legend entry is a stretch of its own pen, dash included: the fields are told
     // apart by dash in grayscale.
     legend->setMarkerShape(QLegend::MarkerShapeFromSeries);
-    // Above or below the plot the legend wraps onto rows (ChartLegend): Qt's one row cuts
-    // labels short in a narrow figure. Beside the plot Qt's column has the room it needs.
-    const bool rows = style.legend == FigureStyle::LegendPlace::Top ||
-                      style.legend == FigureStyle::LegendPlace::Bottom;
-    legend->setVisible(style.legend != FigureStyle::LegendPlace::None && !rows);
-    ChartLegend* wrapped = legends_[views_.indexOf(view)];
-    wrapped->setVisible(rows);
-    wrapped->setTop(style.legend == FigureStyle::LegendPlace::Top);
-    wrapped->setFont(legend_font);
-    wrapped->setTextColor(t.text);
-    switch (style.legend) {
-      case FigureStyle::LegendPlace::Top:
-        legend->setAlignment(Qt::AlignTop);
-        break;
-      case FigureStyle::LegendPlace::Left:
-        legend->setAlignment(Qt::AlignLeft);
-        break;
-      case FigureStyle::LegendPlace::Right:
-        legend->setAlignment(Qt::AlignRight);
-        break;
-      default:
-        legend->setAlignment(Qt::AlignBottom);
-    }
+    // The legend is ours (ChartLegend) in every place: Qt's one row cuts labels short in a
+    // narrow figure, and Qt's legend, at any place, leaves out the series drawn off the GUI
+    // thread (the forces' fields, the scan).
+    legend->setVisible(false);
+    ChartLegend* drawn = legends_[views_.indexOf(view)];
+    drawn->setVisible(style.legend != FigureStyle::LegendPlace::None);
+    drawn->setSide(legendSide(style.legend));
+    drawn->setFont(legend_font);
+    drawn->setTextColor(t.text);
     view->setBackgroundBrush(t.plot_background);
     for (QAbstractAxis* axis : chart->axes()) styleAxis(axis);
   }
