@@ -41,8 +41,9 @@ QStringList checkTexts(const QList<Text>& texts, const QRectF& figure, const QSt
 QStringList checkValueAxis(const QValueAxis& axis, const QString& where);
 
 /// A chart on display: its texts (checkTexts within the view, the wrapping legend's box counted
-/// as a text), its value axes (checkValueAxis), and Qt's legend entries drawn with the colour and
-/// dash of the series they name.
+/// as a text), its value axes (checkValueAxis), Qt's legend entries drawn with the colour and
+/// dash of the series they name, and, when a legend is shown, an entry in it for every visible
+/// series with a name (those drawn off the GUI thread too).
 QStringList checkChartView(QChartView& view, const QString& family);
 
 /// Every chart view among `panel`'s children that is shown (the Series panel has several).

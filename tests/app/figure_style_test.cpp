@@ -125,6 +125,8 @@ class FigureStyleTest : public QObject {
   void forcesVectorFiguresAreSmall();
   void vectorMarkersAreOnePathPerSeries();
   void legendLabelsAreWholeAtPaperWidth();
+  void legendBesideThePlotNamesEverySeries_data();
+  void legendBesideThePlotNamesEverySeries();
   void outcomeMeasuresAsTheNavigator();
   void comparisonReportTablesAndOverlaysTheRuns();
   void wallAheadEndIgnoresTheLastDirection();
@@ -313,6 +315,45 @@ void FigureStyleTest::legendLabelsAreWholeAtPaperWidth() {
   for (const QString& text : texts) {
     QVERIFY2(!text.contains(QChar(0x2026)) && !text.contains(QLatin1String("...")),
              qPrintable(text));
+  }
+}
+
+void FigureStyleTest::legendBesideThePlotNamesEverySeries_data() {
+  QTest::addColumn<QString>("place");
+  QTest::newRow("right (slides)") << QStringLiteral("right");
+  QTest::newRow("left") << QStringLiteral("left");
+}
+
+void FigureStyleTest::legendBesideThePlotNamesEverySeries() {
+  // Issue #28: beside the plot Qt's legend listed only the chart's own series, not the fields
+  // and the scan drawn off the GUI thread.
+  QFETCH(QString, place);
+  QTemporaryDir dir;
+  QString style = kStyles + QStringLiteral("slides.json");
+  if (place != QLatin1String("right")) {
+    QString json = QString::fromUtf8(readAll(style));
+    json.replace(QLatin1String("\"legend\": \"right\""),
+                 QStringLiteral("\"legend\": \"%1\"").arg(place));
+    QVERIFY(json.contains(place));
+    style = writeStyle(dir, QStringLiteral("beside.json"), json.toUtf8().constData());
+  }
+  const struct {
+    const char* panel;
+    QStringList labels;
+  } figures[] = {
+      {"forces", {"repulsive", "attractive", "total", "safe direction"}},
+      {"scan", {"scan", "obstacles", "threshold 1.00 m", "obstacle beams"}},
+  };
+  for (const auto& figure : figures) {
+    QTemporaryDir out;
+    const QString file =
+        exportPanel(out, style, QLatin1String(figure.panel), QStringLiteral("svg"), 15);
+    QVERIFY(!file.isEmpty());
+    const QStringList texts = svgTexts(QString::fromUtf8(readAll(file)));
+    for (const QString& label : figure.labels) {
+      QVERIFY2(texts.contains(label),
+               qPrintable(label + QStringLiteral(": ") + texts.join(QLatin1Char('|'))));
+    }
   }
 }
 

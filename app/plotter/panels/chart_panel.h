@@ -40,8 +40,8 @@ class ChartPanel : public Panel {
   bool isZoomed() const;
   /// The mouse handling of `view` (one of this panel's), or null.
   ChartInteraction* interactionOf(QChartView* view) const;
-  /// The wrapping legend of `chart` (one of this panel's): drawn when the style puts the legend
-  /// at the top or the bottom.
+  /// The legend of `chart` (one of this panel's), drawn in the style's place (Qt's own legend
+  /// stays hidden: it lists none of the series drawn off the GUI thread).
   ChartLegend* legendOf(QChart* chart) const;
 
   /// Markers as paths and the legend's samples as lines (no light-marker images) while on.
