@@ -296,6 +296,21 @@ void ChartPanel::styleCharts() {
     // narrow figure, and Qt's legend, at any place, leaves out the series drawn off the GUI
     // thread (the forces' fields, the scan).
     legend->setVisible(false);
+    // Where a panel shows Qt's legend after all (the Series panel's debug values, all the
+    // chart's own series), in the style's place.
+    switch (style.legend) {
+      case FigureStyle::LegendPlace::Top:
+        legend->setAlignment(Qt::AlignTop);
+        break;
+      case FigureStyle::LegendPlace::Left:
+        legend->setAlignment(Qt::AlignLeft);
+        break;
+      case FigureStyle::LegendPlace::Right:
+        legend->setAlignment(Qt::AlignRight);
+        break;
+      default:
+        legend->setAlignment(Qt::AlignBottom);
+    }
     ChartLegend* drawn = legends_[views_.indexOf(view)];
     drawn->setVisible(style.legend != FigureStyle::LegendPlace::None);
     drawn->setSide(legendSide(style.legend));

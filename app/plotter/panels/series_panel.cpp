@@ -418,16 +418,18 @@ void SeriesPanel::showComparison() {
 }
 
 void SeriesPanel::showLegends() {
-  // The charts are the main run's unless runs are compared: then each names the runs (in the
-  // style's place; Qt's own legend, beside the plot, would list the cursor too).
+  // The charts are the main run's unless runs are compared: then each names the runs in the
+  // style's place (ChartLegend: Qt's own legend would list the unnamed cursor too). Beside the
+  // plot the column takes width, not height.
   const bool compared = model()->runCount() > 1;
   const bool rows = figureStyle().legend == FigureStyle::LegendPlace::Top ||
                     figureStyle().legend == FigureStyle::LegendPlace::Bottom;
+  const bool shown = figureStyle().legend != FigureStyle::LegendPlace::None;
   for (MetricChart& c : charts_) {
     QChart* chart = c.view->chart();
     chart->legend()->setVisible(false);
     if (ChartLegend* legend = legendOf(chart)) {
-      legend->setVisible(compared && rows);
+      legend->setVisible(compared && shown);
       legend->relayout();
     }
   }
