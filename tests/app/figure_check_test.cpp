@@ -606,6 +606,8 @@ void FigureCheckTest::bagDetailsSayWhenAndWhere() {
   model.setRun(apfm::bag::loadRun(paper_room.toStdString()), paper_room);
   QVERIFY(!details.clockLabel()->isVisibleTo(&details));
   QVERIFY(!details.topicsLabel()->isVisibleTo(&details));
+}
+
 void FigureCheckTest::resultsRead_data() {
   QTest::addColumn<QString>("style");
   for (const char* style : {"screen", "paper", "slides"}) QTest::newRow(style) << style;
