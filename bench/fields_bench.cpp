@@ -81,7 +81,7 @@ void registerCoarse() {
   for (double increment : {200.0, 360.0}) {
     const Scan scan = coarseScan(increment);
     const std::string base =
-        "fields_coarse_" + std::to_string(static_cast<int>(increment)) + "deg_20000_beams";
+        "coarse_fields_" + std::to_string(static_cast<int>(increment)) + "deg_20000_beams";
     benchmark::RegisterBenchmark((base + "/baseline").c_str(), [ref, scan](benchmark::State& s) {
       runOne(s, *ref, scan);
     })->Unit(benchmark::kMillisecond);

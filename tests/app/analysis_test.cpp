@@ -209,7 +209,10 @@ void AnalysisTest::clickOnTheSeriesMovesTheTimeline() {
   const auto& facts = series->facts().frames;
   QTest::mouseMove(view->viewport(), at(7));
   const QString text = series->interactionOf(view)->hoverText();
-  QVERIFY2(text.startsWith(QLatin1String("time (s): ")), qPrintable(text));
+  // The axis "time (s)" reads as a time with its unit (the read-outs take units from the titles).
+  QVERIFY2(text.startsWith(QLatin1String("time: ")) &&
+               text.section(QLatin1Char('\n'), 0, 0).endsWith(QLatin1String(" s")),
+           qPrintable(text));
   QVERIFY2(text.contains(QStringLiteral("paper_room.json: %1")
                              .arg(QString::number(*facts[7].safe_angle_deg, 'g', 4))),
            qPrintable(text));

@@ -502,13 +502,18 @@ void FigureCheckTest::seriesAxisIsTimeForRunsWithTimes() {
 void FigureCheckTest::identicalScanOfASecondRunShows() {
   RunModel model;
   ScanPanel scan(&model);
+  RoomPanel room(&model);
   apfm::Run run = apfm::bag::loadRun(bag_.toStdString());
   // The same scans less the last: matched by time, the scan shown is the same as the main one's.
   apfm::Run same = run;
   same.frames.pop_back();
   model.setRun(std::move(run), bag_);
+  QCOMPARE(room.endText(), QString());  // a bag alone has no status: no end label
   model.addComparison(std::move(same), QStringLiteral("B"));
   QVERIFY(!model.comparisons().front().by_index);
+  // In a comparison every run's end is named, the main run's too (it has no status).
+  QCOMPARE(room.endText(), model.runName(0));
+  QVERIFY(!room.endText().isEmpty());
   model.setCurrentIndex(5);
   QLineSeries* other = scan.comparedScanSeries(0);
   QVERIFY(other);

@@ -442,23 +442,25 @@ void RobotTest::theSeriesShowTheLastMinutesWhileFollowing() {
   auto* x_axis =
       qobject_cast<QValueAxis*>(series->metricView(safe)->chart()->axes(Qt::Horizontal).front());
   QVERIFY(x_axis);
-  QCOMPARE(x_axis->min(), 14.0);
-  QCOMPARE(x_axis->max(), 19.0);
-  QCOMPARE(series->runSeries(safe, 0)->points().front().x(), 14.0);
-  QCOMPARE(series->runSeries(safe, 0)->points().back().x(), 19.0);
+  // A live run has times: the x axis is in seconds (frame k at its time).
+  QVERIFY(series->xInSeconds());
+  QCOMPARE(x_axis->min(), series->xOfFrame(14));
+  QCOMPARE(x_axis->max(), series->xOfFrame(19));
+  QCOMPARE(series->runSeries(safe, 0)->points().front().x(), series->xOfFrame(14));
+  QCOMPARE(series->runSeries(safe, 0)->points().back().x(), series->xOfFrame(19));
   // Scrubbed back: the whole session; Follow again: the last 0.5 s.
   window.model()->setCurrentIndex(2);
   QVERIFY(!window.robot()->follows());
   QCOMPARE(series->firstShownFrame(), 0);
-  QCOMPARE(x_axis->min(), 0.0);
-  QCOMPARE(series->runSeries(safe, 0)->points().front().x(), 0.0);
+  QCOMPARE(x_axis->min(), series->xOfFrame(0));
+  QCOMPARE(series->runSeries(safe, 0)->points().front().x(), series->xOfFrame(0));
   window.robot()->setFollow(true);
   QCOMPARE(series->firstShownFrame(), 14);
   // Not live any more: the whole session.
   window.robot()->disconnectFromRobot();
   QCOMPARE(series->recentSpanS(), 0.0);
   QCOMPARE(series->firstShownFrame(), 0);
-  QCOMPARE(x_axis->min(), 0.0);
+  QCOMPARE(x_axis->min(), series->xOfFrame(0));
 }
 
 void RobotTest::theLiveBenchReportsLatencyStallsAndMemory() {

@@ -399,7 +399,14 @@ void RoomPanel::drawEnd() {
     end = frames.back().pose_world;
   }
   const QString status = model()->statusText();
-  if (!end || status.isEmpty()) {
+  // In a comparison every run's end is named, as the compared runs' are: the main run's too,
+  // even when it has no status (a bag), or only the others would be labelled.
+  const bool comparing = !model()->comparisons().empty();
+  const QString name = comparing ? model()->runName(0) : QString();
+  const QString text = name.isEmpty() || status.isEmpty()
+                           ? name + status
+                           : QStringLiteral("%1: %2").arg(name, status);
+  if (!end || text.isEmpty()) {
     end_mark_->setPath({});
     end_text_->setText(QString());
     return;
@@ -408,7 +415,7 @@ void RoomPanel::drawEnd() {
   QPainterPath mark;
   const double radius = model()->parameters().robot_width / 2.0;
   mark.addEllipse(at, radius, radius);
-  if (meta->status == "collision") {
+  if (meta && meta->status == "collision") {
     const apfm::sim::Room* room = shownRoom();
     contact_ = room ? touchPoint(*room, *end, radius) : std::optional<QPointF>(at);
     const double s = 0.06;
@@ -420,7 +427,7 @@ void RoomPanel::drawEnd() {
     mark.addEllipse(c, s * 0.6, s * 0.6);
   }
   end_mark_->setPath(mark);
-  end_text_->setText(status);
+  end_text_->setText(text);
   end_text_->setPos(at + QPointF(radius, radius));
   stackEndLabels();
 }
@@ -484,6 +491,7 @@ void RoomPanel::showComparison() {
     others_[i].end->setFont(labelFont());
     if (last) others_[i].end->setPos(*last);
   }
+  drawEnd();  // the main run's label names it only in a comparison
   stackEndLabels();
 }
 
