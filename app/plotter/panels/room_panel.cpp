@@ -399,13 +399,11 @@ void RoomPanel::drawEnd() {
     end = frames.back().pose_world;
   }
   const QString status = model()->statusText();
-  // In a comparison every run's end is named, as the compared runs' are: the main run's too,
-  // even when it has no status (a bag), or only the others would be labelled.
+  // In a comparison every run's end is labelled, as the compared runs' are: a main run with no
+  // status (a bag) by its name, or only the others would be. (With a status the label stays
+  // short: the details and the status bar name the runs, and a paper figure is narrow.)
   const bool comparing = !model()->comparisons().empty();
-  const QString name = comparing ? model()->runName(0) : QString();
-  const QString text = name.isEmpty() || status.isEmpty()
-                           ? name + status
-                           : QStringLiteral("%1: %2").arg(name, status);
+  const QString text = status.isEmpty() && comparing ? model()->runName(0) : status;
   if (!end || text.isEmpty()) {
     end_mark_->setPath({});
     end_text_->setText(QString());
