@@ -4,6 +4,7 @@
 #include <QChartView>
 #include <QDockWidget>
 #include <QFile>
+#include <QGraphicsSimpleTextItem>
 #include <QLabel>
 #include <QLineSeries>
 #include <QMenuBar>
@@ -103,6 +104,7 @@ class AnalysisTest : public QObject {
   void comparisonMatchesByTimeOtherwise();
   void runsAreRenamedInTheDetails();
   void collisionIsMarkedAndSaid();
+  void endLabelsOfRunsEndingAlikeStackOnlyWhenBothShow();
   void wallAheadIsSaidAsPeopleReadIt();
   void frameNumberIsWrittenOneWay();
   void liveRangeAxisFollowsTheSensor();
@@ -423,6 +425,28 @@ void AnalysisTest::collisionIsMarkedAndSaid() {
   QVERIFY(std::any_of(labels.begin(), labels.end(), [](QLabel* label) {
     return label->text().contains(QStringLiteral("collision"));
   }));
+}
+
+void AnalysisTest::endLabelsOfRunsEndingAlikeStackOnlyWhenBothShow() {
+  MainWindow window;
+  openShown(window);
+  RunModel* model = window.model();
+  // A second run that ends where the first does: their labels would overlap.
+  model->addComparison(gaussianOf(model->run()), QStringLiteral("twin"));
+  RoomPanel* room = window.roomPanel();
+  QGraphicsSimpleTextItem* twin = room->comparedEndLabel(0);
+  QVERIFY(twin);
+  QVERIFY(twin->isVisible());
+  QVERIFY(!room->endText().isEmpty());
+  // Before the main run's last frame its label is hidden: the twin's takes the first row.
+  model->setCurrentIndex(model->frameCount() / 2);
+  QCOMPARE(twin->transform().dy(), 0.0);
+  // At the last frame both show: the twin's moves a row down, below the main run's.
+  model->setCurrentIndex(model->frameCount() - 1);
+  QVERIFY2(twin->transform().dy() > 0.0, qPrintable(QString::number(twin->transform().dy())));
+  // And back up when the main run's label hides again.
+  model->setCurrentIndex(0);
+  QCOMPARE(twin->transform().dy(), 0.0);
 }
 
 void AnalysisTest::wallAheadIsSaidAsPeopleReadIt() {

@@ -91,6 +91,21 @@ QStringList menuTextsAfter(const std::function<void()>& open_menu) {
   return texts;
 }
 
+/// A right button pressed at `press` and released at `release` (viewport pixels), with the
+/// platform's context-menu event at the press, as X11 sends it.
+void rightClick(QWidget* viewport, const QPoint& press_at, const QPoint& release_at) {
+  QContextMenuEvent event(QContextMenuEvent::Mouse, press_at, viewport->mapToGlobal(press_at));
+  QMouseEvent press(QEvent::MouseButtonPress, QPointF(press_at),
+                    viewport->mapToGlobal(QPointF(press_at)), Qt::RightButton, Qt::RightButton,
+                    Qt::NoModifier);
+  QApplication::sendEvent(viewport, &press);
+  QApplication::sendEvent(viewport, &event);
+  QMouseEvent release(QEvent::MouseButtonRelease, QPointF(release_at),
+                      viewport->mapToGlobal(QPointF(release_at)), Qt::RightButton, Qt::NoButton,
+                      Qt::NoModifier);
+  QApplication::sendEvent(viewport, &release);
+}
+
 }  // namespace
 
 /// What users of PlotJuggler and Foxglove expect of the window (issue 28): every chart's
@@ -152,32 +167,10 @@ void WindowToolsTest::theMenuOpensOnARightClickNotOnADrag() {
   QCOMPARE(texts,
            (QStringList{QStringLiteral("Export this chart…"), QStringLiteral("Copy image")}));
   // A right click: the platform's context-menu event at the press, the menu at the release.
-  texts = menuTextsAfter([&] {
-    QContextMenuEvent event(QContextMenuEvent::Mouse, middle, viewport->mapToGlobal(middle));
-    QMouseEvent press(QEvent::MouseButtonPress, QPointF(middle),
-                      viewport->mapToGlobal(QPointF(middle)), Qt::RightButton, Qt::RightButton,
-                      Qt::NoModifier);
-    QApplication::sendEvent(viewport, &press);
-    QApplication::sendEvent(viewport, &event);
-    QMouseEvent release(QEvent::MouseButtonRelease, QPointF(middle),
-                        viewport->mapToGlobal(QPointF(middle)), Qt::RightButton, Qt::NoButton,
-                        Qt::NoModifier);
-    QApplication::sendEvent(viewport, &release);
-  });
+  texts = menuTextsAfter([&] { rightClick(viewport, middle, middle); });
   QCOMPARE(texts.size(), 2);
   // A right drag (the Series charts pan with it) opens no menu.
-  texts = menuTextsAfter([&] {
-    QContextMenuEvent event(QContextMenuEvent::Mouse, middle, viewport->mapToGlobal(middle));
-    QMouseEvent press(QEvent::MouseButtonPress, QPointF(middle),
-                      viewport->mapToGlobal(QPointF(middle)), Qt::RightButton, Qt::RightButton,
-                      Qt::NoModifier);
-    QApplication::sendEvent(viewport, &press);
-    QApplication::sendEvent(viewport, &event);
-    const QPointF away(middle + QPoint(40, 0));
-    QMouseEvent release(QEvent::MouseButtonRelease, away, viewport->mapToGlobal(away),
-                        Qt::RightButton, Qt::NoButton, Qt::NoModifier);
-    QApplication::sendEvent(viewport, &release);
-  });
+  texts = menuTextsAfter([&] { rightClick(viewport, middle, middle + QPoint(40, 0)); });
   QVERIFY(texts.isEmpty());
 }
 

@@ -11,7 +11,6 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <cmath>
-#include <unordered_set>
 
 #include "apfm/angles.h"
 #include "apfm/sim/room.h"
@@ -20,6 +19,7 @@
 #include "panels/chart_context_menu.h"
 #include "panels/off_thread_path_item.h"
 #include "panels/room_edit_tool.h"
+#include "panels/room_marks.h"
 #include "panels/room_read_out.h"
 #include "panels/room_view.h"
 #include "room_editor.h"
@@ -36,91 +36,12 @@ OffThreadPathItem* addOffThreadPath(QGraphicsScene* scene) {
   return item;
 }
 
-/// A dot of radius `r` as an octagon: at the few pixels a hit is drawn it reads as a circle, and
-/// it is a polygon, while an ellipse is four curves to flatten (thousands a frame for a dense
-/// scan).
-void addDot(QPainterPath& path, const QPointF& centre, double r) {
-  const double s = r * 0.41421356;  // tan(22.5 deg): the octagon's half side
-  path.addPolygon(
-      QPolygonF({centre + QPointF(r, -s), centre + QPointF(r, s), centre + QPointF(s, r),
-                 centre + QPointF(-s, r), centre + QPointF(-r, s), centre + QPointF(-r, -s),
-                 centre + QPointF(-s, -r), centre + QPointF(s, -r)}));
-  path.closeSubpath();
-}
-
-QPen cosmeticPen(const QColor& color, double width_px, Qt::PenStyle style = Qt::SolidLine) {
-  QPen pen(color, width_px, style);
-  pen.setCosmetic(true);
-  return pen;
-}
-
-/// Pose of frame `frame`, or the origin for files without poses.
-apfm::Pose2D poseOf(const apfm::Frame& frame) { return frame.pose_world.value_or(apfm::Pose2D{}); }
-
-/// Calls `f` with each return of `frame`'s scan (a finite reading within the range) in the world
-/// frame at `pose` (metres).
-template <typename F>
-void forEachReturn(const apfm::Frame& frame, const apfm::Pose2D& pose, double range_max_m, F f) {
-  if (!frame.scan) return;
-  const apfm::Scan& scan = *frame.scan;
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    const double r = scan.ranges_m[i];
-    if (!(std::isfinite(r) && r > 0.0 && r <= range_max_m)) continue;
-    const double a = pose.yaw_rad + scan.angleRad(i);
-    f(QPointF(pose.x_m + r * std::cos(a), pose.y_m + r * std::sin(a)));
-  }
-}
-
-/// At most this many frames are read for the view's bounds and the returns map: a bag's hour is
-/// 36,000 scans, and a few hundred spread over it show the same walls.
-constexpr int kSampledFrames = 400;
-/// The returns map's cell (metres): about a beam's spread at a few metres.
-constexpr double kMapCellM = 0.05;
-
-void addArrow(QPainterPath& path, const QPointF& from, double angle_rad, double length_m) {
-  const QPointF tip = from + QPointF(std::cos(angle_rad), std::sin(angle_rad)) * length_m;
-  path.moveTo(from);
-  path.lineTo(tip);
-  const double head = 0.3 * length_m;
-  for (double side : {2.6, -2.6}) {
-    path.moveTo(tip);
-    path.lineTo(tip + QPointF(std::cos(angle_rad + side), std::sin(angle_rad + side)) * head);
-  }
-}
-
-std::optional<QPointF> touchPoint(const apfm::sim::Room& room, const apfm::Pose2D& pose,
-                                  double radius_m) {
-  // The rim point of the robot's disc nearest any shape: where it touched.
-  std::optional<QPointF> best;
-  double best_gap = INFINITY;
-  for (int step = 0; step < 360; step += 2) {
-    const double a = apfm::degToRad(step);
-    const Eigen::Vector2d rim(pose.x_m + radius_m * std::cos(a), pose.y_m + radius_m * std::sin(a));
-    const double gap = room.clearance(rim);
-    if (gap < best_gap) {
-      best_gap = gap;
-      best = QPointF(rim.x(), rim.y());
-    }
-  }
-  return best;
-}
-
-/// The path through every pose of `run`, in frame order (empty without poses).
-QPainterPath trajectoryOf(const apfm::Run& run) {
-  QPainterPath path;
-  bool first = true;
-  for (const apfm::Frame& frame : run.frames) {
-    if (!frame.pose_world) continue;
-    const QPointF p(frame.pose_world->x_m, frame.pose_world->y_m);
-    if (first) {
-      path.moveTo(p);
-    } else {
-      path.lineTo(p);
-    }
-    first = false;
-  }
-  return path;
-}
+using room_marks::addArrow;
+using room_marks::addDot;
+using room_marks::cosmeticPen;
+using room_marks::poseOf;
+using room_marks::touchPoint;
+using room_marks::trajectoryOf;
 
 }  // namespace
 
@@ -323,55 +244,16 @@ void RoomPanel::drawReturnsMap() {
     map_->setPath({});
     return;
   }
-  const apfm::Run& run = model()->run();
-  const int stride = std::max(1, (index + 1) / kSampledFrames);
-  std::unordered_set<std::int64_t> cells;
-  QPainterPath map;
-  apfm::Frame scratch;
-  for (int i = index; i >= 0; i -= stride) {
-    const apfm::Frame& f = run.frameAt(static_cast<std::size_t>(i), scratch);
-    if (!f.pose_world) continue;
-    const double range_max =
-        effectiveRangeMax(f, model()->parameters(), model()->hasRunParameters());
-    forEachReturn(f, *f.pose_world, range_max, [&](const QPointF& p) {
-      const auto cx = static_cast<std::int64_t>(std::floor(p.x() / kMapCellM));
-      const auto cy = static_cast<std::int64_t>(std::floor(p.y() / kMapCellM));
-      if (!cells.insert((cx << 32) ^ (cy & 0xffffffff)).second) return;
-      map.addRect(QRectF(cx * kMapCellM, cy * kMapCellM, kMapCellM, kMapCellM));
-    });
-  }
-  map_cells_ = static_cast<int>(cells.size());
-  map_->setPath(map);
+  map_->setPath(room_marks::returnsMap(model()->run(), index, model()->parameters(),
+                                       model()->hasRunParameters(), &map_cells_));
 }
 
 QRectF RoomPanel::homeBounds() {
   QRectF bounds = room_.bounds().united(rebuildFullPath());
   if (!room_.isEmpty() || !model()->extents().has_poses) return bounds;
   // No room: what the robot saw is the room, so the view holds the returns too.
-  const apfm::Run& run = model()->run();
-  const int count = model()->frameCount();
-  const int stride = std::max(1, count / kSampledFrames);
-  apfm::Frame scratch;
-  double left = bounds.left(), right = bounds.right(), top = bounds.top(), bottom = bounds.bottom();
-  bool any = !bounds.isNull();
-  for (int i = 0; i < count; i += stride) {
-    const apfm::Frame& f = run.frameAt(static_cast<std::size_t>(i), scratch);
-    if (!f.pose_world || !f.scan) continue;
-    const double range_max =
-        effectiveRangeMax(f, model()->parameters(), model()->hasRunParameters());
-    forEachReturn(f, *f.pose_world, range_max, [&](const QPointF& p) {
-      if (!any) {
-        left = right = p.x();
-        top = bottom = p.y();
-        any = true;
-      }
-      left = std::min(left, p.x());
-      right = std::max(right, p.x());
-      top = std::min(top, p.y());
-      bottom = std::max(bottom, p.y());
-    });
-  }
-  return any ? QRectF(QPointF(left, top), QPointF(right, bottom)) : bounds;
+  return room_marks::withReturns(bounds, model()->run(), model()->frameCount(),
+                                 model()->parameters(), model()->hasRunParameters());
 }
 
 void RoomPanel::updateHint() {
@@ -386,6 +268,10 @@ void RoomPanel::updateHint() {
 
 QGraphicsPathItem* RoomPanel::comparedPath(int position) const {
   return position >= 0 && position < others_.size() ? others_[position].path : nullptr;
+}
+
+QGraphicsSimpleTextItem* RoomPanel::comparedEndLabel(int position) const {
+  return position >= 0 && position < others_.size() ? others_[position].end : nullptr;
 }
 
 void RoomPanel::drawEnd() {
@@ -446,7 +332,8 @@ void RoomPanel::stackEndLabels() {
   for (qsizetype i = 0; i < labels.size(); ++i) {
     int rows = 0;
     for (qsizetype j = 0; j < i; ++j) {
-      if (labels[j]->text().isEmpty()) continue;
+      // A hidden label (the main run's before its last frame) takes no row.
+      if (labels[j]->text().isEmpty() || !labels[j]->isVisible()) continue;
       if (QLineF(labels[j]->pos(), labels[i]->pos()).length() < near) ++rows;
     }
     labels[i]->setTransform(QTransform::fromTranslate(0.0, rows * row));
@@ -576,7 +463,10 @@ void RoomPanel::showFrame() {
   // The end is marked on the frame where the run ended.
   const bool at_end = index == model()->frameCount() - 1;
   end_mark_->setVisible(at_end);
-  end_text_->setVisible(at_end);
+  if (end_text_->isVisible() != at_end) {
+    end_text_->setVisible(at_end);
+    stackEndLabels();  // the compared runs' labels below it move up or down a row
+  }
   const auto& compared = model()->comparisons();
   for (qsizetype i = 0; i < others_.size() && i < static_cast<qsizetype>(compared.size()); ++i) {
     const ComparedRun& run = compared[static_cast<std::size_t>(i)];

@@ -47,6 +47,8 @@ class RoomPanel : public Panel {
   QString endText() const;
   /// The trajectory drawn for compared run `position`, null past the end.
   QGraphicsPathItem* comparedPath(int position) const;
+  /// The label at the end of compared run `position`'s path, null past the end.
+  QGraphicsSimpleTextItem* comparedEndLabel(int position) const;
   /// The robot's disc in the world (metres), null when no robot is drawn (a frame without pose).
   QRectF robotRect() const;
   /// The bounds of the path drawn so far, and of the current scan's returns (world, metres).
