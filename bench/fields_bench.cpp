@@ -2,6 +2,8 @@
 // scans of rooms with 0 to 12 obstacles, one scan per iteration, cycling through 130 scans.
 #include <benchmark/benchmark.h>
 
+#include <sstream>
+
 #include "apfm/angles.h"
 #include "apfm/bench/room_scans.h"
 #include "apfm/method_registry.h"
@@ -51,9 +53,11 @@ void registerAll() {
   }
 }
 
-// Issue 29: a scan whose increment stays coarse modulo a turn (200 degrees: the beams repeat
-// every 9) with an obstacle every few beams, one obstacle per 4 of its 20,000 beams: the literal
-// formula costs beams x obstacles, ours the period x obstacles plus the beams.
+// Issue 29: a scan whose increment stays coarse modulo a turn with an obstacle every few beams,
+// one obstacle per 4 of its 20,000 beams: the literal formula costs beams x obstacles. 200 and
+// 360 degrees repeat their angles (every 9 beams, every beam): ours costs the period x obstacles
+// plus the beams. 200.123 and -137.5 degrees repeat none: ours splits the beams into a few
+// strides that each advance by a fine step, so it costs what a fine scan does.
 Scan coarseScan(double increment_deg) {
   Scan scan;
   scan.angle_min_rad = -kPi;
@@ -78,10 +82,11 @@ void registerCoarse() {
   Parameters params;
   std::shared_ptr<const Planner> ref = makeReferencePlanner(params);
   std::shared_ptr<const Planner> fast = makePlanner(params);
-  for (double increment : {200.0, 360.0}) {
+  for (double increment : {200.0, 360.0, 200.123, -137.5}) {
     const Scan scan = coarseScan(increment);
-    const std::string base =
-        "coarse_fields_" + std::to_string(static_cast<int>(increment)) + "deg_20000_beams";
+    std::ostringstream name;
+    name << "coarse_fields_" << increment << "deg_20000_beams";
+    const std::string base = name.str();
     benchmark::RegisterBenchmark((base + "/baseline").c_str(), [ref, scan](benchmark::State& s) {
       runOne(s, *ref, scan);
     })->Unit(benchmark::kMillisecond);

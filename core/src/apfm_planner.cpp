@@ -35,12 +35,28 @@ double negligibleX(const Kernel& kernel) {
 
 constexpr std::size_t kTotalChunk = 32;
 
-// Whether an increment reduced modulo a turn is too coarse for the runs (addObstacleField).
-bool coarseIncrement(double increment_rad) {
-  const double increment =
-      std::abs(increment_rad) <= kPi / 8.0 ? increment_rad : wrapAngle(increment_rad);
-  const double step = std::abs(increment);
-  return !(step <= kPi / 8.0) || !(step > 0.0);
+// Beams split into `beams` interleaved sets (set r holds beams r, r + beams, r + 2 beams, ...)
+// whose angles each advance by `step_rad` modulo a turn, with 0 < |step| <= pi/8: fine enough
+// for the runs (addObstacleField). One set when the increment is fine, or fine modulo a turn.
+struct Stride {
+  std::size_t beams = 0;  ///< 0: no stride up to kMaxStride makes the step fine
+  double step_rad = NAN;
+};
+
+// Dirichlet's approximation theorem: for every increment some p <= 16 has p x increment within
+// 1/17 of a turn (21.2 degrees) of a whole number of turns, so the search always succeeds for
+// a finite increment unless that p makes whole turns exactly (the step is then 0: anglePeriod's
+// case) or the scan has fewer than p beams (the literal formula costs nothing there).
+constexpr std::size_t kMaxStride = 16;
+Stride fineStride(double increment_rad, std::size_t beams) {
+  auto fine = [](double step) { return std::abs(step) <= kPi / 8.0 && step != 0.0; };
+  // A fine increment is used as it is, so that the runs lay beam i where angleRad(i) does.
+  if (fine(increment_rad)) return {1, increment_rad};
+  for (std::size_t p = 1; p <= std::min(kMaxStride, beams); ++p) {
+    const double step = wrapAngle(static_cast<double>(p) * increment_rad);
+    if (fine(step)) return {p, step};
+  }
+  return {};
 }
 
 // The smallest p <= kMaxPeriod for which p increments make whole turns to the precision of the
@@ -136,13 +152,18 @@ void ApfmPlanner::solveInto(const Scan& scan, Solution& out) const {
   setAmplitudes(out.obstacles, kernel_, params_.range_max);
 
   out.repulsive.assign(n, 0.0);
-  const std::size_t period = coarseIncrement(scan.increment_rad) && !out.obstacles.empty()
-                                 ? anglePeriod(scan.increment_rad, n)
-                                 : 0;
+  const Stride stride = fineStride(scan.increment_rad, n);
+  const std::size_t period =
+      stride.beams != 1 && !out.obstacles.empty() ? anglePeriod(scan.increment_rad, n) : 0;
   if (period > 0) {
     addPeriodicFields(scan, out.obstacles, period, out.repulsive);
+  } else if (stride.beams > 1 && !out.obstacles.empty()) {
+    addStridedFields(scan, out.obstacles, stride.beams, stride.step_rad, out.repulsive);
   } else {
-    for (const Obstacle& o : out.obstacles) addObstacleField(scan, o, out.repulsive);
+    for (const Obstacle& o : out.obstacles) {
+      // No stride (stride.beams == 0, a NaN step) takes the literal formula beam by beam.
+      addObstacleField(scan, o, 0, 1, stride.step_rad, out.repulsive);
+    }
   }
   if (n == 0) {
     out.safe_index = 0;
@@ -205,32 +226,54 @@ void ApfmPlanner::addPeriodicFields(const Scan& scan, const std::vector<Obstacle
   for (std::size_t i = period; i < repulsive.size(); ++i) repulsive[i] = repulsive[i - period];
 }
 
-void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
+void ApfmPlanner::addStridedFields(const Scan& scan, const std::vector<Obstacle>& obstacles,
+                                   std::size_t stride, double step_rad,
                                    std::vector<double>& repulsive) const {
-  if (o.amplitude == 0.0) return;
   const std::size_t n = repulsive.size();
-  // The field depends on beam angles only modulo a turn: an increment of 359.99 degrees lays the
-  // beams where -0.01 degrees does, so the runs below serve it too (the literal formula would
-  // cost every beam for every obstacle, quadratic in the beams).
-  const double increment = std::abs(scan.increment_rad) <= kPi / 8.0
-                               ? scan.increment_rad
-                               : wrapAngle(scan.increment_rad);
-  const double step = std::abs(increment);
+  // Set r's beams side by side in `grouped`, from offset r * (n / stride) + min(r, n % stride):
+  // the first n % stride sets have one beam more. Each obstacle's field goes to every set in
+  // turn, so each beam sums the obstacles in their order, as the literal formula does.
+  thread_local std::vector<double> grouped;
+  grouped.assign(n, 0.0);
+  const std::size_t shortest = n / stride, longer = n % stride;
+  auto set = [&](std::size_t r) {
+    return std::span<double>(grouped.data() + r * shortest + std::min(r, longer),
+                             shortest + (r < longer ? 1 : 0));
+  };
+  for (const Obstacle& o : obstacles) {
+    for (std::size_t r = 0; r < stride; ++r) addObstacleField(scan, o, r, stride, step_rad, set(r));
+  }
+  for (std::size_t r = 0; r < stride; ++r) {
+    const std::span<const double> values = set(r);
+    for (std::size_t j = 0; j < values.size(); ++j) repulsive[r + j * stride] = values[j];
+  }
+}
+
+void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o, std::size_t first,
+                                   std::size_t stride, double step_rad,
+                                   std::span<double> out) const {
+  if (o.amplitude == 0.0) return;
+  const std::size_t n = out.size();
+  const double step = std::abs(step_rad);
   const double dx = step / o.sigma_rad;
-  if (!(o.sigma_rad > 0.0) || !(step <= kPi / 8.0) || !(step > 0.0) || !std::isfinite(dx)) {
-    // Too few beams per turn for runs to pay off, or a degenerate sigma: the literal formula.
-    for (std::size_t i = 0; i < n; ++i) {
-      repulsive[i] += obstacleFieldAt(o, kernel_, scan.angleRad(i));
+  if (!(step > 0.0) || !(o.sigma_rad > 0.0) || !std::isfinite(dx)) {
+    // No fine stride (a non-finite or zero increment, or fewer beams than the stride would
+    // need: a NaN step) or a degenerate sigma: the literal formula.
+    for (std::size_t j = 0; j < n; ++j) {
+      out[j] += obstacleFieldAt(o, kernel_, scan.angleRad(first + j * stride));
     }
     return;
   }
+  // The set's beams lie at angleRad(first) + i * step_rad modulo a turn: with one set, a step
+  // wrapped from an increment of 359.99 degrees lays them where -0.01 degrees does; with 9, an
+  // increment of 200.123 degrees advances each set by 9 x 200.123 - 5 turns = 1.107 degrees.
   // Measured along the sweep, beam i lies b + i * step past the obstacle's centre. Its wrapped
   // distance |wrap(theta_k - theta_i)| is the distance from b + i * step to the nearest multiple
   // of 2 pi: lobe m owns (2 pi m - pi, 2 pi m + pi], and inside it the distance is
   // |i - q| * step, q the lobe centre's fractional beam index. So each lobe is two evenly spaced
   // runs, one approaching the centre and one leaving it.
-  const double b =
-      increment > 0.0 ? scan.angle_min_rad - o.center_rad : o.center_rad - scan.angle_min_rad;
+  const double start = scan.angleRad(first);
+  const double b = step_rad > 0.0 ? start - o.center_rad : o.center_rad - start;
   const double reach = negligible_x_ * o.sigma_rad;
   const bool whole_lobes = !(reach < kPi);
   auto boundary = [](double m) { return kTwoPi * m + kPi; };  // one expression: lobes tile exactly
@@ -241,7 +284,7 @@ void ApfmPlanner::addObstacleField(const Scan& scan, const Obstacle& o,
   };
   const double m_first = std::floor((b - kPi) * (1.0 / kTwoPi));
   const double m_last = std::ceil((b + static_cast<double>(n) * step + kPi) * (1.0 / kTwoPi));
-  double* rep = repulsive.data();
+  double* rep = out.data();
   // The runs go to the kernel in batches, so that it finds its powers of the step once per
   // obstacle instead of once per run; a scan of one turn has three or four.
   constexpr std::size_t kBatch = 8;

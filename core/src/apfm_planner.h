@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <mutex>
+#include <span>
 #include <vector>
 
 #include "apfm/kernel.h"
@@ -38,8 +39,17 @@ class ApfmPlanner final : public Planner {
   /// Copies the scan geometry's angles and attractive field into `out`; true when that field is
   /// finite everywhere.
   bool copyGeometry(const Scan& scan, Solution& out) const;
-  APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o,
-                                      std::vector<double>& repulsive) const;
+  /// Adds obstacle `o`'s field to out[j] for the beams first + j * stride, whose angles advance by
+  /// `step_rad` modulo a turn (0 < |step_rad| <= pi/8, else the literal formula beam by beam).
+  APFM_HOT_LOOP void addObstacleField(const Scan& scan, const Obstacle& o, std::size_t first,
+                                      std::size_t stride, double step_rad,
+                                      std::span<double> out) const;
+  /// The repulsive field of a coarse scan that repeats no angle (200.123 degrees): the beams
+  /// split into `stride` interleaved sets whose angles each advance by the fine `step_rad`
+  /// (stride x increment modulo a turn), each set laid down by the runs as a fine scan is and
+  /// mapped back to beam order, so it costs what a fine scan of as many beams does.
+  void addStridedFields(const Scan& scan, const std::vector<Obstacle>& obstacles,
+                        std::size_t stride, double step_rad, std::vector<double>& repulsive) const;
   /// The repulsive field of a coarse scan whose beams repeat their angles every `period` beams
   /// (an increment of 200 degrees every 9, of 360 every beam): each obstacle's field at the
   /// period's angles, then copied along the scan, so linear in beams plus obstacles x period.

@@ -144,6 +144,51 @@ TEST(FastPlanner, MatchesReferenceOnCoarseAndMultiTurnScans) {
   compareOn({400, 5.0, 720.0}, 5, 21);
 }
 
+// Issue 29: increments that stay coarse modulo a turn and repeat no angle within 360 beams. The
+// beams split into interleaved sets (every 9th for 200.123 degrees, every 8th for -137.5, every
+// 9th for 1000.7) whose angles each advance by a fine step; beam counts that are no multiple of
+// the stride give sets of unequal length.
+TEST(FastPlanner, MatchesReferenceOnCoarseScansThatRepeatNoAngle) {
+  compareOn({2000, -179.0, 200.123}, 5, 22);
+  compareOn({2003, 37.0, -200.123}, 5, 23);
+  compareOn({1001, 180.0, -137.5}, 5, 24);
+  compareOn({1500, -90.0, 1000.7}, 5, 25);
+  compareOn({997, 0.0, 359.99}, 5, 26);
+  compareOn({500, -179.0, 22.6}, 5, 27);  // just coarser than a fine step: stride 16
+  compareOn({500, 10.0, -157.3}, 5, 28);
+  compareOn({4000, 3.0, 3000.123}, 5, 29);  // eight turns and a third a beam
+}
+
+TEST(FastPlanner, MatchesReferenceOnSmallCoarseScans) {
+  std::uint64_t seed = 30;
+  for (std::size_t beams = 2; beams <= 10; ++beams) {
+    for (double increment : {200.123, -137.5, 1000.7, 359.99, 22.6, 200.0}) {
+      compareOn({beams, -179.0, increment}, 20, seed++);
+    }
+  }
+}
+
+// One obstacle on a strided scan: its field peaks at its own beam and nowhere else, so a set
+// mapped back to the wrong beams (or shifted by one) cannot match the reference.
+TEST(FastPlanner, StridedFieldsLandOnTheirOwnBeams) {
+  for (const std::string& kernel : kernelNames()) {
+    Parameters params;
+    params.kernel = kernel;
+    const auto fast = makePlanner(params);
+    const auto ref = makeReferencePlanner(params);
+    for (std::size_t blocked : {0u, 1u, 8u, 9u, 500u, 1000u}) {
+      Scan scan{degToRad(-179.0), degToRad(200.123), std::vector<double>(1001, NAN), {}};
+      scan.ranges_m[blocked] = 0.4;
+      const Solution expected = ref->solve(scan);
+      const Solution got = fast->solve(scan);
+      expectSameSolution(got, expected, kernel + " blocked beam " + std::to_string(blocked));
+      const auto peak = std::max_element(got.repulsive.begin(), got.repulsive.end());
+      EXPECT_EQ(static_cast<std::size_t>(peak - got.repulsive.begin()), blocked) << kernel;
+      EXPECT_GT(*peak - *std::min_element(got.repulsive.begin(), got.repulsive.end()), 1.0);
+    }
+  }
+}
+
 TEST(FastPlanner, MatchesReferenceOnTenThousandBeams) {
   compareOn({10000, -180.0 + 0.036, 0.036}, 5, 12);
   compareOn({10000, -180.0 + 0.036, 0.036}, 5, 13, /*robot_width=*/0.0);  // tiny sigmas
