@@ -56,8 +56,8 @@ void registerAll() {
 // Issue 29: a scan whose increment stays coarse modulo a turn with an obstacle every few beams,
 // one obstacle per 4 of its 20,000 beams: the literal formula costs beams x obstacles. 200 and
 // 360 degrees repeat their angles (every 9 beams, every beam): ours costs the period x obstacles
-// plus the beams. 200.123 and -137.5 degrees repeat none: ours splits the beams into a few
-// strides that each advance by a fine step, so it costs what a fine scan does.
+// plus the beams. 200.123 degrees and the golden angle (-137.5078) repeat none: ours splits the
+// beams into a few strides that each advance by a fine step, so it costs what a fine scan does.
 Scan coarseScan(double increment_deg) {
   Scan scan;
   scan.angle_min_rad = -kPi;
@@ -82,7 +82,7 @@ void registerCoarse() {
   Parameters params;
   std::shared_ptr<const Planner> ref = makeReferencePlanner(params);
   std::shared_ptr<const Planner> fast = makePlanner(params);
-  for (double increment : {200.0, 360.0, 200.123, -137.5}) {
+  for (double increment : {200.0, 360.0, 200.123, -137.50776405003785}) {
     const Scan scan = coarseScan(increment);
     std::ostringstream name;
     name << "coarse_fields_" << increment << "deg_20000_beams";

@@ -142,19 +142,20 @@ TEST(FastPlanner, MatchesReferenceOnCoarseAndMultiTurnScans) {
   compareOn({600, 0.0, 360.0}, 5, 19);
   compareOn({600, -180.0, 90.0}, 5, 20);
   compareOn({400, 5.0, 720.0}, 5, 21);
+  compareOn({1000, 0.0, -137.5}, 3, 40);  // 55 turns in 144 beams
 }
 
 // Issue 29: increments that stay coarse modulo a turn and repeat no angle within 360 beams. The
-// beams split into interleaved sets (every 9th for 200.123 degrees, every 8th for -137.5, every
-// 9th for 1000.7) whose angles each advance by a fine step; beam counts that are no multiple of
-// the stride give sets of unequal length.
+// beams split into interleaved sets (every 9th for 200.123 degrees, every 8th for the golden
+// angle 137.5078, every 9th for 1000.7) whose angles each advance by a fine step; beam counts
+// that are no multiple of the stride give sets of unequal length.
 TEST(FastPlanner, MatchesReferenceOnCoarseScansThatRepeatNoAngle) {
   compareOn({2000, -179.0, 200.123}, 5, 22);
   compareOn({2003, 37.0, -200.123}, 5, 23);
-  compareOn({1001, 180.0, -137.5}, 5, 24);
+  compareOn({1001, 180.0, -137.50776405003785}, 5, 24);
   compareOn({1500, -90.0, 1000.7}, 5, 25);
   compareOn({997, 0.0, 359.99}, 5, 26);
-  compareOn({500, -179.0, 22.6}, 5, 27);  // just coarser than a fine step: stride 16
+  compareOn({500, -179.0, 22.6}, 5, 27);  // just coarser than a fine step: stride 15
   compareOn({500, 10.0, -157.3}, 5, 28);
   compareOn({4000, 3.0, 3000.123}, 5, 29);  // eight turns and a third a beam
 }
@@ -162,7 +163,7 @@ TEST(FastPlanner, MatchesReferenceOnCoarseScansThatRepeatNoAngle) {
 TEST(FastPlanner, MatchesReferenceOnSmallCoarseScans) {
   std::uint64_t seed = 30;
   for (std::size_t beams = 2; beams <= 10; ++beams) {
-    for (double increment : {200.123, -137.5, 1000.7, 359.99, 22.6, 200.0}) {
+    for (double increment : {200.123, -137.5, -137.50776405003785, 1000.7, 359.99, 22.6, 200.0}) {
       compareOn({beams, -179.0, increment}, 20, seed++);
     }
   }
