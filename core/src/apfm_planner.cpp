@@ -53,7 +53,11 @@ Stride fineStride(double increment_rad, std::size_t beams) {
   // A fine increment is used as it is, so that the runs lay beam i where angleRad(i) does.
   if (fine(increment_rad)) return {1, increment_rad};
   for (std::size_t p = 1; p <= std::min(kMaxStride, beams); ++p) {
-    const double step = wrapAngle(static_cast<double>(p) * increment_rad);
+    // p x increment rounds; its rounding error (exact by fma) goes back into the wrapped step,
+    // which a set of a million beams multiplies by a million.
+    const double turns = static_cast<double>(p) * increment_rad;
+    const double rounding = std::fma(static_cast<double>(p), increment_rad, -turns);
+    const double step = wrapAngle(turns) + rounding;
     if (fine(step)) return {p, step};
   }
   return {};
