@@ -46,21 +46,34 @@ struct Stride {
 // Dirichlet's approximation theorem: for every increment some p <= 16 has p x increment within
 // 1/17 of a turn (21.2 degrees) of a whole number of turns, so the search always succeeds for
 // a finite increment unless that p makes whole turns exactly (the step is then 0: anglePeriod's
-// case) or the scan has fewer than p beams (the literal formula costs nothing there).
-constexpr std::size_t kMaxStride = 16;
+// case) or the scan has fewer than p beams (the literal formula costs nothing there). Among
+// the strides up to kMaxStride it takes the cheapest: each obstacle costs every beam once, plus
+// a run or two per lobe of each set, n |step| / pi over the sets' turns and two per set. The
+// golden angle (137.508 degrees) advances by 20.1 degrees every 8 beams but by 1.1 every 144:
+// 8 sets of 2,500 beams lay about 2,200 runs an obstacle, 144 sets about 400.
+constexpr std::size_t kMaxStride = 360;
 Stride fineStride(double increment_rad, std::size_t beams) {
   auto fine = [](double step) { return std::abs(step) <= kPi / 8.0 && step != 0.0; };
   // A fine increment is used as it is, so that the runs lay beam i where angleRad(i) does.
   if (fine(increment_rad)) return {1, increment_rad};
+  Stride best;
+  double best_runs = INFINITY;
   for (std::size_t p = 1; p <= std::min(kMaxStride, beams); ++p) {
+    const double sets = static_cast<double>(p);
+    if (2.0 * sets >= best_runs) break;  // no larger stride can lay fewer runs
     // p x increment rounds; its rounding error (exact by fma) goes back into the wrapped step,
     // which a set of a million beams multiplies by a million.
-    const double turns = static_cast<double>(p) * increment_rad;
-    const double rounding = std::fma(static_cast<double>(p), increment_rad, -turns);
+    const double turns = sets * increment_rad;
+    const double rounding = std::fma(sets, increment_rad, -turns);
     const double step = wrapAngle(turns) + rounding;
-    if (fine(step)) return {p, step};
+    if (!fine(step)) continue;
+    const double runs = static_cast<double>(beams) * std::abs(step) / kPi + 2.0 * sets;
+    if (runs < best_runs) {
+      best = {p, step};
+      best_runs = runs;
+    }
   }
-  return {};
+  return best;
 }
 
 // The smallest p <= kMaxPeriod for which p increments make whole turns to the precision of the

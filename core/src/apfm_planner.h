@@ -45,9 +45,9 @@ class ApfmPlanner final : public Planner {
                                       std::size_t stride, double step_rad,
                                       std::span<double> out) const;
   /// The repulsive field of a coarse scan that repeats no angle (200.123 degrees): the beams
-  /// split into `stride` interleaved sets whose angles each advance by the fine `step_rad`
-  /// (stride x increment modulo a turn), each set laid down by the runs as a fine scan is and
-  /// mapped back to beam order, so it costs what a fine scan of as many beams does.
+  /// split into `stride` (at most 360) interleaved sets whose angles each advance by the fine
+  /// `step_rad` (stride x increment modulo a turn), each set laid down by the runs as a fine
+  /// scan is and mapped back to beam order, so it costs what a fine scan of as many beams does.
   void addStridedFields(const Scan& scan, const std::vector<Obstacle>& obstacles,
                         std::size_t stride, double step_rad, std::vector<double>& repulsive) const;
   /// The repulsive field of a coarse scan whose beams repeat their angles every `period` beams

@@ -146,9 +146,9 @@ TEST(FastPlanner, MatchesReferenceOnCoarseAndMultiTurnScans) {
 }
 
 // Issue 29: increments that stay coarse modulo a turn and repeat no angle within 360 beams. The
-// beams split into interleaved sets (every 9th for 200.123 degrees, every 8th for the golden
-// angle 137.5078, every 9th for 1000.7) whose angles each advance by a fine step; beam counts
-// that are no multiple of the stride give sets of unequal length.
+// beams split into interleaved sets (every 9th for 200.123 degrees and 1000.7; every 8th to
+// every 144th for the golden angle 137.5078 as the scans grow) whose angles each advance by a
+// fine step; beam counts that are no multiple of the stride give sets of unequal length.
 TEST(FastPlanner, MatchesReferenceOnCoarseScansThatRepeatNoAngle) {
   compareOn({2000, -179.0, 200.123}, 5, 22);
   compareOn({2003, 37.0, -200.123}, 5, 23);
@@ -157,7 +157,8 @@ TEST(FastPlanner, MatchesReferenceOnCoarseScansThatRepeatNoAngle) {
   compareOn({997, 0.0, 359.99}, 5, 26);
   compareOn({500, -179.0, 22.6}, 5, 27);  // just coarser than a fine step: stride 15
   compareOn({500, 10.0, -157.3}, 5, 28);
-  compareOn({4000, 3.0, 3000.123}, 5, 29);  // eight turns and a third a beam
+  compareOn({4000, 3.0, 3000.123}, 5, 29);                // eight turns and a third a beam
+  compareOn({20000, -179.0, 137.50776405003785}, 2, 41);  // 144 sets
 }
 
 TEST(FastPlanner, MatchesReferenceOnSmallCoarseScans) {
