@@ -142,6 +142,53 @@ TEST(FastPlanner, MatchesReferenceOnCoarseAndMultiTurnScans) {
   compareOn({600, 0.0, 360.0}, 5, 19);
   compareOn({600, -180.0, 90.0}, 5, 20);
   compareOn({400, 5.0, 720.0}, 5, 21);
+  compareOn({1000, 0.0, -137.5}, 3, 40);  // 55 turns in 144 beams
+}
+
+// Issue 29: increments that stay coarse modulo a turn and repeat no angle within 360 beams. The
+// beams split into interleaved sets (every 9th for 200.123 degrees and 1000.7; every 8th to
+// every 144th for the golden angle 137.5078 as the scans grow) whose angles each advance by a
+// fine step; beam counts that are no multiple of the stride give sets of unequal length.
+TEST(FastPlanner, MatchesReferenceOnCoarseScansThatRepeatNoAngle) {
+  compareOn({2000, -179.0, 200.123}, 5, 22);
+  compareOn({2003, 37.0, -200.123}, 5, 23);
+  compareOn({1001, 180.0, -137.50776405003785}, 5, 24);
+  compareOn({1500, -90.0, 1000.7}, 5, 25);
+  compareOn({997, 0.0, 359.99}, 5, 26);
+  compareOn({500, -179.0, 22.6}, 5, 27);  // just coarser than a fine step: stride 15
+  compareOn({500, 10.0, -157.3}, 5, 28);
+  compareOn({4000, 3.0, 3000.123}, 5, 29);                // eight turns and a third a beam
+  compareOn({20000, -179.0, 137.50776405003785}, 2, 41);  // 144 sets
+}
+
+TEST(FastPlanner, MatchesReferenceOnSmallCoarseScans) {
+  std::uint64_t seed = 30;
+  for (std::size_t beams = 2; beams <= 10; ++beams) {
+    for (double increment : {200.123, -137.5, -137.50776405003785, 1000.7, 359.99, 22.6, 200.0}) {
+      compareOn({beams, -179.0, increment}, 20, seed++);
+    }
+  }
+}
+
+// One obstacle on a strided scan: its field peaks at its own beam and nowhere else, so a set
+// mapped back to the wrong beams (or shifted by one) cannot match the reference.
+TEST(FastPlanner, StridedFieldsLandOnTheirOwnBeams) {
+  for (const std::string& kernel : kernelNames()) {
+    Parameters params;
+    params.kernel = kernel;
+    const auto fast = makePlanner(params);
+    const auto ref = makeReferencePlanner(params);
+    for (std::size_t blocked : {0u, 1u, 8u, 9u, 500u, 1000u}) {
+      Scan scan{degToRad(-179.0), degToRad(200.123), std::vector<double>(1001, NAN), {}};
+      scan.ranges_m[blocked] = 0.4;
+      const Solution expected = ref->solve(scan);
+      const Solution got = fast->solve(scan);
+      expectSameSolution(got, expected, kernel + " blocked beam " + std::to_string(blocked));
+      const auto peak = std::max_element(got.repulsive.begin(), got.repulsive.end());
+      EXPECT_EQ(static_cast<std::size_t>(peak - got.repulsive.begin()), blocked) << kernel;
+      EXPECT_GT(*peak - *std::min_element(got.repulsive.begin(), got.repulsive.end()), 1.0);
+    }
+  }
 }
 
 TEST(FastPlanner, MatchesReferenceOnTenThousandBeams) {
