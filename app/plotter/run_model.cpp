@@ -13,6 +13,15 @@
 
 namespace apfm::plotter {
 
+namespace {
+
+// Frames appended (a live run) are reserved first for a short session, then for hours (an
+// hour at 40 Hz): see appendFrame.
+constexpr std::size_t kFirstReserve = 1024;
+constexpr std::size_t kFarReserve = std::size_t{1} << 18;
+
+}  // namespace
+
 RunModel::RunModel(QObject* parent) : QObject(parent) {}
 
 void RunModel::setRun(apfm::Run run, const QString& source) {
@@ -44,6 +53,18 @@ void RunModel::appendFrame(apfm::Frame frame, bool float_scan) {
     readings_.assign(scan.ranges_m.begin(), scan.ranges_m.end());
     run_.scans.append(scan.angle_min_rad, scan.increment_rad, scan.range_max_m, readings_);
     frame.scan.reset();
+  }
+  // A growing array holds itself twice while it moves to a larger one: for an hour's frames
+  // and facts that was the session's peak memory. Reserved far ahead instead: a page is only
+  // resident once a frame is written to it, so what is not reached costs address space only.
+  if (run_.frames.size() == run_.frames.capacity()) {
+    const std::size_t size = run_.frames.size();
+    run_.frames.reserve(size < kFirstReserve ? kFirstReserve
+                        : size < kFarReserve ? kFarReserve
+                                             : 2 * size);
+  }
+  if (facts_.frames.capacity() < run_.frames.capacity()) {
+    facts_.frames.reserve(run_.frames.capacity());
   }
   run_.frames.push_back(std::move(frame));
   extendRunFacts(facts_, run_, params_, params_from_run_, factsOptions());

@@ -6,6 +6,7 @@
 // nothing written. No timed assertion: waits only bound a test that would otherwise hang.
 #include <QChartView>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLineSeries>
 #include <QProcess>
@@ -21,6 +22,7 @@
 #include "apfm/bag/run_reader.h"
 #include "live/robot_controller.h"
 #include "main_window.h"
+#include "panels/room_panel.h"
 #include "panels/series_panel.h"
 #include "run_model.h"
 
@@ -431,10 +433,20 @@ void RobotTest::theSeriesShowTheLastMinutesWhileFollowing() {
   QVERIFY(server.port() > 0);
   MainWindow window;
   window.show();
+  // The Series' tab in front (behind the Forces it holds its lines back until shown).
+  QDockWidget* dock = window.findChild<QDockWidget*>(QStringLiteral("seriesDock"));
+  QVERIFY(dock);
+  dock->raise();
   window.robot()->setSeriesSpanS(0.5);
   window.robot()->connectTo(server.url());
   QTRY_COMPARE_WITH_TIMEOUT(window.model()->frameCount(), 20, 60000);
   apfm::plotter::SeriesPanel* series = window.seriesPanel();
+  QVERIFY(series->isVisible());
+  // The room says no more what it said while the session had no frame (open a file).
+  QVERIFY2(!window.roomPanel()->hintText().contains(QLatin1String("File")),
+           qPrintable(window.roomPanel()->hintText()));
+  // The last batch is taken at the next display frame.
+  QTRY_VERIFY(!series->linesStale());
   const int safe = apfm::plotter::SeriesPanel::SafeAngle;
   // Following: the last 0.5 s, frames 14 (1.4 s) to 19 (1.9 s), on the axis and in the line.
   QCOMPARE(series->recentSpanS(), 0.5);

@@ -1,13 +1,20 @@
+#include <QChart>
+#include <QChartView>
 #include <QLineSeries>
 #include <QScatterSeries>
+#include <QSignalSpy>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QValueAxis>
+#include <cmath>
 
 #include "apfm/bag/recording_file.h"
 #include "apfm/method_registry.h"
 #include "apfm/sim/cylinder.h"
 #include "apfm/sim/navigator.h"
 #include "apfm/sim/room_file.h"
+#include "export/plot_renderer.h"
 #include "main_window.h"
 #include "panels/forces_panel.h"
 #include "panels/scan_panel.h"
@@ -27,7 +34,80 @@ class SeriesTest : public QObject {
   void paperNodeFileWithOneAttractiveSample();
   void bothAngleConventionsPlotTheSame();
   void execPlannersFieldsAndDebugFromMcap();
+  void aHiddenSeriesCatchesUpWhenShownOrDrawn();
+  void anExportOfALiveRunIsFilled();
+  void liveAppendsGiveTheLinesOfAFullRefill();
 };
+
+namespace {
+
+/// Frame `i` of a robot followed live: a 90-beam scan that changes frame by frame, 0.1 s apart.
+apfm::Frame liveFrame(int i) {
+  apfm::Frame frame;
+  apfm::Scan scan;
+  scan.angle_min_rad = -M_PI;
+  scan.increment_rad = 2.0 * M_PI / 90.0;
+  scan.range_max_m = 6.0;
+  for (int b = 0; b < 90; ++b) {
+    scan.ranges_m.push_back(b % 30 < 4 ? 0.8 + 0.3 * std::sin(0.4 * i + b) : 4.0 + 0.01 * i);
+  }
+  frame.scan = scan;
+  frame.time_s = 0.1 * i;
+  frame.pose_world = apfm::Pose2D{0.05 * i, 0.0, 0.01 * i};
+  return frame;
+}
+
+/// An empty run of the default parameters, as connecting to a robot starts (RobotController).
+void startSession(RunModel& model) {
+  apfm::Run run;
+  run.meta = apfm::RecordingMeta{};
+  run.meta->parameters = apfm::Parameters{};
+  model.setRun(std::move(run), QStringLiteral("ws://127.0.0.1:8765"));
+  model.setParameters(apfm::Parameters{});
+}
+
+QValueAxis* axisOf(const SeriesPanel& panel, int metric, Qt::Orientation orientation) {
+  return qobject_cast<QValueAxis*>(panel.metricView(metric)->chart()->axes(orientation).front());
+}
+
+/// Where `panel`'s charts (those its toggles show) differ from a panel filled afresh from the
+/// same model: its lines, cursors and axes; empty when they are the same.
+QString differenceFromFreshFill(const SeriesPanel& panel) {
+  SeriesPanel fresh(panel.model());
+  fresh.setRecentSpanS(panel.recentSpanS());
+  for (int m = 0; m < SeriesPanel::kMetrics; ++m)
+    fresh.setMetricVisible(m, panel.isMetricVisible(m));
+  for (int m = 0; m < SeriesPanel::Debug; ++m) {
+    if (!panel.isMetricVisible(m)) continue;
+    const QString at = QStringLiteral("chart %1: ").arg(m);
+    if (!panel.runSeries(m, 0) || !fresh.runSeries(m, 0)) return at + QStringLiteral("no line");
+    if (panel.runSeries(m, 0)->points() != fresh.runSeries(m, 0)->points()) {
+      return at + QStringLiteral("%1 points, a fresh fill %2")
+                      .arg(panel.runSeries(m, 0)->count())
+                      .arg(fresh.runSeries(m, 0)->count());
+    }
+    if (panel.cursorSeries(m)->points() != fresh.cursorSeries(m)->points()) {
+      return at + QStringLiteral("the cursor");
+    }
+    for (const Qt::Orientation o : {Qt::Horizontal, Qt::Vertical}) {
+      const QValueAxis* a = axisOf(panel, m, o);
+      const QValueAxis* b = axisOf(fresh, m, o);
+      if (a->min() != b->min() || a->max() != b->max() || a->tickInterval() != b->tickInterval()) {
+        return at + QStringLiteral("axis [%1, %2], a fresh fill [%3, %4]")
+                        .arg(a->min())
+                        .arg(a->max())
+                        .arg(b->min())
+                        .arg(b->max());
+      }
+    }
+    if (panel.metricView(m)->isVisibleTo(&panel) != fresh.metricView(m)->isVisibleTo(&fresh)) {
+      return at + QStringLiteral("shown or not");
+    }
+  }
+  return {};
+}
+
+}  // namespace
 
 void SeriesTest::everySampleOpens_data() {
   QTest::addColumn<QString>("path");
@@ -159,6 +239,87 @@ void SeriesTest::execPlannersFieldsAndDebugFromMcap() {
   for (std::size_t i = 0; i < run.frames.size(); ++i) {
     QCOMPARE(series->facts().frames[i].debug, run.frames[i].debug);
   }
+}
+
+void SeriesTest::aHiddenSeriesCatchesUpWhenShownOrDrawn() {
+  // The Series a tab behind another in a shown window, as in the plotter while a robot drives.
+  RunModel model;
+  startSession(model);
+  QTabWidget tabs;
+  tabs.addTab(new QWidget, QStringLiteral("front"));
+  auto* series = new SeriesPanel(&model);
+  tabs.addTab(series, QStringLiteral("series"));
+  tabs.resize(900, 700);
+  tabs.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&tabs));
+  for (int i = 0; i < 12; ++i) model.appendFrame(liveFrame(i), true);
+  // Hidden: held back, not refilled at every frame.
+  QVERIFY(series->linesStale());
+  const QLineSeries* line = series->runSeries(SeriesPanel::SafeAngle, 0);
+  QVERIFY(!line || line->count() == 0);
+  QVERIFY(!differenceFromFreshFill(*series).isEmpty());
+  // Shown: the lines of a fresh fill.
+  tabs.setCurrentWidget(series);
+  QVERIFY(!series->linesStale());
+  QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 0)->count(), 12);
+  QString difference = differenceFromFreshFill(*series);
+  QVERIFY2(difference.isEmpty(), qPrintable(difference));
+  // Hidden again, a span of the newest second, then drawn without being shown.
+  tabs.setCurrentIndex(0);
+  series->setRecentSpanS(1.0);
+  for (int i = 12; i < 30; ++i) model.appendFrame(liveFrame(i), true);
+  model.setCurrentIndex(25);
+  QVERIFY(series->linesStale());
+  QVERIFY(!series->renderImage(QSize(700, 600)).isNull());
+  QVERIFY(!series->linesStale());
+  difference = differenceFromFreshFill(*series);
+  QVERIFY2(difference.isEmpty(), qPrintable(difference));
+}
+
+void SeriesTest::anExportOfALiveRunIsFilled() {
+  // An export's panels are never shown: a run that grew is drawn whole all the same.
+  RunModel model;
+  startSession(model);
+  PlotRenderer renderer(&model);
+  for (int i = 0; i < 25; ++i) model.appendFrame(liveFrame(i), true);
+  QVERIFY(!renderer.image(QStringLiteral("series"), QSize(800, 600)).isNull());
+  const auto* series = qobject_cast<SeriesPanel*>(renderer.panel(QStringLiteral("series")));
+  QVERIFY(series);
+  QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 0)->count(), 25);
+  const QString difference = differenceFromFreshFill(*series);
+  QVERIFY2(difference.isEmpty(), qPrintable(difference));
+}
+
+void SeriesTest::liveAppendsGiveTheLinesOfAFullRefill() {
+  RunModel model;
+  startSession(model);
+  SeriesPanel series(&model);
+  series.resize(900, 700);
+  series.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&series));
+  // The newest 0.75 s while following: old frames leave the line's front as new ones come.
+  series.setRecentSpanS(0.75);
+  int next = 0;
+  for (; next < 3; ++next) model.appendFrame(liveFrame(next), true);
+  // On screen, a batch is taken at the next display frame.
+  QTRY_VERIFY(!series.linesStale());
+  QSignalSpy rebuilt(series.runSeries(SeriesPanel::SafeAngle, 0), &QXYSeries::pointsReplaced);
+  for (const int batch : {1, 3, 1, 4, 2, 1, 6, 1}) {
+    for (int k = 0; k < batch; ++k, ++next) model.appendFrame(liveFrame(next), true);
+    model.setCurrentIndex(next - 1);
+    series.updateLines();
+    const QString difference = differenceFromFreshFill(series);
+    QVERIFY2(difference.isEmpty(),
+             qPrintable(QStringLiteral("after frame %1: ").arg(next) + difference));
+  }
+  QCOMPARE(series.firstShownFrame(), next - 8);
+  // Appended to, never rebuilt.
+  QCOMPARE(rebuilt.count(), 0);
+  // A chart its toggle hid catches up when shown.
+  QVERIFY(!series.isMetricVisible(SeriesPanel::Obstacles));
+  series.setMetricVisible(SeriesPanel::Obstacles, true);
+  const QString difference = differenceFromFreshFill(series);
+  QVERIFY2(difference.isEmpty(), qPrintable(difference));
 }
 
 }  // namespace apfm::plotter

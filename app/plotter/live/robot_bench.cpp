@@ -11,6 +11,9 @@
 #include <ctime>
 #include <iterator>
 #include <vector>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "bench_percentile.h"
 #include "live/robot_controller.h"
@@ -192,6 +195,18 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   out << "rss_empty_kb " << rss_empty_kb << '\n';
   out << "rss_peak_kb " << rss_peak_kb << '\n';
   out << "rss_end_kb " << rss_end_kb << '\n';
+  // Where the session's memory is: the frames' and their facts' arrays (as allocated), and what
+  // malloc holds in use and free; then what the process keeps once malloc gave back its free
+  // pages (malloc_trim).
+  out << "frames_array_kb " << model->run().frames.capacity() * sizeof(apfm::Frame) / 1024
+      << " facts_array_kb " << model->facts().frames.capacity() * sizeof(FrameFacts) / 1024 << '\n';
+#ifdef __GLIBC__
+  const struct mallinfo2 heap = mallinfo2();
+  out << "malloc_in_use_kb " << (heap.uordblks + heap.hblkhd) / 1024 << " malloc_free_kb "
+      << heap.fordblks / 1024 << '\n';
+  malloc_trim(0);
+  out << "rss_after_trim_kb " << statusKb("VmRSS") << '\n';
+#endif
   const double above = static_cast<double>(rss_peak_kb - rss_empty_kb);
   out << "rss_above_empty_kb " << static_cast<long long>(above) << '\n';
   out << "memory_ratio "

@@ -170,6 +170,15 @@ void ChartPanel::setNiceSpan(QValueAxis* axis, double low, double high, double c
            std::ceil(high / interval - 1e-9) * interval, count, interval);
 }
 
+void ChartPanel::setExactSpan(QValueAxis* axis, double low, double high, double count) {
+  if (!(high > low)) {
+    setNiceSpan(axis, low, high, count);
+    return;
+  }
+  // The ticks are the interval's multiples either way: anchored at the span's first one.
+  setTicks(axis, low, high, count, niceTickInterval(high - low, count));
+}
+
 void ChartPanel::setStyledRange(QValueAxis* axis, const FigureStyle::Range& range, double top) {
   if (range.isAuto()) {
     setNiceRange(axis, top);

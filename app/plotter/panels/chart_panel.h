@@ -77,6 +77,9 @@ class ChartPanel : public Panel {
   /// Sets [low, high] widened to round values, ticked at about `count` round steps (a short
   /// chart's axis takes fewer than the default).
   static void setNiceSpan(QValueAxis* axis, double low, double high, double count);
+  /// Sets exactly [low, high], ticked at the round values setNiceSpan would tick it at: one
+  /// change of range (each lays the axis's labels out again), not setNiceSpan's then this one.
+  static void setExactSpan(QValueAxis* axis, double low, double high, double count);
   /// The style's range where it fixes one, the ends it leaves open as setNiceRange would
   /// ([0, top rounded up]).
   static void setStyledRange(QValueAxis* axis, const FigureStyle::Range& range, double top);

@@ -46,6 +46,7 @@ QToolBar* Panel::toolBar() {
 }
 
 QImage Panel::renderImage(const QSize& size) {
+  catchUp();
   if (!isVisible()) {
     resize(size);
     // A hidden widget gets its layout and resize events only when asked; grab() would otherwise

@@ -60,6 +60,8 @@ class Panel : public QWidget {
   virtual void showComparison() {}
   /// Colours changed; showFrame is called afterwards.
   virtual void restyle() = 0;
+  /// Whatever the panel held back while hidden, brought up to the model before it is drawn.
+  virtual void catchUp() {}
 
  private:
   RunModel* model_;

@@ -282,6 +282,11 @@ QRectF RoomPanel::rebuildFullPath() {
 void RoomPanel::showAppended() {
   rebuildFullPath();
   drawEnd();
+  // The first frames of a session that began empty (a robot connected to): not "open a file".
+  if (const QString hint = runHint(); hint != run_hint_) {
+    run_hint_ = hint;
+    updateHint();
+  }
 }
 
 QString RoomPanel::endText() const { return end_text_->text(); }
@@ -372,6 +377,19 @@ QRectF RoomPanel::homeBounds() {
     });
   }
   return any ? QRectF(QPointF(left, top), QPointF(right, bottom)) : bounds;
+}
+
+QString RoomPanel::runHint() const {
+  if (model()->isEmpty() && !room_.isEmpty()) {
+    // A room without frames: a live session that has not stepped yet.
+    return tr("Live room: press Step or Run; Edit room changes it");
+  }
+  if (model()->isEmpty()) return tr("Open a recording (File → Open) to see the room and the path");
+  if (!model()->extents().has_poses) {
+    return tr("No poses in this file: the scan is drawn around the robot");
+  }
+  if (!room_problem_.isEmpty()) return tr("The room does not read: %1").arg(room_problem_);
+  return room_.isEmpty() ? tr("No room in this recording") : QString();
 }
 
 void RoomPanel::updateHint() {
@@ -516,18 +534,7 @@ void RoomPanel::showRun() {
   const double radius = model()->parameters().robot_width / 2.0;
   robot_body_->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
   robot_nose_->setLine(0.0, 0.0, radius * 2.2, 0.0);
-  if (model()->isEmpty() && !room_.isEmpty()) {
-    // A room without frames: a live session that has not stepped yet.
-    run_hint_ = tr("Live room: press Step or Run; Edit room changes it");
-  } else if (model()->isEmpty()) {
-    run_hint_ = tr("Open a recording (File → Open) to see the room and the path");
-  } else if (!model()->extents().has_poses) {
-    run_hint_ = tr("No poses in this file: the scan is drawn around the robot");
-  } else {
-    run_hint_ = !room_problem_.isEmpty()
-                    ? tr("The room does not read: %1").arg(room_problem_)
-                    : (room_.isEmpty() ? tr("No room in this recording") : QString());
-  }
+  run_hint_ = runHint();
   hint_->setText(run_hint_);
   hint_->setPos(home.left(), home.bottom());
   drawEnd();

@@ -92,6 +92,8 @@ class RoomPanel : public Panel {
   QFont labelFont() const;
   /// The hint of the run (no poses, no room), and of the current frame (no pose yet).
   void updateHint();
+  /// The run's hint as the model is now (none, open a file, no poses, no room).
+  QString runHint() const;
 
   /// What a compared run adds to the room.
   struct Other {

@@ -7,11 +7,13 @@
 #include <QLegend>
 #include <QLineSeries>
 #include <QScrollArea>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "frame_matching.h"
 #include "panels/chart_interaction.h"
@@ -28,6 +30,9 @@ namespace {
 constexpr int kLineBuckets = 2048;
 // The ticks a value axis has at most: a chart's least height holds their labels (restyle).
 constexpr int kMostValueTicks = 4;
+// A display frame (ms): a shown panel takes the batches appended in one at most this often (each
+// range change lays an axis's labels out again).
+constexpr qint64 kFrameMs = 16;
 
 struct MetricInfo {
   const char* button;
@@ -145,6 +150,9 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   setCurrentChart(addPage(scroll));
+  update_timer_ = new QTimer(this);
+  update_timer_->setSingleShot(true);
+  connect(update_timer_, &QTimer::timeout, this, &SeriesPanel::updateLines);
   restyle();
   showRun();
   showComparison();
@@ -153,6 +161,11 @@ SeriesPanel::SeriesPanel(RunModel* model, QWidget* parent)
 void SeriesPanel::setMetricVisible(int metric, bool visible) {
   if (metric < 0 || metric >= kMetrics) return;
   MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+  // Shown again after frames came while it was hidden: its line catches up first.
+  if (visible && c.stale) {
+    fillChart(metric);
+    showFrame();
+  }
   // A quantity no run has (the clearance without a room) gets no chart at all.
   c.view->setVisible(visible && c.has_values);
   if (c.toggle->isChecked() != visible) c.toggle->setChecked(visible);
@@ -261,11 +274,133 @@ void SeriesPanel::fillLines() {
   chooseXUnit();
   for (int metric = 0; metric < kMetrics; ++metric) fillChart(metric);
   updateFrameTitles();
+  const int count = model()->frameCount();
+  filled_first_ = std::min(firstShownFrame(), std::max(0, count - 1));
+  filled_count_ = count;
+}
+
+bool SeriesPanel::heldBack() const { return !isVisible() && window()->isVisible(); }
+
+void SeriesPanel::refill() {
+  lines_stale_ = true;
+  full_refill_ = true;
+  if (!heldBack()) updateLines();
+}
+
+void SeriesPanel::updateLines() {
+  update_timer_->stop();
+  if (!lines_stale_) return;
+  lines_stale_ = false;
+  if (std::exchange(full_refill_, false) || !appendLines()) fillLines();
+  since_update_.start();
+  placeCursors();
+}
+
+void SeriesPanel::showEvent(QShowEvent* event) {
+  ChartPanel::showEvent(event);
+  // What came while another tab was on top, and the frame shown meanwhile.
+  updateLines();
+  placeCursors();
+}
+
+bool SeriesPanel::appendLines() {
+  const RunModel& m = *model();
+  const int count = m.frameCount();
+  if (m.runCount() != 1 || filled_count_ <= 0 || count < filled_count_) return false;
+  const bool was_seconds = x_in_seconds_;
+  chooseXUnit();
+  if (x_in_seconds_ != was_seconds) return false;
+  const RunFacts& facts = factsOf(0);
+  const std::vector<FrameFacts>& frames = facts.frames;
+  if (static_cast<int>(frames.size()) != count) return false;
+  const int first = std::min(firstShownFrame(), count - 1);
+  if (first < filled_first_) return false;
+  // A method's debug values are a line per name, in the order the frames give them.
+  if (!charts_[Debug].runs.isEmpty()) return false;
+  for (int i = filled_count_; i < count; ++i) {
+    if (!frames[static_cast<std::size_t>(i)].debug.empty()) return false;
+  }
+  for (int metric = 0; metric < Debug; ++metric) {
+    const MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+    if (c.runs.size() != 1 || interactionOf(c.view)->isZoomed()) return false;
+  }
+  const auto pointAt = [&](int i, int metric) -> std::optional<QPointF> {
+    const FrameFacts& f = frames[static_cast<std::size_t>(i)];
+    const auto value = valueOf(f, metric);
+    if (!value || !std::isfinite(*value)) return std::nullopt;
+    // As fillChart places them: at the frame's time on a time axis, else at its index.
+    return QPointF(x_in_seconds_ ? f.time_s.value_or(0.0) : static_cast<double>(i), *value);
+  };
+  for (int metric = 0; metric < Debug; ++metric) {
+    MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+    double low = INFINITY;
+    double high = -INFINITY;
+    for (int i = first; i < count; ++i) {
+      if (const auto p = pointAt(i, metric)) {
+        low = std::min(low, p->y());
+        high = std::max(high, p->y());
+      }
+    }
+    const bool has_values = low <= high && (metric != Clearance || facts.has_room);
+    if (!c.toggle->isChecked()) {
+      // Not on screen: its line catches up when its toggle shows it (setMetricVisible).
+      c.stale = true;
+      noteValues(metric, has_values);
+      continue;
+    }
+    if (!c.raw || c.stale) {
+      fillChart(metric);
+      continue;
+    }
+    // The line must still hold the frames' values (a frame solved again since: filled anew).
+    QLineSeries* line = c.runs.front();
+    qsizetype drop = 0;
+    bool same = true;
+    {
+      // Let go before the line changes: a copy still shared would make it copy its points.
+      const QList<QPointF> held = line->points();
+      qsizetype at = 0;
+      for (int i = filled_first_; i < filled_count_ && same; ++i) {
+        const auto p = pointAt(i, metric);
+        if (!p) continue;
+        same = at < held.size() && held[at].x() == p->x() && held[at].y() == p->y();
+        ++at;
+        if (i < first) ++drop;
+      }
+      same = same && at == held.size();
+    }
+    QList<QPointF> added;
+    for (int i = filled_count_; i < count; ++i) {
+      if (const auto p = pointAt(i, metric)) added.append(*p);
+    }
+    // Past the envelope's size the line is the envelope over the new span: filled anew.
+    if (!same || line->count() - drop + added.size() > 2 * kLineBuckets) {
+      fillChart(metric);
+      continue;
+    }
+    if (drop > 0) line->removePoints(0, static_cast<int>(drop));
+    if (!added.isEmpty()) line->append(added);
+    setChartAxes(metric, low, high);
+    noteValues(metric, has_values);
+  }
+  MetricChart& debug = charts_[Debug];
+  if (debug.toggle->isChecked()) {
+    const auto [x_min, x_max] = xRange();
+    if (debug.x_axis->min() != x_min || debug.x_axis->max() != x_max) {
+      debug.x_axis->setRange(x_min, x_max);
+    }
+  } else {
+    debug.stale = true;
+  }
+  filled_first_ = first;
+  filled_count_ = count;
+  return true;
 }
 
 void SeriesPanel::fillDebugChart() {
   const RunFacts& facts = factsOf(0);
   MetricChart& c = charts_[Debug];
+  c.stale = false;
   QChart* chart = c.view->chart();
   // The names in the order the frames first give them.
   std::vector<std::string> names;
@@ -325,6 +460,7 @@ void SeriesPanel::fillChart(int metric) {
   bool any_room = false;
   for (std::size_t r = 0; r < run_count; ++r) any_room = any_room || factsOf(r).has_room;
   MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+  c.stale = false;
   QChart* chart = c.view->chart();
   const bool zoomed = interactionOf(c.view)->isZoomed();
   const auto runs = static_cast<qsizetype>(run_count);
@@ -370,6 +506,7 @@ void SeriesPanel::fillChart(int metric) {
         add(i, facts.frames[static_cast<std::size_t>(at)]);
       }
     }
+    if (r == 0) c.raw = points.size() <= 2 * static_cast<qsizetype>(kLineBuckets);
     c.runs[r]->setName(m.runName(static_cast<int>(r)));
     c.runs[r]->setPen(QPen(m.runColour(static_cast<int>(r)), r == 0 ? 1.8 : 1.5));
     // What the plot's width can show of a long run, over the frames in view when zoomed.
@@ -380,24 +517,33 @@ void SeriesPanel::fillChart(int metric) {
     c.y_axis->setTitleText(model()->facts().rate_per_second ? tr("turn rate (deg/s)")
                                                             : tr("turn rate (deg/frame)"));
   }
-  if (!zoomed) {
-    const auto [y_min, y_max] = paddedRange(low, high);
-    // Three or four round ticks: a chart of the least height has room for no more labels (Qt
-    // Charts elides every label of a value axis with more ticks than its height holds).
-    double interval = niceTickInterval(y_max - y_min, 2.5);
-    for (int widen = 0; widen < 4; ++widen) {
-      const double ticks =
-          std::ceil(y_max / interval - 1e-9) - std::floor(y_min / interval + 1e-9) + 1.0;
-      if (ticks <= kMostValueTicks) break;
-      interval = niceTickInterval(y_max - y_min, 2.5 / (widen + 2.0));
-    }
-    setNiceSpan(c.y_axis, y_min, y_max, (y_max - y_min) / interval);
-    setNiceSpan(c.x_axis, x_min, x_max, 5.0);
-    // The run starts and ends at its first and last frame: no empty stretch either side (the
-    // ticks stay at their round values).
-    if (c.x_axis->min() != x_min || c.x_axis->max() != x_max) c.x_axis->setRange(x_min, x_max);
+  if (!zoomed) setChartAxes(metric, low, high);
+  noteValues(metric, low <= high && (metric != Clearance || any_room));
+  // Setting even the same title lays the chart out again.
+  if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
+}
+
+void SeriesPanel::setChartAxes(int metric, double low, double high) {
+  MetricChart& c = charts_[static_cast<std::size_t>(metric)];
+  const auto [x_min, x_max] = xRange();
+  const auto [y_min, y_max] = paddedRange(low, high);
+  // Three or four round ticks: a chart of the least height has room for no more labels (Qt
+  // Charts elides every label of a value axis with more ticks than its height holds).
+  double interval = niceTickInterval(y_max - y_min, 2.5);
+  for (int widen = 0; widen < 4; ++widen) {
+    const double ticks =
+        std::ceil(y_max / interval - 1e-9) - std::floor(y_min / interval + 1e-9) + 1.0;
+    if (ticks <= kMostValueTicks) break;
+    interval = niceTickInterval(y_max - y_min, 2.5 / (widen + 2.0));
   }
-  const bool has_values = low <= high && (metric != Clearance || any_room);
+  setNiceSpan(c.y_axis, y_min, y_max, (y_max - y_min) / interval);
+  // The run starts and ends at its first and last frame: no empty stretch either side (the
+  // ticks stay at their round values).
+  setExactSpan(c.x_axis, x_min, x_max, 5.0);
+}
+
+void SeriesPanel::noteValues(int metric, bool has_values) {
+  MetricChart& c = charts_[static_cast<std::size_t>(metric)];
   if (has_values != c.has_values) {
     c.has_values = has_values;
     c.toggle->setEnabled(has_values);
@@ -407,17 +553,15 @@ void SeriesPanel::fillChart(int metric) {
                          .arg(tr(kInfo[metric].button).toLower()));
     setMetricVisible(metric, c.toggle->isChecked());
   }
-  // Setting even the same title lays the chart out again.
-  if (chart->title() != c.y_axis->titleText()) chart->setTitle(c.y_axis->titleText());
 }
 
-void SeriesPanel::showRun() { fillLines(); }
+void SeriesPanel::showRun() { refill(); }
 
 void SeriesPanel::setRecentSpanS(double seconds) {
   const double span = seconds > 0.0 ? seconds : 0.0;
   if (span == recent_span_s_) return;
   recent_span_s_ = span;
-  fillLines();
+  refill();
   showFrame();
 }
 
@@ -433,10 +577,22 @@ int SeriesPanel::firstShownFrame() const {
 }
 
 // The model has measured the new frames already.
-void SeriesPanel::showAppended() { fillLines(); }
+void SeriesPanel::showAppended() {
+  lines_stale_ = true;
+  if (heldBack()) return;
+  // Never shown (an export's panel, a test's): current at once.
+  if (!isVisible()) {
+    updateLines();
+    return;
+  }
+  // On screen: however many batches come, one update a display frame.
+  if (update_timer_->isActive()) return;
+  const qint64 since = since_update_.isValid() ? since_update_.elapsed() : kFrameMs;
+  update_timer_->start(static_cast<int>(std::max<qint64>(0, kFrameMs - since)));
+}
 
 void SeriesPanel::showComparison() {
-  fillLines();
+  refill();
   showLegends();
 }
 
@@ -484,9 +640,14 @@ void SeriesPanel::showLegends() {
   }
 }
 
-void SeriesPanel::fitAxes() { fillLines(); }
+void SeriesPanel::fitAxes() { refill(); }
 
 void SeriesPanel::showFrame() {
+  // Hidden: the cursor is placed when the panel is shown or drawn (updateLines).
+  if (!heldBack()) placeCursors();
+}
+
+void SeriesPanel::placeCursors() {
   const int index = model()->currentIndex();
   for (MetricChart& c : charts_) {
     if (index < 0) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QList>
 #include <array>
 #include <vector>
@@ -9,6 +10,7 @@
 
 class QAction;
 class QLineSeries;
+class QTimer;
 
 namespace apfm::plotter {
 
@@ -18,6 +20,12 @@ namespace apfm::plotter {
 /// of a comparison is a line in its colour (its frame matched to each frame of the main run);
 /// a cursor marks the current frame, and a click or drag on a chart moves the timeline there
 /// (the right button pans, the wheel zooms, as on every chart).
+///
+/// Hidden behind another tab of a shown window, the panel holds its lines back and refills them
+/// when it is shown or drawn (renderImage); a panel never shown (an export's, a test's) keeps
+/// them current at once. While frames are appended (a robot followed), a shown panel adds the new
+/// points to its lines rather than rebuilding them, and moves its axes at most once a display
+/// frame.
 class SeriesPanel : public ChartPanel {
   Q_OBJECT
 
@@ -60,6 +68,10 @@ class SeriesPanel : public ChartPanel {
   double recentSpanS() const { return recent_span_s_; }
   /// The first frame the charts show: 0, or the first of the recent span.
   int firstShownFrame() const;
+  /// Whether the lines lag the model (held back while hidden, or waiting for the display frame).
+  bool linesStale() const { return lines_stale_; }
+  /// Brings the lines and axes up to the model now (also before the panel is drawn).
+  void updateLines();
 
  protected:
   void showFrame() override;
@@ -67,6 +79,8 @@ class SeriesPanel : public ChartPanel {
   void showAppended() override;
   void showComparison() override;
   void restyle() override;
+  void showEvent(QShowEvent* event) override;
+  void catchUp() override { updateLines(); }
 
  private:
   struct MetricChart {
@@ -77,12 +91,27 @@ class SeriesPanel : public ChartPanel {
     QList<QLineSeries*> runs;
     QAction* toggle = nullptr;
     bool has_values = true;  ///< some run has a value of the metric
+    bool raw = false;        ///< the main run's line holds every point (no envelope)
+    bool stale = false;      ///< hidden by its toggle: not updated as frames came
   };
 
   /// Run `run`'s facts (0 the main run, the model's).
   const RunFacts& factsOf(std::size_t run) const;
   /// The lines of every chart from facts_ and their axes.
   void fillLines();
+  /// Hidden in a shown window: the lines wait until the panel is shown.
+  bool heldBack() const;
+  /// The lines rebuilt, now or (held back) when shown.
+  void refill();
+  /// The frames appended since the lines were filled, added to them; false where only a refill
+  /// gives the same lines (compared runs, a zoom, an envelope, a frame changed since).
+  bool appendLines();
+  /// Chart `metric`'s y axis over [low, high] (the values shown) and its x axis over the run.
+  void setChartAxes(int metric, double low, double high);
+  /// Each chart's cursor at the current frame (showFrame, unless held back).
+  void placeCursors();
+  /// Whether some run has values of `metric`: its toggle enabled and its chart shown, or not.
+  void noteValues(int metric, bool has_values);
   /// The lines of chart `metric` and its axes.
   void fillChart(int metric);
   /// The Debug chart: a line per debug name of the main run (shown when the run has any).
@@ -104,6 +133,12 @@ class SeriesPanel : public ChartPanel {
   int legend_height_ = 0;       ///< what a comparison's legend rows add to each chart
   bool x_in_seconds_ = false;   ///< see xInSeconds()
   double recent_span_s_ = 0.0;
+  bool lines_stale_ = false;  ///< see linesStale()
+  bool full_refill_ = false;  ///< the next update rebuilds every line
+  int filled_first_ = 0;      ///< the lines hold frames [filled_first_, filled_count_)
+  int filled_count_ = 0;
+  QTimer* update_timer_ = nullptr;  ///< coalesces appended batches into one update a frame
+  QElapsedTimer since_update_;
 };
 
 }  // namespace apfm::plotter
