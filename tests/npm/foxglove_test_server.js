@@ -22,7 +22,7 @@
 //   --not-foxglove     a WebSocket server whose first message is not serverInfo
 //   --exit-with-stdin  exit when standard input closes: the test that started it holds that
 //                      pipe, so a test that crashes takes its server with it
-//   --synthetic HZ,BEAMS  no bag: a robot driving circles about a pillar in a 6 m square room,
+//   --synthetic HZ,BEAMS  no bag: a robot driving about a pillar in a 6 m square room,
 //                      live (stamped now): LaserScans of BEAMS beams at HZ, odometry at 30 Hz,
 //                      serialized by the reference CDR writer (for the screenshot and benchmark)
 //   --count N          with --synthetic: stop after N scans
@@ -249,8 +249,10 @@ async function synthetic(args) {
                                   schemaEncoding: "ros2msg", schema: defs.ODOMETRY });
   const t0 = Date.now();
   const pose = (t) => {
-    const a = 0.25 * t;  // 1.2 m circle about the pillar, 0.3 m/s
-    return { x: 1.2 * Math.cos(a), y: 1.2 * Math.sin(a), yaw: a + Math.PI / 2 };
+    // About the pillar at about 0.3 m/s, 0.85 to 1.55 m from its centre, the heading swaying
+    // 0.4 rad either side of the circle's: the pillar's range and bearing change as it drives.
+    const a = 0.25 * t, r = 1.2 + 0.35 * Math.sin(0.13 * t);
+    return { x: r * Math.cos(a), y: r * Math.sin(a), yaw: a + Math.PI / 2 + 0.4 * Math.sin(0.31 * t) };
   };
   const stampOf = (ms) => ({ sec: Math.floor(ms / 1000), nanosec: (ms % 1000) * 1000000 });
   const range = (p, angle) => {

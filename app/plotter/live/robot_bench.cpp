@@ -195,15 +195,16 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   out << "rss_empty_kb " << rss_empty_kb << '\n';
   out << "rss_peak_kb " << rss_peak_kb << '\n';
   out << "rss_end_kb " << rss_end_kb << '\n';
-  // Where the session's memory is: the frames' and their facts' arrays (as allocated), and what
-  // malloc holds in use and free; then what the process keeps once malloc gave back its free
-  // pages (malloc_trim).
-  out << "frames_array_kb " << model->run().frames.capacity() * sizeof(apfm::Frame) / 1024
-      << " facts_array_kb " << model->facts().frames.capacity() * sizeof(FrameFacts) / 1024 << '\n';
+  // Where the session's memory is: the frames' and their facts' structs (their arrays are
+  // reserved ahead, RunModel::appendFrame: only what is written is resident), what malloc holds in
+  // use in its heaps (uordblks), in use in chunks of their own (mmapped, as reserved) and free
+  // in its heaps (fragments); then what the process keeps once malloc gave back its free pages.
+  out << "frames_structs_kb " << frames * sizeof(apfm::Frame) / 1024 << " facts_structs_kb "
+      << model->facts().frames.size() * sizeof(FrameFacts) / 1024 << '\n';
 #ifdef __GLIBC__
   const struct mallinfo2 heap = mallinfo2();
-  out << "malloc_in_use_kb " << (heap.uordblks + heap.hblkhd) / 1024 << " malloc_free_kb "
-      << heap.fordblks / 1024 << '\n';
+  out << "malloc_heap_in_use_kb " << heap.uordblks / 1024 << " malloc_mmapped_kb "
+      << heap.hblkhd / 1024 << " malloc_heap_free_kb " << heap.fordblks / 1024 << '\n';
   malloc_trim(0);
   out << "rss_after_trim_kb " << statusKb("VmRSS") << '\n';
 #endif
