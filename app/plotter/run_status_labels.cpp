@@ -5,6 +5,7 @@
 #include <QStatusBar>
 #include <optional>
 
+#include "fixed_text.h"
 #include "run_model.h"
 
 namespace apfm::plotter {
@@ -50,7 +51,7 @@ void RunStatusLabels::updateFrame() {
   }
   frame_label_->setText(tr("Frame %1").arg(model_->frameText(model_->currentIndex())));
   const auto degrees = [](const std::optional<double>& safe) {
-    return safe ? QStringLiteral("%1°").arg(*safe, 0, 'f', 1) : QStringLiteral("–");
+    return safe ? QStringLiteral("%1°").arg(fixedText(*safe, 1)) : QStringLiteral("–");
   };
   QString safe = tr("Safe direction %1").arg(degrees(model_->currentSeries().safe_angle_deg));
   for (const ComparedRun& run : model_->comparisons()) {

@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QScatterSeries>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -26,6 +27,7 @@
 #include "apfm/sim/room_file.h"
 #include "export/export_command.h"
 #include "export/export_options.h"
+#include "fixed_text.h"
 #include "frame_matching.h"
 #include "frame_series.h"
 #include "live/live_controller.h"
@@ -107,6 +109,7 @@ class AnalysisTest : public QObject {
   void endLabelsOfRunsEndingAlikeStackOnlyWhenBothShow();
   void wallAheadIsSaidAsPeopleReadIt();
   void frameNumberIsWrittenOneWay();
+  void aValueRoundingToZeroHasNoMinus();
   void liveRangeAxisFollowsTheSensor();
   void panelTableDrivesDocksAndMenu();
   void seriesExportWritesTheTable();
@@ -472,6 +475,30 @@ void AnalysisTest::frameNumberIsWrittenOneWay() {
   const QList<QLabel*> timeline = window.timeline()->findChildren<QLabel*>();
   QVERIFY(std::any_of(timeline.begin(), timeline.end(),
                       [](QLabel* l) { return l->text() == QStringLiteral("/ 27"); }));
+}
+
+void AnalysisTest::aValueRoundingToZeroHasNoMinus() {
+  QCOMPARE(fixedText(-0.04, 1), QStringLiteral("0.0"));
+  QCOMPARE(fixedText(-0.0, 3), QStringLiteral("0.000"));
+  QCOMPARE(fixedText(-1e-15, 0), QStringLiteral("0"));
+  QCOMPARE(fixedText(-0.06, 1), QStringLiteral("-0.1"));
+  QCOMPARE(fixedText(12.345, 2), QStringLiteral("12.35"));
+  // The details and the status bar say a safe direction of -1e-12° as 0.0°.
+  MainWindow window;
+  openShown(window);
+  apfm::Run run = window.model()->run();
+  for (apfm::Frame& f : run.frames) f.safe_angle_deg = -1e-12;
+  window.model()->setRun(std::move(run), QStringLiteral("near_zero.json"));
+  window.model()->setCurrentIndex(1);
+  const QList<QLabel*> labels = window.findChildren<QLabel*>();
+  const QRegularExpression negative_zero(QStringLiteral("-0(\\.0+)?(?![0-9.])"));
+  bool said = false;
+  for (const QLabel* label : labels) {
+    // "-0.0" or "-0.000" alone, not "-0.034"
+    QVERIFY2(!label->text().contains(negative_zero), qPrintable(label->text()));
+    said = said || label->text().contains(QStringLiteral("Safe direction 0.0°"));
+  }
+  QVERIFY(said);
 }
 
 void AnalysisTest::liveRangeAxisFollowsTheSensor() {

@@ -7,6 +7,7 @@
 #include "apfm/bag/run_reader.h"
 #include "apfm/sim/navigation_status.h"
 #include "figure_style.h"
+#include "fixed_text.h"
 #include "run_model.h"
 #include "run_outcome.h"
 
@@ -18,7 +19,7 @@ const QString kDegree = QString(QChar(0x00B0));
 
 QString number(double value, int decimals = 2) {
   // A typographic minus: captions go into papers.
-  return QString::number(value, 'f', decimals).replace(QLatin1Char('-'), QChar(0x2212));
+  return fixedText(value, decimals).replace(QLatin1Char('-'), QChar(0x2212));
 }
 
 QString degrees(double rad) { return number(rad * 180.0 / std::numbers::pi, 1) + kDegree; }

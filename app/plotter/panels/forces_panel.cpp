@@ -14,6 +14,7 @@
 #include <optional>
 
 #include "apfm/sim/navigation_status.h"
+#include "fixed_text.h"
 #include "panels/chart_legend.h"
 #include "run_model.h"
 
@@ -320,7 +321,7 @@ void ForcesPanel::showFrame() {
     return top * std::max(0.15, 1.0 - step * static_cast<double>(run + 1));
   };
   const auto label = [](const QString& prefix, std::optional<double> safe) {
-    return safe ? QStringLiteral("%1 %2°").arg(prefix).arg(*safe, 0, 'f', 1) : QString();
+    return safe ? QStringLiteral("%1 %2°").arg(prefix, fixedText(*safe, 1)) : QString();
   };
   // The paper: once the goal is reached, the direction computed at the last frame is not taken.
   const auto& meta = model()->run().meta;

@@ -11,6 +11,7 @@
 #include "apfm/angles.h"
 #include "apfm/parameters_file.h"
 #include "bag_context.h"
+#include "fixed_text.h"
 #include "panels/obstacle_table_model.h"
 #include "run_model.h"
 
@@ -33,14 +34,6 @@ QTableWidget* makeTable(const QStringList& headers, QWidget* parent) {
   table->setHorizontalHeaderLabels(headers);
   styleTable(table);
   return table;
-}
-
-/// A fixed-point number without "-0.000" for values that round to zero.
-QString fixed(double value, int decimals) {
-  const QString text = QString::number(value, 'f', decimals);
-  return QString::number(0.0, 'f', decimals) == QString(text).remove('-')
-             ? text.mid(text.startsWith('-') ? 1 : 0)
-             : text;
 }
 
 QString jsonText(const nlohmann::json& value) {
@@ -119,7 +112,7 @@ void FrameDetailsPanel::showRuns() {
   const QSignalBlocker block(runs_);
   runs_->setRowCount(m.runCount());
   const auto degrees = [](const std::optional<double>& safe) {
-    return safe ? fixed(*safe, 1) : QStringLiteral("–");
+    return safe ? fixedText(*safe, 1) : QStringLiteral("–");
   };
   // Items are kept and their texts set: this runs from the table's own itemChanged (a rename),
   // which must not see its item deleted under it.
@@ -209,14 +202,15 @@ void FrameDetailsPanel::showFrame() {
   if (frame->pose_world) {
     const apfm::Pose2D& p = *frame->pose_world;
     pose_->setText(tr("x %1 m, y %2 m, heading %3°")
-                       .arg(fixed(p.x_m, 3), fixed(p.y_m, 3), fixed(apfm::radToDeg(p.yaw_rad), 1)));
+                       .arg(fixedText(p.x_m, 3), fixedText(p.y_m, 3),
+                            fixedText(apfm::radToDeg(p.yaw_rad), 1)));
   } else {
     pose_->setText(tr("not recorded"));
   }
   if (s.safe_angle_deg) {
     safe_->setText(s.safe_angle_from_file
-                       ? tr("<b>%1°</b>").arg(*s.safe_angle_deg, 0, 'f', 1)
-                       : tr("<b>%1°</b> (smallest total)").arg(*s.safe_angle_deg, 0, 'f', 1));
+                       ? tr("<b>%1°</b>").arg(fixedText(*s.safe_angle_deg, 1))
+                       : tr("<b>%1°</b> (smallest total)").arg(fixedText(*s.safe_angle_deg, 1)));
   } else {
     safe_->setText(tr("–"));
   }

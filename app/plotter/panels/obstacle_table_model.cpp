@@ -1,6 +1,7 @@
 #include "panels/obstacle_table_model.h"
 
 #include "apfm/angles.h"
+#include "fixed_text.h"
 
 namespace apfm::plotter {
 
@@ -31,7 +32,7 @@ QVariant ObstacleTableModel::data(const QModelIndex& index, int role) const {
   const apfm::Obstacle& o = obstacles_[static_cast<std::size_t>(index.row())];
   switch (index.column()) {
     case 0:
-      return QString::number(apfm::radToDeg(o.center_rad), 'f', 1);
+      return fixedText(apfm::radToDeg(o.center_rad), 1);
     case 1:
       return QString::number(apfm::radToDeg(o.width_rad), 'f', 1);
     case 2:
