@@ -22,6 +22,7 @@ if(APFM_BUILD_BENCH)
     fields_bench.cpp
     load_bench.cpp
     raycast_bench.cpp
+    exec_request_bench.cpp
   )
   target_link_libraries(apfm_bench PRIVATE apfm_benchkit apfm_sim benchmark::benchmark)
   apfm_set_warnings(apfm_bench)

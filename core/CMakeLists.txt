@@ -26,6 +26,8 @@ add_library(apfm_core STATIC
   src/ftg_planner.cpp
   src/external_method.cpp
   src/exec_planner.cpp
+  src/cpu_pair.cpp
+  src/round_trip_number.cpp
   src/json_file.cpp
   src/atomic_file_writer.cpp
   src/background_flusher.cpp

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <set>
 #include <optional>
+#include <set>
 
 #include "apfm/error.h"
 #include "apfm/eval/benchmark.h"
@@ -92,6 +92,7 @@ void addEvaluateCommand(CLI::App& app) {
                                                      difficulty = "mixed";
     int generate = 0, jobs = 0;
     std::optional<double> planner_timeout;
+    std::optional<std::string> planner_cpu;
     std::uint64_t seed = 1;
     std::vector<std::string> merge_inputs;
     WorldOptions world;
@@ -146,6 +147,10 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--planner-timeout", opt->planner_timeout,
                   "exec: planners: the longest wait for an answer (s, default 5)")
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--planner-cpu", opt->planner_cpu,
+                  "exec: planners: auto (a fast planner shares its run's CPU) or any (never "
+                  "pinned, for a planner with threads of its own)")
+      ->check(CLI::IsMember({"auto", "any"}));
   cmd->add_option("--params", opt->params, "Parameters file: the base of every run");
   cmd->add_option("--jobs", opt->jobs, "Threads (default: every core)")->check(CLI::Range(1, 4096));
   cmd->add_option("--out", opt->out, "results.csv to write");
@@ -230,6 +235,7 @@ void addEvaluateCommand(CLI::App& app) {
     for (const auto& m : methods) {
       Parameters& p = per_method[m] = protocol.parametersFor(m, user, opt->params);
       if (opt->planner_timeout) p.planner_timeout = *opt->planner_timeout;
+      if (opt->planner_cpu) p.planner_cpu = *opt->planner_cpu;
     }
     const Parameters params = per_method.begin()->second;
     std::vector<eval::GeneratedRoom> rooms;

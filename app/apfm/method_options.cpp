@@ -19,6 +19,10 @@ void addMethodOptions(CLI::App& cmd, MethodOptions& opt) {
   cmd.add_option("--kernel", opt.kernel, "The APFM's potential function: " + kernels);
   cmd.add_option("--planner-timeout", opt.planner_timeout,
                  "exec: planners: the longest wait for an answer (s, default 5)");
+  cmd.add_option("--planner-cpu", opt.planner_cpu,
+                 "exec: planners: auto (a fast planner shares the run's CPU) or any (never "
+                 "pinned, for a planner with threads of its own)")
+      ->check(CLI::IsMember({"auto", "any"}));
   cmd.add_option("--robot-width", opt.robot_width, "Robot diameter (m)");
   cmd.add_option("--range-max", opt.range_max, "LiDAR range (m)");
 }
@@ -41,6 +45,7 @@ Parameters resolveParameters(const MethodOptions& opt, std::optional<double> sen
   }
   if (opt.kernel) p.kernel = *opt.kernel;
   if (opt.planner_timeout) p.planner_timeout = *opt.planner_timeout;
+  if (opt.planner_cpu) p.planner_cpu = *opt.planner_cpu;
   p.validate();
   return p;
 }

@@ -13,7 +13,7 @@ namespace apfm::cli {
 struct MethodOptions {
   std::string params_file;
   std::optional<double> threshold, gamma, goal_deg, robot_width, range_max, planner_timeout;
-  std::optional<std::string> kernel, method;
+  std::optional<std::string> kernel, method, planner_cpu;
 };
 
 void addMethodOptions(CLI::App& cmd, MethodOptions& opt);

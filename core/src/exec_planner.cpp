@@ -2,12 +2,14 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -16,6 +18,7 @@
 #include "apfm/error.h"
 #include "apfm/method_planner.h"
 #include "apfm/quoted.h"
+#include "cpu_pair.h"
 #include "methods.h"
 
 extern char** environ;
@@ -40,6 +43,12 @@ std::string number(double v) {
 }
 
 }  // namespace
+
+PlannerCpu plannerCpuFromWord(const std::string& word) {
+  if (word == "auto") return PlannerCpu::kAuto;
+  if (word == "any") return PlannerCpu::kAny;
+  throw Error("planner_cpu " + quotedExcerpt(word) + " is neither auto nor any");
+}
 
 std::vector<std::string> splitCommandLine(const std::string& command) {
   std::vector<std::string> words;
@@ -88,7 +97,8 @@ std::vector<std::string> splitCommandLine(const std::string& command) {
   return words;
 }
 
-ExecPlanner::ExecPlanner(const std::string& command, double timeout_s) : timeout_s_(timeout_s) {
+ExecPlanner::ExecPlanner(const std::string& command, double timeout_s, PlannerCpu cpu)
+    : timeout_s_(timeout_s), cpu_(cpu), pair_(std::make_unique<CpuPair>()) {
   const std::vector<std::string> words = splitCommandLine(command);
   program_ = words.front();
   // Two sockets rather than pipes: send() with MSG_NOSIGNAL never raises SIGPIPE in this
@@ -130,7 +140,20 @@ ExecPlanner::ExecPlanner(const std::string& command, double timeout_s) : timeout
 
 ExecPlanner::~ExecPlanner() { end(failed_ ? 0.0 : 1.0); }
 
+int ExecPlanner::pinnedCpu() const { return pair_->cpu(); }
+
+void ExecPlanner::noteAnswer(double seconds) {
+  if (cpu_ != PlannerCpu::kAuto || answer_s_.size() >= kAnswersToDecide) return;
+  answer_s_.push_back(seconds);
+  if (answer_s_.size() < kAnswersToDecide) return;
+  // The median, not the mean: the first answer carries the planner's start-up.
+  std::vector<double> sorted = answer_s_;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  if (sorted[sorted.size() / 2] < fast_answer_s_) pair_->pin(pid_);
+}
+
 void ExecPlanner::end(double grace_s) {
+  pair_->release();
   for (int* fd : {&to_child_, &from_child_}) {
     if (*fd >= 0) close(*fd);
     *fd = -1;
@@ -198,8 +221,18 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
 }
 
 nlohmann::json ExecPlanner::answerRequest(const PlannerRequest& request) {
+  const Parameters& p = *request.params;
+  if (robot_text_.empty() || !(p.robot == robot_of_text_) ||
+      p.robot_width != robot_width_of_text_ || p.speed != speed_of_text_ ||
+      p.step_time != step_time_of_text_) {
+    robot_text_ = plannerRobotText(p);
+    robot_of_text_ = p.robot;
+    robot_width_of_text_ = p.robot_width;
+    speed_of_text_ = p.speed;
+    step_time_of_text_ = p.step_time;
+  }
   line_.clear();
-  appendPlannerRequestLine(request, line_);
+  appendPlannerRequestLine(request, robot_text_, line_);
   line_ += '\n';
   return exchange();
 }
@@ -210,8 +243,9 @@ nlohmann::json ExecPlanner::exchange() {
     throw PlannerError(start_error_);
   }
   if (to_child_ < 0) throw PlannerError("the planner has ended");
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(timeout_s_));
+  const auto started = Clock::now();
+  const auto deadline = started + std::chrono::duration_cast<Clock::duration>(
+                                      std::chrono::duration<double>(timeout_s_));
   for (std::size_t sent = 0; sent < line_.size();) {
     const ssize_t n =
         send(to_child_, line_.data() + sent, line_.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
@@ -239,6 +273,7 @@ nlohmann::json ExecPlanner::exchange() {
         fail("the planner's answer is not a JSON object: " + excerpt);
       }
       buffer_.erase(0, newline + 1);
+      noteAnswer(std::chrono::duration<double>(Clock::now() - started).count());
       return answer;
     }
     scanned = buffer_.size();
@@ -249,13 +284,15 @@ nlohmann::json ExecPlanner::exchange() {
     char chunk[65536];
     // A planner that answers at once does so within tens of microseconds: ask again for a
     // moment before sleeping in poll(), since waking a sleeping thread on a busy or virtual
-    // machine costs about as much again.
+    // machine costs about as much again. Yielding between the attempts lets a planner that
+    // shares our CPU (PlannerCpu::kAuto) run at once rather than at the end of our time slice.
     // The cost: at most kSpin of CPU a step when the planner is slower than that.
     const auto spin_until = Clock::now() + kSpin;
     ssize_t got = -1;
     while (Clock::now() < spin_until) {
       got = recv(from_child_, chunk, sizeof chunk, MSG_DONTWAIT);
       if (got >= 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) break;
+      sched_yield();
     }
     if (got > 0) {
       buffer_.append(chunk, static_cast<std::size_t>(got));
@@ -275,8 +312,8 @@ nlohmann::json ExecPlanner::exchange() {
 }
 
 std::unique_ptr<MethodPlanner> makeExecMethod(const Parameters& params) {
-  return makeExternalMethod(
-      std::make_unique<ExecPlanner>(params.exec_command, params.planner_timeout));
+  return makeExternalMethod(std::make_unique<ExecPlanner>(
+      params.exec_command, params.planner_timeout, plannerCpuFromWord(params.planner_cpu)));
 }
 
 }  // namespace apfm

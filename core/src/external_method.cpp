@@ -3,7 +3,7 @@
 
 #include "apfm/angles.h"
 #include "apfm/method_planner.h"
-#include "json_text_writer.h"
+#include "round_trip_number.h"
 
 namespace apfm {
 namespace {
@@ -74,56 +74,57 @@ nlohmann::json ExternalPlanner::answerRequest(const PlannerRequest& request) {
   return answer(plannerRequestJson(request));
 }
 
-void appendPlannerRequestLine(const PlannerRequest& request, std::string& out) {
+std::string plannerRobotText(const Parameters& params) {
+  // The model's name comes from a user's file: invalid UTF-8 is replaced, as a dump would.
+  return robotJson(params.robot, params)
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+void appendPlannerRequestLine(const PlannerRequest& request, std::string_view robot_text,
+                              std::string& out) {
   const Scan& scan = *request.scan;
   const Parameters& params = *request.params;
-  // Keys in nlohmann's (sorted) order, so that the bytes are plannerRequestJson's dump().
-  JsonTextWriter w(out, -1);
-  w.beginObject();
-  w.key("goal");
+  // Keys in the (sorted) order plannerRequestJson's dump() gives them, for the reader's eye.
+  out += "{\"goal\":";
   if (request.goal_world) {
-    w.beginObject();
-    w.key("x");
-    w.number(request.goal_world->x());
-    w.key("y");
-    w.number(request.goal_world->y());
-    w.endObject();
+    out += "{\"x\":";
+    appendRoundTripNumber(out, request.goal_world->x());
+    out += ",\"y\":";
+    appendRoundTripNumber(out, request.goal_world->y());
+    out += '}';
   } else {
-    w.value(nullptr);
+    out += "null";
   }
-  w.key("pose");
-  w.beginObject();
-  w.key("x");
-  w.number(request.pose_world.x_m);
-  w.key("y");
-  w.number(request.pose_world.y_m);
-  w.key("yaw_deg");
-  w.number(request.pose_world.yaw_rad * kRadToDeg);
-  w.endObject();
-  w.key("robot");
-  // The model's name comes from a user's file: invalid UTF-8 is replaced, as the old dump did.
-  w.raw(robotJson(params.robot, params)
-            .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
-  w.key("scan");
-  w.beginObject();
-  w.key("angle_increment_deg");
-  w.number(scan.increment_rad * kRadToDeg);
-  w.key("angle_min_deg");
-  w.number(scan.angle_min_rad * kRadToDeg);
-  w.key("range_max");
-  w.number(scan.range_max_m.value_or(params.range_max));
-  w.key("range_min");
-  w.number(params.robot.lidar_range_min_m);
-  w.key("ranges");
-  w.beginArray();
-  for (const double r : scan.ranges_m) w.number(r);  // a no return (non-finite) is null
-  w.endArray();
-  w.endObject();
-  w.key("step");
-  w.integer(static_cast<long long>(request.step));
-  w.key("time_s");
-  w.number(request.time_s);
-  w.endObject();
+  out += ",\"pose\":{\"x\":";
+  appendRoundTripNumber(out, request.pose_world.x_m);
+  out += ",\"y\":";
+  appendRoundTripNumber(out, request.pose_world.y_m);
+  out += ",\"yaw_deg\":";
+  appendRoundTripNumber(out, request.pose_world.yaw_rad * kRadToDeg);
+  out += "},\"robot\":";
+  out += robot_text;
+  out += ",\"scan\":{\"angle_increment_deg\":";
+  appendRoundTripNumber(out, scan.increment_rad * kRadToDeg);
+  out += ",\"angle_min_deg\":";
+  appendRoundTripNumber(out, scan.angle_min_rad * kRadToDeg);
+  out += ",\"range_max\":";
+  appendRoundTripNumber(out, scan.range_max_m.value_or(params.range_max));
+  out += ",\"range_min\":";
+  appendRoundTripNumber(out, params.robot.lidar_range_min_m);
+  out += ",\"ranges\":[";
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    if (i > 0) out += ',';
+    appendRoundTripNumber(out, scan.ranges_m[i]);  // a no return (non-finite) is null
+  }
+  out += "]},\"step\":";
+  out += std::to_string(request.step);
+  out += ",\"time_s\":";
+  appendRoundTripNumber(out, request.time_s);
+  out += '}';
+}
+
+void appendPlannerRequestLine(const PlannerRequest& request, std::string& out) {
+  appendPlannerRequestLine(request, plannerRobotText(*request.params), out);
 }
 
 nlohmann::json plannerRequestJson(const PlannerRequest& request) {

@@ -58,6 +58,7 @@ void Parameters::validate() const {
   }
   require(finite(planner_timeout) && planner_timeout > 0.0, "planner_timeout",
           "must be a positive time (s)");
+  require(planner_cpu == "auto" || planner_cpu == "any", "planner_cpu", "must be auto or any");
   for (const auto& [name, value] : method_values) {
     const MethodParameter* p = methodParameterByName(name);
     if (p == nullptr || p->member != nullptr) {

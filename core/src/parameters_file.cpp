@@ -56,6 +56,7 @@ const std::vector<Field>& fields() {
       number("k_rep", &Parameters::k_rep),
       text("exec_command", &Parameters::exec_command),
       number("planner_timeout", &Parameters::planner_timeout),
+      text("planner_cpu", &Parameters::planner_cpu),
       number("speed", &Parameters::speed),
       number("step_time", &Parameters::step_time),
       number("goal_tolerance", &Parameters::goal_tolerance),
@@ -235,7 +236,7 @@ nlohmann::json parametersToJson(const Parameters& params) {
     // that a run of the paper's robot writes the very file it wrote before them.
     const std::string name = f.name;
     if (name == "turn_time" || name == "time_limit" || name == "end_when_stuck" ||
-        name == "exec_command" || name == "planner_timeout") {
+        name == "exec_command" || name == "planner_timeout" || name == "planner_cpu") {
       if (f.write(params) == f.write(defaults)) continue;
     }
     j[f.name] = f.write(params);

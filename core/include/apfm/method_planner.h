@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -63,9 +64,17 @@ class MethodPlanner {
 /// The protocol's request line for `request` (README, "Your own planner"): step, time_s, pose
 /// (yaw in degrees), goal or null, robot, scan (ranges in m, null for no return).
 nlohmann::json plannerRequestJson(const PlannerRequest& request);
-/// Appends that request as one compact JSON line, without the newline: byte for byte
-/// `plannerRequestJson(request).dump()`, written straight from the request (no document built).
+/// Appends that request as one compact JSON line, without the newline, written straight from
+/// the request (no document built): the same document as `plannerRequestJson(request)`, each
+/// number reading back as exactly the double it was (17 significant digits, so not dump()'s
+/// characters), non-finite numbers as null.
 void appendPlannerRequestLine(const PlannerRequest& request, std::string& out);
+/// The same with the request's "robot" member given as `plannerRobotText(*request.params)`, which
+/// depends on the parameters only: a planner keeps it for its run.
+void appendPlannerRequestLine(const PlannerRequest& request, std::string_view robot_text,
+                              std::string& out);
+/// The request's "robot" member as compact JSON text (invalid UTF-8 in the name replaced).
+std::string plannerRobotText(const Parameters& params);
 /// Reads a planner's answer into `out`, checking its shape: safe_angle_deg, or v and w, finite
 /// numbers; fields (four arrays of one number per beam, or fewer arrays with angle_deg) and debug
 /// (name: number) optional. Throws PlannerError naming what is wrong.

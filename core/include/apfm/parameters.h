@@ -37,6 +37,9 @@ struct Parameters {
   double k_rep = 1.0;            ///< apf repulsive gain
   std::string exec_command;      ///< method "exec": the planner's command line
   double planner_timeout = 5.0;  ///< s; method "exec": the longest wait for an answer
+  /// Method "exec": "auto" (a fast planner shares one CPU with the run asking it) or "any"
+  /// (never pinned: a planner with threads of its own); see apfm::PlannerCpu.
+  std::string planner_cpu = "auto";
   /// The baselines' own parameters (dwa_*, vfh_*, ftg_*) by file name; one missing is its
   /// default (the registry's row gives names, units, defaults and bounds).
   std::map<std::string, double> method_values;
