@@ -35,6 +35,17 @@ TEST(ParametersFile, RoundTripsEveryName) {
   EXPECT_EQ(parametersToJson(p).size(), 20u);
 }
 
+// planner_cpu is written only when it is not the default, so that older files stay as they were.
+TEST(ParametersFile, PlannerCpuIsAutoOrAny) {
+  Parameters p;
+  EXPECT_FALSE(parametersToJson(p).contains("planner_cpu"));
+  p.planner_cpu = "any";
+  EXPECT_EQ(parametersToJson(p).at("planner_cpu"), "any");
+  EXPECT_EQ(parametersFromJson(parametersToJson(p), JsonPath("mem")), p);
+  EXPECT_THAT(errorOf([] { parametersFromJson({{"planner_cpu", "one"}}, JsonPath("mem")); }),
+              HasSubstr("planner_cpu"));
+}
+
 TEST(ParametersFile, ErrorsNameTheFileAndTheKey) {
   test::TempDir dir;
   auto err = [&](const std::string& text) {
