@@ -42,7 +42,9 @@ TEST(ParametersFile, PlannerCpuIsAutoOrAny) {
   p.planner_cpu = "any";
   EXPECT_EQ(parametersToJson(p).at("planner_cpu"), "any");
   EXPECT_EQ(parametersFromJson(parametersToJson(p), JsonPath("mem")), p);
-  EXPECT_THAT(errorOf([] { parametersFromJson({{"planner_cpu", "one"}}, JsonPath("mem")); }),
+  EXPECT_THAT(errorOf([] {
+                parametersFromJson({{"planner_cpu", "one"}}, JsonPath("mem"));
+              }),
               HasSubstr("planner_cpu"));
 }
 
