@@ -92,9 +92,11 @@ char* writeSeventeenDigits(char* out, double v) {
   char* o = out;
   if (d >= 0) {
     for (int i = 0; i <= d; ++i) *o++ = digits[i];
+    *o++ = '.';
     if (last > d) {
-      *o++ = '.';
       for (int i = d + 1; i <= last; ++i) *o++ = digits[i];
+    } else {
+      *o++ = '0';  // "7.0", as nlohmann writes a double: a typed planner reads a float
     }
   } else {
     *o++ = '0';

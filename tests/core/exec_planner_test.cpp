@@ -73,6 +73,8 @@ void expectTheRequestsDocument(const std::string& line, const PlannerRequest& re
     if (!std::isfinite(r)) {
       EXPECT_TRUE(ranges[i].is_null()) << i;
     } else {
+      // A float in JSON, as the other numbers ("3.0", not "3"): a typed planner reads a double.
+      EXPECT_TRUE(ranges[i].is_number_float()) << i << ": " << ranges[i].dump();
       EXPECT_EQ(std::bit_cast<std::uint64_t>(ranges[i].get<double>()),
                 std::bit_cast<std::uint64_t>(r))
           << i << ": " << ranges[i].dump() << " for " << r;
