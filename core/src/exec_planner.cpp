@@ -222,14 +222,9 @@ nlohmann::json ExecPlanner::answer(const nlohmann::json& request) {
 
 nlohmann::json ExecPlanner::answerRequest(const PlannerRequest& request) {
   const Parameters& p = *request.params;
-  if (robot_text_.empty() || !(p.robot == robot_of_text_) ||
-      p.robot_width != robot_width_of_text_ || p.speed != speed_of_text_ ||
-      p.step_time != step_time_of_text_) {
+  if (robot_text_.empty() || !(p == params_of_text_)) {
     robot_text_ = plannerRobotText(p);
-    robot_of_text_ = p.robot;
-    robot_width_of_text_ = p.robot_width;
-    speed_of_text_ = p.speed;
-    step_time_of_text_ = p.step_time;
+    params_of_text_ = p;
   }
   line_.clear();
   appendPlannerRequestLine(request, robot_text_, line_);

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "apfm/external_planner.h"
-#include "apfm/robot_model.h"
+#include "apfm/parameters.h"
 
 namespace apfm {
 
@@ -88,8 +88,7 @@ class ExecPlanner final : public ExternalPlanner {
   /// The request's "robot" member (plannerRobotText), kept while the parameters it came from
   /// are the same.
   std::string robot_text_;
-  RobotModel robot_of_text_;
-  double robot_width_of_text_ = -1.0, speed_of_text_ = -1.0, step_time_of_text_ = -1.0;
+  Parameters params_of_text_;
 };
 
 }  // namespace apfm
