@@ -204,10 +204,7 @@ void RoomPanel::showAppended() {
   rebuildFullPath();
   drawEnd();
   // The first frames of a session that began empty (a robot connected to): not "open a file".
-  if (const QString hint = runHint(); hint != run_hint_) {
-    run_hint_ = hint;
-    updateHint();
-  }
+  updateHint();
 }
 
 QString RoomPanel::endText() const { return end_text_->text(); }
@@ -280,7 +277,7 @@ void RoomPanel::updateHint() {
     // Short: it must fit a column-wide figure.
     hint_->setText(tr("No pose yet (no odometry): no robot"));
   } else {
-    hint_->setText(run_hint_);
+    hint_->setText(runHint());
   }
 }
 
@@ -421,8 +418,7 @@ void RoomPanel::showRun() {
   const double radius = model()->parameters().robot_width / 2.0;
   robot_body_->setRect(QRectF(-radius, -radius, 2 * radius, 2 * radius));
   robot_nose_->setLine(0.0, 0.0, radius * 2.2, 0.0);
-  run_hint_ = runHint();
-  hint_->setText(run_hint_);
+  hint_->setText(runHint());
   hint_->setPos(home.left(), home.bottom());
   drawEnd();
 }

@@ -119,7 +119,6 @@ class RoomPanel : public Panel {
   OffThreadPathItem* map_ = nullptr;
   QAction* map_action_ = nullptr;
   int map_cells_ = 0;
-  QString run_hint_;
   QGraphicsItemGroup* robot_ = nullptr;
   QGraphicsEllipseItem* robot_body_ = nullptr;
   QGraphicsLineItem* robot_nose_ = nullptr;
