@@ -43,6 +43,7 @@ add_library(apfm_plotter_lib STATIC
   panels/scan_panel.cpp
   panels/forces_panel.cpp
   panels/room_marks.cpp
+  panels/room_track.cpp
   panels/room_panel.cpp
   panels/room_view.cpp
   panels/room_read_out.cpp

@@ -2,6 +2,7 @@
 
 #include <QEvent>
 #include <QWidget>
+#include <algorithm>
 
 namespace apfm::plotter {
 
@@ -10,14 +11,30 @@ void PaintWatcher::watch(const QString& name, const QList<QWidget*>& group) {
     group_of_.insert(widget, name);
     widget->installEventFilter(this);
   }
-  names_.insert(name);
+  groups_[name] += group;
+}
+
+bool PaintWatcher::isShown(const QString& name) const {
+  const QList<QWidget*> group = groups_.value(name);
+  return std::any_of(group.cbegin(), group.cend(),
+                     [](QWidget* w) { return w->isVisible() && !w->visibleRegion().isEmpty(); });
 }
 
 QStringList PaintWatcher::missing() const {
   QStringList out;
-  for (const QString& name : names_) {
-    if (!painted_.contains(name)) out << name;
+  for (auto it = groups_.cbegin(); it != groups_.cend(); ++it) {
+    if (!painted_.contains(it.key()) && isShown(it.key())) out << it.key();
   }
+  out.sort();
+  return out;
+}
+
+QStringList PaintWatcher::shown() const {
+  QStringList out;
+  for (auto it = groups_.cbegin(); it != groups_.cend(); ++it) {
+    if (isShown(it.key())) out << it.key();
+  }
+  out.sort();
   return out;
 }
 

@@ -47,8 +47,13 @@ void RunModel::setRun(apfm::Run run, const QString& source, RunSummary summary) 
 
 void RunModel::appendFrame(apfm::Frame frame, bool float_scan) {
   if (float_scan && frame.scan && run_.scans.size() == run_.frames.size()) {
-    // 4 MiB chunks (a huge page's multiple): an hour of scans is never moved nor held twice.
-    if (run_.scans.empty()) run_.scans.setChunkReadings(std::size_t{1} << 20);
+    // Chunks of just under 4 MiB: an hour of scans is never moved nor held twice, and each
+    // chunk is plain memory. At 4 MiB the store would ask for transparent huge pages, whose
+    // first touch (the kernel zeroing, or compacting to find, 2 MiB at once) stalled the GUI
+    // thread for milliseconds in the middle of a frame.
+    constexpr std::size_t kLiveChunkReadings =
+        apfm::LargePageAllocator<float>::kLargeBytes / sizeof(float) - 1024;
+    if (run_.scans.empty()) run_.scans.setChunkReadings(kLiveChunkReadings);
     const apfm::Scan& scan = *frame.scan;
     readings_.assign(scan.ranges_m.begin(), scan.ranges_m.end());
     run_.scans.append(scan.angle_min_rad, scan.increment_rad, scan.range_max_m, readings_);

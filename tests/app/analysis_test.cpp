@@ -191,10 +191,8 @@ void AnalysisTest::clickOnTheSeriesMovesTheTimeline() {
   MainWindow window;
   openShown(window);
   // Its tab beside the forces, chosen as a user would.
-  window.findChild<QDockWidget*>(QStringLiteral("seriesDock"))->raise();
-  QApplication::processEvents();
-  SeriesPanel* series = window.seriesPanel();
-  QVERIFY(series->isVisible());
+  SeriesPanel* series = raisedSeries(window);
+  QVERIFY(series->isOnScreen());
   QChartView* view = series->metricView(SeriesPanel::SafeAngle);
   QValueAxis* y = axisOf(view, Qt::Vertical);
   const double mid_y = (y->min() + y->max()) / 2;
@@ -226,7 +224,7 @@ void AnalysisTest::clickOnTheSeriesMovesTheTimeline() {
 void AnalysisTest::seriesPanelHasALinePerRun() {
   MainWindow window;
   openShown(window);
-  SeriesPanel* series = window.seriesPanel();
+  SeriesPanel* series = raisedSeries(window);
   const apfm::Run& run = window.model()->run();
   // The safe direction over time is the frames' own.
   QLineSeries* safe = series->runSeries(SeriesPanel::SafeAngle, 0);
@@ -292,8 +290,7 @@ void AnalysisTest::seriesOfALongRunIsItsEnvelopeUntilZoomed() {
     run.frames.push_back(f);
   }
   window.model()->setRun(run, QStringLiteral("long"));
-  QApplication::processEvents();
-  SeriesPanel* series = window.seriesPanel();
+  SeriesPanel* series = raisedSeries(window);
   QLineSeries* safe = series->runSeries(SeriesPanel::SafeAngle, 0);
   QVERIFY(safe->count() < kFrames);
   QVERIFY(safe->count() >= 2048);

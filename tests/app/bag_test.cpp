@@ -363,7 +363,7 @@ void BagTest::bagSeriesAreTheSolvedFrames() {
   }
   QCOMPARE(model->extents().max_magnitude, top);
   // Every frame has a point on the safe direction's and the peak's lines.
-  SeriesPanel* series = window.seriesPanel();
+  SeriesPanel* series = raisedSeries(window);
   QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 0)->count(), kScans);
   QCOMPARE(series->runSeries(SeriesPanel::RepulsivePeak, 0)->count(), kScans);
   // Measured on the loader's thread as the model measures a run handed to it directly.
@@ -451,7 +451,7 @@ void BagTest::comparedBagIsSolvedToo() {
     QCOMPARE(c.facts.frames[static_cast<std::size_t>(k)].safe_angle_deg,
              model->facts().frames[static_cast<std::size_t>(k)].safe_angle_deg);
   }
-  SeriesPanel* series = window.seriesPanel();
+  SeriesPanel* series = raisedSeries(window);
   QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 1)->count(), kScans);
 }
 

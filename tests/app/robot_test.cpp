@@ -441,7 +441,7 @@ void RobotTest::theSeriesShowTheLastMinutesWhileFollowing() {
   window.robot()->connectTo(server.url());
   QTRY_COMPARE_WITH_TIMEOUT(window.model()->frameCount(), 20, 60000);
   apfm::plotter::SeriesPanel* series = window.seriesPanel();
-  QVERIFY(series->isVisible());
+  QVERIFY(series->isOnScreen());
   // The room says no more what it said while the session had no frame (open a file).
   QVERIFY2(!window.roomPanel()->hintText().contains(QLatin1String("File")),
            qPrintable(window.roomPanel()->hintText()));
@@ -494,7 +494,7 @@ void RobotTest::theLiveBenchReportsLatencyStallsAndMemory() {
   // At least the last frame was drawn and timed; every figure is there and a number.
   QVERIFY(values.value(QStringLiteral("drawn")).section(QLatin1Char(' '), 0, 0).toInt() >= 1);
   for (const char* key : {"latency_median_ms", "latency_p95_ms", "latency_max_ms", "stall_max_ms",
-                          "frames_own_kb", "rss_peak_kb", "memory_ratio"}) {
+                          "frames_own_kb", "rss_peak_kb", "memory_ratio", "memory_ratio_rss"}) {
     bool ok = false;
     const double value = values.value(QString::fromLatin1(key)).toDouble(&ok);
     QVERIFY2(ok && value > 0.0, key);

@@ -1,6 +1,9 @@
+#include <QApplication>
 #include <QChart>
 #include <QChartView>
+#include <QDockWidget>
 #include <QLineSeries>
+#include <QMainWindow>
 #include <QScatterSeries>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -17,6 +20,7 @@
 #include "export/plot_renderer.h"
 #include "main_window.h"
 #include "panels/forces_panel.h"
+#include "panels/off_thread_series_item.h"
 #include "panels/scan_panel.h"
 #include "panels/series_panel.h"
 #include "run_model.h"
@@ -35,6 +39,8 @@ class SeriesTest : public QObject {
   void bothAngleConventionsPlotTheSame();
   void execPlannersFieldsAndDebugFromMcap();
   void aHiddenSeriesCatchesUpWhenShownOrDrawn();
+  void aSeriesTabbedBehindADockIsHeldBackUntilRaised();
+  void linesAreDrawnOffTheGuiThreadAndListed();
   void anExportOfALiveRunIsFilled();
   void liveAppendsGiveTheLinesOfAFullRefill();
 };
@@ -64,6 +70,13 @@ void startSession(RunModel& model) {
   run.meta->parameters = apfm::Parameters{};
   model.setRun(std::move(run), QStringLiteral("ws://127.0.0.1:8765"));
   model.setParameters(apfm::Parameters{});
+}
+
+/// `panel` shown as a window of its own, 900 x 700, and exposed.
+bool shownOnItsOwn(QWidget& panel) {
+  panel.resize(900, 700);
+  panel.show();
+  return QTest::qWaitForWindowExposed(&panel);
 }
 
 QValueAxis* axisOf(const SeriesPanel& panel, int metric, Qt::Orientation orientation) {
@@ -276,6 +289,78 @@ void SeriesTest::aHiddenSeriesCatchesUpWhenShownOrDrawn() {
   QVERIFY2(difference.isEmpty(), qPrintable(difference));
 }
 
+void SeriesTest::aSeriesTabbedBehindADockIsHeldBackUntilRaised() {
+  // As in the plotter: the Series' dock a tab behind another dock. Qt moves such a tab out of
+  // the window rather than hiding it (isVisible() stays true), so only what is on screen counts.
+  RunModel model;
+  startSession(model);
+  QMainWindow window;
+  window.setCentralWidget(new QWidget);
+  auto* front = new QDockWidget(QStringLiteral("front"));
+  front->setObjectName(QStringLiteral("frontDock"));
+  front->setWidget(new QWidget);
+  auto* behind = new QDockWidget(QStringLiteral("series"));
+  behind->setObjectName(QStringLiteral("seriesDock"));
+  auto* series = new SeriesPanel(&model);
+  behind->setWidget(series);
+  window.addDockWidget(Qt::LeftDockWidgetArea, front);
+  window.addDockWidget(Qt::LeftDockWidgetArea, behind);
+  window.tabifyDockWidget(front, behind);
+  front->raise();
+  window.resize(1000, 800);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QApplication::processEvents();
+  QVERIFY(series->isVisible());
+  QVERIFY(!series->isOnScreen());
+  for (int i = 0; i < 12; ++i) model.appendFrame(liveFrame(i), true);
+  QApplication::processEvents();
+  QVERIFY(series->linesStale());
+  const QLineSeries* line = series->runSeries(SeriesPanel::SafeAngle, 0);
+  QVERIFY(!line || line->count() == 0);
+  // Its tab clicked: the lines of a fresh fill at once.
+  behind->raise();
+  QApplication::processEvents();
+  QVERIFY(series->isOnScreen());
+  QVERIFY(!series->linesStale());
+  QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 0)->count(), 12);
+  const QString difference = differenceFromFreshFill(*series);
+  QVERIFY2(difference.isEmpty(), qPrintable(difference));
+  // In front, frames that come are drawn within a display frame.
+  for (int i = 12; i < 20; ++i) model.appendFrame(liveFrame(i), true);
+  QTRY_VERIFY(!series->linesStale());
+  QCOMPARE(series->runSeries(SeriesPanel::SafeAngle, 0)->count(), 20);
+}
+
+void SeriesTest::linesAreDrawnOffTheGuiThreadAndListed() {
+  // Left in the chart, Qt Charts strokes a whole line at every change of its points or axes:
+  // the runs' lines are drawn by the chart's OffThreadSeriesItem, and still listed.
+  RunModel model;
+  startSession(model);
+  SeriesPanel series(&model);
+  QVERIFY(shownOnItsOwn(series));
+  for (int i = 0; i < 30; ++i) model.appendFrame(liveFrame(i), true);
+  series.updateLines();
+  QLineSeries* line = series.runSeries(SeriesPanel::SafeAngle, 0);
+  QVERIFY(line);
+  QChart* chart = series.metricView(SeriesPanel::SafeAngle)->chart();
+  QVERIFY(!line->chart());
+  QVERIFY(!chart->series().contains(line));
+  QVERIFY(OffThreadSeriesItem::drawnSeries(chart).contains(line));
+  QVERIFY(OffThreadSeriesItem::listedSeries(chart).contains(line));
+  // Drawn: the line's colour is in the chart's pixels.
+  const QImage image = series.metricView(SeriesPanel::SafeAngle)->grab().toImage();
+  QVERIFY(hasColour(image, line->pen().color()));
+  // A comparison's line comes and goes with its run, never left drawn.
+  apfm::Run other = model.run();
+  model.addComparison(std::move(other), QStringLiteral("other"));
+  series.updateLines();
+  QCOMPARE(OffThreadSeriesItem::drawnSeries(chart).size(), 2);
+  model.removeComparison(0);
+  series.updateLines();
+  QCOMPARE(OffThreadSeriesItem::drawnSeries(chart).size(), 1);
+}
+
 void SeriesTest::anExportOfALiveRunIsFilled() {
   // An export's panels are never shown: a run that grew is drawn whole all the same.
   RunModel model;
@@ -294,9 +379,7 @@ void SeriesTest::liveAppendsGiveTheLinesOfAFullRefill() {
   RunModel model;
   startSession(model);
   SeriesPanel series(&model);
-  series.resize(900, 700);
-  series.show();
-  QVERIFY(QTest::qWaitForWindowExposed(&series));
+  QVERIFY(shownOnItsOwn(series));
   // The newest 0.75 s while following: old frames leave the line's front as new ones come.
   series.setRecentSpanS(0.75);
   int next = 0;

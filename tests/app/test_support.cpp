@@ -1,6 +1,8 @@
 #include "test_support.h"
 
+#include <QApplication>
 #include <QDir>
+#include <QDockWidget>
 #include <QSignalSpy>
 #include <QTest>
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "main_window.h"
+#include "panels/series_panel.h"
 #include "run_loader.h"
 
 namespace apfm::plotter {
@@ -85,6 +88,12 @@ bool hasColour(const QImage& image, const QColor& colour) {
     }
   }
   return false;
+}
+
+SeriesPanel* raisedSeries(MainWindow& window) {
+  if (auto* dock = window.findChild<QDockWidget*>(QStringLiteral("seriesDock"))) dock->raise();
+  QApplication::processEvents();
+  return window.seriesPanel();
 }
 
 }  // namespace apfm::plotter

@@ -12,6 +12,7 @@
 namespace apfm::plotter {
 
 class MainWindow;
+class SeriesPanel;
 
 /// Every forces file among the samples: recordings in samples/runs and files of the paper's node
 /// in samples/paper_node.
@@ -20,6 +21,10 @@ QStringList sampleForcesFiles();
 /// Loads `path` into the window's model through its loader; false (with a QtTest warning) when
 /// the read fails or takes longer than a minute.
 bool loadAndWait(MainWindow& window, const QString& path);
+
+/// The window's Series panel with its tab brought to the front, as a user clicks it: a tab behind
+/// another holds its lines back until then.
+SeriesPanel* raisedSeries(MainWindow& window);
 
 /// The file parsed with nlohmann-json directly: the tests compare against the file itself, not
 /// against what the project's reader made of it.

@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QChartView>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QTimer>
@@ -68,31 +69,35 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   // The empty window drawn and settled: what the session adds is measured from here.
   QElapsedTimer settle;
   settle.start();
-  while (settle.elapsed() < 1000) QApplication::processEvents(QEventLoop::AllEvents, 50);
-  const long long rss_empty_kb = statusKb("VmRSS");
-
-  // The panels on screen (the Series is a tab beside the Forces at first): each must have
-  // painted a frame for it to count as drawn.
-  PaintWatcher watcher;
-  QStringList watched;
-  const auto watch = [&](const QString& name, const QList<QWidget*>& group) {
-    QList<QWidget*> shown;
-    for (QWidget* widget : group) {
-      if (widget->isVisible()) shown << widget;
+  // The Series tab raised over the Forces, as a user watching a robot has it: the scan, the
+  // path, the series over the last minutes and the details on screen.
+  auto* series_dock = window.findChild<QDockWidget*>(QStringLiteral("seriesDock"));
+  bool raised = false;
+  while (settle.elapsed() < 1000) {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+    // Once the layout is in place: a raise before it is undone by the tabs' own order.
+    if (!raised && settle.elapsed() > 300 && series_dock) {
+      series_dock->raise();
+      raised = true;
     }
-    if (shown.isEmpty()) return;
-    watcher.watch(name, shown);
-    watched << name;
-  };
-  watch(QStringLiteral("scan"), {window.scanPanel()->currentView()->viewport()});
-  watch(QStringLiteral("forces"), {window.forcesPanel()->currentView()->viewport()});
-  watch(QStringLiteral("room"), {window.roomPanel()->view()->viewport()});
-  watch(QStringLiteral("details"), window.detailsPanel()->findChildren<QWidget*>());
+  }
+  const long long rss_empty_kb = statusKb("VmRSS");
+  const long long anon_empty_kb = statusKb("RssAnon");
+  const long long file_empty_kb = statusKb("RssFile");
+
+  // Every panel, the Series (a tab beside the Forces) included: a panel counts where it is
+  // shown when a frame is (PaintWatcher), and each must have painted that frame for it to count
+  // as drawn.
+  PaintWatcher watcher;
+  watcher.watch(QStringLiteral("scan"), {window.scanPanel()->currentView()->viewport()});
+  watcher.watch(QStringLiteral("forces"), {window.forcesPanel()->currentView()->viewport()});
+  watcher.watch(QStringLiteral("room"), {window.roomPanel()->view()->viewport()});
+  watcher.watch(QStringLiteral("details"), window.detailsPanel()->findChildren<QWidget*>());
   QList<QWidget*> series;
   for (int m = 0; m < SeriesPanel::kMetrics; ++m) {
     series << window.seriesPanel()->metricView(m)->viewport();
   }
-  watch(QStringLiteral("series"), series);
+  watcher.watch(QStringLiteral("series"), series);
 
   RunModel* model = window.model();
   RobotController* robot = window.robot();
@@ -117,6 +122,9 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   std::int64_t last_tick_ns = 0;
   std::int64_t last_tick_cpu_ns = 0;
   std::int64_t last_frame_ns = steadyNs();
+  // The anonymous memory's peak, read about once a second (VmHWM is only kept for the whole).
+  long long anon_peak_kb = statusKb("RssAnon");
+  std::int64_t last_memory_ns = 0;
   int last_count = 0;
   int code = 0;
   QObject::connect(&tick, &QTimer::timeout, &window, [&] {
@@ -132,12 +140,23 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
       latency_ms.push_back(static_cast<double>(now - pending_arrival_ns) / 1e6);
       pending_arrival_ns = 0;
     }
+    if (now - last_memory_ns > 1'000'000'000) {
+      last_memory_ns = now;
+      anon_peak_kb = std::max(anon_peak_kb, statusKb("RssAnon"));
+    }
     if (model->frameCount() != last_count) {
       last_count = model->frameCount();
       last_frame_ns = now;
     }
     const bool done = model->frameCount() >= wanted && pending_arrival_ns == 0;
-    if (done || now - last_frame_ns > 30'000'000'000) {
+    // A frame shown and never drawn by some panel in 5 s: the panels named rather than a wait
+    // for ever (the server sends on).
+    const bool undrawn = pending_arrival_ns != 0 && now - pending_arrival_ns > 5'000'000'000;
+    if (done || undrawn || now - last_frame_ns > 30'000'000'000) {
+      if (undrawn) {
+        err << "frame " << model->currentIndex() << " not drawn in 5 s by "
+            << watcher.missing().join(QLatin1Char(',')) << Qt::endl;
+      }
       if (!done) code = 1;
       QCoreApplication::exit(code);
     }
@@ -150,7 +169,11 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   const double seconds = static_cast<double>(wall.elapsed()) / 1000.0;
   const long long rss_peak_kb = statusKb("VmHWM");
   const long long rss_end_kb = statusKb("VmRSS");
+  const long long anon_end_kb = statusKb("RssAnon");
+  anon_peak_kb = std::max(anon_peak_kb, anon_end_kb);
+  const long long file_end_kb = statusKb("RssFile");
   const std::uint64_t dropped = robot->droppedFrames();
+  const QStringList watched = watcher.shown();
   robot->disconnectFromRobot();
   if (code != 0) {
     err << command_line.connectUrl() << ": " << model->frameCount() << " of " << wanted
@@ -195,6 +218,11 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   out << "rss_empty_kb " << rss_empty_kb << '\n';
   out << "rss_peak_kb " << rss_peak_kb << '\n';
   out << "rss_end_kb " << rss_end_kb << '\n';
+  // What the session added of the process's own memory (anonymous: heaps, buffers) and of the
+  // libraries' pages it came to use (file-backed: code and fonts mapped, shared and clean).
+  out << "rss_anon_empty_kb " << anon_empty_kb << " rss_anon_peak_kb " << anon_peak_kb
+      << " rss_anon_end_kb " << anon_end_kb << " rss_file_empty_kb " << file_empty_kb
+      << " rss_file_end_kb " << file_end_kb << '\n';
   // Where the session's memory is: the frames' and their facts' structs (their arrays are
   // reserved ahead, RunModel::appendFrame: only what is written is resident), what malloc holds in
   // use in its heaps (uordblks), in use in chunks of their own (mmapped, as reserved) and free
@@ -208,11 +236,18 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   malloc_trim(0);
   out << "rss_after_trim_kb " << statusKb("VmRSS") << '\n';
 #endif
+  const auto ratio = [own_bytes](double kb) {
+    return QString::number(own_bytes ? kb * 1024.0 / static_cast<double>(own_bytes) : 0.0, 'f', 3);
+  };
   const double above = static_cast<double>(rss_peak_kb - rss_empty_kb);
-  out << "rss_above_empty_kb " << static_cast<long long>(above) << '\n';
-  out << "memory_ratio "
-      << QString::number(own_bytes ? above * 1024.0 / static_cast<double>(own_bytes) : 0.0, 'f', 3)
-      << Qt::endl;
+  const double anon_above = static_cast<double>(anon_peak_kb - anon_empty_kb);
+  out << "rss_above_empty_kb " << static_cast<long long>(above) << " anon_above_empty_kb "
+      << static_cast<long long>(anon_above) << '\n';
+  // The memory the session holds is its anonymous memory's growth: the library pages it came to
+  // read (code, fonts: file-backed, shared, dropped and read again as the system needs) are
+  // the whole resident size's part beside it, as memory_ratio_rss.
+  out << "memory_ratio " << ratio(anon_above) << '\n';
+  out << "memory_ratio_rss " << ratio(above) << Qt::endl;
   return code;
 }
 

@@ -248,6 +248,10 @@ void ChartPanel::drawOffThread(QChart* chart, QAbstractSeries* series, QValueAxi
   item->add(series, x_axis, y_axis);
 }
 
+void ChartPanel::dropOffThread(QChart* chart, QAbstractSeries* series) {
+  if (OffThreadSeriesItem* item = off_thread_items_.value(chart)) item->remove(series);
+}
+
 void ChartPanel::dropMarkers(QScatterSeries* series) {
   if (MarkerPathItem* paths = marker_paths_.value(series->chart())) paths->remove(series);
   light_markers_.remove(series);

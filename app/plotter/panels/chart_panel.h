@@ -95,6 +95,8 @@ class ChartPanel : public Panel {
   /// series added later are drawn above earlier ones.
   void drawOffThread(QChart* chart, QAbstractSeries* series, QValueAxis* x_axis,
                      QValueAxis* y_axis);
+  /// Stops drawing `series` (given to drawOffThread with `chart`) and deletes it.
+  void dropOffThread(QChart* chart, QAbstractSeries* series);
   /// Forgets the markers of `series` before it is removed from its chart and deleted.
   void dropMarkers(QScatterSeries* series);
   /// The legends' rows again after series were added, renamed, shown or hidden.

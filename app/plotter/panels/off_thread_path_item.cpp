@@ -30,29 +30,44 @@ QList<QPolygonF> thinnedTrack(const QPainterPath& path, const QTransform& world)
 
 }  // namespace
 
+void OffThreadPathItem::setPieces(const QList<QPainterPath>& pieces, const QRectF& bounds) {
+  prepareGeometryChange();
+  pieces_ = pieces;
+  pieces_bounds_ = bounds;
+  update();
+}
+
 QRectF OffThreadPathItem::boundingRect() const {
   const QPen& pen = this->pen();
   // A cosmetic pen's width is in pixels, not scene units: the painter pads the pixels instead.
   const double half = pen.style() == Qt::NoPen || pen.isCosmetic() ? 0.0 : pen.widthF() / 2.0;
-  return path().controlPointRect().adjusted(-half, -half, half, half);
+  QRectF bounds = path().elementCount() > 0 ? path().controlPointRect() : QRectF();
+  if (!pieces_.isEmpty()) bounds = bounds.isNull() ? pieces_bounds_ : bounds.united(pieces_bounds_);
+  return bounds.adjusted(-half, -half, half, half);
 }
 
 QPainterPath OffThreadPathItem::shape() const { return path(); }
 
 void OffThreadPathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
                               QWidget* widget) {
-  if (!OffThreadPainter::isRaster(painter) || path().isEmpty()) {
+  if (path().isEmpty() && pieces_.isEmpty()) return;
+  if (!OffThreadPainter::isRaster(painter)) {
     QGraphicsPathItem::paint(painter, option, widget);
+    painter->setPen(pen());
+    painter->setBrush(brush());
+    for (const QPainterPath& piece : pieces_) painter->drawPath(piece);
     return;
   }
   // Copies: the drawing runs on another thread while this item stays untouched.
   const QPainterPath path = this->path();
+  const QList<QPainterPath> pieces = pieces_;
   const QPen pen = this->pen();
   const QBrush brush = this->brush();
   const bool antialiasing = antialiasing_;
-  const bool unchanged = path == drawn_path_ && pen == drawn_pen_ && brush == drawn_brush_ &&
-                         antialiasing == drawn_antialiasing_;
+  const bool unchanged = path == drawn_path_ && pieces == drawn_pieces_ && pen == drawn_pen_ &&
+                         brush == drawn_brush_ && antialiasing == drawn_antialiasing_;
   drawn_path_ = path;
+  drawn_pieces_ = pieces;
   drawn_pen_ = pen;
   drawn_brush_ = brush;
   drawn_antialiasing_ = antialiasing;
@@ -60,15 +75,19 @@ void OffThreadPathItem::paint(QPainter* painter, const QStyleOptionGraphicsItem*
   const double pad_px = pen.style() == Qt::NoPen ? 1.0 : std::max(1.0, pen.widthF()) + 2.0;
   painter_.paint(
       painter, boundingRect(), pad_px,
-      [path, pen, brush, antialiasing, thinned = thinned_ && pen.isCosmetic()](QPainter& p) {
+      [path, pieces, pen, brush, antialiasing,
+       thinned = thinned_ && pen.isCosmetic()](QPainter& p) {
         if (!antialiasing) p.setRenderHint(QPainter::Antialiasing, false);
         p.setPen(pen);
         p.setBrush(brush);
         if (!thinned) {
-          p.drawPath(path);
+          if (!path.isEmpty()) p.drawPath(path);
+          for (const QPainterPath& piece : pieces) p.drawPath(piece);
           return;
         }
-        const QList<QPolygonF> lines = thinnedTrack(path, p.worldTransform());
+        const QTransform world = p.worldTransform();
+        QList<QPolygonF> lines = thinnedTrack(path, world);
+        for (const QPainterPath& piece : pieces) lines += thinnedTrack(piece, world);
         p.setWorldTransform(QTransform());
         p.setBrush(Qt::NoBrush);
         for (const QPolygonF& line : lines) p.drawPolyline(line);

@@ -2,6 +2,7 @@
 
 #include <QBrush>
 #include <QGraphicsPathItem>
+#include <QList>
 #include <QPainterPath>
 #include <QPen>
 
@@ -29,6 +30,12 @@ class OffThreadPathItem : public QGraphicsPathItem {
   /// stroker pays per point for a pen wider than a pixel; vector figures get every point.
   void setThinnedOnScreen(bool on) { thinned_ = on; }
 
+  /// Paths drawn after path(), with its pen and brush, in order: a long path kept in pieces that
+  /// are shared, not copied, from one frame to the next (RoomTrack's chunks). `bounds` holds
+  /// their control points. None by default.
+  void setPieces(const QList<QPainterPath>& pieces, const QRectF& bounds);
+  const QList<QPainterPath>& pieces() const { return pieces_; }
+
   /// The path's control points, widened by half a pen that scales with the scene. Qt's own
   /// strokes the whole path with the pen (QPainterPathStroker) to find it, at every setPath:
   /// for the path of a long run that was most of a frame switch.
@@ -40,11 +47,14 @@ class OffThreadPathItem : public QGraphicsPathItem {
 
  private:
   OffThreadPainter painter_;
+  QList<QPainterPath> pieces_;
+  QRectF pieces_bounds_;
   bool antialiasing_ = true;
   bool thinned_ = false;
   // What the last paint drew (a copy of a path shares its data: comparing it with the current
   // one is immediate while it has not been replaced).
   QPainterPath drawn_path_;
+  QList<QPainterPath> drawn_pieces_;
   QPen drawn_pen_;
   QBrush drawn_brush_;
   bool drawn_antialiasing_ = true;

@@ -182,8 +182,11 @@ void OffThreadSeriesItem::add(QAbstractSeries* series, QValueAxis* x_axis, QValu
       connect(area->lowerSeries(), &QXYSeries::pointsReplaced, this, repaint);
   }
   if (points) {
-    // Panels replace whole series per frame; styles set pens and colours.
+    // Panels replace whole series per frame; styles set pens and colours. A growing line (the
+    // Series panel's while live) is appended to and trimmed at its front.
     connect(points, &QXYSeries::pointsReplaced, this, repaint);
+    connect(points, &QXYSeries::pointAdded, this, repaint);
+    connect(points, &QXYSeries::pointsRemoved, this, repaint);
     if (points == series) connect(points, &QXYSeries::penChanged, this, repaint);
   }
   connect(series, &QAbstractSeries::visibleChanged, this, repaint);
@@ -191,6 +194,15 @@ void OffThreadSeriesItem::add(QAbstractSeries* series, QValueAxis* x_axis, QValu
     connect(axis, &QValueAxis::rangeChanged, this, repaint);
     connect(axis, &QValueAxis::reverseChanged, this, repaint);
   }
+  update();
+}
+
+void OffThreadSeriesItem::remove(QAbstractSeries* series) {
+  const auto at = std::find_if(drawn_.cbegin(), drawn_.cend(),
+                               [series](const Drawn& drawn) { return drawn.series == series; });
+  if (at == drawn_.cend()) return;
+  drawn_.erase(at);
+  delete series;
   update();
 }
 

@@ -32,6 +32,8 @@ class OffThreadSeriesItem : public QGraphicsObject {
   /// Draws `series` (a QLineSeries or a QAreaSeries that is in no chart) against `x_axis` and
   /// `y_axis` (value axes of the chart), above the series added before. The item owns it.
   void add(QAbstractSeries* series, QValueAxis* x_axis, QValueAxis* y_axis);
+  /// Stops drawing `series` (added before) and deletes it.
+  void remove(QAbstractSeries* series);
 
   /// The series drawn by `chart`'s item (none when it has no item), in the order they were added.
   static QList<QAbstractSeries*> drawnSeries(const QChart* chart);

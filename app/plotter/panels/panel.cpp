@@ -1,5 +1,7 @@
 #include "panels/panel.h"
 
+#include <QDockWidget>
+#include <QEvent>
 #include <QToolBar>
 #include <QVBoxLayout>
 
@@ -43,6 +45,23 @@ QToolBar* Panel::toolBar() {
     layout_->insertWidget(0, toolbar_);
   }
   return toolbar_;
+}
+
+bool Panel::isOnScreen() const { return isVisible() && !visibleRegion().isEmpty(); }
+
+bool Panel::event(QEvent* event) {
+  if (event->type() == QEvent::ParentChange) {
+    disconnect(dock_shown_);
+    QWidget* above = parentWidget();
+    while (above && !qobject_cast<QDockWidget*>(above)) above = above->parentWidget();
+    // A dock's tab raised emits visibilityChanged(true) and no show event for its content.
+    if (auto* dock = qobject_cast<QDockWidget*>(above)) {
+      dock_shown_ = connect(dock, &QDockWidget::visibilityChanged, this, [this](bool shown) {
+        if (shown) cameOnScreen();
+      });
+    }
+  }
+  return QWidget::event(event);
 }
 
 QImage Panel::renderImage(const QSize& size) {

@@ -35,6 +35,9 @@ class Panel : public QWidget {
   /// Points to this panel's logical pixels.
   double px(double pt) const { return FigureStyle::px(pt, logicalDpiX()); }
 
+  /// Whether any of the panel is on screen: shown, and not a dock's tab behind another (Qt moves
+  /// such a tab out of the window rather than hiding it, so isVisible() stays true).
+  bool isOnScreen() const;
   /// The panel drawn at `size` (logical pixels) whether or not it is shown.
   QImage renderImage(const QSize& size);
   /// The small toolbar above the content (created on first use).
@@ -62,6 +65,10 @@ class Panel : public QWidget {
   virtual void restyle() = 0;
   /// Whatever the panel held back while hidden, brought up to the model before it is drawn.
   virtual void catchUp() {}
+  /// The panel's dock came to the front of its tabs (or was shown): what it held back while off
+  /// screen is due now.
+  virtual void cameOnScreen() {}
+  bool event(QEvent* event) override;
 
  private:
   RunModel* model_;
@@ -71,6 +78,7 @@ class Panel : public QWidget {
   Theme drawn_theme_ = Theme::light();
   QVBoxLayout* layout_;
   QToolBar* toolbar_ = nullptr;
+  QMetaObject::Connection dock_shown_;  ///< to the enclosing dock's visibilityChanged
 };
 
 }  // namespace apfm::plotter

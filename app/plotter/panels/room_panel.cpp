@@ -21,6 +21,7 @@
 #include "panels/room_edit_tool.h"
 #include "panels/room_marks.h"
 #include "panels/room_read_out.h"
+#include "panels/room_track.h"
 #include "panels/room_view.h"
 #include "room_editor.h"
 #include "run_model.h"
@@ -195,9 +196,10 @@ void RoomPanel::drawRoom() {
 }
 
 QRectF RoomPanel::rebuildFullPath() {
-  const QPainterPath whole = trajectoryOf(model()->run());
-  full_path_->setPath(whole);
-  return whole.boundingRect();
+  track_.update(model()->run(), model()->parameters().goal_deg);
+  const QRectF bounds = track_.bounds();
+  full_path_->setPieces(track_.wholePath(), bounds);
+  return bounds;
 }
 
 void RoomPanel::showAppended() {
@@ -214,10 +216,7 @@ QRectF RoomPanel::robotRect() const {
   return robot_->mapRectToScene(robot_body_->rect());
 }
 
-QRectF RoomPanel::pathRect() const {
-  const QPainterPath& path = path_->path();
-  return path.elementCount() == 0 ? QRectF() : path.boundingRect();
-}
+QRectF RoomPanel::pathRect() const { return RoomTrack::piecesBounds(path_->pieces()); }
 
 QRectF RoomPanel::returnsRect() const {
   QRectF bounds;
@@ -433,8 +432,8 @@ void RoomPanel::showFrame() {
   updateHint();
   drawReturnsMap();
   if (!frame) {
-    path_->setPath({});
-    headings_->setPath({});
+    path_->setPieces({}, {});
+    headings_->setPieces({}, {});
     rays_->setPath({});
     hits_->setPath({});
     returns_->setPath({});
@@ -442,26 +441,14 @@ void RoomPanel::showFrame() {
     return;
   }
   const int index = model()->currentIndex();
-  const auto& frames = model()->run().frames;
-  const double goal_deg = model()->parameters().goal_deg;
-  QPainterPath path;
-  QPainterPath headings;
-  path_points_ = 0;
-  for (int i = 0; i <= index; ++i) {
-    const apfm::Frame& f = frames[static_cast<std::size_t>(i)];
-    if (!f.pose_world) continue;
-    const QPointF p(f.pose_world->x_m, f.pose_world->y_m);
-    if (path_points_++ == 0) {
-      path.moveTo(p);
-    } else {
-      path.lineTo(p);
-    }
-    if (f.safe_angle_deg && std::abs(apfm::wrapAngleDeg(*f.safe_angle_deg - goal_deg)) > 0.5) {
-      addArrow(headings, p, f.pose_world->yaw_rad + apfm::degToRad(*f.safe_angle_deg), 0.22);
-    }
-  }
-  path_->setPath(path);
-  headings_->setPath(headings);
+  // Chunks of the path and arrows: only those whose frames changed are built again (a live
+  // run's newest), the others are shared with the items as they were.
+  const apfm::Run& main_run = model()->run();
+  track_.update(main_run, model()->parameters().goal_deg);
+  const QList<QPainterPath> path = track_.pathTo(main_run, index, &path_points_);
+  path_->setPieces(path, RoomTrack::piecesBounds(path));
+  const QList<QPainterPath> headings = track_.headingsTo(main_run, index);
+  headings_->setPieces(headings, RoomTrack::piecesBounds(headings));
 
   // The end is marked on the frame where the run ended.
   const bool at_end = index == model()->frameCount() - 1;

@@ -2,6 +2,7 @@
 
 #include "panels/panel.h"
 #include "panels/room_drawing.h"
+#include "panels/room_track.h"
 
 class QAction;
 class QGraphicsEllipseItem;
@@ -126,6 +127,7 @@ class RoomPanel : public Panel {
   QGraphicsSimpleTextItem* start_label_ = nullptr;
   QGraphicsSimpleTextItem* goal_label_ = nullptr;
   int path_points_ = 0;
+  RoomTrack track_;  ///< the path and arrows in chunks, for path_, headings_ and full_path_
   QGraphicsPathItem* end_mark_ = nullptr;
   QGraphicsSimpleTextItem* end_text_ = nullptr;
   std::optional<QPointF> contact_;

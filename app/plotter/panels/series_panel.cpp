@@ -279,7 +279,7 @@ void SeriesPanel::fillLines() {
   filled_count_ = count;
 }
 
-bool SeriesPanel::heldBack() const { return !isVisible() && window()->isVisible(); }
+bool SeriesPanel::heldBack() const { return !isOnScreen() && window()->isVisible(); }
 
 void SeriesPanel::refill() {
   lines_stale_ = true;
@@ -298,6 +298,10 @@ void SeriesPanel::updateLines() {
 
 void SeriesPanel::showEvent(QShowEvent* event) {
   ChartPanel::showEvent(event);
+  cameOnScreen();
+}
+
+void SeriesPanel::cameOnScreen() {
   // What came while another tab was on top, and the frame shown meanwhile.
   updateLines();
   placeCursors();
@@ -411,15 +415,13 @@ void SeriesPanel::fillDebugChart() {
   }
   const auto wanted = static_cast<qsizetype>(names.size());
   while (c.runs.size() > wanted) {
-    QLineSeries* line = c.runs.takeLast();
-    chart->removeSeries(line);
-    delete line;
+    dropOffThread(chart, c.runs.takeLast());
   }
   while (c.runs.size() < wanted) {
+    // Drawn off the GUI thread: Qt Charts strokes a line in the chart whole (its hover
+    // outline) at every change of its points or axes, which a live run does many times a second.
     auto* line = new QLineSeries;
-    chart->addSeries(line);
-    line->attachAxis(c.x_axis);
-    line->attachAxis(c.y_axis);
+    drawOffThread(chart, line, c.x_axis, c.y_axis);
     c.runs.append(line);
   }
   double low = INFINITY, high = -INFINITY;
@@ -465,15 +467,13 @@ void SeriesPanel::fillChart(int metric) {
   const bool zoomed = interactionOf(c.view)->isZoomed();
   const auto runs = static_cast<qsizetype>(run_count);
   while (c.runs.size() > runs) {
-    QLineSeries* line = c.runs.takeLast();
-    chart->removeSeries(line);
-    delete line;
+    dropOffThread(chart, c.runs.takeLast());
   }
   while (c.runs.size() < runs) {
+    // Drawn off the GUI thread: Qt Charts strokes a line in the chart whole (its hover
+    // outline) at every change of its points or axes, which a live run does many times a second.
     auto* line = new QLineSeries;
-    chart->addSeries(line);
-    line->attachAxis(c.x_axis);
-    line->attachAxis(c.y_axis);
+    drawOffThread(chart, line, c.x_axis, c.y_axis);
     c.runs.append(line);
   }
   double low = INFINITY;

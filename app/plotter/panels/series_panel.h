@@ -81,6 +81,7 @@ class SeriesPanel : public ChartPanel {
   void restyle() override;
   void showEvent(QShowEvent* event) override;
   void catchUp() override { updateLines(); }
+  void cameOnScreen() override;
 
  private:
   struct MetricChart {
@@ -99,7 +100,8 @@ class SeriesPanel : public ChartPanel {
   const RunFacts& factsOf(std::size_t run) const;
   /// The lines of every chart from facts_ and their axes.
   void fillLines();
-  /// Hidden in a shown window: the lines wait until the panel is shown.
+  /// Off screen in a shown window (hidden, or a tab behind another): the lines wait until the
+  /// panel comes on screen.
   bool heldBack() const;
   /// The lines rebuilt, now or (held back) when shown.
   void refill();
