@@ -233,7 +233,10 @@ std::string sceneUpdateJson(const nlohmann::json& room, std::uint64_t stamp_ns) 
     if (const auto obs = room.find("obstacles"); obs != room.end() && obs->is_array()) {
       for (const json& o : *obs) {
         if (!o.is_object()) continue;
-        const std::string type = o.value("type", "");
+        // Not value("type", ""): it throws nlohmann's own error for a type that is no string.
+        const auto named = o.find("type");
+        const std::string type =
+            named != o.end() && named->is_string() ? named->get<std::string>() : std::string();
         if (type == "cylinder") {
           const double d = 2.0 * number(o, "radius");
           walls["cylinders"].push_back(

@@ -42,7 +42,9 @@ Run readJournal(const std::string& path) {
       throw Error(where + ": not a line of an apfm journal");
     }
     if (i == 0) {
-      if (!line.is_object() || line.value("format", "") != "apfm-journal") {
+      // Compared as JSON: value("format", "") throws where the member is there but no string.
+      const auto format = line.is_object() ? line.find("format") : line.end();
+      if (!line.is_object() || format == line.end() || *format != "apfm-journal") {
         throw Error(where + ": not an apfm journal (its first line names no format apfm-journal)");
       }
       header = std::move(line);
@@ -51,9 +53,12 @@ Run readJournal(const std::string& path) {
     if (!line.is_object() || !line.contains("forces")) {
       throw Error(where + ": a journal line needs `forces`");
     }
-    if (line.value("frame", -1) != static_cast<int>(forces.size())) {
-      throw Error(where + ": frame " + line.value("frame", nlohmann::json()).dump() +
-                  " where frame " + std::to_string(forces.size()) + " was due");
+    // Read as JSON first: value("frame", -1) throws nlohmann's own error where the member is
+    // there but no number (an object, a string).
+    const nlohmann::json frame = line.value("frame", nlohmann::json());
+    if (!frame.is_number_integer() || frame != forces.size()) {
+      throw Error(where + ": frame " + frame.dump() + " where frame " +
+                  std::to_string(forces.size()) + " was due");
     }
     forces.push_back(line["forces"]);
     const nlohmann::json& l = line.contains("lidar") ? line["lidar"] : nlohmann::json();

@@ -137,5 +137,35 @@ TEST(JournalFile, WriteRemovesTheJournalOnlyAfterTheRecording) {
   }
 }
 
+TEST(JournalFile, MembersOfTheWrongTypeAreOneLineErrors) {
+  // Found by fuzz_journal: a frame number that is an object threw nlohmann's type_error, which
+  // no caller expects (it ended the program).
+  test::TempDir dir;
+  const std::string head = R"({"format":"apfm-journal","version":1})"
+                           "\n";
+  const std::string forces = R"("forces":{"angles":[],"repulsive":[],"attractive":[],"total":[]})";
+  const struct {
+    std::string text;
+    std::string said;
+  } cases[] = {
+      {head + R"({"frame":{},)" + forces + "}\n", "line 2: frame {} where frame 0 was due"},
+      {head + R"({"frame":"0",)" + forces + "}\n", "line 2: frame \"0\" where frame 0 was due"},
+      {head + R"({"frame":0.5,)" + forces + "}\n", "line 2: frame 0.5 where frame 0 was due"},
+      {head + R"({)" + forces + "}\n", "line 2: frame null where frame 0 was due"},
+      {R"({"format":5})"
+       "\n",
+       "line 1: not an apfm journal"},
+      {R"({"format":{"a":1}})"
+       "\n",
+       "line 1: not an apfm journal"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = dir.write("bad.journal", c.text);
+    const std::string error = test::errorOf([&] { readJournal(path); });
+    EXPECT_THAT(error, HasSubstr(path + ": " + c.said)) << c.text;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+}
+
 }  // namespace
 }  // namespace apfm::sim
