@@ -87,8 +87,9 @@ QPainterPath joined(const QList<QPainterPath>& pieces) {
 
 /// Empty when `track` draws frames [0, last] of `run` as a rebuild from scratch would.
 QString differenceAt(const RoomTrack& track, const apfm::Run& run, int last, double goal_deg) {
-  int points = -1;
-  const std::vector<QPointF> drawn = pointsOf(track.pathTo(run, last, &points));
+  const RoomTrack::Drawn pieces = track.drawnTo(run, last);
+  const int points = pieces.points;
+  const std::vector<QPointF> drawn = pointsOf(pieces.path);
   const std::vector<QPointF> wanted = posesTo(run, last);
   if (drawn != wanted) {
     return QStringLiteral("path to %1: %2 points, not %3")
@@ -99,7 +100,7 @@ QString differenceAt(const RoomTrack& track, const apfm::Run& run, int last, dou
   if (points != static_cast<int>(wanted.size())) {
     return QStringLiteral("path to %1 counts %2 points").arg(last).arg(points);
   }
-  const QPainterPath arrows = joined(track.headingsTo(run, last));
+  const QPainterPath arrows = joined(pieces.headings);
   const QPainterPath reference = arrowsTo(run, last, goal_deg);
   if (arrows.elementCount() != reference.elementCount()) {
     return QStringLiteral("arrows to %1: %2 elements, not %3")
@@ -136,9 +137,9 @@ void RoomTrackTest::piecesAreTheWholeRebuild() {
   RoomTrack none;
   none.update(bare, 0.0);
   QVERIFY(none.bounds().isNull());
-  int points = -1;
-  QCOMPARE(pointsOf(none.pathTo(bare, 599, &points)).size(), std::size_t{0});
-  QCOMPARE(points, 0);
+  const RoomTrack::Drawn nothing = none.drawnTo(bare, 599);
+  QCOMPARE(pointsOf(nothing.path).size(), std::size_t{0});
+  QCOMPARE(nothing.points, 0);
 }
 
 void RoomTrackTest::aFrameAddedOrAPoseFixedRebuildsOnlyItsChunks() {

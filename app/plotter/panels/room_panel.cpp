@@ -37,7 +37,6 @@ OffThreadPathItem* addOffThreadPath(QGraphicsScene* scene) {
   return item;
 }
 
-using room_marks::addArrow;
 using room_marks::addDot;
 using room_marks::cosmeticPen;
 using room_marks::poseOf;
@@ -445,10 +444,10 @@ void RoomPanel::showFrame() {
   // run's newest), the others are shared with the items as they were.
   const apfm::Run& main_run = model()->run();
   track_.update(main_run, model()->parameters().goal_deg);
-  const QList<QPainterPath> path = track_.pathTo(main_run, index, &path_points_);
-  path_->setPieces(path, RoomTrack::piecesBounds(path));
-  const QList<QPainterPath> headings = track_.headingsTo(main_run, index);
-  headings_->setPieces(headings, RoomTrack::piecesBounds(headings));
+  const RoomTrack::Drawn drawn = track_.drawnTo(main_run, index);
+  path_points_ = drawn.points;
+  path_->setPieces(drawn.path, RoomTrack::piecesBounds(drawn.path));
+  headings_->setPieces(drawn.headings, RoomTrack::piecesBounds(drawn.headings));
 
   // The end is marked on the frame where the run ended.
   const bool at_end = index == model()->frameCount() - 1;

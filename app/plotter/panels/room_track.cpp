@@ -26,8 +26,6 @@ bool hasArrow(const apfm::Frame& frame, double goal_deg) {
 
 }  // namespace
 
-void RoomTrack::clear() { chunks_.clear(); }
-
 bool RoomTrack::startOf(int chunk, QPainterPath::Element& start) const {
   for (int k = chunk - 1; k >= 0; --k) {
     const QPainterPath& before = chunks_[static_cast<std::size_t>(k)].path;
@@ -109,41 +107,33 @@ void RoomTrack::update(const apfm::Run& run, double goal_deg) {
   }
 }
 
-QList<QPainterPath> RoomTrack::pathTo(const apfm::Run& run, int last, int* points) const {
-  QList<QPainterPath> pieces;
-  *points = 0;
-  const int whole = std::min(static_cast<int>(chunks_.size()), (last + 1) / kChunkFrames);
-  for (int k = 0; k < whole; ++k) {
-    pieces.append(chunks_[static_cast<std::size_t>(k)].path);
-    *points += chunks_[static_cast<std::size_t>(k)].points;
-  }
+RoomTrack::Drawn RoomTrack::drawnTo(const apfm::Run& run, int last) const {
+  Drawn drawn;
+  const int chunks = static_cast<int>(chunks_.size());
+  const int whole = std::min(chunks, (last + 1) / kChunkFrames);
+  const auto take = [&drawn](const Chunk& chunk) {
+    drawn.path.append(chunk.path);
+    drawn.headings.append(chunk.headings);
+    drawn.points += chunk.points;
+  };
+  for (int k = 0; k < whole; ++k) take(chunks_[static_cast<std::size_t>(k)]);
   const int first = whole * kChunkFrames;
-  if (last >= first && whole < static_cast<int>(chunks_.size())) {
-    QPainterPath::Element start{};
-    const bool has_start = startOf(whole, start);
-    QPainterPath path;
-    QPainterPath headings;
-    int partial = 0;
-    build(run, first, last + 1, has_start ? &start : nullptr, path, headings, partial);
-    *points += partial;
-    pieces.append(path);
+  if (last < first || whole >= chunks) return drawn;
+  // The newest frame of a run that is followed ends the last chunk, as built by update().
+  if (last + 1 == std::min(static_cast<int>(run.frames.size()), first + kChunkFrames)) {
+    take(chunks_[static_cast<std::size_t>(whole)]);
+    return drawn;
   }
-  return pieces;
-}
-
-QList<QPainterPath> RoomTrack::headingsTo(const apfm::Run& run, int last) const {
-  QList<QPainterPath> pieces;
-  const int whole = std::min(static_cast<int>(chunks_.size()), (last + 1) / kChunkFrames);
-  for (int k = 0; k < whole; ++k) pieces.append(chunks_[static_cast<std::size_t>(k)].headings);
-  const int first = whole * kChunkFrames;
-  if (last >= first && whole < static_cast<int>(chunks_.size())) {
-    QPainterPath path;
-    QPainterPath headings;
-    int points = 0;
-    build(run, first, last + 1, nullptr, path, headings, points);
-    pieces.append(headings);
-  }
-  return pieces;
+  QPainterPath::Element start{};
+  const bool has_start = startOf(whole, start);
+  QPainterPath path;
+  QPainterPath headings;
+  int points = 0;
+  build(run, first, last + 1, has_start ? &start : nullptr, path, headings, points);
+  drawn.path.append(path);
+  drawn.headings.append(headings);
+  drawn.points += points;
+  return drawn;
 }
 
 QList<QPainterPath> RoomTrack::wholePath() const {

@@ -28,14 +28,16 @@ class RoomTrack {
 
   /// Brings the chunks up to every frame of `run`, arrows off `goal_deg` (degrees).
   void update(const apfm::Run& run, double goal_deg);
-  void clear();
 
-  /// The path through the poses of frames [0, last] of the run last updated with, as pieces
-  /// drawn in order (whole chunks, then the start of the chunk holding `last`).
-  /// `points` gets the number of poses among them.
-  QList<QPainterPath> pathTo(const apfm::Run& run, int last, int* points) const;
-  /// The heading arrows of frames [0, last], as pieces.
-  QList<QPainterPath> headingsTo(const apfm::Run& run, int last) const;
+  /// What is drawn of frames [0, last]: pieces drawn in order (whole chunks, then the start of
+  /// the chunk holding `last`, built here unless `last` ends it).
+  struct Drawn {
+    QList<QPainterPath> path;      ///< through their poses, one line
+    QList<QPainterPath> headings;  ///< their heading arrows
+    int points = 0;                ///< the poses among them
+  };
+  /// Frames [0, last] of the run last updated with.
+  Drawn drawnTo(const apfm::Run& run, int last) const;
   /// The path through every pose.
   QList<QPainterPath> wholePath() const;
   /// How many chunks the last update built again (for tests: the unchanged ones are kept).
