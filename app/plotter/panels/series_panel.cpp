@@ -401,6 +401,18 @@ bool SeriesPanel::appendLines() {
   return true;
 }
 
+void SeriesPanel::setLineCount(MetricChart& c, qsizetype count) {
+  QChart* chart = c.view->chart();
+  while (c.runs.size() > count) dropOffThread(chart, c.runs.takeLast());
+  while (c.runs.size() < count) {
+    // Drawn off the GUI thread: Qt Charts strokes a line in the chart whole (its hover
+    // outline) at every change of its points or axes, which a live run does many times a second.
+    auto* line = new QLineSeries;
+    drawOffThread(chart, line, c.x_axis, c.y_axis);
+    c.runs.append(line);
+  }
+}
+
 void SeriesPanel::fillDebugChart() {
   const RunFacts& facts = factsOf(0);
   MetricChart& c = charts_[Debug];
@@ -414,16 +426,7 @@ void SeriesPanel::fillDebugChart() {
     }
   }
   const auto wanted = static_cast<qsizetype>(names.size());
-  while (c.runs.size() > wanted) {
-    dropOffThread(chart, c.runs.takeLast());
-  }
-  while (c.runs.size() < wanted) {
-    // Drawn off the GUI thread: Qt Charts strokes a line in the chart whole (its hover
-    // outline) at every change of its points or axes, which a live run does many times a second.
-    auto* line = new QLineSeries;
-    drawOffThread(chart, line, c.x_axis, c.y_axis);
-    c.runs.append(line);
-  }
+  setLineCount(c, wanted);
   double low = INFINITY, high = -INFINITY;
   const int count = static_cast<int>(facts.frames.size());
   const auto [x_min, x_max] = xRange();
@@ -466,16 +469,7 @@ void SeriesPanel::fillChart(int metric) {
   QChart* chart = c.view->chart();
   const bool zoomed = interactionOf(c.view)->isZoomed();
   const auto runs = static_cast<qsizetype>(run_count);
-  while (c.runs.size() > runs) {
-    dropOffThread(chart, c.runs.takeLast());
-  }
-  while (c.runs.size() < runs) {
-    // Drawn off the GUI thread: Qt Charts strokes a line in the chart whole (its hover
-    // outline) at every change of its points or axes, which a live run does many times a second.
-    auto* line = new QLineSeries;
-    drawOffThread(chart, line, c.x_axis, c.y_axis);
-    c.runs.append(line);
-  }
+  setLineCount(c, runs);
   double low = INFINITY;
   double high = -INFINITY;
   // The frames shown: all, or the recent span's (a robot followed).

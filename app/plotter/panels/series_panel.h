@@ -116,6 +116,8 @@ class SeriesPanel : public ChartPanel {
   void noteValues(int metric, bool has_values);
   /// The lines of chart `metric` and its axes.
   void fillChart(int metric);
+  /// `count` lines in chart `c` (drawn off the GUI thread), the last ones added or removed.
+  void setLineCount(MetricChart& c, qsizetype count);
   /// The Debug chart: a line per debug name of the main run (shown when the run has any).
   void fillDebugChart();
   void fitAxes() override;
