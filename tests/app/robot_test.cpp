@@ -494,7 +494,7 @@ void RobotTest::theLiveBenchReportsLatencyStallsAndMemory() {
   // At least the last frame was drawn and timed; every figure is there and a number.
   QVERIFY(values.value(QStringLiteral("drawn")).section(QLatin1Char(' '), 0, 0).toInt() >= 1);
   for (const char* key : {"latency_median_ms", "latency_p95_ms", "latency_max_ms", "stall_max_ms",
-                          "frames_own_kb", "rss_peak_kb", "memory_ratio", "memory_ratio_rss"}) {
+                          "frames_own_kb", "rss_peak_kb", "memory_ratio", "memory_ratio_anon"}) {
     bool ok = false;
     const double value = values.value(QString::fromLatin1(key)).toDouble(&ok);
     QVERIFY2(ok && value > 0.0, key);

@@ -72,15 +72,10 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   // The Series tab raised over the Forces, as a user watching a robot has it: the scan, the
   // path, the series over the last minutes and the details on screen.
   auto* series_dock = window.findChild<QDockWidget*>(QStringLiteral("seriesDock"));
-  bool raised = false;
-  while (settle.elapsed() < 1000) {
-    QApplication::processEvents(QEventLoop::AllEvents, 50);
-    // Once the layout is in place: a raise before it is undone by the tabs' own order.
-    if (!raised && settle.elapsed() > 300 && series_dock) {
-      series_dock->raise();
-      raised = true;
-    }
-  }
+  // Once the layout is in place: a raise before it is undone by the tabs' own order.
+  while (settle.elapsed() < 300) QApplication::processEvents(QEventLoop::AllEvents, 50);
+  if (series_dock) series_dock->raise();
+  while (settle.elapsed() < 1000) QApplication::processEvents(QEventLoop::AllEvents, 50);
   const long long rss_empty_kb = statusKb("VmRSS");
   const long long anon_empty_kb = statusKb("RssAnon");
   const long long file_empty_kb = statusKb("RssFile");
@@ -243,11 +238,11 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   const double anon_above = static_cast<double>(anon_peak_kb - anon_empty_kb);
   out << "rss_above_empty_kb " << static_cast<long long>(above) << " anon_above_empty_kb "
       << static_cast<long long>(anon_above) << '\n';
-  // The memory the session holds is its anonymous memory's growth: the library pages it came to
-  // read (code, fonts: file-backed, shared, dropped and read again as the system needs) are
-  // the whole resident size's part beside it, as memory_ratio_rss.
-  out << "memory_ratio " << ratio(anon_above) << '\n';
-  out << "memory_ratio_rss " << ratio(above) << Qt::endl;
+  // As the bag path's figure is taken: the whole resident size. Beside it the anonymous part,
+  // without the library pages first read while drawing (code, fonts: file-backed, shared,
+  // dropped and read again as the system needs).
+  out << "memory_ratio " << ratio(above) << '\n';
+  out << "memory_ratio_anon " << ratio(anon_above) << Qt::endl;
   return code;
 }
 
