@@ -8,6 +8,7 @@ add_library(apfm_plotter_lib STATIC
   run_model.cpp
   run_loader.cpp
   run_status_labels.cpp
+  steady_size.cpp
   bag_context.cpp
   frame_series.cpp
   frame_matching.cpp

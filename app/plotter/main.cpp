@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 #include "apfm/fifo_notice.h"
 #include "error_line.h"
 #include "export/export_command.h"
@@ -26,6 +30,13 @@
 namespace apfm::plotter {
 
 int runPlotter(int argc, char** argv) {
+#ifdef __GLIBC__
+  // glibc gives each thread that allocates an arena of its own (the connection's decoding, the
+  // painting and measuring threads): an hour of a live robot left 3.7 MB free in their pages,
+  // one arena 1.2 MB (docs/performance.md). Those threads allocate little, and their small
+  // blocks come from their own caches (tcache) without the arena's lock.
+  mallopt(M_ARENA_MAX, 1);
+#endif
   // The command line is checked before QApplication exists: a usage error, or a window asked
   // for without a display, must be one line and exit 2, not Qt's abort for a missing platform.
   apfm::FifoNotice::enable("apfm-plotter");

@@ -8,28 +8,31 @@
 #include "apfm/parameters.h"
 #include "apfm/planner.h"
 #include "apfm/run.h"
+#include "maybe_double.h"
 
 namespace apfm::plotter {
 
 /// What the Series panel and series.csv show of one frame, and what the run's extents are made of.
+/// One is kept for every frame of a run (a live one grows for hours): its optional values are
+/// MaybeDouble, 8 bytes each, so a frame's facts are 104 bytes rather than 160.
 struct FrameFacts {
   int frame = 0;
-  std::optional<double> time_s;
-  std::optional<double> safe_angle_deg;  ///< robot frame, RunModel's one definition
-  std::optional<double> min_range_m;     ///< nearest return of the scan (none without a scan)
-  /// Farthest finite return of the scan, capped at the range (metres); none without a scan.
-  std::optional<double> far_range_m;
   int obstacles = 0;
+  bool has_pose = false;
+  MaybeDouble time_s;
+  MaybeDouble safe_angle_deg;  ///< robot frame, RunModel's one definition
+  MaybeDouble min_range_m;     ///< nearest return of the scan (none without a scan)
+  /// Farthest finite return of the scan, capped at the range (metres); none without a scan.
+  MaybeDouble far_range_m;
   double repulsive_peak = 0.0;  ///< largest repulsive value of the frame
   double field_peak = 0.0;      ///< largest finite value of any of its three fields
   /// Gap (m) between the robot's footprint (its model's: a disc of robot_width, or a polygon
   /// such as the Jackal's, at the frame's heading) and the nearest shape of the recording's room
   /// at the frame's pose (and time, for moving obstacles); none without a room or a pose.
-  std::optional<double> clearance_m;
+  MaybeDouble clearance_m;
   /// How fast the safe direction turns from the previous frame: degrees per second, or per
   /// frame for runs without times (see RunFacts::rate_per_second); none on frame 0.
-  std::optional<double> safe_rate;
-  bool has_pose = false;
+  MaybeDouble safe_rate;
   /// The method's own values at this frame (an exec planner's "debug", a baseline's), by name.
   std::vector<std::pair<std::string, double>> debug;
 };

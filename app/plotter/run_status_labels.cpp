@@ -7,6 +7,7 @@
 
 #include "fixed_text.h"
 #include "run_model.h"
+#include "steady_size.h"
 
 namespace apfm::plotter {
 
@@ -28,6 +29,7 @@ RunStatusLabels::RunStatusLabels(RunModel* model, QStatusBar* bar)
   connect(model_, &RunModel::frameChanged, this, &RunStatusLabels::updateFrame);
   connect(model_, &RunModel::framesAppended, this, &RunStatusLabels::updateFrame);
   connect(model_, &RunModel::runChanged, this, [this] {
+    for (QLabel* label : {frame_label_, safe_label_, status_label_}) releaseSteadySize(label);
     updateFile();
     updateFrame();
   });
@@ -64,6 +66,8 @@ void RunStatusLabels::updateFrame() {
   status_label_->setText(ended.isEmpty() ? QString()
                          : last          ? tr("<b>%1</b>").arg(ended)
                                          : tr("ended: %1").arg(ended));
+  // Their texts change at every frame (steady_size.h).
+  for (QLabel* label : {frame_label_, safe_label_, status_label_}) holdSteadySize(label);
 }
 
 }  // namespace apfm::plotter

@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "run_model.h"
+#include "steady_size.h"
 
 namespace apfm::plotter {
 
@@ -153,7 +154,12 @@ TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(paren
   connect(slider_, &QSlider::valueChanged, model_, &RunModel::setCurrentIndex);
   connect(frame_box_, &QSpinBox::valueChanged, model_, &RunModel::setCurrentIndex);
   connect(model_, &RunModel::frameChanged, this, &TimelineWidget::showIndex);
-  connect(model_, &RunModel::runChanged, this, &TimelineWidget::updateRange);
+  connect(model_, &RunModel::runChanged, this, [this] {
+    releaseSteadySize(frame_box_, QSize(70, 0));
+    releaseSteadySize(count_label_);
+    releaseSteadySize(time_label_, QSize(70, 0));
+    updateRange();
+  });
   connect(model_, &RunModel::framesAppended, this, &TimelineWidget::updateRange);
   connect(speed_box_, &QComboBox::currentIndexChanged, this, [this] {
     if (isPlaying()) timer_.start(intervalMs());
@@ -245,6 +251,9 @@ void TimelineWidget::updateRange() {
   frame_box_->setRange(0, std::max(0, count - 1));
   // The spin box holds the index; with this label it reads as RunModel::frameText does.
   count_label_->setText(tr("/ %1").arg(std::max(0, count - 1)));
+  // A live run's count and range change at every frame (steady_size.h).
+  holdSteadySize(count_label_);
+  holdSteadySize(frame_box_);
   setEnabled(count > 0);
   if (count == 0) pause();
   showIndex(model_->currentIndex());
@@ -258,6 +267,7 @@ void TimelineWidget::showIndex(int index) {
   const apfm::Frame* frame = model_->currentFrame();
   time_label_->setText(frame && frame->time_s ? tr("t = %1 s").arg(*frame->time_s, 0, 'f', 1)
                                               : QString());
+  holdSteadySize(time_label_);
 }
 
 }  // namespace apfm::plotter

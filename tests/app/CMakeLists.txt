@@ -34,6 +34,8 @@ apfm_add_qt_test(plotter_analysis_test analysis_test.cpp)
 apfm_add_qt_test(plotter_off_thread_test off_thread_test.cpp)
 # The room's path and arrows kept in chunks, rebuilt where their frames change (issue 31).
 apfm_add_qt_test(plotter_room_track_test room_track_test.cpp)
+# The optional values kept for every frame of hours of live frames, 8 bytes each (issue 31).
+apfm_add_qt_test(plotter_maybe_double_test maybe_double_test.cpp)
 apfm_add_qt_test(plotter_obstacle_table_test obstacle_table_test.cpp)
 # The plotter's command line as a table of rows run on the program itself.
 apfm_add_qt_test(plotter_cli_test plotter_cli_test.cpp)

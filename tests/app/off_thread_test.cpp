@@ -109,6 +109,7 @@ class OffThreadTest : public QObject {
   void drawsOnTheCallerWhenThePoolIsBusy();
   void vectorDevicesGetTheDrawingItself();
   void clipsToTheBoundsAndThePainter();
+  void sharedPaintersEachDrawTheirOwn();
   void backgroundJobsHaveTheirOwnPool();
   void pathItemBoundsNeedNoStroke();
   void thinnedTrackLooksTheSame();
@@ -217,6 +218,39 @@ void OffThreadTest::clipsToTheBoundsAndThePainter() {
   QCOMPARE(image.pixelColor(5, 30), QColor(Qt::white));   // beyond it
   QCOMPARE(image.pixelColor(30, 70), QColor(Qt::white));  // below the bounds
   QCOMPARE(image.pixelColor(70, 30), QColor(Qt::white));  // beyond the clip and bounds
+}
+
+void OffThreadTest::sharedPaintersEachDrawTheirOwn() {
+  // Two charts' painters share one image: each paint is its own drawing, whatever size the
+  // other left the image at, and "unchanged" never blits the other's drawing.
+  OffThreadPainter big(OffThreadPainter::Buffer::Shared);
+  OffThreadPainter small(OffThreadPainter::Buffer::Shared);
+  QImage first = blank(200, 120);
+  {
+    QPainter p(&first);
+    big.paint(&p, QRectF(0, 0, 200, 120), 0.0,
+              [](QPainter& q) { q.fillRect(QRectF(100, 20, 80, 80), Qt::red); });
+  }
+  QImage second = blank(60, 60);
+  {
+    QPainter p(&second);
+    small.paint(&p, QRectF(0, 0, 60, 60), 0.0,
+                [](QPainter& q) { q.fillRect(QRectF(5, 5, 10, 10), Qt::blue); });
+  }
+  QCOMPARE(first.pixelColor(150, 60), QColor(Qt::red));
+  QCOMPARE(first.pixelColor(10, 10), QColor(Qt::white));
+  QCOMPARE(second.pixelColor(8, 8), QColor(Qt::blue));
+  // Nothing of the big painter's red square is left in the small one's drawing.
+  QCOMPARE(inkPixels(second, second.rect(), Qt::white), 100);
+  QImage again = blank(200, 120);
+  {
+    QPainter p(&again);
+    big.paint(
+        &p, QRectF(0, 0, 200, 120), 0.0,
+        [](QPainter& q) { q.fillRect(QRectF(0, 0, 20, 20), Qt::green); }, true);
+  }
+  QCOMPARE(again.pixelColor(10, 10), QColor(Qt::green));
+  QCOMPARE(again.pixelColor(150, 60), QColor(Qt::white));
 }
 
 void OffThreadTest::backgroundJobsHaveTheirOwnPool() {

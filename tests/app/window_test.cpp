@@ -60,6 +60,7 @@ class WindowTest : public QObject {
     QCoreApplication::setApplicationName(QStringLiteral("apfm-plotter-tests"));
   }
   void timelineKeysMoveTheFrame();
+  void steppingFramesDoesNotRelayoutTheWindow();
   void playbackStepsByScan();
   void everyClassOfBadInputGivesTheReadersMessage_data();
   void everyClassOfBadInputGivesTheReadersMessage();
@@ -98,6 +99,61 @@ void WindowTest::timelineKeysMoveTheFrame() {
   QVERIFY(window.timeline()->isPlaying());
   QTest::keyClick(&window, Qt::Key_Space);
   QVERIFY(!window.timeline()->isPlaying());
+}
+
+namespace {
+
+/// Counts the layout requests that reach the window and its docks: each is a relayout of the
+/// whole window (its menu bar, docks and panels).
+class LayoutRequestCounter : public QObject {
+ public:
+  explicit LayoutRequestCounter(QWidget* window) : window_(window) {
+    qApp->installEventFilter(this);
+  }
+  ~LayoutRequestCounter() override { qApp->removeEventFilter(this); }
+  int count = 0;
+  QStringList names;
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (event->type() == QEvent::LayoutRequest &&
+        (watched == window_ || qobject_cast<QDockWidget*>(watched))) {
+      ++count;
+      names << watched->objectName();
+    }
+    return false;
+  }
+
+ private:
+  QWidget* window_;
+};
+
+}  // namespace
+
+void WindowTest::steppingFramesDoesNotRelayoutTheWindow() {
+  // A frame's texts change at every frame (its number, time, pose, safe direction, obstacles):
+  // they are laid out where they are, not by a relayout of the whole window, which at 40 Hz
+  // was a tenth of the GUI thread. A text may outgrow its place once (steady_size.h): the
+  // second pass over the same frames relayouts nothing.
+  MainWindow window;
+  window.resize(1400, 850);
+  window.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&window));
+  QVERIFY(loadAndWait(window, QStringLiteral(APFM_SAMPLES_DIR "/runs/paper_room.json")));
+  RunModel* model = window.model();
+  QVERIFY(model->frameCount() > 20);
+  raisedSeries(window);
+  const auto stepThrough = [model] {
+    for (int i = 0; i < 20; ++i) {
+      model->setCurrentIndex(i);
+      QCoreApplication::processEvents();
+    }
+    QTest::qWait(100);
+  };
+  stepThrough();
+  LayoutRequestCounter counter(&window);
+  stepThrough();
+  QVERIFY2(counter.count == 0, qPrintable(counter.names.join(QLatin1Char(','))));
 }
 
 void WindowTest::playbackStepsByScan() {

@@ -3,6 +3,7 @@
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableWidget>
@@ -45,7 +46,14 @@ QString jsonText(const nlohmann::json& value) {
 
 FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
     : Panel(model, tr("Frame details"), parent) {
-  auto* splitter = new QSplitter(Qt::Vertical, this);
+  // The frame's texts change at every frame, and a label whose text changes asks its parents for
+  // a new layout all the way up to the window (docks, menu bar, every panel): a tenth of the GUI
+  // thread at 40 Hz. Inside a scroll area the request stops at its viewport, which lays out
+  // only this panel; a dock made smaller than the panel scrolls it.
+  auto* scroll = new QScrollArea(this);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidgetResizable(true);
+  auto* splitter = new QSplitter(Qt::Vertical, scroll);
   auto* top = new QWidget(splitter);
   auto* form = new QFormLayout(top);
   form_ = form;
@@ -100,7 +108,8 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   parameters_->setToolTip(tr("Parameters of the run (defaults when the file has none)"));
   splitter->setStretchFactor(2, 2);
   splitter->setStretchFactor(3, 1);
-  contentLayout()->addWidget(splitter);
+  scroll->setWidget(splitter);
+  contentLayout()->addWidget(scroll);
   showRun();
   showFrame();
 }

@@ -10,6 +10,16 @@
 
 namespace apfm::plotter {
 
+namespace {
+
+// The Shared painters' image, one a thread (see OffThreadPainter::Buffer).
+QImage& sharedBuffer() {
+  thread_local QImage buffer;
+  return buffer;
+}
+
+}  // namespace
+
 bool OffThreadPainter::isRaster(const QPainter* painter) {
   const QPaintEngine* engine = painter->paintEngine();
   return engine && engine->type() == QPaintEngine::Raster;
@@ -33,17 +43,18 @@ void OffThreadPainter::paint(QPainter* painter, const QRectF& bounds, double pad
   if (target.isEmpty()) return;
 
   const qreal ratio = device->devicePixelRatioF();
-  const bool reuse = unchanged && drawn_ && drawn_world_ == world && drawn_target_ == target &&
-                     drawn_ratio_ == ratio;
+  QImage& buffer = shared_ ? sharedBuffer() : buffer_;
+  const bool reuse = !shared_ && unchanged && drawn_ && drawn_world_ == world &&
+                     drawn_target_ == target && drawn_ratio_ == ratio;
   const QSize pixels(static_cast<int>(std::ceil(target.width() * ratio)),
                      static_cast<int>(std::ceil(target.height() * ratio)));
-  if (!reuse && (buffer_.width() < pixels.width() || buffer_.height() < pixels.height())) {
-    buffer_ = QImage(pixels.expandedTo(buffer_.size()), QImage::Format_ARGB32_Premultiplied);
+  if (!reuse && (buffer.width() < pixels.width() || buffer.height() < pixels.height())) {
+    buffer = QImage(pixels.expandedTo(buffer.size()), QImage::Format_ARGB32_Premultiplied);
   }
   const QPainter::RenderHints hints = painter->renderHints();
   const auto render = [&] {
-    buffer_.setDevicePixelRatio(ratio);
-    QPainter image_painter(&buffer_);
+    buffer.setDevicePixelRatio(ratio);
+    QPainter image_painter(&buffer);
     image_painter.setCompositionMode(QPainter::CompositionMode_Source);
     image_painter.fillRect(QRectF(QPointF(0.0, 0.0), QSizeF(pixels) / ratio), Qt::transparent);
     image_painter.setCompositionMode(QPainter::CompositionMode_SourceOver);
@@ -69,7 +80,7 @@ void OffThreadPainter::paint(QPainter* painter, const QRectF& bounds, double pad
   }
   painter->save();
   painter->setWorldTransform(QTransform());
-  painter->drawImage(QPointF(target.topLeft()), buffer_, QRectF(QPointF(0.0, 0.0), QSizeF(pixels)));
+  painter->drawImage(QPointF(target.topLeft()), buffer, QRectF(QPointF(0.0, 0.0), QSizeF(pixels)));
   painter->restore();
 }
 

@@ -25,13 +25,22 @@ namespace apfm::plotter {
 /// within the rounding of one blend of premultiplied colours.
 class OffThreadPainter {
  public:
+  /// Where the image is kept. Own: a buffer of the painter's, kept between paints, so that an
+  /// unchanged drawing is blitted again. Shared: one buffer for every such painter of the
+  /// thread, for drawing that changes at each paint (a chart's lines): one image for all the
+  /// charts rather than one each. Painting on one thread is one paint at a time, and the image
+  /// is blitted before paint() returns, so they never draw into it together.
+  enum class Buffer { Own, Shared };
+  explicit OffThreadPainter(Buffer buffer = Buffer::Own) : shared_(buffer == Buffer::Shared) {}
+
   /// Draws `draw` with `painter`'s current world transform and render hints, clipped to
   /// `bounds` (in the painter's current coordinates) widened by `pad_px` device pixels (for
   /// cosmetic pens, whose width is in pixels), and to the painter's device and clip.
   /// `draw` runs on another thread: it must use only the data it captured (copies of paths,
   /// pens, points), never a QObject or a QPixmap.
   /// With `unchanged` (the caller's drawing is what it was at the last paint), an image of the
-  /// same place and transform is blitted again without drawing (a run's whole path, a room).
+  /// same place and transform is blitted again without drawing (a run's whole path, a room);
+  /// a Shared painter always draws.
   void paint(QPainter* painter, const QRectF& bounds, double pad_px,
              const std::function<void(QPainter&)>& draw, bool unchanged = false);
 
@@ -40,6 +49,7 @@ class OffThreadPainter {
 
  private:
   QImage buffer_;  // reused between paints: first touching fresh pages costs more than drawing
+  bool shared_ = false;
   // What the buffer holds now: drawn with this transform into this part of the device.
   bool drawn_ = false;
   QTransform drawn_world_;

@@ -52,7 +52,8 @@ class OffThreadSeriesItem : public QGraphicsObject {
 
   QChart* chart_;
   QList<Drawn> drawn_;
-  OffThreadPainter painter_;
+  // Its lines are drawn again at each paint: the image is the thread's shared one.
+  OffThreadPainter painter_{OffThreadPainter::Buffer::Shared};
 };
 
 }  // namespace apfm::plotter
