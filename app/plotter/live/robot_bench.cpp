@@ -99,8 +99,9 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   std::int64_t pending_arrival_ns = 0;  // of the frame shown and not yet drawn; 0: none
   std::vector<double> latency_ms;
   std::vector<double> gap_ms;
-  std::vector<double> gap_cpu_ms;  // the GUI thread's own CPU in each gap
-  long long superseded = 0;        // shown, then replaced by a newer one before it was drawn
+  std::vector<double> gap_cpu_ms;    // the GUI thread's own CPU in each gap
+  long long superseded = 0;          // shown, then replaced by a newer one before it was drawn
+  std::vector<int> cpu_over_frames;  // the frame count at each pass of over 16 ms of CPU
   QObject::connect(model, &RunModel::frameChanged, &window, [&](int index) {
     if (!robot->follows() || index != model->frameCount() - 1) return;
     if (pending_arrival_ns != 0) ++superseded;
@@ -128,6 +129,7 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
     if (last_tick_ns != 0 && model->frameCount() > 0) {
       gap_ms.push_back(static_cast<double>(now - last_tick_ns) / 1e6);
       gap_cpu_ms.push_back(static_cast<double>(cpu - last_tick_cpu_ns) / 1e6);
+      if (gap_cpu_ms.back() > 16.0) cpu_over_frames.push_back(model->frameCount());
     }
     last_tick_ns = now;
     last_tick_cpu_ns = cpu;
@@ -205,6 +207,11 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
   out << "stalls_cpu_over_16ms "
       << std::count_if(gap_cpu_ms.begin(), gap_cpu_ms.end(), [](double g) { return g > 16.0; })
       << '\n';
+  // Which passes those were: the first frame's (every panel's first drawing) or later ones.
+  QStringList over_at;
+  for (int f : cpu_over_frames) over_at << QString::number(f);
+  out << "stalls_cpu_over_16ms_at_frames "
+      << (over_at.isEmpty() ? QStringLiteral("-") : over_at.join(QLatin1Char(','))) << '\n';
   out << "stalls_over_16ms "
       << std::count_if(gap_ms.begin(), gap_ms.end(), [](double g) { return g > 16.0; }) << " of "
       << gap_ms.size() << " ticks\n";
