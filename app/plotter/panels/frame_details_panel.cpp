@@ -49,7 +49,7 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   // The frame's texts change at every frame, and a label whose text changes asks its parents for
   // a new layout all the way up to the window (docks, menu bar, every panel): a tenth of the GUI
   // thread at 40 Hz. Inside a scroll area the request stops at its viewport, which lays out
-  // only this panel; a dock made smaller than the panel scrolls it.
+  // only this panel.
   auto* scroll = new QScrollArea(this);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidgetResizable(true);
@@ -112,6 +112,9 @@ FrameDetailsPanel::FrameDetailsPanel(RunModel* model, QWidget* parent)
   contentLayout()->addWidget(scroll);
   showRun();
   showFrame();
+  // The dock keeps the room its content needs, as it did without the scroll area: the tables
+  // scroll themselves, the panel scrolls only when a text outgrows it.
+  scroll->setMinimumSize(splitter->minimumSizeHint());
 }
 
 void FrameDetailsPanel::showComparison() { runs_->setVisible(model()->runCount() > 1); }
