@@ -29,7 +29,7 @@ RunStatusLabels::RunStatusLabels(RunModel* model, QStatusBar* bar)
   connect(model_, &RunModel::frameChanged, this, &RunStatusLabels::updateFrame);
   connect(model_, &RunModel::framesAppended, this, &RunStatusLabels::updateFrame);
   connect(model_, &RunModel::runChanged, this, [this] {
-    for (QLabel* label : {frame_label_, safe_label_, status_label_}) releaseSteadySize(label);
+    for (QLabel* label : frameLabels()) releaseSteadySize(label);
     updateFile();
     updateFrame();
   });
@@ -66,8 +66,7 @@ void RunStatusLabels::updateFrame() {
   status_label_->setText(ended.isEmpty() ? QString()
                          : last          ? tr("<b>%1</b>").arg(ended)
                                          : tr("ended: %1").arg(ended));
-  // Their texts change at every frame (steady_size.h).
-  for (QLabel* label : {frame_label_, safe_label_, status_label_}) holdSteadySize(label);
+  for (QLabel* label : frameLabels()) holdSteadySize(label);
 }
 
 }  // namespace apfm::plotter

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QObject>
+#include <array>
 
 class QLabel;
 class QStatusBar;
@@ -22,6 +23,8 @@ class RunStatusLabels : public QObject {
  private:
   void updateFile();
   void updateFrame();
+  /// The labels whose texts change at every frame (held at a steady size, steady_size.h).
+  std::array<QLabel*, 3> frameLabels() const { return {frame_label_, safe_label_, status_label_}; }
 
   RunModel* model_;
   QLabel* file_label_;

@@ -4,22 +4,10 @@
 
 namespace apfm::plotter {
 
-namespace {
-
-bool isHeld(const QWidget* widget) {
-  return widget->minimumSize() == widget->maximumSize() && !widget->minimumSize().isEmpty();
-}
-
-}  // namespace
-
 void holdSteadySize(QWidget* widget) {
+  // Held or not, its minimum is the size it may not shrink below. The setters change nothing
+  // (and ask for no layout) when the size is the one held already.
   const QSize wanted = widget->sizeHint().expandedTo(widget->minimumSizeHint());
-  if (isHeld(widget)) {
-    const QSize held = widget->minimumSize();
-    if (wanted.width() <= held.width() && wanted.height() <= held.height()) return;
-    widget->setFixedSize(wanted.expandedTo(held));
-    return;
-  }
   widget->setFixedSize(wanted.expandedTo(widget->minimumSize()));
 }
 

@@ -24,6 +24,8 @@ namespace {
 
 constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0};
 constexpr double kStepWithoutTimes_s = 0.1;
+// The least width (pixels) of the frame box and the time label, so short texts do not jitter.
+constexpr int kFieldWidthPx = 70;
 
 /// Transport icons drawn in the palette's text colour, so they read on light and dark themes
 /// alike (the style's media icons are dark grey on any background).
@@ -133,13 +135,13 @@ TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(paren
   frame_box_ = new QSpinBox(this);
   frame_box_->setToolTip(tr("Frame number (frames count from 0)"));
   frame_box_->setKeyboardTracking(false);
-  frame_box_->setMinimumWidth(70);
+  frame_box_->setMinimumWidth(kFieldWidthPx);
   layout->addWidget(new QLabel(tr("Frame"), this));
   layout->addWidget(frame_box_);
   count_label_ = new QLabel(this);
   layout->addWidget(count_label_);
   time_label_ = new QLabel(this);
-  time_label_->setMinimumWidth(70);
+  time_label_->setMinimumWidth(kFieldWidthPx);
   layout->addWidget(time_label_);
 
   speed_box_ = new QComboBox(this);
@@ -155,9 +157,9 @@ TimelineWidget::TimelineWidget(RunModel* model, QWidget* parent) : QWidget(paren
   connect(frame_box_, &QSpinBox::valueChanged, model_, &RunModel::setCurrentIndex);
   connect(model_, &RunModel::frameChanged, this, &TimelineWidget::showIndex);
   connect(model_, &RunModel::runChanged, this, [this] {
-    releaseSteadySize(frame_box_, QSize(70, 0));
+    releaseSteadySize(frame_box_, QSize(kFieldWidthPx, 0));
     releaseSteadySize(count_label_);
-    releaseSteadySize(time_label_, QSize(70, 0));
+    releaseSteadySize(time_label_, QSize(kFieldWidthPx, 0));
     updateRange();
   });
   connect(model_, &RunModel::framesAppended, this, &TimelineWidget::updateRange);

@@ -32,6 +32,9 @@
 namespace apfm::plotter {
 namespace {
 
+// A pass of the event loop longer than this is a stall (the goal's 16 ms: a display frame).
+constexpr double kStallMs = 16.0;
+
 /// The calling thread's CPU time (ns): what it worked, as opposed to waited for a core.
 std::int64_t threadCpuNs() {
   timespec now{};
@@ -129,7 +132,7 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
     if (last_tick_ns != 0 && model->frameCount() > 0) {
       gap_ms.push_back(static_cast<double>(now - last_tick_ns) / 1e6);
       gap_cpu_ms.push_back(static_cast<double>(cpu - last_tick_cpu_ns) / 1e6);
-      if (gap_cpu_ms.back() > 16.0) cpu_over_frames.push_back(model->frameCount());
+      if (gap_cpu_ms.back() > kStallMs) cpu_over_frames.push_back(model->frameCount());
     }
     last_tick_ns = now;
     last_tick_cpu_ns = cpu;
@@ -204,17 +207,15 @@ int runRobotBench(const PlotterCommandLine& command_line, QTextStream& out, QTex
       << ms(benchPercentile(busy_cpu_ms, 0.5)) << '\n';
   out << "stall_cpu_max_ms " << ms(benchPercentile(gap_cpu_ms, 1.0)) << '\n';
   out << "stall_cpu_p99_ms " << ms(benchPercentile(gap_cpu_ms, 0.99)) << '\n';
-  out << "stalls_cpu_over_16ms "
-      << std::count_if(gap_cpu_ms.begin(), gap_cpu_ms.end(), [](double g) { return g > 16.0; })
-      << '\n';
+  out << "stalls_cpu_over_16ms " << cpu_over_frames.size() << '\n';
   // Which passes those were: the first frame's (every panel's first drawing) or later ones.
   QStringList over_at;
   for (int f : cpu_over_frames) over_at << QString::number(f);
   out << "stalls_cpu_over_16ms_at_frames "
       << (over_at.isEmpty() ? QStringLiteral("-") : over_at.join(QLatin1Char(','))) << '\n';
   out << "stalls_over_16ms "
-      << std::count_if(gap_ms.begin(), gap_ms.end(), [](double g) { return g > 16.0; }) << " of "
-      << gap_ms.size() << " ticks\n";
+      << std::count_if(gap_ms.begin(), gap_ms.end(), [](double g) { return g > kStallMs; })
+      << " of " << gap_ms.size() << " ticks\n";
   out << "scans_stored " << model->run().scans.size() << '\n';
   out << "frames_own_kb " << own_bytes / 1024 << '\n';
   out << "rss_empty_kb " << rss_empty_kb << '\n';

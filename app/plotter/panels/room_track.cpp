@@ -126,13 +126,10 @@ RoomTrack::Drawn RoomTrack::drawnTo(const apfm::Run& run, int last) const {
   }
   QPainterPath::Element start{};
   const bool has_start = startOf(whole, start);
-  QPainterPath path;
-  QPainterPath headings;
-  int points = 0;
-  build(run, first, last + 1, has_start ? &start : nullptr, path, headings, points);
-  drawn.path.append(path);
-  drawn.headings.append(headings);
-  drawn.points += points;
+  Chunk partial;
+  build(run, first, last + 1, has_start ? &start : nullptr, partial.path, partial.headings,
+        partial.points);
+  take(partial);
   return drawn;
 }
 
